@@ -1,0 +1,130 @@
+//! What the §2 claims share: the tolerance of a load computation, the
+//! harmonic orders of the printed and corrected force formulas, and the
+//! directly computed (reference) loads.
+
+use crate::claim::strategy::LoadCase;
+use crate::claim::{Tolerance, Undecided};
+use crate::system::NetLoads;
+
+/// Round-off of a §2 load computation: a sum over `N` substructures of `I`
+/// harmonics whose arguments `i theta` reach `2 pi I`, then a projection
+/// over `M` samples.
+pub fn load_tolerance(case: &LoadCase) -> Tolerance {
+    let i = case.loads.truncation();
+    let n = case.loads.n as usize;
+    let m = case.loads.samples_needed();
+    Tolerance::roundoff(8 * (i + 1) + n + 2 * m)
+}
+
+/// The net loads summed directly over the substructures from geometry.
+pub fn net_loads(case: &LoadCase) -> Result<NetLoads, Undecided> {
+    case.loads.net_loads(case.theta).map_err(Undecided)
+}
+
+/// Which branch of the closed forms of Eqs. (4)-(5) an order belongs to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Branch {
+    /// `n = jN - 1`: forward whirl in the rotor frame.
+    Minus,
+    /// `n = jN + 1`: backward whirl in the rotor frame.
+    Plus,
+    /// Both (possible only for `N <= 2`).
+    Both,
+    /// Neither.
+    None,
+}
+
+/// The branch of order `n` when the sums run over `j >= j_min`. With
+/// `j_min = 1` this is the printed range; the corrected range lets the `+`
+/// branch start at `j = 0` (order 1) and leaves order 0 to neither.
+pub fn branch(n: usize, big_n: u32, j_min_plus: u64) -> Branch {
+    let n = n as u64;
+    let big_n = u64::from(big_n);
+    let minus = (n + 1).is_multiple_of(big_n) && (n + 1) / big_n >= 1;
+    let plus = n >= 1 && (n - 1).is_multiple_of(big_n) && (n - 1) / big_n >= j_min_plus;
+    match (minus, plus) {
+        (true, true) => Branch::Both,
+        (true, false) => Branch::Minus,
+        (false, true) => Branch::Plus,
+        (false, false) => Branch::None,
+    }
+}
+
+/// Component names for interleaved `[cos 0, sin 0, cos 1, ...]` spectra.
+pub fn spectrum_component(signal: &str, index: usize) -> String {
+    let trig = if index.is_multiple_of(2) {
+        "cos"
+    } else {
+        "sin"
+    };
+    format!("{signal}, order {}, {trig}", index / 2)
+}
+
+/// Coefficients `(P_i, Q_i, S_i, T_i)` of one order.
+pub type Coefficients = (f64, f64, f64, f64);
+
+/// How the closed forms of Eqs. (4)-(5) are assembled: the printed form,
+/// the corrected one, and the mutations differ only in these settings and
+/// in the two coefficient maps.
+#[derive(Clone, Copy, Debug)]
+pub struct ForceForm {
+    /// The factor in front of the sum (`N / 2` as printed).
+    pub factor: f64,
+    /// First `j` of the `jN + 1` branch (1 as printed, 0 corrected).
+    pub j_min_plus: u64,
+    /// Leave out the `jN - 1` term that lands on order 0 (`N = 1`,
+    /// `j = 1`), which the corrected form replaces by the steady term.
+    pub skip_order_zero: bool,
+    /// Where the `jN - 1` branch is placed: `jN + shift` (`-1` as printed).
+    pub minus_shift: i64,
+}
+
+impl ForceForm {
+    /// The settings as printed.
+    pub fn printed(n: u32) -> Self {
+        ForceForm {
+            factor: f64::from(n) / 2.0,
+            j_min_plus: 1,
+            skip_order_zero: false,
+            minus_shift: -1,
+        }
+    }
+
+    /// The settings of the corrected form.
+    pub fn corrected(n: u32) -> Self {
+        ForceForm {
+            j_min_plus: 0,
+            skip_order_zero: true,
+            ..Self::printed(n)
+        }
+    }
+}
+
+/// The spectrum `(cos, sin)` of a closed form
+/// `factor sum_j {minus(c_{jN-1}) at order jN-1 + plus(c_{jN+1}) at jN+1}`.
+pub fn closed_form_spectrum(
+    loads: &crate::system::Substructures,
+    form: ForceForm,
+    minus: impl Fn(Coefficients) -> (f64, f64),
+    plus: impl Fn(Coefficients) -> (f64, f64),
+) -> crate::numeric::Spectrum {
+    let max = loads.truncation() + 1;
+    let mut out = crate::numeric::Spectrum::zeros(max);
+    let n = i64::from(loads.n);
+    let mut j: i64 = 0;
+    while j * n - 1 <= max as i64 {
+        if j >= 1 {
+            let order = j * n + form.minus_shift;
+            if !(form.skip_order_zero && j * n - 1 == 0) && (0..=max as i64).contains(&order) {
+                let (a, b) = minus(loads.coefficients(j * n - 1));
+                out.add(order as usize, form.factor * a, form.factor * b);
+            }
+        }
+        if j >= form.j_min_plus as i64 && j * n < max as i64 {
+            let (a, b) = plus(loads.coefficients(j * n + 1));
+            out.add((j * n + 1) as usize, form.factor * a, form.factor * b);
+        }
+        j += 1;
+    }
+    out
+}

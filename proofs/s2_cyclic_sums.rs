@@ -1,0 +1,102 @@
+//! §2, the cyclic-sum lemma behind Eqs. (3)-(7).
+//!
+//! Over the spacing angles `psi_k = 2 pi (k - 1) / N`, the sum of
+//! `cos(i psi_k)` is `N` when `N` divides `i` and `0` otherwise, and the sum
+//! of `sin(i psi_k)` is always `0`: the `N`-th roots of unity sum to zero
+//! unless they are all one. Checked against the direct sum of the `N` terms
+//! for integer `i` of any sign (zero and orders next to multiples of `N`
+//! included) and `N` up to a million.
+
+use crate::claim::strategy::{arb_n_cyclic, arb_order_near_multiple};
+use crate::claim::*;
+use crate::numeric::direct_cyclic_sums;
+use proptest::prelude::*;
+use serde::Serialize;
+
+/// A cyclic-sum case.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CyclicCase {
+    /// Number of substructures.
+    pub n: u64,
+    /// The integer multiplier of `psi_k`.
+    pub i: i64,
+}
+
+/// The claim.
+pub struct CyclicSums;
+
+/// The catalogue entry.
+pub static CLAIM: CyclicSums = CyclicSums;
+
+static META: Meta = Meta {
+    id: "s2-cyclic-sums",
+    title: "sums of cos(i psi_k) and sin(i psi_k)",
+    source: Source {
+        equation: "Eqs. (3), (6)",
+        section: "§2",
+    },
+    statement: r"\sum_{k=1}^N \cos(i\psi_k) = N \text{ if } N \mid i \text{, else } 0;\quad \sum_{k=1}^N \sin(i\psi_k) = 0 \quad (i \in \mathbb{Z})",
+    printed: r"$\sum_{k=1}^N \cos\psi_k = \sum_{k=1}^N \sin\psi_k = 0$; for $i$ not an integer multiple of $N$, $\sum_{k=1}^N \cos(i\psi_k) = \sum_{k=1}^N \sin(i\psi_k) = 0$; $\sum_{k=1}^N \cos(i\psi_k) = N$ for $i = jN$",
+    correction: None,
+    reference: "direct sum of the N terms, i (k-1) reduced mod N in integers",
+    candidate: "the lemma: (N if N | i else 0, 0)",
+    mutations: &[
+        Mutation {
+            id: "off-by-one",
+            description: "cos sum is N when N divides i + 1 instead of i",
+        },
+        Mutation {
+            id: "sin-for-cos",
+            description: "the sine sum is N and the cosine sum 0 when N divides i",
+        },
+        Mutation {
+            id: "only-at-zero",
+            description: "cos sum is N only for i = 0, forgetting the other multiples",
+        },
+    ],
+};
+
+impl Check for CyclicSums {
+    type Case = CyclicCase;
+
+    fn meta(&self) -> &Meta {
+        &META
+    }
+
+    fn cases(&self) -> BoxedStrategy<CyclicCase> {
+        arb_n_cyclic()
+            .prop_flat_map(|n| (Just(n), arb_order_near_multiple(n)))
+            .prop_map(|(n, i)| CyclicCase { n, i })
+            .boxed()
+    }
+
+    fn reference(&self, case: &CyclicCase) -> Result<Reference, Undecided> {
+        let (c, s) = direct_cyclic_sums(case.n, case.i);
+        Ok(Reference {
+            values: vec![c, s],
+            scale: case.n as f64,
+        })
+    }
+
+    fn candidate(&self, case: &CyclicCase, form: Form) -> Result<Candidate, Undecided> {
+        let n = case.n as i64;
+        let big = case.n as f64;
+        let divides = |m: i64| m.rem_euclid(n) == 0;
+        let (c, s) = match form {
+            Form::Printed | Form::Corrected => (if divides(case.i) { big } else { 0.0 }, 0.0),
+            Form::Mutant(0) => (if divides(case.i + 1) { big } else { 0.0 }, 0.0),
+            Form::Mutant(1) => (0.0, if divides(case.i) { big } else { 0.0 }),
+            Form::Mutant(_) => (if case.i == 0 { big } else { 0.0 }, 0.0),
+        };
+        Ok(Candidate::all(vec![c, s], big))
+    }
+
+    fn tolerance(&self, case: &CyclicCase) -> Tolerance {
+        Tolerance::roundoff(case.n as usize)
+    }
+
+    fn component(&self, case: &CyclicCase, index: usize) -> String {
+        let f = if index == 0 { "cos" } else { "sin" };
+        format!("sum_k {f}({} psi_k), N = {}", case.i, case.n)
+    }
+}

@@ -1,0 +1,108 @@
+//! §2, Eqs. (1a)-(1b): one substructure's reaction in the rotor-fixed basis.
+//!
+//! The reference builds the force from geometry: the radial unit vector is
+//! `e1` turned by `psi`, the forward tangential unit vector is that turned a
+//! further quarter turn, and `R_2` acts against the rotation (the sign that
+//! Eq. (6) implies, see `s2-r2-sign`). Eq. (1) holds for any angle, so cases
+//! mix arbitrary angles with the cyclic ones.
+
+use crate::claim::strategy::{arb_angle, arb_coefficient, arb_n_blades};
+use crate::claim::*;
+use crate::system::Substructures;
+use proptest::prelude::*;
+use serde::Serialize;
+use std::f64::consts::TAU;
+
+/// One reaction at one angle.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ReactionCase {
+    /// Radial reaction `R_1`.
+    pub r1: f64,
+    /// Tangential reaction `R_2`.
+    pub r2: f64,
+    /// Angle `psi` of the substructure from `e1`.
+    pub psi: f64,
+}
+
+/// Radial and tangential reactions over six decades, at an arbitrary angle
+/// or at a cyclic angle `psi_k`.
+pub fn arb_reaction_case() -> impl Strategy<Value = ReactionCase> {
+    let cyclic = (arb_n_blades(), 0u32..64)
+        .prop_map(|(n, k)| TAU * f64::from(k % n) / f64::from(n))
+        .boxed();
+    let angle = prop_oneof![arb_angle().boxed(), cyclic];
+    (arb_coefficient(), arb_coefficient(), angle).prop_map(|(r1, r2, psi)| ReactionCase {
+        r1,
+        r2,
+        psi,
+    })
+}
+
+/// The claim.
+pub struct Eq01;
+
+/// The catalogue entry.
+pub static CLAIM: Eq01 = Eq01;
+
+static META: Meta = Meta {
+    id: "eq01",
+    title: "reaction of one substructure in e1, e2",
+    source: Source {
+        equation: "Eq. (1)",
+        section: "§2",
+    },
+    statement: r"F_{x_k} = R_{1k}\cos\psi_k + R_{2k}\sin\psi_k,\; F_{y_k} = R_{1k}\sin\psi_k - R_{2k}\cos\psi_k \text{ with } R_{2k} \text{ positive against the rotation}",
+    printed: r"F_{x_k} = R_{1k} \cos\psi_k + R_{2k} \sin\psi_k, \quad (1a) \qquad F_{y_k} = R_{1k} \sin\psi_k - R_{2k} \cos\psi_k. \quad (1b)",
+    correction: None,
+    reference: "R_1 e_r - R_2 e_t with e_r, e_t from rotations of e1",
+    candidate: "Eq. (1) as printed",
+    mutations: &[
+        Mutation {
+            id: "r2-with-rotation",
+            description: "R_2 positive in the direction of rotation (signs of both R_2 terms flipped)",
+        },
+        Mutation {
+            id: "cos-sin-swapped-1a",
+            description: "Eq. (1a) with cos and sin exchanged",
+        },
+    ],
+};
+
+impl Check for Eq01 {
+    type Case = ReactionCase;
+
+    fn meta(&self) -> &Meta {
+        &META
+    }
+
+    fn cases(&self) -> BoxedStrategy<ReactionCase> {
+        arb_reaction_case().boxed()
+    }
+
+    fn reference(&self, c: &ReactionCase) -> Result<Reference, Undecided> {
+        let f = Substructures::reaction_vector(c.r1, c.r2, c.psi);
+        Ok(Reference {
+            values: vec![f.x, f.y],
+            scale: c.r1.abs() + c.r2.abs(),
+        })
+    }
+
+    fn candidate(&self, c: &ReactionCase, form: Form) -> Result<Candidate, Undecided> {
+        let (s, co) = c.psi.sin_cos();
+        let (r1, r2) = (c.r1, c.r2);
+        let v = match form {
+            Form::Printed | Form::Corrected => vec![r1 * co + r2 * s, r1 * s - r2 * co],
+            Form::Mutant(0) => vec![r1 * co - r2 * s, r1 * s + r2 * co],
+            Form::Mutant(_) => vec![r1 * s + r2 * co, r1 * s - r2 * co],
+        };
+        Ok(Candidate::all(v, r1.abs() + r2.abs()))
+    }
+
+    fn tolerance(&self, _: &ReactionCase) -> Tolerance {
+        Tolerance::roundoff(8)
+    }
+
+    fn component(&self, _: &ReactionCase, index: usize) -> String {
+        ["F_xk", "F_yk"][index].to_string()
+    }
+}

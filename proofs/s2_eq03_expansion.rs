@@ -1,0 +1,198 @@
+//! §2, Eq. (3): the product-to-sum expansion of the net force along `e1`.
+//!
+//! Term by term, per harmonic `i`: the second line of Eq. (3) (the products
+//! of Eqs. (1a) and (2)) against its last line (sums and differences of
+//! angles, with the cyclic sums evaluated by direct summation, not by the
+//! lemma). The expansion is a trigonometric identity for every angle, so it
+//! is also checked at a free angle off the cyclic grid, where the sine
+//! brackets (which multiply zero sums on the grid) are seen too. The constant
+//! `P_0`, `S_0` terms are dropped in the last line "because the sums of
+//! `cos psi_k` and `sin psi_k` vanish": true for `N >= 2`, not for `N = 1`.
+
+use super::s2_common::load_tolerance;
+use crate::claim::strategy::{LoadCase, arb_load_case};
+use crate::claim::*;
+use crate::numeric::cyclic::{direct_cyclic_sums, reduced_cos_sin};
+use proptest::prelude::*;
+
+/// The claim.
+pub struct Eq03;
+
+/// The catalogue entry.
+pub static CLAIM: Eq03 = Eq03;
+
+static META: Meta = Meta {
+    id: "eq03",
+    title: "product-to-sum expansion of F_x",
+    source: Source {
+        equation: "Eq. (3)",
+        section: "§2",
+    },
+    statement: r"\sum_k F_{x_k} = \tfrac12\sum_{i\ge1}\{[(P_i-T_i)\cos i\Omega t+(Q_i+S_i)\sin i\Omega t]\textstyle\sum_k\cos(i+1)\psi_k + \dots\}",
+    printed: r"F_x = \sum_{k=1}^N F_{x_k} = \sum_{k=1}^N P_0 \cos\psi_k + \sum_{k=1}^N S_0 \sin\psi_k + \sum_{k=1}^N \sum_{i=1}^{\infty} P_i \cos[i(\Omega t + \psi_k)] \cos\psi_k + \dots = \frac{1}{2} \left\{ \sum_{i=1}^{\infty} [(P_i - T_i) \cos(i\Omega t) + (Q_i + S_i) \sin(i\Omega t)] \sum_{k=1}^N \cos[(i+1)\psi_k] + \sum_{i=1}^{\infty} [(P_i + T_i) \cos(i\Omega t) + (Q_i - S_i) \sin(i\Omega t)] \sum_{k=1}^N \cos[(i-1)\psi_k] + \sum_{i=1}^{\infty} [(T_i - P_i) \sin(i\Omega t) + (Q_i + S_i) \cos(i\Omega t)] \sum_{k=1}^N \sin[(i+1)\psi_k] + \sum_{i=1}^{\infty} [(Q_i - S_i) \cos(i\Omega t) - (P_i + T_i) \sin(i\Omega t)] \sum_{k=1}^N \sin[(i-1)\psi_k] \right\} \quad (3)",
+    correction: Some(Correction {
+        latex: r"F_x = \delta_{N1} P_0 + \frac12\{\dots\} \text{ (the last line of Eq. (3) plus } P_0 \textstyle\sum_k\cos\psi_k + S_0\sum_k\sin\psi_k = \delta_{N1}P_0\text{)}",
+        why: "The last line drops the constant terms because the sums of cos psi_k and sin psi_k vanish; for N = 1 (psi_1 = 0) the cosine sum is 1, and F_x keeps the constant P_0. The expansion of the harmonic terms is right for every N.",
+        kind: ErratumKind::LimitOfValidity,
+    }),
+    reference: "per harmonic: the products of Eqs. (1a) and (2) summed over k (and at a free angle); in total: sum_k F_xk",
+    candidate: "the last line of Eq. (3), cyclic sums by direct summation",
+    mutations: &[
+        Mutation {
+            id: "first-bracket-T-sign",
+            description: "(P_i + T_i) in place of (P_i - T_i) in the first bracket",
+        },
+        Mutation {
+            id: "third-bracket-sign",
+            description: "(P_i - T_i) sin in place of (T_i - P_i) sin in the third bracket",
+        },
+        Mutation {
+            id: "swap-i-plus-minus",
+            description: "cyclic sums over (i - 1) psi_k and (i + 1) psi_k exchanged",
+        },
+        Mutation {
+            id: "fourth-bracket-sign",
+            description: "+ (P_i + T_i) sin in place of - (P_i + T_i) sin in the fourth bracket",
+        },
+    ],
+};
+
+/// The four brackets of the last line of Eq. (3) for harmonic `i` at rotor
+/// angle `theta`, combined with the sums `c(m)`, `s(m)` of cosines and sines
+/// of `m psi`.
+fn last_line_term(
+    case: &LoadCase,
+    i: usize,
+    form: Form,
+    c: &dyn Fn(i64) -> f64,
+    s: &dyn Fn(i64) -> f64,
+) -> f64 {
+    let (p, q, ss, t) = case.loads.coefficients(i as i64);
+    let (si, ci) = ((i as f64) * case.theta).sin_cos();
+    let (up, down) = match form {
+        Form::Mutant(2) => (i as i64 - 1, i as i64 + 1),
+        _ => (i as i64 + 1, i as i64 - 1),
+    };
+    let first_t = if form == Form::Mutant(0) { -t } else { t };
+    let third = if form == Form::Mutant(1) {
+        (p - t) * si
+    } else {
+        (t - p) * si
+    };
+    let fourth = if form == Form::Mutant(3) {
+        (p + t) * si
+    } else {
+        -(p + t) * si
+    };
+    0.5 * (((p - first_t) * ci + (q + ss) * si) * c(up)
+        + ((p + t) * ci + (q - ss) * si) * c(down)
+        + (third + (q + ss) * ci) * s(up)
+        + ((q - ss) * ci + fourth) * s(down))
+}
+
+impl Check for Eq03 {
+    type Case = LoadCase;
+
+    fn meta(&self) -> &Meta {
+        &META
+    }
+
+    fn cases(&self) -> BoxedStrategy<LoadCase> {
+        arb_load_case().boxed()
+    }
+
+    fn counterexample(&self) -> Option<LoadCase> {
+        Some(LoadCase::sparse(1, &[('p', 0, 1.0), ('p', 2, 0.5)]))
+    }
+
+    /// Components: `[constant, cyclic term i = 1..=I, free-angle term
+    /// i = 1..=I, total]`.
+    fn reference(&self, case: &LoadCase) -> Result<Reference, Undecided> {
+        let l = &case.loads;
+        let n = u64::from(l.n);
+        let order = l.truncation();
+        // the four products of Eqs. (1a) and (2) for harmonic i, given
+        // (cos psi, sin psi) and (cos, sin) of the angle i (theta + psi)
+        let product_terms = |i: usize, (cp, sp): (f64, f64), (ca, sa): (f64, f64)| {
+            let (p, q, s, t) = l.coefficients(i as i64);
+            p * ca * cp + q * sa * cp + s * ca * sp + t * sa * sp
+        };
+        let mut constant = 0.0;
+        let mut total = 0.0;
+        let mut cyclic = vec![0.0; order];
+        for k in 1..=l.n {
+            let psi_cs = reduced_cos_sin(i128::from(k - 1), n);
+            constant += l.p[0] * psi_cs.0 + l.s[0] * psi_cs.1;
+            for (slot, i) in cyclic.iter_mut().zip(1..=order) {
+                let (cr, sr) = reduced_cos_sin((i as i128) * i128::from(k - 1), n);
+                let (st, ct) = ((i as f64) * case.theta).sin_cos();
+                // the angle i (theta + psi_k), composed from its reduced parts
+                let angle = (ct * cr - st * sr, st * cr + ct * sr);
+                *slot += product_terms(i, psi_cs, angle);
+            }
+            let (r1, r2) = l.load(case.theta + l.psi(k));
+            total += crate::system::Substructures::reaction_vector(r1, r2, l.psi(k)).x;
+        }
+        let free: Vec<f64> = (1..=order)
+            .map(|i| {
+                let (sa, ca) = ((i as f64) * (case.theta + case.psi_free)).sin_cos();
+                let (s, c) = case.psi_free.sin_cos();
+                product_terms(i, (c, s), (ca, sa))
+            })
+            .collect();
+        let mut values = vec![constant];
+        values.extend(cyclic);
+        values.extend(free);
+        values.push(total);
+        Ok(Reference {
+            values,
+            scale: l.force_scale(),
+        })
+    }
+
+    fn candidate(&self, case: &LoadCase, form: Form) -> Result<Candidate, Undecided> {
+        let l = &case.loads;
+        let n = u64::from(l.n);
+        let order = l.truncation();
+        let cyc_c = |m: i64| direct_cyclic_sums(n, m).0;
+        let cyc_s = |m: i64| direct_cyclic_sums(n, m).1;
+        let free_c = |m: i64| ((m as f64) * case.psi_free).cos();
+        let free_s = |m: i64| ((m as f64) * case.psi_free).sin();
+        let constant = match form {
+            Form::Printed => 0.0,
+            _ => {
+                if l.n == 1 {
+                    l.p[0]
+                } else {
+                    0.0
+                }
+            }
+        };
+        let cyclic: Vec<f64> = (1..=order)
+            .map(|i| last_line_term(case, i, form, &cyc_c, &cyc_s))
+            .collect();
+        let free: Vec<f64> = (1..=order)
+            .map(|i| last_line_term(case, i, form, &free_c, &free_s))
+            .collect();
+        let total = constant + cyclic.iter().sum::<f64>();
+        let mut values = vec![constant];
+        values.extend(cyclic);
+        values.extend(free);
+        values.push(total);
+        Ok(Candidate::all(values, l.force_scale()))
+    }
+
+    fn tolerance(&self, case: &LoadCase) -> Tolerance {
+        load_tolerance(case)
+    }
+
+    fn component(&self, case: &LoadCase, index: usize) -> String {
+        let order = case.loads.truncation();
+        match index {
+            0 => "constant terms (P_0, S_0)".to_string(),
+            i if i <= order => format!("harmonic i = {i}, cyclic angles"),
+            i if i <= 2 * order => format!("harmonic i = {}, free angle", i - order),
+            _ => "F_x in total".to_string(),
+        }
+    }
+}

@@ -1,0 +1,119 @@
+//! §2, Eq. (4): the net substructure force along `e1` in closed form.
+//!
+//! Reference: the force of every substructure built from geometry, summed
+//! over `k` at `M` rotor angles and projected onto each harmonic order.
+//! Candidate: the printed closed form, order by order.
+//!
+//! As printed, Eq. (4) fails. The sum over `j` starts at `j = 1`, but the
+//! cyclic sum of `cos[(i - 1) psi_k]` equals `N` also for `i - 1 = 0`: the
+//! first harmonic of the substructure loads survives as
+//! `(N/2)[(P_1 + T_1) cos(Omega t) + (Q_1 - S_1) sin(Omega t)]`, the
+//! rotor-frame image of a steady force in the fixed frame. For `N = 1` the
+//! steady `P_0` survives too (the `jN - 1 = 0` term of the printed form
+//! gives only half of it).
+
+use super::s2_common::{
+    ForceForm, closed_form_spectrum, load_tolerance, net_loads, spectrum_component,
+};
+use crate::claim::strategy::{LoadCase, arb_load_case};
+use crate::claim::*;
+use proptest::prelude::*;
+
+/// The claim.
+pub struct Eq04;
+
+/// The catalogue entry.
+pub static CLAIM: Eq04 = Eq04;
+
+static META: Meta = Meta {
+    id: "eq04",
+    title: "net force F_x in closed form",
+    source: Source {
+        equation: "Eq. (4)",
+        section: "§2",
+    },
+    statement: r"F_x = \sum_k F_{x_k} \text{ has only the orders } jN \pm 1 \text{ with the coefficients of Eq. (4)}",
+    printed: r"F_x = \frac{N}{2} \sum_{j=1}^{\infty} \left\{ (P_{jN-1} - T_{jN-1}) \cos[(jN - 1)\Omega t] + (Q_{jN-1} + S_{jN-1}) \sin[(jN - 1)\Omega t] + (P_{jN+1} + T_{jN+1}) \cos[(jN + 1)\Omega t] + (Q_{jN+1} - S_{jN+1}) \sin[(jN + 1)\Omega t] \right\} \quad (4)",
+    correction: Some(Correction {
+        latex: r"F_x = \delta_{N1}P_0 + \frac{N}{2}\Big\{\sum_{j\ge1,\ jN-1\ge1}\big[(P_{jN-1}-T_{jN-1})\cos[(jN-1)\Omega t] + (Q_{jN-1}+S_{jN-1})\sin[(jN-1)\Omega t]\big] + \sum_{j\ge0}\big[(P_{jN+1}+T_{jN+1})\cos[(jN+1)\Omega t] + (Q_{jN+1}-S_{jN+1})\sin[(jN+1)\Omega t]\big]\Big\}",
+        why: "The jN + 1 branch must start at j = 0: the cyclic sum of cos[(i-1) psi_k] is N also for i = 1, so the first harmonic of the loads (a steady force in the fixed frame) survives at order 1 for every N. For N = 1 the steady P_0 survives whole, where the printed j = 1 term at order jN - 1 = 0 gives P_0 / 2.",
+        kind: ErratumKind::Error,
+    }),
+    reference: "sum over k of the geometric reaction vectors, projected on each order",
+    candidate: "the closed form of Eq. (4), order by order",
+    mutations: &[
+        Mutation {
+            id: "minus-branch-T-sign",
+            description: "(P + T) in place of (P - T) at order jN - 1",
+        },
+        Mutation {
+            id: "order-jN",
+            description: "the jN - 1 terms placed at order jN",
+        },
+        Mutation {
+            id: "factor-N",
+            description: "factor N in place of N/2",
+        },
+        Mutation {
+            id: "plus-branch-S-sign",
+            description: "(Q + S) in place of (Q - S) at order jN + 1",
+        },
+    ],
+};
+
+impl Check for Eq04 {
+    type Case = LoadCase;
+
+    fn meta(&self) -> &Meta {
+        &META
+    }
+
+    fn cases(&self) -> BoxedStrategy<LoadCase> {
+        arb_load_case().boxed()
+    }
+
+    fn counterexample(&self) -> Option<LoadCase> {
+        Some(LoadCase::sparse(3, &[('p', 1, 1.0), ('t', 2, 0.5)]))
+    }
+
+    fn reference(&self, case: &LoadCase) -> Result<Reference, Undecided> {
+        let net = net_loads(case)?;
+        Ok(Reference {
+            values: net.fx.interleaved(),
+            scale: net.force_scale,
+        })
+    }
+
+    fn candidate(&self, case: &LoadCase, form: Form) -> Result<Candidate, Undecided> {
+        let l = &case.loads;
+        let mut settings = match form {
+            Form::Printed => ForceForm::printed(l.n),
+            _ => ForceForm::corrected(l.n),
+        };
+        match form {
+            Form::Mutant(1) => settings.minus_shift = 0,
+            Form::Mutant(2) => settings.factor = f64::from(l.n),
+            _ => {}
+        }
+        let minus_t = if form == Form::Mutant(0) { -1.0 } else { 1.0 };
+        let plus_s = if form == Form::Mutant(3) { -1.0 } else { 1.0 };
+        let mut spectrum = closed_form_spectrum(
+            l,
+            settings,
+            |(p, q, s, t)| (p - minus_t * t, q + s),
+            |(p, q, s, t)| (p + t, q - plus_s * s),
+        );
+        if form != Form::Printed && l.n == 1 {
+            spectrum.add(0, l.p[0], 0.0);
+        }
+        Ok(Candidate::all(spectrum.interleaved(), l.force_scale()))
+    }
+
+    fn tolerance(&self, case: &LoadCase) -> Tolerance {
+        load_tolerance(case)
+    }
+
+    fn component(&self, _: &LoadCase, index: usize) -> String {
+        spectrum_component("F_x", index)
+    }
+}

@@ -1,0 +1,145 @@
+//! §2, Eq. (6): the net substructure torque, expanded.
+//!
+//! Term by term, per harmonic `i`: `-L sum_k` of the `i`-th terms of
+//! Eq. (2b) against the last line of Eq. (6) (cyclic sums by direct
+//! summation), on the cyclic grid and at a free angle (where the bracket
+//! multiplying the sine sum is seen too), and in total against
+//! `-L sum_k R_2k`. The sign of the first line is checked against Eq. (1)
+//! by virtual work in `s2-r2-sign`.
+
+use super::s2_common::load_tolerance;
+use crate::claim::strategy::{LoadCase, arb_load_case};
+use crate::claim::*;
+use crate::numeric::cyclic::{direct_cyclic_sums, reduced_cos_sin};
+use proptest::prelude::*;
+
+/// The claim.
+pub struct Eq06;
+
+/// The catalogue entry.
+pub static CLAIM: Eq06 = Eq06;
+
+static META: Meta = Meta {
+    id: "eq06",
+    title: "expansion of the net torque T",
+    source: Source {
+        equation: "Eq. (6)",
+        section: "§2",
+    },
+    statement: r"-L\sum_k R_{2k} = -\{NLS_0 + L\sum_i [S_i\cos i\Omega t + T_i \sin i\Omega t]\textstyle\sum_k\cos i\psi_k + L\sum_i[T_i\cos i\Omega t - S_i\sin i\Omega t]\sum_k \sin i\psi_k\}",
+    printed: r"T = -L \sum_{k=1}^N R_{2k} = - \left\{ NLS_0 + L \sum_{k=1}^N \sum_{i=1}^{\infty} S_i \cos[i(\Omega t + \psi_k)] + L \sum_{k=1}^N \sum_{i=1}^{\infty} T_i \sin[i(\Omega t + \psi_k)] \right\} = - \left\{ NLS_0 + L \sum_{i=1}^{\infty} [S_i \cos(i\Omega t) + T_i \sin(i\Omega t)] \sum_{k=1}^N \cos(i\psi_k) + L \sum_{i=1}^{\infty} [T_i \cos(i\Omega t) - S_i \sin(i\Omega t)] \sum_{k=1}^N \sin(i\psi_k) \right\} \quad (6)",
+    correction: None,
+    reference: "-L sum_k of the terms of Eq. (2b) (per harmonic, and at a free angle), and -L sum_k R_2k",
+    candidate: "the last line of Eq. (6), cyclic sums by direct summation",
+    mutations: &[
+        Mutation {
+            id: "sine-bracket-sign",
+            description: "[T_i cos + S_i sin] in place of [T_i cos - S_i sin]",
+        },
+        Mutation {
+            id: "cosine-bracket-swapped",
+            description: "[S_i sin + T_i cos] in place of [S_i cos + T_i sin]",
+        },
+        Mutation {
+            id: "no-minus",
+            description: "the leading minus sign dropped",
+        },
+    ],
+};
+
+fn last_line_term(
+    case: &LoadCase,
+    i: usize,
+    form: Form,
+    c: &dyn Fn(i64) -> f64,
+    s: &dyn Fn(i64) -> f64,
+) -> f64 {
+    let (_, _, ss, t) = case.loads.coefficients(i as i64);
+    let (si, ci) = ((i as f64) * case.theta).sin_cos();
+    let first = match form {
+        Form::Mutant(1) => ss * si + t * ci,
+        _ => ss * ci + t * si,
+    };
+    let second = match form {
+        Form::Mutant(0) => t * ci + ss * si,
+        _ => t * ci - ss * si,
+    };
+    let sign = if form == Form::Mutant(2) { 1.0 } else { -1.0 };
+    sign * case.loads.radius * (first * c(i as i64) + second * s(i as i64))
+}
+
+impl Check for Eq06 {
+    type Case = LoadCase;
+
+    fn meta(&self) -> &Meta {
+        &META
+    }
+
+    fn cases(&self) -> BoxedStrategy<LoadCase> {
+        arb_load_case().boxed()
+    }
+
+    /// Components: `[cyclic term i = 1..=I, free-angle term i = 1..=I,
+    /// total]`.
+    fn reference(&self, case: &LoadCase) -> Result<Reference, Undecided> {
+        let l = &case.loads;
+        let n = u64::from(l.n);
+        let order = l.truncation();
+        let term = |i: usize, (ca, sa): (f64, f64)| {
+            let (_, _, s, t) = l.coefficients(i as i64);
+            -l.radius * (s * ca + t * sa)
+        };
+        let mut cyclic = vec![0.0; order];
+        let mut total = 0.0;
+        for k in 1..=l.n {
+            for (slot, i) in cyclic.iter_mut().zip(1..=order) {
+                let (cr, sr) = reduced_cos_sin((i as i128) * i128::from(k - 1), n);
+                let (st, ct) = ((i as f64) * case.theta).sin_cos();
+                *slot += term(i, (ct * cr - st * sr, st * cr + ct * sr));
+            }
+            total += -l.radius * l.load(case.theta + l.psi(k)).1;
+        }
+        let mut values = cyclic;
+        values.extend((1..=order).map(|i| {
+            let (sa, ca) = ((i as f64) * (case.theta + case.psi_free)).sin_cos();
+            term(i, (ca, sa))
+        }));
+        values.push(total);
+        Ok(Reference {
+            values,
+            scale: l.radius * l.force_scale(),
+        })
+    }
+
+    fn candidate(&self, case: &LoadCase, form: Form) -> Result<Candidate, Undecided> {
+        let l = &case.loads;
+        let n = u64::from(l.n);
+        let order = l.truncation();
+        let cyc_c = |m: i64| direct_cyclic_sums(n, m).0;
+        let cyc_s = |m: i64| direct_cyclic_sums(n, m).1;
+        let free_c = |m: i64| ((m as f64) * case.psi_free).cos();
+        let free_s = |m: i64| ((m as f64) * case.psi_free).sin();
+        let cyclic: Vec<f64> = (1..=order)
+            .map(|i| last_line_term(case, i, form, &cyc_c, &cyc_s))
+            .collect();
+        let sign = if form == Form::Mutant(2) { 1.0 } else { -1.0 };
+        let total = sign * f64::from(l.n) * l.radius * l.s[0] + cyclic.iter().sum::<f64>();
+        let mut values = cyclic;
+        values.extend((1..=order).map(|i| last_line_term(case, i, form, &free_c, &free_s)));
+        values.push(total);
+        Ok(Candidate::all(values, l.radius * l.force_scale()))
+    }
+
+    fn tolerance(&self, case: &LoadCase) -> Tolerance {
+        load_tolerance(case)
+    }
+
+    fn component(&self, case: &LoadCase, index: usize) -> String {
+        let order = case.loads.truncation();
+        match index {
+            i if i < order => format!("harmonic i = {}, cyclic angles", i + 1),
+            i if i < 2 * order => format!("harmonic i = {}, free angle", i + 1 - order),
+            _ => "T in total".to_string(),
+        }
+    }
+}

@@ -1,0 +1,103 @@
+//! §2, Eq. (7): the net substructure torque in closed form.
+//!
+//! Reference: the torque about the rotor centre of every substructure's
+//! reaction (cross product of its attachment point with its force vector,
+//! both from geometry), summed over `k` at `M` rotor angles and projected
+//! onto each order. Candidate: the printed closed form: a constant
+//! `-N L S_0` and the orders `jN` only.
+
+use super::s2_common::{load_tolerance, net_loads, spectrum_component};
+use crate::claim::strategy::{LoadCase, arb_load_case};
+use crate::claim::*;
+use crate::numeric::Spectrum;
+use proptest::prelude::*;
+
+/// The claim.
+pub struct Eq07;
+
+/// The catalogue entry.
+pub static CLAIM: Eq07 = Eq07;
+
+static META: Meta = Meta {
+    id: "eq07",
+    title: "net torque T in closed form",
+    source: Source {
+        equation: "Eq. (7)",
+        section: "§2",
+    },
+    statement: r"T = -NL\{S_0 + \sum_{j\ge1}[S_{jN}\cos(jN\Omega t) + T_{jN}\sin(jN\Omega t)]\}",
+    printed: r"T = -NL \left\{ S_0 + \sum_{j=1}^{\infty} \left[S_{jN} \cos(jN\Omega t) + T_{jN} \sin(jN\Omega t) \right] \right\}. \quad (7)",
+    correction: None,
+    reference: "sum over k of (attachment point x reaction vector), projected on each order",
+    candidate: "the closed form of Eq. (7), order by order",
+    mutations: &[
+        Mutation {
+            id: "no-minus",
+            description: "the leading minus sign dropped",
+        },
+        Mutation {
+            id: "cos-sin-swapped",
+            description: "S_jN with sin and T_jN with cos",
+        },
+        Mutation {
+            id: "steady-without-N",
+            description: "steady torque -L S_0 in place of -N L S_0",
+        },
+    ],
+};
+
+impl Check for Eq07 {
+    type Case = LoadCase;
+
+    fn meta(&self) -> &Meta {
+        &META
+    }
+
+    fn cases(&self) -> BoxedStrategy<LoadCase> {
+        arb_load_case().boxed()
+    }
+
+    fn reference(&self, case: &LoadCase) -> Result<Reference, Undecided> {
+        let net = net_loads(case)?;
+        Ok(Reference {
+            values: net.torque.interleaved(),
+            scale: case.loads.radius * net.force_scale,
+        })
+    }
+
+    fn candidate(&self, case: &LoadCase, form: Form) -> Result<Candidate, Undecided> {
+        let l = &case.loads;
+        let max = l.truncation() + 1;
+        let nl = f64::from(l.n) * l.radius;
+        let sign = if form == Form::Mutant(0) { 1.0 } else { -1.0 };
+        let mut spectrum = Spectrum::zeros(max);
+        let steady = if form == Form::Mutant(2) {
+            l.radius
+        } else {
+            nl
+        };
+        spectrum.add(0, sign * steady * l.s[0], 0.0);
+        let n = l.n as usize;
+        for order in (n..=max).step_by(n) {
+            let (_, _, s, t) = l.coefficients(order as i64);
+            let (a, b) = if form == Form::Mutant(1) {
+                (t, s)
+            } else {
+                (s, t)
+            };
+            spectrum.add(order, sign * nl * a, sign * nl * b);
+        }
+        Ok(Candidate::all(
+            spectrum.interleaved(),
+            l.radius * l.force_scale(),
+        ))
+    }
+
+    fn tolerance(&self, case: &LoadCase) -> Tolerance {
+        load_tolerance(case)
+    }
+
+    fn component(&self, _: &LoadCase, index: usize) -> String {
+        spectrum_component("T", index)
+    }
+}

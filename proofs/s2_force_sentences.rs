@@ -1,0 +1,300 @@
+//! §2, the sentences after Eqs. (4)-(5): which orders the net force has,
+//! that its two components have equal amplitudes, and how their phases are
+//! related.
+//!
+//! All three compare quantities of the directly summed force (projected on
+//! each order) with what the sentence says about them. Phases are read as
+//! the book's conventions fix them: writing each component of order `n` as
+//! `Re(X e^{i n Omega t})`, "`F_x` is `phi` relative to `F_y`" means
+//! `X_x = e^{i phi} X_y`.
+
+use super::s2_common::{Branch, branch, load_tolerance, net_loads};
+use crate::claim::strategy::{LoadCase, arb_load_case};
+use crate::claim::*;
+use crate::system::NetLoads;
+use num_complex::Complex64;
+use proptest::prelude::*;
+
+/// Which orders the net force has.
+pub struct ForceOrders;
+/// The claim "F_x and F_y have equal amplitudes".
+pub struct EqualAmplitudes;
+/// The phase sentence.
+pub struct ForcePhase;
+
+/// Catalogue entry: the orders of the net force.
+pub static ORDERS: ForceOrders = ForceOrders;
+/// Catalogue entry: equal amplitudes.
+pub static EQUAL_AMPLITUDES: EqualAmplitudes = EqualAmplitudes;
+/// Catalogue entry: the phase sentence.
+pub static PHASE: ForcePhase = ForcePhase;
+
+static ORDERS_META: Meta = Meta {
+    id: "s2-force-orders",
+    title: "the net force has only the orders jN +- 1",
+    source: Source {
+        equation: "Eqs. (4)-(5)",
+        section: "§2",
+    },
+    statement: r"\text{the harmonic of order } n \text{ of } (F_x, F_y) \text{ vanishes unless } n = jN \pm 1",
+    printed: r"The frequencies of the periodic excitation forces $F_x$ and $F_y$ are $(jN - 1)\Omega$ and $(jN + 1)\Omega$ for $j = 1, 2, \dots, \infty$.",
+    correction: Some(Correction {
+        latex: r"n \in \{jN - 1 : j \ge 1\} \cup \{jN + 1 : j \ge 0\} \text{ (order 1 always; order 0 for } N = 1)",
+        why: "Order 1 = 0 N + 1 is missing from the printed list: the first harmonic of the substructure loads, a steady force in the fixed frame, reaches the rotor at order 1 for every N (see eq04).",
+        kind: ErratumKind::Error,
+    }),
+    reference: "amplitude of each order of the directly summed F_x and F_y",
+    candidate: "zero at every order outside the stated list",
+    mutations: &[
+        Mutation {
+            id: "torque-orders",
+            description: "the orders jN (those of the torque) in place of jN +- 1",
+        },
+        Mutation {
+            id: "first-harmonic-only",
+            description: "only the orders N - 1, N + 1 (and 1): the harmonics j >= 2 forgotten",
+        },
+    ],
+};
+
+static AMPLITUDES_META: Meta = Meta {
+    id: "s2-equal-amplitudes",
+    title: "F_x and F_y have equal amplitudes",
+    source: Source {
+        equation: "Eqs. (4)-(5)",
+        section: "§2",
+    },
+    statement: r"|F_{x,n}| = |F_{y,n}| \text{ at every order } n \ge 1",
+    printed: r"According to Eqs. (4) and (5), the forces $F_x$ and $F_y$ have equal amplitudes.",
+    correction: Some(Correction {
+        latex: r"|F_{x,n}| = |F_{y,n}| \text{ at every order } n \ge 1 \text{ reached by only one of } jN-1 \ (j\ge1),\ jN+1 \ (j\ge0) \text{: every order when } N \ge 3",
+        why: "Term by term the amplitudes are equal, since each order carries a circular whirl. For N = 1 and N = 2 the orders jN - 1 and j'N + 1 coincide (for N = 2, 2(j+1) - 1 = 2j + 1): a forward and a backward whirl share one frequency, their sum is an ellipse, and F_x and F_y no longer have equal amplitudes.",
+        kind: ErratumKind::LimitOfValidity,
+    }),
+    reference: "amplitude of each order of the directly summed F_x",
+    candidate: "amplitude of the same order of the directly summed F_y",
+    mutations: &[Mutation {
+        id: "pair-equal",
+        description: "the amplitude of F_x at jN - 1 equal to that of F_y at jN + 1",
+    }],
+};
+
+static PHASE_META: Meta = Meta {
+    id: "s2-force-phase",
+    title: "phase of F_x relative to F_y",
+    source: Source {
+        equation: "Eqs. (4)-(5)",
+        section: "§2",
+    },
+    statement: r"X_{x,n} = e^{i\varphi_n} X_{y,n}, \quad \varphi_n = +90^\circ \text{ at } n = jN-1,\ -90^\circ \text{ at } n = jN+1",
+    printed: r"The first two terms of $F_x$ corresponding to frequency $(jN - 1)\Omega$ are $-90^\circ$ out-of-phase relative to the first two terms of $F_y$; the last two terms of $F_x$ corresponding to frequency $(jN + 1)\Omega$ are $90^\circ$ out-of-phase relative to the last two terms of $F_y$.",
+    correction: Some(Correction {
+        latex: r"X_{x,n} = +i\,X_{y,n} \ (n = jN - 1,\ j \ge 1), \qquad X_{x,n} = -i\,X_{y,n} \ (n = jN + 1,\ j \ge 0)",
+        why: "Under the one reading the workbench uses (X is phi relative to Y when X = e^{i phi} Y), F_x leads F_y by 90 degrees at jN - 1 (a forward whirl, F_x + i F_y proportional to e^{+i n Omega t}) and lags it by 90 degrees at jN + 1 (a backward whirl). The paper's signs hold under the opposite reading, 'phi relative to' as a lag. Orders shared by both branches (N <= 2) carry no single phase and are left out.",
+        kind: ErratumKind::Convention,
+    }),
+    reference: "complex amplitude X_x of each order of the directly summed F_x",
+    candidate: "e^{i phi} times the complex amplitude X_y of the directly summed F_y",
+    mutations: &[
+        Mutation {
+            id: "in-phase",
+            description: "phi = 0 on both branches",
+        },
+        Mutation {
+            id: "same-sign",
+            description: "phi = +90 degrees on both branches",
+        },
+    ],
+};
+
+fn cases() -> BoxedStrategy<LoadCase> {
+    arb_load_case().boxed()
+}
+
+/// The corrected range of the `+` branch starts at `j = 0`.
+fn j_min_plus(form: Form) -> u64 {
+    if form == Form::Printed { 1 } else { 0 }
+}
+
+fn amplitudes(net: &NetLoads) -> Vec<f64> {
+    (0..=net.fx.max_order())
+        .flat_map(|n| [net.fx.amplitude(n), net.fy.amplitude(n)])
+        .collect()
+}
+
+impl Check for ForceOrders {
+    type Case = LoadCase;
+
+    fn meta(&self) -> &Meta {
+        &ORDERS_META
+    }
+
+    fn cases(&self) -> BoxedStrategy<LoadCase> {
+        cases()
+    }
+
+    fn counterexample(&self) -> Option<LoadCase> {
+        Some(LoadCase::sparse(4, &[('q', 1, 2.0)]))
+    }
+
+    fn reference(&self, case: &LoadCase) -> Result<Reference, Undecided> {
+        let net = net_loads(case)?;
+        Ok(Reference {
+            values: amplitudes(&net),
+            scale: net.force_scale,
+        })
+    }
+
+    fn candidate(&self, case: &LoadCase, form: Form) -> Result<Candidate, Undecided> {
+        let l = &case.loads;
+        let big_n = l.n as usize;
+        let values = (0..=l.truncation() + 1)
+            .flat_map(|n| {
+                let listed = match form {
+                    Form::Mutant(0) => n % big_n == 0,
+                    Form::Mutant(_) => n == 1 || n + 1 == big_n || n == big_n + 1,
+                    _ => branch(n, l.n, j_min_plus(form)) != Branch::None,
+                };
+                let v = if listed { None } else { Some(0.0) };
+                [v, v]
+            })
+            .collect();
+        Ok(Candidate {
+            values,
+            scale: l.force_scale(),
+        })
+    }
+
+    fn tolerance(&self, case: &LoadCase) -> Tolerance {
+        load_tolerance(case)
+    }
+
+    fn component(&self, _: &LoadCase, index: usize) -> String {
+        let axis = if index.is_multiple_of(2) {
+            "F_x"
+        } else {
+            "F_y"
+        };
+        format!("amplitude of {axis} at order {}", index / 2)
+    }
+}
+
+impl Check for EqualAmplitudes {
+    type Case = LoadCase;
+
+    fn meta(&self) -> &Meta {
+        &AMPLITUDES_META
+    }
+
+    fn cases(&self) -> BoxedStrategy<LoadCase> {
+        cases()
+    }
+
+    fn counterexample(&self) -> Option<LoadCase> {
+        Some(LoadCase::sparse(2, &[('p', 1, 1.0)]))
+    }
+
+    fn reference(&self, case: &LoadCase) -> Result<Reference, Undecided> {
+        let net = net_loads(case)?;
+        Ok(Reference {
+            values: (1..=net.fx.max_order())
+                .map(|n| net.fx.amplitude(n))
+                .collect(),
+            scale: net.force_scale,
+        })
+    }
+
+    fn candidate(&self, case: &LoadCase, form: Form) -> Result<Candidate, Undecided> {
+        let net = net_loads(case)?;
+        let max = net.fy.max_order();
+        let values = (1..=max)
+            .map(|n| {
+                let b = branch(n, case.loads.n, 0);
+                match form {
+                    Form::Printed => Some(net.fy.amplitude(n)),
+                    _ if b == Branch::Both => None,
+                    Form::Mutant(_) if b == Branch::Minus && n + 2 <= max => {
+                        Some(net.fy.amplitude(n + 2))
+                    }
+                    _ => Some(net.fy.amplitude(n)),
+                }
+            })
+            .collect();
+        Ok(Candidate {
+            values,
+            scale: net.force_scale,
+        })
+    }
+
+    fn tolerance(&self, case: &LoadCase) -> Tolerance {
+        load_tolerance(case)
+    }
+
+    fn component(&self, _: &LoadCase, index: usize) -> String {
+        format!("amplitude at order {}", index + 1)
+    }
+}
+
+impl Check for ForcePhase {
+    type Case = LoadCase;
+
+    fn meta(&self) -> &Meta {
+        &PHASE_META
+    }
+
+    fn cases(&self) -> BoxedStrategy<LoadCase> {
+        cases()
+    }
+
+    fn counterexample(&self) -> Option<LoadCase> {
+        Some(LoadCase::sparse(3, &[('p', 2, 1.0), ('s', 4, 0.5)]))
+    }
+
+    fn reference(&self, case: &LoadCase) -> Result<Reference, Undecided> {
+        let net = net_loads(case)?;
+        Ok(Reference {
+            values: (1..=net.fx.max_order())
+                .flat_map(|n| {
+                    let x = net.fx.phasor(n);
+                    [x.re, x.im]
+                })
+                .collect(),
+            scale: net.force_scale,
+        })
+    }
+
+    fn candidate(&self, case: &LoadCase, form: Form) -> Result<Candidate, Undecided> {
+        let net = net_loads(case)?;
+        let i = Complex64::i();
+        let values = (1..=net.fy.max_order())
+            .flat_map(|n| {
+                let y = net.fy.phasor(n);
+                // e^{i phi} for phi = +-90 degrees is exactly +-i
+                let rotation = match (branch(n, case.loads.n, j_min_plus(form)), form) {
+                    (Branch::Both | Branch::None, _) => None,
+                    (_, Form::Mutant(0)) => Some(Complex64::new(1.0, 0.0)),
+                    (_, Form::Mutant(_)) => Some(i),
+                    (Branch::Minus, Form::Printed) => Some(-i),
+                    (Branch::Plus, Form::Printed) => Some(i),
+                    (Branch::Minus, _) => Some(i),
+                    (Branch::Plus, _) => Some(-i),
+                };
+                let v = rotation.map(|r| r * y);
+                [v.map(|v| v.re), v.map(|v| v.im)]
+            })
+            .collect();
+        Ok(Candidate {
+            values,
+            scale: net.force_scale,
+        })
+    }
+
+    fn tolerance(&self, case: &LoadCase) -> Tolerance {
+        load_tolerance(case)
+    }
+
+    fn component(&self, _: &LoadCase, index: usize) -> String {
+        let part = if index.is_multiple_of(2) { "re" } else { "im" };
+        format!("{part} X_x at order {}", index / 2 + 1)
+    }
+}

@@ -1,0 +1,296 @@
+//! Claims, cases, evidence and verdicts.
+//!
+//! A [`Claim`] is one step of the paper's argument. Its check compares a
+//! **reference** (an independent computation, usually the physical
+//! definition summed directly) with a **candidate** (the formula under test,
+//! in one of its [`Form`]s: as printed, as corrected, or a declared
+//! [`Mutation`]). The signature keeps them apart: the reference never sees
+//! the form, so it cannot share the formula under test.
+//!
+//! The [`run`] function draws cases from the claim's proptest strategy with
+//! a seeded runner, appends the claim's stored counterexample, and turns the
+//! comparisons into a [`ClaimReport`] with a [`Verdict`] and the outcome of
+//! every negative control.
+
+pub mod strategy;
+pub mod tolerance;
+
+mod runner;
+
+pub use runner::{
+    ClaimReport, ControlReport, ControlVerdict, Counterexample, DEFAULT_CASES, DEFAULT_SEED,
+    ErratumReport, RunConfig, Verdict, draw_cases, seeded_runner,
+};
+pub use tolerance::Tolerance;
+
+use serde::Serialize;
+use std::fmt;
+
+/// Which variant of the formula under test a candidate is computed from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Form {
+    /// The formula exactly as the paper prints it.
+    Printed,
+    /// The corrected form, for claims whose printed form fails.
+    Corrected,
+    /// The declared mutation with this index in [`Meta::mutations`].
+    Mutant(usize),
+}
+
+/// What kind of slip an erratum is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ErratumKind {
+    /// A typesetting or transcription slip; the intended formula is clear.
+    Typo,
+    /// A real mistake: the printed statement is false for the paper's setting.
+    Error,
+    /// True only on part of the stated range (for example not for N = 1).
+    LimitOfValidity,
+    /// True under the opposite reading of a sign or phase convention.
+    Convention,
+}
+
+impl fmt::Display for ErratumKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            ErratumKind::Typo => "typo",
+            ErratumKind::Error => "error",
+            ErratumKind::LimitOfValidity => "limit of validity",
+            ErratumKind::Convention => "convention",
+        })
+    }
+}
+
+/// The corrected form of a printed statement that fails.
+#[derive(Clone, Debug, Serialize)]
+pub struct Correction {
+    /// The corrected statement, LaTeX.
+    pub latex: &'static str,
+    /// Why the printed form fails and what the correction changes.
+    pub why: &'static str,
+    /// What kind of slip it is.
+    pub kind: ErratumKind,
+}
+
+/// A plausible wrong variant of the formula under test, which the check must
+/// reject.
+#[derive(Clone, Debug, Serialize)]
+pub struct Mutation {
+    /// Short stable name, e.g. `flip-T-minus`.
+    pub id: &'static str,
+    /// What the mutation changes, in words.
+    pub description: &'static str,
+}
+
+/// Where in the paper a claim comes from.
+#[derive(Clone, Debug, Serialize)]
+pub struct Source {
+    /// Equation numbers, e.g. `Eq. (4)`; empty for a sentence.
+    pub equation: &'static str,
+    /// Section, e.g. `§2`.
+    pub section: &'static str,
+}
+
+/// Everything about a claim except its check.
+#[derive(Clone, Debug, Serialize)]
+pub struct Meta {
+    /// Stable id following the paper: `eq04`, `s2-force-orders`.
+    pub id: &'static str,
+    /// Short title for tables.
+    pub title: &'static str,
+    /// Equation and section.
+    pub source: Source,
+    /// The claim in the project's own words, LaTeX allowed.
+    pub statement: &'static str,
+    /// The printed equation or sentence, verbatim (LaTeX as transcribed).
+    pub printed: &'static str,
+    /// The corrected form, where the printed one is expected to fail.
+    pub correction: Option<Correction>,
+    /// The independent computation the candidate is compared with.
+    pub reference: &'static str,
+    /// The computation under test.
+    pub candidate: &'static str,
+    /// Declared negative controls.
+    pub mutations: &'static [Mutation],
+}
+
+/// Why a case could not be decided.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Undecided(pub String);
+
+/// The reference quantities of one case: every component is compared.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Reference {
+    /// The values.
+    pub values: Vec<f64>,
+    /// Magnitude of the computation (sum of absolute values of its terms).
+    pub scale: f64,
+}
+
+/// The candidate quantities of one case. `None` marks a component about
+/// which this form of the statement says nothing (for example an order the
+/// printed sentence does not mention).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Candidate {
+    /// The values, one per reference component.
+    pub values: Vec<Option<f64>>,
+    /// Magnitude of the computation.
+    pub scale: f64,
+}
+
+impl Candidate {
+    /// A candidate that makes a claim about every component.
+    pub fn all(values: Vec<f64>, scale: f64) -> Self {
+        Candidate {
+            values: values.into_iter().map(Some).collect(),
+            scale,
+        }
+    }
+}
+
+/// One step of the paper, with its check.
+///
+/// Implementors supply the metadata, a strategy for cases, optionally a
+/// stored counterexample (a case on which the printed form fails), the
+/// reference and the candidate. The framework does the comparing.
+pub trait Check: Sync {
+    /// The parameters a case is drawn with.
+    type Case: Clone + fmt::Debug + Serialize;
+
+    /// Metadata.
+    fn meta(&self) -> &Meta;
+
+    /// Where cases come from (a named `arb_*` strategy).
+    fn cases(&self) -> proptest::strategy::BoxedStrategy<Self::Case>;
+
+    /// A stored case on which the printed form fails, run on every
+    /// invocation so that an erratum is shown whatever the seed.
+    fn counterexample(&self) -> Option<Self::Case> {
+        None
+    }
+
+    /// The independent computation.
+    fn reference(&self, case: &Self::Case) -> Result<Reference, Undecided>;
+
+    /// The formula under test in the given form.
+    fn candidate(&self, case: &Self::Case, form: Form) -> Result<Candidate, Undecided>;
+
+    /// The tolerance for this case (it may grow with the case's size).
+    fn tolerance(&self, case: &Self::Case) -> Tolerance;
+
+    /// A name for component `index` of this case's quantities, for reports.
+    fn component(&self, case: &Self::Case, index: usize) -> String {
+        let _ = case;
+        format!("component {index}")
+    }
+}
+
+/// The result of comparing one candidate with its reference.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Comparison {
+    /// Largest residual over the compared components.
+    pub residual: f64,
+    /// The admissible residual at that component's scale.
+    pub bound: f64,
+    /// Index of the component with the largest residual/bound ratio.
+    pub worst: usize,
+    /// How many components were compared.
+    pub compared: usize,
+}
+
+impl Comparison {
+    /// Whether the candidate agrees with the reference.
+    pub fn passes(&self) -> bool {
+        self.residual <= self.bound
+    }
+
+    /// residual / bound (how much of the tolerance is used).
+    pub fn ratio(&self) -> f64 {
+        if self.bound > 0.0 {
+            self.residual / self.bound
+        } else if self.residual == 0.0 {
+            0.0
+        } else {
+            f64::INFINITY
+        }
+    }
+}
+
+/// Compare a candidate with a reference under a tolerance.
+pub fn compare(
+    reference: &Reference,
+    candidate: &Candidate,
+    tolerance: Tolerance,
+) -> Result<Comparison, Undecided> {
+    if reference.values.len() != candidate.values.len() {
+        return Err(Undecided(format!(
+            "reference has {} components, candidate {}",
+            reference.values.len(),
+            candidate.values.len()
+        )));
+    }
+    let bound = tolerance.bound(reference.scale.max(candidate.scale));
+    let mut out = Comparison {
+        residual: 0.0,
+        bound,
+        worst: 0,
+        compared: 0,
+    };
+    for (index, (r, c)) in reference.values.iter().zip(&candidate.values).enumerate() {
+        let Some(c) = c else { continue };
+        if !r.is_finite() || !c.is_finite() {
+            return Err(Undecided(format!("component {index} is not finite")));
+        }
+        let residual = (r - c).abs();
+        if out.compared == 0 || residual > out.residual {
+            out.residual = residual;
+            out.worst = index;
+        }
+        out.compared += 1;
+    }
+    Ok(out)
+}
+
+/// Whether a mutation changes the value of the statement on this case: on
+/// some component the mutant claims a value more than twice the tolerance
+/// away from what the base form claims there (so that, if the base form
+/// passes, the mutant cannot pass too). Where the base form claims nothing
+/// and the mutant claims a value, the truth (the reference) is what the
+/// mutant's value is measured against; where the mutant claims nothing, it
+/// changes nothing that could be rejected.
+pub fn changes_value(
+    reference: &Reference,
+    base: &Candidate,
+    mutant: &Candidate,
+    bound: f64,
+) -> bool {
+    reference
+        .values
+        .iter()
+        .zip(base.values.iter().zip(&mutant.values))
+        .any(|(r, (b, m))| match (b, m) {
+            (Some(b), Some(m)) => (b - m).abs() > 2.0 * bound,
+            (None, Some(m)) => (r - m).abs() > 2.0 * bound,
+            (_, None) => false,
+        })
+}
+
+/// A claim with its check, type-erased so the catalogue can list claims of
+/// different case types together.
+pub trait Claim: Sync {
+    /// Metadata.
+    fn meta(&self) -> &Meta;
+    /// Run the check on `config.cases` drawn cases plus the stored
+    /// counterexample, with every negative control.
+    fn run(&self, config: &RunConfig) -> ClaimReport;
+}
+
+impl<C: Check> Claim for C {
+    fn meta(&self) -> &Meta {
+        Check::meta(self)
+    }
+    fn run(&self, config: &RunConfig) -> ClaimReport {
+        runner::run(self, config)
+    }
+}

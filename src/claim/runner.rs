@@ -1,0 +1,408 @@
+//! Running one claim: draw cases, compare, judge, run the negative controls.
+
+use super::{Check, Form, Meta, Source, changes_value, compare};
+use proptest::strategy::{Strategy, ValueTree};
+use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
+use serde::Serialize;
+use std::fmt;
+
+/// How many cases, from which seed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct RunConfig {
+    /// The seed; each claim derives its own stream from it and its id, so
+    /// `--only ID` draws the same cases as the full run.
+    pub seed: u64,
+    /// Drawn cases per claim (the stored counterexample comes on top).
+    pub cases: u32,
+}
+
+impl Default for RunConfig {
+    fn default() -> Self {
+        RunConfig {
+            seed: DEFAULT_SEED,
+            cases: DEFAULT_CASES,
+        }
+    }
+}
+
+/// The built-in default seed of `cpva verify`.
+pub const DEFAULT_SEED: u64 = 2013;
+/// The built-in default number of drawn cases per claim.
+pub const DEFAULT_CASES: u32 = 64;
+
+/// The outcome of a claim.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Verdict {
+    /// Symbolic identity, no tolerance.
+    HoldsExactly,
+    /// Every case within tolerance.
+    HoldsNumerically,
+    /// The printed form fails on some case, the corrected form holds on all.
+    Erratum,
+    /// The form that should hold fails on some case.
+    Fails,
+    /// Some case could not be decided, or no case applied.
+    Undecided,
+}
+
+impl Verdict {
+    /// Whether `cpva verify` may exit 0 with this verdict.
+    pub fn acceptable(self) -> bool {
+        matches!(
+            self,
+            Verdict::HoldsExactly | Verdict::HoldsNumerically | Verdict::Erratum
+        )
+    }
+}
+
+impl fmt::Display for Verdict {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Verdict::HoldsExactly => "holds-exactly",
+            Verdict::HoldsNumerically => "holds-numerically",
+            Verdict::Erratum => "erratum",
+            Verdict::Fails => "fails",
+            Verdict::Undecided => "undecided",
+        })
+    }
+}
+
+/// The outcome of one negative control.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ControlVerdict {
+    /// The check failed on every case in which the mutation changed the value.
+    Rejected,
+    /// The mutant passed on some case in which it changed the value.
+    NotRejected,
+    /// The mutation changed the value on no case: the cases do not exercise it.
+    Inconclusive,
+}
+
+impl fmt::Display for ControlVerdict {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            ControlVerdict::Rejected => "rejected",
+            ControlVerdict::NotRejected => "NOT rejected",
+            ControlVerdict::Inconclusive => "inconclusive",
+        })
+    }
+}
+
+/// A negative control's evidence.
+#[derive(Clone, Debug, Serialize)]
+pub struct ControlReport {
+    /// The mutation's id.
+    pub id: &'static str,
+    /// What it changes.
+    pub description: &'static str,
+    /// Cases in which the mutation changed the candidate by more than twice
+    /// the tolerance.
+    pub affected: usize,
+    /// Of those, cases in which the check failed.
+    pub rejected: usize,
+    /// Rejected when `rejected == affected > 0`.
+    pub verdict: ControlVerdict,
+}
+
+/// A case on which a comparison failed, with the worst component.
+#[derive(Clone, Debug, Serialize)]
+pub struct Counterexample {
+    /// The case's parameters.
+    pub case: serde_json::Value,
+    /// Which component disagrees most.
+    pub component: String,
+    /// The reference value there.
+    pub reference: f64,
+    /// The candidate value there.
+    pub candidate: f64,
+    /// |reference - candidate|.
+    pub residual: f64,
+    /// The admissible residual.
+    pub tolerance: f64,
+}
+
+/// The printed and corrected forms of an erratum, with a case that tells
+/// them apart.
+#[derive(Clone, Debug, Serialize)]
+pub struct ErratumReport {
+    /// Typo, error, limit of validity or convention.
+    pub kind: super::ErratumKind,
+    /// As printed.
+    pub printed: &'static str,
+    /// As corrected.
+    pub corrected: &'static str,
+    /// Why.
+    pub why: &'static str,
+    /// Cases on which the printed form fails.
+    pub printed_failures: usize,
+    /// Cases on which the printed form was judged.
+    pub printed_cases: usize,
+    /// The first case on which the printed form fails.
+    pub counterexample: Option<Counterexample>,
+}
+
+/// Everything a claim's run produced.
+#[derive(Clone, Debug, Serialize)]
+pub struct ClaimReport {
+    /// Stable id.
+    pub id: &'static str,
+    /// Short title.
+    pub title: &'static str,
+    /// Where in the paper.
+    pub source: Source,
+    /// The statement checked.
+    pub statement: &'static str,
+    /// The independent computation.
+    pub reference: &'static str,
+    /// The computation under test.
+    pub candidate: &'static str,
+    /// The verdict.
+    pub verdict: Verdict,
+    /// Cases judged (drawn and stored, leaving out those about which the
+    /// statement says nothing).
+    pub cases: usize,
+    /// Largest residual of the form the verdict rests on (the corrected form
+    /// for an erratum), at the case with the smallest margin.
+    pub worst_residual: Option<f64>,
+    /// The tolerance at that case.
+    pub tolerance: Option<f64>,
+    /// For an erratum: the printed and corrected forms.
+    pub erratum: Option<ErratumReport>,
+    /// For a failing claim: the first failing case.
+    pub counterexample: Option<Counterexample>,
+    /// Why a case could not be decided.
+    pub undecided: Option<String>,
+    /// The negative controls.
+    pub controls: Vec<ControlReport>,
+}
+
+impl ClaimReport {
+    /// The verdict is acceptable and every control is rejected.
+    pub fn ok(&self) -> bool {
+        self.verdict.acceptable()
+            && !self.controls.is_empty()
+            && self
+                .controls
+                .iter()
+                .all(|c| c.verdict == ControlVerdict::Rejected)
+    }
+}
+
+/// A seeded proptest runner for one claim: ChaCha, so the stream is the same
+/// on every machine.
+pub fn seeded_runner(seed: u64, id: &str) -> TestRunner {
+    // FNV-1a of the id, mixed with the seed by splitmix64 into 32 bytes.
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in id.bytes() {
+        h ^= u64::from(b);
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    let mut state = seed ^ h;
+    let mut bytes = [0u8; 32];
+    for chunk in bytes.chunks_mut(8) {
+        state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^= z >> 31;
+        chunk.copy_from_slice(&z.to_le_bytes());
+    }
+    let rng = TestRng::from_seed(RngAlgorithm::ChaCha, &bytes);
+    TestRunner::new_with_rng(Config::default(), rng)
+}
+
+/// Draw `config.cases` cases of a claim from its strategy.
+pub fn draw_cases<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> Vec<C::Case> {
+    let mut runner = seeded_runner(config.seed, claim.meta().id);
+    let strategy = claim.cases();
+    (0..config.cases)
+        .filter_map(|_| strategy.new_tree(&mut runner).ok().map(|t| t.current()))
+        .collect()
+}
+
+struct FormTally {
+    judged: usize,
+    failures: usize,
+    worst: Option<(f64, f64, f64)>, // (ratio, residual, bound)
+    first_failure: Option<Counterexample>,
+}
+
+impl FormTally {
+    fn new() -> Self {
+        FormTally {
+            judged: 0,
+            failures: 0,
+            worst: None,
+            first_failure: None,
+        }
+    }
+}
+
+fn counterexample<C: Check + ?Sized>(
+    claim: &C,
+    case: &C::Case,
+    reference: &super::Reference,
+    candidate: &super::Candidate,
+    cmp: &super::Comparison,
+) -> Counterexample {
+    Counterexample {
+        case: serde_json::to_value(case).unwrap_or(serde_json::Value::Null),
+        component: claim.component(case, cmp.worst),
+        reference: reference.values[cmp.worst],
+        candidate: candidate.values[cmp.worst].unwrap_or(f64::NAN),
+        residual: cmp.residual,
+        tolerance: cmp.bound,
+    }
+}
+
+/// Run a claim: the verdict and every negative control.
+pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
+    let meta: &Meta = claim.meta();
+    let has_correction = meta.correction.is_some();
+    let base_form = if has_correction {
+        Form::Corrected
+    } else {
+        Form::Printed
+    };
+    let mut cases: Vec<C::Case> = claim.counterexample().into_iter().collect();
+    cases.extend(draw_cases(claim, config));
+
+    let mut printed = FormTally::new();
+    let mut corrected = FormTally::new();
+    let mut undecided: Option<String> = None;
+    let mut affected = vec![0usize; meta.mutations.len()];
+    let mut rejected = vec![0usize; meta.mutations.len()];
+
+    'cases: for case in &cases {
+        let outcome = (|| {
+            let reference = claim.reference(case)?;
+            let tolerance = claim.tolerance(case);
+            let mut forms = vec![(Form::Printed, claim.candidate(case, Form::Printed)?)];
+            if has_correction {
+                forms.push((Form::Corrected, claim.candidate(case, Form::Corrected)?));
+            }
+            let mut judged = Vec::new();
+            for (form, cand) in forms {
+                let cmp = compare(&reference, &cand, tolerance)?;
+                judged.push((form, cand, cmp));
+            }
+            let mut mutants = Vec::new();
+            for m in 0..meta.mutations.len() {
+                let cand = claim.candidate(case, Form::Mutant(m))?;
+                let cmp = compare(&reference, &cand, tolerance)?;
+                mutants.push((cand, cmp));
+            }
+            Ok::<_, super::Undecided>((reference, tolerance, judged, mutants))
+        })();
+        let (reference, tolerance, judged, mutants) = match outcome {
+            Ok(x) => x,
+            Err(e) => {
+                undecided.get_or_insert(e.0);
+                continue 'cases;
+            }
+        };
+        let mut base_candidate = None;
+        for (form, cand, cmp) in &judged {
+            let tally = if *form == Form::Printed {
+                &mut printed
+            } else {
+                &mut corrected
+            };
+            if *form == base_form {
+                base_candidate = Some(cand.clone());
+            }
+            if cmp.compared == 0 {
+                continue;
+            }
+            tally.judged += 1;
+            let ratio = cmp.ratio();
+            if tally.worst.is_none_or(|(r, _, _)| ratio > r) {
+                tally.worst = Some((ratio, cmp.residual, cmp.bound));
+            }
+            if !cmp.passes() {
+                tally.failures += 1;
+                if tally.first_failure.is_none() {
+                    tally.first_failure = Some(counterexample(claim, case, &reference, cand, cmp));
+                }
+            }
+        }
+        let Some(base) = base_candidate else { continue };
+        for (m, (cand, cmp)) in mutants.iter().enumerate() {
+            let bound = tolerance.bound(reference.scale.max(base.scale).max(cand.scale));
+            if changes_value(&reference, &base, cand, bound) {
+                affected[m] += 1;
+                if !cmp.passes() {
+                    rejected[m] += 1;
+                }
+            }
+        }
+    }
+
+    let base = if has_correction { &corrected } else { &printed };
+    let verdict = if undecided.is_some() || base.judged == 0 {
+        Verdict::Undecided
+    } else if base.failures > 0 {
+        Verdict::Fails
+    } else if has_correction && printed.failures > 0 {
+        Verdict::Erratum
+    } else {
+        Verdict::HoldsNumerically
+    };
+    if base.judged == 0 && undecided.is_none() {
+        undecided = Some("no case applied to the statement".to_string());
+    }
+
+    let controls = meta
+        .mutations
+        .iter()
+        .enumerate()
+        .map(|(m, mutation)| ControlReport {
+            id: mutation.id,
+            description: mutation.description,
+            affected: affected[m],
+            rejected: rejected[m],
+            verdict: if affected[m] == 0 {
+                ControlVerdict::Inconclusive
+            } else if rejected[m] == affected[m] {
+                ControlVerdict::Rejected
+            } else {
+                ControlVerdict::NotRejected
+            },
+        })
+        .collect();
+
+    let erratum = meta.correction.as_ref().and_then(|c| {
+        (verdict == Verdict::Erratum).then(|| ErratumReport {
+            kind: c.kind,
+            printed: meta.printed,
+            corrected: c.latex,
+            why: c.why,
+            printed_failures: printed.failures,
+            printed_cases: printed.judged,
+            counterexample: printed.first_failure.clone(),
+        })
+    });
+
+    ClaimReport {
+        id: meta.id,
+        title: meta.title,
+        source: meta.source.clone(),
+        statement: meta.statement,
+        reference: meta.reference,
+        candidate: meta.candidate,
+        verdict,
+        cases: base.judged,
+        worst_residual: base.worst.map(|w| w.1),
+        tolerance: base.worst.map(|w| w.2),
+        erratum,
+        counterexample: if verdict == Verdict::Fails {
+            base.first_failure.clone()
+        } else {
+            None
+        },
+        undecided,
+        controls,
+    }
+}

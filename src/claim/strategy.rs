@@ -1,0 +1,157 @@
+//! Proptest strategies that make cases, shared by `cpva verify` and the
+//! tests (the binary draws from them with a seeded runner).
+//!
+//! They sample where the claims bite: small `N` often, harmonic orders near
+//! multiples of `N`, coefficients over six decades with random signs and
+//! some exact zeros.
+
+use crate::system::Substructures;
+use proptest::prelude::*;
+use serde::Serialize;
+use std::f64::consts::TAU;
+
+/// Number of substructures `N` for force and torque checks: 1 to 6 half of
+/// the time, up to 16 often, up to 64 sometimes.
+pub fn arb_n_blades() -> impl Strategy<Value = u32> {
+    prop_oneof![
+        5 => 1u32..=6,
+        3 => 7u32..=16,
+        2 => 17u32..=64,
+    ]
+}
+
+/// `N` for the cyclic sums, which cost only `N` terms: also very large `N`,
+/// including a prime and a power of two near a million.
+pub fn arb_n_cyclic() -> impl Strategy<Value = u64> {
+    prop_oneof![
+        4 => 1u64..=6,
+        3 => 7u64..=64,
+        2 => 65u64..=1000,
+        1 => prop::sample::select(vec![1_000_000u64, 999_983, 1 << 20]),
+    ]
+}
+
+/// An integer order near a multiple of `n` (`m n + d`, `|m| <= 3`,
+/// `|d| <= 2`), or a large arbitrary one, negative and zero included.
+pub fn arb_order_near_multiple(n: u64) -> impl Strategy<Value = i64> {
+    let n = n as i64;
+    prop_oneof![
+        7 => (-3i64..=3, -2i64..=2).prop_map(move |(m, d)| m * n + d),
+        2 => (-1_000_000_000i64..=1_000_000_000).prop_map(move |m| m * n),
+        1 => -1_000_000_000_000i64..=1_000_000_000_000,
+    ]
+}
+
+/// A Fourier coefficient: zero one time in five, else `+-10^u`, `u` in
+/// `[-3, 3]`.
+pub fn arb_coefficient() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        1 => Just(0.0),
+        4 => (any::<bool>(), -3.0f64..3.0).prop_map(|(neg, e)| {
+            let v = 10f64.powf(e);
+            if neg { -v } else { v }
+        }),
+    ]
+}
+
+/// A positive physical magnitude spread over the decades `[lo, hi]` of 10.
+pub fn arb_magnitude(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
+    (lo..hi).prop_map(|e| 10f64.powf(e))
+}
+
+/// An angle in `[0, 2 pi)`.
+pub fn arb_angle() -> impl Strategy<Value = f64> {
+    0.0..TAU
+}
+
+/// N identical substructures with Fourier coefficients up to the truncation
+/// `I = 3N + 2 + extra`, `extra` in `0..=3`; radius `L` over two decades.
+pub fn arb_substructures() -> impl Strategy<Value = Substructures> {
+    (arb_n_blades(), 0usize..=3).prop_flat_map(|(n, extra)| {
+        let len = 3 * n as usize + 2 + extra + 1;
+        let coefficients = || prop::collection::vec(arb_coefficient(), len);
+        (
+            Just(n),
+            arb_magnitude(-1.0, 1.0),
+            coefficients(),
+            coefficients(),
+            coefficients(),
+            coefficients(),
+        )
+            .prop_map(|(n, radius, p, mut q, s, mut t)| {
+                q[0] = 0.0;
+                t[0] = 0.0;
+                Substructures {
+                    n,
+                    radius,
+                    p,
+                    q,
+                    s,
+                    t,
+                }
+            })
+    })
+}
+
+/// A §2 case: substructures, mean speed `Omega`, rotor angle
+/// `theta = Omega t`, and a free angle for identities that hold at any
+/// spacing.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct LoadCase {
+    /// The substructures and their loads.
+    pub loads: Substructures,
+    /// Mean rotor speed `Omega` (rad/s).
+    pub omega: f64,
+    /// Rotor angle `theta = Omega t` in `[0, 2 pi)`.
+    pub theta: f64,
+    /// An arbitrary angle, not on the cyclic grid.
+    pub psi_free: f64,
+}
+
+/// A [`LoadCase`]: `Omega` over three decades.
+pub fn arb_load_case() -> impl Strategy<Value = LoadCase> {
+    (
+        arb_substructures(),
+        arb_magnitude(0.0, 3.0),
+        arb_angle(),
+        arb_angle(),
+    )
+        .prop_map(|(loads, omega, theta, psi_free)| LoadCase {
+            loads,
+            omega,
+            theta,
+            psi_free,
+        })
+}
+
+impl LoadCase {
+    /// A case with every coefficient zero but the ones given as
+    /// `(list, order, value)` with `list` one of `'p'`, `'q'`, `'s'`, `'t'`:
+    /// the small, readable counterexamples that claims store.
+    pub fn sparse(n: u32, terms: &[(char, usize, f64)]) -> Self {
+        let len = 3 * n as usize + 3;
+        let mut loads = Substructures {
+            n,
+            radius: 1.0,
+            p: vec![0.0; len],
+            q: vec![0.0; len],
+            s: vec![0.0; len],
+            t: vec![0.0; len],
+        };
+        for &(list, order, value) in terms {
+            let target = match list {
+                'p' => &mut loads.p,
+                'q' => &mut loads.q,
+                's' => &mut loads.s,
+                _ => &mut loads.t,
+            };
+            target[order] = value;
+        }
+        LoadCase {
+            loads,
+            omega: 1.0,
+            theta: 0.3,
+            psi_free: 0.9,
+        }
+    }
+}

@@ -1,0 +1,57 @@
+//! The one tolerance type of the workbench.
+//!
+//! A numeric comparison passes when the residual `|reference - candidate|`
+//! stays below `abs + rel * scale`, where `scale` is the magnitude of the
+//! computation (the sum of the absolute values of the terms that were
+//! added up, not the size of the result, which may cancel to zero) and
+//! `rel` grows with the number of floating-point operations chained to
+//! produce one value. No check writes its own `1e-9`.
+
+use serde::Serialize;
+
+/// Absolute and relative parts of an admissible residual.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Tolerance {
+    /// Residual admitted whatever the scale.
+    pub abs: f64,
+    /// Residual admitted per unit of scale.
+    pub rel: f64,
+}
+
+/// Safety factor over the first-order round-off bound `ops * eps`.
+const ROUNDOFF_FACTOR: f64 = 8.0;
+
+impl Tolerance {
+    /// Round-off of a computation that chains `ops` floating-point
+    /// operations per value: the classical bound `ops * eps * scale`, times a
+    /// small safety factor. Worst case, not a statistical estimate.
+    pub fn roundoff(ops: usize) -> Self {
+        Tolerance {
+            abs: 0.0,
+            rel: ROUNDOFF_FACTOR * f64::EPSILON * (ops.max(1) as f64),
+        }
+    }
+
+    /// The admissible residual for a computation of magnitude `scale`.
+    pub fn bound(&self, scale: f64) -> f64 {
+        self.abs + self.rel * scale.abs()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bound_grows_with_size_and_scale() {
+        let small = Tolerance::roundoff(10);
+        let large = Tolerance::roundoff(1000);
+        assert!(large.bound(1.0) > small.bound(1.0));
+        assert!(small.bound(100.0) > small.bound(1.0));
+        assert_eq!(small.bound(0.0), 0.0);
+        assert!(
+            small.bound(1.0) < 1e-12,
+            "a tolerance must not admit anything"
+        );
+    }
+}

@@ -1,0 +1,9 @@
+//! Floating-point building blocks shared by the numeric checks: angles on a
+//! uniform grid reduced exactly in integers, direct cyclic sums, and the
+//! projection of sampled periodic signals onto harmonic orders.
+
+pub mod cyclic;
+pub mod spectrum;
+
+pub use cyclic::{AngleTable, direct_cyclic_sums};
+pub use spectrum::Spectrum;

@@ -1,0 +1,294 @@
+//! What `cpva verify` prints: the claims table for a reader, and JSON for
+//! scripts (schema `cpva-verify`, version [`SCHEMA_VERSION`]).
+//!
+//! Residuals and tolerances are printed to [`RESIDUAL_DIGITS`] significant
+//! digits, counterexample values to six: the verdicts and the rounded
+//! numbers are the same on every machine for the same seed.
+
+use crate::claim::{ClaimReport, ControlVerdict, RunConfig, Verdict};
+use serde_json::{Value, json};
+use std::fmt::Write;
+
+/// Version of the JSON schema; bumped on any incompatible change.
+pub const SCHEMA_VERSION: u32 = 1;
+
+/// Significant digits of residuals and tolerances in every output.
+pub const RESIDUAL_DIGITS: usize = 2;
+
+/// How residuals are written.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Rounding {
+    /// [`RESIDUAL_DIGITS`] significant digits.
+    Digits,
+    /// Only the decade above: `1e-14` for any residual in `(1e-15, 1e-14]`
+    /// (for snapshots that must hold on any machine).
+    Decade,
+}
+
+/// Round `x` to `digits` significant digits.
+pub fn round_sig(x: f64, digits: usize) -> f64 {
+    if x == 0.0 || !x.is_finite() {
+        return x;
+    }
+    format!("{x:.*e}", digits.saturating_sub(1))
+        .parse()
+        .unwrap_or(x)
+}
+
+fn round(x: f64, rounding: Rounding) -> f64 {
+    match rounding {
+        Rounding::Digits => round_sig(x, RESIDUAL_DIGITS),
+        Rounding::Decade if x > 0.0 && x.is_finite() => 10f64.powi(x.log10().ceil() as i32),
+        Rounding::Decade => x,
+    }
+}
+
+/// A value for a reader: six significant digits, scientific notation when
+/// very small or large.
+pub fn value(x: f64) -> String {
+    let x = round_sig(x, 6);
+    if x != 0.0 && (x.abs() < 1e-3 || x.abs() >= 1e6) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
+fn sci(x: f64) -> String {
+    if x == 0.0 {
+        "0".to_string()
+    } else {
+        format!("{x:.1e}")
+    }
+}
+
+/// Whether every claim has an acceptable verdict and every negative control
+/// is rejected: the exit status of `cpva verify`.
+pub fn all_ok(reports: &[ClaimReport]) -> bool {
+    !reports.is_empty() && reports.iter().all(ClaimReport::ok)
+}
+
+/// The JSON document of a run.
+pub fn to_json(reports: &[ClaimReport], config: &RunConfig, rounding: Rounding) -> Value {
+    let claims: Vec<Value> = reports
+        .iter()
+        .map(|r| {
+            let counterexample = |c: &crate::claim::Counterexample| {
+                json!({
+                    "case": c.case,
+                    "component": c.component,
+                    "reference": round_sig(c.reference, 6),
+                    "candidate": round_sig(c.candidate, 6),
+                    "residual": round(c.residual, rounding),
+                    "tolerance": round(c.tolerance, rounding),
+                })
+            };
+            json!({
+                "id": r.id,
+                "title": r.title,
+                "source": { "equation": r.source.equation, "section": r.source.section },
+                "statement": r.statement,
+                "reference": r.reference,
+                "candidate": r.candidate,
+                "verdict": r.verdict,
+                "cases": r.cases,
+                "worst_residual": r.worst_residual.map(|x| round(x, rounding)),
+                "tolerance": r.tolerance.map(|x| round(x, rounding)),
+                "negative_control": control_summary(r),
+                "negative_controls": r.controls.iter().map(|c| json!({
+                    "id": c.id,
+                    "description": c.description,
+                    "affected": c.affected,
+                    "rejected": c.rejected,
+                    "verdict": c.verdict,
+                })).collect::<Vec<_>>(),
+                "erratum": r.erratum.as_ref().map(|e| json!({
+                    "kind": e.kind,
+                    "printed": e.printed,
+                    "corrected": e.corrected,
+                    "why": e.why,
+                    "printed_failures": e.printed_failures,
+                    "printed_cases": e.printed_cases,
+                    "counterexample": e.counterexample.as_ref().map(counterexample),
+                })),
+                "counterexample": r.counterexample.as_ref().map(counterexample),
+                "undecided": r.undecided,
+                "ok": r.ok(),
+            })
+        })
+        .collect();
+    json!({
+        "schema": "cpva-verify",
+        "version": SCHEMA_VERSION,
+        "seed": config.seed,
+        "cases_per_claim": config.cases,
+        "ok": all_ok(reports),
+        "claims": claims,
+    })
+}
+
+/// `rejected`, `not-rejected` or `inconclusive`: the weakest of a claim's
+/// controls.
+fn control_summary(r: &ClaimReport) -> &'static str {
+    if r.controls.is_empty() {
+        "missing"
+    } else if r
+        .controls
+        .iter()
+        .any(|c| c.verdict == ControlVerdict::NotRejected)
+    {
+        "not-rejected"
+    } else if r
+        .controls
+        .iter()
+        .any(|c| c.verdict == ControlVerdict::Inconclusive)
+    {
+        "inconclusive"
+    } else {
+        "rejected"
+    }
+}
+
+/// Colours for a terminal, or none.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Style {
+    /// Plain text (not a terminal, or `NO_COLOR` set).
+    Plain,
+    /// ANSI colours on the verdicts.
+    Ansi,
+}
+
+fn paint(text: &str, ok: bool, style: Style) -> String {
+    match style {
+        Style::Plain => text.to_string(),
+        Style::Ansi if ok => format!("\x1b[32m{text}\x1b[0m"),
+        Style::Ansi => format!("\x1b[1;31m{text}\x1b[0m"),
+    }
+}
+
+/// The claims table.
+pub fn to_table(
+    reports: &[ClaimReport],
+    config: &RunConfig,
+    rounding: Rounding,
+    style: Style,
+) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "cpva verify: {} claims, seed {}, {} drawn cases per claim (plus stored counterexamples)\n",
+        reports.len(),
+        config.seed,
+        config.cases
+    );
+    let _ = writeln!(
+        out,
+        "{:<20} {:<14} {:>5}  {:<20} {:<18} negative controls",
+        "claim", "source", "cases", "residual / tol", "verdict"
+    );
+    for r in reports {
+        let residual = match (r.worst_residual, r.tolerance) {
+            (Some(res), Some(tol)) => {
+                format!(
+                    "{} / {}",
+                    sci(round(res, rounding)),
+                    sci(round(tol, rounding))
+                )
+            }
+            _ => "-".to_string(),
+        };
+        let rejected = r
+            .controls
+            .iter()
+            .filter(|c| c.verdict == ControlVerdict::Rejected)
+            .count();
+        let controls = format!("{rejected}/{} rejected", r.controls.len());
+        let _ = writeln!(
+            out,
+            "{:<20} {:<14} {:>5}  {:<20} {:<18} {}",
+            r.id,
+            format!("{} {}", r.source.section, short_equation(r.source.equation)),
+            r.cases,
+            residual,
+            paint(&r.verdict.to_string(), r.verdict.acceptable(), style),
+            paint(&controls, control_summary(r) == "rejected", style),
+        );
+        let _ = writeln!(out, "    compared: {}", r.reference);
+        let _ = writeln!(out, "          vs: {}", r.candidate);
+        let details: Vec<String> = r
+            .controls
+            .iter()
+            .map(|c| format!("{} {} {}/{}", c.id, c.verdict, c.rejected, c.affected))
+            .collect();
+        let _ = writeln!(out, "    controls: {}", details.join(", "));
+        if let Some(u) = &r.undecided {
+            let _ = writeln!(out, "    undecided: {u}");
+        }
+        if let Some(c) = &r.counterexample {
+            let _ = writeln!(
+                out,
+                "    fails at {}: reference {} vs {} (residual {} > {})",
+                c.component,
+                value(c.reference),
+                value(c.candidate),
+                sci(round(c.residual, rounding)),
+                sci(round(c.tolerance, rounding))
+            );
+        }
+    }
+    let errata: Vec<&ClaimReport> = reports.iter().filter(|r| r.erratum.is_some()).collect();
+    if !errata.is_empty() {
+        let _ = writeln!(out, "\nerrata (printed form fails, corrected form holds):");
+        for r in errata {
+            let e = r.erratum.as_ref().expect("filtered");
+            let _ = writeln!(
+                out,
+                "  {} ({}): printed form fails on {} of {} cases",
+                r.id, e.kind, e.printed_failures, e.printed_cases
+            );
+            if let Some(c) = &e.counterexample {
+                let _ = writeln!(
+                    out,
+                    "    e.g. {}: reference {} vs printed {}",
+                    c.component,
+                    value(c.reference),
+                    value(c.candidate)
+                );
+            }
+            let _ = writeln!(out, "    {}", e.why);
+        }
+    }
+    let count = |v: Verdict| reports.iter().filter(|r| r.verdict == v).count();
+    let controls: usize = reports.iter().map(|r| r.controls.len()).sum();
+    let rejected: usize = reports
+        .iter()
+        .flat_map(|r| &r.controls)
+        .filter(|c| c.verdict == ControlVerdict::Rejected)
+        .count();
+    let _ = writeln!(
+        out,
+        "\n{} claims: {} hold exactly, {} hold numerically, {} errata, {} fail, {} undecided; {}/{} negative controls rejected",
+        reports.len(),
+        count(Verdict::HoldsExactly),
+        count(Verdict::HoldsNumerically),
+        count(Verdict::Erratum),
+        count(Verdict::Fails),
+        count(Verdict::Undecided),
+        rejected,
+        controls
+    );
+    let _ = writeln!(
+        out,
+        "{}",
+        if all_ok(reports) {
+            paint("ok", true, style)
+        } else {
+            paint("NOT ok", false, style)
+        }
+    );
+    out
+}
+
+fn short_equation(e: &str) -> String {
+    e.replace("Eqs. ", "").replace("Eq. ", "")
+}

@@ -1,0 +1,249 @@
+//! N identical substructures spaced evenly around the rotor (§2).
+//!
+//! Substructure `k` sits at `psi_k = 2 pi (k - 1) / N` from `e1` and exerts
+//! a radial reaction `R_1k` (outward positive) and a tangential reaction
+//! `R_2k` on the rotor at radius `L`. `R_2k` is positive **against** the
+//! rotation: the virtual work of the substructure forces in a rotation
+//! `delta mu` of the rotor is `-L sum_k R_2k delta mu`, which is the torque
+//! of Eq. (6). Identical substructures carry one load history shifted by
+//! their angle: `R_k(t) = f(Omega t + psi_k)` with `f` the Fourier series of
+//! Eq. (2), whose coefficients do not depend on `k`.
+
+use crate::numeric::{AngleTable, Spectrum};
+use nalgebra::{Rotation2, Vector2};
+use serde::{Deserialize, Serialize};
+use std::f64::consts::TAU;
+
+/// The substructures and their Fourier coefficients.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Substructures {
+    /// Number of substructures `N`.
+    pub n: u32,
+    /// Radius `L` at which their forces act.
+    pub radius: f64,
+    /// `P_0 ..= P_I`: cosine coefficients of the radial reaction.
+    pub p: Vec<f64>,
+    /// `Q_0 ..= Q_I` with `Q_0 = 0`: sine coefficients of the radial reaction.
+    pub q: Vec<f64>,
+    /// `S_0 ..= S_I`: cosine coefficients of the tangential reaction.
+    pub s: Vec<f64>,
+    /// `T_0 ..= T_I` with `T_0 = 0`: sine coefficients of the tangential
+    /// reaction.
+    pub t: Vec<f64>,
+}
+
+/// What is wrong with a substructure description.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum LoadError {
+    /// `N = 0`.
+    #[error("substructures.n: the number of substructures must be at least 1, got 0")]
+    NoSubstructures,
+    /// The four coefficient lists differ in length, or are empty.
+    #[error(
+        "substructures.{field}: expected {expected} coefficients (orders 0..=I, like p), got {got}"
+    )]
+    Length {
+        /// Which list.
+        field: &'static str,
+        /// Length of `p`.
+        expected: usize,
+        /// Its length.
+        got: usize,
+    },
+    /// A value is NaN or infinite.
+    #[error("substructures.{field}[{index}]: must be finite, got {value}")]
+    NotFinite {
+        /// Which list.
+        field: &'static str,
+        /// Position in it.
+        index: usize,
+        /// The value.
+        value: f64,
+    },
+    /// `Q_0` or `T_0` is not zero (Eq. (2) has no sine at order 0).
+    #[error(
+        "substructures.{field}[0]: Eq. (2) has no sine term at order 0, so it must be 0, got {value}"
+    )]
+    SineAtOrderZero {
+        /// `q` or `t`.
+        field: &'static str,
+        /// The value.
+        value: f64,
+    },
+    /// `L <= 0`.
+    #[error("substructures.radius: must be positive and finite, got {0}")]
+    Radius(f64),
+}
+
+/// Loads of all substructures on the rotor, sampled over one revolution and
+/// projected onto harmonic orders, in the rotor-fixed basis.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NetLoads {
+    /// Net force along `e1`.
+    pub fx: Spectrum,
+    /// Net force along `e2`.
+    pub fy: Spectrum,
+    /// Net torque about the rotor centre, counter-clockwise positive.
+    pub torque: Spectrum,
+    /// Magnitude of the force computation: `N sum_i (|P_i|+|Q_i|+|S_i|+|T_i|)`.
+    pub force_scale: f64,
+    /// Number of samples per revolution used.
+    pub samples: usize,
+}
+
+impl Substructures {
+    /// Check the description; every error names the field and the rule.
+    pub fn validate(&self) -> Result<(), LoadError> {
+        if self.n == 0 {
+            return Err(LoadError::NoSubstructures);
+        }
+        if !(self.radius.is_finite() && self.radius > 0.0) {
+            return Err(LoadError::Radius(self.radius));
+        }
+        let expected = self.p.len();
+        for (field, list) in self.lists() {
+            if list.len() != expected || list.is_empty() {
+                return Err(LoadError::Length {
+                    field,
+                    expected: expected.max(1),
+                    got: list.len(),
+                });
+            }
+            if let Some((index, &value)) = list.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+                return Err(LoadError::NotFinite {
+                    field,
+                    index,
+                    value,
+                });
+            }
+        }
+        for (field, list) in [("q", &self.q), ("t", &self.t)] {
+            if list[0] != 0.0 {
+                return Err(LoadError::SineAtOrderZero {
+                    field,
+                    value: list[0],
+                });
+            }
+        }
+        Ok(())
+    }
+
+    fn lists(&self) -> [(&'static str, &Vec<f64>); 4] {
+        [
+            ("p", &self.p),
+            ("q", &self.q),
+            ("s", &self.s),
+            ("t", &self.t),
+        ]
+    }
+
+    /// The harmonic truncation `I` (highest order in Eq. (2)).
+    pub fn truncation(&self) -> usize {
+        self.p.len().saturating_sub(1)
+    }
+
+    /// `(P_i, Q_i, S_i, T_i)`, zero for orders outside `0..=I` (so closed
+    /// forms may name any order).
+    pub fn coefficients(&self, i: i64) -> (f64, f64, f64, f64) {
+        match usize::try_from(i) {
+            Ok(i) if i <= self.truncation() => (self.p[i], self.q[i], self.s[i], self.t[i]),
+            _ => (0.0, 0.0, 0.0, 0.0),
+        }
+    }
+
+    /// The spacing angle `psi_k = 2 pi (k - 1) / N`, `k = 1..=N`.
+    pub fn psi(&self, k: u32) -> f64 {
+        TAU * f64::from(k - 1) / f64::from(self.n)
+    }
+
+    /// The common load history `f(phi) = (R_1, R_2)` of Eq. (2) at azimuth
+    /// `phi` (substructure `k` sees `phi = Omega t + psi_k`).
+    pub fn load(&self, phi: f64) -> (f64, f64) {
+        let (mut r1, mut r2) = (self.p[0], self.s[0]);
+        for i in 1..=self.truncation() {
+            let (s, c) = ((i as f64) * phi).sin_cos();
+            r1 += self.p[i] * c + self.q[i] * s;
+            r2 += self.s[i] * c + self.t[i] * s;
+        }
+        (r1, r2)
+    }
+
+    /// `N sum_i (|P_i| + |Q_i| + |S_i| + |T_i|)`: the magnitude of a net
+    /// force computation (its result may cancel to zero).
+    pub fn force_scale(&self) -> f64 {
+        let per: f64 = self
+            .lists()
+            .iter()
+            .map(|(_, l)| l.iter().map(|v| v.abs()).sum::<f64>())
+            .sum();
+        f64::from(self.n) * per
+    }
+
+    /// The reaction of one substructure as a vector in the rotor-fixed basis
+    /// `(e1, e2)`, from geometry: the local radial unit vector is `e1`
+    /// rotated by `psi`; the tangential one is the direction in which the
+    /// attachment point moves when the rotor turns forward (counter-
+    /// clockwise), and `R_2` acts against it.
+    pub fn reaction_vector(r1: f64, r2: f64, psi: f64) -> Vector2<f64> {
+        let turn = Rotation2::new(psi);
+        let e_radial = turn * Vector2::x();
+        let e_forward = Rotation2::new(std::f64::consts::FRAC_PI_2) * e_radial;
+        e_radial * r1 - e_forward * r2
+    }
+
+    /// Samples per revolution that resolve every order of the net loads
+    /// (orders up to `I + 1`) without aliasing.
+    pub fn samples_needed(&self) -> usize {
+        2 * (self.truncation() + 1) + 3
+    }
+
+    /// The net force and torque of all substructures, summed directly over
+    /// `k` at `M` rotor angles `theta_0 + 2 pi m / M` and projected onto
+    /// orders `0..=I+1`. Every angle `i (theta_m + psi_k)` is reduced in
+    /// integers on the grid of `M N` points.
+    pub fn net_loads(&self, theta0: f64) -> Result<NetLoads, String> {
+        self.validate().map_err(|e| e.to_string())?;
+        let n = u64::from(self.n);
+        let m = self.samples_needed() as u64;
+        let table = AngleTable::new(m * n);
+        let big = i128::from(m * n);
+        let order = self.truncation();
+        let harmonics: Vec<(f64, f64)> =
+            (0..=order).map(|i| (i as f64 * theta0).sin_cos()).collect();
+        let (mut fx, mut fy, mut tq) = (
+            vec![0.0; m as usize],
+            vec![0.0; m as usize],
+            vec![0.0; m as usize],
+        );
+        for sample in 0..m {
+            for k in 1..=self.n {
+                let base = i128::from(sample * n + u64::from(k - 1) * m) % big;
+                let (mut r1, mut r2) = (self.p[0], self.s[0]);
+                let mut r = 0i128;
+                for (i, &(si, ci)) in harmonics.iter().enumerate().skip(1) {
+                    r = (r + base) % big;
+                    let (cr, sr) = table.cos_sin(r);
+                    let c = ci * cr - si * sr;
+                    let s = si * cr + ci * sr;
+                    r1 += self.p[i] * c + self.q[i] * s;
+                    r2 += self.s[i] * c + self.t[i] * s;
+                }
+                let (cp, sp) = table.cos_sin(i128::from(u64::from(k - 1) * m));
+                let psi = sp.atan2(cp);
+                let force = Self::reaction_vector(r1, r2, psi);
+                let arm = Vector2::new(cp, sp) * self.radius;
+                let s = sample as usize;
+                fx[s] += force.x;
+                fy[s] += force.y;
+                tq[s] += arm.perp(&force);
+            }
+        }
+        Ok(NetLoads {
+            fx: Spectrum::project(&fx, theta0, order + 1, &table)?,
+            fy: Spectrum::project(&fy, theta0, order + 1, &table)?,
+            torque: Spectrum::project(&tq, theta0, order + 1, &table)?,
+            force_scale: self.force_scale(),
+            samples: m as usize,
+        })
+    }
+}
