@@ -15,7 +15,7 @@
 pub mod strategy;
 pub mod tolerance;
 
-mod runner;
+pub mod runner;
 
 pub use runner::{
     ClaimReport, ControlReport, ControlVerdict, Counterexample, DEFAULT_CASES, DEFAULT_SEED,
@@ -284,6 +284,9 @@ pub trait Claim: Sync {
     /// Run the check on `config.cases` drawn cases plus the stored
     /// counterexample, with every negative control.
     fn run(&self, config: &RunConfig) -> ClaimReport;
+    /// The verdict's form as a proptest property with shrinking (see
+    /// [`runner::property`]).
+    fn property(&self, config: &RunConfig) -> Result<(), String>;
 }
 
 impl<C: Check> Claim for C {
@@ -292,5 +295,8 @@ impl<C: Check> Claim for C {
     }
     fn run(&self, config: &RunConfig) -> ClaimReport {
         runner::run(self, config)
+    }
+    fn property(&self, config: &RunConfig) -> Result<(), String> {
+        runner::property(self, config)
     }
 }

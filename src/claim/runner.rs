@@ -2,7 +2,7 @@
 
 use super::{Check, Form, Meta, Source, changes_value, compare};
 use proptest::strategy::{Strategy, ValueTree};
-use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
+use proptest::test_runner::{Config, RngAlgorithm, TestCaseError, TestRng, TestRunner};
 use serde::Serialize;
 use std::fmt;
 
@@ -405,4 +405,43 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
         undecided,
         controls,
     }
+}
+
+/// Run the form the verdict rests on (corrected where there is a
+/// correction, else printed) as a proptest property with shrinking: `Ok`
+/// if every case passes, else the message of the smallest failing case
+/// proptest found. Undecidable cases fail too.
+pub fn property<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> Result<(), String> {
+    let meta = claim.meta();
+    let form = if meta.correction.is_some() {
+        Form::Corrected
+    } else {
+        Form::Printed
+    };
+    let mut runner = seeded_runner(config.seed, meta.id);
+    let mut proptest_config = runner.config().clone();
+    proptest_config.cases = config.cases;
+    proptest_config.failure_persistence = None;
+    let rng = runner.new_rng();
+    let mut runner = TestRunner::new_with_rng(proptest_config, rng);
+    runner
+        .run(&claim.cases(), |case| {
+            let fail = |why: String| TestCaseError::fail(why);
+            let reference = claim.reference(&case).map_err(|e| fail(e.0))?;
+            let candidate = claim.candidate(&case, form).map_err(|e| fail(e.0))?;
+            let cmp =
+                compare(&reference, &candidate, claim.tolerance(&case)).map_err(|e| fail(e.0))?;
+            if cmp.passes() {
+                Ok(())
+            } else {
+                Err(fail(format!(
+                    "{}: {} residual {:e} > {:e}",
+                    meta.id,
+                    claim.component(&case, cmp.worst),
+                    cmp.residual,
+                    cmp.bound
+                )))
+            }
+        })
+        .map_err(|e| e.to_string())
 }

@@ -1,0 +1,138 @@
+//! The catalogue under proptest: every claim, at a pinned seed, with its
+//! negative controls; the verdict's form again as a shrinking property; and
+//! the stored counterexamples of the errata.
+//!
+//! `PROPTEST_CASES` overrides the number of cases (default 64).
+
+use cpva::claim::{ControlVerdict, RunConfig, Verdict};
+use cpva::proofs;
+
+/// The tests' pinned seed (not the binary's default, so that both are run).
+const SEED: u64 = 0x5eed_2013;
+
+fn config() -> RunConfig {
+    let cases = std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(64);
+    RunConfig { seed: SEED, cases }
+}
+
+fn check_claim(id: &str) {
+    let claim = proofs::find(id).unwrap_or_else(|| panic!("{id} is not in the catalogue"));
+    let report = claim.run(&config());
+    assert!(
+        report.verdict.acceptable(),
+        "{id}: verdict {} ({:?}; counterexample {:?})",
+        report.verdict,
+        report.undecided,
+        report.counterexample
+    );
+    assert!(!report.controls.is_empty(), "{id} has no negative control");
+    for control in &report.controls {
+        assert_eq!(
+            control.verdict,
+            ControlVerdict::Rejected,
+            "{id}: negative control {} is {} ({} rejected of {} affected)",
+            control.id,
+            control.verdict,
+            control.rejected,
+            control.affected
+        );
+    }
+    // The same claim as a proptest property, from another seed, with
+    // shrinking of any failure.
+    let other = RunConfig {
+        seed: SEED + 1,
+        ..config()
+    };
+    if let Err(e) = claim.property(&other) {
+        panic!("{id}: {e}");
+    }
+}
+
+macro_rules! claim_tests {
+    ($($name:ident => $id:literal),* $(,)?) => {
+        $(#[test] fn $name() { check_claim($id); })*
+
+        #[test]
+        fn every_catalogue_claim_has_a_test_here() {
+            let tested = [$($id),*];
+            for id in proofs::ids() {
+                assert!(tested.contains(&id), "claim {id} has no test in tests/catalogue.rs");
+            }
+            assert_eq!(tested.len(), proofs::ids().len());
+        }
+    };
+}
+
+claim_tests! {
+    s2_cyclic_sums => "s2-cyclic-sums",
+    eq01 => "eq01",
+    s2_r2_sign => "s2-r2-sign",
+    eq02 => "eq02",
+    eq03 => "eq03",
+    eq04 => "eq04",
+    eq05 => "eq05",
+    s2_force_orders => "s2-force-orders",
+    s2_equal_amplitudes => "s2-equal-amplitudes",
+    s2_force_phase => "s2-force-phase",
+    eq06 => "eq06",
+    eq07 => "eq07",
+    s2_torque_orders => "s2-torque-orders",
+}
+
+#[test]
+fn ids_are_unique_and_follow_the_paper() {
+    let ids = proofs::ids();
+    let mut sorted = ids.clone();
+    sorted.sort();
+    sorted.dedup();
+    assert_eq!(sorted.len(), ids.len(), "duplicate claim ids");
+    for id in ids {
+        let ok = (id.starts_with("eq") && id[2..4].chars().all(|c| c.is_ascii_digit()))
+            || (id.starts_with('s')
+                && id[1..].starts_with(|c: char| c.is_ascii_digit())
+                && id.contains('-'));
+        assert!(ok, "claim id {id} follows neither eqNN nor sN-word");
+    }
+}
+
+/// An erratum must be shown whatever the seed: the stored counterexample
+/// alone makes the printed form fail and the corrected form hold.
+#[test]
+fn errata_are_shown_by_their_stored_counterexample_alone() {
+    let alone = RunConfig { seed: 0, cases: 0 };
+    let mut errata = 0;
+    for claim in proofs::catalogue() {
+        let meta = claim.meta();
+        let report = claim.run(&alone);
+        if meta.correction.is_some() {
+            errata += 1;
+            assert_eq!(
+                report.verdict,
+                Verdict::Erratum,
+                "{}: {:?}",
+                meta.id,
+                report.undecided
+            );
+            let e = report.erratum.expect("an erratum report");
+            assert_eq!(e.printed_failures, 1, "{}", meta.id);
+            assert!(e.counterexample.is_some());
+        } else {
+            assert!(report.erratum.is_none());
+        }
+    }
+    assert!(errata > 0);
+}
+
+#[test]
+fn the_same_seed_gives_the_same_report() {
+    let claim = proofs::find("eq04").unwrap();
+    let cfg = RunConfig { seed: 7, cases: 8 };
+    let a = serde_json::to_string(&claim.run(&cfg)).unwrap();
+    let b = serde_json::to_string(&claim.run(&cfg)).unwrap();
+    assert_eq!(a, b);
+    let c = serde_json::to_string(&claim.run(&RunConfig { seed: 8, cases: 8 })).unwrap();
+    assert_ne!(a, c, "a different seed should draw different cases");
+}
