@@ -7,7 +7,7 @@
 //! [`Mutation`]). The signature keeps them apart: the reference never sees
 //! the form, so it cannot share the formula under test.
 //!
-//! The [`run`] function draws cases from the claim's proptest strategy with
+//! The [`runner::run`] function draws cases from the claim's proptest strategy with
 //! a seeded runner, appends the claim's stored counterexample, and turns the
 //! comparisons into a [`ClaimReport`] with a [`Verdict`] and the outcome of
 //! every negative control.
