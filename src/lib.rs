@@ -21,6 +21,7 @@
 //! ```
 
 pub mod claim;
+pub mod cli;
 pub mod numeric;
 #[path = "../proofs/mod.rs"]
 pub mod proofs;

@@ -1,48 +1,11 @@
 //! The `cpva` command line.
 
-use clap::{Parser, Subcommand};
+use clap::Parser;
 use cpva::claim::RunConfig;
-use cpva::claim::{DEFAULT_CASES, DEFAULT_SEED};
+use cpva::cli::{Cli, Command};
 use cpva::report::{self, Rounding, Style};
 use std::io::{IsTerminal, Write};
 use std::process::ExitCode;
-
-/// Machine checks of the CPVA tuning theorems (Shi, Shaw & Parker, 2013).
-///
-/// Every step of the paper's argument is a claim: a printed equation or
-/// sentence, an independent computation it is compared with, and negative
-/// controls (plausible wrong variants that the same check must reject).
-#[derive(Parser, Debug)]
-#[command(name = "cpva", version, about, long_about)]
-struct Cli {
-    #[command(subcommand)]
-    command: Command,
-}
-
-#[derive(Subcommand, Debug)]
-enum Command {
-    /// Run the claim catalogue and print the claims table (or JSON).
-    ///
-    /// Exit status: 0 when every verdict is holds-exactly, holds-numerically
-    /// or erratum and every negative control is rejected; 1 otherwise; 2 for
-    /// usage errors.
-    Verify {
-        /// Seed of the case generator; the same seed gives the same output.
-        #[arg(long, default_value_t = DEFAULT_SEED)]
-        seed: u64,
-        /// Drawn cases per claim (stored counterexamples are run on top).
-        #[arg(long, default_value_t = DEFAULT_CASES, value_parser = clap::value_parser!(u32).range(1..))]
-        cases: u32,
-        /// Run only these claims (ids as listed by `cpva list`).
-        #[arg(long, num_args = 1.., value_name = "ID")]
-        only: Vec<String>,
-        /// Print JSON (schema `cpva-verify`, with a version field).
-        #[arg(long)]
-        json: bool,
-    },
-    /// List the claim ids with their sources and titles.
-    List,
-}
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
@@ -63,6 +26,19 @@ fn main() -> ExitCode {
             only,
             json,
         } => verify(seed, cases, &only, json),
+        Command::Book { book, out } => {
+            let progress = std::io::stderr().is_terminal();
+            match report::book::build(&book, out.as_deref(), &RunConfig::default(), progress) {
+                Ok(summary) => {
+                    println!("{summary}");
+                    ExitCode::SUCCESS
+                }
+                Err(e) => {
+                    eprintln!("error: the book was not built\n{e}");
+                    ExitCode::from(1)
+                }
+            }
+        }
     }
 }
 
@@ -87,21 +63,7 @@ fn verify(seed: u64, cases: u32, only: &[String], json: bool) -> ExitCode {
         .collect();
     let config = RunConfig { seed, cases };
     let progress = std::io::stderr().is_terminal();
-    let total = selected.len();
-    let reports: Vec<_> = selected
-        .iter()
-        .enumerate()
-        .map(|(i, claim)| {
-            if progress {
-                eprint!("\r\x1b[2K[{}/{}] {}", i + 1, total, claim.meta().id);
-                let _ = std::io::stderr().flush();
-            }
-            claim.run(&config)
-        })
-        .collect();
-    if progress {
-        eprint!("\r\x1b[2K");
-    }
+    let reports = report::run_with_progress(&selected, &config, progress);
     let text = if json {
         let value = report::to_json(&reports, &config, Rounding::Digits);
         serde_json::to_string_pretty(&value).expect("JSON of plain data") + "\n"

@@ -5,7 +5,11 @@
 //! digits, counterexample values to six: the verdicts and the rounded
 //! numbers are the same on every machine for the same seed.
 
-use crate::claim::{ClaimReport, ControlVerdict, RunConfig, Verdict};
+pub mod book;
+pub mod math;
+pub mod plots;
+
+use crate::claim::{Claim, ClaimReport, ControlVerdict, RunConfig, Verdict};
 use serde_json::{Value, json};
 use std::fmt::Write;
 
@@ -291,4 +295,30 @@ pub fn to_table(
 
 fn short_equation(e: &str) -> String {
     e.replace("Eqs. ", "").replace("Eq. ", "")
+}
+
+/// Run claims in order, showing `[k/n] id` on standard error when asked
+/// (a terminal).
+pub fn run_with_progress(
+    claims: &[&'static dyn Claim],
+    config: &RunConfig,
+    progress: bool,
+) -> Vec<ClaimReport> {
+    use std::io::Write;
+    let total = claims.len();
+    let reports = claims
+        .iter()
+        .enumerate()
+        .map(|(i, claim)| {
+            if progress {
+                eprint!("\r\x1b[2K[{}/{}] {}", i + 1, total, claim.meta().id);
+                let _ = std::io::stderr().flush();
+            }
+            claim.run(config)
+        })
+        .collect();
+    if progress {
+        eprint!("\r\x1b[2K");
+    }
+    reports
 }

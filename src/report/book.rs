@@ -1,0 +1,533 @@
+//! `cpva book`: the mdbook in `book/`, built in process, with a
+//! preprocessor that fills the chapters' directives from the catalogue.
+//!
+//! Directives (one per line or inline):
+//!
+//! - `{{#claim ID}}`: the claim's statement, printed form, correction,
+//!   what was compared, cases, worst residual against tolerance, verdict and
+//!   negative controls. Every claim of the catalogue must appear exactly
+//!   once in the book.
+//! - `{{#claims-table}}`: one line per claim.
+//! - `{{#errata}}`: every erratum with its counterexample.
+//! - `{{#plot NAME}}`: an SVG plot (see [`super::plots`]).
+//! - `{{#cli-help SUBCOMMAND}}`: the command line's help text.
+//!
+//! mdbook's own `{{#include ...}}`, `{{#rustdoc_include ...}}`,
+//! `{{#playground ...}}` and `{{#title ...}}` are left to mdbook; any other
+//! directive stops the build. After the directives, `$...$` and `$$...$$`
+//! become MathML.
+
+use super::{RESIDUAL_DIGITS, math, plots, round_sig, value};
+use crate::claim::{ClaimReport, ControlVerdict, RunConfig, Verdict};
+use mdbook_driver::MDBook;
+use mdbook_driver::book::{Book, BookItem};
+use mdbook_preprocessor::errors::Error;
+use mdbook_preprocessor::{Preprocessor, PreprocessorContext};
+use std::collections::BTreeMap;
+use std::fmt;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+/// Name of the in-process preprocessor.
+pub const PREPROCESSOR: &str = "cpva-evidence";
+
+const MDBOOK_DIRECTIVES: &[&str] = &["include", "rustdoc_include", "playground", "title"];
+
+/// What a build produced.
+#[derive(Debug, Clone)]
+pub struct BookSummary {
+    /// The output folder.
+    pub out: PathBuf,
+    /// Chapters processed.
+    pub chapters: usize,
+    /// Claims shown.
+    pub claims: usize,
+    /// Plots drawn.
+    pub plots: usize,
+    /// HTML files whose internal links were checked.
+    pub pages: usize,
+}
+
+impl fmt::Display for BookSummary {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "book written to {} ({} chapters, {} claims, {} plots, {} pages with internal links checked); open {}",
+            self.out.display(),
+            self.chapters,
+            self.claims,
+            self.plots,
+            self.pages,
+            self.out.join("index.html").display()
+        )
+    }
+}
+
+struct Evidence {
+    reports: Vec<ClaimReport>,
+    config: RunConfig,
+    shown: Mutex<BTreeMap<String, Vec<String>>>,
+    homes: Mutex<BTreeMap<String, String>>,
+    plots: Mutex<usize>,
+    chapters: Mutex<usize>,
+}
+
+impl Evidence {
+    fn process(&self, mut book: Book) -> Result<Book, Error> {
+        // where each claim is shown, for links from other chapters
+        let mut homes = BTreeMap::new();
+        for chapter in book.chapters() {
+            let page = chapter
+                .path
+                .as_ref()
+                .map(|p| p.with_extension("html").display().to_string())
+                .unwrap_or_default();
+            for id in directive_args(&chapter.content, "claim") {
+                homes.entry(id).or_insert_with(|| page.clone());
+            }
+        }
+        *self.homes.lock().expect("lock") = homes;
+        let mut errors = Vec::new();
+        book.for_each_mut(|item| {
+            if let BookItem::Chapter(chapter) = item {
+                *self.chapters.lock().expect("lock") += 1;
+                match self.expand(&chapter.name, &chapter.content) {
+                    Ok(text) => chapter.content = text,
+                    Err(e) => errors.push(format!("chapter '{}': {e}", chapter.name)),
+                }
+            }
+        });
+        let shown = self.shown.lock().expect("lock");
+        for report in &self.reports {
+            match shown.get(report.id).map(Vec::len) {
+                None => errors.push(format!("claim {} is not shown in the book", report.id)),
+                Some(1) => {}
+                Some(_) => errors.push(format!(
+                    "claim {} is shown more than once (in {})",
+                    report.id,
+                    shown[report.id].join(", ")
+                )),
+            }
+        }
+        if errors.is_empty() {
+            Ok(book)
+        } else {
+            Err(Error::msg(errors.join("\n")))
+        }
+    }
+}
+
+impl Evidence {
+    fn link(&self, id: &str) -> String {
+        let homes = self.homes.lock().expect("lock");
+        format!(
+            "{}#claim-{id}",
+            homes.get(id).map(String::as_str).unwrap_or("")
+        )
+    }
+
+    fn report(&self, id: &str) -> Result<&ClaimReport, String> {
+        self.reports.iter().find(|r| r.id == id).ok_or_else(|| {
+            let ids: Vec<&str> = self.reports.iter().map(|r| r.id).collect();
+            format!("unknown claim '{id}' (valid: {})", ids.join(", "))
+        })
+    }
+
+    fn expand(&self, chapter: &str, content: &str) -> Result<String, String> {
+        let mut out = String::with_capacity(content.len());
+        let mut rest = content;
+        while let Some(start) = rest.find("{{#") {
+            out.push_str(&rest[..start]);
+            let after = &rest[start + 3..];
+            let end = after
+                .find("}}")
+                .ok_or_else(|| format!("unclosed directive '{{{{#{}'", first_line(after)))?;
+            let inner = after[..end].trim();
+            let (name, args) = inner.split_once(char::is_whitespace).unwrap_or((inner, ""));
+            let args = args.trim();
+            let expansion = match name {
+                "claim" => {
+                    let report = self.report(args)?;
+                    self.shown
+                        .lock()
+                        .expect("lock")
+                        .entry(report.id.to_string())
+                        .or_default()
+                        .push(chapter.to_string());
+                    claim_block(report, &self.config)?
+                }
+                "claims-table" => claims_table(&self.reports, &|id| self.link(id)),
+                "errata" => errata(&self.reports, &|id| self.link(id))?,
+                "plot" => {
+                    *self.plots.lock().expect("lock") += 1;
+                    let svg = plots::render(args)?;
+                    format!("<div class=\"cpva-plot\">\n{}\n</div>\n", svg.trim())
+                }
+                "cli-help" => cli_help(args)?,
+                n if MDBOOK_DIRECTIVES.contains(&n) => format!("{{{{#{inner}}}}}"),
+                other => {
+                    return Err(format!(
+                        "unknown directive '{{{{#{other}}}}}' (known: claim, claims-table, errata, plot, cli-help, and mdbook's {})",
+                        MDBOOK_DIRECTIVES.join(", ")
+                    ));
+                }
+            };
+            out.push_str(&expansion);
+            rest = &after[end + 2..];
+        }
+        out.push_str(rest);
+        math::render_markdown_math(&out)
+    }
+}
+
+fn first_line(s: &str) -> &str {
+    s.lines().next().unwrap_or("")
+}
+
+/// Text that may hold `$...$` math stays as it is; a bare formula becomes
+/// display math.
+fn formula(text: &str) -> String {
+    if text.contains('$') {
+        text.to_string()
+    } else {
+        format!("\n$${text}$$\n")
+    }
+}
+
+fn residual(r: &ClaimReport) -> String {
+    match (r.worst_residual, r.tolerance) {
+        (Some(res), Some(tol)) => format!(
+            "{:.*e} (tolerance {:.*e})",
+            RESIDUAL_DIGITS - 1,
+            round_sig(res, RESIDUAL_DIGITS),
+            RESIDUAL_DIGITS - 1,
+            round_sig(tol, RESIDUAL_DIGITS)
+        ),
+        _ => "none".to_string(),
+    }
+}
+
+fn claim_block(r: &ClaimReport, config: &RunConfig) -> Result<String, String> {
+    if !r.verdict.acceptable() {
+        return Err(format!(
+            "claim {} has verdict {}: the book shows only claims that hold or are errata ({:?})",
+            r.id, r.verdict, r.undecided
+        ));
+    }
+    let mut s = String::new();
+    s.push_str(&format!(
+        "\n<div class=\"cpva-claim\" id=\"claim-{id}\">\n\n**Claim `{id}`**: {title} ({section}, {eq}). Verdict: **{verdict}**{kind}.\n\n",
+        id = r.id,
+        title = r.title,
+        section = r.source.section,
+        eq = if r.source.equation.is_empty() { "text" } else { r.source.equation },
+        verdict = r.verdict,
+        kind = r
+            .erratum
+            .as_ref()
+            .map(|e| format!(" ({})", e.kind))
+            .unwrap_or_default(),
+    ));
+    s.push_str(&format!("*Checked:* {}\n", formula(r.statement)));
+    if let Some(e) = &r.erratum {
+        s.push_str(&format!("\n*As printed:* {}\n", formula(e.printed)));
+        s.push_str(&format!("\n*Corrected:* {}\n", formula(e.corrected)));
+        s.push_str(&format!("\n*Why:* {}\n", e.why));
+    }
+    s.push_str("\n| evidence | |\n|---|---|\n");
+    s.push_str(&format!("| reference | {} |\n", r.reference));
+    s.push_str(&format!("| candidate | {} |\n", r.candidate));
+    s.push_str(&format!(
+        "| cases | {} (seed {}, {} drawn per claim) |\n",
+        r.cases, config.seed, config.cases
+    ));
+    s.push_str(&format!("| worst residual | {} |\n", residual(r)));
+    if let Some(e) = &r.erratum {
+        let example = e
+            .counterexample
+            .as_ref()
+            .map(|c| {
+                format!(
+                    "; e.g. {}: reference {}, printed {}",
+                    c.component,
+                    value(c.reference),
+                    value(c.candidate)
+                )
+            })
+            .unwrap_or_default();
+        s.push_str(&format!(
+            "| printed form | fails on {} of {} cases{} |\n",
+            e.printed_failures, e.printed_cases, example
+        ));
+    }
+    s.push_str(
+        "\n| negative control | mutation | rejected / changed | outcome |\n|---|---|---|---|\n",
+    );
+    for c in &r.controls {
+        s.push_str(&format!(
+            "| `{}` | {} | {} / {} | {} |\n",
+            c.id, c.description, c.rejected, c.affected, c.verdict
+        ));
+    }
+    s.push_str("\n</div>\n\n");
+    Ok(s)
+}
+
+/// The arguments of every `{{#name ARG}}` in a text.
+fn directive_args(content: &str, name: &str) -> Vec<String> {
+    let open = format!("{{{{#{name} ");
+    content
+        .match_indices(open.as_str())
+        .filter_map(|(i, _)| {
+            let rest = &content[i + open.len()..];
+            rest.find("}}").map(|end| rest[..end].trim().to_string())
+        })
+        .collect()
+}
+
+fn claims_table(reports: &[ClaimReport], link: &dyn Fn(&str) -> String) -> String {
+    let mut s = String::from(
+        "| claim | source | verdict | cases | worst residual | negative controls |\n|---|---|---|---|---|---|\n",
+    );
+    for r in reports {
+        let rejected = r
+            .controls
+            .iter()
+            .filter(|c| c.verdict == ControlVerdict::Rejected)
+            .count();
+        s.push_str(&format!(
+            "| [`{id}`]({href}) | {} {} | {} | {} | {} | {}/{} rejected |\n",
+            r.source.section,
+            r.source.equation,
+            r.verdict,
+            r.cases,
+            residual(r),
+            rejected,
+            r.controls.len(),
+            id = r.id,
+            href = link(r.id),
+        ));
+    }
+    s
+}
+
+fn errata(reports: &[ClaimReport], link: &dyn Fn(&str) -> String) -> Result<String, String> {
+    let mut s = String::new();
+    for r in reports.iter().filter(|r| r.verdict == Verdict::Erratum) {
+        let e = r.erratum.as_ref().ok_or("erratum without report")?;
+        s.push_str(&format!(
+            "\n### `{}`: {} ({}, {})\n\nKind: **{}**.\n\n*As printed:* {}\n\n*Corrected:* {}\n\n{}\n",
+            r.id,
+            r.title,
+            r.source.section,
+            r.source.equation,
+            e.kind,
+            formula(e.printed),
+            formula(e.corrected),
+            e.why
+        ));
+        if let Some(c) = &e.counterexample {
+            s.push_str(&format!(
+                "\nCounterexample: at {}, the reference gives {} and the printed form {} (residual {:.1e}, tolerance {:.1e}). The case:\n\n```json\n{}\n```\n",
+                c.component,
+                value(c.reference),
+                value(c.candidate),
+                round_sig(c.residual, RESIDUAL_DIGITS),
+                round_sig(c.tolerance, RESIDUAL_DIGITS),
+                serde_json::to_string(&c.case).unwrap_or_default()
+            ));
+        }
+        s.push_str(&format!(
+            "\nThe printed form fails on {} of {} cases; the corrected form holds on all {} (see [the claim]({}) in its chapter).\n",
+            e.printed_failures,
+            e.printed_cases,
+            r.cases,
+            link(r.id)
+        ));
+    }
+    if s.is_empty() {
+        s.push_str("No erratum: every printed claim holds.\n");
+    }
+    Ok(s)
+}
+
+fn cli_help(subcommand: &str) -> Result<String, String> {
+    use clap::CommandFactory;
+    let mut command = crate::cli::Cli::command();
+    let help = if subcommand.is_empty() {
+        command.render_long_help()
+    } else {
+        command
+            .find_subcommand_mut(subcommand)
+            .ok_or_else(|| format!("cli-help: no subcommand '{subcommand}'"))?
+            .render_long_help()
+    };
+    Ok(format!("```text\n{}\n```\n", help.to_string().trim_end()))
+}
+
+/// Build the book in `book_dir` into `out` (default `book_dir/out`).
+/// The HTML is written to a fresh folder beside `out` and moved into place
+/// only when the build and the link check succeed.
+pub fn build(
+    book_dir: &Path,
+    out: Option<&Path>,
+    config: &RunConfig,
+    progress: bool,
+) -> Result<BookSummary, String> {
+    if !book_dir.join("book.toml").is_file() {
+        return Err(format!(
+            "no book.toml in '{}' (run from the repository root, or pass --book DIR)",
+            book_dir.display()
+        ));
+    }
+    let out = out
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| book_dir.join("out"));
+    let out = std::path::absolute(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let staging = out.with_file_name(format!(
+        ".{}.building",
+        out.file_name().and_then(|n| n.to_str()).unwrap_or("out")
+    ));
+    if staging.exists() {
+        std::fs::remove_dir_all(&staging).map_err(|e| format!("{}: {e}", staging.display()))?;
+    }
+
+    let claims = crate::proofs::catalogue();
+    let reports = super::run_with_progress(&claims, config, progress);
+    let evidence = Evidence {
+        reports,
+        config: *config,
+        shown: Mutex::new(BTreeMap::new()),
+        homes: Mutex::new(BTreeMap::new()),
+        plots: Mutex::new(0),
+        chapters: Mutex::new(0),
+    };
+    let claims_count = evidence.reports.len();
+
+    let mut md = MDBook::load(book_dir).map_err(|e| format!("{e:#}"))?;
+    md.config.build.build_dir = staging.clone();
+    let plots = std::sync::Arc::new(evidence);
+    md.with_preprocessor(SharedEvidence(plots.clone()));
+    let result = md.build().map_err(|e| format!("{e:#}"));
+    if let Err(e) = result {
+        let _ = std::fs::remove_dir_all(&staging);
+        return Err(e);
+    }
+    let pages = match check_links(&staging) {
+        Ok(pages) => pages,
+        Err(e) => {
+            let _ = std::fs::remove_dir_all(&staging);
+            return Err(e);
+        }
+    };
+    if out.exists() {
+        std::fs::remove_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+    }
+    std::fs::rename(&staging, &out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let chapters = *plots.chapters.lock().expect("lock");
+    let plot_count = *plots.plots.lock().expect("lock");
+    Ok(BookSummary {
+        out,
+        chapters,
+        claims: claims_count,
+        plots: plot_count,
+        pages,
+    })
+}
+
+struct SharedEvidence(std::sync::Arc<Evidence>);
+
+impl Preprocessor for SharedEvidence {
+    fn name(&self) -> &str {
+        PREPROCESSOR
+    }
+    fn run(&self, _ctx: &PreprocessorContext, book: Book) -> Result<Book, Error> {
+        // the build runs the preprocessor once per renderer; count afresh
+        *self.0.chapters.lock().expect("lock") = 0;
+        *self.0.plots.lock().expect("lock") = 0;
+        self.0.shown.lock().expect("lock").clear();
+        self.0.process(book)
+    }
+}
+
+/// Every relative `href` and `src` in the built HTML points at a file that
+/// exists (and, for `page.html#id`, at an element with that id).
+pub fn check_links(root: &Path) -> Result<usize, String> {
+    let mut pages = Vec::new();
+    collect_html(root, &mut pages).map_err(|e| e.to_string())?;
+    let mut broken = Vec::new();
+    for page in &pages {
+        let html = std::fs::read_to_string(page).map_err(|e| format!("{}: {e}", page.display()))?;
+        for link in attributes(&html, "href").chain(attributes(&html, "src")) {
+            if link.is_empty()
+                || link.contains("://")
+                || link.starts_with("mailto:")
+                || link.starts_with("javascript:")
+                || link.starts_with("data:")
+                || link.starts_with('{')
+            {
+                continue;
+            }
+            let (path, fragment) = link.split_once('#').unwrap_or((link, ""));
+            let target = if path.is_empty() {
+                page.clone()
+            } else {
+                page.parent()
+                    .unwrap_or(root)
+                    .join(path.split('?').next().unwrap_or(path))
+            };
+            if !target.exists() {
+                broken.push(format!(
+                    "{}: link to '{link}' (no such file)",
+                    rel(root, page)
+                ));
+                continue;
+            }
+            if !fragment.is_empty() && target.extension().is_some_and(|e| e == "html") {
+                let text = std::fs::read_to_string(&target).unwrap_or_default();
+                if !text.contains(&format!("id=\"{fragment}\"")) {
+                    broken.push(format!(
+                        "{}: link to '{link}' (no element with that id)",
+                        rel(root, page)
+                    ));
+                }
+            }
+        }
+    }
+    if broken.is_empty() {
+        Ok(pages.len())
+    } else {
+        broken.sort();
+        broken.dedup();
+        Err(format!("broken internal links:\n  {}", broken.join("\n  ")))
+    }
+}
+
+fn rel(root: &Path, p: &Path) -> String {
+    p.strip_prefix(root).unwrap_or(p).display().to_string()
+}
+
+fn collect_html(dir: &Path, out: &mut Vec<PathBuf>) -> std::io::Result<()> {
+    let mut entries: Vec<_> = std::fs::read_dir(dir)?.collect::<Result<_, _>>()?;
+    entries.sort_by_key(|e| e.path());
+    for entry in entries {
+        let path = entry.path();
+        if path.is_dir() {
+            collect_html(&path, out)?;
+        } else if path.extension().is_some_and(|e| e == "html") {
+            out.push(path);
+        }
+    }
+    Ok(())
+}
+
+fn attributes<'a>(html: &'a str, name: &str) -> impl Iterator<Item = &'a str> + 'a {
+    let pattern = format!(" {name}=\"");
+    let starts: Vec<usize> = html
+        .match_indices(pattern.as_str())
+        .map(|(i, _)| i + pattern.len())
+        .collect();
+    starts
+        .into_iter()
+        .filter_map(move |start| html[start..].find('"').map(|end| &html[start..start + end]))
+}
