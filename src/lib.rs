@@ -20,6 +20,7 @@
 //! assert!(report.ok());
 //! ```
 
+pub mod algebra;
 pub mod claim;
 pub mod cli;
 pub mod numeric;

@@ -12,6 +12,7 @@
 //! comparisons into a [`ClaimReport`] with a [`Verdict`] and the outcome of
 //! every negative control.
 
+pub mod exact;
 pub mod strategy;
 pub mod tolerance;
 
@@ -178,6 +179,17 @@ pub trait Check: Sync {
 
     /// The tolerance for this case (it may grow with the case's size).
     fn tolerance(&self, case: &Self::Case) -> Tolerance;
+
+    /// Whether the claim has a numeric check (drawn cases). An exact-only
+    /// claim returns `false` and supplies [`Check::exact`].
+    fn numeric(&self) -> bool {
+        true
+    }
+
+    /// The exact (symbolic) check, if the claim has one.
+    fn exact(&self) -> Option<exact::ExactReport> {
+        None
+    }
 
     /// A name for component `index` of this case's quantities, for reports.
     fn component(&self, case: &Self::Case, index: usize) -> String {

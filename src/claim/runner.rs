@@ -141,6 +141,9 @@ pub struct ErratumReport {
     pub printed_cases: usize,
     /// The first case on which the printed form fails.
     pub counterexample: Option<Counterexample>,
+    /// The first instance on which the exact check shows the printed form
+    /// wrong, with the exact difference.
+    pub exact_counterexample: Option<String>,
 }
 
 /// Everything a claim's run produced.
@@ -174,18 +177,26 @@ pub struct ClaimReport {
     pub counterexample: Option<Counterexample>,
     /// Why a case could not be decided.
     pub undecided: Option<String>,
-    /// The negative controls.
+    /// The negative controls of the numeric check.
     pub controls: Vec<ControlReport>,
+    /// The exact check, where the claim has one.
+    pub exact: Option<super::exact::ExactReport>,
 }
 
 impl ClaimReport {
+    /// Every negative control, numeric and exact.
+    pub fn all_controls(&self) -> impl Iterator<Item = &ControlReport> {
+        self.controls
+            .iter()
+            .chain(self.exact.iter().flat_map(|e| e.controls.iter()))
+    }
+
     /// The verdict is acceptable and every control is rejected.
     pub fn ok(&self) -> bool {
         self.verdict.acceptable()
-            && !self.controls.is_empty()
+            && self.all_controls().next().is_some()
             && self
-                .controls
-                .iter()
+                .all_controls()
                 .all(|c| c.verdict == ControlVerdict::Rejected)
     }
 }
@@ -266,8 +277,11 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
     } else {
         Form::Printed
     };
-    let mut cases: Vec<C::Case> = claim.counterexample().into_iter().collect();
-    cases.extend(draw_cases(claim, config));
+    let mut cases: Vec<C::Case> = Vec::new();
+    if claim.numeric() {
+        cases.extend(claim.counterexample());
+        cases.extend(draw_cases(claim, config));
+    }
 
     let mut printed = FormTally::new();
     let mut corrected = FormTally::new();
@@ -341,18 +355,55 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
     }
 
     let base = if has_correction { &corrected } else { &printed };
-    let verdict = if undecided.is_some() || base.judged == 0 {
-        Verdict::Undecided
+    let numeric_verdict = if !claim.numeric() {
+        None
+    } else if undecided.is_some() || base.judged == 0 {
+        Some(Verdict::Undecided)
     } else if base.failures > 0 {
-        Verdict::Fails
+        Some(Verdict::Fails)
     } else if has_correction && printed.failures > 0 {
-        Verdict::Erratum
+        Some(Verdict::Erratum)
     } else {
-        Verdict::HoldsNumerically
+        Some(Verdict::HoldsNumerically)
     };
-    if base.judged == 0 && undecided.is_none() {
+    if claim.numeric() && base.judged == 0 && undecided.is_none() {
         undecided = Some("no case applied to the statement".to_string());
     }
+    let exact = claim.exact();
+    let exact_verdict = exact.as_ref().map(|e| {
+        if e.error.is_some() || e.instances == 0 {
+            Verdict::Undecided
+        } else if has_correction && e.corrected_failures > 0 {
+            Verdict::Fails
+        } else if e.printed_failures > 0 {
+            if has_correction {
+                Verdict::Erratum
+            } else {
+                Verdict::Fails
+            }
+        } else {
+            Verdict::HoldsExactly
+        }
+    });
+    if let Some(e) = exact.as_ref().and_then(|e| e.error.clone()) {
+        undecided.get_or_insert(e);
+    }
+    let verdict = match (numeric_verdict, exact_verdict) {
+        (None, None) => Verdict::Undecided,
+        (Some(v), None) | (None, Some(v)) => v,
+        (Some(n), Some(e)) => match (n, e) {
+            (Verdict::Fails, _) | (_, Verdict::Fails) => Verdict::Fails,
+            (Verdict::Undecided, _) | (_, Verdict::Undecided) => Verdict::Undecided,
+            (Verdict::HoldsNumerically, Verdict::HoldsExactly) => Verdict::HoldsExactly,
+            (Verdict::Erratum, Verdict::Erratum) => Verdict::Erratum,
+            _ => {
+                undecided.get_or_insert(format!(
+                    "the numeric check says {n} and the exact check says {e}"
+                ));
+                Verdict::Fails
+            }
+        },
+    };
 
     let controls = meta
         .mutations
@@ -382,6 +433,7 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
             printed_failures: printed.failures,
             printed_cases: printed.judged,
             counterexample: printed.first_failure.clone(),
+            exact_counterexample: exact.as_ref().and_then(|e| e.printed_counterexample.clone()),
         })
     });
 
@@ -404,6 +456,7 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
         },
         undecided,
         controls,
+        exact,
     }
 }
 

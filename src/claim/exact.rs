@@ -1,0 +1,167 @@
+//! Exact checks: a symbolic derivation (the reference) against the printed
+//! formula (the candidate), compared as canonical trigonometric polynomials,
+//! over a list of instances (for example every `N` from 1 to 64). A check
+//! passes on an instance when the difference is exactly zero; there is no
+//! tolerance.
+
+use super::{ControlReport, ControlVerdict, Form, Meta};
+use crate::algebra::Trig;
+use crate::algebra::derivation::Derivation;
+use serde::Serialize;
+
+/// The evidence of an exact check.
+#[derive(Clone, Debug, Serialize)]
+pub struct ExactReport {
+    /// What was derived and compared.
+    pub description: String,
+    /// Instances judged.
+    pub instances: usize,
+    /// Instances on which the printed form differs from the derivation.
+    pub printed_failures: usize,
+    /// The first such instance, and the difference (LaTeX).
+    pub printed_counterexample: Option<String>,
+    /// Instances on which the corrected form differs (zero when it holds).
+    pub corrected_failures: usize,
+    /// The first such instance.
+    pub corrected_counterexample: Option<String>,
+    /// Mutations of the formula, each run on every instance.
+    pub controls: Vec<ControlReport>,
+    /// A sample derivation (the first instance), step by step.
+    pub derivation: Option<Derivation>,
+    /// Why an instance could not be derived.
+    pub error: Option<String>,
+}
+
+/// The reference of one instance: the derived expression and its steps.
+pub struct Derived {
+    /// The result, as a list of expressions compared one by one (for
+    /// example one per harmonic, or one per equation).
+    pub parts: Vec<Trig>,
+    /// How it was obtained.
+    pub derivation: Derivation,
+}
+
+/// Run an exact check. `candidate` returns `None` for a part about which
+/// the form says nothing on that instance.
+pub fn judge<I>(
+    meta: &Meta,
+    description: &str,
+    instances: &[I],
+    label: impl Fn(&I) -> String,
+    reference: impl Fn(&I) -> Result<Derived, String>,
+    candidate: impl Fn(&I, Form) -> Result<Vec<Option<Trig>>, String>,
+) -> ExactReport {
+    let has_correction = meta.correction.is_some();
+    let base_form = if has_correction {
+        Form::Corrected
+    } else {
+        Form::Printed
+    };
+    let mut report = ExactReport {
+        description: description.to_string(),
+        instances: 0,
+        printed_failures: 0,
+        printed_counterexample: None,
+        corrected_failures: 0,
+        corrected_counterexample: None,
+        controls: Vec::new(),
+        derivation: None,
+        error: None,
+    };
+    let mut affected = vec![0usize; meta.mutations.len()];
+    let mut rejected = vec![0usize; meta.mutations.len()];
+    let differs = |derived: &Derived, cand: &[Option<Trig>]| -> Result<Option<String>, String> {
+        if cand.len() != derived.parts.len() {
+            return Err(format!(
+                "{} parts derived, {} claimed",
+                derived.parts.len(),
+                cand.len()
+            ));
+        }
+        for (k, (d, c)) in derived.parts.iter().zip(cand).enumerate() {
+            if let Some(c) = c {
+                let diff = d - c;
+                if !diff.is_zero() {
+                    return Ok(Some(format!("part {}: derived minus claimed = {}", k + 1, diff.latex())));
+                }
+            }
+        }
+        Ok(None)
+    };
+    for inst in instances {
+        let outcome = (|| {
+            let derived = reference(inst)?;
+            let printed = candidate(inst, Form::Printed)?;
+            let printed_diff = differs(&derived, &printed)?;
+            let corrected = if has_correction {
+                Some(candidate(inst, Form::Corrected)?)
+            } else {
+                None
+            };
+            let corrected_diff = match &corrected {
+                Some(c) => differs(&derived, c)?,
+                None => None,
+            };
+            let base = corrected.clone().unwrap_or(printed.clone());
+            let mut mutants = Vec::new();
+            for m in 0..meta.mutations.len() {
+                let cand = candidate(inst, Form::Mutant(m))?;
+                let changed = cand != base;
+                let fails = differs(&derived, &cand)?.is_some();
+                mutants.push((changed, fails));
+            }
+            Ok::<_, String>((derived, printed_diff, corrected_diff, mutants))
+        })();
+        match outcome {
+            Err(e) => {
+                report.error.get_or_insert(format!("{}: {e}", label(inst)));
+            }
+            Ok((derived, printed_diff, corrected_diff, mutants)) => {
+                report.instances += 1;
+                if report.derivation.is_none() {
+                    report.derivation = Some(derived.derivation);
+                }
+                if let Some(d) = printed_diff {
+                    report.printed_failures += 1;
+                    report
+                        .printed_counterexample
+                        .get_or_insert(format!("{}: {d}", label(inst)));
+                }
+                if let Some(d) = corrected_diff {
+                    report.corrected_failures += 1;
+                    report
+                        .corrected_counterexample
+                        .get_or_insert(format!("{}: {d}", label(inst)));
+                }
+                for (m, (changed, fails)) in mutants.into_iter().enumerate() {
+                    if changed {
+                        affected[m] += 1;
+                        if fails {
+                            rejected[m] += 1;
+                        }
+                    }
+                }
+            }
+        }
+    }
+    let _ = base_form;
+    report.controls = meta
+        .mutations
+        .iter()
+        .enumerate()
+        .map(|(m, mutation)| ControlReport {
+            id: mutation.id,
+            description: mutation.description,
+            affected: affected[m],
+            rejected: rejected[m],
+            verdict: if affected[m] == 0 {
+                ControlVerdict::Inconclusive
+            } else if rejected[m] == affected[m] {
+                ControlVerdict::Rejected
+            } else {
+                ControlVerdict::NotRejected
+            },
+        })
+        .collect();
+    report
+}
