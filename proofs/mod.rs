@@ -18,6 +18,7 @@ pub mod s2_eq06_torque_expansion;
 pub mod s2_eq07_net_torque;
 pub mod s2_force_sentences;
 pub mod s2_r2_sign;
+pub mod s2_symbolic;
 pub mod s2_torque_orders;
 
 /// Every claim, in the order of the paper.

@@ -10,6 +10,9 @@
 //! `cos psi_k` and `sin psi_k` vanish": true for `N >= 2`, not for `N = 1`.
 
 use super::s2_common::load_tolerance;
+use super::s2_symbolic::{coefficients, freq, loads, psi, reaction, theta};
+use crate::algebra::{Freq, Poly, Trig, q};
+use crate::claim::exact::{self, Derived, ExactReport};
 use crate::claim::strategy::{LoadCase, arb_load_case};
 use crate::claim::*;
 use crate::numeric::cyclic::{direct_cyclic_sums, reduced_cos_sin};
@@ -182,6 +185,53 @@ impl Check for Eq03 {
         Ok(Candidate::all(values, l.force_scale()))
     }
 
+    fn exact(&self) -> Option<ExactReport> {
+        let instances: Vec<u64> = (1..=32).collect();
+        Some(exact::judge(
+            &META,
+            "F_xk of Eqs. (1)-(2) expanded exactly against the last line of Eq. (3) at a free angle psi, and both summed over k by the cyclic-sum rule; N = 1..=32, I = 3N + 2",
+            &instances,
+            |n| format!("N = {n}"),
+            |&n, record| {
+                let truncation = 3 * n as i64 + 2;
+                let (r1, r2) = loads(truncation);
+                let (fx, _) = reaction(&r1, &r2);
+                let (p0, _, s0, _) = coefficients(0, truncation);
+                let constant = &Trig::cos(Freq::of(psi(), 1)).scale(&p0)
+                    + &Trig::sin(Freq::of(psi(), 1)).scale(&s0);
+                let harmonic_part = &fx - &constant;
+                let (total, rule) = fx.cyclic_sum(psi(), n);
+                let mut derivation = crate::algebra::derivation::Derivation::new("eq03");
+                if record {
+                    derivation.step(
+                    format!("F_xk = R_1k cos psi + R_2k sin psi, I = {truncation}, expanded ({} terms); the constant terms P_0 cos psi + S_0 sin psi set apart", fx.len()),
+                    super::s2_symbolic::abbreviate(&harmonic_part.latex()),
+                );
+                    derivation.step(
+                        format!(
+                            "cyclic-sum rule, N = {n} (kept {}, dropped {})",
+                            rule.kept, rule.dropped
+                        ),
+                        super::s2_symbolic::abbreviate(&total.latex()),
+                    );
+                }
+                Ok(Derived {
+                    parts: vec![harmonic_part, total],
+                    derivation,
+                })
+            },
+            |&n, form| {
+                let truncation = 3 * n as i64 + 2;
+                let per_k = last_line_symbolic(truncation, form);
+                let (mut total, _) = per_k.cyclic_sum(psi(), n);
+                if form != Form::Printed && n == 1 {
+                    total = &total + &Trig::constant(coefficients(0, truncation).0);
+                }
+                Ok(vec![Some(per_k), Some(total)])
+            },
+        ))
+    }
+
     fn tolerance(&self, case: &LoadCase) -> Tolerance {
         load_tolerance(case)
     }
@@ -195,4 +245,45 @@ impl Check for Eq03 {
             _ => "F_x in total".to_string(),
         }
     }
+}
+
+/// The last line of Eq. (3) for one substructure at a free angle `psi`
+/// (before the sum over `k`), harmonics `1..=truncation`, in exact algebra.
+pub fn last_line_symbolic(truncation: i64, form: Form) -> Trig {
+    let half = Poly::rational(q(1, 2));
+    let mut out = Trig::zero();
+    for i in 1..=truncation {
+        let (p, qq, s, t) = coefficients(i, truncation);
+        let ci = Trig::cos(Freq::of(theta(), i));
+        let si = Trig::sin(Freq::of(theta(), i));
+        let (up, down) = match form {
+            Form::Mutant(2) => (i - 1, i + 1),
+            _ => (i + 1, i - 1),
+        };
+        let first_t = if form == Form::Mutant(0) {
+            -&t
+        } else {
+            t.clone()
+        };
+        let third = if form == Form::Mutant(1) {
+            &p - &t
+        } else {
+            &t - &p
+        };
+        let fourth = if form == Form::Mutant(3) {
+            &p + &t
+        } else {
+            -&(&p + &t)
+        };
+        let c = |m: i64| Trig::cos(freq(0, m));
+        let sn = |m: i64| Trig::sin(freq(0, m));
+        let b1 = &ci.scale(&(&p - &first_t)) + &si.scale(&(&qq + &s));
+        let b2 = &ci.scale(&(&p + &t)) + &si.scale(&(&qq - &s));
+        let b3 = &si.scale(&third) + &ci.scale(&(&qq + &s));
+        let b4 = &ci.scale(&(&qq - &s)) + &si.scale(&fourth);
+        let term =
+            &(&(&b1 * &c(up)) + &(&b2 * &c(down))) + &(&(&b3 * &sn(up)) + &(&b4 * &sn(down)));
+        out += &term.scale(&half);
+    }
+    out
 }

@@ -15,6 +15,9 @@
 use super::s2_common::{
     ForceForm, closed_form_spectrum, load_tolerance, net_loads, spectrum_component,
 };
+use super::s2_symbolic::{Net, closed_form, coefficient, net};
+use crate::algebra::{Poly, Trig};
+use crate::claim::exact::{self, Derived, ExactReport};
 use crate::claim::strategy::{LoadCase, arb_load_case};
 use crate::claim::*;
 use proptest::prelude::*;
@@ -86,17 +89,7 @@ impl Check for Eq04 {
 
     fn candidate(&self, case: &LoadCase, form: Form) -> Result<Candidate, Undecided> {
         let l = &case.loads;
-        let mut settings = match form {
-            Form::Printed => ForceForm::printed(l.n),
-            _ => ForceForm::corrected(l.n),
-        };
-        match form {
-            Form::Mutant(1) => settings.minus_shift = 0,
-            Form::Mutant(2) => settings.factor = f64::from(l.n),
-            _ => {}
-        }
-        let minus_t = if form == Form::Mutant(0) { -1.0 } else { 1.0 };
-        let plus_s = if form == Form::Mutant(3) { -1.0 } else { 1.0 };
+        let (settings, minus_t, plus_s) = settings(l.n, form);
         let mut spectrum = closed_form_spectrum(
             l,
             settings,
@@ -109,6 +102,24 @@ impl Check for Eq04 {
         Ok(Candidate::all(spectrum.interleaved(), l.force_scale()))
     }
 
+    fn exact(&self) -> Option<ExactReport> {
+        let instances: Vec<u64> = (1..=64).collect();
+        Some(exact::judge(
+            &META,
+            "Eqs. (1)-(2) with symbolic coefficients, summed over k by the cyclic-sum rule, against the closed form; N = 1..=64, I = 3N + 2",
+            &instances,
+            |n| format!("N = {n}"),
+            |&n, record| {
+                let (fx, derivation) = net(Net::Fx, n, truncation(n), record);
+                Ok(Derived {
+                    parts: vec![fx],
+                    derivation,
+                })
+            },
+            |&n, form| Ok(vec![Some(symbolic(n, form))]),
+        ))
+    }
+
     fn tolerance(&self, case: &LoadCase) -> Tolerance {
         load_tolerance(case)
     }
@@ -116,4 +127,42 @@ impl Check for Eq04 {
     fn component(&self, _: &LoadCase, index: usize) -> String {
         spectrum_component("F_x", index)
     }
+}
+
+/// The settings of a form: the assembly, and the signs the mutations flip.
+fn settings(n: u32, form: Form) -> (ForceForm, f64, f64) {
+    let mut settings = match form {
+        Form::Printed => ForceForm::printed(n),
+        _ => ForceForm::corrected(n),
+    };
+    match form {
+        Form::Mutant(1) => settings.minus_shift = 0,
+        Form::Mutant(2) => settings.factor = f64::from(n),
+        _ => {}
+    }
+    let minus_t = if form == Form::Mutant(0) { -1.0 } else { 1.0 };
+    let plus_s = if form == Form::Mutant(3) { -1.0 } else { 1.0 };
+    (settings, minus_t, plus_s)
+}
+
+/// The truncation of the exact check: `I = 3N + 2`.
+pub fn truncation(n: u64) -> i64 {
+    3 * n as i64 + 2
+}
+
+/// The closed form in exact algebra.
+pub fn symbolic(n: u64, form: Form) -> Trig {
+    let (settings, minus_t, plus_s) = settings(n as u32, form);
+    let (mt, ps) = (Poly::int(minus_t as i64), Poly::int(plus_s as i64));
+    let mut f = closed_form(
+        n,
+        truncation(n),
+        settings,
+        |(p, q, s, t)| (&p - &(&mt * &t), &q + &s),
+        |(p, q, s, t)| (&p + &t, &q - &(&ps * &s)),
+    );
+    if form != Form::Printed && n == 1 {
+        f = &f + &Trig::constant(coefficient("P", 0, truncation(n)));
+    }
+    f
 }

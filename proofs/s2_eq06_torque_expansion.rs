@@ -8,6 +8,9 @@
 //! by virtual work in `s2-r2-sign`.
 
 use super::s2_common::load_tolerance;
+use super::s2_symbolic::{coefficients, freq, loads, psi, theta};
+use crate::algebra::{Freq, Poly, Trig};
+use crate::claim::exact::{self, Derived, ExactReport};
 use crate::claim::strategy::{LoadCase, arb_load_case};
 use crate::claim::*;
 use crate::numeric::cyclic::{direct_cyclic_sums, reduced_cos_sin};
@@ -130,6 +133,45 @@ impl Check for Eq06 {
         Ok(Candidate::all(values, l.radius * l.force_scale()))
     }
 
+    fn exact(&self) -> Option<ExactReport> {
+        let instances: Vec<u64> = (1..=32).collect();
+        Some(exact::judge(
+            &META,
+            "-L R_2k of Eq. (2) expanded exactly against the last line of Eq. (6) at a free angle psi, and both summed over k by the cyclic-sum rule; N = 1..=32, I = 3N + 2",
+            &instances,
+            |n| format!("N = {n}"),
+            |&n, record| {
+                let truncation = 3 * n as i64 + 2;
+                let (_, r2) = loads(truncation);
+                let per_k = r2.scale(&Poly::sym("L")).scale(&Poly::int(-1));
+                let (total, rule) = per_k.cyclic_sum(psi(), n);
+                let mut derivation = crate::algebra::derivation::Derivation::new("eq06");
+                if record {
+                    derivation.step(
+                        format!("-L R_2k, I = {truncation} ({} terms)", per_k.len()),
+                        super::s2_symbolic::abbreviate(&per_k.latex()),
+                    );
+                    derivation.step(
+                        format!(
+                            "cyclic-sum rule, N = {n} (kept {}, dropped {})",
+                            rule.kept, rule.dropped
+                        ),
+                        super::s2_symbolic::abbreviate(&total.latex()),
+                    );
+                }
+                Ok(Derived {
+                    parts: vec![per_k, total],
+                    derivation,
+                })
+            },
+            |&n, form| {
+                let per_k = last_line_symbolic(3 * n as i64 + 2, form);
+                let (total, _) = per_k.cyclic_sum(psi(), n);
+                Ok(vec![Some(per_k), Some(total)])
+            },
+        ))
+    }
+
     fn tolerance(&self, case: &LoadCase) -> Tolerance {
         load_tolerance(case)
     }
@@ -142,4 +184,28 @@ impl Check for Eq06 {
             _ => "T in total".to_string(),
         }
     }
+}
+
+/// The last line of Eq. (6) for one substructure at a free angle `psi`
+/// (the constant `N L S_0` as `L S_0` per substructure), in exact algebra.
+pub fn last_line_symbolic(truncation: i64, form: Form) -> Trig {
+    let l = Poly::sym("L");
+    let sign = Poly::int(if form == Form::Mutant(2) { 1 } else { -1 });
+    let mut inner = Trig::constant(&l * &coefficients(0, truncation).2);
+    for i in 1..=truncation {
+        let (_, _, s, t) = coefficients(i, truncation);
+        let ci = Trig::cos(Freq::of(theta(), i));
+        let si = Trig::sin(Freq::of(theta(), i));
+        let first = match form {
+            Form::Mutant(1) => &si.scale(&s) + &ci.scale(&t),
+            _ => &ci.scale(&s) + &si.scale(&t),
+        };
+        let second = match form {
+            Form::Mutant(0) => &ci.scale(&t) + &si.scale(&s),
+            _ => &ci.scale(&t) - &si.scale(&s),
+        };
+        let term = &(&first * &Trig::cos(freq(0, i))) + &(&second * &Trig::sin(freq(0, i)));
+        inner += &term.scale(&l);
+    }
+    inner.scale(&sign)
 }

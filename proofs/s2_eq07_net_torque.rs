@@ -7,6 +7,9 @@
 //! `-N L S_0` and the orders `jN` only.
 
 use super::s2_common::{load_tolerance, net_loads, spectrum_component};
+use super::s2_symbolic::{Net, coefficient, harmonic, net};
+use crate::algebra::{Poly, Trig};
+use crate::claim::exact::{self, Derived, ExactReport};
 use crate::claim::strategy::{LoadCase, arb_load_case};
 use crate::claim::*;
 use crate::numeric::Spectrum;
@@ -93,6 +96,24 @@ impl Check for Eq07 {
         ))
     }
 
+    fn exact(&self) -> Option<ExactReport> {
+        let instances: Vec<u64> = (1..=64).collect();
+        Some(exact::judge(
+            &META,
+            "torque L e_r x F_k of the Eq. (1) force with symbolic Eq. (2) loads, summed over k by the cyclic-sum rule, against the closed form; N = 1..=64, I = 3N + 2",
+            &instances,
+            |n| format!("N = {n}"),
+            |&n, record| {
+                let (t, derivation) = net(Net::Torque, n, 3 * n as i64 + 2, record);
+                Ok(Derived {
+                    parts: vec![t],
+                    derivation,
+                })
+            },
+            |&n, form| Ok(vec![Some(symbolic(n, form))]),
+        ))
+    }
+
     fn tolerance(&self, case: &LoadCase) -> Tolerance {
         load_tolerance(case)
     }
@@ -100,4 +121,34 @@ impl Check for Eq07 {
     fn component(&self, _: &LoadCase, index: usize) -> String {
         spectrum_component("T", index)
     }
+}
+
+/// Eq. (7) in exact algebra, truncated at `I = 3N + 2`.
+pub fn symbolic(n: u64, form: Form) -> Trig {
+    let truncation = 3 * n as i64 + 2;
+    let l = Poly::sym("L");
+    let sign = if form == Form::Mutant(0) { 1 } else { -1 };
+    let nl = &Poly::int(sign * n as i64) * &l;
+    let steady = if form == Form::Mutant(2) {
+        &Poly::int(sign) * &l
+    } else {
+        nl.clone()
+    };
+    let mut t = Trig::constant(&steady * &coefficient("S", 0, truncation));
+    let n = n as i64;
+    let mut order = n;
+    while order <= truncation + 1 {
+        let (s, tt) = (
+            coefficient("S", order, truncation),
+            coefficient("T", order, truncation),
+        );
+        let (a, b) = if form == Form::Mutant(1) {
+            (tt, s)
+        } else {
+            (s, tt)
+        };
+        t += &harmonic(order, &(&nl * &a), &(&nl * &b));
+        order += n;
+    }
+    t
 }

@@ -114,7 +114,9 @@ fn base_dimension(name: &str) -> Option<Dim> {
         // Fourier coefficients of the reactions (forces)
         "P" | "Q" | "S" | "T" | "R" => Some(Dim::FORCE),
         // displacements and absorber arcs, their amplitudes, lengths
-        "x" | "y" | "s" | r"\bar{s}" | "A" | "B" | "C" | "D" | "H" | "l" | "r" | "G" => Some(Dim::LENGTH),
+        "x" | "y" | "s" | r"\bar{s}" | "A" | "B" | "C" | "D" | "H" | "l" | "r" | "G" => {
+            Some(Dim::LENGTH)
+        }
         // rotation amplitudes, orders, counts, angle parameters
         "E" | "n" | r"\psi" | r"\beta" | r"\mu" => Some(Dim::ONE),
         "m" => Some(Dim::MASS),
@@ -135,7 +137,11 @@ pub fn of_monomial(m: &Monomial) -> Result<Dim, Vec<Sym>> {
             None => unknown.push(*s),
         }
     }
-    if unknown.is_empty() { Ok(d) } else { Err(unknown) }
+    if unknown.is_empty() {
+        Ok(d)
+    } else {
+        Err(unknown)
+    }
 }
 
 /// The outcome of a homogeneity check.

@@ -1,10 +1,10 @@
 //! Multivariate polynomials with coefficients in `Q(i)`.
 
+#[allow(unused_imports)]
+use super::number::Q;
 use super::number::{Cq, latex_q};
 use super::symbol::Sym;
 use num_traits::{One, Signed, Zero};
-#[allow(unused_imports)]
-use super::number::Q;
 use std::collections::{BTreeMap, HashMap};
 use std::ops::{Add, Mul, Neg, Sub};
 
@@ -73,7 +73,13 @@ impl Monomial {
         parts.sort();
         parts
             .iter()
-            .map(|(n, e)| if *e == 1 { n.clone() } else { format!("{{{n}}}^{{{e}}}") })
+            .map(|(n, e)| {
+                if *e == 1 {
+                    n.clone()
+                } else {
+                    format!("{{{n}}}^{{{e}}}")
+                }
+            })
             .collect::<Vec<_>>()
             .join(" ")
     }
@@ -175,7 +181,11 @@ impl Poly {
     /// The complex conjugate (symbols are real).
     pub fn conj(&self) -> Poly {
         Poly {
-            terms: self.terms.iter().map(|(m, v)| (m.clone(), v.conj())).collect(),
+            terms: self
+                .terms
+                .iter()
+                .map(|(m, v)| (m.clone(), v.conj()))
+                .collect(),
         }
     }
 
@@ -205,14 +215,18 @@ impl Poly {
             for _ in 0..e {
                 t = &t * by;
             }
-            out = &out + &t;
+            out += &t;
         }
         out
     }
 
     /// The symbols that occur.
     pub fn symbols(&self) -> Vec<Sym> {
-        let mut v: Vec<Sym> = self.terms.keys().flat_map(|m| m.0.iter().map(|(s, _)| *s)).collect();
+        let mut v: Vec<Sym> = self
+            .terms
+            .keys()
+            .flat_map(|m| m.0.iter().map(|(s, _)| *s))
+            .collect();
         v.sort();
         v.dedup();
         v
@@ -253,7 +267,8 @@ impl Poly {
         if self.terms.is_empty() {
             return "0".to_string();
         }
-        let mut parts: Vec<(String, &Cq)> = self.terms.iter().map(|(m, c)| (m.latex(), c)).collect();
+        let mut parts: Vec<(String, &Cq)> =
+            self.terms.iter().map(|(m, c)| (m.latex(), c)).collect();
         parts.sort_by(|a, b| a.0.cmp(&b.0));
         let mut out = String::new();
         for (k, (m, c)) in parts.iter().enumerate() {
@@ -308,10 +323,16 @@ impl Add for &Poly {
     type Output = Poly;
     fn add(self, o: &Poly) -> Poly {
         let mut out = self.clone();
-        for (m, c) in &o.terms {
-            out.add_term(m.clone(), c.clone());
-        }
+        out += o;
         out
+    }
+}
+
+impl std::ops::AddAssign<&Poly> for Poly {
+    fn add_assign(&mut self, o: &Poly) {
+        for (m, c) in &o.terms {
+            self.add_term(m.clone(), c.clone());
+        }
     }
 }
 

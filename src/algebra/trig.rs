@@ -37,9 +37,34 @@ impl Freq {
 
     /// The sum of two frequencies.
     pub fn add(&self, o: &Freq) -> Freq {
-        let mut pairs = self.0.clone();
-        pairs.extend(o.0.iter().copied());
-        Freq::from_pairs(&pairs)
+        // merge of two sorted lists
+        let mut out = Vec::with_capacity(self.0.len() + o.0.len());
+        let (mut i, mut j) = (0, 0);
+        while i < self.0.len() || j < o.0.len() {
+            match (self.0.get(i), o.0.get(j)) {
+                (Some(a), Some(b)) if a.0 == b.0 => {
+                    if a.1 + b.1 != 0 {
+                        out.push((a.0, a.1 + b.1));
+                    }
+                    i += 1;
+                    j += 1;
+                }
+                (Some(a), Some(b)) if a.0 < b.0 => {
+                    out.push(*a);
+                    i += 1;
+                }
+                (Some(_), Some(b)) | (None, Some(b)) => {
+                    out.push(*b);
+                    j += 1;
+                }
+                (Some(a), None) => {
+                    out.push(*a);
+                    i += 1;
+                }
+                (None, None) => break,
+            }
+        }
+        Freq(out)
     }
 
     /// The opposite frequency.
@@ -49,12 +74,21 @@ impl Freq {
 
     /// The multiple of `angle`.
     pub fn get(&self, angle: Sym) -> i64 {
-        self.0.iter().find(|(s, _)| *s == angle).map_or(0, |(_, k)| *k)
+        self.0
+            .iter()
+            .find(|(s, _)| *s == angle)
+            .map_or(0, |(_, k)| *k)
     }
 
     /// This frequency without `angle`.
     pub fn without(&self, angle: Sym) -> Freq {
-        Freq(self.0.iter().filter(|(s, _)| *s != angle).copied().collect())
+        Freq(
+            self.0
+                .iter()
+                .filter(|(s, _)| *s != angle)
+                .copied()
+                .collect(),
+        )
     }
 
     /// Whether zero.
@@ -165,12 +199,16 @@ impl Trig {
         if c.is_zero() {
             return;
         }
-        let sum = match self.terms.remove(&k) {
-            Some(v) => &v + &c,
-            None => c,
-        };
-        if !sum.is_zero() {
-            self.terms.insert(k, sum);
+        match self.terms.get_mut(&k) {
+            Some(v) => {
+                *v += &c;
+                if v.is_zero() {
+                    self.terms.remove(&k);
+                }
+            }
+            None => {
+                self.terms.insert(k, c);
+            }
         }
     }
 
@@ -241,7 +279,7 @@ impl Trig {
                 for _ in 0..e {
                     t = &t * by;
                 }
-                out = &out + &t;
+                out += &t;
             }
         }
         out
@@ -286,7 +324,13 @@ impl Trig {
         let mut keys: Vec<Freq> = self
             .terms
             .keys()
-            .map(|k| if k.is_zero() || k.is_positive() { k.clone() } else { k.neg() })
+            .map(|k| {
+                if k.is_zero() || k.is_positive() {
+                    k.clone()
+                } else {
+                    k.neg()
+                }
+            })
             .collect();
         keys.sort_by_key(|k| k.latex());
         keys.dedup();
@@ -372,10 +416,16 @@ impl Add for &Trig {
     type Output = Trig;
     fn add(self, o: &Trig) -> Trig {
         let mut out = self.clone();
-        for (k, c) in &o.terms {
-            out.add_term(k.clone(), c.clone());
-        }
+        out += o;
         out
+    }
+}
+
+impl std::ops::AddAssign<&Trig> for Trig {
+    fn add_assign(&mut self, o: &Trig) {
+        for (k, c) in &o.terms {
+            self.add_term(k.clone(), c.clone());
+        }
     }
 }
 

@@ -41,14 +41,17 @@ pub struct Derived {
     pub derivation: Derivation,
 }
 
-/// Run an exact check. `candidate` returns `None` for a part about which
-/// the form says nothing on that instance.
+/// Run an exact check. `reference(instance, record)` derives the parts,
+/// recording the steps of its derivation only when `record` (the first
+/// instance; printing large expressions costs more than deriving them).
+/// `candidate` returns `None` for a part about which the form says nothing
+/// on that instance.
 pub fn judge<I>(
     meta: &Meta,
     description: &str,
     instances: &[I],
     label: impl Fn(&I) -> String,
-    reference: impl Fn(&I) -> Result<Derived, String>,
+    reference: impl Fn(&I, bool) -> Result<Derived, String>,
     candidate: impl Fn(&I, Form) -> Result<Vec<Option<Trig>>, String>,
 ) -> ExactReport {
     let has_correction = meta.correction.is_some();
@@ -82,7 +85,11 @@ pub fn judge<I>(
             if let Some(c) = c {
                 let diff = d - c;
                 if !diff.is_zero() {
-                    return Ok(Some(format!("part {}: derived minus claimed = {}", k + 1, diff.latex())));
+                    return Ok(Some(format!(
+                        "part {}: derived minus claimed = {}",
+                        k + 1,
+                        diff.latex()
+                    )));
                 }
             }
         }
@@ -90,7 +97,7 @@ pub fn judge<I>(
     };
     for inst in instances {
         let outcome = (|| {
-            let derived = reference(inst)?;
+            let derived = reference(inst, report.derivation.is_none())?;
             let printed = candidate(inst, Form::Printed)?;
             let printed_diff = differs(&derived, &printed)?;
             let corrected = if has_correction {

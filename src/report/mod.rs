@@ -116,6 +116,22 @@ pub fn to_json(reports: &[ClaimReport], config: &RunConfig, rounding: Rounding) 
                     "counterexample": e.counterexample.as_ref().map(counterexample),
                 })),
                 "counterexample": r.counterexample.as_ref().map(counterexample),
+                "exact": r.exact.as_ref().map(|e| json!({
+                    "description": e.description,
+                    "instances": e.instances,
+                    "printed_failures": e.printed_failures,
+                    "printed_counterexample": e.printed_counterexample,
+                    "corrected_failures": e.corrected_failures,
+                    "corrected_counterexample": e.corrected_counterexample,
+                    "derivation_steps": e.derivation.as_ref().map_or(0, |d| d.steps.len()),
+                    "negative_controls": e.controls.iter().map(|c| json!({
+                        "id": c.id,
+                        "description": c.description,
+                        "affected": c.affected,
+                        "rejected": c.rejected,
+                        "verdict": c.verdict,
+                    })).collect::<Vec<_>>(),
+                })),
                 "undecided": r.undecided,
                 "ok": r.ok(),
             })
@@ -202,11 +218,10 @@ pub fn to_table(
             _ => "-".to_string(),
         };
         let rejected = r
-            .controls
-            .iter()
+            .all_controls()
             .filter(|c| c.verdict == ControlVerdict::Rejected)
             .count();
-        let controls = format!("{rejected}/{} rejected", r.controls.len());
+        let controls = format!("{rejected}/{} rejected", r.all_controls().count());
         let _ = writeln!(
             out,
             "{:<20} {:<14} {:>5}  {:<20} {:<18} {}",
@@ -225,6 +240,26 @@ pub fn to_table(
             .map(|c| format!("{} {} {}/{}", c.id, c.verdict, c.rejected, c.affected))
             .collect();
         let _ = writeln!(out, "    controls: {}", details.join(", "));
+        if let Some(e) = &r.exact {
+            let _ = writeln!(
+                out,
+                "    exact: {} ({} instances)",
+                e.description, e.instances
+            );
+            if r.erratum.is_some() {
+                let _ = writeln!(
+                    out,
+                    "           printed form differs on {} of {}; corrected form holds on all",
+                    e.printed_failures, e.instances
+                );
+            }
+            let details: Vec<String> = e
+                .controls
+                .iter()
+                .map(|c| format!("{} {} {}/{}", c.id, c.verdict, c.rejected, c.affected))
+                .collect();
+            let _ = writeln!(out, "    exact controls: {}", details.join(", "));
+        }
         if let Some(u) = &r.undecided {
             let _ = writeln!(out, "    undecided: {u}");
         }
@@ -259,14 +294,21 @@ pub fn to_table(
                     value(c.candidate)
                 );
             }
+            if let Some(c) = &e.exact_counterexample {
+                let _ = writeln!(
+                    out,
+                    "    exactly: {}",
+                    crate::proofs::s2_symbolic::abbreviate(c)
+                );
+            }
             let _ = writeln!(out, "    {}", e.why);
         }
     }
     let count = |v: Verdict| reports.iter().filter(|r| r.verdict == v).count();
-    let controls: usize = reports.iter().map(|r| r.controls.len()).sum();
+    let controls: usize = reports.iter().map(|r| r.all_controls().count()).sum();
     let rejected: usize = reports
         .iter()
-        .flat_map(|r| &r.controls)
+        .flat_map(|r| r.all_controls())
         .filter(|c| c.verdict == ControlVerdict::Rejected)
         .count();
     let _ = writeln!(

@@ -1,0 +1,45 @@
+//! Speed of the exact derivations (run with `cargo bench --bench algebra`).
+//!
+//! Targets (release build): Eq. (4) derived for N = 64, I = 194 well under
+//! a second; every N from 1 to 64 in under a few seconds.
+
+use std::time::Instant;
+
+fn main() {
+    use cpva::proofs::s2_symbolic::{Net, net};
+    let start = Instant::now();
+    let (fx, _) = net(Net::Fx, 64, 194, false);
+    let one = start.elapsed();
+    println!(
+        "Eq. (4), N = 64, I = 194: {:.3} s ({} exponential terms in F_x)",
+        one.as_secs_f64(),
+        fx.len()
+    );
+
+    let start = Instant::now();
+    for n in 1..=64u64 {
+        let _ = net(Net::Fx, n, 3 * n as i64 + 2, false);
+    }
+    let all = start.elapsed();
+    println!(
+        "Eq. (4), N = 1..=64, I = 3N + 2: {:.3} s",
+        all.as_secs_f64()
+    );
+
+    let start = Instant::now();
+    let report = cpva::proofs::find("eq04")
+        .expect("eq04")
+        .run(&cpva::claim::RunConfig { seed: 1, cases: 1 });
+    println!(
+        "claim eq04 (exact part with all forms and controls, one numeric case): {:.3} s, verdict {}",
+        start.elapsed().as_secs_f64(),
+        report.verdict
+    );
+
+    let target_one = 1.0;
+    let target_all = 5.0;
+    if one.as_secs_f64() > target_one || all.as_secs_f64() > target_all {
+        eprintln!("slower than the targets ({target_one} s, {target_all} s)");
+        std::process::exit(1);
+    }
+}

@@ -1,0 +1,212 @@
+//! The §2 setting in exact algebra: the loads of Eq. (2) as trigonometric
+//! polynomials in the rotor angle `theta = Omega t` and a substructure's
+//! spacing angle `psi`, with the Fourier coefficients `P_i, Q_i, S_i, T_i`
+//! as symbols, and the net loads by the cyclic-sum rule.
+
+use crate::algebra::derivation::Derivation;
+use crate::algebra::{Freq, Poly, Sym, Trig, q};
+
+/// `theta = Omega t`.
+pub fn theta() -> Sym {
+    Sym::new(r"\theta")
+}
+
+/// A substructure's spacing angle.
+pub fn psi() -> Sym {
+    Sym::new(r"\psi")
+}
+
+/// The coefficient symbol `name_i` for `0 <= i <= truncation`, zero
+/// outside (and `Q_0 = T_0 = 0`: Eq. (2) has no sine at order 0).
+pub fn coefficient(name: &str, i: i64, truncation: i64) -> Poly {
+    if i < 0 || i > truncation || (i == 0 && (name == "Q" || name == "T")) {
+        Poly::zero()
+    } else {
+        Poly::var(Sym::indexed(name, i))
+    }
+}
+
+/// `i theta + m psi`.
+pub fn freq(i: i64, m: i64) -> Freq {
+    Freq::from_pairs(&[(theta(), i), (psi(), m)])
+}
+
+/// Eq. (2): `(R_1, R_2)` of one substructure at `theta + psi`, harmonics
+/// `0..=truncation`.
+pub fn loads(truncation: i64) -> (Trig, Trig) {
+    let mut r1 = Trig::constant(coefficient("P", 0, truncation));
+    let mut r2 = Trig::constant(coefficient("S", 0, truncation));
+    for i in 1..=truncation {
+        let c = Trig::cos(freq(i, i));
+        let s = Trig::sin(freq(i, i));
+        r1 += &c.scale(&coefficient("P", i, truncation));
+        r1 += &s.scale(&coefficient("Q", i, truncation));
+        r2 += &c.scale(&coefficient("S", i, truncation));
+        r2 += &s.scale(&coefficient("T", i, truncation));
+    }
+    (r1, r2)
+}
+
+/// Eq. (1) for one substructure at angle `psi`: `(F_xk, F_yk)`.
+pub fn reaction(r1: &Trig, r2: &Trig) -> (Trig, Trig) {
+    let c = Trig::cos(Freq::of(psi(), 1));
+    let s = Trig::sin(Freq::of(psi(), 1));
+    let fx = &(r1 * &c) + &(r2 * &s);
+    let fy = &(r1 * &s) - &(r2 * &c);
+    (fx, fy)
+}
+
+/// Which net load to derive.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Net {
+    /// `F_x`.
+    Fx,
+    /// `F_y`.
+    Fy,
+    /// The torque, from the cross product of the attachment point
+    /// `L (cos psi, sin psi)` with the Eq. (1) force.
+    Torque,
+}
+
+/// The net load over `N` substructures, derived from Eqs. (1)-(2) and the
+/// cyclic-sum rule, with its derivation.
+pub fn net(which: Net, n: u64, truncation: i64, record: bool) -> (Trig, Derivation) {
+    let mut d = Derivation::new(match which {
+        Net::Fx => "eq04",
+        Net::Fy => "eq05",
+        Net::Torque => "eq07",
+    });
+    let (r1, r2) = loads(truncation);
+    let mut d = Recorder {
+        d: &mut d,
+        on: record,
+    };
+    d.step(
+        format!(
+            "Eq. (2), harmonics 0..={truncation}: R_1 at theta + psi ({} exponential terms)",
+            r1.len()
+        ),
+        || abbreviate(&r1.latex()),
+    );
+    let (fx, fy) = reaction(&r1, &r2);
+    let one = match which {
+        Net::Fx => fx,
+        Net::Fy => fy,
+        Net::Torque => {
+            let l = Poly::sym("L");
+            let c = Trig::cos(Freq::of(psi(), 1)).scale(&l);
+            let s = Trig::sin(Freq::of(psi(), 1)).scale(&l);
+            &(&c * &fy) - &(&s * &fx)
+        }
+    };
+    d.step(
+        format!(
+            "one substructure: {} by Eq. (1), products expanded exactly ({} terms)",
+            match which {
+                Net::Fx => "F_xk",
+                Net::Fy => "F_yk",
+                Net::Torque => "L e_r x F_k",
+            },
+            one.len()
+        ),
+        || abbreviate(&one.latex()),
+    );
+    let (sum, rule) = one.cyclic_sum(psi(), n);
+    d.step(
+        format!(
+            "cyclic-sum rule over psi_k = 2 pi (k-1)/{n}: sum_k e^(i m psi_k) = {n} if {n} | m, else 0 (kept {}, dropped {})",
+            rule.kept, rule.dropped
+        ),
+        || sum.latex(),
+    );
+    (sum, derivation_of(d))
+}
+
+/// Records steps only when on.
+struct Recorder<'a> {
+    d: &'a mut Derivation,
+    on: bool,
+}
+
+impl Recorder<'_> {
+    fn step(&mut self, rule: String, latex: impl FnOnce() -> String) {
+        if self.on {
+            self.d.step(rule, latex());
+        }
+    }
+}
+
+fn derivation_of(r: Recorder<'_>) -> Derivation {
+    r.d.clone()
+}
+
+/// Long expressions cut to their first terms, for readable derivations.
+pub fn abbreviate(latex: &str) -> String {
+    const MAX: usize = 600;
+    if latex.len() <= MAX {
+        return latex.to_string();
+    }
+    let cut = latex[..MAX].rfind(" + ").unwrap_or(MAX);
+    format!("{} + \\dots", &latex[..cut])
+}
+
+/// `c (a cos(n theta) + b sin(n theta))` for polynomials `a`, `b`.
+pub fn harmonic(n: i64, a: &Poly, b: &Poly) -> Trig {
+    let th = Freq::of(theta(), n);
+    if n == 0 {
+        return Trig::constant(a.clone());
+    }
+    &Trig::cos(th.clone()).scale(a) + &Trig::sin(th).scale(b)
+}
+
+/// `N / 2` as a polynomial.
+pub fn half(n: u64) -> Poly {
+    Poly::rational(q(n as i64, 2))
+}
+
+/// Coefficients `(P_i, Q_i, S_i, T_i)` of one order, as polynomials.
+pub type SymbolicCoefficients = (Poly, Poly, Poly, Poly);
+
+/// The coefficients of order `i` (zero outside `0..=truncation`).
+pub fn coefficients(i: i64, truncation: i64) -> SymbolicCoefficients {
+    (
+        coefficient("P", i, truncation),
+        coefficient("Q", i, truncation),
+        coefficient("S", i, truncation),
+        coefficient("T", i, truncation),
+    )
+}
+
+/// The closed forms of Eqs. (4)-(5) in exact algebra, assembled exactly as
+/// [`super::s2_common::closed_form_spectrum`] assembles the numeric ones.
+pub fn closed_form(
+    n: u64,
+    truncation: i64,
+    form: super::s2_common::ForceForm,
+    minus: impl Fn(SymbolicCoefficients) -> (Poly, Poly),
+    plus: impl Fn(SymbolicCoefficients) -> (Poly, Poly),
+) -> Trig {
+    let factor = Poly::rational(crate::algebra::number::Q::new(
+        num_bigint::BigInt::from((form.factor * 2.0).round() as i64),
+        num_bigint::BigInt::from(2),
+    ));
+    let max = truncation + 1;
+    let n = n as i64;
+    let mut out = Trig::zero();
+    let mut j: i64 = 0;
+    while j * n - 1 <= max {
+        if j >= 1 {
+            let order = j * n + form.minus_shift;
+            if !(form.skip_order_zero && j * n - 1 == 0) && (0..=max).contains(&order) {
+                let (a, b) = minus(coefficients(j * n - 1, truncation));
+                out += &harmonic(order, &(&a * &factor), &(&b * &factor));
+            }
+        }
+        if j >= form.j_min_plus as i64 && j * n < max {
+            let (a, b) = plus(coefficients(j * n + 1, truncation));
+            out += &harmonic(j * n + 1, &(&a * &factor), &(&b * &factor));
+        }
+        j += 1;
+    }
+    out
+}
