@@ -9,6 +9,7 @@ use crate::claim::Claim;
 
 pub mod s2_common;
 pub mod s2_cyclic_sums;
+pub mod s2_dimensions;
 pub mod s2_eq01_reactions;
 pub mod s2_eq02_identical_substructures;
 pub mod s2_eq03_expansion;
@@ -20,6 +21,13 @@ pub mod s2_force_sentences;
 pub mod s2_r2_sign;
 pub mod s2_symbolic;
 pub mod s2_torque_orders;
+pub mod s3_dimensions;
+pub mod s3_eq16_absorber_equation;
+pub mod s3_eq17_harmonic_substitution;
+pub mod s3_eq18_translation_amplitudes;
+pub mod s3_eq21_secular;
+pub mod s3_eq22_23_rotation;
+pub mod s3_symbolic;
 
 /// Every claim, in the order of the paper.
 pub fn catalogue() -> Vec<&'static dyn Claim> {
@@ -37,6 +45,14 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s2_eq06_torque_expansion::CLAIM,
         &s2_eq07_net_torque::CLAIM,
         &s2_torque_orders::CLAIM,
+        &s2_dimensions::CLAIM,
+        &s3_eq16_absorber_equation::CLAIM,
+        &s3_eq17_harmonic_substitution::CLAIM,
+        &s3_eq18_translation_amplitudes::CLAIM,
+        &s3_eq21_secular::CLAIM,
+        &s3_eq22_23_rotation::CLAIM_22,
+        &s3_eq22_23_rotation::CLAIM_23,
+        &s3_dimensions::CLAIM,
     ]
 }
 

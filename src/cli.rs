@@ -42,6 +42,23 @@ pub enum Command {
     },
     /// List the claim ids with their sources and titles.
     List,
+    /// Print the exact derivation of a claim step by step: the inputs, each
+    /// rule applied, the result, and its comparison with the printed form.
+    ///
+    /// Exit status: 0 when the exact check holds (or is an erratum whose
+    /// corrected form holds), 1 otherwise, 2 for usage errors (an unknown id,
+    /// or a claim without an exact check).
+    Derive {
+        /// The claim id (see `cpva list`), e.g. eq04.
+        #[arg(value_name = "ID")]
+        id: String,
+        /// Print LaTeX instead of text.
+        #[arg(long, conflicts_with = "json")]
+        latex: bool,
+        /// Print JSON (the steps, and the comparison).
+        #[arg(long)]
+        json: bool,
+    },
     /// Build the book: the paper's argument with the evidence beside every
     /// step, computed now from the catalogue at the default seed.
     ///

@@ -26,6 +26,7 @@ fn main() -> ExitCode {
             only,
             json,
         } => verify(seed, cases, &only, json),
+        Command::Derive { id, latex, json } => derive(&id, latex, json),
         Command::Book { book, out } => {
             let progress = std::io::stderr().is_terminal();
             match report::book::build(&book, out.as_deref(), &RunConfig::default(), progress) {
@@ -80,6 +81,43 @@ fn verify(seed: u64, cases: u32, only: &[String], json: bool) -> ExitCode {
         return ExitCode::from(1);
     }
     if report::all_ok(&reports) {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    }
+}
+
+fn derive(id: &str, latex: bool, json: bool) -> ExitCode {
+    let Some(claim) = cpva::proofs::find(id) else {
+        eprintln!(
+            "error: unknown claim id '{id}'\n\nvalid ids:\n  {}",
+            cpva::proofs::ids().join("\n  ")
+        );
+        return ExitCode::from(2);
+    };
+    let Some(exact) = claim.exact_report() else {
+        let with: Vec<&str> = cpva::proofs::catalogue()
+            .iter()
+            .filter(|c| c.exact_report().is_some())
+            .map(|c| c.meta().id)
+            .collect();
+        eprintln!(
+            "error: claim '{id}' has no exact derivation (it is checked numerically)\n\nclaims with one:\n  {}",
+            with.join("\n  ")
+        );
+        return ExitCode::from(2);
+    };
+    let meta = claim.meta();
+    let holds = exact.error.is_none()
+        && exact.instances > 0
+        && if meta.correction.is_some() {
+            exact.corrected_failures == 0
+        } else {
+            exact.printed_failures == 0
+        };
+    let text = report::derivation_text(meta, &exact, latex, json);
+    print!("{text}");
+    if holds {
         ExitCode::SUCCESS
     } else {
         ExitCode::from(1)

@@ -28,8 +28,11 @@ fn check_claim(id: &str) {
         report.undecided,
         report.counterexample
     );
-    assert!(!report.controls.is_empty(), "{id} has no negative control");
-    for control in &report.controls {
+    assert!(
+        report.all_controls().next().is_some(),
+        "{id} has no negative control"
+    );
+    for control in report.all_controls() {
         assert_eq!(
             control.verdict,
             ControlVerdict::Rejected,
@@ -80,6 +83,14 @@ claim_tests! {
     eq06 => "eq06",
     eq07 => "eq07",
     s2_torque_orders => "s2-torque-orders",
+    s2_dimensions => "s2-dimensions",
+    eq16 => "eq16",
+    eq17 => "eq17",
+    eq18 => "eq18",
+    eq21 => "eq21",
+    eq22 => "eq22",
+    eq23 => "eq23",
+    s3_dimensions => "s3-dimensions",
 }
 
 #[test]
@@ -99,7 +110,8 @@ fn ids_are_unique_and_follow_the_paper() {
 }
 
 /// An erratum must be shown whatever the seed: the stored counterexample
-/// alone makes the printed form fail and the corrected form hold.
+/// alone (or the exact check, which needs no cases) makes the printed form
+/// fail and the corrected form hold.
 #[test]
 fn errata_are_shown_by_their_stored_counterexample_alone() {
     let alone = RunConfig { seed: 0, cases: 0 };
@@ -117,8 +129,13 @@ fn errata_are_shown_by_their_stored_counterexample_alone() {
                 report.undecided
             );
             let e = report.erratum.expect("an erratum report");
-            assert_eq!(e.printed_failures, 1, "{}", meta.id);
-            assert!(e.counterexample.is_some());
+            let exact_failures = report.exact.as_ref().map_or(0, |x| x.printed_failures);
+            assert!(
+                e.printed_failures == 1 || exact_failures > 0,
+                "{}: the erratum rests on neither a stored case nor an exact check",
+                meta.id
+            );
+            assert!(e.counterexample.is_some() || e.exact_counterexample.is_some());
         } else {
             assert!(report.erratum.is_none());
         }

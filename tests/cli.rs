@@ -106,3 +106,37 @@ fn list_names_every_claim() {
         assert!(stdout.contains(id));
     }
 }
+
+#[test]
+fn derive_prints_an_exact_derivation() {
+    let out = cpva(&["derive", "eq04"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let stdout = text(&out.stdout);
+    assert!(stdout.contains("cyclic-sum rule"), "{stdout}");
+    assert!(stdout.contains("printed form: differs on 64 of 64 instances"), "{stdout}");
+    assert!(stdout.contains("corrected form: identical on all 64 instances"), "{stdout}");
+
+    let out = cpva(&["derive", "eq23", "--json"]);
+    assert_eq!(out.status.code(), Some(0));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(v["schema"], "cpva-derive");
+    assert_eq!(v["printed_failures"], 0);
+    assert!(!v["steps"].as_array().unwrap().is_empty());
+
+    let out = cpva(&["derive", "eq17", "--latex"]);
+    assert_eq!(out.status.code(), Some(0));
+    assert!(text(&out.stdout).contains("\\begin{enumerate}"));
+}
+
+#[test]
+fn derive_refuses_unknown_and_numeric_only_claims() {
+    let out = cpva(&["derive", "eq99"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(text(&out.stderr).contains("unknown claim id 'eq99'"));
+    let out = cpva(&["derive", "eq01"]);
+    assert_eq!(out.status.code(), Some(2));
+    let stderr = text(&out.stderr);
+    assert!(stderr.contains("no exact derivation"), "{stderr}");
+    assert!(stderr.contains("eq04"), "lists the claims that have one: {stderr}");
+    assert!(out.stdout.is_empty());
+}

@@ -34,7 +34,7 @@ impl Dim {
     pub const FORCE: Dim = Dim { m: 1, l: 1, t: -2 };
 
     /// The product.
-    pub fn mul(self, o: Dim) -> Dim {
+    pub fn times(self, o: Dim) -> Dim {
         Dim {
             m: self.m + o.m,
             l: self.l + o.l,
@@ -75,7 +75,7 @@ pub fn of(sym: Sym) -> Option<Dim> {
     let name = sym.name();
     let (base, dots) = strip_dots(&name);
     let d = base_dimension(&base)?;
-    Some(d.mul(Dim::TIME.pow(-(dots as i32))))
+    Some(d.times(Dim::TIME.pow(-(dots as i32))))
 }
 
 /// `\ddot{x}` -> (`x`, 2), `\dot{x}` -> (`x`, 1).
@@ -95,7 +95,7 @@ fn strip_dots(name: &str) -> (String, u32) {
 }
 
 fn base_dimension(name: &str) -> Option<Dim> {
-    let torque = Dim::FORCE.mul(Dim::LENGTH);
+    let torque = Dim::FORCE.times(Dim::LENGTH);
     // whole names first
     let whole = match name {
         "T" => Some(torque),
@@ -104,6 +104,11 @@ fn base_dimension(name: &str) -> Option<Dim> {
         r"\Omega" => Some(Dim::TIME.pow(-1)),
         r"\theta" | r"\psi" | r"\beta" | r"\mu" | "N" | "j" => Some(Dim::ONE),
         "L" => Some(Dim::LENGTH),
+        // the secular constants of Eq. (21): G_1 a length (Eq. (21c)),
+        // G_2 a rate and G_3 an angle (initial conditions of mu)
+        "G_{1}" => Some(Dim::LENGTH),
+        "G_{2}" => Some(Dim::TIME.pow(-1)),
+        "G_{3}" => Some(Dim::ONE),
         _ => None,
     };
     if whole.is_some() {
@@ -112,16 +117,14 @@ fn base_dimension(name: &str) -> Option<Dim> {
     let head = name.split(['_', '^']).next().unwrap_or(name);
     match head {
         // Fourier coefficients of the reactions (forces)
-        "P" | "Q" | "S" | "T" | "R" => Some(Dim::FORCE),
+        "P" | "Q" | "S" | "T" | "R" | "F" => Some(Dim::FORCE),
         // displacements and absorber arcs, their amplitudes, lengths
-        "x" | "y" | "s" | r"\bar{s}" | "A" | "B" | "C" | "D" | "H" | "l" | "r" | "G" => {
-            Some(Dim::LENGTH)
-        }
+        "x" | "y" | "s" | r"\bar{s}" | "A" | "B" | "C" | "D" | "H" | "l" | "r" => Some(Dim::LENGTH),
         // rotation amplitudes, orders, counts, angle parameters
-        "E" | "n" | r"\psi" | r"\beta" | r"\mu" => Some(Dim::ONE),
+        "E" | "n" | "N" | r"\psi" | r"\beta" | r"\mu" => Some(Dim::ONE),
         "m" => Some(Dim::MASS),
-        "J" => Some(Dim::MASS.mul(Dim::LENGTH.pow(2))),
-        "k" => Some(Dim::MASS.mul(Dim::TIME.pow(-2))),
+        "J" => Some(Dim::MASS.times(Dim::LENGTH.pow(2))),
+        "k" => Some(Dim::MASS.times(Dim::TIME.pow(-2))),
         _ => None,
     }
 }
@@ -133,7 +136,7 @@ pub fn of_monomial(m: &Monomial) -> Result<Dim, Vec<Sym>> {
     let mut unknown = Vec::new();
     for (s, e) in &m.0 {
         match of(*s) {
-            Some(x) => d = d.mul(x.pow(*e as i32)),
+            Some(x) => d = d.times(x.pow(*e as i32)),
             None => unknown.push(*s),
         }
     }

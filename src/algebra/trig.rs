@@ -294,6 +294,20 @@ impl Trig {
         out
     }
 
+    /// The part at one frequency `f` of `angle`: every term whose multiple
+    /// of `angle` is `f` or `-f` (whatever the other angles), so the part is
+    /// real when the whole is.
+    pub fn slice(&self, angle: Sym, f: i64) -> Trig {
+        Trig {
+            terms: self
+                .terms
+                .iter()
+                .filter(|(k, _)| k.get(angle).abs() == f.abs())
+                .map(|(k, c)| (k.clone(), c.clone()))
+                .collect(),
+        }
+    }
+
     /// Evaluate in floating point at the given angles and symbol values.
     pub fn eval(&self, values: &HashMap<Sym, f64>) -> Result<(f64, f64), Sym> {
         let (mut re, mut im) = (0.0, 0.0);

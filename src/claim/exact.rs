@@ -172,3 +172,142 @@ pub fn judge<I>(
         .collect();
     report
 }
+
+/// A claim checked only exactly (no drawn cases): its metadata and the
+/// function that runs its exact check.
+pub struct ExactOnly {
+    /// Metadata.
+    pub meta: &'static Meta,
+    /// The exact check.
+    pub check: fn() -> ExactReport,
+}
+
+impl super::Check for ExactOnly {
+    type Case = ();
+
+    fn meta(&self) -> &Meta {
+        self.meta
+    }
+
+    fn cases(&self) -> proptest::strategy::BoxedStrategy<()> {
+        use proptest::strategy::{Just, Strategy};
+        Just(()).boxed()
+    }
+
+    fn numeric(&self) -> bool {
+        false
+    }
+
+    fn exact(&self) -> Option<ExactReport> {
+        Some((self.check)())
+    }
+
+    fn reference(&self, _: &()) -> Result<super::Reference, super::Undecided> {
+        Err(super::Undecided(
+            "an exact-only claim has no numeric reference".into(),
+        ))
+    }
+
+    fn candidate(&self, _: &(), _: Form) -> Result<super::Candidate, super::Undecided> {
+        Err(super::Undecided(
+            "an exact-only claim has no numeric candidate".into(),
+        ))
+    }
+
+    fn tolerance(&self, _: &()) -> super::Tolerance {
+        super::Tolerance { abs: 0.0, rel: 0.0 }
+    }
+}
+
+/// An encoded equation for a dimension check: a label and its terms
+/// (before anything cancels).
+pub type EncodedEquation = (String, Vec<Trig>);
+
+/// Run a dimension check: every equation of the form must be homogeneous.
+/// Instances are the equations; a mutation counts as changing an instance
+/// when its terms differ there.
+pub fn judge_dimensions(
+    meta: &Meta,
+    description: &str,
+    equations: impl Fn(Form) -> Vec<EncodedEquation>,
+) -> ExactReport {
+    use crate::algebra::dimension::homogeneity;
+    let printed = equations(Form::Printed);
+    let corrected = meta.correction.as_ref().map(|_| equations(Form::Corrected));
+    let base = corrected.clone().unwrap_or_else(|| printed.clone());
+    let mut report = ExactReport {
+        description: description.to_string(),
+        instances: printed.len(),
+        printed_failures: 0,
+        printed_counterexample: None,
+        corrected_failures: 0,
+        corrected_counterexample: None,
+        controls: Vec::new(),
+        derivation: None,
+        error: None,
+    };
+    let mut derivation = Derivation::new(meta.id);
+    for (label, terms) in &printed {
+        let h = homogeneity(terms);
+        derivation.step(
+            format!(
+                "{label}: {}",
+                if h.holds() {
+                    "homogeneous"
+                } else {
+                    "NOT homogeneous"
+                }
+            ),
+            h.describe().replace('_', "\\_"),
+        );
+        if !h.holds() {
+            report.printed_failures += 1;
+            report
+                .printed_counterexample
+                .get_or_insert(format!("{label}: terms of {}", h.describe()));
+        }
+    }
+    report.derivation = Some(derivation);
+    if let Some(corrected) = &corrected {
+        for (label, terms) in corrected {
+            let h = homogeneity(terms);
+            if !h.holds() {
+                report.corrected_failures += 1;
+                report
+                    .corrected_counterexample
+                    .get_or_insert(format!("{label}: terms of {}", h.describe()));
+            }
+        }
+    }
+    report.controls = meta
+        .mutations
+        .iter()
+        .enumerate()
+        .map(|(m, mutation)| {
+            let mutant = equations(Form::Mutant(m));
+            let (mut affected, mut rejected) = (0, 0);
+            for ((_, b), (_, t)) in base.iter().zip(&mutant) {
+                if b != t {
+                    affected += 1;
+                    if !homogeneity(t).holds() {
+                        rejected += 1;
+                    }
+                }
+            }
+            ControlReport {
+                id: mutation.id,
+                description: mutation.description,
+                affected,
+                rejected,
+                verdict: if affected == 0 {
+                    ControlVerdict::Inconclusive
+                } else if rejected == affected {
+                    ControlVerdict::Rejected
+                } else {
+                    ControlVerdict::NotRejected
+                },
+            }
+        })
+        .collect();
+    report
+}

@@ -299,6 +299,9 @@ pub trait Claim: Sync {
     /// The verdict's form as a proptest property with shrinking (see
     /// [`runner::property`]).
     fn property(&self, config: &RunConfig) -> Result<(), String>;
+    /// The exact check alone (computed once per process), if the claim has
+    /// one.
+    fn exact_report(&self) -> Option<exact::ExactReport>;
 }
 
 impl<C: Check> Claim for C {
@@ -310,5 +313,8 @@ impl<C: Check> Claim for C {
     }
     fn property(&self, config: &RunConfig) -> Result<(), String> {
         runner::property(self, config)
+    }
+    fn exact_report(&self) -> Option<exact::ExactReport> {
+        runner::cached_exact(self)
     }
 }

@@ -405,8 +405,8 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
         },
     };
 
-    let controls = meta
-        .mutations
+    let numeric_mutations: &[super::Mutation] = if claim.numeric() { meta.mutations } else { &[] };
+    let controls = numeric_mutations
         .iter()
         .enumerate()
         .map(|(m, mutation)| ControlReport {
@@ -447,7 +447,11 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
         reference: meta.reference,
         candidate: meta.candidate,
         verdict,
-        cases: base.judged,
+        cases: if claim.numeric() {
+            base.judged
+        } else {
+            exact.as_ref().map_or(0, |e| e.instances)
+        },
         worst_residual: base.worst.map(|w| w.1),
         tolerance: base.worst.map(|w| w.2),
         erratum,
@@ -468,6 +472,18 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
 /// proptest found. Undecidable cases fail too.
 pub fn property<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> Result<(), String> {
     let meta = claim.meta();
+    if !claim.numeric() {
+        // nothing is drawn: the property is the exact check itself
+        let report = run(claim, config);
+        return if report.verdict.acceptable() {
+            Ok(())
+        } else {
+            Err(format!(
+                "{}: {} ({:?})",
+                meta.id, report.verdict, report.undecided
+            ))
+        };
+    }
     let form = if meta.correction.is_some() {
         Form::Corrected
     } else {
@@ -503,7 +519,7 @@ pub fn property<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> Result<(), 
 
 /// The exact check of a claim, computed once per process: it depends on
 /// neither the seed nor the number of cases.
-fn cached_exact<C: Check + ?Sized>(claim: &C) -> Option<super::exact::ExactReport> {
+pub fn cached_exact<C: Check + ?Sized>(claim: &C) -> Option<super::exact::ExactReport> {
     use std::collections::HashMap;
     use std::sync::{Mutex, OnceLock};
     type Cache = Mutex<HashMap<(String, usize), Option<super::exact::ExactReport>>>;

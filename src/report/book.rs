@@ -11,6 +11,7 @@
 //! - `{{#errata}}`: every erratum with its counterexample.
 //! - `{{#plot NAME}}`: an SVG plot (see [`super::plots`]).
 //! - `{{#cli-help SUBCOMMAND}}`: the command line's help text.
+//! - `{{#derivation ID}}`: the steps of a claim's exact derivation.
 //!
 //! mdbook's own `{{#include ...}}`, `{{#rustdoc_include ...}}`,
 //! `{{#playground ...}}` and `{{#title ...}}` are left to mdbook; any other
@@ -164,10 +165,22 @@ impl Evidence {
                     format!("<div class=\"cpva-plot\">\n{}\n</div>\n", svg.trim())
                 }
                 "cli-help" => cli_help(args)?,
+                "derivation" => {
+                    let report = self.report(args)?;
+                    let exact = report
+                        .exact
+                        .as_ref()
+                        .ok_or_else(|| format!("derivation: claim '{args}' has no exact check"))?;
+                    let d = exact.derivation.clone().unwrap_or_default();
+                    format!(
+                        "\n<details class=\"cpva-derivation\"><summary>Derivation of <code>{args}</code> (first instance; <code>cpva derive {args}</code> prints it)</summary>\n\n{}\n</details>\n\n",
+                        d.markdown()
+                    )
+                }
                 n if MDBOOK_DIRECTIVES.contains(&n) => format!("{{{{#{inner}}}}}"),
                 other => {
                     return Err(format!(
-                        "unknown directive '{{{{#{other}}}}}' (known: claim, claims-table, errata, plot, cli-help, and mdbook's {})",
+                        "unknown directive '{{{{#{other}}}}}' (known: claim, claims-table, errata, plot, cli-help, derivation, and mdbook's {})",
                         MDBOOK_DIRECTIVES.join(", ")
                     ));
                 }
@@ -203,6 +216,7 @@ fn residual(r: &ClaimReport) -> String {
             RESIDUAL_DIGITS - 1,
             round_sig(tol, RESIDUAL_DIGITS)
         ),
+        _ if r.exact.is_some() => "0 (exact)".to_string(),
         _ => "none".to_string(),
     }
 }
@@ -237,12 +251,38 @@ fn claim_block(r: &ClaimReport, config: &RunConfig) -> Result<String, String> {
     s.push_str("\n| evidence | |\n|---|---|\n");
     s.push_str(&format!("| reference | {} |\n", r.reference));
     s.push_str(&format!("| candidate | {} |\n", r.candidate));
-    s.push_str(&format!(
-        "| cases | {} (seed {}, {} drawn per claim) |\n",
-        r.cases, config.seed, config.cases
-    ));
+    if r.controls.is_empty() && r.exact.is_some() {
+        s.push_str(&format!("| instances | {} (exact) |\n", r.cases));
+    } else {
+        s.push_str(&format!(
+            "| cases | {} (seed {}, {} drawn per claim) |\n",
+            r.cases, config.seed, config.cases
+        ));
+    }
     s.push_str(&format!("| worst residual | {} |\n", residual(r)));
-    if let Some(e) = &r.erratum {
+    if let Some(x) = &r.exact {
+        s.push_str(&format!("| exact check | {} |\n", x.description));
+        s.push_str(&format!(
+            "| exact result | printed form {} on {} of {} instances{} |\n",
+            if x.printed_failures == 0 {
+                "identical"
+            } else {
+                "differs"
+            },
+            if x.printed_failures == 0 {
+                x.instances
+            } else {
+                x.printed_failures
+            },
+            x.instances,
+            if r.erratum.is_some() {
+                "; corrected form identical on all"
+            } else {
+                ""
+            }
+        ));
+    }
+    if let Some(e) = r.erratum.as_ref().filter(|e| e.printed_cases > 0) {
         let example = e
             .counterexample
             .as_ref()
@@ -263,7 +303,7 @@ fn claim_block(r: &ClaimReport, config: &RunConfig) -> Result<String, String> {
     s.push_str(
         "\n| negative control | mutation | rejected / changed | outcome |\n|---|---|---|---|\n",
     );
-    for c in &r.controls {
+    for c in r.all_controls() {
         s.push_str(&format!(
             "| `{}` | {} | {} / {} | {} |\n",
             c.id, c.description, c.rejected, c.affected, c.verdict
@@ -291,10 +331,10 @@ fn claims_table(reports: &[ClaimReport], link: &dyn Fn(&str) -> String) -> Strin
     );
     for r in reports {
         let rejected = r
-            .controls
-            .iter()
+            .all_controls()
             .filter(|c| c.verdict == ControlVerdict::Rejected)
             .count();
+        let total = r.all_controls().count();
         s.push_str(&format!(
             "| [`{id}`]({href}) | {} {} | {} | {} | {} | {}/{} rejected |\n",
             r.source.section,
@@ -303,7 +343,7 @@ fn claims_table(reports: &[ClaimReport], link: &dyn Fn(&str) -> String) -> Strin
             r.cases,
             residual(r),
             rejected,
-            r.controls.len(),
+            total,
             id = r.id,
             href = link(r.id),
         ));
@@ -337,10 +377,15 @@ fn errata(reports: &[ClaimReport], link: &dyn Fn(&str) -> String) -> Result<Stri
                 serde_json::to_string(&c.case).unwrap_or_default()
             ));
         }
+        if let Some(c) = &e.exact_counterexample {
+            s.push_str(&exact_difference(c));
+        }
+        let (failures, of, unit) = match &r.exact {
+            Some(x) if e.printed_cases == 0 => (x.printed_failures, x.instances, "instances"),
+            _ => (e.printed_failures, e.printed_cases, "cases"),
+        };
         s.push_str(&format!(
-            "\nThe printed form fails on {} of {} cases; the corrected form holds on all {} (see [the claim]({}) in its chapter).\n",
-            e.printed_failures,
-            e.printed_cases,
+            "\nThe printed form fails on {failures} of {of} {unit}; the corrected form holds on all {} (see [the claim]({}) in its chapter).\n",
             r.cases,
             link(r.id)
         ));
@@ -349,6 +394,20 @@ fn errata(reports: &[ClaimReport], link: &dyn Fn(&str) -> String) -> Result<Stri
         s.push_str("No erratum: every printed claim holds.\n");
     }
     Ok(s)
+}
+
+/// An exact difference for a reader: the instance in words, the difference
+/// as display math (or, for a dimension report, as code).
+fn exact_difference(c: &str) -> String {
+    const MARK: &str = "derived minus claimed = ";
+    match c.split_once(MARK) {
+        Some((label, latex)) => format!(
+            "\nExactly, at {}: the derivation minus the printed form is\n\n$${}$$\n",
+            label.trim_end_matches(": "),
+            crate::proofs::s2_symbolic::abbreviate(latex)
+        ),
+        None => format!("\nExactly: `{c}`\n"),
+    }
 }
 
 fn cli_help(subcommand: &str) -> Result<String, String> {

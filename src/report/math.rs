@@ -23,8 +23,14 @@ pub fn to_mathml(latex: &str, display: bool) -> Result<String, String> {
     };
     let mut out = String::new();
     push_mathml(&mut out, events.into_iter(), config).map_err(|e| e.to_string())?;
-    // keep each formula on one line so Markdown sees one inline HTML run
-    Ok(out.replace('\n', " "))
+    // keep each formula on one line so Markdown sees one inline HTML run,
+    // and hide from Markdown the characters it would read as emphasis or
+    // escapes (in the LaTeX annotation above all)
+    Ok(out
+        .replace('\n', " ")
+        .replace('_', "&#95;")
+        .replace('*', "&#42;")
+        .replace('\\', "&#92;"))
 }
 
 /// Replace `$...$` (inline) and `$$...$$` (display) in Markdown by MathML,

@@ -215,6 +215,7 @@ pub fn to_table(
                     sci(round(tol, rounding))
                 )
             }
+            _ if r.exact.is_some() => "0 (exact)".to_string(),
             _ => "-".to_string(),
         };
         let rejected = r
@@ -363,4 +364,80 @@ pub fn run_with_progress(
         eprint!("\r\x1b[2K");
     }
     reports
+}
+
+/// The text of `cpva derive`: plain, LaTeX or JSON.
+pub fn derivation_text(
+    meta: &crate::claim::Meta,
+    exact: &crate::claim::exact::ExactReport,
+    latex: bool,
+    json: bool,
+) -> String {
+    let derivation = exact.derivation.clone().unwrap_or_default();
+    if json {
+        let v = json!({
+            "schema": "cpva-derive",
+            "version": SCHEMA_VERSION,
+            "id": meta.id,
+            "source": { "equation": meta.source.equation, "section": meta.source.section },
+            "printed": meta.printed,
+            "corrected": meta.correction.as_ref().map(|c| c.latex),
+            "description": exact.description,
+            "instances": exact.instances,
+            "steps": derivation.steps,
+            "printed_failures": exact.printed_failures,
+            "printed_counterexample": exact.printed_counterexample,
+            "corrected_failures": exact.corrected_failures,
+            "corrected_counterexample": exact.corrected_counterexample,
+        });
+        return serde_json::to_string_pretty(&v).expect("plain data") + "\n";
+    }
+    let mut out = String::new();
+    let verdict = |failures: usize| {
+        if failures == 0 {
+            format!("identical on all {} instances", exact.instances)
+        } else {
+            format!("differs on {} of {} instances", failures, exact.instances)
+        }
+    };
+    if latex {
+        let _ = writeln!(out, "% cpva derive {}: {}", meta.id, exact.description);
+        let _ = writeln!(out, "\\paragraph{{As printed}} \\[ {} \\]", meta.printed);
+        out.push_str(&derivation.latex());
+    } else {
+        let _ = writeln!(
+            out,
+            "{} ({}, {}): {}",
+            meta.id, meta.source.section, meta.source.equation, meta.title
+        );
+        let _ = writeln!(out, "checked: {}", exact.description);
+        let _ = writeln!(out, "printed: {}", meta.printed);
+        out.push_str(&derivation.text());
+        out.push('\n');
+    }
+    let _ = writeln!(
+        out,
+        "{}printed form: {}",
+        if latex { "% " } else { "" },
+        verdict(exact.printed_failures)
+    );
+    if let Some(c) = &exact.printed_counterexample {
+        let _ = writeln!(
+            out,
+            "{}  first difference: {c}",
+            if latex { "% " } else { "" }
+        );
+    }
+    if let Some(c) = &meta.correction {
+        let _ = writeln!(
+            out,
+            "{}corrected form: {}",
+            if latex { "% " } else { "" },
+            verdict(exact.corrected_failures)
+        );
+        if !latex {
+            let _ = writeln!(out, "corrected: {}", c.latex);
+        }
+    }
+    out
 }

@@ -1,0 +1,124 @@
+//! §3.1, Eq. (18): harmonic balance of Eq. (17) gives the relation between
+//! the rotor's and the absorbers' amplitudes at each order.
+//!
+//! Exact: the absorber equation with the responses substituted (claim
+//! eq17) is split by frequency of `Omega t`, with `beta` a fixed number (the
+//! balance is over time only). Eq. (18) claims that the part at frequency
+//! `jN - 1` is exactly the relation (18a), and the part at `jN + 1` exactly
+//! (18b). That needs the two families never to share a frequency: true for
+//! `N >= 3`; for `N = 2` the orders `2(j+1) - 1` and `2j + 1` coincide, and for
+//! `N = 1` every order is shared.
+
+use super::s2_symbolic::theta;
+use super::s3_eq17_harmonic_substitution::substituted_with;
+use super::s3_symbolic::{amp, int, n2, omega2, sin_tb};
+use crate::algebra::Trig;
+use crate::algebra::derivation::Derivation;
+use crate::claim::exact::{self, Derived, ExactOnly, ExactReport};
+use crate::claim::*;
+
+static META: Meta = Meta {
+    id: "eq18",
+    title: "rotor translation against absorber amplitude",
+    source: Source {
+        equation: "Eq. (18)",
+        section: "§3.1",
+    },
+    statement: r"(jN)^2 A_j = [n_g^2-(jN-1)^2]\,C_{g,j}^{(i)}, \quad (jN)^2 B_j = -[n_g^2-(jN+1)^2]\,D_{g,j}^{(i)} \text{ are the harmonic balance of Eq. (17)}",
+    printed: r"A_j = \frac{n_g^2 - (jN-1)^2}{(jN)^2} C_{g,j}^{(i)}, \quad (18a) \qquad B_j = -\frac{n_g^2 - (jN+1)^2}{(jN)^2} D_{g,j}^{(i)}, \quad (18b) \qquad i = 1, 2, \dots, N_g, \quad g = 1, 2, \dots, p, \quad j = 1, 2, \dots, \infty. \quad (18c)",
+    correction: Some(Correction {
+        latex: r"\text{Eqs. (18a), (18b) for } N \ge 3; \text{ for } N \le 2 \text{ the balance at a shared order gives one relation between both families}",
+        why: "Multiplying by one sine and integrating over a period separates the two families only when their frequencies differ. For N = 2, the order 2(j+1) - 1 of the first family is the order 2j + 1 of the second; sin[(2j+1) Omega t - beta] and sin[(2j+1) Omega t + beta] are not orthogonal in time, and the balance at that order gives a single relation mixing A_{j+1}, C and B_j, D. Eq. (18) does not follow from Eq. (17) alone there (for N = 1 every order is shared).",
+        kind: ErratumKind::LimitOfValidity,
+    }),
+    reference: "the part of Eq. (16) (with Eqs. (14)-(15) substituted) at each frequency of Omega t",
+    candidate: "Eq. (18a) or (18b), cross-multiplied, at that frequency",
+    mutations: &[
+        Mutation {
+            id: "18a-order",
+            description: "(jN + 1)^2 in place of (jN - 1)^2 in (18a)",
+        },
+        Mutation {
+            id: "18b-sign",
+            description: "(18b) without its minus sign",
+        },
+        Mutation {
+            id: "18a-denominator",
+            description: "denominator (jN - 1)^2 in place of (jN)^2 in (18a)",
+        },
+    ],
+};
+
+const HARMONICS: i64 = 3;
+
+/// The parts, in order: for each `j`, frequency `jN - 1` then `jN + 1`.
+fn parts(n: i64) -> Vec<Trig> {
+    let whole = substituted_with(n, HARMONICS);
+    (1..=HARMONICS)
+        .flat_map(|j| {
+            [
+                whole.slice(theta(), j * n - 1),
+                whole.slice(theta(), j * n + 1),
+            ]
+        })
+        .collect()
+}
+
+fn relations(n: i64, form: Form) -> Vec<Option<Trig>> {
+    if form == Form::Corrected && n <= 2 {
+        return vec![None; 2 * HARMONICS as usize];
+    }
+    let mut out = Vec::new();
+    for j in 1..=HARMONICS {
+        let jn = j * n;
+        let denominator = if form == Form::Mutant(2) {
+            int((jn - 1) * (jn - 1))
+        } else {
+            int(jn * jn)
+        };
+        let order_a = if form == Form::Mutant(0) {
+            jn + 1
+        } else {
+            jn - 1
+        };
+        // (18a): denominator A - (n^2 - order^2) C = 0
+        let rel_a =
+            &(&denominator * &amp("A", j)) - &(&(&n2() - &int(order_a * order_a)) * &amp("C", j));
+        // (18b): (jN)^2 B + (n^2 - (jN+1)^2) D = 0
+        let sign_b = if form == Form::Mutant(1) { -1 } else { 1 };
+        let rel_b = &(&int(jn * jn) * &amp("B", j))
+            + &(&int(sign_b) * &(&(&n2() - &int((jn + 1) * (jn + 1))) * &amp("D", j)));
+        out.push(Some(sin_tb(jn - 1, -1).scale(&(&-&omega2() * &rel_a))));
+        out.push(Some(sin_tb(jn + 1, 1).scale(&(&omega2() * &rel_b))));
+    }
+    out
+}
+
+fn check() -> ExactReport {
+    let instances: Vec<i64> = (1..=6).collect();
+    exact::judge(
+        &META,
+        "Eq. (16) with Eqs. (14)-(15) substituted (j = 1, 2, 3), split by frequency of Omega t, against Eq. (18) cross-multiplied; N = 1..=6",
+        &instances,
+        |n| format!("N = {n}"),
+        |&n, record| {
+            let parts = parts(n);
+            let mut derivation = Derivation::new("eq18");
+            if record {
+                for (k, p) in parts.iter().enumerate() {
+                    let j = k as i64 / 2 + 1;
+                    let order = if k % 2 == 0 { j * n - 1 } else { j * n + 1 };
+                    derivation.step(
+                        format!("part at frequency {order} Omega, N = {n}"),
+                        p.latex(),
+                    );
+                }
+            }
+            Ok(Derived { parts, derivation })
+        },
+        |&n, form| Ok(relations(n, form)),
+    )
+}
+
+/// The catalogue entry.
+pub static CLAIM: ExactOnly = ExactOnly { meta: &META, check };

@@ -1,0 +1,166 @@
+//! §3.2, Eqs. (22)-(23): the rotational response in the absorber equation,
+//! and the relation between rotor rotation and absorber amplitude.
+//!
+//! Exact: `mu = sum_j E_j sin(jN Omega t)`, `s = sum_j H_j sin(jN Omega t)`
+//! (the oscillating parts of Eqs. (21a)-(21b), `j = 1, 2`), `x = y = 0`,
+//! substituted into Eq. (16) (corrected), for `N = 1..=6`.
+
+use super::s2_symbolic::theta;
+use super::s3_symbolic::{
+    Eq16, amp, eq16, int, l_plus_r, n2, omega2, rotational_response, sin_tb, substitute,
+};
+use crate::algebra::Trig;
+use crate::algebra::derivation::Derivation;
+use crate::claim::exact::{self, Derived, ExactOnly, ExactReport};
+use crate::claim::*;
+
+const HARMONICS: i64 = 2;
+
+fn substituted(n: i64) -> Trig {
+    let (mu, s) = rotational_response(n, HARMONICS);
+    substitute(&eq16(Eq16::Corrected), &[(r"\mu", mu), ("s", s)])
+}
+
+static META_22: Meta = Meta {
+    id: "eq22",
+    title: "rotational responses in the absorber equation",
+    source: Source {
+        equation: "Eq. (22)",
+        section: "§3.2",
+    },
+    statement: r"\text{Eq. (21) in Eq. (16)} = -\Omega^2 \sum_j \{(l_g+r_g)(jN)^2E_j + [(jN)^2-n_g^2]H_{g,j}\}\sin(jN\Omega t)",
+    printed: r"\sum_{j=1}^{\infty} \left\{ (l_g + r_g) (jN)^2 E_j + [(jN)^2 - n_g^2] H_{g,j} \right\} \sin(jN\Omega t) = 0. \quad (22)",
+    correction: None,
+    reference: "the oscillating parts of Eqs. (21a)-(21b) substituted into Eq. (16) (corrected), exactly",
+    candidate: "Eq. (22) times -Omega^2",
+    mutations: &[
+        Mutation {
+            id: "h-brace-order",
+            description: "(jN - 1)^2 in place of (jN)^2 in the H bracket",
+        },
+        Mutation {
+            id: "no-arm",
+            description: "(l_g + r_g) dropped from the E term",
+        },
+    ],
+};
+
+fn eq22(n: i64, form: Form) -> Trig {
+    let mut out = Trig::zero();
+    for j in 1..=HARMONICS {
+        let jn = j * n;
+        let arm = if form == Form::Mutant(1) {
+            int(1)
+        } else {
+            l_plus_r()
+        };
+        let h_order = if form == Form::Mutant(0) { jn - 1 } else { jn };
+        let brace = &(&(&arm * &int(jn * jn)) * &amp("E", j))
+            + &(&(&int(h_order * h_order) - &n2()) * &amp("H", j));
+        out += &sin_tb(jn, 0).scale(&(&-&omega2() * &brace));
+    }
+    out
+}
+
+fn check_22() -> ExactReport {
+    let instances: Vec<i64> = (1..=6).collect();
+    exact::judge(
+        &META_22,
+        "mu = sum E_j sin(jN Omega t), s = sum H_j sin(jN Omega t), j = 1, 2, x = y = 0, in Eq. (16) exactly; N = 1..=6",
+        &instances,
+        |n| format!("N = {n}"),
+        |&n, record| {
+            let result = substituted(n);
+            let mut derivation = Derivation::new("eq22");
+            if record {
+                derivation.step(format!("substituted, N = {n}"), result.latex());
+            }
+            Ok(Derived {
+                parts: vec![result],
+                derivation,
+            })
+        },
+        |&n, form| Ok(vec![Some(eq22(n, form))]),
+    )
+}
+
+/// Catalogue entry for Eq. (22).
+pub static CLAIM_22: ExactOnly = ExactOnly {
+    meta: &META_22,
+    check: check_22,
+};
+
+static META_23: Meta = Meta {
+    id: "eq23",
+    title: "rotor rotation against absorber amplitude",
+    source: Source {
+        equation: "Eq. (23)",
+        section: "§3.2",
+    },
+    statement: r"(l_g+r_g)(jN)^2 E_j = [n_g^2-(jN)^2]\,H_{g,j} \text{ is the harmonic balance of Eq. (22)}",
+    printed: r"E_j = \frac{n_g^2 - (jN)^2}{(l_g + r_g) (jN)^2} H_{g,j}. \quad (23)",
+    correction: None,
+    reference: "the part of Eq. (16) (with the rotational response substituted) at each frequency jN Omega",
+    candidate: "Eq. (23) cross-multiplied, at that frequency",
+    mutations: &[
+        Mutation {
+            id: "no-arm",
+            description: "(l_g + r_g) missing from the denominator",
+        },
+        Mutation {
+            id: "force-order",
+            description: "n_g^2 - (jN - 1)^2 in place of n_g^2 - (jN)^2",
+        },
+    ],
+};
+
+fn eq23(n: i64, form: Form) -> Vec<Option<Trig>> {
+    (1..=HARMONICS)
+        .map(|j| {
+            let jn = j * n;
+            let arm = if form == Form::Mutant(0) {
+                int(1)
+            } else {
+                l_plus_r()
+            };
+            let order = if form == Form::Mutant(1) { jn - 1 } else { jn };
+            // arm (jN)^2 E - (n^2 - order^2) H = 0
+            let rel = &(&(&arm * &int(jn * jn)) * &amp("E", j))
+                - &(&(&n2() - &int(order * order)) * &amp("H", j));
+            Some(sin_tb(jn, 0).scale(&(&-&omega2() * &rel)))
+        })
+        .collect()
+}
+
+fn check_23() -> ExactReport {
+    let instances: Vec<i64> = (1..=6).collect();
+    exact::judge(
+        &META_23,
+        "Eq. (16) with the rotational response substituted (j = 1, 2), split by frequency of Omega t, against Eq. (23) cross-multiplied; N = 1..=6",
+        &instances,
+        |n| format!("N = {n}"),
+        |&n, record| {
+            let whole = substituted(n);
+            let parts: Vec<Trig> = (1..=HARMONICS)
+                .map(|j| whole.slice(theta(), j * n))
+                .collect();
+            let mut derivation = Derivation::new("eq23");
+            if record {
+                for (k, p) in parts.iter().enumerate() {
+                    derivation.step(
+                        format!("part at frequency {} Omega, N = {n}", (k as i64 + 1) * n),
+                        p.latex(),
+                    );
+                }
+            }
+            Ok(Derived { parts, derivation })
+        },
+        |&n, form| Ok(eq23(n, form)),
+    )
+}
+
+/// Catalogue entry for Eq. (23).
+pub static CLAIM_23: ExactOnly = ExactOnly {
+    meta: &META_23,
+    check: check_23,
+};
