@@ -113,8 +113,14 @@ fn derive_prints_an_exact_derivation() {
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     let stdout = text(&out.stdout);
     assert!(stdout.contains("cyclic-sum rule"), "{stdout}");
-    assert!(stdout.contains("printed form: differs on 64 of 64 instances"), "{stdout}");
-    assert!(stdout.contains("corrected form: identical on all 64 instances"), "{stdout}");
+    assert!(
+        stdout.contains("printed form: differs on 64 of 64 instances"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("corrected form: identical on all 64 instances"),
+        "{stdout}"
+    );
 
     let out = cpva(&["derive", "eq23", "--json"]);
     assert_eq!(out.status.code(), Some(0));
@@ -137,6 +143,9 @@ fn derive_refuses_unknown_and_numeric_only_claims() {
     assert_eq!(out.status.code(), Some(2));
     let stderr = text(&out.stderr);
     assert!(stderr.contains("no exact derivation"), "{stderr}");
-    assert!(stderr.contains("eq04"), "lists the claims that have one: {stderr}");
+    assert!(
+        stderr.contains("eq04"),
+        "lists the claims that have one: {stderr}"
+    );
     assert!(out.stdout.is_empty());
 }
