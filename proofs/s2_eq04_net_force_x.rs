@@ -13,7 +13,7 @@
 //! gives only half of it).
 
 use super::s2_common::{
-    ForceForm, closed_form_spectrum, load_tolerance, net_loads, spectrum_component,
+    closed_form_spectrum, force_settings, load_tolerance, net_loads, spectrum_component,
 };
 use super::s2_symbolic::{Net, closed_form, coefficient, net};
 use crate::algebra::{Poly, Trig};
@@ -89,7 +89,7 @@ impl Check for Eq04 {
 
     fn candidate(&self, case: &LoadCase, form: Form) -> Result<Candidate, Undecided> {
         let l = &case.loads;
-        let (settings, minus_t, plus_s) = settings(l.n, form);
+        let (settings, minus_t, plus_s) = force_settings(l.n, form);
         let mut spectrum = closed_form_spectrum(
             l,
             settings,
@@ -129,22 +129,6 @@ impl Check for Eq04 {
     }
 }
 
-/// The settings of a form: the assembly, and the signs the mutations flip.
-fn settings(n: u32, form: Form) -> (ForceForm, f64, f64) {
-    let mut settings = match form {
-        Form::Printed => ForceForm::printed(n),
-        _ => ForceForm::corrected(n),
-    };
-    match form {
-        Form::Mutant(1) => settings.minus_shift = 0,
-        Form::Mutant(2) => settings.factor = f64::from(n),
-        _ => {}
-    }
-    let minus_t = if form == Form::Mutant(0) { -1.0 } else { 1.0 };
-    let plus_s = if form == Form::Mutant(3) { -1.0 } else { 1.0 };
-    (settings, minus_t, plus_s)
-}
-
 /// The truncation of the exact check: `I = 3N + 2`.
 pub fn truncation(n: u64) -> i64 {
     3 * n as i64 + 2
@@ -152,7 +136,7 @@ pub fn truncation(n: u64) -> i64 {
 
 /// The closed form in exact algebra.
 pub fn symbolic(n: u64, form: Form) -> Trig {
-    let (settings, minus_t, plus_s) = settings(n as u32, form);
+    let (settings, minus_t, plus_s) = force_settings(n as u32, form);
     let (mt, ps) = (Poly::int(minus_t as i64), Poly::int(plus_s as i64));
     let mut f = closed_form(
         n,

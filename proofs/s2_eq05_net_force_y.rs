@@ -13,7 +13,7 @@
 //! gives only half of it).
 
 use super::s2_common::{
-    ForceForm, closed_form_spectrum, load_tolerance, net_loads, spectrum_component,
+    closed_form_spectrum, force_settings, load_tolerance, net_loads, spectrum_component,
 };
 use super::s2_symbolic::{Net, closed_form, coefficient, net};
 use crate::algebra::{Poly, Trig};
@@ -89,7 +89,9 @@ impl Check for Eq05 {
 
     fn candidate(&self, case: &LoadCase, form: Form) -> Result<Candidate, Undecided> {
         let l = &case.loads;
-        let (settings, minus_cos, plus_sin) = settings(l.n, form);
+        let (settings, minus, plus) = force_settings(l.n, form);
+        // the printed signs are - (Q + S) cos and - (P + T) sin
+        let (minus_cos, plus_sin) = (-minus, -plus);
         // (coefficient of cos, coefficient of sin)
         let mut spectrum = closed_form_spectrum(
             l,
@@ -130,22 +132,6 @@ impl Check for Eq05 {
     }
 }
 
-/// The settings of a form: the assembly, and the signs the mutations flip.
-fn settings(n: u32, form: Form) -> (ForceForm, f64, f64) {
-    let mut settings = match form {
-        Form::Printed => ForceForm::printed(n),
-        _ => ForceForm::corrected(n),
-    };
-    match form {
-        Form::Mutant(1) => settings.minus_shift = 0,
-        Form::Mutant(2) => settings.factor = f64::from(n),
-        _ => {}
-    }
-    let minus_cos = if form == Form::Mutant(0) { 1.0 } else { -1.0 };
-    let plus_sin = if form == Form::Mutant(3) { 1.0 } else { -1.0 };
-    (settings, minus_cos, plus_sin)
-}
-
 /// The truncation of the exact check: `I = 3N + 2`.
 pub fn truncation(n: u64) -> i64 {
     3 * n as i64 + 2
@@ -153,7 +139,8 @@ pub fn truncation(n: u64) -> i64 {
 
 /// The closed form in exact algebra.
 pub fn symbolic(n: u64, form: Form) -> Trig {
-    let (settings, minus_cos, plus_sin) = settings(n as u32, form);
+    let (settings, minus, plus) = force_settings(n as u32, form);
+    let (minus_cos, plus_sin) = (-minus, -plus);
     let (mc, ps) = (Poly::int(minus_cos as i64), Poly::int(plus_sin as i64));
     let mut f = closed_form(
         n,

@@ -4,7 +4,7 @@
 //! passes on an instance when the difference is exactly zero; there is no
 //! tolerance.
 
-use super::{ControlReport, ControlVerdict, Form, Meta};
+use super::{ControlReport, Form, Meta};
 use crate::algebra::Trig;
 use crate::algebra::derivation::Derivation;
 use serde::Serialize;
@@ -156,19 +156,7 @@ pub fn judge<I>(
         .mutations
         .iter()
         .enumerate()
-        .map(|(m, mutation)| ControlReport {
-            id: mutation.id,
-            description: mutation.description,
-            affected: affected[m],
-            rejected: rejected[m],
-            verdict: if affected[m] == 0 {
-                ControlVerdict::Inconclusive
-            } else if rejected[m] == affected[m] {
-                ControlVerdict::Rejected
-            } else {
-                ControlVerdict::NotRejected
-            },
-        })
+        .map(|(m, mutation)| ControlReport::from_counts(mutation, affected[m], rejected[m]))
         .collect();
     report
 }
@@ -294,19 +282,7 @@ pub fn judge_dimensions(
                     }
                 }
             }
-            ControlReport {
-                id: mutation.id,
-                description: mutation.description,
-                affected,
-                rejected,
-                verdict: if affected == 0 {
-                    ControlVerdict::Inconclusive
-                } else if rejected == affected {
-                    ControlVerdict::Rejected
-                } else {
-                    ControlVerdict::NotRejected
-                },
-            }
+            ControlReport::from_counts(mutation, affected, rejected)
         })
         .collect();
     report

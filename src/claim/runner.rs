@@ -106,6 +106,26 @@ pub struct ControlReport {
     pub verdict: ControlVerdict,
 }
 
+impl ControlReport {
+    /// The report of a mutation that changed the value on `affected`
+    /// cases (or instances) and was rejected on `rejected` of them.
+    pub fn from_counts(mutation: &super::Mutation, affected: usize, rejected: usize) -> Self {
+        ControlReport {
+            id: mutation.id,
+            description: mutation.description,
+            affected,
+            rejected,
+            verdict: if affected == 0 {
+                ControlVerdict::Inconclusive
+            } else if rejected == affected {
+                ControlVerdict::Rejected
+            } else {
+                ControlVerdict::NotRejected
+            },
+        }
+    }
+}
+
 /// A case on which a comparison failed, with the worst component.
 #[derive(Clone, Debug, Serialize)]
 pub struct Counterexample {
@@ -409,19 +429,7 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
     let controls = numeric_mutations
         .iter()
         .enumerate()
-        .map(|(m, mutation)| ControlReport {
-            id: mutation.id,
-            description: mutation.description,
-            affected: affected[m],
-            rejected: rejected[m],
-            verdict: if affected[m] == 0 {
-                ControlVerdict::Inconclusive
-            } else if rejected[m] == affected[m] {
-                ControlVerdict::Rejected
-            } else {
-                ControlVerdict::NotRejected
-            },
-        })
+        .map(|(m, mutation)| ControlReport::from_counts(mutation, affected[m], rejected[m]))
         .collect();
 
     let erratum = meta.correction.as_ref().and_then(|c| {

@@ -99,13 +99,7 @@ pub fn to_json(reports: &[ClaimReport], config: &RunConfig, rounding: Rounding) 
                 "worst_residual": r.worst_residual.map(|x| round(x, rounding)),
                 "tolerance": r.tolerance.map(|x| round(x, rounding)),
                 "negative_control": control_summary(r),
-                "negative_controls": r.controls.iter().map(|c| json!({
-                    "id": c.id,
-                    "description": c.description,
-                    "affected": c.affected,
-                    "rejected": c.rejected,
-                    "verdict": c.verdict,
-                })).collect::<Vec<_>>(),
+                "negative_controls": r.controls.iter().map(control_json).collect::<Vec<_>>(),
                 "erratum": r.erratum.as_ref().map(|e| json!({
                     "kind": e.kind,
                     "printed": e.printed,
@@ -124,13 +118,7 @@ pub fn to_json(reports: &[ClaimReport], config: &RunConfig, rounding: Rounding) 
                     "corrected_failures": e.corrected_failures,
                     "corrected_counterexample": e.corrected_counterexample,
                     "derivation_steps": e.derivation.as_ref().map_or(0, |d| d.steps.len()),
-                    "negative_controls": e.controls.iter().map(|c| json!({
-                        "id": c.id,
-                        "description": c.description,
-                        "affected": c.affected,
-                        "rejected": c.rejected,
-                        "verdict": c.verdict,
-                    })).collect::<Vec<_>>(),
+                    "negative_controls": e.controls.iter().map(control_json).collect::<Vec<_>>(),
                 })),
                 "undecided": r.undecided,
                 "ok": r.ok(),
@@ -144,6 +132,16 @@ pub fn to_json(reports: &[ClaimReport], config: &RunConfig, rounding: Rounding) 
         "cases_per_claim": config.cases,
         "ok": all_ok(reports),
         "claims": claims,
+    })
+}
+
+fn control_json(c: &crate::claim::ControlReport) -> Value {
+    json!({
+        "id": c.id,
+        "description": c.description,
+        "affected": c.affected,
+        "rejected": c.rejected,
+        "verdict": c.verdict,
     })
 }
 
