@@ -22,6 +22,7 @@ pub mod s2_r2_sign;
 pub mod s2_symbolic;
 pub mod s2_torque_orders;
 pub mod s3_dimensions;
+pub mod s3_eq08_linear_model;
 pub mod s3_eq16_absorber_equation;
 pub mod s3_eq17_harmonic_substitution;
 pub mod s3_eq18_translation_amplitudes;
@@ -46,6 +47,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s2_eq07_net_torque::CLAIM,
         &s2_torque_orders::CLAIM,
         &s2_dimensions::CLAIM,
+        &s3_eq08_linear_model::CLAIM,
         &s3_eq16_absorber_equation::CLAIM,
         &s3_eq17_harmonic_substitution::CLAIM,
         &s3_eq18_translation_amplitudes::CLAIM,

@@ -1,14 +1,19 @@
 //! §3.1, Eq. (16): the equation of motion of one absorber, as printed.
 //!
-//! Checked here for what can be checked without the model: that the
-//! printed equation is dimensionally homogeneous and names only the
-//! paper's coordinates. Its derivation from the Lagrangian of the full
-//! model is a later check of the same claim.
+//! Two checks. Exactly: the printed equation must be dimensionally
+//! homogeneous and name only the paper's coordinates. Numerically: its
+//! coefficients must be the row of absorber `i` in the linearization of the
+//! Lagrangian (claim eq08's reference), divided by the absorber's mass, over
+//! random layouts.
 
 use super::s3_symbolic::{Eq16, eq16, omega2};
 use crate::algebra::{Freq, Poly, Trig};
-use crate::claim::exact::{self, ExactOnly, ExactReport};
+use crate::claim::exact::{self, ExactReport};
+use crate::claim::strategy::arb_system;
 use crate::claim::*;
+use crate::system::System;
+use crate::system::lagrangian::linearize;
+use proptest::prelude::*;
 
 static META: Meta = Meta {
     id: "eq16",
@@ -24,18 +29,24 @@ static META: Meta = Meta {
         why: "Two slips of the transcription or typesetting: the arc term carries one dot where the other terms are accelerations (its dimension is length/time where every other term is length/time^2), and the rotation appears as u, a symbol the paper never defines, where mu is meant. With s double-dotted and u read as mu the equation is homogeneous; it is the form that gives Eq. (17) (claim eq17).",
         kind: ErratumKind::Typo,
     }),
-    reference: "the dimension of every term (mass, length, time), from the symbols' definitions",
-    candidate: "Eq. (16)",
-    mutations: &[Mutation {
-        id: "stiffness-without-omega",
-        description: "the term x sin(beta) without its Omega^2",
-    }],
+    reference: "the absorber's row of the linearized Lagrangian divided by its mass; and the dimension of every term",
+    candidate: "the coefficients of Eq. (16); its terms",
+    mutations: &[
+        Mutation {
+            id: "stiffness-without-omega",
+            description: "the term x sin(beta) without its Omega^2",
+        },
+        Mutation {
+            id: "coriolis-once",
+            description: "Omega x' cos(beta) + Omega y' sin(beta): the Coriolis terms without their factor 2",
+        },
+    ],
 };
 
 fn equations(form: Form) -> Vec<exact::EncodedEquation> {
     let e = match form {
         Form::Printed => eq16(Eq16::Printed),
-        Form::Corrected => eq16(Eq16::Corrected),
+        Form::Corrected | Form::Mutant(1) => eq16(Eq16::Corrected),
         Form::Mutant(_) => {
             let sb = Trig::sin(Freq::of(super::s3_symbolic::beta(), 1));
             let x = Poly::sym("x");
@@ -45,9 +56,127 @@ fn equations(form: Form) -> Vec<exact::EncodedEquation> {
     vec![("Eq. (16)".to_string(), vec![e])]
 }
 
-fn check() -> ExactReport {
-    exact::judge_dimensions(&META, "dimensions of the terms of Eq. (16)", equations)
+/// A layout and one of its absorbers.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct AbsorberCase {
+    /// The system.
+    pub system: System,
+    /// Which absorber (index into `system.absorbers`).
+    pub absorber: usize,
 }
 
+/// The claim.
+pub struct Eq16Claim;
+
 /// The catalogue entry.
-pub static CLAIM: ExactOnly = ExactOnly { meta: &META, check };
+pub static CLAIM: Eq16Claim = Eq16Claim;
+
+impl Check for Eq16Claim {
+    type Case = AbsorberCase;
+
+    fn meta(&self) -> &Meta {
+        &META
+    }
+
+    fn cases(&self) -> BoxedStrategy<AbsorberCase> {
+        (arb_system(), any::<prop::sample::Index>())
+            .prop_filter_map("needs an absorber", |(system, i)| {
+                (!system.absorbers.is_empty()).then(|| AbsorberCase {
+                    absorber: i.index(system.absorbers.len()),
+                    system,
+                })
+            })
+            .boxed()
+    }
+
+    fn counterexample(&self) -> Option<AbsorberCase> {
+        let system = crate::system::SystemBuilder::new(50.0, 2.0, 1.0e6, 30.0)
+            .group(4, 0.5, 0.3, 3.0, 0.0)
+            .build()
+            .ok()?;
+        Some(AbsorberCase {
+            system,
+            absorber: 1,
+        })
+    }
+
+    /// Coefficients of `x'', y'', mu'', s_i''`, then of `x', y', mu', s_i'`,
+    /// then of `x, y, mu, s_i`, then the row's entries on other absorbers.
+    fn reference(&self, c: &AbsorberCase) -> Result<Reference, Undecided> {
+        let (m, g, k) = linearize(&c.system);
+        let row = 3 + c.absorber;
+        let mass = c.system.absorbers[c.absorber].mass;
+        let cols = [0, 1, 2, row];
+        let mut values = Vec::new();
+        for matrix in [&m, &g, &k] {
+            values.extend(cols.iter().map(|&j| matrix[(row, j)] / mass));
+        }
+        for matrix in [&m, &g, &k] {
+            for j in 3..c.system.dof() {
+                if j != row {
+                    values.push(matrix[(row, j)] / mass);
+                }
+            }
+        }
+        let scale = values.iter().map(|v| v.abs()).sum::<f64>();
+        Ok(Reference { values, scale })
+    }
+
+    fn candidate(&self, c: &AbsorberCase, form: Form) -> Result<Candidate, Undecided> {
+        let a = &c.system.absorbers[c.absorber];
+        let omega = c.system.rotor.speed;
+        let (sb, cb) = a.angle.sin_cos();
+        let o2 = omega * omega;
+        let printed = form == Form::Printed;
+        let coriolis = if form == Form::Mutant(1) { 1.0 } else { 2.0 };
+        let x_stiffness = if form == Form::Mutant(0) { sb } else { o2 * sb };
+        // printed: (l + r) multiplies u'' (not mu''), and s carries one dot
+        let (mu_dd, s_dd, s_d) = if printed {
+            (0.0, 0.0, 1.0)
+        } else {
+            (a.arm(), 1.0, 0.0)
+        };
+        let mut values = vec![
+            -sb,
+            cb,
+            mu_dd,
+            s_dd,
+            coriolis * omega * cb,
+            coriolis * omega * sb,
+            0.0,
+            s_d,
+            x_stiffness,
+            -o2 * cb,
+            0.0,
+            o2 * a.pivot_radius / a.path_radius,
+        ];
+        values.extend(std::iter::repeat_n(0.0, 3 * (c.system.absorbers.len() - 1)));
+        let scale = values.iter().map(|v| v.abs()).sum::<f64>();
+        Ok(Candidate::all(values, scale))
+    }
+
+    fn tolerance(&self, c: &AbsorberCase) -> Tolerance {
+        Tolerance::roundoff(64 * c.system.dof())
+    }
+
+    fn component(&self, c: &AbsorberCase, index: usize) -> String {
+        const NAMES: [&str; 12] = [
+            "x''", "y''", "mu''", "s''", "x'", "y'", "mu'", "s'", "x", "y", "mu", "s",
+        ];
+        match NAMES.get(index) {
+            Some(n) => format!(
+                "coefficient of {n} in the equation of {}",
+                c.system.absorbers[c.absorber].origin
+            ),
+            None => "coupling to another absorber".to_string(),
+        }
+    }
+
+    fn exact(&self) -> Option<ExactReport> {
+        Some(exact::judge_dimensions(
+            &META,
+            "dimensions of the terms of Eq. (16)",
+            equations,
+        ))
+    }
+}

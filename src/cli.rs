@@ -42,6 +42,19 @@ pub enum Command {
     },
     /// List the claim ids with their sources and titles.
     List,
+    /// Read a system file and print the matrices of Eq. (8): M, G, K_b and
+    /// K_Omega in the coordinates q = (x, y, mu, s...).
+    ///
+    /// Exit status: 0 printed; 1 the file cannot be read or is invalid (the
+    /// message names the field and the rule); 2 usage error.
+    Model {
+        /// The system file (TOML; see examples/ and the book's reference).
+        #[arg(value_name = "FILE")]
+        file: PathBuf,
+        /// Print JSON (schema `cpva-model`, with a version field).
+        #[arg(long)]
+        json: bool,
+    },
     /// Print the exact derivation of a claim step by step: the inputs, each
     /// rule applied, the result, and its comparison with the printed form.
     ///

@@ -27,6 +27,25 @@ fn main() -> ExitCode {
             json,
         } => verify(seed, cases, &only, json),
         Command::Derive { id, latex, json } => derive(&id, latex, json),
+        Command::Model { file, json } => {
+            let text = match std::fs::read_to_string(&file) {
+                Ok(t) => t,
+                Err(e) => {
+                    eprintln!("error: cannot read {}: {e}", file.display());
+                    return ExitCode::from(1);
+                }
+            };
+            match cpva::system::System::from_toml(&text) {
+                Ok(system) => {
+                    print!("{}", report::model_text(&system, json));
+                    ExitCode::SUCCESS
+                }
+                Err(e) => {
+                    eprintln!("error: {}: {e}", file.display());
+                    ExitCode::from(1)
+                }
+            }
+        }
         Command::Book { book, out } => {
             let progress = std::io::stderr().is_terminal();
             match report::book::build(&book, out.as_deref(), &RunConfig::default(), progress) {

@@ -32,15 +32,15 @@ fn check_claim(id: &str) {
         report.all_controls().next().is_some(),
         "{id} has no negative control"
     );
-    for control in report.all_controls() {
+    for (control, verdict) in report.control_verdicts() {
         assert_eq!(
-            control.verdict,
+            verdict,
             ControlVerdict::Rejected,
-            "{id}: negative control {} is {} ({} rejected of {} affected)",
-            control.id,
-            control.verdict,
-            control.rejected,
-            control.affected
+            "{id}: negative control {control} is {verdict} ({:?})",
+            report
+                .all_controls()
+                .filter(|c| c.id == control)
+                .collect::<Vec<_>>()
         );
     }
     // The same claim as a proptest property, from another seed, with
@@ -84,6 +84,7 @@ claim_tests! {
     eq07 => "eq07",
     s2_torque_orders => "s2-torque-orders",
     s2_dimensions => "s2-dimensions",
+    eq08 => "eq08",
     eq16 => "eq16",
     eq17 => "eq17",
     eq18 => "eq18",

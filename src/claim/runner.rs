@@ -211,13 +211,38 @@ impl ClaimReport {
             .chain(self.exact.iter().flat_map(|e| e.controls.iter()))
     }
 
+    /// Each negative control's outcome over all the claim's checks: a
+    /// mutation is rejected when some check rejects it on every case where
+    /// it changes the value and no check lets it pass where it changes the
+    /// value; a check that the mutation does not reach (inconclusive there)
+    /// neither helps nor hurts.
+    pub fn control_verdicts(&self) -> Vec<(&'static str, ControlVerdict)> {
+        let mut out: Vec<(&'static str, ControlVerdict)> = Vec::new();
+        for c in self.all_controls() {
+            match out.iter_mut().find(|(id, _)| *id == c.id) {
+                None => out.push((c.id, c.verdict)),
+                Some((_, v)) => {
+                    *v = match (*v, c.verdict) {
+                        (ControlVerdict::NotRejected, _) | (_, ControlVerdict::NotRejected) => {
+                            ControlVerdict::NotRejected
+                        }
+                        (ControlVerdict::Rejected, _) | (_, ControlVerdict::Rejected) => {
+                            ControlVerdict::Rejected
+                        }
+                        _ => ControlVerdict::Inconclusive,
+                    }
+                }
+            }
+        }
+        out
+    }
+
     /// The verdict is acceptable and every control is rejected.
     pub fn ok(&self) -> bool {
+        let controls = self.control_verdicts();
         self.verdict.acceptable()
-            && self.all_controls().next().is_some()
-            && self
-                .all_controls()
-                .all(|c| c.verdict == ControlVerdict::Rejected)
+            && !controls.is_empty()
+            && controls.iter().all(|(_, v)| *v == ControlVerdict::Rejected)
     }
 }
 

@@ -155,3 +155,66 @@ impl LoadCase {
         }
     }
 }
+
+/// A random rotor-absorber layout: rotor parameters over decades, up to
+/// three groups (counts 1 to 6, tuning orders near small multiples of the
+/// count plus or minus one, random offsets) and up to three single
+/// absorbers (mistuned, unevenly placed).
+pub fn arb_system() -> impl Strategy<Value = crate::system::System> {
+    use crate::system::{Group, Rotor, Single, SystemSpec};
+    let rotor = (
+        arb_magnitude(0.0, 3.0),
+        arb_magnitude(-1.0, 2.0),
+        arb_magnitude(3.0, 7.0),
+        arb_magnitude(0.0, 3.0),
+    )
+        .prop_map(|(mass, inertia, bearing_stiffness, speed)| Rotor {
+            mass,
+            inertia,
+            bearing_stiffness,
+            speed,
+        });
+    let group = (
+        1u32..=6,
+        arb_magnitude(-2.0, 0.0),
+        0.1f64..1.0,
+        1i32..=3,
+        -1i32..=1,
+        0.0f64..360.0,
+    )
+        .prop_map(|(count, mass, pivot_radius, j, d, offset_deg)| Group {
+            count,
+            mass,
+            pivot_radius,
+            path_radius: None,
+            tuning_order: Some(f64::from((j * count as i32 + d).max(1))),
+            offset_deg,
+        });
+    let single = (
+        arb_magnitude(-2.0, 0.0),
+        0.1f64..1.0,
+        0.5f64..8.0,
+        0.0f64..360.0,
+    )
+        .prop_map(|(mass, pivot_radius, order, angle_deg)| Single {
+            mass,
+            pivot_radius,
+            path_radius: Some(pivot_radius / (order * order)),
+            tuning_order: None,
+            angle_deg,
+        });
+    (
+        rotor,
+        prop::collection::vec(group, 0..=3),
+        prop::collection::vec(single, 0..=3),
+    )
+        .prop_filter_map("pivots must not coincide", |(rotor, groups, absorbers)| {
+            crate::system::System::from_spec(SystemSpec {
+                rotor,
+                groups,
+                absorbers,
+                substructures: None,
+            })
+            .ok()
+        })
+}

@@ -330,11 +330,12 @@ fn claims_table(reports: &[ClaimReport], link: &dyn Fn(&str) -> String) -> Strin
         "| claim | source | verdict | cases | worst residual | negative controls |\n|---|---|---|---|---|---|\n",
     );
     for r in reports {
-        let rejected = r
-            .all_controls()
-            .filter(|c| c.verdict == ControlVerdict::Rejected)
+        let verdicts = r.control_verdicts();
+        let rejected = verdicts
+            .iter()
+            .filter(|(_, v)| *v == ControlVerdict::Rejected)
             .count();
-        let total = r.all_controls().count();
+        let total = verdicts.len();
         s.push_str(&format!(
             "| [`{id}`]({href}) | {} {} | {} | {} | {} | {}/{} rejected |\n",
             r.source.section,

@@ -148,18 +148,17 @@ fn control_json(c: &crate::claim::ControlReport) -> Value {
 /// `rejected`, `not-rejected` or `inconclusive`: the weakest of a claim's
 /// controls.
 fn control_summary(r: &ClaimReport) -> &'static str {
-    if r.controls.is_empty() {
+    let controls = r.control_verdicts();
+    if controls.is_empty() {
         "missing"
-    } else if r
-        .controls
+    } else if controls
         .iter()
-        .any(|c| c.verdict == ControlVerdict::NotRejected)
+        .any(|(_, v)| *v == ControlVerdict::NotRejected)
     {
         "not-rejected"
-    } else if r
-        .controls
+    } else if controls
         .iter()
-        .any(|c| c.verdict == ControlVerdict::Inconclusive)
+        .any(|(_, v)| *v == ControlVerdict::Inconclusive)
     {
         "inconclusive"
     } else {
@@ -216,11 +215,12 @@ pub fn to_table(
             _ if r.exact.is_some() => "0 (exact)".to_string(),
             _ => "-".to_string(),
         };
-        let rejected = r
-            .all_controls()
-            .filter(|c| c.verdict == ControlVerdict::Rejected)
+        let verdicts = r.control_verdicts();
+        let rejected = verdicts
+            .iter()
+            .filter(|(_, v)| *v == ControlVerdict::Rejected)
             .count();
-        let controls = format!("{rejected}/{} rejected", r.all_controls().count());
+        let controls = format!("{rejected}/{} rejected", verdicts.len());
         let _ = writeln!(
             out,
             "{:<20} {:<14} {:>5}  {:<20} {:<18} {}",
@@ -304,11 +304,11 @@ pub fn to_table(
         }
     }
     let count = |v: Verdict| reports.iter().filter(|r| r.verdict == v).count();
-    let controls: usize = reports.iter().map(|r| r.all_controls().count()).sum();
+    let controls: usize = reports.iter().map(|r| r.control_verdicts().len()).sum();
     let rejected: usize = reports
         .iter()
-        .flat_map(|r| r.all_controls())
-        .filter(|c| c.verdict == ControlVerdict::Rejected)
+        .flat_map(|r| r.control_verdicts())
+        .filter(|(_, v)| *v == ControlVerdict::Rejected)
         .count();
     let _ = writeln!(
         out,
@@ -435,6 +435,88 @@ pub fn derivation_text(
         );
         if !latex {
             let _ = writeln!(out, "corrected: {}", c.latex);
+        }
+    }
+    out
+}
+
+/// The text of `cpva model`: the system and the matrices of Eq. (8), as a
+/// table or as JSON (schema `cpva-model`).
+pub fn model_text(system: &crate::system::System, json: bool) -> String {
+    use crate::system::Linear;
+    let lin = Linear::of(system);
+    let names = system.coordinates();
+    let rows = |m: &nalgebra::DMatrix<f64>| -> Vec<Vec<f64>> {
+        (0..m.nrows())
+            .map(|i| (0..m.ncols()).map(|j| m[(i, j)]).collect())
+            .collect()
+    };
+    if json {
+        let (ix, iy) = system.imbalance();
+        let v = json!({
+            "schema": "cpva-model",
+            "version": SCHEMA_VERSION,
+            "coordinates": names,
+            "speed": system.rotor.speed,
+            "absorbers": system.absorbers,
+            "imbalance": [ix, iy],
+            "M": rows(&lin.M),
+            "G": rows(&lin.G),
+            "K_b": rows(&lin.K_b),
+            "K_Omega": rows(&lin.K_Omega),
+        });
+        return serde_json::to_string_pretty(&v).expect("plain data") + "\n";
+    }
+    let mut out = system.to_string();
+    let (ix, iy) = system.imbalance();
+    let _ = writeln!(
+        out,
+        "imbalance sum m (l + r) (cos beta, sin beta) = ({}, {}){}",
+        value(ix),
+        value(iy),
+        if ix.hypot(iy) > 1e-12 * system.total_mass() {
+            ": not balanced, q = 0 is not the relative equilibrium"
+        } else {
+            ""
+        }
+    );
+    let _ = writeln!(
+        out,
+        "\nM q'' + Omega G q' + (K_b - Omega^2 K_Omega) q = F, q = ({})",
+        names.join(", ")
+    );
+    for (name, m) in [
+        ("M", &lin.M),
+        ("G", &lin.G),
+        ("K_b", &lin.K_b),
+        ("K_Omega", &lin.K_Omega),
+    ] {
+        let _ = writeln!(out, "\n{name}:");
+        let width = 12;
+        let _ = write!(out, "{:>14}", "");
+        for n in &names {
+            let _ = write!(
+                out,
+                " {:>width$}",
+                n.chars().take(width).collect::<String>()
+            );
+        }
+        out.push('\n');
+        for (i, n) in names.iter().enumerate() {
+            let _ = write!(out, "{:>14}", n.chars().take(14).collect::<String>());
+            for j in 0..m.ncols() {
+                let v = m[(i, j)];
+                let _ = write!(
+                    out,
+                    " {:>width$}",
+                    if v == 0.0 {
+                        "0".to_string()
+                    } else {
+                        format!("{v:.5e}")
+                    }
+                );
+            }
+            out.push('\n');
         }
     }
     out

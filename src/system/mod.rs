@@ -7,6 +7,11 @@
 //! component formulas, so that the paper's formulas can be checked against
 //! them.
 
+pub mod lagrangian;
+pub mod layout;
+pub mod linear;
 pub mod substructures;
 
+pub use layout::{Absorber, Group, ModelError, Rotor, Single, System, SystemBuilder, SystemSpec};
+pub use linear::Linear;
 pub use substructures::{LoadError, NetLoads, Substructures};

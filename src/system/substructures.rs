@@ -16,6 +16,7 @@ use std::f64::consts::TAU;
 
 /// The substructures and their Fourier coefficients.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Substructures {
     /// Number of substructures `N`.
     pub n: u32,

@@ -1,0 +1,107 @@
+//! §3, Eq. (8): the linearized equations of motion of the rotor-absorber
+//! system, for any layout.
+//!
+//! Reference: the Lagrangian of the rigid rotor and point-mass absorbers
+//! (kinetic and potential energy written once, in inertial terms), linearized
+//! about steady rotation by automatic differentiation. Candidate: the closed
+//! forms of `M`, `G`, `K_b`, `K_Omega` assembled entry by entry. Layouts are
+//! random: symmetric groups, mistuned and unevenly placed single absorbers.
+//! For a layout that is not balanced, `q = 0` is not the rotor's relative
+//! equilibrium; the comparison is then of the quadratic part of the
+//! Lagrangian at `q = 0`, which is what the closed form states.
+
+use crate::claim::strategy::arb_system;
+use crate::claim::*;
+use crate::system::System;
+use crate::system::lagrangian::linearize;
+use crate::system::linear::{Linear, Slip};
+use proptest::prelude::*;
+
+/// The claim.
+pub struct Eq08;
+
+/// The catalogue entry.
+pub static CLAIM: Eq08 = Eq08;
+
+static META: Meta = Meta {
+    id: "eq08",
+    title: "the linearized equations of motion",
+    source: Source {
+        equation: "Eq. (8)",
+        section: "§3",
+    },
+    statement: r"\mathbf{M}\ddot{\mathbf{q}} + \Omega\mathbf{G}\dot{\mathbf{q}} + (\mathbf{K}_b - \Omega^2\mathbf{K}_\Omega)\mathbf{q} \text{ is the linearization of the Lagrangian, with the closed forms of } \mathbf{M}, \mathbf{G}, \mathbf{K}_b, \mathbf{K}_\Omega",
+    printed: r"\mathbf{M}\ddot{\mathbf{q}} + \Omega\mathbf{G}\dot{\mathbf{q}} + (\mathbf{K}_b - \Omega^2\mathbf{K}_\Omega)\mathbf{q} = \mathbf{F}, \quad (8)",
+    correction: None,
+    reference: "the Lagrangian's Hessian by automatic differentiation: M = L_q'q', Omega G = L_q'q - L_q'q^T, K = -L_qq",
+    candidate: "the closed-form M, Omega G and K_b - Omega^2 K_Omega",
+    mutations: &[
+        Mutation {
+            id: "coriolis-sign",
+            description: "the Coriolis coupling of x and y with the wrong sign",
+        },
+        Mutation {
+            id: "pivot-arm",
+            description: "M[mu, s] with the pivot distance l in place of the arm l + r",
+        },
+        Mutation {
+            id: "centrifugal-stiffness",
+            description: "the absorbers' centrifugal stiffness (l + r) / r in place of l / r",
+        },
+    ],
+};
+
+fn flatten(
+    m: &nalgebra::DMatrix<f64>,
+    g: &nalgebra::DMatrix<f64>,
+    k: &nalgebra::DMatrix<f64>,
+) -> Vec<f64> {
+    m.iter().chain(g.iter()).chain(k.iter()).copied().collect()
+}
+
+impl Check for Eq08 {
+    type Case = System;
+
+    fn meta(&self) -> &Meta {
+        &META
+    }
+
+    fn cases(&self) -> BoxedStrategy<System> {
+        arb_system().boxed()
+    }
+
+    fn reference(&self, system: &System) -> Result<Reference, Undecided> {
+        let (m, g, k) = linearize(system);
+        let values = flatten(&m, &g, &k);
+        let scale = values.iter().map(|v| v.abs()).sum();
+        Ok(Reference { values, scale })
+    }
+
+    fn candidate(&self, system: &System, form: Form) -> Result<Candidate, Undecided> {
+        let slip = match form {
+            Form::Mutant(0) => Slip::CoriolisSign,
+            Form::Mutant(1) => Slip::PivotArm,
+            Form::Mutant(2) => Slip::CentrifugalStiffness,
+            _ => Slip::None,
+        };
+        let lin = Linear::with_slip(system, slip);
+        let omega = system.rotor.speed;
+        let values = flatten(&lin.M, &(&lin.G * omega), &lin.stiffness(omega));
+        let scale = values.iter().map(|v| v.abs()).sum();
+        Ok(Candidate::all(values, scale))
+    }
+
+    fn tolerance(&self, system: &System) -> Tolerance {
+        Tolerance::roundoff(64 * system.dof())
+    }
+
+    fn component(&self, system: &System, index: usize) -> String {
+        let n = system.dof();
+        let names = system.coordinates();
+        let (which, rest) = (index / (n * n), index % (n * n));
+        // nalgebra iterates column by column
+        let (row, col) = (rest % n, rest / n);
+        let matrix = ["M", "Omega G", "K_b - Omega^2 K_Omega"][which];
+        format!("{matrix}[{}, {}]", names[row], names[col])
+    }
+}

@@ -1,0 +1,205 @@
+//! The model is its Lagrangian: the kinetic energy of the rigid rotor and
+//! of point-mass absorbers on circular paths, and the potential energy of
+//! the isotropic bearing, written once, in inertial terms, in the frame
+//! that turns at the mean speed `Omega` (so that the Lagrangian does not
+//! depend on time). The linearized equations come from it by automatic
+//! differentiation: second derivatives by hyper-dual numbers, one entry of
+//! the Hessian per evaluation, exact to rounding.
+//!
+//! Coordinates: `x, y` (rotor centre along `e1, e2` of the frame turning at
+//! `Omega t`), `mu` (rotor angle relative to `Omega t`), `s_i` (arc of
+//! absorber `i` from its rest point at distance `l_i + r_i`).
+
+use super::layout::System;
+use nalgebra::DMatrix;
+use std::ops::{Add, Mul, Neg, Sub};
+
+/// `a + b e1 + c e2 + d e1 e2` with `e1^2 = e2^2 = 0`: `d` carries the mixed
+/// second derivative.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HyperDual {
+    /// Value.
+    pub a: f64,
+    /// First derivative along `e1`.
+    pub b: f64,
+    /// First derivative along `e2`.
+    pub c: f64,
+    /// Mixed second derivative.
+    pub d: f64,
+}
+
+impl HyperDual {
+    /// A constant.
+    pub fn constant(a: f64) -> Self {
+        HyperDual {
+            a,
+            b: 0.0,
+            c: 0.0,
+            d: 0.0,
+        }
+    }
+
+    fn chain(self, f: f64, f1: f64, f2: f64) -> Self {
+        HyperDual {
+            a: f,
+            b: f1 * self.b,
+            c: f1 * self.c,
+            d: f1 * self.d + f2 * self.b * self.c,
+        }
+    }
+
+    /// `sin`.
+    pub fn sin(self) -> Self {
+        let (s, c) = self.a.sin_cos();
+        self.chain(s, c, -s)
+    }
+
+    /// `cos`.
+    pub fn cos(self) -> Self {
+        let (s, c) = self.a.sin_cos();
+        self.chain(c, -s, -c)
+    }
+}
+
+impl Add for HyperDual {
+    type Output = Self;
+    fn add(self, o: Self) -> Self {
+        HyperDual {
+            a: self.a + o.a,
+            b: self.b + o.b,
+            c: self.c + o.c,
+            d: self.d + o.d,
+        }
+    }
+}
+
+impl Sub for HyperDual {
+    type Output = Self;
+    fn sub(self, o: Self) -> Self {
+        self + (-o)
+    }
+}
+
+impl Neg for HyperDual {
+    type Output = Self;
+    fn neg(self) -> Self {
+        HyperDual {
+            a: -self.a,
+            b: -self.b,
+            c: -self.c,
+            d: -self.d,
+        }
+    }
+}
+
+impl Mul for HyperDual {
+    type Output = Self;
+    fn mul(self, o: Self) -> Self {
+        HyperDual {
+            a: self.a * o.a,
+            b: self.a * o.b + self.b * o.a,
+            c: self.a * o.c + self.c * o.a,
+            d: self.a * o.d + self.b * o.c + self.c * o.b + self.d * o.a,
+        }
+    }
+}
+
+impl Mul<f64> for HyperDual {
+    type Output = Self;
+    fn mul(self, k: f64) -> Self {
+        HyperDual {
+            a: self.a * k,
+            b: self.b * k,
+            c: self.c * k,
+            d: self.d * k,
+        }
+    }
+}
+
+type V2 = (HyperDual, HyperDual);
+
+fn v_add(p: V2, q: V2) -> V2 {
+    (p.0 + q.0, p.1 + q.1)
+}
+
+fn v_scale(p: V2, k: HyperDual) -> V2 {
+    (p.0 * k, p.1 * k)
+}
+
+/// `z x p` (a quarter turn forward).
+fn perp(p: V2) -> V2 {
+    (-p.1, p.0)
+}
+
+fn norm2(p: V2) -> HyperDual {
+    p.0 * p.0 + p.1 * p.1
+}
+
+/// The Lagrangian `T - V` at coordinates `q` and velocities `qd`.
+pub fn lagrangian(system: &System, q: &[HyperDual], qd: &[HyperDual]) -> HyperDual {
+    let omega = HyperDual::constant(system.rotor.speed);
+    let (x, y, mu) = (q[0], q[1], q[2]);
+    let (xd, yd, mud) = (qd[0], qd[1], qd[2]);
+    let centre = (x, y);
+    let centre_rate = (xd, yd);
+    // inertial velocity, written in the turning frame: w' + Omega z x w
+    let velocity = |w: V2, wd: V2| v_add(wd, v_scale(perp(w), omega));
+    let r = &system.rotor;
+    let mut t = norm2(velocity(centre, centre_rate)) * (0.5 * r.mass)
+        + (omega + mud) * (omega + mud) * (0.5 * r.inertia);
+    let (cm, sm) = (mu.cos(), mu.sin());
+    let turn = |p: V2| (cm * p.0 - sm * p.1, sm * p.0 + cm * p.1);
+    for (k, a) in system.absorbers.iter().enumerate() {
+        let (s, sd) = (q[3 + k], qd[3 + k]);
+        let beta = HyperDual::constant(a.angle);
+        let around = beta + s * (1.0 / a.path_radius);
+        let pivot = (beta.cos() * a.pivot_radius, beta.sin() * a.pivot_radius);
+        let on_path = (around.cos() * a.path_radius, around.sin() * a.path_radius);
+        let u = v_add(pivot, on_path);
+        let along = (-around.sin(), around.cos());
+        let w = v_add(centre, turn(u));
+        let wd = v_add(
+            v_add(centre_rate, v_scale(perp(turn(u)), mud)),
+            v_scale(turn(along), sd),
+        );
+        t = t + norm2(velocity(w, wd)) * (0.5 * a.mass);
+    }
+    let v = (x * x + y * y) * (0.5 * r.bearing_stiffness);
+    t - v
+}
+
+/// The Hessian of the Lagrangian in `z = (q, qd)` at `(q0, qd0)`.
+pub fn hessian(system: &System, q0: &[f64], qd0: &[f64]) -> DMatrix<f64> {
+    let n = system.dof();
+    let mut h = DMatrix::zeros(2 * n, 2 * n);
+    for i in 0..2 * n {
+        for j in i..2 * n {
+            let seed = |k: usize, v: f64| HyperDual {
+                a: v,
+                b: if k == i { 1.0 } else { 0.0 },
+                c: if k == j { 1.0 } else { 0.0 },
+                d: 0.0,
+            };
+            let q: Vec<HyperDual> = (0..n).map(|k| seed(k, q0[k])).collect();
+            let qd: Vec<HyperDual> = (0..n).map(|k| seed(n + k, qd0[k])).collect();
+            let l = lagrangian(system, &q, &qd);
+            h[(i, j)] = l.d;
+            h[(j, i)] = l.d;
+        }
+    }
+    h
+}
+
+/// The linearization of the Lagrangian's equations of motion about
+/// `q = 0, q' = 0`: `(M, Omega G, K_b - Omega^2 K_Omega)` from
+/// `M = L_{q'q'}`, `Omega G = L_{q'q} - L_{q'q}^T`, `K = -L_{qq}`.
+pub fn linearize(system: &System) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
+    let n = system.dof();
+    let zero = vec![0.0; n];
+    let h = hessian(system, &zero, &zero);
+    let m = h.view((n, n), (n, n)).into_owned();
+    let c = h.view((n, 0), (n, n)).into_owned();
+    let omega_g = &c - c.transpose();
+    let k = -h.view((0, 0), (n, n)).into_owned();
+    (m, omega_g, k)
+}

@@ -1,0 +1,415 @@
+//! The rotor-absorber system: a rigid rotor on an isotropic bearing,
+//! turning at a mean speed, carrying point-mass absorbers on circular paths
+//! (in groups of identical, evenly spaced absorbers, or one by one for
+//! mistuned and unevenly spaced layouts), and optionally the substructures
+//! of §2.
+//!
+//! A system is built in Rust with [`SystemBuilder`] or read from a TOML
+//! file with [`System::from_toml`]; both end in [`SystemBuilder::build`],
+//! which validates every field and names the field and the rule it breaks.
+
+use super::Substructures;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::TAU;
+use std::fmt;
+
+/// The rigid rotor.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Rotor {
+    /// Mass `m_r` (absorbers excluded), kg.
+    pub mass: f64,
+    /// Polar moment of inertia `J_r` (absorbers excluded), kg m^2.
+    pub inertia: f64,
+    /// Isotropic bearing stiffness `k_r`, N/m.
+    pub bearing_stiffness: f64,
+    /// Mean speed `Omega`, rad/s.
+    pub speed: f64,
+}
+
+/// A group of `count` identical absorbers, evenly spaced, the first at
+/// `offset_deg` from `e1`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Group {
+    /// Number of absorbers `N_g`.
+    pub count: u32,
+    /// Mass of each, `m_g`, kg.
+    pub mass: f64,
+    /// Distance `l_g` from the rotor centre to each pivot, m.
+    pub pivot_radius: f64,
+    /// Radius `r_g` of each path, m (give this or `tuning_order`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub path_radius: Option<f64>,
+    /// Tuning order `n_g = sqrt(l_g / r_g)` (give this or `path_radius`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tuning_order: Option<f64>,
+    /// Angle of the first pivot from `e1`, degrees.
+    #[serde(default)]
+    pub offset_deg: f64,
+}
+
+/// One absorber placed by hand.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Single {
+    /// Mass, kg.
+    pub mass: f64,
+    /// Distance from the rotor centre to the pivot, m.
+    pub pivot_radius: f64,
+    /// Path radius, m (or `tuning_order`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub path_radius: Option<f64>,
+    /// Tuning order (or `path_radius`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tuning_order: Option<f64>,
+    /// Angle of the pivot from `e1`, degrees.
+    pub angle_deg: f64,
+}
+
+/// The whole description, as written in a system file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SystemSpec {
+    /// The rotor.
+    pub rotor: Rotor,
+    /// Absorber groups.
+    #[serde(default)]
+    pub groups: Vec<Group>,
+    /// Absorbers placed one by one.
+    #[serde(default)]
+    pub absorbers: Vec<Single>,
+    /// The substructures and their loads, if the system is forced.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub substructures: Option<Substructures>,
+}
+
+/// One absorber of the validated system.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Absorber {
+    /// Where it came from: `groups[1][2]` or `absorbers[0]`.
+    pub origin: String,
+    /// Mass `m`.
+    pub mass: f64,
+    /// Pivot distance `l`.
+    pub pivot_radius: f64,
+    /// Path radius `r`.
+    pub path_radius: f64,
+    /// Pivot angle `beta` from `e1`, radians in `[0, 2 pi)`.
+    pub angle: f64,
+}
+
+impl Absorber {
+    /// `l + r`: the distance of the mass from the centre at rest.
+    pub fn arm(&self) -> f64 {
+        self.pivot_radius + self.path_radius
+    }
+
+    /// Tuning order `sqrt(l / r)`.
+    pub fn order(&self) -> f64 {
+        (self.pivot_radius / self.path_radius).sqrt()
+    }
+}
+
+/// A validated system: every absorber expanded, in the order of `q`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct System {
+    /// The rotor.
+    pub rotor: Rotor,
+    /// The absorbers, groups first (in file order), then the single ones.
+    pub absorbers: Vec<Absorber>,
+    /// The substructures, if any.
+    pub substructures: Option<Substructures>,
+}
+
+/// What is wrong with a system description: the field and the rule.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum ModelError {
+    /// A field breaks a rule.
+    #[error("{field}: {rule}")]
+    Field {
+        /// The field, as a path into the file (`groups[0].mass`).
+        field: String,
+        /// The rule, with the offending value.
+        rule: String,
+    },
+    /// The file is not valid TOML or does not have the expected shape.
+    #[error("system file: {0}")]
+    Syntax(String),
+}
+
+fn field(field: impl Into<String>, rule: impl Into<String>) -> ModelError {
+    ModelError::Field {
+        field: field.into(),
+        rule: rule.into(),
+    }
+}
+
+fn positive(name: &str, v: f64) -> Result<(), ModelError> {
+    if !v.is_finite() {
+        return Err(field(name, format!("must be a finite number, got {v}")));
+    }
+    if v <= 0.0 {
+        return Err(field(name, format!("must be positive, got {v}")));
+    }
+    Ok(())
+}
+
+fn finite(name: &str, v: f64) -> Result<(), ModelError> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(field(name, format!("must be a finite number, got {v}")))
+    }
+}
+
+/// `r` from exactly one of `path_radius` and `tuning_order`.
+fn path_radius(
+    at: &str,
+    pivot_radius: f64,
+    path_radius: Option<f64>,
+    tuning_order: Option<f64>,
+) -> Result<f64, ModelError> {
+    match (path_radius, tuning_order) {
+        (Some(_), Some(_)) => Err(field(
+            at,
+            "give either path_radius or tuning_order, not both (tuning_order = sqrt(pivot_radius / path_radius))",
+        )),
+        (None, None) => Err(field(at, "needs path_radius or tuning_order")),
+        (Some(r), None) => {
+            positive(&format!("{at}.path_radius"), r)?;
+            Ok(r)
+        }
+        (None, Some(n)) => {
+            positive(&format!("{at}.tuning_order"), n)?;
+            Ok(pivot_radius / (n * n))
+        }
+    }
+}
+
+/// Builds a [`System`] in Rust.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SystemBuilder {
+    spec: SystemSpec,
+}
+
+impl SystemBuilder {
+    /// A rotor without absorbers.
+    pub fn new(mass: f64, inertia: f64, bearing_stiffness: f64, speed: f64) -> Self {
+        SystemBuilder {
+            spec: SystemSpec {
+                rotor: Rotor {
+                    mass,
+                    inertia,
+                    bearing_stiffness,
+                    speed,
+                },
+                groups: Vec::new(),
+                absorbers: Vec::new(),
+                substructures: None,
+            },
+        }
+    }
+
+    /// Add a group tuned to `order`.
+    pub fn group(
+        mut self,
+        count: u32,
+        mass: f64,
+        pivot_radius: f64,
+        order: f64,
+        offset_deg: f64,
+    ) -> Self {
+        self.spec.groups.push(Group {
+            count,
+            mass,
+            pivot_radius,
+            path_radius: None,
+            tuning_order: Some(order),
+            offset_deg,
+        });
+        self
+    }
+
+    /// Add one absorber with its own parameters.
+    pub fn absorber(
+        mut self,
+        mass: f64,
+        pivot_radius: f64,
+        path_radius: f64,
+        angle_deg: f64,
+    ) -> Self {
+        self.spec.absorbers.push(Single {
+            mass,
+            pivot_radius,
+            path_radius: Some(path_radius),
+            tuning_order: None,
+            angle_deg,
+        });
+        self
+    }
+
+    /// Attach substructures.
+    pub fn substructures(mut self, s: Substructures) -> Self {
+        self.spec.substructures = Some(s);
+        self
+    }
+
+    /// The description so far.
+    pub fn spec(&self) -> &SystemSpec {
+        &self.spec
+    }
+
+    /// Validate and expand.
+    pub fn build(self) -> Result<System, ModelError> {
+        System::from_spec(self.spec)
+    }
+}
+
+impl System {
+    /// Read a system file (TOML). Unknown keys, missing fields and values
+    /// of the wrong type are errors that name the key.
+    pub fn from_toml(text: &str) -> Result<System, ModelError> {
+        let spec: SystemSpec =
+            toml::from_str(text).map_err(|e| ModelError::Syntax(e.to_string()))?;
+        System::from_spec(spec)
+    }
+
+    /// Validate a description and expand its groups.
+    pub fn from_spec(spec: SystemSpec) -> Result<System, ModelError> {
+        let r = &spec.rotor;
+        positive("rotor.mass", r.mass)?;
+        positive("rotor.inertia", r.inertia)?;
+        positive("rotor.bearing_stiffness", r.bearing_stiffness)?;
+        positive("rotor.speed", r.speed)?;
+        let mut absorbers = Vec::new();
+        for (g, group) in spec.groups.iter().enumerate() {
+            let at = format!("groups[{g}]");
+            if group.count == 0 {
+                return Err(field(
+                    format!("{at}.count"),
+                    "a group needs at least one absorber, got 0",
+                ));
+            }
+            positive(&format!("{at}.mass"), group.mass)?;
+            positive(&format!("{at}.pivot_radius"), group.pivot_radius)?;
+            finite(&format!("{at}.offset_deg"), group.offset_deg)?;
+            let path = path_radius(
+                &at,
+                group.pivot_radius,
+                group.path_radius,
+                group.tuning_order,
+            )?;
+            for i in 0..group.count {
+                let angle = (group.offset_deg.to_radians()
+                    + TAU * f64::from(i) / f64::from(group.count))
+                .rem_euclid(TAU);
+                absorbers.push(Absorber {
+                    origin: format!("{at}[{i}]"),
+                    mass: group.mass,
+                    pivot_radius: group.pivot_radius,
+                    path_radius: path,
+                    angle,
+                });
+            }
+        }
+        for (k, a) in spec.absorbers.iter().enumerate() {
+            let at = format!("absorbers[{k}]");
+            positive(&format!("{at}.mass"), a.mass)?;
+            positive(&format!("{at}.pivot_radius"), a.pivot_radius)?;
+            finite(&format!("{at}.angle_deg"), a.angle_deg)?;
+            let path = path_radius(&at, a.pivot_radius, a.path_radius, a.tuning_order)?;
+            absorbers.push(Absorber {
+                origin: at,
+                mass: a.mass,
+                pivot_radius: a.pivot_radius,
+                path_radius: path,
+                angle: a.angle_deg.to_radians().rem_euclid(TAU),
+            });
+        }
+        // two pivots in one place
+        for i in 0..absorbers.len() {
+            for j in 0..i {
+                let (a, b) = (&absorbers[i], &absorbers[j]);
+                let d = (a.angle - b.angle).rem_euclid(TAU);
+                let same_angle = d.min(TAU - d) < 1e-9;
+                let same_radius = (a.pivot_radius - b.pivot_radius).abs()
+                    <= 1e-9 * a.pivot_radius.max(b.pivot_radius);
+                if same_angle && same_radius {
+                    return Err(field(
+                        a.origin.clone(),
+                        format!(
+                            "shares its pivot with {} (angle {:.6} deg, pivot_radius {}): two absorbers cannot hang at the same place",
+                            b.origin,
+                            a.angle.to_degrees(),
+                            a.pivot_radius
+                        ),
+                    ));
+                }
+            }
+        }
+        if let Some(s) = &spec.substructures {
+            s.validate().map_err(|e| {
+                let text = e.to_string();
+                match text.split_once(": ") {
+                    Some((f, rule)) => field(f.to_string(), rule.to_string()),
+                    None => field("substructures", text),
+                }
+            })?;
+        }
+        Ok(System {
+            rotor: spec.rotor,
+            absorbers,
+            substructures: spec.substructures,
+        })
+    }
+
+    /// Number of coordinates: `x, y, mu` and one arc per absorber.
+    pub fn dof(&self) -> usize {
+        3 + self.absorbers.len()
+    }
+
+    /// Total mass (rotor and absorbers).
+    pub fn total_mass(&self) -> f64 {
+        self.rotor.mass + self.absorbers.iter().map(|a| a.mass).sum::<f64>()
+    }
+
+    /// The names of the coordinates, in order.
+    pub fn coordinates(&self) -> Vec<String> {
+        let mut v = vec!["x".to_string(), "y".to_string(), "mu".to_string()];
+        v.extend((1..=self.absorbers.len()).map(|k| format!("s{k}")));
+        v
+    }
+
+    /// `sum m (l + r) (cos beta, sin beta)`: zero for a balanced layout.
+    pub fn imbalance(&self) -> (f64, f64) {
+        self.absorbers.iter().fold((0.0, 0.0), |(x, y), a| {
+            let (s, c) = a.angle.sin_cos();
+            (x + a.mass * a.arm() * c, y + a.mass * a.arm() * s)
+        })
+    }
+}
+
+impl fmt::Display for System {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(
+            f,
+            "rotor: m_r = {}, J_r = {}, k_r = {}, Omega = {}",
+            self.rotor.mass, self.rotor.inertia, self.rotor.bearing_stiffness, self.rotor.speed
+        )?;
+        for (k, a) in self.absorbers.iter().enumerate() {
+            writeln!(
+                f,
+                "s{} = absorber {}: m = {}, l = {}, r = {}, beta = {:.4} deg, order {:.6}",
+                k + 1,
+                a.origin,
+                a.mass,
+                a.pivot_radius,
+                a.path_radius,
+                a.angle.to_degrees(),
+                a.order()
+            )?;
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,146 @@
+//! The linearized equations of motion, Eq. (8), in closed form:
+//! `M q'' + Omega G q' + (K_b - Omega^2 K_Omega) q = F` with
+//! `q = (x, y, mu, s_1, ..., s_Na)`, for any layout of point-mass absorbers.
+//!
+//! Derived by hand from the quadratic part of the Lagrangian about
+//! `q = 0` (see the book's model chapter); checked against the automatic
+//! linearization of the Lagrangian in [`super::lagrangian`]. With
+//! `rho_i = l_i + r_i` and `beta_i` the pivot angle of absorber `i`:
+//!
+//! - `M`: `m_tot` on `x, y`; `J_r + sum m rho^2` on `mu`; `m_i` on `s_i`;
+//!   `M[x, mu] = -sum m rho sin beta`, `M[y, mu] = sum m rho cos beta`;
+//!   `M[x, s_i] = -m_i sin beta_i`, `M[y, s_i] = m_i cos beta_i`,
+//!   `M[mu, s_i] = m_i rho_i`.
+//! - `G` (skew): `G[y, x] = 2 m_tot`; `G[mu, x] = 2 sum m rho cos beta`,
+//!   `G[mu, y] = 2 sum m rho sin beta`; `G[s_i, x] = 2 m_i cos beta_i`,
+//!   `G[s_i, y] = 2 m_i sin beta_i`.
+//! - `K_b = diag(k_r, k_r, 0, ...)`.
+//! - `K_Omega` (symmetric): `m_tot` on `x, y`; `K_Omega[x, mu] =
+//!   -sum m rho sin beta`, `K_Omega[y, mu] = sum m rho cos beta`;
+//!   `K_Omega[x, s_i] = -m_i sin beta_i`, `K_Omega[y, s_i] = m_i cos beta_i`,
+//!   `K_Omega[s_i, s_i] = -m_i l_i / r_i`. No stiffness on `mu`: the
+//!   rotation is a rigid-body mode.
+
+use super::layout::System;
+use nalgebra::DMatrix;
+
+/// The matrices of Eq. (8).
+#[derive(Clone, Debug, PartialEq)]
+#[allow(non_snake_case)] // the paper's names
+pub struct Linear {
+    /// Mass matrix `M`.
+    pub M: DMatrix<f64>,
+    /// Gyroscopic matrix `G` (multiplied by `Omega` in Eq. (8)).
+    pub G: DMatrix<f64>,
+    /// Bearing stiffness `K_b`.
+    pub K_b: DMatrix<f64>,
+    /// Centrifugal stiffness `K_Omega` (multiplied by `-Omega^2`).
+    pub K_Omega: DMatrix<f64>,
+}
+
+/// The index of `x`, `y`, `mu` in `q`.
+pub const X: usize = 0;
+/// The index of `y`.
+pub const Y: usize = 1;
+/// The index of `mu`.
+pub const MU: usize = 2;
+
+/// Which entry a mutation of the closed form alters (negative controls).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Slip {
+    /// None: the closed form as derived.
+    None,
+    /// The Coriolis coupling of `x` and `y` with the wrong sign.
+    CoriolisSign,
+    /// `M[mu, s]` with the pivot distance `l` in place of the arm `l + r`.
+    PivotArm,
+    /// The absorbers' centrifugal stiffness `(l + r) / r` in place of `l / r`.
+    CentrifugalStiffness,
+}
+
+impl Linear {
+    /// The closed form for a system.
+    pub fn of(system: &System) -> Linear {
+        Linear::with_slip(system, Slip::None)
+    }
+
+    /// The closed form with one planted slip (for negative controls).
+    #[allow(non_snake_case)]
+    pub fn with_slip(system: &System, slip: Slip) -> Linear {
+        let n = system.dof();
+        let mut M = DMatrix::zeros(n, n);
+        let mut G = DMatrix::zeros(n, n);
+        let mut K_b = DMatrix::zeros(n, n);
+        let mut K_Omega = DMatrix::zeros(n, n);
+        let m_tot = system.total_mass();
+        M[(X, X)] = m_tot;
+        M[(Y, Y)] = m_tot;
+        M[(MU, MU)] = system.rotor.inertia;
+        let coriolis = if slip == Slip::CoriolisSign {
+            -2.0
+        } else {
+            2.0
+        };
+        G[(Y, X)] = coriolis * m_tot;
+        G[(X, Y)] = -coriolis * m_tot;
+        K_b[(X, X)] = system.rotor.bearing_stiffness;
+        K_b[(Y, Y)] = system.rotor.bearing_stiffness;
+        K_Omega[(X, X)] = m_tot;
+        K_Omega[(Y, Y)] = m_tot;
+        for (k, a) in system.absorbers.iter().enumerate() {
+            let i = 3 + k;
+            let (m, rho) = (a.mass, a.arm());
+            let (s, c) = a.angle.sin_cos();
+            M[(MU, MU)] += m * rho * rho;
+            for (row, col, v) in [
+                (X, MU, -m * rho * s),
+                (Y, MU, m * rho * c),
+                (X, i, -m * s),
+                (Y, i, m * c),
+                (
+                    MU,
+                    i,
+                    if slip == Slip::PivotArm {
+                        m * a.pivot_radius
+                    } else {
+                        m * rho
+                    },
+                ),
+            ] {
+                M[(row, col)] += v;
+                M[(col, row)] += v;
+            }
+            M[(i, i)] = m;
+            for (row, col, v) in [
+                (MU, X, 2.0 * m * rho * c),
+                (MU, Y, 2.0 * m * rho * s),
+                (i, X, 2.0 * m * c),
+                (i, Y, 2.0 * m * s),
+            ] {
+                G[(row, col)] += v;
+                G[(col, row)] -= v;
+            }
+            for (row, col, v) in [
+                (X, MU, -m * rho * s),
+                (Y, MU, m * rho * c),
+                (X, i, -m * s),
+                (Y, i, m * c),
+            ] {
+                K_Omega[(row, col)] += v;
+                K_Omega[(col, row)] += v;
+            }
+            let ratio = if slip == Slip::CentrifugalStiffness {
+                rho / a.path_radius
+            } else {
+                a.pivot_radius / a.path_radius
+            };
+            K_Omega[(i, i)] = -m * ratio;
+        }
+        Linear { M, G, K_b, K_Omega }
+    }
+
+    /// `K_b - Omega^2 K_Omega` at the system's speed.
+    pub fn stiffness(&self, omega: f64) -> DMatrix<f64> {
+        &self.K_b - &self.K_Omega * (omega * omega)
+    }
+}
