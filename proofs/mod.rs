@@ -7,6 +7,7 @@
 
 use crate::claim::Claim;
 
+pub mod beyond;
 pub mod s2_common;
 pub mod s2_cyclic_sums;
 pub mod s2_dimensions;
@@ -55,6 +56,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s3_eq22_23_rotation::CLAIM_22,
         &s3_eq22_23_rotation::CLAIM_23,
         &s3_dimensions::CLAIM,
+        &beyond::conservation::CLAIM,
     ]
 }
 

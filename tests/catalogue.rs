@@ -92,6 +92,7 @@ claim_tests! {
     eq22 => "eq22",
     eq23 => "eq23",
     s3_dimensions => "s3-dimensions",
+    x_conservation => "x-conservation",
 }
 
 #[test]
@@ -102,11 +103,12 @@ fn ids_are_unique_and_follow_the_paper() {
     sorted.dedup();
     assert_eq!(sorted.len(), ids.len(), "duplicate claim ids");
     for id in ids {
-        let ok = (id.starts_with("eq") && id[2..4].chars().all(|c| c.is_ascii_digit()))
+        let ok = id.starts_with("x-")
+            || (id.starts_with("eq") && id[2..4].chars().all(|c| c.is_ascii_digit()))
             || (id.starts_with('s')
                 && id[1..].starts_with(|c: char| c.is_ascii_digit())
                 && id.contains('-'));
-        assert!(ok, "claim id {id} follows neither eqNN nor sN-word");
+        assert!(ok, "claim id {id} follows neither eqNN, sN-word nor x-word");
     }
 }
 

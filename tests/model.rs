@@ -222,3 +222,46 @@ proptest::proptest! {
         }
     }
 }
+
+#[test]
+fn the_free_system_conserves_energy_and_momentum() {
+    use cpva::system::dynamics::{Equations, integrate, invariants};
+    let system = four_bladed();
+    let n = system.dof();
+    let mut q0 = vec![0.0; n];
+    let mut qd0 = vec![0.0; n];
+    q0[0] = 1e-3;
+    qd0[2] = 0.5;
+    q0[3] = 0.01;
+    qd0[5] = -0.2;
+    let (e0, h0) = invariants(&system, &q0, &qd0);
+    let period = std::f64::consts::TAU / system.rotor.speed;
+    let mut last = f64::INFINITY;
+    for rtol in [1e-6, 1e-9, 1e-12] {
+        let (q, qd, steps) =
+            integrate(&system, &q0, &qd0, 2.0 * period, rtol, Equations::Lagrange).unwrap();
+        let (e, h) = invariants(&system, &q, &qd);
+        let drift = ((e - e0) / e0).abs().max(((h - h0) / h0).abs());
+        println!("rtol {rtol:e}: {steps} steps, relative drift {drift:e}");
+        assert!(
+            drift < last || drift < 1e-13,
+            "drift does not shrink: {drift} after {last}"
+        );
+        last = drift;
+    }
+    assert!(last < 1e-9);
+    let (q, qd, _) = integrate(
+        &system,
+        &q0,
+        &qd0,
+        2.0 * period,
+        1e-12,
+        Equations::WithoutVelocityTerms,
+    )
+    .unwrap();
+    let (e, _) = invariants(&system, &q, &qd);
+    assert!(
+        ((e - e0) / e0).abs() > 1e-6,
+        "forgetting the velocity terms must break energy conservation"
+    );
+}

@@ -180,6 +180,12 @@ pub trait Check: Sync {
     /// The tolerance for this case (it may grow with the case's size).
     fn tolerance(&self, case: &Self::Case) -> Tolerance;
 
+    /// At most this many drawn cases, for a check that is expensive per
+    /// case (a time integration); the report counts what was run.
+    fn case_budget(&self) -> Option<u32> {
+        None
+    }
+
     /// Whether the claim has a numeric check (drawn cases). An exact-only
     /// claim returns `false` and supplies [`Check::exact`].
     fn numeric(&self) -> bool {

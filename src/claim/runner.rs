@@ -273,7 +273,10 @@ pub fn seeded_runner(seed: u64, id: &str) -> TestRunner {
 pub fn draw_cases<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> Vec<C::Case> {
     let mut runner = seeded_runner(config.seed, claim.meta().id);
     let strategy = claim.cases();
-    (0..config.cases)
+    let cases = claim
+        .case_budget()
+        .map_or(config.cases, |b| b.min(config.cases));
+    (0..cases)
         .filter_map(|_| strategy.new_tree(&mut runner).ok().map(|t| t.current()))
         .collect()
 }
@@ -524,7 +527,9 @@ pub fn property<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> Result<(), 
     };
     let mut runner = seeded_runner(config.seed, meta.id);
     let mut proptest_config = runner.config().clone();
-    proptest_config.cases = config.cases;
+    proptest_config.cases = claim
+        .case_budget()
+        .map_or(config.cases, |b| b.min(config.cases));
     proptest_config.failure_persistence = None;
     let rng = runner.new_rng();
     let mut runner = TestRunner::new_with_rng(proptest_config, rng);

@@ -21,6 +21,9 @@ pub struct Tolerance {
 /// Safety factor over the first-order round-off bound `ops * eps`.
 const ROUNDOFF_FACTOR: f64 = 8.0;
 
+/// Safety factor of [`Tolerance::integration`] over the local tolerance.
+const INTEGRATION_FACTOR: f64 = 1000.0;
+
 impl Tolerance {
     /// Round-off of a computation that chains `ops` floating-point
     /// operations per value: the classical bound `ops * eps * scale`, times a
@@ -29,6 +32,16 @@ impl Tolerance {
         Tolerance {
             abs: 0.0,
             rel: ROUNDOFF_FACTOR * f64::EPSILON * (ops.max(1) as f64),
+        }
+    }
+
+    /// Global error of an adaptive time integration at local relative
+    /// tolerance `rtol`: local errors add up over the steps of a run of a
+    /// few revolutions, so the bound is a stated factor above `rtol`.
+    pub fn integration(rtol: f64) -> Self {
+        Tolerance {
+            abs: 0.0,
+            rel: INTEGRATION_FACTOR * rtol,
         }
     }
 

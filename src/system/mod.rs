@@ -7,6 +7,7 @@
 //! component formulas, so that the paper's formulas can be checked against
 //! them.
 
+pub mod dynamics;
 pub mod lagrangian;
 pub mod layout;
 pub mod linear;

@@ -1,0 +1,199 @@
+//! The nonlinear equations of motion, from the Lagrangian by automatic
+//! differentiation, and their integration in time.
+//!
+//! In the frame that turns at `Omega` the Lagrangian has no explicit time,
+//! so Lagrange's equations read `M(q, q') q'' = L_q - L_{q'q} q' + Q`, with
+//! `M = L_{q'q'}`. Every derivative comes from [`super::lagrangian`]; none is
+//! typed out. The free system (no applied torque, no damping) conserves the
+//! inertial energy and the angular momentum about the bearing centre;
+//! [`invariants`] computes both from positions and velocities directly.
+
+use super::lagrangian::{HyperDual, lagrangian};
+use super::layout::System;
+use nalgebra::{DMatrix, DVector};
+use ode_solvers::dop853::Dop853;
+
+/// Which equations to integrate (the mutant is a negative control).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Equations {
+    /// Lagrange's equations.
+    Lagrange,
+    /// Without the velocity-dependent term `L_{q'q} q'` (Coriolis and
+    /// gyroscopic forces forgotten).
+    WithoutVelocityTerms,
+}
+
+fn seeded(v: &[f64], i: Option<usize>, j: Option<usize>, offset: usize) -> Vec<HyperDual> {
+    v.iter()
+        .enumerate()
+        .map(|(k, &a)| HyperDual {
+            a,
+            b: if Some(offset + k) == i { 1.0 } else { 0.0 },
+            c: if Some(offset + k) == j { 1.0 } else { 0.0 },
+            d: 0.0,
+        })
+        .collect()
+}
+
+/// `q''` at `(q, q')`.
+pub fn accelerations(
+    system: &System,
+    q: &[f64],
+    qd: &[f64],
+    equations: Equations,
+) -> Result<Vec<f64>, String> {
+    let n = system.dof();
+    let eval = |i: Option<usize>, j: Option<usize>| {
+        lagrangian(system, &seeded(q, i, j, 0), &seeded(qd, i, j, n))
+    };
+    let mut m = DMatrix::zeros(n, n);
+    let mut rhs = DVector::zeros(n);
+    for a in 0..n {
+        // L_q (first derivative along e1)
+        rhs[a] = eval(Some(a), None).b;
+        for b in 0..n {
+            if b >= a {
+                let v = eval(Some(n + a), Some(n + b)).d;
+                m[(a, b)] = v;
+                m[(b, a)] = v;
+            }
+            if equations == Equations::Lagrange {
+                // d/dt (L_q'_a) contains L_{q'_a q_b} q'_b
+                rhs[a] -= eval(Some(n + a), Some(b)).d * qd[b];
+            }
+        }
+    }
+    let chol = m
+        .cholesky()
+        .ok_or_else(|| "the mass matrix is not positive definite".to_string())?;
+    Ok(chol.solve(&rhs).iter().copied().collect())
+}
+
+/// Inertial energy (kinetic plus bearing) and angular momentum about the
+/// bearing centre, from positions and velocities.
+pub fn invariants(system: &System, q: &[f64], qd: &[f64]) -> (f64, f64) {
+    let omega = system.rotor.speed;
+    let (x, y, mu) = (q[0], q[1], q[2]);
+    let (xd, yd, mud) = (qd[0], qd[1], qd[2]);
+    let r = &system.rotor;
+    // velocity in inertial terms, written in the frame turning at Omega
+    let vel = |w: (f64, f64), wd: (f64, f64)| (wd.0 - omega * w.1, wd.1 + omega * w.0);
+    let cross = |a: (f64, f64), b: (f64, f64)| a.0 * b.1 - a.1 * b.0;
+    let vc = vel((x, y), (xd, yd));
+    let mut energy = 0.5 * r.mass * (vc.0 * vc.0 + vc.1 * vc.1)
+        + 0.5 * r.inertia * (omega + mud).powi(2)
+        + 0.5 * r.bearing_stiffness * (x * x + y * y);
+    let mut momentum = r.mass * cross((x, y), vc) + r.inertia * (omega + mud);
+    let (sm, cm) = mu.sin_cos();
+    let turn = |p: (f64, f64)| (cm * p.0 - sm * p.1, sm * p.0 + cm * p.1);
+    for (k, a) in system.absorbers.iter().enumerate() {
+        let (s, sd) = (q[3 + k], qd[3 + k]);
+        let around = a.angle + s / a.path_radius;
+        let u = (
+            a.pivot_radius * a.angle.cos() + a.path_radius * around.cos(),
+            a.pivot_radius * a.angle.sin() + a.path_radius * around.sin(),
+        );
+        let tu = turn(u);
+        let along = turn((-around.sin(), around.cos()));
+        let w = (x + tu.0, y + tu.1);
+        let wd = (
+            xd - mud * tu.1 + sd * along.0,
+            yd + mud * tu.0 + sd * along.1,
+        );
+        let v = vel(w, wd);
+        energy += 0.5 * a.mass * (v.0 * v.0 + v.1 * v.1);
+        momentum += a.mass * cross(w, v);
+    }
+    (energy, momentum)
+}
+
+struct Free<'a> {
+    system: &'a System,
+    equations: Equations,
+    failed: std::rc::Rc<std::cell::RefCell<Option<String>>>,
+}
+
+impl ode_solvers::System<f64, DVector<f64>> for Free<'_> {
+    fn system(&self, _t: f64, y: &DVector<f64>, dy: &mut DVector<f64>) {
+        let n = self.system.dof();
+        let (q, qd) = (&y.as_slice()[..n], &y.as_slice()[n..]);
+        match accelerations(self.system, q, qd, self.equations) {
+            Ok(a) => {
+                for k in 0..n {
+                    dy[k] = qd[k];
+                    dy[n + k] = a[k];
+                }
+            }
+            Err(e) => {
+                self.failed.borrow_mut().get_or_insert(e);
+                dy.fill(0.0);
+            }
+        }
+    }
+}
+
+/// Integrate the free system from `(q0, qd0)` over `duration` seconds with
+/// the Dormand-Prince 8(5,3) method at relative tolerance `rtol`; returns
+/// the final `(q, q')` and the number of accepted steps.
+pub fn integrate(
+    system: &System,
+    q0: &[f64],
+    qd0: &[f64],
+    duration: f64,
+    rtol: f64,
+    equations: Equations,
+) -> Result<(Vec<f64>, Vec<f64>, usize), String> {
+    let n = system.dof();
+    let mut y0 = DVector::zeros(2 * n);
+    for k in 0..n {
+        y0[k] = q0[k];
+        y0[n + k] = qd0[k];
+    }
+    let failed = std::rc::Rc::new(std::cell::RefCell::new(None));
+    let free = Free {
+        system,
+        equations,
+        failed: failed.clone(),
+    };
+    // absolute tolerance scaled to the initial state, sparse output (one
+    // record per accepted step: the last is at the end time exactly)
+    let scale = y0
+        .iter()
+        .fold(0.0f64, |a, v| a.max(v.abs()))
+        .max(f64::MIN_POSITIVE);
+    let mut stepper = Dop853::from_param(
+        free,
+        0.0,
+        duration,
+        duration,
+        y0,
+        rtol,
+        rtol * scale,
+        0.9,
+        0.0,
+        0.333,
+        6.0,
+        duration,
+        0.0,
+        1_000_000,
+        1000,
+        ode_solvers::dop_shared::OutputType::Sparse,
+    );
+    let stats = stepper
+        .integrate()
+        .map_err(|e| format!("integration failed: {e}"))?;
+    if let Some(e) = failed.borrow().clone() {
+        return Err(e);
+    }
+    let y = stepper
+        .y_out()
+        .last()
+        .cloned()
+        .ok_or_else(|| "integration produced no output".to_string())?;
+    let v: Vec<f64> = y.iter().copied().collect();
+    Ok((
+        v[..n].to_vec(),
+        v[n..].to_vec(),
+        stats.accepted_steps as usize,
+    ))
+}
