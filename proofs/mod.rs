@@ -24,11 +24,13 @@ pub mod s2_symbolic;
 pub mod s2_torque_orders;
 pub mod s3_dimensions;
 pub mod s3_eq08_linear_model;
+pub mod s3_eq10_force_vector;
 pub mod s3_eq16_absorber_equation;
 pub mod s3_eq17_harmonic_substitution;
 pub mod s3_eq18_translation_amplitudes;
 pub mod s3_eq21_secular;
 pub mod s3_eq22_23_rotation;
+pub mod s3_matrix_structure;
 pub mod s3_symbolic;
 
 /// Every claim, in the order of the paper.
@@ -49,6 +51,8 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s2_torque_orders::CLAIM,
         &s2_dimensions::CLAIM,
         &s3_eq08_linear_model::CLAIM,
+        &s3_matrix_structure::CLAIM,
+        &s3_eq10_force_vector::CLAIM,
         &s3_eq16_absorber_equation::CLAIM,
         &s3_eq17_harmonic_substitution::CLAIM,
         &s3_eq18_translation_amplitudes::CLAIM,

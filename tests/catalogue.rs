@@ -85,6 +85,8 @@ claim_tests! {
     s2_torque_orders => "s2-torque-orders",
     s2_dimensions => "s2-dimensions",
     eq08 => "eq08",
+    s3_matrix_structure => "s3-matrix-structure",
+    eq10 => "eq10",
     eq16 => "eq16",
     eq17 => "eq17",
     eq18 => "eq18",
