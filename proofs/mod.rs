@@ -61,6 +61,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s3_eq22_23_rotation::CLAIM_23,
         &s3_dimensions::CLAIM,
         &beyond::conservation::CLAIM,
+        &beyond::damping::CLAIM,
     ]
 }
 

@@ -7,8 +7,10 @@
 //! forms of `M`, `G`, `K_b`, `K_Omega` assembled entry by entry. Layouts are
 //! random: symmetric groups, mistuned and unevenly placed single absorbers.
 //! For a layout that is not balanced, `q = 0` is not the rotor's relative
-//! equilibrium; the comparison is then of the quadratic part of the
-//! Lagrangian at `q = 0`, which is what the closed form states.
+//! equilibrium (the absorbers' centrifugal pull offsets the centre;
+//! [`crate::system::lagrangian::relative_equilibrium`] finds it and `cpva
+//! model` reports the offset); the comparison is then of the quadratic part
+//! of the Lagrangian at `q = 0`, which is what the closed form states.
 
 use crate::claim::strategy::arb_system;
 use crate::claim::*;

@@ -95,6 +95,7 @@ claim_tests! {
     eq23 => "eq23",
     s3_dimensions => "s3-dimensions",
     x_conservation => "x-conservation",
+    x_damping => "x-damping",
 }
 
 #[test]

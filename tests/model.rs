@@ -149,6 +149,16 @@ fn bad_files_get_errors_that_name_the_field_and_the_rule() {
         ),
         ("mass = 50.0", "", "missing field `mass`"),
         ("mass = 50.0", "mass = \"heavy\"", "invalid type"),
+        (
+            "speed = 30.0",
+            "speed = 30.0\nbearing_damping = -2.0",
+            "rotor.bearing_damping: must not be negative, got -2",
+        ),
+        (
+            "offset_deg = 0.0",
+            "offset_deg = 0.0\ndamping = nan",
+            "groups[0].damping: must be a finite number, got NaN",
+        ),
     ];
     for (from, to, expected) in cases {
         let bad = replace_line(GOOD, from, to);
@@ -263,5 +273,60 @@ fn the_free_system_conserves_energy_and_momentum() {
     assert!(
         ((e - e0) / e0).abs() > 1e-6,
         "forgetting the velocity terms must break energy conservation"
+    );
+}
+
+#[test]
+fn dampers_take_energy_out() {
+    use cpva::system::dynamics::{Equations, integrate, invariants};
+    let system = SystemBuilder::new(50.0, 2.0, 1.0e6, 30.0)
+        .group(4, 0.5, 0.3, 3.0, 0.0)
+        .damping(200.0, 0.5)
+        .build()
+        .unwrap();
+    let n = system.dof();
+    let mut q0 = vec![0.0; n];
+    let mut qd0 = vec![0.0; n];
+    q0[0] = 1e-3;
+    q0[3] = 0.005;
+    qd0[4] = 0.1;
+    let (e0, _) = invariants(&system, &q0, &qd0);
+    let period = std::f64::consts::TAU / system.rotor.speed;
+    let (q, qd, _) = integrate(&system, &q0, &qd0, period, 1e-10, Equations::Lagrange).unwrap();
+    let (e1, _) = invariants(&system, &q, &qd);
+    assert!(
+        e1 < e0,
+        "a damped free system must lose energy: {e0} -> {e1}"
+    );
+}
+
+#[test]
+fn an_unbalanced_layout_has_an_offset_relative_equilibrium() {
+    use cpva::system::lagrangian::relative_equilibrium;
+    let path = format!(
+        "{}/examples/four-bladed-uneven.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let system = System::from_toml(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let (q0, residual) = relative_equilibrium(&system).unwrap();
+    assert!(
+        residual < 1e-6,
+        "generalized forces vanish there: {residual}"
+    );
+    // to first order the centrifugal pull of the imbalance against the net
+    // stiffness k_r - Omega^2 m_tot (the absorbers' own offsets shift it a
+    // little)
+    let (ix, _) = system.imbalance();
+    let omega2 = system.rotor.speed.powi(2);
+    let estimate = omega2 * ix / (system.rotor.bearing_stiffness - omega2 * system.total_mass());
+    assert!(
+        (q0[0] - estimate).abs() < 0.05 * estimate.abs(),
+        "{} vs {estimate}",
+        q0[0]
+    );
+    let (q0, _) = relative_equilibrium(&four_bladed()).unwrap();
+    assert!(
+        q0.iter().all(|v| v.abs() < 1e-12),
+        "a balanced layout rests at q = 0: {q0:?}"
     );
 }

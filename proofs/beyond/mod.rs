@@ -2,3 +2,4 @@
 //! paper's theorems do not cover (mistuned, unevenly spaced, damped).
 
 pub mod conservation;
+pub mod damping;

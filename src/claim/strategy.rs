@@ -173,6 +173,7 @@ pub fn arb_system() -> impl Strategy<Value = crate::system::System> {
             inertia,
             bearing_stiffness,
             speed,
+            bearing_damping: 0.0,
         });
     let group = (
         1u32..=6,
@@ -189,6 +190,7 @@ pub fn arb_system() -> impl Strategy<Value = crate::system::System> {
             path_radius: None,
             tuning_order: Some(f64::from((j * count as i32 + d).max(1))),
             offset_deg,
+            damping: 0.0,
         });
     let single = (
         arb_magnitude(-2.0, 0.0),
@@ -202,6 +204,7 @@ pub fn arb_system() -> impl Strategy<Value = crate::system::System> {
             path_radius: Some(pivot_radius / (order * order)),
             tuning_order: None,
             angle_deg,
+            damping: 0.0,
         });
     (
         rotor,
@@ -217,4 +220,17 @@ pub fn arb_system() -> impl Strategy<Value = crate::system::System> {
             })
             .ok()
         })
+}
+
+/// A layout of [`arb_system`] with viscous damping: on the bearing and on
+/// the absorbers' paths, zero one time in four, else over three decades.
+pub fn arb_damped_system() -> impl Strategy<Value = crate::system::System> {
+    let damping = || prop_oneof![1 => Just(0.0), 3 => arb_magnitude(-1.0, 2.0)];
+    (arb_system(), damping(), damping()).prop_map(|(mut system, bearing, path)| {
+        system.rotor.bearing_damping = bearing * system.rotor.mass;
+        for a in &mut system.absorbers {
+            a.damping = path * a.mass;
+        }
+        system
+    })
 }

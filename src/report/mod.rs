@@ -451,9 +451,12 @@ pub fn model_text(system: &crate::system::System, json: bool) -> String {
             .map(|i| (0..m.ncols()).map(|j| m[(i, j)]).collect())
             .collect()
     };
+    let equilibrium = crate::system::lagrangian::relative_equilibrium(system);
     if json {
         let (ix, iy) = system.imbalance();
         let v = json!({
+            "relative_equilibrium": equilibrium.as_ref().ok().map(|(q, _)| q.clone()),
+            "relative_equilibrium_error": equilibrium.as_ref().err(),
             "schema": "cpva-model",
             "version": SCHEMA_VERSION,
             "coordinates": names,
@@ -464,6 +467,8 @@ pub fn model_text(system: &crate::system::System, json: bool) -> String {
             "G": rows(&lin.G),
             "K_b": rows(&lin.K_b),
             "K_Omega": rows(&lin.K_Omega),
+            "D": rows(&lin.D),
+            "H": rows(&lin.H),
         });
         return serde_json::to_string_pretty(&v).expect("plain data") + "\n";
     }
@@ -480,9 +485,24 @@ pub fn model_text(system: &crate::system::System, json: bool) -> String {
             ""
         }
     );
+    match &equilibrium {
+        Ok((q, _)) if q.iter().any(|v| v.abs() > 0.0) => {
+            let _ = writeln!(
+                out,
+                "relative equilibrium (undamped, mu = 0): q0 = ({}); the matrices below are the expansion about q = 0",
+                q.iter().map(|v| value(*v)).collect::<Vec<_>>().join(", ")
+            );
+        }
+        Ok(_) => {
+            let _ = writeln!(out, "relative equilibrium: q = 0");
+        }
+        Err(e) => {
+            let _ = writeln!(out, "relative equilibrium: {e}");
+        }
+    }
     let _ = writeln!(
         out,
-        "\nM q'' + Omega G q' + (K_b - Omega^2 K_Omega) q = F, q = ({})",
+        "\nM q'' + (Omega G + D) q' + (K_b - Omega^2 K_Omega + Omega H) q = F, q = ({})",
         names.join(", ")
     );
     for (name, m) in [

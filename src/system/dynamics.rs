@@ -16,7 +16,7 @@ use ode_solvers::dop853::Dop853;
 /// Which equations to integrate (the mutant is a negative control).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Equations {
-    /// Lagrange's equations.
+    /// Lagrange's equations (with the dampers' generalized forces).
     Lagrange,
     /// Without the velocity-dependent term `L_{q'q} q'` (Coriolis and
     /// gyroscopic forces forgotten).
@@ -35,6 +35,25 @@ fn seeded(v: &[f64], i: Option<usize>, j: Option<usize>, offset: usize) -> Vec<H
         .collect()
 }
 
+/// The generalized forces of the viscous dampers at `(q, q')`, from their
+/// physical definition: the bearing damper pushes against the rotor
+/// centre's velocity in the fixed frame, `-c_b (x' - Omega y, y' + Omega x)`
+/// in rotating coordinates; an absorber's damper against its speed along
+/// the path, `-c s'`.
+pub fn damping_forces(system: &System, q: &[HyperDual], qd: &[HyperDual]) -> Vec<HyperDual> {
+    let omega = system.rotor.speed;
+    let c_b = system.rotor.bearing_damping;
+    let mut f = vec![HyperDual::constant(0.0); system.dof()];
+    // the centre's inertial velocity, written in the turning frame
+    let (vx, vy) = (qd[0] - q[1] * omega, qd[1] + q[0] * omega);
+    f[0] = vx * -c_b;
+    f[1] = vy * -c_b;
+    for (k, a) in system.absorbers.iter().enumerate() {
+        f[3 + k] = qd[3 + k] * -a.damping;
+    }
+    f
+}
+
 /// `q''` at `(q, q')`.
 pub fn accelerations(
     system: &System,
@@ -48,9 +67,15 @@ pub fn accelerations(
     };
     let mut m = DMatrix::zeros(n, n);
     let mut rhs = DVector::zeros(n);
+    let constant = |v: &[f64]| {
+        v.iter()
+            .map(|&x| HyperDual::constant(x))
+            .collect::<Vec<_>>()
+    };
+    let damping = damping_forces(system, &constant(q), &constant(qd));
     for a in 0..n {
-        // L_q (first derivative along e1)
-        rhs[a] = eval(Some(a), None).b;
+        // L_q (first derivative along e1), and the dampers' forces
+        rhs[a] = eval(Some(a), None).b + damping[a].a;
         for b in 0..n {
             if b >= a {
                 let v = eval(Some(n + a), Some(n + b)).d;
@@ -196,4 +221,39 @@ pub fn integrate(
         v[n..].to_vec(),
         stats.accepted_steps as usize,
     ))
+}
+
+/// `(D, Omega H)` of the dampers from their physical definition, by
+/// automatic differentiation: `D = -dQ/dq'`, `Omega H = -dQ/dq` at rest.
+pub fn damping_matrices(system: &System) -> (DMatrix<f64>, DMatrix<f64>) {
+    let n = system.dof();
+    let mut d = DMatrix::zeros(n, n);
+    let mut h = DMatrix::zeros(n, n);
+    for j in 0..2 * n {
+        let q: Vec<HyperDual> = (0..n)
+            .map(|k| HyperDual {
+                a: 0.0,
+                b: if k == j { 1.0 } else { 0.0 },
+                c: 0.0,
+                d: 0.0,
+            })
+            .collect();
+        let qd: Vec<HyperDual> = (0..n)
+            .map(|k| HyperDual {
+                a: 0.0,
+                b: if n + k == j { 1.0 } else { 0.0 },
+                c: 0.0,
+                d: 0.0,
+            })
+            .collect();
+        let f = damping_forces(system, &q, &qd);
+        for i in 0..n {
+            if j < n {
+                h[(i, j)] = -f[i].b;
+            } else {
+                d[(i, j - n)] = -f[i].b;
+            }
+        }
+    }
+    (d, h)
 }

@@ -194,9 +194,73 @@ pub fn hessian(system: &System, q0: &[f64], qd0: &[f64]) -> DMatrix<f64> {
 /// `q = 0, q' = 0`: `(M, Omega G, K_b - Omega^2 K_Omega)` from
 /// `M = L_{q'q'}`, `Omega G = L_{q'q} - L_{q'q}^T`, `K = -L_{qq}`.
 pub fn linearize(system: &System) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
+    linearize_at(system, &vec![0.0; system.dof()])
+}
+
+/// The generalized forces `L_q` at `(q, 0)` (rest in the turning frame).
+fn rest_forces(system: &System, q: &[f64]) -> Vec<f64> {
     let n = system.dof();
-    let zero = vec![0.0; n];
-    let h = hessian(system, &zero, &zero);
+    (0..n)
+        .map(|a| {
+            let qs: Vec<HyperDual> = (0..n)
+                .map(|k| HyperDual {
+                    a: q[k],
+                    b: if k == a { 1.0 } else { 0.0 },
+                    c: 0.0,
+                    d: 0.0,
+                })
+                .collect();
+            let qd = vec![HyperDual::constant(0.0); n];
+            lagrangian(system, &qs, &qd).b
+        })
+        .collect()
+}
+
+/// The relative equilibrium of the undamped system: the configuration at
+/// rest in the frame turning at `Omega` where every generalized force
+/// vanishes, found by Newton's method from `q = 0` with `mu = 0` held (the
+/// whole configuration may be turned about the centre without changing
+/// anything, so `mu` is fixed to choose one). For a balanced layout it is
+/// `q = 0`; otherwise the centrifugal pull of the absorbers offsets the
+/// rotor centre and the absorbers. Returns the equilibrium and the largest
+/// remaining generalized force.
+pub fn relative_equilibrium(system: &System) -> Result<(Vec<f64>, f64), String> {
+    let n = system.dof();
+    let free: Vec<usize> = (0..n).filter(|&k| k != 2).collect();
+    let mut q = vec![0.0; n];
+    let force_scale = system.rotor.bearing_stiffness
+        * system
+            .absorbers
+            .iter()
+            .map(|a| a.arm())
+            .fold(1e-3, f64::max)
+        + 1.0;
+    for _ in 0..50 {
+        let f = rest_forces(system, &q);
+        let residual = free.iter().map(|&k| f[k].abs()).fold(0.0, f64::max);
+        if residual <= 1e-12 * force_scale {
+            return Ok((q, residual));
+        }
+        let h = hessian(system, &q, &vec![0.0; n]);
+        let j = DMatrix::from_fn(free.len(), free.len(), |r, c| h[(free[r], free[c])]);
+        let rhs = nalgebra::DVector::from_iterator(free.len(), free.iter().map(|&k| -f[k]));
+        let step = j.lu().solve(&rhs).ok_or_else(|| {
+            "no relative equilibrium: the stiffness about it is singular".to_string()
+        })?;
+        for (r, &k) in free.iter().enumerate() {
+            q[k] += step[r];
+        }
+    }
+    Err(
+        "no relative equilibrium found in 50 Newton steps (is the speed above a critical speed?)"
+            .to_string(),
+    )
+}
+
+/// The linearization about a configuration `q0` at rest.
+pub fn linearize_at(system: &System, q0: &[f64]) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
+    let n = system.dof();
+    let h = hessian(system, q0, &vec![0.0; n]);
     let m = h.view((n, n), (n, n)).into_owned();
     let c = h.view((n, 0), (n, n)).into_owned();
     let omega_g = &c - c.transpose();

@@ -25,6 +25,10 @@ pub struct Rotor {
     pub bearing_stiffness: f64,
     /// Mean speed `Omega`, rad/s.
     pub speed: f64,
+    /// Viscous damping of the bearing, N s/m, acting on the centre's
+    /// velocity in the fixed frame (zero in the paper).
+    #[serde(default)]
+    pub bearing_damping: f64,
 }
 
 /// A group of `count` identical absorbers, evenly spaced, the first at
@@ -47,6 +51,10 @@ pub struct Group {
     /// Angle of the first pivot from `e1`, degrees.
     #[serde(default)]
     pub offset_deg: f64,
+    /// Viscous damping of each absorber along its path, N s/m (zero in the
+    /// paper).
+    #[serde(default)]
+    pub damping: f64,
 }
 
 /// One absorber placed by hand.
@@ -65,6 +73,9 @@ pub struct Single {
     pub tuning_order: Option<f64>,
     /// Angle of the pivot from `e1`, degrees.
     pub angle_deg: f64,
+    /// Viscous damping along the path, N s/m.
+    #[serde(default)]
+    pub damping: f64,
 }
 
 /// The whole description, as written in a system file.
@@ -97,6 +108,8 @@ pub struct Absorber {
     pub path_radius: f64,
     /// Pivot angle `beta` from `e1`, radians in `[0, 2 pi)`.
     pub angle: f64,
+    /// Viscous damping along the path.
+    pub damping: f64,
 }
 
 impl Absorber {
@@ -155,6 +168,16 @@ fn positive(name: &str, v: f64) -> Result<(), ModelError> {
     Ok(())
 }
 
+fn non_negative(name: &str, v: f64) -> Result<(), ModelError> {
+    if !v.is_finite() {
+        return Err(field(name, format!("must be a finite number, got {v}")));
+    }
+    if v < 0.0 {
+        return Err(field(name, format!("must not be negative, got {v}")));
+    }
+    Ok(())
+}
+
 fn finite(name: &str, v: f64) -> Result<(), ModelError> {
     if v.is_finite() {
         Ok(())
@@ -203,6 +226,7 @@ impl SystemBuilder {
                     inertia,
                     bearing_stiffness,
                     speed,
+                    bearing_damping: 0.0,
                 },
                 groups: Vec::new(),
                 absorbers: Vec::new(),
@@ -227,6 +251,7 @@ impl SystemBuilder {
             path_radius: None,
             tuning_order: Some(order),
             offset_deg,
+            damping: 0.0,
         });
         self
     }
@@ -245,7 +270,21 @@ impl SystemBuilder {
             path_radius: Some(path_radius),
             tuning_order: None,
             angle_deg,
+            damping: 0.0,
         });
+        self
+    }
+
+    /// Viscous damping: `bearing` on the rotor centre (fixed frame), and
+    /// `absorbers` along every absorber's path added so far.
+    pub fn damping(mut self, bearing: f64, absorbers: f64) -> Self {
+        self.spec.rotor.bearing_damping = bearing;
+        for g in &mut self.spec.groups {
+            g.damping = absorbers;
+        }
+        for a in &mut self.spec.absorbers {
+            a.damping = absorbers;
+        }
         self
     }
 
@@ -282,6 +321,7 @@ impl System {
         positive("rotor.inertia", r.inertia)?;
         positive("rotor.bearing_stiffness", r.bearing_stiffness)?;
         positive("rotor.speed", r.speed)?;
+        non_negative("rotor.bearing_damping", r.bearing_damping)?;
         let mut absorbers = Vec::new();
         for (g, group) in spec.groups.iter().enumerate() {
             let at = format!("groups[{g}]");
@@ -294,6 +334,7 @@ impl System {
             positive(&format!("{at}.mass"), group.mass)?;
             positive(&format!("{at}.pivot_radius"), group.pivot_radius)?;
             finite(&format!("{at}.offset_deg"), group.offset_deg)?;
+            non_negative(&format!("{at}.damping"), group.damping)?;
             let path = path_radius(
                 &at,
                 group.pivot_radius,
@@ -310,6 +351,7 @@ impl System {
                     pivot_radius: group.pivot_radius,
                     path_radius: path,
                     angle,
+                    damping: group.damping,
                 });
             }
         }
@@ -318,6 +360,7 @@ impl System {
             positive(&format!("{at}.mass"), a.mass)?;
             positive(&format!("{at}.pivot_radius"), a.pivot_radius)?;
             finite(&format!("{at}.angle_deg"), a.angle_deg)?;
+            non_negative(&format!("{at}.damping"), a.damping)?;
             let path = path_radius(&at, a.pivot_radius, a.path_radius, a.tuning_order)?;
             absorbers.push(Absorber {
                 origin: at,
@@ -325,6 +368,7 @@ impl System {
                 pivot_radius: a.pivot_radius,
                 path_radius: path,
                 angle: a.angle_deg.to_radians().rem_euclid(TAU),
+                damping: a.damping,
             });
         }
         // two pivots in one place

@@ -1,6 +1,11 @@
 //! The linearized equations of motion, Eq. (8), in closed form:
 //! `M q'' + Omega G q' + (K_b - Omega^2 K_Omega) q = F` with
-//! `q = (x, y, mu, s_1, ..., s_Na)`, for any layout of point-mass absorbers.
+//! `q = (x, y, mu, s_1, ..., s_Na)`, for any layout of point-mass absorbers;
+//! with viscous damping (beyond the paper) the equation gains
+//! `D q' + Omega H q`: `D = diag(c_b, c_b, 0, c_1, ...)` and the circulatory
+//! `H[y, x] = c_b = -H[x, y]` of a bearing damper that acts in the fixed
+//! frame (its force `-c_b (x' - Omega y, y' + Omega x)` in rotating
+//! coordinates).
 //!
 //! Derived by hand from the quadratic part of the Lagrangian about
 //! `q = 0` (see the book's model chapter); checked against the automatic
@@ -36,6 +41,10 @@ pub struct Linear {
     pub K_b: DMatrix<f64>,
     /// Centrifugal stiffness `K_Omega` (multiplied by `-Omega^2`).
     pub K_Omega: DMatrix<f64>,
+    /// Viscous damping `D` (zero in the paper).
+    pub D: DMatrix<f64>,
+    /// Circulatory matrix `H` of the bearing damper (multiplied by `Omega`).
+    pub H: DMatrix<f64>,
 }
 
 /// The index of `x`, `y`, `mu` in `q`.
@@ -56,6 +65,11 @@ pub enum Slip {
     PivotArm,
     /// The absorbers' centrifugal stiffness `(l + r) / r` in place of `l / r`.
     CentrifugalStiffness,
+    /// The bearing damper taken to act in the rotating frame (no
+    /// circulatory terms).
+    RotatingDamper,
+    /// The circulatory terms with the wrong sign.
+    CirculatorySign,
 }
 
 impl Linear {
@@ -72,6 +86,18 @@ impl Linear {
         let mut G = DMatrix::zeros(n, n);
         let mut K_b = DMatrix::zeros(n, n);
         let mut K_Omega = DMatrix::zeros(n, n);
+        let mut D = DMatrix::zeros(n, n);
+        let mut H = DMatrix::zeros(n, n);
+        let c_b = system.rotor.bearing_damping;
+        D[(X, X)] = c_b;
+        D[(Y, Y)] = c_b;
+        let circulatory = match slip {
+            Slip::RotatingDamper => 0.0,
+            Slip::CirculatorySign => -c_b,
+            _ => c_b,
+        };
+        H[(Y, X)] = circulatory;
+        H[(X, Y)] = -circulatory;
         let m_tot = system.total_mass();
         M[(X, X)] = m_tot;
         M[(Y, Y)] = m_tot;
@@ -111,6 +137,7 @@ impl Linear {
                 M[(col, row)] += v;
             }
             M[(i, i)] = m;
+            D[(i, i)] = a.damping;
             for (row, col, v) in [
                 (MU, X, 2.0 * m * rho * c),
                 (MU, Y, 2.0 * m * rho * s),
@@ -136,7 +163,14 @@ impl Linear {
             };
             K_Omega[(i, i)] = -m * ratio;
         }
-        Linear { M, G, K_b, K_Omega }
+        Linear {
+            M,
+            G,
+            K_b,
+            K_Omega,
+            D,
+            H,
+        }
     }
 
     /// `K_b - Omega^2 K_Omega` at the system's speed.

@@ -1,0 +1,98 @@
+//! Beyond the paper: viscous damping. The paper's rotor is undamped; a real
+//! one has dampers on the absorbers' paths and in the bearing. A bearing
+//! damper acts on the rotor centre's velocity in the fixed frame, so in the
+//! paper's rotating coordinates it brings circulatory terms proportional to
+//! `Omega` that a damper written in the rotating frame would miss.
+//!
+//! Reference: the dampers' generalized forces from their physical
+//! definition, differentiated automatically (`D = -dQ/dq'`, `Omega H =
+//! -dQ/dq`). Candidate: the closed-form `D` and `Omega H`.
+
+use crate::claim::strategy::arb_damped_system;
+use crate::claim::*;
+use crate::system::System;
+use crate::system::dynamics::damping_matrices;
+use crate::system::linear::{Linear, Slip};
+use proptest::prelude::*;
+
+/// The claim.
+pub struct Damping;
+
+/// The catalogue entry.
+pub static CLAIM: Damping = Damping;
+
+static META: Meta = Meta {
+    id: "x-damping",
+    title: "damping and circulatory matrices of the dampers",
+    source: Source {
+        equation: "Eq. (8)",
+        section: "beyond §3",
+    },
+    statement: r"\mathbf{M}\ddot{\mathbf{q}} + (\Omega\mathbf{G} + \mathbf{D})\dot{\mathbf{q}} + (\mathbf{K}_b - \Omega^2\mathbf{K}_\Omega + \Omega\mathbf{H})\mathbf{q} = \mathbf{F},\ \mathbf{D} = \mathrm{diag}(c_b, c_b, 0, c_1, \dots),\ H_{yx} = -H_{xy} = c_b",
+    printed: r"\text{(not in the paper, whose rotor is undamped)}",
+    correction: None,
+    reference: "the dampers' generalized forces from their definition, differentiated automatically",
+    candidate: "the closed-form D and Omega H",
+    mutations: &[
+        Mutation {
+            id: "rotating-damper",
+            description: "the bearing damper written in the rotating frame (no circulatory terms)",
+        },
+        Mutation {
+            id: "circulatory-sign",
+            description: "the circulatory terms with the wrong sign",
+        },
+    ],
+};
+
+fn flatten(a: &nalgebra::DMatrix<f64>, b: &nalgebra::DMatrix<f64>) -> Vec<f64> {
+    a.iter().chain(b.iter()).copied().collect()
+}
+
+impl Check for Damping {
+    type Case = System;
+
+    fn meta(&self) -> &Meta {
+        &META
+    }
+
+    fn cases(&self) -> BoxedStrategy<System> {
+        arb_damped_system().boxed()
+    }
+
+    fn reference(&self, system: &System) -> Result<Reference, Undecided> {
+        let (d, h) = damping_matrices(system);
+        let values = flatten(&d, &h);
+        let scale = values.iter().map(|v| v.abs()).sum();
+        Ok(Reference { values, scale })
+    }
+
+    fn candidate(&self, system: &System, form: Form) -> Result<Candidate, Undecided> {
+        let slip = match form {
+            Form::Mutant(0) => Slip::RotatingDamper,
+            Form::Mutant(1) => Slip::CirculatorySign,
+            _ => Slip::None,
+        };
+        let lin = Linear::with_slip(system, slip);
+        let values = flatten(&lin.D, &(&lin.H * system.rotor.speed));
+        let scale = values.iter().map(|v| v.abs()).sum();
+        Ok(Candidate::all(values, scale))
+    }
+
+    fn tolerance(&self, system: &System) -> Tolerance {
+        Tolerance::roundoff(8 * system.dof())
+    }
+
+    fn component(&self, system: &System, index: usize) -> String {
+        let n = system.dof();
+        let names = system.coordinates();
+        let (which, rest) = (index / (n * n), index % (n * n));
+        let (row, col) = (rest % n, rest / n);
+        format!(
+            "{}[{}, {}]",
+            ["D", "Omega H"][which],
+            names[row],
+            names[col]
+        )
+    }
+}
