@@ -15,9 +15,9 @@
 use super::s2_common::{
     closed_form_spectrum, force_settings, load_tolerance, net_loads, spectrum_component,
 };
-use super::s2_symbolic::{Net, closed_form, coefficient, net};
+use super::s2_symbolic::{Net, closed_form, coefficient, exact_closed_form};
 use crate::algebra::{Poly, Trig};
-use crate::claim::exact::{self, Derived, ExactReport};
+use crate::claim::exact::ExactReport;
 use crate::claim::strategy::{LoadCase, arb_load_case};
 use crate::claim::*;
 use proptest::prelude::*;
@@ -106,21 +106,7 @@ impl Check for Eq05 {
     }
 
     fn exact(&self) -> Option<ExactReport> {
-        let instances: Vec<u64> = (1..=64).collect();
-        Some(exact::judge(
-            &META,
-            "Eqs. (1)-(2) with symbolic coefficients, summed over k by the cyclic-sum rule, against the closed form; N = 1..=64, I = 3N + 2",
-            &instances,
-            |n| format!("N = {n}"),
-            |&n, record| {
-                let (fy, derivation) = net(Net::Fy, n, truncation(n), record);
-                Ok(Derived {
-                    parts: vec![fy],
-                    derivation,
-                })
-            },
-            |&n, form| Ok(vec![Some(symbolic(n, form))]),
-        ))
+        Some(exact_closed_form(&META, Net::Fy, symbolic))
     }
 
     fn tolerance(&self, case: &LoadCase) -> Tolerance {

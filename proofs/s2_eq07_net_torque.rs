@@ -7,9 +7,9 @@
 //! `-N L S_0` and the orders `jN` only.
 
 use super::s2_common::{load_tolerance, net_loads, spectrum_component};
-use super::s2_symbolic::{Net, coefficient, harmonic, net};
+use super::s2_symbolic::{Net, coefficient, exact_closed_form, harmonic};
 use crate::algebra::{Poly, Trig};
-use crate::claim::exact::{self, Derived, ExactReport};
+use crate::claim::exact::ExactReport;
 use crate::claim::strategy::{LoadCase, arb_load_case};
 use crate::claim::*;
 use crate::numeric::Spectrum;
@@ -97,21 +97,7 @@ impl Check for Eq07 {
     }
 
     fn exact(&self) -> Option<ExactReport> {
-        let instances: Vec<u64> = (1..=64).collect();
-        Some(exact::judge(
-            &META,
-            "torque L e_r x F_k of the Eq. (1) force with symbolic Eq. (2) loads, summed over k by the cyclic-sum rule, against the closed form; N = 1..=64, I = 3N + 2",
-            &instances,
-            |n| format!("N = {n}"),
-            |&n, record| {
-                let (t, derivation) = net(Net::Torque, n, 3 * n as i64 + 2, record);
-                Ok(Derived {
-                    parts: vec![t],
-                    derivation,
-                })
-            },
-            |&n, form| Ok(vec![Some(symbolic(n, form))]),
-        ))
+        Some(exact_closed_form(&META, Net::Torque, symbolic))
     }
 
     fn tolerance(&self, case: &LoadCase) -> Tolerance {

@@ -241,3 +241,34 @@ pub fn closed_form(
     }
     out
 }
+
+/// The exact check of a closed form of §2 (Eqs. (4), (5), (7)): the net
+/// load derived from Eqs. (1)-(2) with the cyclic-sum rule for every
+/// `N = 1..=64` at `I = 3N + 2`, against `closed(N, form)`.
+pub fn exact_closed_form(
+    meta: &crate::claim::Meta,
+    which: Net,
+    closed: fn(u64, crate::claim::Form) -> Trig,
+) -> crate::claim::exact::ExactReport {
+    let what = match which {
+        Net::Fx | Net::Fy => "Eqs. (1)-(2) with symbolic coefficients",
+        Net::Torque => "the torque L e_r x F_k of the Eq. (1) force with symbolic Eq. (2) loads",
+    };
+    let instances: Vec<u64> = (1..=64).collect();
+    crate::claim::exact::judge(
+        meta,
+        &format!(
+            "{what}, summed over k by the cyclic-sum rule, against the closed form; N = 1..=64, I = 3N + 2"
+        ),
+        &instances,
+        |n| format!("N = {n}"),
+        |&n, record| {
+            let (part, derivation) = net(which, n, 3 * n as i64 + 2, record);
+            Ok(crate::claim::exact::Derived {
+                parts: vec![part],
+                derivation,
+            })
+        },
+        |&n, form| Ok(vec![Some(closed(n, form))]),
+    )
+}
