@@ -82,4 +82,4 @@ fn check() -> ExactReport {
 }
 
 /// The catalogue entry.
-pub static CLAIM: ExactOnly = ExactOnly { meta: &META, check };
+pub static CLAIM: ExactOnly = ExactOnly::new(&META, check);

@@ -186,50 +186,55 @@ impl Check for Eq03 {
     }
 
     fn exact(&self) -> Option<ExactReport> {
-        let instances: Vec<u64> = (1..=32).collect();
-        Some(exact::judge(
-            &META,
-            "F_xk of Eqs. (1)-(2) expanded exactly against the last line of Eq. (3) at a free angle psi, and both summed over k by the cyclic-sum rule; N = 1..=32, I = 3N + 2",
-            &instances,
-            |n| format!("N = {n}"),
-            |&n, record| {
-                let truncation = 3 * n as i64 + 2;
-                let (r1, r2) = loads(truncation);
-                let (fx, _) = reaction(&r1, &r2);
-                let (p0, _, s0, _) = coefficients(0, truncation);
-                let constant = &Trig::cos(Freq::of(psi(), 1)).scale(&p0)
-                    + &Trig::sin(Freq::of(psi(), 1)).scale(&s0);
-                let harmonic_part = &fx - &constant;
-                let (total, rule) = fx.cyclic_sum(psi(), n);
-                let mut derivation = crate::algebra::derivation::Derivation::new("eq03");
-                if record {
-                    derivation.step(
-                    format!("F_xk = R_1k cos psi + R_2k sin psi, I = {truncation}, expanded ({} terms); the constant terms P_0 cos psi + S_0 sin psi set apart", fx.len()),
-                    super::s2_symbolic::abbreviate(&harmonic_part.latex()),
-                );
-                    derivation.step(
-                        format!(
-                            "cyclic-sum rule, N = {n} (kept {}, dropped {})",
-                            rule.kept, rule.dropped
-                        ),
-                        super::s2_symbolic::abbreviate(&total.latex()),
+        // computed once: it depends on neither seed nor case count
+        static CELL: std::sync::OnceLock<Option<ExactReport>> = std::sync::OnceLock::new();
+        CELL.get_or_init(|| {
+            let instances: Vec<u64> = (1..=32).collect();
+            Some(exact::judge(
+                &META,
+                "F_xk of Eqs. (1)-(2) expanded exactly against the last line of Eq. (3) at a free angle psi, and both summed over k by the cyclic-sum rule; N = 1..=32, I = 3N + 2",
+                &instances,
+                |n| format!("N = {n}"),
+                |&n, record| {
+                    let truncation = 3 * n as i64 + 2;
+                    let (r1, r2) = loads(truncation);
+                    let (fx, _) = reaction(&r1, &r2);
+                    let (p0, _, s0, _) = coefficients(0, truncation);
+                    let constant = &Trig::cos(Freq::of(psi(), 1)).scale(&p0)
+                        + &Trig::sin(Freq::of(psi(), 1)).scale(&s0);
+                    let harmonic_part = &fx - &constant;
+                    let (total, rule) = fx.cyclic_sum(psi(), n);
+                    let mut derivation = crate::algebra::derivation::Derivation::new("eq03");
+                    if record {
+                        derivation.step(
+                        format!("F_xk = R_1k cos psi + R_2k sin psi, I = {truncation}, expanded ({} terms); the constant terms P_0 cos psi + S_0 sin psi set apart", fx.len()),
+                        super::s2_symbolic::abbreviate(&harmonic_part.latex()),
                     );
-                }
-                Ok(Derived {
-                    parts: vec![harmonic_part, total],
-                    derivation,
-                })
-            },
-            |&n, form| {
-                let truncation = 3 * n as i64 + 2;
-                let per_k = last_line_symbolic(truncation, form);
-                let (mut total, _) = per_k.cyclic_sum(psi(), n);
-                if form != Form::Printed && n == 1 {
-                    total = &total + &Trig::constant(coefficients(0, truncation).0);
-                }
-                Ok(vec![Some(per_k), Some(total)])
-            },
-        ))
+                        derivation.step(
+                            format!(
+                                "cyclic-sum rule, N = {n} (kept {}, dropped {})",
+                                rule.kept, rule.dropped
+                            ),
+                            super::s2_symbolic::abbreviate(&total.latex()),
+                        );
+                    }
+                    Ok(Derived {
+                        parts: vec![harmonic_part, total],
+                        derivation,
+                    })
+                },
+                |&n, form| {
+                    let truncation = 3 * n as i64 + 2;
+                    let per_k = last_line_symbolic(truncation, form);
+                    let (mut total, _) = per_k.cyclic_sum(psi(), n);
+                    if form != Form::Printed && n == 1 {
+                        total = &total + &Trig::constant(coefficients(0, truncation).0);
+                    }
+                    Ok(vec![Some(per_k), Some(total)])
+                },
+            ))
+        })
+        .clone()
     }
 
     fn tolerance(&self, case: &LoadCase) -> Tolerance {

@@ -134,42 +134,47 @@ impl Check for Eq06 {
     }
 
     fn exact(&self) -> Option<ExactReport> {
-        let instances: Vec<u64> = (1..=32).collect();
-        Some(exact::judge(
-            &META,
-            "-L R_2k of Eq. (2) expanded exactly against the last line of Eq. (6) at a free angle psi, and both summed over k by the cyclic-sum rule; N = 1..=32, I = 3N + 2",
-            &instances,
-            |n| format!("N = {n}"),
-            |&n, record| {
-                let truncation = 3 * n as i64 + 2;
-                let (_, r2) = loads(truncation);
-                let per_k = r2.scale(&Poly::sym("L")).scale(&Poly::int(-1));
-                let (total, rule) = per_k.cyclic_sum(psi(), n);
-                let mut derivation = crate::algebra::derivation::Derivation::new("eq06");
-                if record {
-                    derivation.step(
-                        format!("-L R_2k, I = {truncation} ({} terms)", per_k.len()),
-                        super::s2_symbolic::abbreviate(&per_k.latex()),
-                    );
-                    derivation.step(
-                        format!(
-                            "cyclic-sum rule, N = {n} (kept {}, dropped {})",
-                            rule.kept, rule.dropped
-                        ),
-                        super::s2_symbolic::abbreviate(&total.latex()),
-                    );
-                }
-                Ok(Derived {
-                    parts: vec![per_k, total],
-                    derivation,
-                })
-            },
-            |&n, form| {
-                let per_k = last_line_symbolic(3 * n as i64 + 2, form);
-                let (total, _) = per_k.cyclic_sum(psi(), n);
-                Ok(vec![Some(per_k), Some(total)])
-            },
-        ))
+        // computed once: it depends on neither seed nor case count
+        static CELL: std::sync::OnceLock<Option<ExactReport>> = std::sync::OnceLock::new();
+        CELL.get_or_init(|| {
+            let instances: Vec<u64> = (1..=32).collect();
+            Some(exact::judge(
+                &META,
+                "-L R_2k of Eq. (2) expanded exactly against the last line of Eq. (6) at a free angle psi, and both summed over k by the cyclic-sum rule; N = 1..=32, I = 3N + 2",
+                &instances,
+                |n| format!("N = {n}"),
+                |&n, record| {
+                    let truncation = 3 * n as i64 + 2;
+                    let (_, r2) = loads(truncation);
+                    let per_k = r2.scale(&Poly::sym("L")).scale(&Poly::int(-1));
+                    let (total, rule) = per_k.cyclic_sum(psi(), n);
+                    let mut derivation = crate::algebra::derivation::Derivation::new("eq06");
+                    if record {
+                        derivation.step(
+                            format!("-L R_2k, I = {truncation} ({} terms)", per_k.len()),
+                            super::s2_symbolic::abbreviate(&per_k.latex()),
+                        );
+                        derivation.step(
+                            format!(
+                                "cyclic-sum rule, N = {n} (kept {}, dropped {})",
+                                rule.kept, rule.dropped
+                            ),
+                            super::s2_symbolic::abbreviate(&total.latex()),
+                        );
+                    }
+                    Ok(Derived {
+                        parts: vec![per_k, total],
+                        derivation,
+                    })
+                },
+                |&n, form| {
+                    let per_k = last_line_symbolic(3 * n as i64 + 2, form);
+                    let (total, _) = per_k.cyclic_sum(psi(), n);
+                    Ok(vec![Some(per_k), Some(total)])
+                },
+            ))
+        })
+        .clone()
     }
 
     fn tolerance(&self, case: &LoadCase) -> Tolerance {

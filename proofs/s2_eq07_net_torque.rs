@@ -97,7 +97,10 @@ impl Check for Eq07 {
     }
 
     fn exact(&self) -> Option<ExactReport> {
-        Some(exact_closed_form(&META, Net::Torque, symbolic))
+        // computed once: it depends on neither seed nor case count
+        static CELL: std::sync::OnceLock<Option<ExactReport>> = std::sync::OnceLock::new();
+        CELL.get_or_init(|| Some(exact_closed_form(&META, Net::Torque, symbolic)))
+            .clone()
     }
 
     fn tolerance(&self, case: &LoadCase) -> Tolerance {

@@ -173,10 +173,15 @@ impl Check for Eq16Claim {
     }
 
     fn exact(&self) -> Option<ExactReport> {
-        Some(exact::judge_dimensions(
-            &META,
-            "dimensions of the terms of Eq. (16)",
-            equations,
-        ))
+        // computed once: it depends on neither seed nor case count
+        static CELL: std::sync::OnceLock<Option<ExactReport>> = std::sync::OnceLock::new();
+        CELL.get_or_init(|| {
+            Some(exact::judge_dimensions(
+                &META,
+                "dimensions of the terms of Eq. (16)",
+                equations,
+            ))
+        })
+        .clone()
     }
 }

@@ -85,10 +85,7 @@ fn check_22() -> ExactReport {
 }
 
 /// Catalogue entry for Eq. (22).
-pub static CLAIM_22: ExactOnly = ExactOnly {
-    meta: &META_22,
-    check: check_22,
-};
+pub static CLAIM_22: ExactOnly = ExactOnly::new(&META_22, check_22);
 
 static META_23: Meta = Meta {
     id: "eq23",
@@ -160,7 +157,4 @@ fn check_23() -> ExactReport {
 }
 
 /// Catalogue entry for Eq. (23).
-pub static CLAIM_23: ExactOnly = ExactOnly {
-    meta: &META_23,
-    check: check_23,
-};
+pub static CLAIM_23: ExactOnly = ExactOnly::new(&META_23, check_23);

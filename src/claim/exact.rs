@@ -161,6 +161,15 @@ pub fn judge<I>(
     report
 }
 
+/// The exact check of a claim, computed on first use and kept in the
+/// claim's own cell (it depends on neither the seed nor the case count).
+pub fn once(
+    cell: &std::sync::OnceLock<ExactReport>,
+    check: impl FnOnce() -> ExactReport,
+) -> ExactReport {
+    cell.get_or_init(check).clone()
+}
+
 /// A claim checked only exactly (no drawn cases): its metadata and the
 /// function that runs its exact check.
 pub struct ExactOnly {
@@ -168,6 +177,19 @@ pub struct ExactOnly {
     pub meta: &'static Meta,
     /// The exact check.
     pub check: fn() -> ExactReport,
+    /// Its result, once computed.
+    pub cache: std::sync::OnceLock<ExactReport>,
+}
+
+impl ExactOnly {
+    /// A catalogue entry.
+    pub const fn new(meta: &'static Meta, check: fn() -> ExactReport) -> Self {
+        ExactOnly {
+            meta,
+            check,
+            cache: std::sync::OnceLock::new(),
+        }
+    }
 }
 
 impl super::Check for ExactOnly {
@@ -187,7 +209,7 @@ impl super::Check for ExactOnly {
     }
 
     fn exact(&self) -> Option<ExactReport> {
-        Some((self.check)())
+        Some(once(&self.cache, self.check))
     }
 
     fn reference(&self, _: &()) -> Result<super::Reference, super::Undecided> {

@@ -192,7 +192,9 @@ pub trait Check: Sync {
         true
     }
 
-    /// The exact (symbolic) check, if the claim has one.
+    /// The exact (symbolic) check, if the claim has one. It depends on
+    /// neither seed nor case count, so implementations compute it once
+    /// (see [`exact::once`]).
     fn exact(&self) -> Option<exact::ExactReport> {
         None
     }
@@ -305,8 +307,7 @@ pub trait Claim: Sync {
     /// The verdict's form as a proptest property with shrinking (see
     /// [`runner::property`]).
     fn property(&self, config: &RunConfig) -> Result<(), String>;
-    /// The exact check alone (computed once per process), if the claim has
-    /// one.
+    /// The exact check alone, if the claim has one.
     fn exact_report(&self) -> Option<exact::ExactReport>;
 }
 
@@ -321,6 +322,6 @@ impl<C: Check> Claim for C {
         runner::property(self, config)
     }
     fn exact_report(&self) -> Option<exact::ExactReport> {
-        runner::cached_exact(self)
+        Check::exact(self)
     }
 }

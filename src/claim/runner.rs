@@ -417,7 +417,7 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
     if claim.numeric() && base.judged == 0 && undecided.is_none() {
         undecided = Some("no case applied to the statement".to_string());
     }
-    let exact = cached_exact(claim);
+    let exact = claim.exact();
     let exact_verdict = exact.as_ref().map(|e| {
         if e.error.is_some() || e.instances == 0 {
             Verdict::Undecided
@@ -553,28 +553,4 @@ pub fn property<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> Result<(), 
             }
         })
         .map_err(|e| e.to_string())
-}
-
-/// The exact check of a claim, computed once per process: it depends on
-/// neither the seed nor the number of cases.
-pub fn cached_exact<C: Check + ?Sized>(claim: &C) -> Option<super::exact::ExactReport> {
-    use std::collections::HashMap;
-    use std::sync::{Mutex, OnceLock};
-    type Cache = Mutex<HashMap<(String, usize), Option<super::exact::ExactReport>>>;
-    static CACHE: OnceLock<Cache> = OnceLock::new();
-    let cache = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
-    // the id, and the claim's address (catalogue claims are statics)
-    let id = (
-        claim.meta().id.to_string(),
-        claim as *const C as *const () as usize,
-    );
-    if let Some(hit) = cache.lock().expect("exact cache").get(&id) {
-        return hit.clone();
-    }
-    let report = claim.exact();
-    cache
-        .lock()
-        .expect("exact cache")
-        .insert(id, report.clone());
-    report
 }
