@@ -26,7 +26,10 @@ pub fn to_mathml(latex: &str, display: bool) -> Result<String, String> {
     // keep each formula on one line so Markdown sees one inline HTML run,
     // and hide from Markdown the characters it would read as emphasis or
     // escapes (in the LaTeX annotation above all)
+    // (pulldown-latex writes the space of `\ ` as an escaped entity, which
+    // would show as the text "&nbsp;")
     Ok(out
+        .replace("&amp;nbsp;", "&#160;")
         .replace('\n', " ")
         .replace('_', "&#95;")
         .replace('*', "&#42;")
@@ -102,6 +105,12 @@ mod tests {
         assert!(s.contains("display=\"block\""));
         assert!(s.contains("`$code$`"));
         assert_eq!(s.matches("<math").count(), 2);
+    }
+
+    #[test]
+    fn a_latex_space_is_a_space() {
+        let s = to_mathml(r"a,\ b", false).unwrap();
+        assert!(!s.contains("nbsp"), "{s}");
     }
 
     #[test]
