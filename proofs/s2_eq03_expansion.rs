@@ -203,21 +203,14 @@ impl Check for Eq03 {
                     let constant = &Trig::cos(Freq::of(psi(), 1)).scale(&p0)
                         + &Trig::sin(Freq::of(psi(), 1)).scale(&s0);
                     let harmonic_part = &fx - &constant;
-                    let (total, rule) = fx.cyclic_sum(psi(), n);
                     let mut derivation = crate::algebra::derivation::Derivation::new("eq03");
                     if record {
                         derivation.step(
                         format!("F_xk = R_1k cos psi + R_2k sin psi, I = {truncation}, expanded ({} terms); the constant terms P_0 cos psi + S_0 sin psi set apart", fx.len()),
                         super::s2_symbolic::abbreviate(&harmonic_part.latex()),
                     );
-                        derivation.step(
-                            format!(
-                                "cyclic-sum rule, N = {n} (kept {}, dropped {})",
-                                rule.kept, rule.dropped
-                            ),
-                            super::s2_symbolic::abbreviate(&total.latex()),
-                        );
                     }
+                    let total = super::s2_symbolic::cyclic_sum_recorded(&fx, n, &mut derivation, record);
                     Ok(Derived {
                         parts: vec![harmonic_part, total],
                         derivation,

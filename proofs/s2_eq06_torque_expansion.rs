@@ -147,21 +147,14 @@ impl Check for Eq06 {
                     let truncation = 3 * n as i64 + 2;
                     let (_, r2) = loads(truncation);
                     let per_k = r2.scale(&Poly::sym("L")).scale(&Poly::int(-1));
-                    let (total, rule) = per_k.cyclic_sum(psi(), n);
                     let mut derivation = crate::algebra::derivation::Derivation::new("eq06");
                     if record {
                         derivation.step(
                             format!("-L R_2k, I = {truncation} ({} terms)", per_k.len()),
                             super::s2_symbolic::abbreviate(&per_k.latex()),
                         );
-                        derivation.step(
-                            format!(
-                                "cyclic-sum rule, N = {n} (kept {}, dropped {})",
-                                rule.kept, rule.dropped
-                            ),
-                            super::s2_symbolic::abbreviate(&total.latex()),
-                        );
                     }
+                    let total = super::s2_symbolic::cyclic_sum_recorded(&per_k, n, &mut derivation, record);
                     Ok(Derived {
                         parts: vec![per_k, total],
                         derivation,

@@ -111,15 +111,29 @@ pub fn net(which: Net, n: u64, truncation: i64, record: bool) -> (Trig, Derivati
         ),
         || abbreviate(&one.latex()),
     );
-    let (sum, rule) = one.cyclic_sum(psi(), n);
-    d.step(
-        format!(
-            "cyclic-sum rule over psi_k = 2 pi (k-1)/{n}: sum_k e^(i m psi_k) = {n} if {n} | m, else 0 (kept {}, dropped {})",
-            rule.kept, rule.dropped
-        ),
-        || sum.latex(),
-    );
+    let sum = cyclic_sum_recorded(&one, n, d.d, d.on);
     (sum, derivation_of(d))
+}
+
+/// The sum over `psi_k = 2 pi (k-1) / n` by the cyclic-sum rule, with the
+/// rule's step recorded in `derivation` when `record`.
+pub fn cyclic_sum_recorded(
+    per_k: &Trig,
+    n: u64,
+    derivation: &mut Derivation,
+    record: bool,
+) -> Trig {
+    let (sum, rule) = per_k.cyclic_sum(psi(), n);
+    if record {
+        derivation.step(
+            format!(
+                "cyclic-sum rule over psi_k = 2 pi (k-1)/{n}: sum_k e^(i m psi_k) = {n} if {n} | m, else 0 (kept {}, dropped {})",
+                rule.kept, rule.dropped
+            ),
+            abbreviate(&sum.latex()),
+        );
+    }
+    sum
 }
 
 /// Records steps only when on.

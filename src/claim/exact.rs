@@ -32,6 +32,23 @@ pub struct ExactReport {
     pub error: Option<String>,
 }
 
+impl ExactReport {
+    /// A report with nothing judged yet.
+    pub fn empty(description: &str) -> Self {
+        ExactReport {
+            description: description.to_string(),
+            instances: 0,
+            printed_failures: 0,
+            printed_counterexample: None,
+            corrected_failures: 0,
+            corrected_counterexample: None,
+            controls: Vec::new(),
+            derivation: None,
+            error: None,
+        }
+    }
+}
+
 /// The reference of one instance: the derived expression and its steps.
 pub struct Derived {
     /// The result, as a list of expressions compared one by one (for
@@ -60,17 +77,7 @@ pub fn judge<I>(
     } else {
         Form::Printed
     };
-    let mut report = ExactReport {
-        description: description.to_string(),
-        instances: 0,
-        printed_failures: 0,
-        printed_counterexample: None,
-        corrected_failures: 0,
-        corrected_counterexample: None,
-        controls: Vec::new(),
-        derivation: None,
-        error: None,
-    };
+    let mut report = ExactReport::empty(description);
     let mut affected = vec![0usize; meta.mutations.len()];
     let mut rejected = vec![0usize; meta.mutations.len()];
     let differs = |derived: &Derived, cand: &[Option<Trig>]| -> Result<Option<String>, String> {
@@ -246,15 +253,8 @@ pub fn judge_dimensions(
     let corrected = meta.correction.as_ref().map(|_| equations(Form::Corrected));
     let base = corrected.clone().unwrap_or_else(|| printed.clone());
     let mut report = ExactReport {
-        description: description.to_string(),
         instances: printed.len(),
-        printed_failures: 0,
-        printed_counterexample: None,
-        corrected_failures: 0,
-        corrected_counterexample: None,
-        controls: Vec::new(),
-        derivation: None,
-        error: None,
+        ..ExactReport::empty(description)
     };
     let mut derivation = Derivation::new(meta.id);
     for (label, terms) in &printed {
