@@ -29,7 +29,7 @@ fn main() {
     let start = Instant::now();
     let report = cpva::proofs::find("eq04")
         .expect("eq04")
-        .run(&cpva::claim::RunConfig { seed: 1, cases: 1 });
+        .run(&cpva::claim::RunConfig::new(1, 1));
     println!(
         "claim eq04 (exact part with all forms and controls, one numeric case): {:.3} s, verdict {}",
         start.elapsed().as_secs_f64(),

@@ -133,6 +133,10 @@ impl Check for Eq06 {
         Ok(Candidate::all(values, l.radius * l.force_scale()))
     }
 
+    fn has_exact(&self) -> bool {
+        true
+    }
+
     fn exact(&self) -> Option<ExactReport> {
         // computed once: it depends on neither seed nor case count
         static CELL: std::sync::OnceLock<Option<ExactReport>> = std::sync::OnceLock::new();

@@ -172,6 +172,10 @@ impl Check for Eq16Claim {
         }
     }
 
+    fn has_exact(&self) -> bool {
+        true
+    }
+
     fn exact(&self) -> Option<ExactReport> {
         // computed once: it depends on neither seed nor case count
         static CELL: std::sync::OnceLock<Option<ExactReport>> = std::sync::OnceLock::new();

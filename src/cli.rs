@@ -1,9 +1,18 @@
-//! The `cpva` command line's arguments (the binary in `src/main.rs` runs
-//! them; the book prints their help).
+//! The `cpva` command line: its arguments, and [`run`], which carries a
+//! parsed command out against a catalogue and two writers (the binary in
+//! `src/main.rs` passes the real catalogue, standard output and standard
+//! error; tests pass planted claims and buffers).
+//!
+//! Every command writes through [`put`]: when the reader of standard output
+//! goes away (`cpva list | head -1`), the command stops quietly with the
+//! status it would have had; any other write error is reported and exits 1.
 
-use crate::claim::{DEFAULT_CASES, DEFAULT_SEED};
-use clap::{Parser, Subcommand};
-use std::path::PathBuf;
+use crate::claim::{Claim, DEFAULT_CASES, DEFAULT_SEED, RunConfig};
+use crate::report::{self, Rounding, Style};
+use clap::{Parser, Subcommand, ValueEnum};
+use std::io::{ErrorKind, Write};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// Machine checks of the CPVA tuning theorems (Shi, Shaw & Parker, 2013).
 ///
@@ -18,10 +27,26 @@ pub struct Cli {
     pub command: Command,
 }
 
+/// When to colour the verdicts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ColorChoice {
+    /// On a terminal, unless the environment variable `NO_COLOR` is set
+    /// (to anything but the empty string).
+    Auto,
+    /// Always (also into a pipe or a file).
+    Always,
+    /// Never.
+    Never,
+}
+
 /// The subcommands.
 #[derive(Subcommand, Debug)]
 pub enum Command {
     /// Run the claim catalogue and print the claims table (or JSON).
+    ///
+    /// Claims run in parallel, one per core. A failing or undecided case is
+    /// shown with the command that reruns it alone (`--only ID --seed S
+    /// --case K`).
     ///
     /// Exit status: 0 when every verdict is holds-exactly, holds-numerically
     /// or erratum and every negative control is rejected; 1 otherwise; 2 for
@@ -36,14 +61,28 @@ pub enum Command {
         /// Run only these claims (ids as listed by `cpva list`).
         #[arg(long, num_args = 1.., value_name = "ID")]
         only: Vec<String>,
+        /// Rerun only the case with this index (as a failing or undecided
+        /// case is reported: 0 is a claim's stored counterexample where it
+        /// has one, then the drawn cases). Needs `--only`.
+        #[arg(long, value_name = "K", requires = "only")]
+        case: Option<usize>,
         /// Print JSON (schema `cpva-verify`, with a version field).
         #[arg(long)]
         json: bool,
+        /// Colour the verdicts: auto (on a terminal, unless NO_COLOR is
+        /// set), always, or never.
+        #[arg(long, value_enum, default_value_t = ColorChoice::Auto, value_name = "WHEN")]
+        color: ColorChoice,
+        /// No progress on standard error, and of the table only the claims
+        /// that are not ok and the summary line (the JSON is unchanged).
+        #[arg(long, short)]
+        quiet: bool,
     },
     /// List the claim ids with their sources and titles.
     List,
     /// Read a system file and print the matrices of Eq. (8): M, G, K_b and
-    /// K_Omega in the coordinates q = (x, y, mu, s...).
+    /// K_Omega in the coordinates q = (x, y, mu, s...), and, when the file
+    /// has substructures, the force vector of Eq. (10) order by order.
     ///
     /// Exit status: 0 printed; 1 the file cannot be read or is invalid (the
     /// message names the field and the rule); 2 usage error.
@@ -75,10 +114,15 @@ pub enum Command {
     /// Build the book: the paper's argument with the evidence beside every
     /// step, computed now from the catalogue at the default seed.
     ///
-    /// Stops with an error (and leaves any earlier output as it was) on an
-    /// unknown directive, a claim that fails, a claim missing from the book
-    /// or shown twice, a formula that does not parse, or a broken internal
-    /// link. Exit status: 0 built, 1 not built, 2 usage error.
+    /// The output folder must be new, empty, or one that an earlier
+    /// `cpva book` wrote (it keeps a list of its files in `.cpva-book`);
+    /// cpva refuses, before building, a folder with any other file in it,
+    /// the book's sources or a folder holding them, a folder whose parent
+    /// does not exist, and a folder it cannot write. It stops with an error
+    /// (and leaves any earlier output as it was) on an unknown directive, a
+    /// claim that fails, a claim missing from the book or shown twice, a
+    /// formula that does not parse, or a broken internal link. Exit status:
+    /// 0 built, 1 not built, 2 usage error.
     Book {
         /// The book's sources (holding book.toml).
         #[arg(long, default_value = "book", value_name = "DIR")]
@@ -86,5 +130,303 @@ pub enum Command {
         /// Where to write the HTML (default: `out` inside the book folder).
         #[arg(long, value_name = "DIR")]
         out: Option<PathBuf>,
+        /// No progress on standard error and no summary line.
+        #[arg(long, short)]
+        quiet: bool,
     },
+}
+
+/// What the command runs on: whether standard output and standard error
+/// are terminals, and whether `NO_COLOR` is set.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Terminal {
+    /// Standard output is a terminal.
+    pub stdout: bool,
+    /// Standard error is a terminal (progress is shown there).
+    pub stderr: bool,
+    /// `NO_COLOR` is set to a non-empty value.
+    pub no_color: bool,
+}
+
+impl Terminal {
+    /// The process's own.
+    pub fn detect() -> Self {
+        use std::io::IsTerminal;
+        Terminal {
+            stdout: std::io::stdout().is_terminal(),
+            stderr: std::io::stderr().is_terminal(),
+            no_color: std::env::var_os("NO_COLOR").is_some_and(|v| !v.is_empty()),
+        }
+    }
+}
+
+/// The exit status of a successful command.
+pub const OK: u8 = 0;
+/// The exit status of a command whose checks failed or whose input is bad.
+pub const FAILED: u8 = 1;
+/// The exit status of a usage error.
+pub const USAGE: u8 = 2;
+
+/// Write `text` to `out`, then return `status`: a reader that went away
+/// (broken pipe) ends the output quietly with the same status; any other
+/// write error is reported on `err` and gives [`FAILED`].
+pub fn put(out: &mut dyn Write, err: &mut dyn Write, text: &str, status: u8) -> u8 {
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Ok(()) => status,
+        Err(e) if e.kind() == ErrorKind::BrokenPipe => status,
+        Err(e) => {
+            let _ = writeln!(err, "error: cannot write the output: {e}");
+            FAILED
+        }
+    }
+}
+
+/// Carry out a parsed command against `catalogue`, writing to `out` and
+/// `err`; returns the exit status.
+pub fn run(
+    cli: Cli,
+    catalogue: &[&'static dyn Claim],
+    terminal: Terminal,
+    out: &mut dyn Write,
+    err: &mut dyn Write,
+) -> u8 {
+    match cli.command {
+        Command::List => put(out, err, &report::list_text(catalogue), OK),
+        Command::Verify {
+            seed,
+            cases,
+            only,
+            case,
+            json,
+            color,
+            quiet,
+        } => {
+            let config = RunConfig { seed, cases, case };
+            let style = match color {
+                ColorChoice::Always => Style::Ansi,
+                ColorChoice::Never => Style::Plain,
+                ColorChoice::Auto if terminal.stdout && !terminal.no_color => Style::Ansi,
+                ColorChoice::Auto => Style::Plain,
+            };
+            let progress = terminal.stderr && !quiet;
+            verify(
+                catalogue, &only, config, json, style, quiet, progress, out, err,
+            )
+        }
+        Command::Derive { id, latex, json } => derive(catalogue, &id, latex, json, out, err),
+        Command::Model { file, json } => model(&file, json, out, err),
+        Command::Book {
+            book,
+            out: dir,
+            quiet,
+        } => {
+            let progress = terminal.stderr && !quiet;
+            match report::book::build(&book, dir.as_deref(), &RunConfig::default(), progress) {
+                Ok(summary) if quiet => {
+                    let _ = summary;
+                    OK
+                }
+                Ok(summary) => put(out, err, &format!("{summary}\n"), OK),
+                Err(e) => {
+                    let _ = writeln!(err, "error: the book was not built\n{e}");
+                    FAILED
+                }
+            }
+        }
+    }
+}
+
+/// The unknown-id message: the closest ids first ("did you mean"), then
+/// every valid id.
+pub fn unknown_id(id: &str, catalogue: &[&'static dyn Claim], what: &str) -> String {
+    let ids: Vec<&str> = catalogue.iter().map(|c| c.meta().id).collect();
+    let mut text = format!("error: unknown claim id '{id}'{what}\n");
+    let near = nearest(id, &ids);
+    if !near.is_empty() {
+        text.push_str(&format!("\n  did you mean {}?\n", near.join(" or ")));
+    }
+    text.push_str(&format!("\nvalid ids:\n  {}\n", ids.join("\n  ")));
+    text
+}
+
+/// The ids within a small edit distance of `id` (at most a third of its
+/// length, at least 1), nearest first; or those that contain it.
+pub fn nearest<'a>(id: &str, ids: &[&'a str]) -> Vec<&'a str> {
+    let limit = (id.chars().count() / 3).max(1);
+    let mut scored: Vec<(usize, &str)> = ids
+        .iter()
+        .map(|c| (edit_distance(id, c), *c))
+        .filter(|(d, _)| *d <= limit)
+        .collect();
+    if scored.is_empty() && id.len() >= 3 {
+        scored = ids
+            .iter()
+            .filter(|c| c.contains(id))
+            .map(|c| (c.len() - id.len(), *c))
+            .collect();
+    }
+    scored.sort();
+    scored.into_iter().take(3).map(|(_, c)| c).collect()
+}
+
+/// Levenshtein distance over characters.
+pub fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut prev = row[0];
+        row[0] = i + 1;
+        for (j, cb) in b.iter().enumerate() {
+            let here = row[j + 1];
+            row[j + 1] = (here + 1)
+                .min(row[j] + 1)
+                .min(prev + usize::from(ca != *cb));
+            prev = here;
+        }
+    }
+    row[b.len()]
+}
+
+#[allow(clippy::too_many_arguments)]
+fn verify(
+    catalogue: &[&'static dyn Claim],
+    only: &[String],
+    config: RunConfig,
+    json: bool,
+    style: Style,
+    quiet: bool,
+    progress: bool,
+    out: &mut dyn Write,
+    err: &mut dyn Write,
+) -> u8 {
+    if let Some(id) = only
+        .iter()
+        .find(|id| !catalogue.iter().any(|c| c.meta().id == id.as_str()))
+    {
+        let _ = write!(err, "{}", unknown_id(id, catalogue, " for --only"));
+        return USAGE;
+    }
+    let selected: Vec<&'static dyn Claim> = catalogue
+        .iter()
+        .copied()
+        .filter(|c| only.is_empty() || only.iter().any(|id| id == c.meta().id))
+        .collect();
+    let reports = if progress {
+        let total = selected.len();
+        let done = AtomicUsize::new(0);
+        let reports = crate::claim::run_all(&selected, &config, &|id| {
+            let count = done.fetch_add(1, Ordering::Relaxed) + 1;
+            let mut stderr = std::io::stderr().lock();
+            let _ = write!(stderr, "\r\x1b[2K[{count}/{total}] {id}");
+            let _ = stderr.flush();
+        });
+        let _ = write!(err, "\r\x1b[2K");
+        reports
+    } else {
+        crate::claim::run_all(&selected, &config, &|_| {})
+    };
+    let status = if report::all_ok(&reports) { OK } else { FAILED };
+    let text = if json {
+        let value = report::to_json(&reports, &config, Rounding::Digits);
+        serde_json::to_string_pretty(&value).expect("JSON of plain data") + "\n"
+    } else if quiet {
+        report::to_summary(&reports, &config, Rounding::Digits, style)
+    } else {
+        report::to_table(&reports, &config, Rounding::Digits, style)
+    };
+    put(out, err, &text, status)
+}
+
+fn derive(
+    catalogue: &[&'static dyn Claim],
+    id: &str,
+    latex: bool,
+    json: bool,
+    out: &mut dyn Write,
+    err: &mut dyn Write,
+) -> u8 {
+    let Some(claim) = catalogue.iter().find(|c| c.meta().id == id) else {
+        let _ = write!(err, "{}", unknown_id(id, catalogue, ""));
+        return USAGE;
+    };
+    // answered from the catalogue's metadata, without running any check
+    if !claim.has_exact() {
+        let with: Vec<&str> = catalogue
+            .iter()
+            .filter(|c| c.has_exact())
+            .map(|c| c.meta().id)
+            .collect();
+        let _ = writeln!(
+            err,
+            "error: claim '{id}' has no exact derivation (it is checked numerically: see `cpva verify --only {id}`)\n\nclaims with one:\n  {}",
+            with.join("\n  ")
+        );
+        return USAGE;
+    }
+    let Some(exact) = claim.exact_report() else {
+        let _ = writeln!(
+            err,
+            "error: claim '{id}' declares an exact check but produced no report"
+        );
+        return FAILED;
+    };
+    let meta = claim.meta();
+    let verdict = crate::claim::exact_verdict(&exact, meta.correction.is_some());
+    let status = if verdict.acceptable() { OK } else { FAILED };
+    put(
+        out,
+        err,
+        &report::derivation_text(meta, &exact, latex, json),
+        status,
+    )
+}
+
+fn model(file: &Path, json: bool, out: &mut dyn Write, err: &mut dyn Write) -> u8 {
+    let text = match read_bounded(file) {
+        Ok(t) => t,
+        Err(e) => {
+            let _ = writeln!(err, "error: cannot read {}: {e}", file.display());
+            return FAILED;
+        }
+    };
+    let system = match crate::system::System::from_toml(&text) {
+        Ok(system) => system,
+        Err(e) => {
+            let _ = writeln!(err, "error: {}: {e}", file.display());
+            return FAILED;
+        }
+    };
+    let summary = crate::system::Summary::of(&system);
+    let written = if json {
+        report::model::write_json(&system, &summary, out)
+    } else {
+        report::model::write_text(&system, &summary, out)
+    };
+    match written.and_then(|()| out.flush()) {
+        Ok(()) => OK,
+        Err(e) if e.kind() == ErrorKind::BrokenPipe => OK,
+        Err(e) => {
+            let _ = writeln!(err, "error: cannot write the output: {e}");
+            FAILED
+        }
+    }
+}
+
+/// The largest system file read, in bytes: far above any real layout (a
+/// file at the absorber limit is well under a megabyte).
+pub const MAX_FILE_BYTES: u64 = 8 << 20;
+
+fn read_bounded(file: &Path) -> Result<String, String> {
+    let meta = std::fs::metadata(file).map_err(|e| e.to_string())?;
+    if meta.is_dir() {
+        return Err("is a folder, not a system file".to_string());
+    }
+    if meta.len() > MAX_FILE_BYTES {
+        return Err(format!(
+            "the file has {} bytes, more than the limit of {} for a system file",
+            meta.len(),
+            MAX_FILE_BYTES
+        ));
+    }
+    std::fs::read_to_string(file).map_err(|e| e.to_string())
 }

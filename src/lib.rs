@@ -16,7 +16,7 @@
 //! ```
 //! use cpva::claim::RunConfig;
 //! let claim = cpva::proofs::find("eq07").expect("eq07 is in the catalogue");
-//! let report = claim.run(&RunConfig { seed: 1, cases: 4 });
+//! let report = claim.run(&RunConfig::new(1, 4));
 //! assert!(report.ok());
 //! ```
 

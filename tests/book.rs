@@ -40,10 +40,7 @@ fn book_copy(name: &str) -> PathBuf {
 }
 
 fn quick() -> RunConfig {
-    RunConfig {
-        seed: 2013,
-        cases: 2,
-    }
+    RunConfig::new(2013, 2)
 }
 
 fn pages(out: &Path) -> Vec<(String, String)> {

@@ -15,7 +15,7 @@ fn config() -> RunConfig {
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(64);
-    RunConfig { seed: SEED, cases }
+    RunConfig::new(SEED, cases)
 }
 
 fn check_claim(id: &str) {
@@ -120,7 +120,7 @@ fn ids_are_unique_and_follow_the_paper() {
 /// fail and the corrected form hold.
 #[test]
 fn errata_are_shown_by_their_stored_counterexample_alone() {
-    let alone = RunConfig { seed: 0, cases: 0 };
+    let alone = RunConfig::new(0, 0);
     let mut errata = 0;
     for claim in proofs::catalogue() {
         let meta = claim.meta();
@@ -152,10 +152,10 @@ fn errata_are_shown_by_their_stored_counterexample_alone() {
 #[test]
 fn the_same_seed_gives_the_same_report() {
     let claim = proofs::find("eq04").unwrap();
-    let cfg = RunConfig { seed: 7, cases: 8 };
+    let cfg = RunConfig::new(7, 8);
     let a = serde_json::to_string(&claim.run(&cfg)).unwrap();
     let b = serde_json::to_string(&claim.run(&cfg)).unwrap();
     assert_eq!(a, b);
-    let c = serde_json::to_string(&claim.run(&RunConfig { seed: 8, cases: 8 })).unwrap();
+    let c = serde_json::to_string(&claim.run(&RunConfig::new(8, 8))).unwrap();
     assert_ne!(a, c, "a different seed should draw different cases");
 }

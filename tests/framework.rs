@@ -105,7 +105,7 @@ impl Check for Toy {
 }
 
 fn run(c: &Toy) -> ClaimReport {
-    Claim::run(c, &RunConfig { seed: 1, cases: 16 })
+    Claim::run(c, &RunConfig::new(1, 16))
 }
 
 #[test]
@@ -193,7 +193,7 @@ fn a_non_finite_reference_is_undecided() {
 
 #[test]
 fn the_property_form_shrinks_to_a_small_failing_case() {
-    let err = Claim::property(&toy(Printed::Wrong), &RunConfig { seed: 3, cases: 16 })
+    let err = Claim::property(&toy(Printed::Wrong), &RunConfig::new(3, 16))
         .expect_err("the wrong formula fails");
     assert!(err.contains("toy"), "{err}");
     // x = 1 is the smallest case, and it fails too (1 + 1 != 1)
@@ -251,7 +251,7 @@ impl Check for WithExact {
 
 #[test]
 fn controls_are_judged_across_the_numeric_and_exact_checks() {
-    let cfg = RunConfig { seed: 5, cases: 8 };
+    let cfg = RunConfig::new(5, 8);
     // numeric inconclusive, exact rejected: the mutation is rejected
     let mut inner = toy(Printed::Right);
     inner.mutation_changes = false;
@@ -326,10 +326,7 @@ fn an_exact_check_that_disagrees_with_the_numeric_one_fails_the_claim() {
             })
         }
     }
-    let r = Claim::run(
-        &Disagrees(toy(Printed::Right)),
-        &RunConfig { seed: 5, cases: 8 },
-    );
+    let r = Claim::run(&Disagrees(toy(Printed::Right)), &RunConfig::new(5, 8));
     assert_eq!(
         r.verdict,
         Verdict::Fails,

@@ -107,7 +107,7 @@ impl Check for OneMistunedSubstructure {
 
 #[test]
 fn one_mistuned_substructure_leaks_every_order() {
-    let report = Claim::run(&OneMistunedSubstructure, &RunConfig { seed: 1, cases: 32 });
+    let report = Claim::run(&OneMistunedSubstructure, &RunConfig::new(1, 32));
     assert_eq!(
         report.verdict,
         Verdict::HoldsNumerically,

@@ -215,6 +215,10 @@ impl super::Check for ExactOnly {
         false
     }
 
+    fn has_exact(&self) -> bool {
+        true
+    }
+
     fn exact(&self) -> Option<ExactReport> {
         Some(once(&self.cache, self.check))
     }

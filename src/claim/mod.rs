@@ -19,8 +19,9 @@ pub mod tolerance;
 pub mod runner;
 
 pub use runner::{
-    ClaimReport, ControlReport, ControlVerdict, Counterexample, DEFAULT_CASES, DEFAULT_SEED,
-    ErratumReport, RunConfig, Verdict, draw_cases, seeded_runner,
+    CaseRef, ClaimReport, ControlReport, ControlVerdict, Counterexample, DEFAULT_CASES,
+    DEFAULT_SEED, ErratumReport, RunConfig, Verdict, combine, draw_cases, exact_verdict,
+    indexed_cases, numeric_verdict, run_all, seeded_runner,
 };
 pub use tolerance::Tolerance;
 
@@ -199,6 +200,13 @@ pub trait Check: Sync {
         None
     }
 
+    /// Whether [`Check::exact`] gives a report, known without computing it
+    /// (`cpva derive` answers at once for a claim without one; a test holds
+    /// the two together for every claim of the catalogue).
+    fn has_exact(&self) -> bool {
+        false
+    }
+
     /// A name for component `index` of this case's quantities, for reports.
     fn component(&self, case: &Self::Case, index: usize) -> String {
         let _ = case;
@@ -309,6 +317,8 @@ pub trait Claim: Sync {
     fn property(&self, config: &RunConfig) -> Result<(), String>;
     /// The exact check alone, if the claim has one.
     fn exact_report(&self) -> Option<exact::ExactReport>;
+    /// Whether the claim has an exact check (without running it).
+    fn has_exact(&self) -> bool;
 }
 
 impl<C: Check> Claim for C {
@@ -323,5 +333,8 @@ impl<C: Check> Claim for C {
     }
     fn exact_report(&self) -> Option<exact::ExactReport> {
         Check::exact(self)
+    }
+    fn has_exact(&self) -> bool {
+        Check::has_exact(self)
     }
 }

@@ -14,14 +14,35 @@ pub struct RunConfig {
     pub seed: u64,
     /// Drawn cases per claim (the stored counterexample comes on top).
     pub cases: u32,
+    /// Run only the case with this index (see [`Counterexample::index`]):
+    /// the replay of one failing or undecided case. The cases before it are
+    /// drawn as usual (whatever `cases` says), so the index means the same
+    /// case as in the full run.
+    pub case: Option<usize>,
+}
+
+impl RunConfig {
+    /// `cases` drawn cases per claim from `seed`.
+    pub fn new(seed: u64, cases: u32) -> Self {
+        RunConfig {
+            seed,
+            cases,
+            case: None,
+        }
+    }
+
+    /// The same run, restricted to the case with index `index`.
+    pub fn with_case(self, index: usize) -> Self {
+        RunConfig {
+            case: Some(index),
+            ..self
+        }
+    }
 }
 
 impl Default for RunConfig {
     fn default() -> Self {
-        RunConfig {
-            seed: DEFAULT_SEED,
-            cases: DEFAULT_CASES,
-        }
+        RunConfig::new(DEFAULT_SEED, DEFAULT_CASES)
     }
 }
 
@@ -129,6 +150,10 @@ impl ControlReport {
 /// A case on which a comparison failed, with the worst component.
 #[derive(Clone, Debug, Serialize)]
 pub struct Counterexample {
+    /// The case's index in the run: 0 is the stored counterexample where
+    /// the claim has one, then the drawn cases in order
+    /// (`cpva verify --only ID --seed S --case K` reruns it alone).
+    pub index: usize,
     /// The case's parameters.
     pub case: serde_json::Value,
     /// Which component disagrees most.
@@ -141,6 +166,15 @@ pub struct Counterexample {
     pub residual: f64,
     /// The admissible residual.
     pub tolerance: f64,
+}
+
+/// A case of a run, by its index and its parameters.
+#[derive(Clone, Debug, Serialize)]
+pub struct CaseRef {
+    /// As [`Counterexample::index`].
+    pub index: usize,
+    /// The case's parameters.
+    pub case: serde_json::Value,
 }
 
 /// The printed and corrected forms of an erratum, with a case that tells
@@ -197,6 +231,9 @@ pub struct ClaimReport {
     pub counterexample: Option<Counterexample>,
     /// Why a case could not be decided.
     pub undecided: Option<String>,
+    /// The first case that could not be decided, where a drawn or stored
+    /// case is to blame (not the exact check).
+    pub undecided_case: Option<CaseRef>,
     /// The negative controls of the numeric check.
     pub controls: Vec<ControlReport>,
     /// The exact check, where the claim has one.
@@ -269,16 +306,39 @@ pub fn seeded_runner(seed: u64, id: &str) -> TestRunner {
     TestRunner::new_with_rng(Config::default(), rng)
 }
 
-/// Draw `config.cases` cases of a claim from its strategy.
+/// Draw `config.cases` cases of a claim from its strategy (at most its
+/// [`Check::case_budget`]).
 pub fn draw_cases<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> Vec<C::Case> {
-    let mut runner = seeded_runner(config.seed, claim.meta().id);
-    let strategy = claim.cases();
     let cases = claim
         .case_budget()
         .map_or(config.cases, |b| b.min(config.cases));
-    (0..cases)
+    draw(claim, config.seed, cases as usize)
+}
+
+fn draw<C: Check + ?Sized>(claim: &C, seed: u64, count: usize) -> Vec<C::Case> {
+    let mut runner = seeded_runner(seed, claim.meta().id);
+    let strategy = claim.cases();
+    (0..count)
         .filter_map(|_| strategy.new_tree(&mut runner).ok().map(|t| t.current()))
         .collect()
+}
+
+/// The cases of a run with their indices: the stored counterexample (index
+/// 0, where the claim has one), then the drawn cases; only case
+/// `config.case` when a replay asks for one (an index past the end gives
+/// no case).
+pub fn indexed_cases<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> Vec<(usize, C::Case)> {
+    let stored: Vec<C::Case> = claim.counterexample().into_iter().collect();
+    let drawn = match config.case {
+        None => draw_cases(claim, config),
+        Some(k) if k < stored.len() => Vec::new(),
+        Some(k) => draw(claim, config.seed, k + 1 - stored.len()),
+    };
+    let all = stored.into_iter().chain(drawn).enumerate();
+    match config.case {
+        None => all.collect(),
+        Some(k) => all.filter(|(i, _)| *i == k).collect(),
+    }
 }
 
 struct FormTally {
@@ -301,12 +361,14 @@ impl FormTally {
 
 fn counterexample<C: Check + ?Sized>(
     claim: &C,
+    index: usize,
     case: &C::Case,
     reference: &super::Reference,
     candidate: &super::Candidate,
     cmp: &super::Comparison,
 ) -> Counterexample {
     Counterexample {
+        index,
         case: serde_json::to_value(case).unwrap_or(serde_json::Value::Null),
         component: claim.component(case, cmp.worst),
         reference: reference.values[cmp.worst],
@@ -325,19 +387,20 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
     } else {
         Form::Printed
     };
-    let mut cases: Vec<C::Case> = Vec::new();
-    if claim.numeric() {
-        cases.extend(claim.counterexample());
-        cases.extend(draw_cases(claim, config));
-    }
+    let cases: Vec<(usize, C::Case)> = if claim.numeric() {
+        indexed_cases(claim, config)
+    } else {
+        Vec::new()
+    };
 
     let mut printed = FormTally::new();
     let mut corrected = FormTally::new();
     let mut undecided: Option<String> = None;
+    let mut undecided_case: Option<CaseRef> = None;
     let mut affected = vec![0usize; meta.mutations.len()];
     let mut rejected = vec![0usize; meta.mutations.len()];
 
-    'cases: for case in &cases {
+    'cases: for (index, case) in &cases {
         let outcome = (|| {
             let reference = claim.reference(case)?;
             let tolerance = claim.tolerance(case);
@@ -361,7 +424,13 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
         let (reference, tolerance, judged, mutants) = match outcome {
             Ok(x) => x,
             Err(e) => {
-                undecided.get_or_insert(e.0);
+                if undecided.is_none() {
+                    undecided = Some(e.0);
+                    undecided_case = Some(CaseRef {
+                        index: *index,
+                        case: serde_json::to_value(case).unwrap_or(serde_json::Value::Null),
+                    });
+                }
                 continue 'cases;
             }
         };
@@ -386,7 +455,8 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
             if !cmp.passes() {
                 tally.failures += 1;
                 if tally.first_failure.is_none() {
-                    tally.first_failure = Some(counterexample(claim, case, &reference, cand, cmp));
+                    tally.first_failure =
+                        Some(counterexample(claim, *index, case, &reference, cand, cmp));
                 }
             }
         }
@@ -403,55 +473,31 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
     }
 
     let base = if has_correction { &corrected } else { &printed };
-    let numeric_verdict = if !claim.numeric() {
-        None
-    } else if undecided.is_some() || base.judged == 0 {
-        Some(Verdict::Undecided)
-    } else if base.failures > 0 {
-        Some(Verdict::Fails)
-    } else if has_correction && printed.failures > 0 {
-        Some(Verdict::Erratum)
-    } else {
-        Some(Verdict::HoldsNumerically)
-    };
+    let numeric = claim.numeric().then(|| {
+        numeric_verdict(
+            undecided.is_some(),
+            base.judged,
+            base.failures,
+            has_correction,
+            printed.failures,
+        )
+    });
     if claim.numeric() && base.judged == 0 && undecided.is_none() {
-        undecided = Some("no case applied to the statement".to_string());
+        undecided = Some(if config.case.is_some() {
+            "the replayed case does not exist or says nothing about the statement".to_string()
+        } else {
+            "no case applied to the statement".to_string()
+        });
     }
     let exact = claim.exact();
-    let exact_verdict = exact.as_ref().map(|e| {
-        if e.error.is_some() || e.instances == 0 {
-            Verdict::Undecided
-        } else if has_correction && e.corrected_failures > 0 {
-            Verdict::Fails
-        } else if e.printed_failures > 0 {
-            if has_correction {
-                Verdict::Erratum
-            } else {
-                Verdict::Fails
-            }
-        } else {
-            Verdict::HoldsExactly
-        }
-    });
+    let exact_of = exact.as_ref().map(|e| exact_verdict(e, has_correction));
     if let Some(e) = exact.as_ref().and_then(|e| e.error.clone()) {
         undecided.get_or_insert(e);
     }
-    let verdict = match (numeric_verdict, exact_verdict) {
-        (None, None) => Verdict::Undecided,
-        (Some(v), None) | (None, Some(v)) => v,
-        (Some(n), Some(e)) => match (n, e) {
-            (Verdict::Fails, _) | (_, Verdict::Fails) => Verdict::Fails,
-            (Verdict::Undecided, _) | (_, Verdict::Undecided) => Verdict::Undecided,
-            (Verdict::HoldsNumerically, Verdict::HoldsExactly) => Verdict::HoldsExactly,
-            (Verdict::Erratum, Verdict::Erratum) => Verdict::Erratum,
-            _ => {
-                undecided.get_or_insert(format!(
-                    "the numeric check says {n} and the exact check says {e}"
-                ));
-                Verdict::Fails
-            }
-        },
-    };
+    let (verdict, disagreement) = combine(numeric, exact_of);
+    if let Some(d) = disagreement {
+        undecided.get_or_insert(d);
+    }
 
     let numeric_mutations: &[super::Mutation] = if claim.numeric() { meta.mutations } else { &[] };
     let controls = numeric_mutations
@@ -497,8 +543,75 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
             None
         },
         undecided,
+        undecided_case,
         controls,
         exact,
+    }
+}
+
+/// The verdict of a numeric check from its tallies: undecided when some
+/// case could not be decided or none was judged; `fails` when the form the
+/// verdict rests on (the corrected one where there is a correction) fails
+/// on some case; `erratum` when only the printed form fails.
+pub fn numeric_verdict(
+    some_undecided: bool,
+    judged: usize,
+    base_failures: usize,
+    has_correction: bool,
+    printed_failures: usize,
+) -> Verdict {
+    if some_undecided || judged == 0 {
+        Verdict::Undecided
+    } else if base_failures > 0 {
+        Verdict::Fails
+    } else if has_correction && printed_failures > 0 {
+        Verdict::Erratum
+    } else {
+        Verdict::HoldsNumerically
+    }
+}
+
+/// The verdict of an exact check: undecided when it erred or covered no
+/// instance; `fails` when the corrected form (or, without a correction, the
+/// printed form) differs from the derivation; `erratum` when only the
+/// printed form does.
+pub fn exact_verdict(e: &super::exact::ExactReport, has_correction: bool) -> Verdict {
+    if e.error.is_some() || e.instances == 0 {
+        Verdict::Undecided
+    } else if has_correction && e.corrected_failures > 0 {
+        Verdict::Fails
+    } else if e.printed_failures > 0 {
+        if has_correction {
+            Verdict::Erratum
+        } else {
+            Verdict::Fails
+        }
+    } else {
+        Verdict::HoldsExactly
+    }
+}
+
+/// A claim's verdict from those of its numeric and exact checks (either may
+/// be absent): a failure of either fails the claim, an undecided check
+/// leaves it undecided, and two checks that disagree (one says erratum, the
+/// other that the printed form holds) fail it, with the disagreement as
+/// the second value.
+pub fn combine(numeric: Option<Verdict>, exact: Option<Verdict>) -> (Verdict, Option<String>) {
+    match (numeric, exact) {
+        (None, None) => (Verdict::Undecided, None),
+        (Some(v), None) | (None, Some(v)) => (v, None),
+        (Some(n), Some(e)) => match (n, e) {
+            (Verdict::Fails, _) | (_, Verdict::Fails) => (Verdict::Fails, None),
+            (Verdict::Undecided, _) | (_, Verdict::Undecided) => (Verdict::Undecided, None),
+            (Verdict::HoldsNumerically, Verdict::HoldsExactly) => (Verdict::HoldsExactly, None),
+            (Verdict::Erratum, Verdict::Erratum) => (Verdict::Erratum, None),
+            _ => (
+                Verdict::Fails,
+                Some(format!(
+                    "the numeric check says {n} and the exact check says {e}"
+                )),
+            ),
+        },
     }
 }
 
@@ -553,4 +666,43 @@ pub fn property<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> Result<(), 
             }
         })
         .map_err(|e| e.to_string())
+}
+
+/// Run claims in parallel, one worker per core (they are independent), and
+/// return their reports in the order given; `done(id)` is called as each
+/// claim finishes (from the worker that ran it). The reports do not depend
+/// on the number of workers.
+pub fn run_all(
+    claims: &[&'static dyn super::Claim],
+    config: &RunConfig,
+    done: &(dyn Fn(&str) + Sync),
+) -> Vec<ClaimReport> {
+    let workers = std::thread::available_parallelism()
+        .map_or(1, std::num::NonZeroUsize::get)
+        .min(claims.len())
+        .max(1);
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let slots: Vec<std::sync::Mutex<Option<ClaimReport>>> =
+        claims.iter().map(|_| std::sync::Mutex::new(None)).collect();
+    std::thread::scope(|scope| {
+        for _ in 0..workers {
+            scope.spawn(|| {
+                loop {
+                    let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                    let Some(claim) = claims.get(i) else { break };
+                    let report = claim.run(config);
+                    done(claim.meta().id);
+                    *slots[i].lock().expect("report slot") = Some(report);
+                }
+            });
+        }
+    });
+    slots
+        .into_iter()
+        .map(|s| {
+            s.into_inner()
+                .expect("report slot")
+                .expect("every claim was run")
+        })
+        .collect()
 }

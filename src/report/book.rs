@@ -426,8 +426,13 @@ fn cli_help(subcommand: &str) -> Result<String, String> {
 }
 
 /// Build the book in `book_dir` into `out` (default `book_dir/out`).
-/// The HTML is written to a fresh folder beside `out` and moved into place
-/// only when the build and the link check succeed.
+///
+/// Nothing is lost: before the catalogue runs, the output folder is
+/// checked by [`OutputDir::prepare`] (new, empty, or written by an earlier
+/// build and holding nothing else; never the book's sources or a folder
+/// holding them; a parent that exists; writable). The HTML is written to a
+/// fresh folder beside `out`, which is removed on any failure, and moved
+/// into place only when the build and the link check succeed.
 pub fn build(
     book_dir: &Path,
     out: Option<&Path>,
@@ -440,20 +445,30 @@ pub fn build(
             book_dir.display()
         ));
     }
+    let mut md = MDBook::load(book_dir).map_err(|e| format!("{e:#}"))?;
     let out = out
         .map(Path::to_path_buf)
         .unwrap_or_else(|| book_dir.join("out"));
-    let out = std::path::absolute(&out).map_err(|e| format!("{}: {e}", out.display()))?;
-    let staging = out.with_file_name(format!(
-        ".{}.building",
-        out.file_name().and_then(|n| n.to_str()).unwrap_or("out")
-    ));
-    if staging.exists() {
-        std::fs::remove_dir_all(&staging).map_err(|e| format!("{}: {e}", staging.display()))?;
-    }
+    let sources = md.root.join(&md.config.book.src);
+    let target = OutputDir::prepare(&out, book_dir, &sources)?;
 
     let claims = crate::proofs::catalogue();
-    let reports = super::run_with_progress(&claims, config, progress);
+    let reports = if progress {
+        let total = claims.len();
+        let done = std::sync::atomic::AtomicUsize::new(0);
+        let reports = crate::claim::run_all(&claims, config, &|id| {
+            use std::io::Write;
+            let count = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+            let mut err = std::io::stderr().lock();
+            let _ = write!(err, "\r\x1b[2K[{count}/{total}] {id}");
+            let _ = err.flush();
+        });
+        use std::io::Write;
+        let _ = write!(std::io::stderr(), "\r\x1b[2K");
+        reports
+    } else {
+        crate::claim::run_all(&claims, config, &|_| {})
+    };
     let evidence = Evidence {
         reports,
         config: *config,
@@ -464,26 +479,12 @@ pub fn build(
     };
     let claims_count = evidence.reports.len();
 
-    let mut md = MDBook::load(book_dir).map_err(|e| format!("{e:#}"))?;
-    md.config.build.build_dir = staging.clone();
+    md.config.build.build_dir = target.staging.clone();
     let plots = std::sync::Arc::new(evidence);
     md.with_preprocessor(SharedEvidence(plots.clone()));
-    let result = md.build().map_err(|e| format!("{e:#}"));
-    if let Err(e) = result {
-        let _ = std::fs::remove_dir_all(&staging);
-        return Err(e);
-    }
-    let pages = match check_links(&staging) {
-        Ok(pages) => pages,
-        Err(e) => {
-            let _ = std::fs::remove_dir_all(&staging);
-            return Err(e);
-        }
-    };
-    if out.exists() {
-        std::fs::remove_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
-    }
-    std::fs::rename(&staging, &out).map_err(|e| format!("{}: {e}", out.display()))?;
+    md.build().map_err(|e| format!("{e:#}"))?;
+    let pages = check_links(&target.staging)?;
+    let out = target.commit()?;
     let chapters = *plots.chapters.lock().expect("lock");
     let plot_count = *plots.plots.lock().expect("lock");
     Ok(BookSummary {
@@ -493,6 +494,251 @@ pub fn build(
         plots: plot_count,
         pages,
     })
+}
+
+/// The name of the list of files a build wrote, kept in the output folder.
+pub const MANIFEST: &str = ".cpva-book";
+
+/// An output folder that is safe to write, with its staging folder (removed
+/// when this is dropped before [`OutputDir::commit`]).
+#[derive(Debug)]
+pub struct OutputDir {
+    /// Where the book goes (absolute).
+    pub out: PathBuf,
+    /// Where it is built first, beside `out`.
+    pub staging: PathBuf,
+    committed: bool,
+}
+
+impl Drop for OutputDir {
+    fn drop(&mut self) {
+        if !self.committed {
+            let _ = std::fs::remove_dir_all(&self.staging);
+        }
+    }
+}
+
+/// `path` made absolute with its longest existing ancestor resolved
+/// (symbolic links, `..`), so that two spellings of one folder compare
+/// equal.
+fn resolve(path: &Path) -> Result<PathBuf, String> {
+    let abs = std::path::absolute(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut existing = abs.clone();
+    let mut rest = Vec::new();
+    loop {
+        if let Ok(canonical) = existing.canonicalize() {
+            let mut p = canonical;
+            for part in rest.iter().rev() {
+                p.push(part);
+            }
+            return Ok(p);
+        }
+        match (existing.file_name(), existing.parent()) {
+            (Some(name), Some(parent)) => {
+                rest.push(name.to_os_string());
+                existing = parent.to_path_buf();
+            }
+            _ => return Ok(abs),
+        }
+    }
+}
+
+fn read_only(path: &Path) -> bool {
+    std::fs::metadata(path).is_ok_and(|m| m.permissions().readonly())
+}
+
+/// Every file and folder below `dir`, relative to it, folders marked by a
+/// trailing `/`.
+fn entries(dir: &Path) -> std::io::Result<Vec<String>> {
+    fn walk(root: &Path, dir: &Path, out: &mut Vec<String>) -> std::io::Result<()> {
+        for entry in std::fs::read_dir(dir)? {
+            let entry = entry?;
+            let path = entry.path();
+            let rel = rel(root, &path);
+            if entry.file_type()?.is_dir() {
+                out.push(format!("{rel}/"));
+                walk(root, &path, out)?;
+            } else {
+                out.push(rel);
+            }
+        }
+        Ok(())
+    }
+    let mut out = Vec::new();
+    walk(dir, dir, &mut out)?;
+    out.sort();
+    Ok(out)
+}
+
+/// What in `dir` an earlier build did not write: everything, when it has
+/// no manifest; else what the manifest does not list (a folder is listed
+/// when a listed file is in it).
+fn foreign(dir: &Path) -> Result<Vec<String>, String> {
+    let all = entries(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let manifest = std::fs::read_to_string(dir.join(MANIFEST)).ok();
+    let listed: std::collections::BTreeSet<&str> = manifest
+        .as_deref()
+        .map(|m| m.lines().filter(|l| !l.starts_with('#')).collect())
+        .unwrap_or_default();
+    Ok(all
+        .into_iter()
+        .filter(|e| {
+            if manifest.is_none() {
+                return true;
+            }
+            if e == MANIFEST {
+                return false;
+            }
+            match e.strip_suffix('/') {
+                Some(folder) => !listed.iter().any(|l| l.starts_with(&format!("{folder}/"))),
+                None => !listed.contains(e.as_str()),
+            }
+        })
+        .collect())
+}
+
+impl OutputDir {
+    /// Check that `out` may be written, and make the staging folder beside
+    /// it (which shows early that the parent is writable). Refused, each
+    /// with a message: the book's folder, its sources or a folder holding
+    /// them; a missing parent; a file; a read-only folder; a folder that
+    /// holds anything an earlier build did not write.
+    pub fn prepare(out: &Path, book_dir: &Path, sources: &Path) -> Result<OutputDir, String> {
+        let shown = out.display();
+        let abs = resolve(out)?;
+        let book = resolve(book_dir)?;
+        let sources = resolve(sources)?;
+        if abs == book || book.starts_with(&abs) {
+            return Err(format!(
+                "--out {shown}: is the book's folder or holds it; choose a folder of its own (the default is {})",
+                book_dir.join("out").display()
+            ));
+        }
+        if abs.starts_with(&sources) {
+            return Err(format!(
+                "--out {shown}: is inside the book's sources ({}); choose a folder of its own",
+                sources.display()
+            ));
+        }
+        let parent = abs
+            .parent()
+            .ok_or_else(|| format!("--out {shown}: has no parent folder"))?;
+        if !parent.is_dir() {
+            return Err(format!(
+                "--out {shown}: the folder {} does not exist (cpva creates only the last folder of the path; create its parent first)",
+                parent.display()
+            ));
+        }
+        if read_only(parent) {
+            return Err(format!(
+                "--out {shown}: the folder {} is read-only",
+                parent.display()
+            ));
+        }
+        if abs.exists() || abs.is_symlink() {
+            if !abs.is_dir() || abs.is_symlink() {
+                return Err(format!(
+                    "--out {shown}: is not a folder; cpva writes the book only into a folder of its own"
+                ));
+            }
+            if read_only(&abs) {
+                return Err(format!("--out {shown}: the folder is read-only"));
+            }
+            let others = foreign(&abs)?;
+            if !others.is_empty() {
+                let mut list: Vec<&str> = others.iter().map(String::as_str).take(5).collect();
+                if others.len() > 5 {
+                    list.push("...");
+                }
+                return Err(format!(
+                    "--out {shown}: holds {} {} that cpva book did not write ({}); cpva replaces only a folder that is empty or that it wrote itself (listed in {MANIFEST}): move them, or choose another folder",
+                    others.len(),
+                    if others.len() == 1 {
+                        "entry"
+                    } else {
+                        "entries"
+                    },
+                    list.join(", ")
+                ));
+            }
+        }
+        let name = abs
+            .file_name()
+            .map_or_else(|| "book".to_string(), |n| n.to_string_lossy().into_owned());
+        let mut attempt = 0u32;
+        let staging = loop {
+            let candidate =
+                parent.join(format!(".{name}.building-{}-{attempt}", std::process::id()));
+            match std::fs::create_dir(&candidate) {
+                Ok(()) => break candidate,
+                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists && attempt < 100 => {
+                    attempt += 1;
+                }
+                Err(e) => {
+                    return Err(format!(
+                        "--out {shown}: cannot write in {}: {e}",
+                        parent.display()
+                    ));
+                }
+            }
+        };
+        Ok(OutputDir {
+            out: abs,
+            staging,
+            committed: false,
+        })
+    }
+
+    /// Write the manifest into the staging folder and move it into place;
+    /// the earlier build, if any, is removed only after the new one is in
+    /// place, and only if it still holds nothing but its own files.
+    pub fn commit(mut self) -> Result<PathBuf, String> {
+        let files: Vec<String> = entries(&self.staging)
+            .map_err(|e| format!("{}: {e}", self.staging.display()))?
+            .into_iter()
+            .filter(|e| !e.ends_with('/'))
+            .collect();
+        let manifest = format!(
+            "# written by cpva book: the files of this folder, which the next build replaces\n{}\n",
+            files.join("\n")
+        );
+        std::fs::write(self.staging.join(MANIFEST), manifest)
+            .map_err(|e| format!("{}: {e}", self.staging.display()))?;
+        let old = if self.out.exists() {
+            let others = foreign(&self.out)?;
+            if !others.is_empty() {
+                return Err(format!(
+                    "{}: gained entries during the build ({}); nothing was replaced",
+                    self.out.display(),
+                    others.join(", ")
+                ));
+            }
+            let mut old = self.staging.clone().into_os_string();
+            old.push(".old");
+            let old = PathBuf::from(old);
+            std::fs::rename(&self.out, &old).map_err(|e| format!("{}: {e}", self.out.display()))?;
+            Some(old)
+        } else {
+            None
+        };
+        if let Err(e) = std::fs::rename(&self.staging, &self.out) {
+            if let Some(old) = &old {
+                let _ = std::fs::rename(old, &self.out);
+            }
+            return Err(format!("{}: {e}", self.out.display()));
+        }
+        self.committed = true;
+        if let Some(old) = old {
+            std::fs::remove_dir_all(&old).map_err(|e| {
+                format!(
+                    "the book is in {}, but the earlier one could not be removed from {}: {e}",
+                    self.out.display(),
+                    old.display()
+                )
+            })?;
+        }
+        Ok(self.out.clone())
+    }
 }
 
 struct SharedEvidence(std::sync::Arc<Evidence>);

@@ -7,6 +7,7 @@
 
 pub mod book;
 pub mod math;
+pub mod model;
 pub mod plots;
 
 use crate::claim::{Claim, ClaimReport, ControlVerdict, RunConfig, Verdict};
@@ -79,6 +80,8 @@ pub fn to_json(reports: &[ClaimReport], config: &RunConfig, rounding: Rounding) 
         .map(|r| {
             let counterexample = |c: &crate::claim::Counterexample| {
                 json!({
+                    "index": c.index,
+                    "replay": replay(r.id, config, c.index),
                     "case": c.case,
                     "component": c.component,
                     "reference": round_sig(c.reference, 6),
@@ -121,6 +124,11 @@ pub fn to_json(reports: &[ClaimReport], config: &RunConfig, rounding: Rounding) 
                     "negative_controls": e.controls.iter().map(control_json).collect::<Vec<_>>(),
                 })),
                 "undecided": r.undecided,
+                "undecided_case": r.undecided_case.as_ref().map(|c| json!({
+                    "index": c.index,
+                    "replay": replay(r.id, config, c.index),
+                    "case": c.case,
+                })),
                 "ok": r.ok(),
             })
         })
@@ -190,20 +198,38 @@ pub fn to_table(
     rounding: Rounding,
     style: Style,
 ) -> String {
+    table(reports, config, rounding, style, false)
+}
+
+fn table(
+    reports: &[ClaimReport],
+    config: &RunConfig,
+    rounding: Rounding,
+    style: Style,
+    quiet: bool,
+) -> String {
     let mut out = String::new();
-    let _ = writeln!(
-        out,
-        "cpva verify: {} claims, seed {}, {} drawn cases per claim (plus stored counterexamples)\n",
-        reports.len(),
-        config.seed,
-        config.cases
-    );
-    let _ = writeln!(
-        out,
-        "{:<20} {:<14} {:>5}  {:<20} {:<18} negative controls",
-        "claim", "source", "cases", "residual / tol", "verdict"
-    );
-    for r in reports {
+    let shown: Vec<&ClaimReport> = reports.iter().filter(|r| !quiet || !r.ok()).collect();
+    if !quiet {
+        let _ = writeln!(
+            out,
+            "cpva verify: {} claims, seed {}, {} drawn cases per claim (plus stored counterexamples){}\n",
+            reports.len(),
+            config.seed,
+            config.cases,
+            config
+                .case
+                .map_or(String::new(), |k| format!("; only case {k}"))
+        );
+    }
+    if !shown.is_empty() {
+        let _ = writeln!(
+            out,
+            "{:<20} {:<14} {:>5}  {:<20} {:<18} negative controls",
+            "claim", "source", "cases", "residual / tol", "verdict"
+        );
+    }
+    for r in shown.iter().copied() {
         let residual = match (r.worst_residual, r.tolerance) {
             (Some(res), Some(tol)) => {
                 format!(
@@ -262,6 +288,21 @@ pub fn to_table(
         if let Some(u) = &r.undecided {
             let _ = writeln!(out, "    undecided: {u}");
         }
+        let inconclusive: Vec<&str> = r
+            .control_verdicts()
+            .into_iter()
+            .filter(|(_, v)| *v == ControlVerdict::Inconclusive)
+            .map(|(id, _)| id)
+            .collect();
+        if !inconclusive.is_empty() {
+            let _ = writeln!(
+                out,
+                "    note: {} changed the value on none of the {} cases; raise --cases (now {})",
+                inconclusive.join(", "),
+                r.cases,
+                config.cases
+            );
+        }
         if let Some(c) = &r.counterexample {
             let _ = writeln!(
                 out,
@@ -273,8 +314,15 @@ pub fn to_table(
                 sci(round(c.tolerance, rounding))
             );
         }
+        if let Some(k) = replay_case(r) {
+            let _ = writeln!(out, "    replay: {}", replay(r.id, config, k));
+        }
     }
-    let errata: Vec<&ClaimReport> = reports.iter().filter(|r| r.erratum.is_some()).collect();
+    let errata: Vec<&ClaimReport> = if quiet {
+        Vec::new()
+    } else {
+        reports.iter().filter(|r| r.erratum.is_some()).collect()
+    };
     if !errata.is_empty() {
         let _ = writeln!(out, "\nerrata (printed form fails, corrected form holds):");
         for r in errata {
@@ -312,7 +360,8 @@ pub fn to_table(
         .count();
     let _ = writeln!(
         out,
-        "\n{} claims: {} hold exactly, {} hold numerically, {} errata, {} fail, {} undecided; {}/{} negative controls rejected",
+        "{}{} claims: {} hold exactly, {} hold numerically, {} errata, {} fail, {} undecided; {}/{} negative controls rejected",
+        if shown.is_empty() && quiet { "" } else { "\n" },
         reports.len(),
         count(Verdict::HoldsExactly),
         count(Verdict::HoldsNumerically),
@@ -338,30 +387,54 @@ fn short_equation(e: &str) -> String {
     e.replace("Eqs. ", "").replace("Eq. ", "")
 }
 
-/// Run claims in order, showing `[k/n] id` on standard error when asked
-/// (a terminal).
-pub fn run_with_progress(
-    claims: &[&'static dyn Claim],
-    config: &RunConfig,
-    progress: bool,
-) -> Vec<ClaimReport> {
-    use std::io::Write;
-    let total = claims.len();
-    let reports = claims
+/// The text of `cpva list`: id, source and title in aligned columns.
+pub fn list_text(claims: &[&'static dyn Claim]) -> String {
+    let rows: Vec<[String; 3]> = claims
         .iter()
-        .enumerate()
-        .map(|(i, claim)| {
-            if progress {
-                eprint!("\r\x1b[2K[{}/{}] {}", i + 1, total, claim.meta().id);
-                let _ = std::io::stderr().flush();
-            }
-            claim.run(config)
+        .map(|c| {
+            let m = c.meta();
+            [
+                m.id.to_string(),
+                format!("{} {}", m.source.section, m.source.equation),
+                m.title.to_string(),
+            ]
         })
         .collect();
-    if progress {
-        eprint!("\r\x1b[2K");
+    let width = |k: usize| rows.iter().map(|r| r[k].chars().count()).max().unwrap_or(0);
+    let (a, b) = (width(0), width(1));
+    let mut out = String::new();
+    for [id, source, title] in &rows {
+        let _ = writeln!(out, "{id:<a$}  {source:<b$}  {title}");
     }
-    reports
+    out
+}
+
+/// The command that reruns one case of a claim alone.
+pub fn replay(id: &str, config: &RunConfig, index: usize) -> String {
+    format!(
+        "cpva verify --only {id} --seed {} --case {index}",
+        config.seed
+    )
+}
+
+/// The case a reader should rerun first: the first failing case of a
+/// failing claim, else the first undecided case.
+fn replay_case(r: &ClaimReport) -> Option<usize> {
+    r.counterexample
+        .as_ref()
+        .map(|c| c.index)
+        .or(r.undecided_case.as_ref().map(|c| c.index))
+}
+
+/// The `--quiet` table: only the claims that are not ok (with their
+/// replay commands), then the summary of the whole run.
+pub fn to_summary(
+    reports: &[ClaimReport],
+    config: &RunConfig,
+    rounding: Rounding,
+    style: Style,
+) -> String {
+    table(reports, config, rounding, style, true)
 }
 
 /// The text of `cpva derive`: plain, LaTeX or JSON.
@@ -435,108 +508,6 @@ pub fn derivation_text(
         );
         if !latex {
             let _ = writeln!(out, "corrected: {}", c.latex);
-        }
-    }
-    out
-}
-
-/// The text of `cpva model`: the system and the matrices of Eq. (8), as a
-/// table or as JSON (schema `cpva-model`).
-pub fn model_text(system: &crate::system::System, json: bool) -> String {
-    use crate::system::Linear;
-    let lin = Linear::of(system);
-    let names = system.coordinates();
-    let rows = |m: &nalgebra::DMatrix<f64>| -> Vec<Vec<f64>> {
-        (0..m.nrows())
-            .map(|i| (0..m.ncols()).map(|j| m[(i, j)]).collect())
-            .collect()
-    };
-    let equilibrium = crate::system::lagrangian::relative_equilibrium(system);
-    if json {
-        let (ix, iy) = system.imbalance();
-        let v = json!({
-            "relative_equilibrium": equilibrium.as_ref().ok().map(|(q, _)| q.clone()),
-            "relative_equilibrium_error": equilibrium.as_ref().err(),
-            "schema": "cpva-model",
-            "version": SCHEMA_VERSION,
-            "coordinates": names,
-            "speed": system.rotor.speed,
-            "absorbers": system.absorbers,
-            "imbalance": [ix, iy],
-            "M": rows(&lin.M),
-            "G": rows(&lin.G),
-            "K_b": rows(&lin.K_b),
-            "K_Omega": rows(&lin.K_Omega),
-            "D": rows(&lin.D),
-            "H": rows(&lin.H),
-        });
-        return serde_json::to_string_pretty(&v).expect("plain data") + "\n";
-    }
-    let mut out = system.to_string();
-    let (ix, iy) = system.imbalance();
-    let _ = writeln!(
-        out,
-        "imbalance sum m (l + r) (cos beta, sin beta) = ({}, {}){}",
-        value(ix),
-        value(iy),
-        if ix.hypot(iy) > 1e-12 * system.total_mass() {
-            ": not balanced, q = 0 is not the relative equilibrium"
-        } else {
-            ""
-        }
-    );
-    match &equilibrium {
-        Ok((q, _)) if q.iter().any(|v| v.abs() > 0.0) => {
-            let _ = writeln!(
-                out,
-                "relative equilibrium (undamped, mu = 0): q0 = ({}); the matrices below are the expansion about q = 0",
-                q.iter().map(|v| value(*v)).collect::<Vec<_>>().join(", ")
-            );
-        }
-        Ok(_) => {
-            let _ = writeln!(out, "relative equilibrium: q = 0");
-        }
-        Err(e) => {
-            let _ = writeln!(out, "relative equilibrium: {e}");
-        }
-    }
-    let _ = writeln!(
-        out,
-        "\nM q'' + (Omega G + D) q' + (K_b - Omega^2 K_Omega + Omega H) q = F, q = ({})",
-        names.join(", ")
-    );
-    for (name, m) in [
-        ("M", &lin.M),
-        ("G", &lin.G),
-        ("K_b", &lin.K_b),
-        ("K_Omega", &lin.K_Omega),
-    ] {
-        let _ = writeln!(out, "\n{name}:");
-        let width = 12;
-        let _ = write!(out, "{:>14}", "");
-        for n in &names {
-            let _ = write!(
-                out,
-                " {:>width$}",
-                n.chars().take(width).collect::<String>()
-            );
-        }
-        out.push('\n');
-        for (i, n) in names.iter().enumerate() {
-            let _ = write!(out, "{:>14}", n.chars().take(14).collect::<String>());
-            for j in 0..m.ncols() {
-                let v = m[(i, j)];
-                let _ = write!(
-                    out,
-                    " {:>width$}",
-                    if v == 0.0 {
-                        "0".to_string()
-                    } else {
-                        format!("{v:.5e}")
-                    }
-                );
-            }
-            out.push('\n');
         }
     }
     out

@@ -216,6 +216,41 @@ fn rest_forces(system: &System, q: &[f64]) -> Vec<f64> {
         .collect()
 }
 
+/// The Hessian `L_qq` at `(q, 0)`, entry by entry where it can be non-zero:
+/// at rest two absorbers interact only through the rotor, so `L_qq` has
+/// an arrow shape (full rows and columns for `x, y, mu`, the diagonal for
+/// the arcs), and `L_{s_i s_j} = 0` for `i != j` by the form of the
+/// Lagrangian (a sum of one term per absorber). About `4 n` entries of
+/// `O(n)` each instead of the `(2 n)^2` of [`hessian`]; a test holds it
+/// against the `q` block of [`hessian`].
+pub fn rest_hessian(system: &System, q0: &[f64]) -> DMatrix<f64> {
+    let n = system.dof();
+    let mut h = DMatrix::zeros(n, n);
+    let zero = vec![HyperDual::constant(0.0); n];
+    let mut entry = |i: usize, j: usize| {
+        let q: Vec<HyperDual> = (0..n)
+            .map(|k| HyperDual {
+                a: q0[k],
+                b: if k == i { 1.0 } else { 0.0 },
+                c: if k == j { 1.0 } else { 0.0 },
+                d: 0.0,
+            })
+            .collect();
+        let v = lagrangian(system, &q, &zero).d;
+        h[(i, j)] = v;
+        h[(j, i)] = v;
+    };
+    for i in 0..3.min(n) {
+        for j in i..n {
+            entry(i, j);
+        }
+    }
+    for i in 3..n {
+        entry(i, i);
+    }
+    h
+}
+
 /// The relative equilibrium of the undamped system: the configuration at
 /// rest in the frame turning at `Omega` where every generalized force
 /// vanishes, found by Newton's method from `q = 0` with `mu = 0` held (the
@@ -241,7 +276,7 @@ pub fn relative_equilibrium(system: &System) -> Result<(Vec<f64>, f64), String> 
         if residual <= 1e-12 * force_scale {
             return Ok((q, residual));
         }
-        let h = hessian(system, &q, &vec![0.0; n]);
+        let h = rest_hessian(system, &q);
         let j = DMatrix::from_fn(free.len(), free.len(), |r, c| h[(free[r], free[c])]);
         let rhs = nalgebra::DVector::from_iterator(free.len(), free.iter().map(|&k| -f[k]));
         let step = j.lu().solve(&rhs).ok_or_else(|| {

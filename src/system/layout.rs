@@ -158,12 +158,42 @@ fn field(field: impl Into<String>, rule: impl Into<String>) -> ModelError {
     }
 }
 
+/// The most absorbers a system may have: the matrices of Eq. (8) are dense
+/// (`(3 + n)^2` entries each), so 1000 absorbers take some 50 MB for all of
+/// them and `cpva model` a few seconds; past it a description is refused.
+pub const MAX_ABSORBERS: u64 = 1000;
+
+/// The range of every positive physical value, in SI units: far wider than
+/// any rotor (a milligram to a million tonnes, a micrometre to a
+/// kilometre), narrow enough that the products in Eq. (8) stay finite.
+pub const MAGNITUDE_RANGE: (f64, f64) = (1e-12, 1e12);
+
+/// The range of a tuning order `n = sqrt(l / r)`: a path radius a million
+/// times the pivot distance, or a millionth of it, is no pendulum that
+/// Eq. (8) describes.
+pub const ORDER_RANGE: (f64, f64) = (1e-3, 1e3);
+
+/// Two pivots closer than this angle (radians) and relative radius are
+/// taken to be one place.
+const SAME_PLACE: f64 = 1e-9;
+
+/// The relative size of an imbalance, against `m_tot` times the largest
+/// arm, below which a layout counts as balanced (round-off of the angles).
+const BALANCE_ROUNDOFF: f64 = 1e-12;
+
 fn positive(name: &str, v: f64) -> Result<(), ModelError> {
     if !v.is_finite() {
         return Err(field(name, format!("must be a finite number, got {v}")));
     }
     if v <= 0.0 {
         return Err(field(name, format!("must be positive, got {v}")));
+    }
+    let (lo, hi) = MAGNITUDE_RANGE;
+    if !(lo..=hi).contains(&v) {
+        return Err(field(
+            name,
+            format!("must lie between {lo:e} and {hi:e} (SI units), got {v}"),
+        ));
     }
     Ok(())
 }
@@ -175,7 +205,33 @@ fn non_negative(name: &str, v: f64) -> Result<(), ModelError> {
     if v < 0.0 {
         return Err(field(name, format!("must not be negative, got {v}")));
     }
+    if v > MAGNITUDE_RANGE.1 {
+        return Err(field(
+            name,
+            format!(
+                "must be at most {:e} (SI units), got {v}",
+                MAGNITUDE_RANGE.1
+            ),
+        ));
+    }
     Ok(())
+}
+
+fn order_in_range(name: &str, n: f64, derived: bool) -> Result<(), ModelError> {
+    let (lo, hi) = ORDER_RANGE;
+    if n.is_finite() && (lo..=hi).contains(&n) {
+        return Ok(());
+    }
+    Err(field(
+        name,
+        if derived {
+            format!(
+                "gives the tuning order sqrt(pivot_radius / path_radius) = {n:e}, outside {lo:e} to {hi:e}"
+            )
+        } else {
+            format!("must lie between {lo:e} and {hi:e}, got {n}")
+        },
+    ))
 }
 
 fn finite(name: &str, v: f64) -> Result<(), ModelError> {
@@ -200,12 +256,71 @@ fn path_radius(
         )),
         (None, None) => Err(field(at, "needs path_radius or tuning_order")),
         (Some(r), None) => {
-            positive(&format!("{at}.path_radius"), r)?;
+            let name = format!("{at}.path_radius");
+            positive(&name, r)?;
+            order_in_range(&name, (pivot_radius / r).sqrt(), true)?;
             Ok(r)
         }
         (None, Some(n)) => {
-            positive(&format!("{at}.tuning_order"), n)?;
+            let name = format!("{at}.tuning_order");
+            if !n.is_finite() || n <= 0.0 {
+                return Err(field(
+                    name,
+                    format!("must be a positive finite number, got {n}"),
+                ));
+            }
+            order_in_range(&name, n, false)?;
             Ok(pivot_radius / (n * n))
+        }
+    }
+}
+
+/// Two absorbers hanging at one place (the same angle and pivot distance,
+/// within [`SAME_PLACE`]) are an error naming the later one; found by
+/// sorting on the angle, so in `n log n`.
+fn shared_pivot(absorbers: &[Absorber]) -> Result<(), ModelError> {
+    let mut order: Vec<usize> = (0..absorbers.len()).collect();
+    order.sort_by(|&i, &j| absorbers[i].angle.total_cmp(&absorbers[j].angle));
+    let clash = |i: usize, j: usize| {
+        let (a, b) = (&absorbers[i], &absorbers[j]);
+        let d = (a.angle - b.angle).rem_euclid(TAU);
+        let same_angle = d.min(TAU - d) < SAME_PLACE;
+        let same_radius = (a.pivot_radius - b.pivot_radius).abs()
+            <= SAME_PLACE * a.pivot_radius.max(b.pivot_radius);
+        same_angle && same_radius
+    };
+    let n = order.len();
+    let mut first: Option<(usize, usize)> = None;
+    for s in 0..n {
+        // the neighbours within the angle window, wrapping round 2 pi
+        for step in 1..n {
+            let t = (s + step) % n;
+            let (i, j) = (order[s], order[t]);
+            let gap = (absorbers[j].angle - absorbers[i].angle).rem_euclid(TAU);
+            if gap >= SAME_PLACE && step > 0 {
+                break;
+            }
+            if clash(i, j) {
+                let pair = (i.max(j), i.min(j));
+                if first.is_none_or(|f| pair < f) {
+                    first = Some(pair);
+                }
+            }
+        }
+    }
+    match first {
+        None => Ok(()),
+        Some((i, j)) => {
+            let (a, b) = (&absorbers[i], &absorbers[j]);
+            Err(field(
+                a.origin.clone(),
+                format!(
+                    "shares its pivot with {} (angle {:.6} deg, pivot_radius {}): two absorbers cannot hang at the same place",
+                    b.origin,
+                    a.angle.to_degrees(),
+                    a.pivot_radius
+                ),
+            ))
         }
     }
 }
@@ -322,7 +437,30 @@ impl System {
         positive("rotor.bearing_stiffness", r.bearing_stiffness)?;
         positive("rotor.speed", r.speed)?;
         non_negative("rotor.bearing_damping", r.bearing_damping)?;
-        let mut absorbers = Vec::new();
+        // the count first, before anything is expanded
+        let mut total: u64 = 0;
+        for (g, group) in spec.groups.iter().enumerate() {
+            total += u64::from(group.count);
+            if total > MAX_ABSORBERS {
+                return Err(field(
+                    format!("groups[{g}].count"),
+                    format!(
+                        "brings the system to {total} absorbers, more than the limit of {MAX_ABSORBERS} (the matrices of Eq. (8) are dense)"
+                    ),
+                ));
+            }
+        }
+        if total + spec.absorbers.len() as u64 > MAX_ABSORBERS {
+            return Err(field(
+                "absorbers",
+                format!(
+                    "{} single absorbers bring the system to {} absorbers, more than the limit of {MAX_ABSORBERS} (the matrices of Eq. (8) are dense)",
+                    spec.absorbers.len(),
+                    total + spec.absorbers.len() as u64
+                ),
+            ));
+        }
+        let mut absorbers = Vec::with_capacity(total as usize + spec.absorbers.len());
         for (g, group) in spec.groups.iter().enumerate() {
             let at = format!("groups[{g}]");
             if group.count == 0 {
@@ -371,25 +509,28 @@ impl System {
                 damping: a.damping,
             });
         }
-        // two pivots in one place
-        for i in 0..absorbers.len() {
-            for j in 0..i {
-                let (a, b) = (&absorbers[i], &absorbers[j]);
-                let d = (a.angle - b.angle).rem_euclid(TAU);
-                let same_angle = d.min(TAU - d) < 1e-9;
-                let same_radius = (a.pivot_radius - b.pivot_radius).abs()
-                    <= 1e-9 * a.pivot_radius.max(b.pivot_radius);
-                if same_angle && same_radius {
-                    return Err(field(
-                        a.origin.clone(),
-                        format!(
-                            "shares its pivot with {} (angle {:.6} deg, pivot_radius {}): two absorbers cannot hang at the same place",
-                            b.origin,
-                            a.angle.to_degrees(),
-                            a.pivot_radius
-                        ),
-                    ));
-                }
+        shared_pivot(&absorbers)?;
+        // what the matrices of Eq. (8) are built from must stay finite
+        let m_tot = r.mass + absorbers.iter().map(|a| a.mass).sum::<f64>();
+        let j_tot = r.inertia
+            + absorbers
+                .iter()
+                .map(|a| a.mass * a.arm() * a.arm())
+                .sum::<f64>();
+        let centrifugal = absorbers
+            .iter()
+            .map(|a| r.speed * r.speed * a.mass * a.pivot_radius / a.path_radius)
+            .fold(r.speed * r.speed * m_tot, f64::max);
+        for (name, v) in [
+            ("total mass m_r + sum m", m_tot),
+            ("total inertia J_r + sum m (l + r)^2", j_tot),
+            ("largest centrifugal stiffness Omega^2 m l / r", centrifugal),
+        ] {
+            if !v.is_finite() {
+                return Err(field(
+                    "system",
+                    format!("the {name} is {v:e}: too large to compute with"),
+                ));
             }
         }
         if let Some(s) = &spec.substructures {
@@ -423,6 +564,14 @@ impl System {
         let mut v = vec!["x".to_string(), "y".to_string(), "mu".to_string()];
         v.extend((1..=self.absorbers.len()).map(|k| format!("s{k}")));
         v
+    }
+
+    /// Whether the imbalance vanishes up to the round-off of the angles
+    /// (relative to `m_tot` times the largest arm).
+    pub fn is_balanced(&self) -> bool {
+        let (ix, iy) = self.imbalance();
+        let arm = self.absorbers.iter().map(Absorber::arm).fold(0.0, f64::max);
+        ix.hypot(iy) <= BALANCE_ROUNDOFF * self.total_mass() * arm
     }
 
     /// `sum m (l + r) (cos beta, sin beta)`: zero for a balanced layout.

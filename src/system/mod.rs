@@ -1,11 +1,17 @@
-//! The physical system: the rotor, its substructures and (later) its
-//! absorbers.
+//! The physical system: the rotor on its bearing, its absorbers, and its
+//! substructures.
 //!
-//! So far: the N identical substructures of §2 and the loads they exert on
-//! the rotor, computed from the geometry (rotation of each substructure's
-//! local basis, cross products for the torque) rather than from the paper's
-//! component formulas, so that the paper's formulas can be checked against
-//! them.
+//! - [`layout`]: the system description, its validation and file format.
+//! - [`substructures`]: the N identical substructures of §2 and the loads
+//!   they exert on the rotor, from geometry (rotation of each local basis,
+//!   cross products for the torque) rather than from the paper's component
+//!   formulas, so that those can be checked against them.
+//! - [`lagrangian`]: the Lagrangian, its automatic linearization, the
+//!   relative equilibrium.
+//! - [`linear`]: the closed-form matrices of Eq. (8).
+//! - [`dynamics`]: the nonlinear equations of motion, damping, integration.
+//! - [`Summary`]: what `cpva model` shows of a system, computed here so that
+//!   the report only renders it.
 
 pub mod dynamics;
 pub mod lagrangian;
@@ -16,3 +22,42 @@ pub mod substructures;
 pub use layout::{Absorber, Group, ModelError, Rotor, Single, System, SystemBuilder, SystemSpec};
 pub use linear::Linear;
 pub use substructures::{LoadError, NetLoads, Substructures};
+
+/// What `cpva model` shows of a system: the matrices of Eq. (8), the
+/// relative equilibrium, and (with substructures) the harmonic content of
+/// the force vector of Eq. (10), summed directly over the substructures.
+#[derive(Clone, Debug)]
+pub struct Summary {
+    /// The closed-form matrices.
+    pub linear: Linear,
+    /// The relative equilibrium and its remaining force, or why none was
+    /// found.
+    pub equilibrium: Result<(Vec<f64>, f64), String>,
+    /// `F_x, F_y, T` order by order, where the system has substructures.
+    pub forcing: Option<Result<NetLoads, String>>,
+    /// The round-off bound of those direct sums: a coefficient below it is
+    /// zero as far as the computation can tell.
+    pub forcing_roundoff: f64,
+}
+
+impl Summary {
+    /// Compute it.
+    pub fn of(system: &System) -> Summary {
+        let forcing = system.substructures.as_ref().map(|s| s.net_loads(0.0));
+        let forcing_roundoff = match (&forcing, &system.substructures) {
+            (Some(Ok(loads)), Some(s)) => {
+                // each sample sums N substructures of I + 1 harmonics, then
+                // the projection sums the samples
+                let ops = loads.samples + (s.truncation() + 1) * 8;
+                crate::claim::Tolerance::roundoff(ops).bound(loads.force_scale * (1.0 + s.radius))
+            }
+            _ => 0.0,
+        };
+        Summary {
+            linear: Linear::of(system),
+            equilibrium: lagrangian::relative_equilibrium(system),
+            forcing,
+            forcing_roundoff,
+        }
+    }
+}
