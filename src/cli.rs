@@ -306,6 +306,16 @@ fn verify(
         let _ = write!(err, "{}", unknown_id(id, catalogue, " for --only"));
         return USAGE;
     }
+    if let Some(k) = config.case
+        && k > config.cases as usize
+    {
+        let _ = writeln!(
+            err,
+            "error: --case {k}: a run of {} drawn cases has cases 0 to {} (0 is the stored counterexample where a claim has one); raise --cases to reach case {k}",
+            config.cases, config.cases
+        );
+        return USAGE;
+    }
     let selected: Vec<&'static dyn Claim> = catalogue
         .iter()
         .copied()

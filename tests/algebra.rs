@@ -86,6 +86,11 @@ proptest! {
         prop_assert!(f.is_real());
         prop_assert!((&f * &g).is_real());
         prop_assert!(f.derivative(&Clock::paper()).is_real());
+        // and the test can tell: i f is real only where f is zero
+        let i_f = f.scale(&Poly::constant(cpva::algebra::Cq::i()));
+        prop_assert_eq!(i_f.is_real(), f.is_zero(), "i f is not real unless f = 0");
+        let mixed = &f + &(&g * &Trig::constant(Poly::constant(cpva::algebra::Cq::i())));
+        prop_assert_eq!(mixed.is_real(), g.is_zero());
     }
 
     #[test]

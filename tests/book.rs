@@ -180,3 +180,123 @@ fn a_missing_book_folder_is_a_clear_error() {
         .expect_err("no book there");
     assert!(e.contains("no book.toml"), "{e}");
 }
+
+/// Every file below `dir` with its contents.
+fn snapshot(dir: &Path) -> Vec<(PathBuf, Vec<u8>)> {
+    fn walk(dir: &Path, out: &mut Vec<(PathBuf, Vec<u8>)>) {
+        for entry in std::fs::read_dir(dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                walk(&path, out);
+            } else {
+                out.push((path.clone(), std::fs::read(&path).unwrap()));
+            }
+        }
+    }
+    let mut v = Vec::new();
+    walk(dir, &mut v);
+    v.sort();
+    v
+}
+
+fn no_staging_left(dir: &Path) {
+    let leftovers: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.contains("building"))
+        .collect();
+    assert!(
+        leftovers.is_empty(),
+        "staging left in {}: {leftovers:?}",
+        dir.display()
+    );
+}
+
+#[test]
+fn the_book_is_never_written_over_files_it_did_not_write() {
+    let book = book_copy("book-safe");
+    let root = book.parent().unwrap().to_path_buf();
+    let sources = snapshot(&book);
+
+    // a folder with a user's file in it
+    let notes = root.join("notes");
+    std::fs::create_dir_all(&notes).unwrap();
+    std::fs::write(notes.join("todo.txt"), "mine").unwrap();
+    let e = build_err(&book, &notes);
+    assert!(e.contains("did not write (todo.txt)"), "{e}");
+    assert_eq!(
+        std::fs::read_to_string(notes.join("todo.txt")).unwrap(),
+        "mine"
+    );
+    no_staging_left(&root);
+
+    // the folder holding the book (as `--out .` from the repository), the
+    // book itself, its sources and a folder inside them
+    for out in [
+        root.clone(),
+        book.clone(),
+        book.join("src"),
+        book.join("src/math"),
+        book.join("src/new"),
+        book.join("src/../src/x"),
+    ] {
+        let e = build_err(&book, &out);
+        assert!(
+            e.contains("book's folder") || e.contains("book's sources"),
+            "{}: {e}",
+            out.display()
+        );
+    }
+    assert_eq!(snapshot(&book), sources, "the sources are untouched");
+
+    // a missing parent is not created
+    let deep = root.join("no/such/parent/out");
+    let e = build_err(&book, &deep);
+    assert!(e.contains("does not exist"), "{e}");
+    assert!(!root.join("no").exists());
+
+    // a file where the folder should be
+    let file = root.join("a-file");
+    std::fs::write(&file, "x").unwrap();
+    let e = build_err(&book, &file);
+    assert!(e.contains("is not a folder"), "{e}");
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "x");
+
+    // a read-only folder, and a folder in a read-only parent
+    use std::os::unix::fs::PermissionsExt;
+    let locked = root.join("locked");
+    std::fs::create_dir_all(&locked).unwrap();
+    std::fs::set_permissions(&locked, std::fs::Permissions::from_mode(0o555)).unwrap();
+    let e = build_err(&book, &locked);
+    assert!(e.contains("read-only"), "{e}");
+    let e = build_err(&book, &locked.join("out"));
+    assert!(e.contains("read-only"), "{e}");
+    std::fs::set_permissions(&locked, std::fs::Permissions::from_mode(0o755)).unwrap();
+    no_staging_left(&root);
+}
+
+#[test]
+fn a_rebuild_replaces_only_its_own_earlier_book() {
+    let book = Path::new(env!("CARGO_MANIFEST_DIR")).join("book");
+    let root = scratch("book-rebuild");
+    let out = root.join("out");
+    // an empty folder is fine, and so is cpva's own earlier output
+    std::fs::create_dir_all(&out).unwrap();
+    cpva::report::book::build(&book, Some(&out), &quick(), false).unwrap();
+    let manifest = std::fs::read_to_string(out.join(cpva::report::book::MANIFEST)).unwrap();
+    assert!(manifest.lines().any(|l| l == "index.html"), "{manifest}");
+    let first = pages(&out);
+    cpva::report::book::build(&book, Some(&out), &quick(), false).unwrap();
+    assert_eq!(pages(&out), first);
+    // a file added beside the book is kept: the rebuild is refused
+    std::fs::write(out.join("my-notes.md"), "keep me").unwrap();
+    std::fs::create_dir_all(out.join("css/mine")).unwrap();
+    let e = build_err(&book, &out);
+    assert!(e.contains("my-notes.md") && e.contains("css/mine/"), "{e}");
+    assert_eq!(
+        std::fs::read_to_string(out.join("my-notes.md")).unwrap(),
+        "keep me"
+    );
+    assert_eq!(pages(&out), first, "the earlier book is untouched");
+    no_staging_left(&root);
+}

@@ -149,3 +149,397 @@ fn derive_refuses_unknown_and_numeric_only_claims() {
     );
     assert!(out.stdout.is_empty());
 }
+
+// ---- the command line run in process, against planted claims ----
+
+use clap::Parser;
+use cpva::claim::*;
+use proptest::prelude::*;
+
+/// A claim whose printed form `x + 1` is compared with the reference `x`:
+/// it fails on every case. With `holds` the printed form is `x`.
+struct Planted {
+    meta: Meta,
+    holds: bool,
+    exact_fails: bool,
+}
+
+static PLANTED_MUTATIONS: &[Mutation] = &[Mutation {
+    id: "times-three",
+    description: "3 x",
+}];
+
+fn planted(id: &'static str, holds: bool, exact_fails: bool) -> &'static dyn Claim {
+    Box::leak(Box::new(Planted {
+        meta: Meta {
+            id,
+            title: "planted",
+            source: Source {
+                equation: "Eq. (0)",
+                section: "§0",
+            },
+            statement: "x",
+            printed: "x",
+            correction: None,
+            reference: "x",
+            candidate: "x + 1",
+            mutations: PLANTED_MUTATIONS,
+        },
+        holds,
+        exact_fails,
+    }))
+}
+
+impl Check for Planted {
+    type Case = u32;
+    fn meta(&self) -> &Meta {
+        &self.meta
+    }
+    fn cases(&self) -> BoxedStrategy<u32> {
+        (1u32..100).boxed()
+    }
+    fn reference(&self, x: &u32) -> Result<Reference, Undecided> {
+        Ok(Reference {
+            values: vec![f64::from(*x)],
+            scale: f64::from(*x),
+        })
+    }
+    fn candidate(&self, x: &u32, form: Form) -> Result<Candidate, Undecided> {
+        let x = f64::from(*x);
+        let v = match form {
+            Form::Mutant(_) => 3.0 * x,
+            _ if self.holds => x,
+            _ => x + 1.0,
+        };
+        Ok(Candidate::all(vec![v], v))
+    }
+    fn tolerance(&self, _: &u32) -> Tolerance {
+        Tolerance::roundoff(1)
+    }
+    fn has_exact(&self) -> bool {
+        true
+    }
+    fn exact(&self) -> Option<exact::ExactReport> {
+        let mut r = exact::ExactReport::empty("planted");
+        r.instances = 2;
+        r.printed_failures = usize::from(self.exact_fails);
+        r.printed_counterexample = self.exact_fails.then(|| "N = 1: 1".to_string());
+        r.controls = vec![ControlReport::from_counts(&PLANTED_MUTATIONS[0], 2, 2)];
+        Some(r)
+    }
+}
+
+fn run_in(
+    args: &[&str],
+    catalogue: &[&'static dyn Claim],
+    terminal: cpva::cli::Terminal,
+) -> (u8, String, String) {
+    let cli = cpva::cli::Cli::try_parse_from(std::iter::once("cpva").chain(args.iter().copied()))
+        .expect("valid arguments");
+    let (mut out, mut err) = (Vec::new(), Vec::new());
+    let status = cpva::cli::run(cli, catalogue, terminal, &mut out, &mut err);
+    (status, text(&out), text(&err))
+}
+
+#[test]
+fn verify_exits_one_when_a_claim_fails_and_shows_how_to_replay_it() {
+    let good = planted("good", true, false);
+    let bad = planted("bad", false, false);
+    let plain = cpva::cli::Terminal::default();
+    let (status, out, _) = run_in(&["verify", "--cases", "8"], &[good], plain);
+    assert_eq!(status, 0, "{out}");
+    let (status, out, _) = run_in(&["verify", "--cases", "8"], &[good, bad], plain);
+    assert_eq!(status, 1, "{out}");
+    assert!(out.contains("NOT ok"), "{out}");
+    let replay = out
+        .lines()
+        .find_map(|l| l.trim().strip_prefix("replay: "))
+        .expect("a replay line for the failing claim");
+    assert!(
+        replay.starts_with("cpva verify --only bad --seed 2013 --cases 8 --case "),
+        "{replay}"
+    );
+    // the replay reruns that one case, which fails again
+    let args: Vec<&str> = replay.split_whitespace().skip(1).collect();
+    let (status, again, _) = run_in(&args, &[good, bad], plain);
+    assert_eq!(status, 1);
+    assert!(again.contains("bad") && again.contains("fails"), "{again}");
+    assert!(again.contains("only case"), "{again}");
+    // the JSON names the case and its replay too, and exits 1
+    let (status, json, _) = run_in(&["verify", "--cases", "8", "--json"], &[good, bad], plain);
+    assert_eq!(status, 1);
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    assert_eq!(v["ok"], false);
+    let c = &v["claims"][1]["counterexample"];
+    assert!(c["index"].is_u64());
+    assert_eq!(c["replay"].as_str().unwrap(), replay);
+    // a case the run did not reach is a usage error that says what to do
+    let (status, out, err) = run_in(
+        &["verify", "--only", "bad", "--cases", "8", "--case", "9"],
+        &[bad],
+        plain,
+    );
+    assert_eq!(status, 2);
+    assert!(out.is_empty());
+    assert!(err.contains("raise --cases"), "{err}");
+}
+
+#[test]
+fn quiet_shows_only_what_is_not_ok_and_the_summary() {
+    let good = planted("good", true, false);
+    let bad = planted("bad", false, false);
+    let plain = cpva::cli::Terminal::default();
+    let (status, out, _) = run_in(&["verify", "--cases", "4", "--quiet"], &[good, bad], plain);
+    assert_eq!(status, 1);
+    assert!(out.contains("bad"), "{out}");
+    assert!(!out.lines().any(|l| l.starts_with("good")), "{out}");
+    assert!(out.contains("2 claims: "), "{out}");
+    let (status, out, _) = run_in(&["verify", "--cases", "4", "-q"], &[good], plain);
+    assert_eq!(status, 0);
+    assert_eq!(out.lines().count(), 2, "summary and ok only: {out}");
+}
+
+#[test]
+fn colour_follows_the_choice_and_no_color() {
+    let good = planted("good", true, false);
+    let tty = cpva::cli::Terminal {
+        stdout: true,
+        stderr: false,
+        no_color: false,
+    };
+    let no_color = cpva::cli::Terminal {
+        no_color: true,
+        ..tty
+    };
+    let piped = cpva::cli::Terminal::default();
+    let has_escape = |t: cpva::cli::Terminal, choice: &str| {
+        let (_, out, _) = run_in(&["verify", "--cases", "2", "--color", choice], &[good], t);
+        out.contains('\x1b')
+    };
+    assert!(has_escape(tty, "auto"));
+    assert!(!has_escape(no_color, "auto"), "NO_COLOR turns auto off");
+    assert!(!has_escape(piped, "auto"));
+    assert!(has_escape(piped, "always"));
+    assert!(has_escape(no_color, "always"));
+    assert!(!has_escape(tty, "never"));
+}
+
+#[test]
+fn derive_exits_one_when_the_exact_check_fails() {
+    let holds = planted("holds", true, false);
+    let fails = planted("fails", true, true);
+    let plain = cpva::cli::Terminal::default();
+    let (status, out, err) = run_in(&["derive", "holds"], &[holds, fails], plain);
+    assert_eq!(status, 0, "{err}");
+    assert!(out.contains("identical on all 2 instances"), "{out}");
+    let (status, out, _) = run_in(&["derive", "fails"], &[holds, fails], plain);
+    assert_eq!(status, 1, "{out}");
+    assert!(out.contains("differs on 1 of 2 instances"), "{out}");
+}
+
+#[test]
+fn a_near_miss_id_gets_a_suggestion() {
+    let (status, _, err) = run_in(
+        &["verify", "--only", "eq4"],
+        &cpva::proofs::catalogue(),
+        cpva::cli::Terminal::default(),
+    );
+    assert_eq!(status, 2);
+    assert!(err.contains("did you mean eq04"), "{err}");
+    let (status, _, err) = run_in(
+        &["derive", "s2-cyclic-sum"],
+        &cpva::proofs::catalogue(),
+        cpva::cli::Terminal::default(),
+    );
+    assert_eq!(status, 2);
+    assert!(err.contains("did you mean s2-cyclic-sums"), "{err}");
+    assert_eq!(cpva::cli::edit_distance("eq4", "eq04"), 1);
+    assert_eq!(cpva::cli::edit_distance("kitten", "sitting"), 3);
+    assert!(cpva::cli::nearest("zzzzzzzz", &["eq04", "eq05"]).is_empty());
+}
+
+#[test]
+fn list_columns_are_aligned() {
+    let out = cpva(&["list"]);
+    let stdout = text(&out.stdout);
+    let starts: Vec<usize> = stdout
+        .lines()
+        .map(|l| {
+            // where the title column starts: after the second run of two spaces
+            let chars: Vec<char> = l.chars().collect();
+            let mut runs = 0;
+            let mut i = 0;
+            while i + 1 < chars.len() {
+                if chars[i] == ' ' && chars[i + 1] == ' ' {
+                    while i < chars.len() && chars[i] == ' ' {
+                        i += 1;
+                    }
+                    runs += 1;
+                    if runs == 2 {
+                        return i;
+                    }
+                } else {
+                    i += 1;
+                }
+            }
+            0
+        })
+        .collect();
+    assert!(starts.iter().all(|&s| s == starts[0] && s > 0), "{stdout}");
+}
+
+#[test]
+fn too_few_cases_say_to_raise_cases_and_exit_one() {
+    // at seed 2, one case does not reach the control of s2-r2-sign
+    let out = cpva(&[
+        "verify",
+        "--only",
+        "s2-r2-sign",
+        "--cases",
+        "1",
+        "--seed",
+        "2",
+    ]);
+    assert_eq!(out.status.code(), Some(1), "{}", text(&out.stdout));
+    let stdout = text(&out.stdout);
+    assert!(stdout.contains("inconclusive"), "{stdout}");
+    assert!(stdout.contains("raise --cases (now 1)"), "{stdout}");
+    let out = cpva(&[
+        "verify",
+        "--only",
+        "s2-r2-sign",
+        "--cases",
+        "64",
+        "--seed",
+        "2",
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+}
+
+#[test]
+fn derive_without_an_exact_check_answers_from_the_metadata() {
+    // has_exact must say what exact_report does, for every claim
+    for claim in cpva::proofs::catalogue() {
+        if !claim.has_exact() {
+            assert!(
+                claim.exact_report().is_none(),
+                "{} has an exact report but says it has none",
+                claim.meta().id
+            );
+        }
+    }
+    for claim in cpva::proofs::catalogue() {
+        if claim.has_exact() {
+            assert!(
+                claim.exact_report().is_some(),
+                "{} says it has an exact check but gives no report",
+                claim.meta().id
+            );
+        }
+    }
+}
+
+/// Start `cpva args`, close the reading end of its output after `keep`
+/// bytes, and wait: the command must end quietly (no panic) with `status`.
+fn closed_pipe(args: &[&str], keep: usize, status: i32) {
+    use std::io::Read;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_cpva"))
+        .args(args)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdout = child.stdout.take().unwrap();
+    let mut buf = vec![0u8; keep];
+    stdout.read_exact(&mut buf).unwrap();
+    drop(stdout);
+    let out = child.wait_with_output().unwrap();
+    let stderr = text(&out.stderr);
+    assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+    assert_eq!(out.status.code(), Some(status), "{args:?}: {stderr}");
+}
+
+#[test]
+fn a_closed_pipe_ends_every_command_quietly() {
+    // a model large enough (some 50 MB of text) that the pipe fills
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("pipe");
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut file = String::from(
+        "[rotor]\nmass = 50.0\ninertia = 2.0\nbearing_stiffness = 1e6\nspeed = 30.0\n\n[[groups]]\ncount = 1000\nmass = 0.01\npivot_radius = 0.3\ntuning_order = 3.0\n",
+    );
+    file.push('\n');
+    let path = dir.join("big.toml");
+    std::fs::write(&path, file).unwrap();
+    let path = path.to_str().unwrap();
+    closed_pipe(&["model", path], 10, 0);
+    closed_pipe(&["model", path, "--json"], 10, 0);
+    // a long listing, its reader gone after the first line
+    let mut child = Command::new(env!("CARGO_BIN_EXE_cpva"))
+        .args(["list"])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    assert!(
+        !text(&out.stderr).contains("panicked"),
+        "{}",
+        text(&out.stderr)
+    );
+    assert_eq!(out.status.code(), Some(0));
+    // verify keeps the status of its verdicts
+    closed_pipe(&["verify", "--only", "eq07", "--cases", "2"], 1, 0);
+}
+
+#[test]
+fn a_system_file_too_large_or_a_folder_is_refused() {
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("big-file");
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("huge.toml");
+    std::fs::write(&path, vec![b'#'; (cpva::cli::MAX_FILE_BYTES + 1) as usize]).unwrap();
+    let out = cpva(&["model", path.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        text(&out.stderr).contains("more than the limit"),
+        "{}",
+        text(&out.stderr)
+    );
+    assert!(out.stdout.is_empty());
+    let out = cpva(&["model", dir.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(text(&out.stderr).contains("is a folder"));
+}
+
+#[test]
+fn book_refuses_the_working_folder_and_the_sources() {
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("book-cwd");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("thesis.tex"), "years of work").unwrap();
+    let book = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("book");
+    for out in [".", dir.to_str().unwrap()] {
+        let result = Command::new(env!("CARGO_BIN_EXE_cpva"))
+            .current_dir(&dir)
+            .args(["book", "--book", book.to_str().unwrap(), "--out", out])
+            .output()
+            .unwrap();
+        assert_eq!(result.status.code(), Some(1));
+        let stderr = text(&result.stderr);
+        assert!(stderr.contains("thesis.tex"), "{stderr}");
+        assert!(result.stdout.is_empty());
+    }
+    assert_eq!(
+        std::fs::read_to_string(dir.join("thesis.tex")).unwrap(),
+        "years of work"
+    );
+    let result = cpva(&[
+        "book",
+        "--book",
+        book.to_str().unwrap(),
+        "--out",
+        book.join("src").to_str().unwrap(),
+    ]);
+    assert_eq!(result.status.code(), Some(1));
+    assert!(text(&result.stderr).contains("book's sources"));
+}

@@ -334,3 +334,257 @@ fn an_exact_check_that_disagrees_with_the_numeric_one_fails_the_claim() {
         r.undecided
     );
 }
+
+/// A toy with a given exact report beside its numeric check.
+struct ExactToy {
+    inner: Toy,
+    report: exact::ExactReport,
+}
+
+impl Check for ExactToy {
+    type Case = u32;
+    fn meta(&self) -> &Meta {
+        &self.inner.meta
+    }
+    fn cases(&self) -> BoxedStrategy<u32> {
+        self.inner.cases()
+    }
+    fn reference(&self, x: &u32) -> Result<Reference, Undecided> {
+        self.inner.reference(x)
+    }
+    fn candidate(&self, x: &u32, form: Form) -> Result<Candidate, Undecided> {
+        self.inner.candidate(x, form)
+    }
+    fn tolerance(&self, x: &u32) -> Tolerance {
+        self.inner.tolerance(x)
+    }
+    fn has_exact(&self) -> bool {
+        true
+    }
+    fn exact(&self) -> Option<exact::ExactReport> {
+        Some(self.report.clone())
+    }
+}
+
+fn exact_report(printed_failures: usize, corrected_failures: usize) -> exact::ExactReport {
+    exact::ExactReport {
+        description: "toy".into(),
+        instances: 4,
+        printed_failures,
+        printed_counterexample: (printed_failures > 0).then(|| "N = 1: x".to_string()),
+        corrected_failures,
+        corrected_counterexample: (corrected_failures > 0).then(|| "N = 2: x".to_string()),
+        controls: vec![ControlReport::from_counts(&MUTATIONS[0], 4, 4)],
+        derivation: None,
+        error: None,
+    }
+}
+
+static CORRECTION: Correction = Correction {
+    latex: "x^2",
+    why: "toy",
+    kind: ErratumKind::Error,
+};
+
+fn toy_with_correction() -> Toy {
+    let mut t = toy(Printed::Wrong);
+    t.meta.correction = Some(CORRECTION.clone());
+    t
+}
+
+#[test]
+fn one_undecided_case_among_judged_ones_leaves_the_claim_undecided() {
+    // the reference cannot be computed for even x; odd cases are judged
+    struct EvenUndecided(Toy);
+    impl Check for EvenUndecided {
+        type Case = u32;
+        fn meta(&self) -> &Meta {
+            &self.0.meta
+        }
+        fn cases(&self) -> BoxedStrategy<u32> {
+            self.0.cases()
+        }
+        fn reference(&self, x: &u32) -> Result<Reference, Undecided> {
+            if x.is_multiple_of(2) {
+                Err(Undecided(format!("no reference at {x}")))
+            } else {
+                self.0.reference(x)
+            }
+        }
+        fn candidate(&self, x: &u32, form: Form) -> Result<Candidate, Undecided> {
+            self.0.candidate(x, form)
+        }
+        fn tolerance(&self, x: &u32) -> Tolerance {
+            self.0.tolerance(x)
+        }
+    }
+    let r = Claim::run(&EvenUndecided(toy(Printed::Right)), &RunConfig::new(1, 32));
+    assert!(r.cases > 0, "the odd cases were judged");
+    assert_eq!(r.verdict, Verdict::Undecided);
+    let case = r
+        .undecided_case
+        .as_ref()
+        .expect("the undecided case is named");
+    assert_eq!(case.case.as_u64().unwrap() % 2, 0);
+    assert!(!r.ok());
+    // replaying that case alone gives the same case and the same outcome
+    let replay = Claim::run(
+        &EvenUndecided(toy(Printed::Right)),
+        &RunConfig::new(1, 32).with_case(case.index),
+    );
+    let again = replay.undecided_case.expect("still undecided");
+    assert_eq!(again.index, case.index);
+    assert_eq!(again.case, case.case);
+    assert_eq!(replay.verdict, Verdict::Undecided);
+}
+
+#[test]
+fn a_failing_case_can_be_replayed_alone() {
+    let full = run(&toy(Printed::Wrong));
+    let c = full.counterexample.expect("fails");
+    let alone = Claim::run(
+        &toy(Printed::Wrong),
+        &RunConfig::new(1, 16).with_case(c.index),
+    );
+    assert_eq!(alone.cases, 1);
+    assert_eq!(alone.verdict, Verdict::Fails);
+    assert_eq!(alone.counterexample.unwrap().case, c.case);
+    // the index means the same case whatever --cases says
+    let wider = Claim::run(
+        &toy(Printed::Wrong),
+        &RunConfig::new(1, 3).with_case(c.index),
+    );
+    assert_eq!(wider.counterexample.unwrap().case, c.case);
+}
+
+#[test]
+fn an_exact_check_that_errs_after_some_instances_is_undecided() {
+    let mut report = exact_report(0, 0);
+    report.error = Some("instance 5: the derivation ran out of budget".into());
+    let claim = ExactToy {
+        inner: toy(Printed::Right),
+        report,
+    };
+    let r = Claim::run(&claim, &RunConfig::new(1, 8));
+    assert_eq!(r.verdict, Verdict::Undecided);
+    assert!(r.undecided.unwrap().contains("budget"));
+    // and one that judged nothing
+    let mut report = exact_report(0, 0);
+    report.instances = 0;
+    let claim = ExactToy {
+        inner: toy(Printed::Right),
+        report,
+    };
+    assert_eq!(
+        Claim::run(&claim, &RunConfig::new(1, 8)).verdict,
+        Verdict::Undecided
+    );
+}
+
+#[test]
+fn an_exact_check_whose_corrected_form_fails_fails_the_claim() {
+    let claim = ExactToy {
+        inner: toy_with_correction(),
+        report: exact_report(4, 1),
+    };
+    let r = Claim::run(&claim, &RunConfig::new(1, 8));
+    assert_eq!(r.verdict, Verdict::Fails, "{:?}", r.undecided);
+    // with the corrected form holding exactly too, it is an erratum
+    let claim = ExactToy {
+        inner: toy_with_correction(),
+        report: exact_report(4, 0),
+    };
+    assert_eq!(
+        Claim::run(&claim, &RunConfig::new(1, 8)).verdict,
+        Verdict::Erratum
+    );
+}
+
+#[test]
+fn the_verdicts_of_two_checks_combine_as_stated() {
+    use Verdict::*;
+    let table = [
+        (None, None, Undecided),
+        (Some(HoldsNumerically), None, HoldsNumerically),
+        (None, Some(HoldsExactly), HoldsExactly),
+        (Some(HoldsNumerically), Some(HoldsExactly), HoldsExactly),
+        (Some(Erratum), Some(Erratum), Erratum),
+        (Some(HoldsNumerically), Some(Fails), Fails),
+        (Some(Fails), Some(HoldsExactly), Fails),
+        (Some(Fails), Some(Undecided), Fails),
+        (Some(Undecided), Some(HoldsExactly), Undecided),
+        (Some(HoldsNumerically), Some(Undecided), Undecided),
+        (Some(Undecided), Some(Erratum), Undecided),
+        (Some(Erratum), Some(HoldsExactly), Fails),
+        (Some(HoldsNumerically), Some(Erratum), Fails),
+    ];
+    for (n, e, expected) in table {
+        let (v, why) = combine(n, e);
+        assert_eq!(v, expected, "{n:?} with {e:?}");
+        assert_eq!(
+            why.is_some(),
+            matches!(
+                (n, e),
+                (Some(Erratum), Some(HoldsExactly)) | (Some(HoldsNumerically), Some(Erratum))
+            ),
+            "a disagreement is explained, and only a disagreement: {n:?} with {e:?}"
+        );
+    }
+    // through a whole run: numeric holds, exact undecided
+    let mut report = exact_report(0, 0);
+    report.error = Some("no".into());
+    let claim = ExactToy {
+        inner: toy(Printed::Right),
+        report,
+    };
+    assert_eq!(
+        Claim::run(&claim, &RunConfig::new(1, 8)).verdict,
+        Verdict::Undecided
+    );
+}
+
+#[test]
+fn the_verdict_of_each_check_follows_its_counts() {
+    use Verdict::*;
+    assert_eq!(numeric_verdict(false, 5, 0, false, 0), HoldsNumerically);
+    assert_eq!(numeric_verdict(true, 5, 0, false, 0), Undecided);
+    assert_eq!(numeric_verdict(false, 0, 0, false, 0), Undecided);
+    assert_eq!(numeric_verdict(false, 5, 1, false, 1), Fails);
+    assert_eq!(numeric_verdict(false, 5, 1, true, 3), Fails);
+    assert_eq!(numeric_verdict(false, 5, 0, true, 3), Erratum);
+    assert_eq!(numeric_verdict(false, 5, 0, true, 0), HoldsNumerically);
+    assert_eq!(exact_verdict(&exact_report(0, 0), false), HoldsExactly);
+    assert_eq!(exact_verdict(&exact_report(1, 0), false), Fails);
+    assert_eq!(exact_verdict(&exact_report(1, 0), true), Erratum);
+    assert_eq!(exact_verdict(&exact_report(1, 1), true), Fails);
+    assert_eq!(exact_verdict(&exact_report(0, 1), true), Fails);
+    assert_eq!(exact_verdict(&exact_report(0, 0), true), HoldsExactly);
+    let mut erred = exact_report(0, 0);
+    erred.error = Some("x".into());
+    assert_eq!(exact_verdict(&erred, false), Undecided);
+    let mut empty = exact_report(0, 0);
+    empty.instances = 0;
+    assert_eq!(exact_verdict(&empty, false), Undecided);
+}
+
+#[test]
+fn claims_run_in_parallel_give_the_reports_of_claims_run_one_by_one() {
+    let claims = cpva::proofs::catalogue();
+    let picked: Vec<&'static dyn Claim> = claims
+        .iter()
+        .copied()
+        .filter(|c| ["eq01", "eq07", "s2-cyclic-sums", "eq17"].contains(&c.meta().id))
+        .collect();
+    let cfg = RunConfig::new(3, 4);
+    let together = run_all(&picked, &cfg, &|_| {});
+    assert_eq!(together.len(), picked.len());
+    for (claim, report) in picked.iter().zip(&together) {
+        let alone = claim.run(&cfg);
+        assert_eq!(
+            serde_json::to_string(&alone).unwrap(),
+            serde_json::to_string(report).unwrap(),
+            "{}",
+            claim.meta().id
+        );
+    }
+}

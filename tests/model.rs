@@ -159,6 +159,56 @@ fn bad_files_get_errors_that_name_the_field_and_the_rule() {
             "offset_deg = 0.0\ndamping = nan",
             "groups[0].damping: must be a finite number, got NaN",
         ),
+        (
+            "offset_deg = 0.0",
+            "offset_deg = 0.0\ndampin = 1.0",
+            "unknown field `dampin`",
+        ),
+        (
+            "offset_deg = 0.0",
+            "offset_deg = nan",
+            "groups[0].offset_deg: must be a finite number, got NaN",
+        ),
+        (
+            "offset_deg = 0.0",
+            "offset_deg = inf",
+            "groups[0].offset_deg: must be a finite number, got inf",
+        ),
+        (
+            "tuning_order = 3.0",
+            "tuning_order = 1e-200",
+            "groups[0].tuning_order: must lie between 1e-3 and 1e3, got 1e-200",
+        ),
+        (
+            "tuning_order = 3.0",
+            "tuning_order = 1e9",
+            "groups[0].tuning_order: must lie between 1e-3 and 1e3",
+        ),
+        (
+            "tuning_order = 3.0",
+            "path_radius = 1e-12",
+            "groups[0].path_radius: gives the tuning order sqrt(pivot_radius / path_radius) = 5.4772255",
+        ),
+        (
+            "tuning_order = 3.0",
+            "tuning_order = -3.0",
+            "groups[0].tuning_order: must be a positive finite number, got -3",
+        ),
+        (
+            "mass = 50.0",
+            "mass = 1e300",
+            "rotor.mass: must lie between 1e-12 and 1e12 (SI units), got 1e300",
+        ),
+        (
+            "count = 4",
+            "count = 1001",
+            "groups[0].count: brings the system to 1001 absorbers, more than the limit of 1000",
+        ),
+        (
+            "count = 4",
+            "count = 4294967295",
+            "groups[0].count: brings the system to 4294967295 absorbers",
+        ),
     ];
     for (from, to, expected) in cases {
         let bad = replace_line(GOOD, from, to);
@@ -179,6 +229,104 @@ fn bad_files_get_errors_that_name_the_field_and_the_rule() {
         e.contains("groups[1][0]: shares its pivot with groups[0][1]"),
         "{e}"
     );
+    // single absorbers: unknown keys, angles and a clash across 0 = 360 deg
+    let cases: &[(&str, &str, &str)] = &[
+        (
+            "angle_deg = 80.0",
+            "angle_deg = 80.0\nangel_deg = 3.0",
+            "unknown field `angel_deg`",
+        ),
+        (
+            "angle_deg = 80.0",
+            "angle_deg = inf",
+            "absorbers[1].angle_deg: must be a finite number, got inf",
+        ),
+        (
+            "angle_deg = 80.0",
+            "angle_deg = nan",
+            "absorbers[1].angle_deg: must be a finite number, got NaN",
+        ),
+        (
+            "angle_deg = 80.0",
+            "angle_deg = 360.0",
+            "absorbers[1]: shares its pivot with absorbers[0]",
+        ),
+        (
+            "angle_deg = 80.0",
+            "angle_deg = -1e-12",
+            "absorbers[1]: shares its pivot with absorbers[0]",
+        ),
+    ];
+    for (from, to, expected) in cases {
+        let bad = replace_line(UNEVEN, from, to);
+        let e = error_of(&bad);
+        assert!(
+            e.contains(expected),
+            "for {to:?}: expected {expected:?} in\n{e}"
+        );
+    }
+    // more single absorbers than the limit: refused by count, before any
+    // of them is checked against the others
+    let mut many =
+        String::from("[rotor]\nmass = 1.0\ninertia = 1.0\nbearing_stiffness = 1.0\nspeed = 1.0\n");
+    for k in 0..=cpva::system::layout::MAX_ABSORBERS {
+        many.push_str(&format!(
+            "[[absorbers]]\nmass = 0.1\npivot_radius = 0.3\ntuning_order = 2.0\nangle_deg = {}\n",
+            k as f64 * 0.3
+        ));
+    }
+    let e = error_of(&many);
+    assert!(e.starts_with("absorbers: 1001 single absorbers"), "{e}");
+}
+
+#[test]
+fn the_pivot_check_finds_every_clash_the_pairwise_check_finds() {
+    // the sorted scan against the plain pairwise comparison, on layouts
+    // with many near and exact coincidences (and the 0 = 2 pi seam)
+    use proptest::strategy::{Strategy, ValueTree};
+    let mut runner = proptest::test_runner::TestRunner::deterministic();
+    let layout = proptest::collection::vec((0u32..6, 0u32..3), 1..40);
+    for _ in 0..2000 {
+        let spots = layout.new_tree(&mut runner).unwrap().current();
+        let mut text = String::from(
+            "[rotor]\nmass = 1.0\ninertia = 1.0\nbearing_stiffness = 1.0\nspeed = 1.0\n",
+        );
+        let angle =
+            |a: u32| -> f64 { [0.0, 1e-12, 359.9999999999, 90.0, 90.0 + 1e-6, 180.0][a as usize] };
+        let radius = |r: u32| -> f64 { [0.3, 0.3 + 1e-12, 0.31][r as usize] };
+        for &(a, r) in &spots {
+            text.push_str(&format!(
+                "[[absorbers]]\nmass = 0.1\npivot_radius = {}\ntuning_order = 2.0\nangle_deg = {}\n",
+                radius(r),
+                angle(a)
+            ));
+        }
+        let mut expected: Option<(usize, usize)> = None;
+        'pairs: for i in 0..spots.len() {
+            for j in 0..i {
+                let (ai, aj) = (
+                    angle(spots[i].0).to_radians(),
+                    angle(spots[j].0).to_radians(),
+                );
+                let d = (ai.rem_euclid(std::f64::consts::TAU)
+                    - aj.rem_euclid(std::f64::consts::TAU))
+                .rem_euclid(std::f64::consts::TAU);
+                let (ri, rj) = (radius(spots[i].1), radius(spots[j].1));
+                if d.min(std::f64::consts::TAU - d) < 1e-9 && (ri - rj).abs() <= 1e-9 * ri.max(rj) {
+                    expected = Some((i, j));
+                    break 'pairs;
+                }
+            }
+        }
+        match (System::from_toml(&text), expected) {
+            (Ok(_), None) => {}
+            (Err(e), Some((i, j))) => {
+                let want = format!("absorbers[{i}]: shares its pivot with absorbers[{j}]");
+                assert!(e.to_string().starts_with(&want), "{e} vs {want}");
+            }
+            (got, want) => panic!("{:?} vs expected clash {want:?} for {spots:?}", got.err()),
+        }
+    }
 }
 
 #[test]
@@ -217,20 +365,230 @@ fn the_model_command_prints_matrices_and_json() {
     assert!(out.stdout.is_empty(), "nothing printed for a bad file");
 }
 
-proptest::proptest! {
-    #![proptest_config(proptest::prelude::ProptestConfig { cases: 256, ..Default::default() })]
-
-    /// No file, however mangled, makes the loader panic.
-    #[test]
-    fn mangled_files_never_panic(cut in 0usize..2000, len in 0usize..40, insert in "[ -~\n]{0,12}") {
-        let text = GOOD;
-        let start = cut.min(text.len());
-        let end = (start + len).min(text.len());
-        if text.is_char_boundary(start) && text.is_char_boundary(end) {
-            let mangled = format!("{}{}{}", &text[..start], insert, &text[end..]);
-            let _ = System::from_toml(&mangled);
+#[test]
+fn the_model_command_shows_the_force_vector_at_the_orders_of_section_2() {
+    let path = format!(
+        "{}/examples/four-bladed-3-5.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let run = |args: &[&str]| {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_cpva"))
+            .args(args)
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(0));
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let v: serde_json::Value = serde_json::from_str(&run(&["model", &path, "--json"])).unwrap();
+    let orders = v["force_vector"].as_array().expect("a force vector");
+    let system = System::from_toml(GOOD).unwrap();
+    let s = system.substructures.as_ref().unwrap();
+    assert_eq!(orders.len(), s.truncation() + 2, "orders 0..=I+1");
+    // N = 4: the force only at orders jN -+ 1 (order 1 included: j = 0),
+    // the torque only at multiples of N, and something at each of those
+    // orders for this file's loads
+    let size =
+        |pair: &serde_json::Value| pair[0].as_f64().unwrap().hypot(pair[1].as_f64().unwrap());
+    let scale = s.force_scale() * (1.0 + s.radius);
+    let floor = 1e-9 * scale;
+    for o in orders {
+        let n = o["order"].as_u64().unwrap();
+        let force = size(&o["fx"]).max(size(&o["fy"]));
+        let torque = size(&o["torque"]);
+        if force > floor {
+            assert!(n % 4 == 1 || n % 4 == 3, "F at order {n}: {force}");
+        }
+        if torque > floor {
+            assert!(n % 4 == 0, "T at order {n}: {torque}");
         }
     }
+    // order 1 carries the first load harmonic (the j = 0 term that the
+    // printed Eq. (4) leaves out), order 0 of T is N L S_0
+    assert!(size(&orders[1]["fx"]) > floor);
+    let t0 = orders[0]["torque"][0].as_f64().unwrap();
+    let expected = -f64::from(s.n) * s.radius * s.s[0];
+    assert!((t0 - expected).abs() <= 1e-12 * scale, "{t0} vs {expected}");
+    let text = run(&["model", &path]);
+    assert!(
+        text.contains("F = (F_x, F_y, T, 0, ..., 0), Eq. (10)"),
+        "{text}"
+    );
+    let no_loads = run(&[
+        "model",
+        &format!(
+            "{}/examples/four-bladed-uneven.toml",
+            env!("CARGO_MANIFEST_DIR")
+        ),
+    ]);
+    assert!(no_loads.contains("F = 0: the file has no [substructures]"));
+}
+
+/// Pieces of a system file for the fuzzer to drop anywhere: keys, values
+/// at and past every limit, headers, and bits of syntax.
+const SNIPPETS: &[&str] = &[
+    "nan",
+    "inf",
+    "-inf",
+    "-1",
+    "0",
+    "0.0",
+    "1e-200",
+    "1e300",
+    "1e13",
+    "1e-13",
+    "5000",
+    "1001",
+    "4294967295",
+    "\"x\"",
+    "true",
+    "[1, 2]",
+    "=",
+    "[",
+    "]",
+    "[[",
+    "]]",
+    ".",
+    ",",
+    "\n",
+    "#",
+    "[rotor]",
+    "[[groups]]",
+    "[[absorbers]]",
+    "[substructures]",
+    "count = ",
+    "mass = ",
+    "tuning_order = ",
+    "path_radius = ",
+    "pivot_radius = ",
+    "offset_deg = ",
+    "angle_deg = ",
+    "damping = ",
+    "bearing_damping = ",
+    "speed = ",
+    "n = ",
+    "radius = ",
+    "p = [1.0]",
+    "q = [0.0]",
+    "frobnicate = 1",
+    "\u{e9}",
+    "\t",
+    " ",
+];
+
+/// The outcome a mangled file may have: a system whose matrices are all
+/// finite, or an error that names its field (a path into the file) or, for
+/// a syntax error, its line.
+fn check_outcome(text: &str) -> Result<(), String> {
+    match System::from_toml(text) {
+        Ok(system) => {
+            if system.absorbers.len() as u64 > cpva::system::layout::MAX_ABSORBERS {
+                return Err(format!("{} absorbers accepted", system.absorbers.len()));
+            }
+            let lin = cpva::system::Linear::of(&system);
+            for (name, m) in [
+                ("M", &lin.M),
+                ("G", &lin.G),
+                ("K_b", &lin.K_b),
+                ("K_Omega", &lin.K_Omega),
+            ] {
+                if m.iter().any(|v| !v.is_finite()) {
+                    return Err(format!("accepted, but {name} is not finite:\n{text}"));
+                }
+            }
+            Ok(())
+        }
+        Err(cpva::system::ModelError::Field { field, rule }) => {
+            let named = !field.is_empty()
+                && field
+                    .chars()
+                    .all(|c| c.is_ascii_alphanumeric() || "_.[]".contains(c));
+            if named && !rule.is_empty() {
+                Ok(())
+            } else {
+                Err(format!("error without a field: {field:?}: {rule:?}"))
+            }
+        }
+        Err(cpva::system::ModelError::Syntax(message)) => {
+            if message.contains("line") {
+                Ok(())
+            } else {
+                Err(format!("syntax error without a line: {message}"))
+            }
+        }
+    }
+}
+
+/// `text` with `edits` applied: each deletes up to `len` bytes at a
+/// position anywhere in the file (taken as a fraction of its length) and
+/// inserts a snippet there.
+fn mangle(text: &str, edits: &[(f64, usize, usize, String)]) -> String {
+    let mut t = text.to_string();
+    for (at, len, snippet, noise) in edits {
+        let mut start = ((t.len() as f64) * at) as usize;
+        while !t.is_char_boundary(start) {
+            start -= 1;
+        }
+        let mut end = (start + len).min(t.len());
+        while !t.is_char_boundary(end) {
+            end += 1;
+        }
+        let piece = if *snippet < SNIPPETS.len() {
+            SNIPPETS[*snippet].to_string()
+        } else {
+            noise.clone()
+        };
+        t.replace_range(start..end, &piece);
+    }
+    t
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig { cases: 10_000, ..Default::default() })]
+
+    /// No file, however mangled (one to four edits anywhere), makes the
+    /// loader panic, is accepted with a meaningless model, or is refused
+    /// without naming where.
+    #[test]
+    fn mangled_files_are_accepted_whole_or_refused_by_name(
+        which in 0usize..3,
+        edits in proptest::collection::vec(
+            (0.0f64..1.0, 0usize..24, 0usize..(SNIPPETS.len() + 8), "[ -~\n]{0,10}"),
+            1..=4,
+        ),
+    ) {
+        let base = [GOOD, UNEVEN, MISTUNED][which];
+        let mangled = mangle(base, &edits);
+        if let Err(e) = check_outcome(&mangled) {
+            return Err(proptest::test_runner::TestCaseError::fail(e));
+        }
+    }
+}
+
+const UNEVEN: &str = include_str!("../examples/four-bladed-uneven.toml");
+const MISTUNED: &str = include_str!("../examples/four-bladed-mistuned.toml");
+
+#[test]
+fn the_fuzzer_reaches_every_kind_of_outcome() {
+    // a fuzzer whose edits were all swallowed would prove nothing: the
+    // same mangler makes accepted files, field errors and syntax errors
+    let accepted = mangle(GOOD, &[(0.0, 0, SNIPPETS.len() + 1, "# x\n".into())]);
+    assert!(System::from_toml(&accepted).is_ok());
+    let at = (GOOD.find("30.0").unwrap() as f64 + 0.5) / GOOD.len() as f64;
+    let field = mangle(GOOD, &[(at, 4, 0, String::new())]);
+    assert!(
+        matches!(
+            System::from_toml(&field),
+            Err(cpva::system::ModelError::Field { .. })
+        ),
+        "{field}"
+    );
+    let syntax = mangle(GOOD, &[(0.0, 0, 16, String::new())]);
+    assert!(matches!(
+        System::from_toml(&syntax),
+        Err(cpva::system::ModelError::Syntax(_))
+    ));
+    // and the outcome check itself rejects what it must
+    assert!(check_outcome(&format!("{GOOD}\n")).is_ok());
 }
 
 #[test]
@@ -279,25 +637,68 @@ fn the_free_system_conserves_energy_and_momentum() {
 #[test]
 fn dampers_take_energy_out() {
     use cpva::system::dynamics::{Equations, integrate, invariants};
-    let system = SystemBuilder::new(50.0, 2.0, 1.0e6, 30.0)
-        .group(4, 0.5, 0.3, 3.0, 0.0)
-        .damping(200.0, 0.5)
-        .build()
-        .unwrap();
-    let n = system.dof();
-    let mut q0 = vec![0.0; n];
-    let mut qd0 = vec![0.0; n];
-    q0[0] = 1e-3;
-    q0[3] = 0.005;
-    qd0[4] = 0.1;
-    let (e0, _) = invariants(&system, &q0, &qd0);
-    let period = std::f64::consts::TAU / system.rotor.speed;
-    let (q, qd, _) = integrate(&system, &q0, &qd0, period, 1e-10, Equations::Lagrange).unwrap();
-    let (e1, _) = invariants(&system, &q, &qd);
+    let build = |bearing: f64, path: f64| {
+        SystemBuilder::new(50.0, 2.0, 1.0e6, 30.0)
+            .group(4, 0.5, 0.3, 3.0, 0.0)
+            .damping(bearing, path)
+            .build()
+            .unwrap()
+    };
+    let loss = |system: &System| {
+        let n = system.dof();
+        let mut q0 = vec![0.0; n];
+        let mut qd0 = vec![0.0; n];
+        q0[0] = 1e-3;
+        q0[3] = 0.005;
+        qd0[4] = 0.1;
+        let (e0, _) = invariants(system, &q0, &qd0);
+        let period = std::f64::consts::TAU / system.rotor.speed;
+        let (q, qd, _) = integrate(system, &q0, &qd0, period, 1e-10, Equations::Lagrange).unwrap();
+        let (e1, _) = invariants(system, &q, &qd);
+        (e0 - e1) / e0
+    };
+    // without dampers the same run keeps its energy to the integrator's
+    // accuracy; each damper alone takes out far more than that
+    let undamped = loss(&build(0.0, 0.0));
     assert!(
-        e1 < e0,
-        "a damped free system must lose energy: {e0} -> {e1}"
+        undamped.abs() < 1e-9,
+        "undamped: relative change {undamped:e}"
     );
+    for (bearing, path) in [(200.0, 0.0), (0.0, 0.5), (200.0, 0.5)] {
+        let l = loss(&build(bearing, path));
+        assert!(
+            l > 1e-6 && l > 1e3 * undamped.abs(),
+            "bearing {bearing}, path {path}: a damped free system must lose energy, lost {l:e}"
+        );
+    }
+    // more damping, more loss
+    assert!(loss(&build(400.0, 1.0)) > loss(&build(200.0, 0.5)));
+}
+
+#[test]
+fn the_rest_hessian_is_the_q_block_of_the_full_hessian() {
+    use cpva::system::lagrangian::{hessian, relative_equilibrium, rest_hessian};
+    let system = System::from_toml(UNEVEN).unwrap();
+    let n = system.dof();
+    let (q0, _) = relative_equilibrium(&system).unwrap();
+    for q in [vec![0.0; n], q0] {
+        let full = hessian(&system, &q, &vec![0.0; n]);
+        let sparse = rest_hessian(&system, &q);
+        let scale = full.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        for i in 0..n {
+            for j in 0..n {
+                assert!(
+                    (full[(i, j)] - sparse[(i, j)]).abs() <= 1e-12 * scale,
+                    "({i}, {j}): {} vs {}",
+                    full[(i, j)],
+                    sparse[(i, j)]
+                );
+            }
+        }
+        // and the arcs really are coupled through the rotor's translation
+        // (absorber 1 sits at 0 deg, absorber 2 at 80 deg)
+        assert!(full[(1, 3)].abs() > 0.0 && full[(0, 4)].abs() > 0.0);
+    }
 }
 
 #[test]

@@ -76,15 +76,71 @@ mod tests {
     fn reduction_handles_negative_and_huge_indices() {
         let (c, s) = reduced_cos_sin(-1, 4);
         assert_eq!((c, s), reduced_cos_sin(3, 4));
-        let (c, _) = reduced_cos_sin(4_000_000_000_000_000_001, 4);
-        assert!((c - 0.0).abs() < 1e-15);
+        // 4e18 + 1 is 1 mod 4: a quarter turn, cos 0 and sin 1 (unreduced,
+        // the f64 argument 2 pi (4e18 + 1) / 4 has lost every digit)
+        let (c, s) = reduced_cos_sin(4_000_000_000_000_000_001, 4);
+        assert!(c.abs() < 1e-15, "cos {c}");
+        assert!((s - 1.0).abs() < 1e-15, "sin {s}");
+        // 3 mod 4 from a huge negative index: three quarters, sin -1
+        let (c, s) = reduced_cos_sin(-4_000_000_000_000_000_001, 4);
+        assert!(c.abs() < 1e-15 && (s + 1.0).abs() < 1e-15, "({c}, {s})");
+        // the same angle without the reduction is far off
+        let naive = (TAU * 4_000_000_000_000_000_001f64 / 4.0).sin();
+        assert!((naive - 1.0).abs() > 1e-3, "the reduction matters: {naive}");
     }
 
     #[test]
-    fn table_agrees_with_reduced_calls() {
+    fn table_holds_the_roots_of_unity() {
+        // against values known exactly, not the formula that made the table
         let t = AngleTable::new(12);
-        for r in -30..30 {
-            assert_eq!(t.cos_sin(r), reduced_cos_sin(r, 12));
+        let half = 0.5;
+        let root3 = 3f64.sqrt() / 2.0;
+        let exact = [
+            (1.0, 0.0),
+            (root3, half),
+            (half, root3),
+            (0.0, 1.0),
+            (-half, root3),
+            (-root3, half),
+            (-1.0, 0.0),
+            (-root3, -half),
+            (-half, -root3),
+            (0.0, -1.0),
+            (half, -root3),
+            (root3, -half),
+        ];
+        for r in -30i128..30 {
+            let (c, s) = t.cos_sin(r);
+            let (ec, es) = exact[r.rem_euclid(12) as usize];
+            assert!(
+                (c - ec).abs() < 1e-15 && (s - es).abs() < 1e-15,
+                "r = {r}: ({c}, {s}) vs ({ec}, {es})"
+            );
+        }
+        // and every entry lies on the unit circle, for a large table too
+        let t = AngleTable::new(1 << 12);
+        for r in 0..(1i128 << 12) {
+            let (c, s) = t.cos_sin(r);
+            assert!((c * c + s * s - 1.0).abs() < 4.0 * f64::EPSILON);
+        }
+    }
+
+    #[test]
+    fn direct_sums_are_n_at_multiples_and_zero_elsewhere() {
+        for n in 1u64..=12 {
+            for i in -30i64..=30 {
+                let (c, s) = direct_cyclic_sums(n, i);
+                let expected = if i.rem_euclid(n as i64) == 0 {
+                    n as f64
+                } else {
+                    0.0
+                };
+                assert!(
+                    (c - expected).abs() < 1e-13,
+                    "N = {n}, i = {i}: cos sum {c}"
+                );
+                assert!(s.abs() < 1e-13, "N = {n}, i = {i}: sin sum {s}");
+            }
         }
     }
 }

@@ -411,8 +411,13 @@ pub fn list_text(claims: &[&'static dyn Claim]) -> String {
 
 /// The command that reruns one case of a claim alone.
 pub fn replay(id: &str, config: &RunConfig, index: usize) -> String {
+    let cases = if config.cases == crate::claim::DEFAULT_CASES {
+        String::new()
+    } else {
+        format!(" --cases {}", config.cases)
+    };
     format!(
-        "cpva verify --only {id} --seed {} --case {index}",
+        "cpva verify --only {id} --seed {}{cases} --case {index}",
         config.seed
     )
 }

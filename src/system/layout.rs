@@ -181,18 +181,30 @@ const SAME_PLACE: f64 = 1e-9;
 /// arm, below which a layout counts as balanced (round-off of the angles).
 const BALANCE_ROUNDOFF: f64 = 1e-12;
 
+/// A value as a reader would write it: `1e-200`, not two hundred zeros.
+fn shown(v: f64) -> String {
+    if v != 0.0 && v.is_finite() && (v.abs() < 1e-4 || v.abs() >= 1e16) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
 fn positive(name: &str, v: f64) -> Result<(), ModelError> {
     if !v.is_finite() {
         return Err(field(name, format!("must be a finite number, got {v}")));
     }
     if v <= 0.0 {
-        return Err(field(name, format!("must be positive, got {v}")));
+        return Err(field(name, format!("must be positive, got {}", shown(v))));
     }
     let (lo, hi) = MAGNITUDE_RANGE;
     if !(lo..=hi).contains(&v) {
         return Err(field(
             name,
-            format!("must lie between {lo:e} and {hi:e} (SI units), got {v}"),
+            format!(
+                "must lie between {lo:e} and {hi:e} (SI units), got {}",
+                shown(v)
+            ),
         ));
     }
     Ok(())
@@ -203,7 +215,10 @@ fn non_negative(name: &str, v: f64) -> Result<(), ModelError> {
         return Err(field(name, format!("must be a finite number, got {v}")));
     }
     if v < 0.0 {
-        return Err(field(name, format!("must not be negative, got {v}")));
+        return Err(field(
+            name,
+            format!("must not be negative, got {}", shown(v)),
+        ));
     }
     if v > MAGNITUDE_RANGE.1 {
         return Err(field(
@@ -229,7 +244,7 @@ fn order_in_range(name: &str, n: f64, derived: bool) -> Result<(), ModelError> {
                 "gives the tuning order sqrt(pivot_radius / path_radius) = {n:e}, outside {lo:e} to {hi:e}"
             )
         } else {
-            format!("must lie between {lo:e} and {hi:e}, got {n}")
+            format!("must lie between {lo:e} and {hi:e}, got {}", shown(n))
         },
     ))
 }
@@ -266,7 +281,7 @@ fn path_radius(
             if !n.is_finite() || n <= 0.0 {
                 return Err(field(
                     name,
-                    format!("must be a positive finite number, got {n}"),
+                    format!("must be a positive finite number, got {}", shown(n)),
                 ));
             }
             order_in_range(&name, n, false)?;
