@@ -543,3 +543,79 @@ fn book_refuses_the_working_folder_and_the_sources() {
     assert_eq!(result.status.code(), Some(1));
     assert!(text(&result.stderr).contains("book's sources"));
 }
+
+/// A reader that went away, or a disk that is full.
+struct Broken(std::io::ErrorKind);
+
+impl std::io::Write for Broken {
+    fn write(&mut self, _: &[u8]) -> std::io::Result<usize> {
+        Err(std::io::Error::from(self.0))
+    }
+    fn flush(&mut self) -> std::io::Result<()> {
+        Err(std::io::Error::from(self.0))
+    }
+}
+
+#[test]
+fn a_closed_reader_ends_quietly_and_other_write_errors_are_reported() {
+    let mut err = Vec::new();
+    let status = cpva::cli::put(
+        &mut Broken(std::io::ErrorKind::BrokenPipe),
+        &mut err,
+        "text",
+        0,
+    );
+    assert_eq!(status, 0);
+    assert!(err.is_empty(), "quiet: {}", text(&err));
+    let status = cpva::cli::put(
+        &mut Broken(std::io::ErrorKind::BrokenPipe),
+        &mut err,
+        "text",
+        1,
+    );
+    assert_eq!(status, 1, "the status the command would have had");
+    let status = cpva::cli::put(
+        &mut Broken(std::io::ErrorKind::StorageFull),
+        &mut err,
+        "text",
+        0,
+    );
+    assert_eq!(status, 1);
+    assert!(
+        text(&err).contains("cannot write the output"),
+        "{}",
+        text(&err)
+    );
+    // every command writes through it: list into a closed reader
+    let mut err = Vec::new();
+    let cli = <cpva::cli::Cli as clap::Parser>::try_parse_from(["cpva", "list"]).unwrap();
+    let status = cpva::cli::run(
+        cli,
+        &cpva::proofs::catalogue(),
+        cpva::cli::Terminal::default(),
+        &mut Broken(std::io::ErrorKind::BrokenPipe),
+        &mut err,
+    );
+    assert_eq!(status, 0);
+    assert!(err.is_empty());
+    // and the model, which writes row by row
+    let path = format!(
+        "{}/examples/four-bladed-3-5.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    for json in [false, true] {
+        let mut args = vec!["cpva", "model", path.as_str()];
+        if json {
+            args.push("--json");
+        }
+        let cli = <cpva::cli::Cli as clap::Parser>::try_parse_from(args).unwrap();
+        let status = cpva::cli::run(
+            cli,
+            &cpva::proofs::catalogue(),
+            cpva::cli::Terminal::default(),
+            &mut Broken(std::io::ErrorKind::BrokenPipe),
+            &mut err,
+        );
+        assert_eq!(status, 0, "{}", text(&err));
+    }
+}

@@ -209,6 +209,16 @@ fn bad_files_get_errors_that_name_the_field_and_the_rule() {
             "count = 4294967295",
             "groups[0].count: brings the system to 4294967295 absorbers",
         ),
+        (
+            "n = 4",
+            "n = 4294967295",
+            "substructures.n: must be at most 1000, got 4294967295",
+        ),
+        (
+            "radius = 1.2",
+            "radius = 1e200",
+            "substructures.radius: must lie between 1e-12 and 1e12",
+        ),
     ];
     for (from, to, expected) in cases {
         let bad = replace_line(GOOD, from, to);
@@ -265,6 +275,19 @@ fn bad_files_get_errors_that_name_the_field_and_the_rule() {
             "for {to:?}: expected {expected:?} in\n{e}"
         );
     }
+    // more harmonics than the limit
+    let mut long = String::from(
+        "[rotor]\nmass = 1.0\ninertia = 1.0\nbearing_stiffness = 1.0\nspeed = 1.0\n[substructures]\nn = 3\nradius = 1.0\n",
+    );
+    let zeros = vec!["0.0"; cpva::system::layout::MAX_HARMONIC + 2].join(", ");
+    for key in ["p", "q", "s", "t"] {
+        long.push_str(&format!("{key} = [{zeros}]\n"));
+    }
+    let e = error_of(&long);
+    assert!(
+        e.starts_with("substructures.p: holds orders 0 to 201"),
+        "{e}"
+    );
     // more single absorbers than the limit: refused by count, before any
     // of them is checked against the others
     let mut many =
@@ -483,6 +506,11 @@ fn check_outcome(text: &str) -> Result<(), String> {
         Ok(system) => {
             if system.absorbers.len() as u64 > cpva::system::layout::MAX_ABSORBERS {
                 return Err(format!("{} absorbers accepted", system.absorbers.len()));
+            }
+            if let Some(s) = &system.substructures
+                && s.net_loads(0.0).is_err()
+            {
+                return Err(format!("accepted, but its loads cannot be summed:\n{text}"));
             }
             let lin = cpva::system::Linear::of(&system);
             for (name, m) in [

@@ -173,6 +173,14 @@ pub const MAGNITUDE_RANGE: (f64, f64) = (1e-12, 1e12);
 /// Eq. (8) describes.
 pub const ORDER_RANGE: (f64, f64) = (1e-3, 1e3);
 
+/// The most substructures a system file may have (a bladed disk has tens
+/// to hundreds).
+pub const MAX_SUBSTRUCTURES: u32 = 1000;
+
+/// The highest harmonic order `I` of the substructure loads in a system
+/// file: the direct sums of `cpva model` cost `N (2 I + 5) I` terms.
+pub const MAX_HARMONIC: usize = 200;
+
 /// Two pivots closer than this angle (radians) and relative radius are
 /// taken to be one place.
 const SAME_PLACE: f64 = 1e-9;
@@ -556,6 +564,22 @@ impl System {
                     None => field("substructures", text),
                 }
             })?;
+            if s.n > MAX_SUBSTRUCTURES {
+                return Err(field(
+                    "substructures.n",
+                    format!("must be at most {MAX_SUBSTRUCTURES}, got {}", s.n),
+                ));
+            }
+            if s.truncation() > MAX_HARMONIC {
+                return Err(field(
+                    "substructures.p",
+                    format!(
+                        "holds orders 0 to {}, more than the highest order {MAX_HARMONIC} a system file may give",
+                        s.truncation()
+                    ),
+                ));
+            }
+            positive("substructures.radius", s.radius)?;
         }
         Ok(System {
             rotor: spec.rotor,
