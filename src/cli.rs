@@ -80,6 +80,17 @@ pub enum Command {
     },
     /// List the claim ids with their sources and titles.
     List,
+    /// The coverage map: every numbered equation of the paper and every
+    /// sentence of §2-§5 that states a result, with the claims that check it
+    /// and its status (holds, erratum, not yet checked).
+    ///
+    /// The statuses are labels that the test suite holds against the
+    /// verdicts both ways. Exit status: 0 printed, 2 usage error.
+    Coverage {
+        /// Print JSON (schema `cpva-coverage`, with a version field).
+        #[arg(long)]
+        json: bool,
+    },
     /// Read a system file and print the matrices of Eq. (8): M, G, K_b and
     /// K_Omega in the coordinates q = (x, y, mu, s...), and, when the file
     /// has substructures, the force vector of Eq. (10) order by order.
@@ -192,6 +203,14 @@ pub fn run(
 ) -> u8 {
     match cli.command {
         Command::List => put(out, err, &report::list_text(catalogue), OK),
+        Command::Coverage { json } => match crate::proofs::coverage::map() {
+            Ok(items) if json => put(out, err, &report::coverage::to_json(&items), OK),
+            Ok(items) => put(out, err, &report::coverage::to_text(&items), OK),
+            Err(e) => {
+                let _ = writeln!(err, "error: {e}");
+                FAILED
+            }
+        },
         Command::Verify {
             seed,
             cases,

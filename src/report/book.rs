@@ -8,6 +8,8 @@
 //!   negative controls. Every claim of the catalogue must appear exactly
 //!   once in the book.
 //! - `{{#claims-table}}`: one line per claim.
+//! - `{{#coverage}}`: the coverage map of the paper (see
+//!   [`crate::proofs::coverage`]).
 //! - `{{#errata}}`: every erratum with its counterexample.
 //! - `{{#plot NAME}}`: an SVG plot (see [`super::plots`]).
 //! - `{{#cli-help SUBCOMMAND}}`: the command line's help text.
@@ -158,6 +160,10 @@ impl Evidence {
                     claim_block(report, &self.config)?
                 }
                 "claims-table" => claims_table(&self.reports, &|id| self.link(id)),
+                "coverage" => {
+                    let items = crate::proofs::coverage::map()?;
+                    super::coverage::to_markdown(&items, &|id| self.link(id))
+                }
                 "errata" => errata(&self.reports, &|id| self.link(id))?,
                 "plot" => {
                     *self.plots.lock().expect("lock") += 1;
@@ -180,7 +186,7 @@ impl Evidence {
                 n if MDBOOK_DIRECTIVES.contains(&n) => format!("{{{{#{inner}}}}}"),
                 other => {
                     return Err(format!(
-                        "unknown directive '{{{{#{other}}}}}' (known: claim, claims-table, errata, plot, cli-help, derivation, and mdbook's {})",
+                        "unknown directive '{{{{#{other}}}}}' (known: claim, claims-table, coverage, errata, plot, cli-help, derivation, and mdbook's {})",
                         MDBOOK_DIRECTIVES.join(", ")
                     ));
                 }

@@ -6,6 +6,7 @@
 //! numbers are the same on every machine for the same seed.
 
 pub mod book;
+pub mod coverage;
 pub mod math;
 pub mod model;
 pub mod plots;

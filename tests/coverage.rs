@@ -1,0 +1,130 @@
+//! The coverage map against the catalogue, both ways: every claim checks
+//! an item of the paper, every item's claims exist, every numbered equation
+//! is on the map, and every status label agrees with the verdicts in both
+//! directions.
+
+use cpva::claim::{RunConfig, Verdict};
+use cpva::proofs::coverage::{Kind, Status, map};
+use std::collections::{BTreeMap, BTreeSet};
+
+/// The numbered equations of the paper.
+const EQUATIONS: std::ops::RangeInclusive<u32> = 1..=23;
+
+#[test]
+fn the_map_parses_and_its_keys_are_unique() {
+    let items = map().unwrap_or_else(|e| panic!("{e}"));
+    let mut seen = BTreeSet::new();
+    for i in &items {
+        assert!(seen.insert(i.key.clone()), "{} is listed twice", i.key);
+        assert!(
+            !i.what.is_empty() && i.section.starts_with('§'),
+            "{}",
+            i.key
+        );
+        if i.kind == Kind::Equation {
+            assert!(i.key.starts_with("eq"), "{}", i.key);
+        }
+    }
+}
+
+#[test]
+fn every_numbered_equation_is_on_the_map() {
+    let items = map().unwrap();
+    for n in EQUATIONS {
+        let key = format!("eq{n:02}");
+        assert!(
+            items
+                .iter()
+                .any(|i| i.kind == Kind::Equation && i.key.starts_with(&key)),
+            "Eq. ({n}) is not on the coverage map"
+        );
+    }
+}
+
+#[test]
+fn every_claim_checks_an_item_and_every_item_names_real_claims() {
+    let items = map().unwrap();
+    let ids: BTreeSet<&str> = cpva::proofs::ids().into_iter().collect();
+    let mapped: BTreeSet<&str> = items
+        .iter()
+        .flat_map(|i| i.claims.iter().chain(&i.partly).map(String::as_str))
+        .collect();
+    for id in &ids {
+        assert!(
+            mapped.contains(id),
+            "claim {id} checks no item of the coverage map"
+        );
+    }
+    for i in &items {
+        for c in i.claims.iter().chain(&i.partly) {
+            assert!(
+                ids.contains(c.as_str()),
+                "item {} names {c}, which is not a claim",
+                i.key
+            );
+        }
+    }
+}
+
+#[test]
+fn status_labels_agree_with_the_verdicts_both_ways() {
+    let claims = cpva::proofs::catalogue();
+    let config = RunConfig::new(0x5eed_2013, 16);
+    let reports = cpva::claim::run_all(&claims, &config, &|_| {});
+    let verdict: BTreeMap<&str, Verdict> = reports.iter().map(|r| (r.id, r.verdict)).collect();
+    for i in map().unwrap() {
+        let verdicts: Vec<Verdict> = i.claims.iter().map(|c| verdict[c.as_str()]).collect();
+        let any_erratum = verdicts.contains(&Verdict::Erratum);
+        let all_hold = verdicts
+            .iter()
+            .all(|v| matches!(v, Verdict::HoldsExactly | Verdict::HoldsNumerically));
+        match i.status {
+            Status::NotYetChecked => assert!(
+                i.claims.is_empty(),
+                "{} is labelled not yet checked but has claims {:?}",
+                i.key,
+                i.claims
+            ),
+            Status::Holds => assert!(
+                !i.claims.is_empty() && all_hold,
+                "{} is labelled holds but its claims say {verdicts:?}",
+                i.key
+            ),
+            Status::Erratum => assert!(
+                any_erratum && verdicts.iter().all(|v| v.acceptable()),
+                "{} is labelled erratum but its claims say {verdicts:?}",
+                i.key
+            ),
+        }
+        // and the other way: what the verdicts say is what the label says
+        if i.claims.is_empty() {
+            assert_eq!(i.status, Status::NotYetChecked, "{}", i.key);
+        } else if any_erratum {
+            assert_eq!(i.status, Status::Erratum, "{}: {verdicts:?}", i.key);
+        } else if all_hold {
+            assert_eq!(i.status, Status::Holds, "{}: {verdicts:?}", i.key);
+        }
+    }
+}
+
+#[test]
+fn the_coverage_command_prints_the_map() {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_cpva"))
+        .args(["coverage", "--json"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["schema"], "cpva-coverage");
+    let items = v["items"].as_array().unwrap();
+    assert_eq!(items.len(), map().unwrap().len());
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_cpva"))
+        .args(["coverage"])
+        .output()
+        .unwrap();
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.contains("eq04") && text.contains("not yet checked"),
+        "{text}"
+    );
+}
