@@ -6,6 +6,15 @@
 //! unless they are all one. Checked against the direct sum of the `N` terms
 //! for integer `i` of any sign (zero and orders next to multiples of `N`
 //! included) and `N` up to a million.
+//!
+//! The printed sentences say three things: the sums of `cos psi_k` and
+//! `sin psi_k` vanish (with no condition on `N`); for `i` not a multiple of
+//! `N` both sums vanish; the cosine sum is `N` for `i = jN`. The printed
+//! form encodes exactly these (at `i = 1` the first statement, which says
+//! nothing of `N`; at a multiple of `N` only the cosine, of which alone the
+//! sentence speaks). The first fails for `N = 1`, where `psi_1 = 0` and the
+//! cosine sum is 1: the general lemma is the corrected form, and the stored
+//! counterexample is `N = 1, i = 1`.
 
 use crate::claim::strategy::{arb_n_cyclic, arb_order_near_multiple};
 use crate::claim::*;
@@ -37,9 +46,13 @@ static META: Meta = Meta {
     },
     statement: r"\sum_{k=1}^N \cos(i\psi_k) = N \text{ if } N \mid i \text{, else } 0;\quad \sum_{k=1}^N \sin(i\psi_k) = 0 \quad (i \in \mathbb{Z})",
     printed: r"$\sum_{k=1}^N \cos\psi_k = \sum_{k=1}^N \sin\psi_k = 0$; for $i$ not an integer multiple of $N$, $\sum_{k=1}^N \cos(i\psi_k) = \sum_{k=1}^N \sin(i\psi_k) = 0$; $\sum_{k=1}^N \cos(i\psi_k) = N$ for $i = jN$",
-    correction: None,
+    correction: Some(Correction {
+        latex: r"\sum_{k=1}^N \cos\psi_k = \sum_{k=1}^N \sin\psi_k = 0 \text{ only for } N \ge 2 \text{ (for } N = 1\text{, } \sum_k \cos\psi_k = 1\text{)}; \text{ in general } \sum_{k=1}^N \cos(i\psi_k) = N \text{ if } N \mid i \text{, else } 0,\ \sum_{k=1}^N \sin(i\psi_k) = 0",
+        why: "The sums of cos psi_k and sin psi_k vanish only when N does not divide 1, that is for N >= 2: a single substructure has psi_1 = 0 and the cosine sum is 1. This is why the steady P_0 and S_0 survive at N = 1 (claims eq03, eq04, eq05). The other two statements hold for every N.",
+        kind: ErratumKind::LimitOfValidity,
+    }),
     reference: "direct sum of the N terms, i (k-1) reduced mod N in integers",
-    candidate: "the lemma: (N if N | i else 0, 0)",
+    candidate: "the printed sentences at (N, i); corrected: the lemma (N if N | i else 0, 0)",
     mutations: &[
         Mutation {
             id: "off-by-one",
@@ -70,6 +83,10 @@ impl Check for CyclicSums {
             .boxed()
     }
 
+    fn counterexample(&self) -> Option<CyclicCase> {
+        Some(CyclicCase { n: 1, i: 1 })
+    }
+
     fn reference(&self, case: &CyclicCase) -> Result<Reference, Undecided> {
         let (c, s) = direct_cyclic_sums(case.n, case.i);
         Ok(Reference {
@@ -83,12 +100,20 @@ impl Check for CyclicSums {
         let big = case.n as f64;
         let divides = |m: i64| m.rem_euclid(n) == 0;
         let (c, s) = match form {
-            Form::Printed | Form::Corrected => (if divides(case.i) { big } else { 0.0 }, 0.0),
-            Form::Mutant(0) => (if divides(case.i + 1) { big } else { 0.0 }, 0.0),
-            Form::Mutant(1) => (0.0, if divides(case.i) { big } else { 0.0 }),
-            Form::Mutant(_) => (if case.i == 0 { big } else { 0.0 }, 0.0),
+            // as printed: the first sentence at i = 1, the second where N
+            // does not divide i, the third (the cosine only) where it does
+            Form::Printed if case.i == 1 => (Some(0.0), Some(0.0)),
+            Form::Printed if divides(case.i) => (Some(big), None),
+            Form::Printed => (Some(0.0), Some(0.0)),
+            Form::Corrected => (Some(if divides(case.i) { big } else { 0.0 }), Some(0.0)),
+            Form::Mutant(0) => (Some(if divides(case.i + 1) { big } else { 0.0 }), Some(0.0)),
+            Form::Mutant(1) => (Some(0.0), Some(if divides(case.i) { big } else { 0.0 })),
+            Form::Mutant(_) => (Some(if case.i == 0 { big } else { 0.0 }), Some(0.0)),
         };
-        Ok(Candidate::all(vec![c, s], big))
+        Ok(Candidate {
+            values: vec![c, s],
+            scale: big,
+        })
     }
 
     fn tolerance(&self, case: &CyclicCase) -> Tolerance {
