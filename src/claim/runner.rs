@@ -331,8 +331,8 @@ pub fn indexed_cases<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> Vec<(u
     let stored: Vec<C::Case> = claim.counterexample().into_iter().collect();
     let drawn = match config.case {
         None => draw_cases(claim, config),
-        Some(k) if k < stored.len() => Vec::new(),
-        Some(k) => draw(claim, config.seed, k + 1 - stored.len()),
+        // the drawn cases up to index k (none when k is the stored case)
+        Some(k) => draw(claim, config.seed, (k + 1).saturating_sub(stored.len())),
     };
     let all = stored.into_iter().chain(drawn).enumerate();
     match config.case {
