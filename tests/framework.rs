@@ -9,6 +9,9 @@ enum Printed {
     Right,
     Wrong,
     NotFinite,
+    /// Right up to a relative error that grows with `x` and stays inside
+    /// the tolerance: `x^2 (1 + 5e-18 x)`.
+    Drifting,
 }
 
 /// Reference `x^2` (by repeated addition); candidate `x * x` or a wrong
@@ -79,6 +82,7 @@ impl Check for Toy {
         let v = match form {
             Form::Printed => match self.printed {
                 Printed::Wrong => right + x,
+                Printed::Drifting => right * (1.0 + 5e-18 * x),
                 _ => right,
             },
             Form::Corrected => {
@@ -587,4 +591,44 @@ fn claims_run_in_parallel_give_the_reports_of_claims_run_one_by_one() {
             claim.meta().id
         );
     }
+}
+
+#[test]
+fn the_worst_residual_is_the_one_with_the_smallest_margin() {
+    let claim = toy(Printed::Drifting);
+    let cfg = RunConfig::new(4, 32);
+    let r = Claim::run(&claim, &cfg);
+    assert_eq!(r.verdict, Verdict::HoldsNumerically);
+    // recompute every case's residual and margin independently
+    let mut worst: Option<(f64, f64, f64)> = None;
+    for (_, x) in indexed_cases(&claim, &cfg) {
+        let reference = claim.reference(&x).unwrap();
+        let candidate = claim.candidate(&x, Form::Printed).unwrap();
+        let cmp = compare(&reference, &candidate, claim.tolerance(&x)).unwrap();
+        if worst.is_none_or(|(ratio, _, _)| cmp.ratio() > ratio) {
+            worst = Some((cmp.ratio(), cmp.residual, cmp.bound));
+        }
+    }
+    let (ratio, residual, bound) = worst.unwrap();
+    assert!(
+        ratio > 0.0 && ratio < 1.0,
+        "the drift stays inside the tolerance: {ratio}"
+    );
+    assert_eq!(r.worst_residual, Some(residual));
+    assert_eq!(r.tolerance, Some(bound));
+    // and it is not simply the first or the last case's
+    let cases = indexed_cases(&claim, &cfg);
+    let residual_of = |x: &u32| {
+        let reference = claim.reference(x).unwrap();
+        let candidate = claim.candidate(x, Form::Printed).unwrap();
+        compare(&reference, &candidate, claim.tolerance(x))
+            .unwrap()
+            .residual
+    };
+    let first = residual_of(&cases[0].1);
+    let last = residual_of(&cases[cases.len() - 1].1);
+    assert!(
+        first != residual || last != residual,
+        "the cases do not tell the rule apart"
+    );
 }
