@@ -241,10 +241,7 @@ pub fn run(
         } => {
             let progress = terminal.stderr && !quiet;
             match report::book::build(&book, dir.as_deref(), &RunConfig::default(), progress) {
-                Ok(summary) if quiet => {
-                    let _ = summary;
-                    OK
-                }
+                Ok(_) if quiet => OK,
                 Ok(summary) => put(out, err, &format!("{summary}\n"), OK),
                 Err(e) => {
                     let _ = writeln!(err, "error: the book was not built\n{e}");

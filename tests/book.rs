@@ -163,15 +163,7 @@ fn a_broken_chapter_stops_the_build_and_keeps_earlier_output() {
         before,
         "a failed build must leave earlier output alone"
     );
-    let leftovers: Vec<_> = std::fs::read_dir(book.parent().unwrap())
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .filter(|n| n.contains("building"))
-        .collect();
-    assert!(
-        leftovers.is_empty(),
-        "staging folders left behind: {leftovers:?}"
-    );
+    no_staging_left(book.parent().unwrap());
 }
 
 #[test]

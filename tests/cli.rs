@@ -50,7 +50,8 @@ fn verify_table_is_plain_text_when_piped() {
     );
     assert!(stdout.contains("eq07"));
     assert!(stdout.contains("s2-cyclic-sums"));
-    assert!(stdout.contains("holds-numerically"));
+    assert!(stdout.contains("holds-exactly"));
+    assert!(stdout.contains("erratum"));
     assert!(stdout.trim_end().ends_with("ok"));
 }
 
@@ -586,29 +587,20 @@ fn a_closed_reader_ends_quietly_and_other_write_errors_are_reported() {
         "{}",
         text(&err)
     );
-    // every command writes through it: list into a closed reader
-    let mut err = Vec::new();
-    let cli = <cpva::cli::Cli as clap::Parser>::try_parse_from(["cpva", "list"]).unwrap();
-    let status = cpva::cli::run(
-        cli,
-        &cpva::proofs::catalogue(),
-        cpva::cli::Terminal::default(),
-        &mut Broken(std::io::ErrorKind::BrokenPipe),
-        &mut err,
-    );
-    assert_eq!(status, 0);
-    assert!(err.is_empty());
-    // and the model, which writes row by row
+    // every command writes through it (the model row by row): into a
+    // closed reader each ends quietly with its own status
     let path = format!(
         "{}/examples/four-bladed-3-5.toml",
         env!("CARGO_MANIFEST_DIR")
     );
-    for json in [false, true] {
-        let mut args = vec!["cpva", "model", path.as_str()];
-        if json {
-            args.push("--json");
-        }
-        let cli = <cpva::cli::Cli as clap::Parser>::try_parse_from(args).unwrap();
+    for args in [
+        vec!["cpva", "list"],
+        vec!["cpva", "coverage"],
+        vec!["cpva", "model", path.as_str()],
+        vec!["cpva", "model", path.as_str(), "--json"],
+    ] {
+        let mut err = Vec::new();
+        let cli = <cpva::cli::Cli as clap::Parser>::try_parse_from(&args).unwrap();
         let status = cpva::cli::run(
             cli,
             &cpva::proofs::catalogue(),
@@ -616,6 +608,7 @@ fn a_closed_reader_ends_quietly_and_other_write_errors_are_reported() {
             &mut Broken(std::io::ErrorKind::BrokenPipe),
             &mut err,
         );
-        assert_eq!(status, 0, "{}", text(&err));
+        assert_eq!(status, 0, "{args:?}: {}", text(&err));
+        assert!(err.is_empty(), "{args:?}: {}", text(&err));
     }
 }

@@ -204,53 +204,22 @@ fn the_property_form_shrinks_to_a_small_failing_case() {
     assert!(err.ends_with("minimal failing input: 1"), "{err}");
 }
 
-/// A toy whose exact check reports given control outcomes for the same
-/// mutation as the numeric check.
-struct WithExact {
-    inner: Toy,
-    exact_control: ControlVerdict,
-}
-
-impl Check for WithExact {
-    type Case = u32;
-
-    fn meta(&self) -> &Meta {
-        &self.inner.meta
-    }
-    fn cases(&self) -> BoxedStrategy<u32> {
-        self.inner.cases()
-    }
-    fn reference(&self, x: &u32) -> Result<Reference, Undecided> {
-        self.inner.reference(x)
-    }
-    fn candidate(&self, x: &u32, form: Form) -> Result<Candidate, Undecided> {
-        self.inner.candidate(x, form)
-    }
-    fn tolerance(&self, x: &u32) -> Tolerance {
-        self.inner.tolerance(x)
-    }
-    fn exact(&self) -> Option<exact::ExactReport> {
-        let (affected, rejected) = match self.exact_control {
-            ControlVerdict::Rejected => (3, 3),
-            ControlVerdict::NotRejected => (3, 1),
-            ControlVerdict::Inconclusive => (0, 0),
-        };
-        Some(exact::ExactReport {
-            description: "toy".into(),
-            instances: 3,
-            printed_failures: 0,
-            printed_counterexample: None,
-            corrected_failures: 0,
-            corrected_counterexample: None,
-            controls: vec![ControlReport::from_counts(
-                &MUTATIONS[0],
-                affected,
-                rejected,
-            )],
-            derivation: None,
-            error: None,
-        })
-    }
+/// An exact report (for [`ExactToy`]) whose control of the toy's mutation
+/// has the given outcome.
+fn with_control(verdict: ControlVerdict) -> exact::ExactReport {
+    let (affected, rejected) = match verdict {
+        ControlVerdict::Rejected => (3, 3),
+        ControlVerdict::NotRejected => (3, 1),
+        ControlVerdict::Inconclusive => (0, 0),
+    };
+    let mut r = exact_report(0, 0);
+    r.instances = 3;
+    r.controls = vec![ControlReport::from_counts(
+        &MUTATIONS[0],
+        affected,
+        rejected,
+    )];
+    r
 }
 
 #[test]
@@ -259,9 +228,9 @@ fn controls_are_judged_across_the_numeric_and_exact_checks() {
     // numeric inconclusive, exact rejected: the mutation is rejected
     let mut inner = toy(Printed::Right);
     inner.mutation_changes = false;
-    let claim = WithExact {
+    let claim = ExactToy {
         inner,
-        exact_control: ControlVerdict::Rejected,
+        report: with_control(ControlVerdict::Rejected),
     };
     let r = Claim::run(&claim, &cfg);
     assert_eq!(r.verdict, Verdict::HoldsExactly);
@@ -271,9 +240,9 @@ fn controls_are_judged_across_the_numeric_and_exact_checks() {
     );
     assert!(r.ok());
     // numeric rejected, exact lets it pass where it changes the value: not ok
-    let claim = WithExact {
+    let claim = ExactToy {
         inner: toy(Printed::Right),
-        exact_control: ControlVerdict::NotRejected,
+        report: with_control(ControlVerdict::NotRejected),
     };
     let r = Claim::run(&claim, &cfg);
     assert_eq!(
@@ -284,9 +253,9 @@ fn controls_are_judged_across_the_numeric_and_exact_checks() {
     // neither reaches it: inconclusive, not ok
     let mut inner = toy(Printed::Right);
     inner.mutation_changes = false;
-    let claim = WithExact {
+    let claim = ExactToy {
         inner,
-        exact_control: ControlVerdict::Inconclusive,
+        report: with_control(ControlVerdict::Inconclusive),
     };
     let r = Claim::run(&claim, &cfg);
     assert_eq!(
@@ -298,39 +267,15 @@ fn controls_are_judged_across_the_numeric_and_exact_checks() {
 
 #[test]
 fn an_exact_check_that_disagrees_with_the_numeric_one_fails_the_claim() {
-    struct Disagrees(Toy);
-    impl Check for Disagrees {
-        type Case = u32;
-        fn meta(&self) -> &Meta {
-            &self.0.meta
-        }
-        fn cases(&self) -> BoxedStrategy<u32> {
-            self.0.cases()
-        }
-        fn reference(&self, x: &u32) -> Result<Reference, Undecided> {
-            self.0.reference(x)
-        }
-        fn candidate(&self, x: &u32, form: Form) -> Result<Candidate, Undecided> {
-            self.0.candidate(x, form)
-        }
-        fn tolerance(&self, x: &u32) -> Tolerance {
-            self.0.tolerance(x)
-        }
-        fn exact(&self) -> Option<exact::ExactReport> {
-            Some(exact::ExactReport {
-                description: "toy".into(),
-                instances: 2,
-                printed_failures: 1,
-                printed_counterexample: Some("N = 1: part 1: derived minus claimed = x".into()),
-                corrected_failures: 0,
-                corrected_counterexample: None,
-                controls: vec![],
-                derivation: None,
-                error: None,
-            })
-        }
-    }
-    let r = Claim::run(&Disagrees(toy(Printed::Right)), &RunConfig::new(5, 8));
+    // the numeric check holds; the exact one says the printed form differs
+    let mut report = exact_report(1, 0);
+    report.instances = 2;
+    report.controls = vec![];
+    let claim = ExactToy {
+        inner: toy(Printed::Right),
+        report,
+    };
+    let r = Claim::run(&claim, &RunConfig::new(5, 8));
     assert_eq!(
         r.verdict,
         Verdict::Fails,
