@@ -126,8 +126,9 @@ pub enum Command {
     /// step, computed now from the catalogue at the default seed.
     ///
     /// The output folder must be new, empty, or one that an earlier
-    /// `cpva book` wrote (it keeps a list of its files in `.cpva-book`);
-    /// cpva refuses, before building, a folder with any other file in it,
+    /// `cpva book` wrote (it keeps a list of its files, with a hash of each,
+    /// in `.cpva-book`); cpva refuses, before building, a folder with any
+    /// other file in it or a file of the book edited since,
     /// the book's sources or a folder holding them, a folder whose parent
     /// does not exist, and a folder it cannot write. It stops with an error
     /// (and leaves any earlier output as it was) on an unknown directive, a
@@ -255,11 +256,20 @@ pub fn run(
 /// The unknown-id message: the closest ids first ("did you mean"), then
 /// every valid id.
 pub fn unknown_id(id: &str, catalogue: &[&'static dyn Claim], what: &str) -> String {
+    unknown_ids(&[id], catalogue, what)
+}
+
+/// The message for several unknown ids: each with its suggestions, then the
+/// valid ids once.
+pub fn unknown_ids(unknown: &[&str], catalogue: &[&'static dyn Claim], what: &str) -> String {
     let ids: Vec<&str> = catalogue.iter().map(|c| c.meta().id).collect();
-    let mut text = format!("error: unknown claim id '{id}'{what}\n");
-    let near = nearest(id, &ids);
-    if !near.is_empty() {
-        text.push_str(&format!("\n  did you mean {}?\n", near.join(" or ")));
+    let mut text = String::new();
+    for id in unknown {
+        text.push_str(&format!("error: unknown claim id '{id}'{what}\n"));
+        let near = nearest(id, &ids);
+        if !near.is_empty() {
+            text.push_str(&format!("  did you mean {}?\n", near.join(" or ")));
+        }
     }
     text.push_str(&format!("\nvalid ids:\n  {}\n", ids.join("\n  ")));
     text
@@ -268,6 +278,8 @@ pub fn unknown_id(id: &str, catalogue: &[&'static dyn Claim], what: &str) -> Str
 /// The ids within a small edit distance of `id` (at most a third of its
 /// length, at least 1), nearest first; or those that contain it.
 pub fn nearest<'a>(id: &str, ids: &[&'a str]) -> Vec<&'a str> {
+    let id = id.to_lowercase();
+    let id = id.as_str();
     let limit = (id.chars().count() / 3).max(1);
     let mut scored: Vec<(usize, &str)> = ids
         .iter()
@@ -315,11 +327,13 @@ fn verify(
     out: &mut dyn Write,
     err: &mut dyn Write,
 ) -> u8 {
-    if let Some(id) = only
+    let unknown: Vec<&str> = only
         .iter()
-        .find(|id| !catalogue.iter().any(|c| c.meta().id == id.as_str()))
-    {
-        let _ = write!(err, "{}", unknown_id(id, catalogue, " for --only"));
+        .map(String::as_str)
+        .filter(|id| !catalogue.iter().any(|c| c.meta().id == *id))
+        .collect();
+    if !unknown.is_empty() {
+        let _ = write!(err, "{}", unknown_ids(&unknown, catalogue, " for --only"));
         return USAGE;
     }
     if let Some(k) = config.case
@@ -442,17 +456,23 @@ fn model(file: &Path, json: bool, out: &mut dyn Write, err: &mut dyn Write) -> u
 /// file at the absorber limit is well under a megabyte).
 pub const MAX_FILE_BYTES: u64 = 8 << 20;
 
+/// Read at most [`MAX_FILE_BYTES`] of a file, a device or a pipe alike
+/// (`/dev/stdin`, `/dev/zero`): one byte more is refused.
 fn read_bounded(file: &Path) -> Result<String, String> {
-    let meta = std::fs::metadata(file).map_err(|e| e.to_string())?;
-    if meta.is_dir() {
+    use std::io::Read;
+    if std::fs::metadata(file).is_ok_and(|m| m.is_dir()) {
         return Err("is a folder, not a system file".to_string());
     }
-    if meta.len() > MAX_FILE_BYTES {
+    let handle = std::fs::File::open(file).map_err(|e| e.to_string())?;
+    let mut bytes = Vec::new();
+    handle
+        .take(MAX_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| e.to_string())?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
         return Err(format!(
-            "the file has {} bytes, more than the limit of {} for a system file",
-            meta.len(),
-            MAX_FILE_BYTES
+            "more than the limit of {MAX_FILE_BYTES} bytes for a system file"
         ));
     }
-    std::fs::read_to_string(file).map_err(|e| e.to_string())
+    String::from_utf8(bytes).map_err(|e| format!("not UTF-8 text: {e}"))
 }

@@ -276,10 +276,50 @@ fn a_rebuild_replaces_only_its_own_earlier_book() {
     std::fs::create_dir_all(&out).unwrap();
     cpva::report::book::build(&book, Some(&out), &quick(), false).unwrap();
     let manifest = std::fs::read_to_string(out.join(cpva::report::book::MANIFEST)).unwrap();
-    assert!(manifest.lines().any(|l| l == "index.html"), "{manifest}");
+    assert!(
+        manifest.lines().any(|l| l.ends_with(" index.html")),
+        "{manifest}"
+    );
     let first = pages(&out);
     cpva::report::book::build(&book, Some(&out), &quick(), false).unwrap();
     assert_eq!(pages(&out), first);
+    // a file of the book that the user edited, or a manifest forged to
+    // list a user's file, is not cpva's to replace
+    let index = out.join("index.html");
+    let original = std::fs::read(&index).unwrap();
+    std::fs::write(&index, "my edits").unwrap();
+    let e = build_err(&book, &out);
+    assert!(e.contains("index.html"), "{e}");
+    assert_eq!(std::fs::read_to_string(&index).unwrap(), "my edits");
+    std::fs::write(&index, &original).unwrap();
+    let manifest_path = out.join(cpva::report::book::MANIFEST);
+    std::fs::write(out.join("diary.txt"), "private").unwrap();
+    let forged = format!("{manifest}0123456789abcdef diary.txt\n");
+    std::fs::write(&manifest_path, forged).unwrap();
+    let e = build_err(&book, &out);
+    assert!(e.contains("diary.txt"), "{e}");
+    assert_eq!(
+        std::fs::read_to_string(out.join("diary.txt")).unwrap(),
+        "private"
+    );
+    std::fs::remove_file(out.join("diary.txt")).unwrap();
+    std::fs::write(&manifest_path, &manifest).unwrap();
+    // a staging folder left by an interrupted build (its process is gone)
+    // is removed by the next build; one of a live process is left alone
+    let stale = root.join(".out.building-4000000000-0");
+    std::fs::create_dir_all(stale.join("book")).unwrap();
+    std::fs::write(stale.join(".cpva-staging"), "x").unwrap();
+    let live = root.join(format!(".out.building-{}-7", std::process::id()));
+    std::fs::create_dir_all(&live).unwrap();
+    std::fs::write(live.join(".cpva-staging"), "x").unwrap();
+    let unmarked = root.join(".out.building-4000000001-0");
+    std::fs::create_dir_all(&unmarked).unwrap();
+    cpva::report::book::build(&book, Some(&out), &quick(), false).unwrap();
+    assert!(!stale.exists(), "the stale staging folder is gone");
+    assert!(live.exists(), "a running build's staging folder stays");
+    assert!(unmarked.exists(), "a folder without cpva's mark stays");
+    std::fs::remove_dir_all(&live).unwrap();
+    std::fs::remove_dir_all(&unmarked).unwrap();
     // a file added beside the book is kept: the rebuild is refused
     std::fs::write(out.join("my-notes.md"), "keep me").unwrap();
     std::fs::create_dir_all(out.join("css/mine")).unwrap();

@@ -354,6 +354,25 @@ fn a_near_miss_id_gets_a_suggestion() {
     );
     assert_eq!(status, 2);
     assert!(err.contains("did you mean s2-cyclic-sums"), "{err}");
+    // every unknown id is named, and case does not hide a near miss
+    let (status, _, err) = run_in(
+        &["verify", "--only", "eq07", "eq4", "EQ05", "zzzzzzzzzz"],
+        &cpva::proofs::catalogue(),
+        cpva::cli::Terminal::default(),
+    );
+    assert_eq!(status, 2);
+    assert!(
+        err.contains("'eq4'") && err.contains("did you mean eq04"),
+        "{err}"
+    );
+    assert!(
+        err.contains("'EQ05'") && err.contains("did you mean eq05"),
+        "{err}"
+    );
+    assert!(
+        err.contains("'zzzzzzzzzz'") && !err.contains("'eq07'"),
+        "{err}"
+    );
     assert_eq!(cpva::cli::edit_distance("eq4", "eq04"), 1);
     assert_eq!(cpva::cli::edit_distance("kitten", "sitting"), 3);
     assert!(cpva::cli::nearest("zzzzzzzz", &["eq04", "eq05"]).is_empty());
@@ -510,6 +529,72 @@ fn a_system_file_too_large_or_a_folder_is_refused() {
     let out = cpva(&["model", dir.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(1));
     assert!(text(&out.stderr).contains("is a folder"));
+    // a device without end is read only up to the limit
+    let out = cpva(&["model", "/dev/zero"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        text(&out.stderr).contains("more than the limit"),
+        "{}",
+        text(&out.stderr)
+    );
+    // and so is a pipe
+    use std::io::Write;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_cpva"))
+        .args(["model", "/dev/stdin"])
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdin = child.stdin.take().unwrap();
+    let writer = std::thread::spawn(move || {
+        let line = [b'#'; 4096];
+        // until the reader stops reading (a broken pipe), or far past the limit
+        for _ in 0..(4 * cpva::cli::MAX_FILE_BYTES / 4096) {
+            if stdin.write_all(&line).is_err() {
+                break;
+            }
+        }
+    });
+    let out = child.wait_with_output().unwrap();
+    writer.join().unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        text(&out.stderr).contains("more than the limit"),
+        "{}",
+        text(&out.stderr)
+    );
+}
+
+#[test]
+fn colour_does_not_move_the_columns() {
+    let good = planted("good", true, false);
+    let bad = planted("bad", false, false);
+    let (_, plain, _) = run_in(
+        &["verify", "--cases", "4", "--color", "never"],
+        &[good, bad],
+        cpva::cli::Terminal::default(),
+    );
+    let (_, painted, _) = run_in(
+        &["verify", "--cases", "4", "--color", "always"],
+        &[good, bad],
+        cpva::cli::Terminal::default(),
+    );
+    assert!(painted.contains('\x1b'));
+    let mut stripped = String::new();
+    let mut chars = painted.chars();
+    while let Some(c) = chars.next() {
+        if c == '\x1b' {
+            for d in chars.by_ref() {
+                if d == 'm' {
+                    break;
+                }
+            }
+        } else {
+            stripped.push(c);
+        }
+    }
+    assert_eq!(stripped, plain);
 }
 
 #[test]

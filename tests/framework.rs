@@ -398,12 +398,19 @@ fn a_failing_case_can_be_replayed_alone() {
     assert_eq!(alone.cases, 1);
     assert_eq!(alone.verdict, Verdict::Fails);
     assert_eq!(alone.counterexample.unwrap().case, c.case);
-    // the index means the same case whatever --cases says
+    // the index means the same case in a longer run
     let wider = Claim::run(
         &toy(Printed::Wrong),
-        &RunConfig::new(1, 3).with_case(c.index),
+        &RunConfig::new(1, 64).with_case(c.index),
     );
     assert_eq!(wider.counterexample.unwrap().case, c.case);
+    // and no case past the end of the run (the toy has no stored case:
+    // a run of 16 has cases 0 to 15)
+    let past = Claim::run(&toy(Printed::Wrong), &RunConfig::new(1, 16).with_case(16));
+    assert_eq!(past.verdict, Verdict::Undecided);
+    assert!(past.undecided.unwrap().contains("0 to 15"));
+    let last = Claim::run(&toy(Printed::Wrong), &RunConfig::new(1, 16).with_case(15));
+    assert_eq!(last.cases, 1);
 }
 
 #[test]

@@ -219,6 +219,16 @@ fn bad_files_get_errors_that_name_the_field_and_the_rule() {
             "radius = 1e200",
             "substructures.radius: must lie between 1e-12 and 1e12",
         ),
+        (
+            "s = [30.0",
+            "s = [1e308, 4.0, 0.0, 3.0, 2.0, 1.5, 0.0, 1.0, 0.5, 0.5, 0.0, 0.3, 0.2, 0.1, 0.0]",
+            "substructures.s[0]: must lie between -1e12 and 1e12 (SI units), got 1e308",
+        ),
+        (
+            "offset_deg = 45.0",
+            "offset_deg = 1e16",
+            "groups[1].offset_deg: must lie between -1e6 and 1e6 degrees, got 1e16",
+        ),
     ];
     for (from, to, expected) in cases {
         let bad = replace_line(GOOD, from, to);
@@ -260,6 +270,11 @@ fn bad_files_get_errors_that_name_the_field_and_the_rule() {
             "angle_deg = 80.0",
             "angle_deg = 360.0",
             "absorbers[1]: shares its pivot with absorbers[0]",
+        ),
+        (
+            "angle_deg = 80.0",
+            "angle_deg = -1e300",
+            "absorbers[1].angle_deg: must lie between -1e6 and 1e6 degrees, got -1e300",
         ),
         (
             "angle_deg = 80.0",

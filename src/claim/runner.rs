@@ -309,10 +309,14 @@ pub fn seeded_runner(seed: u64, id: &str) -> TestRunner {
 /// Draw `config.cases` cases of a claim from its strategy (at most its
 /// [`Check::case_budget`]).
 pub fn draw_cases<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> Vec<C::Case> {
-    let cases = claim
+    draw(claim, config.seed, draw_count(claim, config))
+}
+
+/// How many cases a run draws: `config.cases`, at most the budget.
+fn draw_count<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> usize {
+    claim
         .case_budget()
-        .map_or(config.cases, |b| b.min(config.cases));
-    draw(claim, config.seed, cases as usize)
+        .map_or(config.cases, |b| b.min(config.cases)) as usize
 }
 
 fn draw<C: Check + ?Sized>(claim: &C, seed: u64, count: usize) -> Vec<C::Case> {
@@ -334,10 +338,13 @@ pub fn indexed_cases<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> Vec<(u
         // the drawn cases up to index k (none when k is the stored case)
         Some(k) => draw(claim, config.seed, (k + 1).saturating_sub(stored.len())),
     };
+    // the run's cases are the stored ones and the drawn ones up to the
+    // count (or budget): a replay reaches no case beyond them
+    let run_length = stored.len() + draw_count(claim, config);
     let all = stored.into_iter().chain(drawn).enumerate();
     match config.case {
         None => all.collect(),
-        Some(k) => all.filter(|(i, _)| *i == k).collect(),
+        Some(k) => all.filter(|(i, _)| *i == k && k < run_length).collect(),
     }
 }
 
@@ -484,7 +491,12 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
     });
     if claim.numeric() && base.judged == 0 && undecided.is_none() {
         undecided = Some(if config.case.is_some() {
-            "the replayed case does not exist or says nothing about the statement".to_string()
+            format!(
+                "case {} is not one of this run's (0 to {}), or says nothing about the statement",
+                config.case.unwrap_or(0),
+                (claim.counterexample().map_or(0, |_| 1) + draw_count(claim, config))
+                    .saturating_sub(1)
+            )
         } else {
             "no case applied to the statement".to_string()
         });

@@ -505,23 +505,67 @@ pub fn build(
 /// The name of the list of files a build wrote, kept in the output folder.
 pub const MANIFEST: &str = ".cpva-book";
 
-/// An output folder that is safe to write, with its staging folder (removed
-/// when this is dropped before [`OutputDir::commit`]).
+/// The file that marks a staging folder as cpva's (beside the book that is
+/// built in it, which mdbook empties before writing).
+const STAGING_MARK: &str = ".cpva-staging";
+
+/// An output folder that is safe to write, with its staging folder beside
+/// it (removed when this is dropped; one left by an interrupted build is
+/// removed by the next build into the same folder).
 #[derive(Debug)]
 pub struct OutputDir {
     /// Where the book goes (absolute).
     pub out: PathBuf,
-    /// Where it is built first, beside `out`.
+    /// The staging folder, `.NAME.building-PID-K` beside `out`, holding
+    /// [`STAGING_MARK`] and the book being built.
+    pub root: PathBuf,
+    /// Where the book is built: `root/book`.
     pub staging: PathBuf,
-    committed: bool,
 }
 
 impl Drop for OutputDir {
     fn drop(&mut self) {
-        if !self.committed {
-            let _ = std::fs::remove_dir_all(&self.staging);
-        }
+        let _ = std::fs::remove_dir_all(&self.root);
     }
+}
+
+/// A 64-bit FNV-1a hash of a file's contents, for the manifest: a listed
+/// file whose contents changed since cpva wrote it is not cpva's to replace.
+fn content_hash(bytes: &[u8]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in bytes {
+        h ^= u64::from(*b);
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    h
+}
+
+/// Staging folders of `name` beside it in `parent` that an interrupted
+/// build left: marked as cpva's, and named after a process that is gone.
+fn stale_staging(parent: &Path, name: &str) -> Vec<PathBuf> {
+    // without /proc there is no telling whether a build still runs
+    if !Path::new("/proc/self").exists() {
+        return Vec::new();
+    }
+    let prefix = format!(".{name}.building-");
+    let Ok(list) = std::fs::read_dir(parent) else {
+        return Vec::new();
+    };
+    list.filter_map(Result::ok)
+        .filter_map(|e| {
+            let file = e.file_name().to_string_lossy().into_owned();
+            let pid: u32 = file
+                .strip_prefix(&prefix)?
+                .split('-')
+                .next()?
+                .parse()
+                .ok()?;
+            let path = e.path();
+            let ours = path.join(STAGING_MARK).is_file();
+            let gone = !Path::new(&format!("/proc/{pid}")).exists();
+            (ours && gone).then_some(path)
+        })
+        .collect()
 }
 
 /// `path` made absolute with its longest existing ancestor resolved
@@ -582,9 +626,15 @@ fn entries(dir: &Path) -> std::io::Result<Vec<String>> {
 fn foreign(dir: &Path) -> Result<Vec<String>, String> {
     let all = entries(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let manifest = std::fs::read_to_string(dir.join(MANIFEST)).ok();
-    let listed: std::collections::BTreeSet<&str> = manifest
+    // `hash path` per line; a line of another shape lists nothing
+    let listed: BTreeMap<&str, &str> = manifest
         .as_deref()
-        .map(|m| m.lines().filter(|l| !l.starts_with('#')).collect())
+        .map(|m| {
+            m.lines()
+                .filter(|l| !l.starts_with('#'))
+                .filter_map(|l| l.split_once(' ').map(|(h, p)| (p, h)))
+                .collect()
+        })
         .unwrap_or_default();
     Ok(all
         .into_iter()
@@ -596,8 +646,17 @@ fn foreign(dir: &Path) -> Result<Vec<String>, String> {
                 return false;
             }
             match e.strip_suffix('/') {
-                Some(folder) => !listed.iter().any(|l| l.starts_with(&format!("{folder}/"))),
-                None => !listed.contains(e.as_str()),
+                Some(folder) => !listed.keys().any(|l| l.starts_with(&format!("{folder}/"))),
+                None => {
+                    let path = dir.join(e);
+                    // a link, or contents other than what cpva wrote
+                    let unchanged = !path.is_symlink()
+                        && std::fs::read(&path).is_ok_and(|bytes| {
+                            listed.get(e.as_str()).copied()
+                                == Some(format!("{:016x}", content_hash(&bytes)).as_str())
+                        });
+                    !unchanged
+                }
             }
         })
         .collect())
@@ -671,8 +730,11 @@ impl OutputDir {
         let name = abs
             .file_name()
             .map_or_else(|| "book".to_string(), |n| n.to_string_lossy().into_owned());
+        for stale in stale_staging(parent, &name) {
+            let _ = std::fs::remove_dir_all(stale);
+        }
         let mut attempt = 0u32;
-        let staging = loop {
+        let root = loop {
             let candidate =
                 parent.join(format!(".{name}.building-{}-{attempt}", std::process::id()));
             match std::fs::create_dir(&candidate) {
@@ -688,25 +750,38 @@ impl OutputDir {
                 }
             }
         };
-        Ok(OutputDir {
-            out: abs,
-            staging,
-            committed: false,
-        })
+        let parent_shown = parent.display().to_string();
+        let dir = OutputDir {
+            out: abs.clone(),
+            staging: root.join("book"),
+            root,
+        };
+        let mark = format!(
+            "# a staging folder of cpva book (process {}); a later build removes it once that process is gone\n",
+            std::process::id()
+        );
+        std::fs::write(dir.root.join(STAGING_MARK), mark)
+            .map_err(|e| format!("--out {shown}: cannot write in {parent_shown}: {e}"))?;
+        Ok(dir)
     }
 
     /// Write the manifest into the staging folder and move it into place;
     /// the earlier build, if any, is removed only after the new one is in
     /// place, and only if it still holds nothing but its own files.
-    pub fn commit(mut self) -> Result<PathBuf, String> {
-        let files: Vec<String> = entries(&self.staging)
+    pub fn commit(self) -> Result<PathBuf, String> {
+        let mut lines = Vec::new();
+        for file in entries(&self.staging)
             .map_err(|e| format!("{}: {e}", self.staging.display()))?
             .into_iter()
             .filter(|e| !e.ends_with('/'))
-            .collect();
+        {
+            let path = self.staging.join(&file);
+            let bytes = std::fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+            lines.push(format!("{:016x} {file}", content_hash(&bytes)));
+        }
         let manifest = format!(
-            "# written by cpva book: the files of this folder, which the next build replaces\n{}\n",
-            files.join("\n")
+            "# written by cpva book: the files of this folder with a hash of their contents; the next build replaces them if they are unchanged and nothing else is here\n{}\n",
+            lines.join("\n")
         );
         std::fs::write(self.staging.join(MANIFEST), manifest)
             .map_err(|e| format!("{}: {e}", self.staging.display()))?;
@@ -719,9 +794,7 @@ impl OutputDir {
                     others.join(", ")
                 ));
             }
-            let mut old = self.staging.clone().into_os_string();
-            old.push(".old");
-            let old = PathBuf::from(old);
+            let old = self.root.join("old");
             std::fs::rename(&self.out, &old).map_err(|e| format!("{}: {e}", self.out.display()))?;
             Some(old)
         } else {
@@ -733,8 +806,8 @@ impl OutputDir {
             }
             return Err(format!("{}: {e}", self.out.display()));
         }
-        self.committed = true;
         if let Some(old) = old {
+            // checked twice above: nothing in it but what cpva wrote
             std::fs::remove_dir_all(&old).map_err(|e| {
                 format!(
                     "the book is in {}, but the earlier one could not be removed from {}: {e}",

@@ -250,12 +250,17 @@ fn table(
         let controls = format!("{rejected}/{} rejected", verdicts.len());
         let _ = writeln!(
             out,
-            "{:<20} {:<14} {:>5}  {:<20} {:<18} {}",
+            "{:<20} {:<14} {:>5}  {:<20} {} {}",
             r.id,
             format!("{} {}", r.source.section, short_equation(r.source.equation)),
             r.cases,
             residual,
-            paint(&r.verdict.to_string(), r.verdict.acceptable(), style),
+            // padded before it is painted: escapes take no column
+            paint(
+                &format!("{:<18}", r.verdict.to_string()),
+                r.verdict.acceptable(),
+                style
+            ),
             paint(&controls, control_summary(r) == "rejected", style),
         );
         let _ = writeln!(out, "    compared: {}", r.reference);
@@ -295,7 +300,7 @@ fn table(
             .filter(|(_, v)| *v == ControlVerdict::Inconclusive)
             .map(|(id, _)| id)
             .collect();
-        if !inconclusive.is_empty() {
+        if !inconclusive.is_empty() && config.case.is_none() {
             let _ = writeln!(
                 out,
                 "    note: {} changed the value on none of the {} cases; raise --cases (now {})",

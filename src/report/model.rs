@@ -153,9 +153,10 @@ pub fn write_text(system: &System, summary: &Summary, w: &mut dyn Write) -> io::
                 .expect("forcing from substructures");
             writeln!(
                 w,
-                "F = (F_x, F_y, T, 0, ..., 0), Eq. (10): the loads of the N = {} substructures at radius L = {}, summed directly over k; coefficients of cos(n Omega t) and sin(n Omega t):",
+                "F = (F_x, F_y, T, 0, ..., 0), Eq. (10): the loads of the N = {} substructures at radius L = {}, summed directly over k; coefficients of cos(n Omega t) and sin(n Omega t) (below {:.1e}, the round-off bound of the sums, printed as 0):",
                 s.n,
-                value(s.radius)
+                value(s.radius),
+                summary.forcing_roundoff
             )?;
             writeln!(
                 w,

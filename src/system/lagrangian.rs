@@ -251,6 +251,10 @@ pub fn rest_hessian(system: &System, q0: &[f64]) -> DMatrix<f64> {
     h
 }
 
+/// Newton steps before the relative equilibrium is given up: from `q = 0`
+/// it converges in a handful where it converges at all.
+const NEWTON_STEPS: usize = 12;
+
 /// The relative equilibrium of the undamped system: the configuration at
 /// rest in the frame turning at `Omega` where every generalized force
 /// vanishes, found by Newton's method from `q = 0` with `mu = 0` held (the
@@ -270,11 +274,19 @@ pub fn relative_equilibrium(system: &System) -> Result<(Vec<f64>, f64), String> 
             .map(|a| a.arm())
             .fold(1e-3, f64::max)
         + 1.0;
-    for _ in 0..50 {
+    let mut first = None;
+    for _ in 0..NEWTON_STEPS {
         let f = rest_forces(system, &q);
         let residual = free.iter().map(|&k| f[k].abs()).fold(0.0, f64::max);
         if residual <= 1e-12 * force_scale {
             return Ok((q, residual));
+        }
+        // Newton converges in a few steps or not at all: stop a run away
+        let start = *first.get_or_insert(residual);
+        if !residual.is_finite() || residual > 1e6 * start {
+            return Err(format!(
+                "no relative equilibrium: Newton's method diverges from q = 0 (the generalized force grew from {start:.3e} to {residual:.3e}; is the speed above a critical speed?)"
+            ));
         }
         let h = rest_hessian(system, &q);
         let j = DMatrix::from_fn(free.len(), free.len(), |r, c| h[(free[r], free[c])]);
@@ -286,10 +298,9 @@ pub fn relative_equilibrium(system: &System) -> Result<(Vec<f64>, f64), String> 
             q[k] += step[r];
         }
     }
-    Err(
-        "no relative equilibrium found in 50 Newton steps (is the speed above a critical speed?)"
-            .to_string(),
-    )
+    Err(format!(
+        "no relative equilibrium found in {NEWTON_STEPS} Newton steps (is the speed above a critical speed?)"
+    ))
 }
 
 /// The linearization about a configuration `q0` at rest.

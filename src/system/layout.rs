@@ -240,6 +240,24 @@ fn non_negative(name: &str, v: f64) -> Result<(), ModelError> {
     Ok(())
 }
 
+/// The largest angle in degrees a file may give: far past any turn, and
+/// small enough that reducing it to one turn keeps 1e-9 degree.
+pub const MAX_ANGLE_DEG: f64 = 1e6;
+
+fn angle(name: &str, v: f64) -> Result<(), ModelError> {
+    finite(name, v)?;
+    if v.abs() > MAX_ANGLE_DEG {
+        return Err(field(
+            name,
+            format!(
+                "must lie between -{MAX_ANGLE_DEG:e} and {MAX_ANGLE_DEG:e} degrees, got {}",
+                shown(v)
+            ),
+        ));
+    }
+    Ok(())
+}
+
 fn order_in_range(name: &str, n: f64, derived: bool) -> Result<(), ModelError> {
     let (lo, hi) = ORDER_RANGE;
     if n.is_finite() && (lo..=hi).contains(&n) {
@@ -494,7 +512,7 @@ impl System {
             }
             positive(&format!("{at}.mass"), group.mass)?;
             positive(&format!("{at}.pivot_radius"), group.pivot_radius)?;
-            finite(&format!("{at}.offset_deg"), group.offset_deg)?;
+            angle(&format!("{at}.offset_deg"), group.offset_deg)?;
             non_negative(&format!("{at}.damping"), group.damping)?;
             let path = path_radius(
                 &at,
@@ -520,7 +538,7 @@ impl System {
             let at = format!("absorbers[{k}]");
             positive(&format!("{at}.mass"), a.mass)?;
             positive(&format!("{at}.pivot_radius"), a.pivot_radius)?;
-            finite(&format!("{at}.angle_deg"), a.angle_deg)?;
+            angle(&format!("{at}.angle_deg"), a.angle_deg)?;
             non_negative(&format!("{at}.damping"), a.damping)?;
             let path = path_radius(&at, a.pivot_radius, a.path_radius, a.tuning_order)?;
             absorbers.push(Absorber {
@@ -580,6 +598,18 @@ impl System {
                 ));
             }
             positive("substructures.radius", s.radius)?;
+            let bound = MAGNITUDE_RANGE.1;
+            for (name, list) in [("p", &s.p), ("q", &s.q), ("s", &s.s), ("t", &s.t)] {
+                if let Some((i, v)) = list.iter().enumerate().find(|(_, v)| v.abs() > bound) {
+                    return Err(field(
+                        format!("substructures.{name}[{i}]"),
+                        format!(
+                            "must lie between -{bound:e} and {bound:e} (SI units), got {}",
+                            shown(*v)
+                        ),
+                    ));
+                }
+            }
         }
         Ok(System {
             rotor: spec.rotor,
