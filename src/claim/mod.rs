@@ -16,14 +16,18 @@ pub mod exact;
 pub mod strategy;
 pub mod tolerance;
 
+pub mod evidence;
 pub mod runner;
+pub mod verdict;
 
+pub use evidence::{
+    CaseRef, ClaimReport, ControlReport, ControlVerdict, Counterexample, ErratumReport, Verdict,
+};
 pub use runner::{
-    CaseRef, ClaimReport, ControlReport, ControlVerdict, Counterexample, DEFAULT_CASES,
-    DEFAULT_SEED, ErratumReport, RunConfig, Verdict, combine, draw_cases, exact_verdict,
-    indexed_cases, numeric_verdict, run_all, seeded_runner,
+    DEFAULT_CASES, DEFAULT_SEED, RunConfig, draw_cases, indexed_cases, run_all, seeded_runner,
 };
 pub use tolerance::Tolerance;
+pub use verdict::{combine, exact_verdict, numeric_verdict};
 
 use serde::Serialize;
 use std::fmt;

@@ -517,7 +517,7 @@ pub struct OutputDir {
     /// Where the book goes (absolute).
     pub out: PathBuf,
     /// The staging folder, `.NAME.building-PID-K` beside `out`, holding
-    /// [`STAGING_MARK`] and the book being built.
+    /// a `.cpva-staging` mark and the book being built.
     pub root: PathBuf,
     /// Where the book is built: `root/book`.
     pub staging: PathBuf,

@@ -1,0 +1,239 @@
+//! The evidence a run produces: verdicts, control outcomes, counterexamples
+//! and the claim report that the table, the JSON and the book render.
+
+use super::exact::ExactReport;
+use super::{ErratumKind, Mutation, Source};
+use serde::Serialize;
+use std::fmt;
+
+/// The outcome of a claim.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Verdict {
+    /// Symbolic identity, no tolerance.
+    HoldsExactly,
+    /// Every case within tolerance.
+    HoldsNumerically,
+    /// The printed form fails on some case, the corrected form holds on all.
+    Erratum,
+    /// The form that should hold fails on some case.
+    Fails,
+    /// Some case could not be decided, or no case applied.
+    Undecided,
+}
+
+impl Verdict {
+    /// Whether `cpva verify` may exit 0 with this verdict.
+    pub fn acceptable(self) -> bool {
+        matches!(
+            self,
+            Verdict::HoldsExactly | Verdict::HoldsNumerically | Verdict::Erratum
+        )
+    }
+}
+
+impl fmt::Display for Verdict {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Verdict::HoldsExactly => "holds-exactly",
+            Verdict::HoldsNumerically => "holds-numerically",
+            Verdict::Erratum => "erratum",
+            Verdict::Fails => "fails",
+            Verdict::Undecided => "undecided",
+        })
+    }
+}
+
+/// The outcome of one negative control.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ControlVerdict {
+    /// The check failed on every case in which the mutation changed the value.
+    Rejected,
+    /// The mutant passed on some case in which it changed the value.
+    NotRejected,
+    /// The mutation changed the value on no case: the cases do not exercise it.
+    Inconclusive,
+}
+
+impl fmt::Display for ControlVerdict {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            ControlVerdict::Rejected => "rejected",
+            ControlVerdict::NotRejected => "NOT rejected",
+            ControlVerdict::Inconclusive => "inconclusive",
+        })
+    }
+}
+
+/// A negative control's evidence.
+#[derive(Clone, Debug, Serialize)]
+pub struct ControlReport {
+    /// The mutation's id.
+    pub id: &'static str,
+    /// What it changes.
+    pub description: &'static str,
+    /// Cases in which the mutation changed the candidate by more than twice
+    /// the tolerance.
+    pub affected: usize,
+    /// Of those, cases in which the check failed.
+    pub rejected: usize,
+    /// Rejected when `rejected == affected > 0`.
+    pub verdict: ControlVerdict,
+}
+
+impl ControlReport {
+    /// The report of a mutation that changed the value on `affected`
+    /// cases (or instances) and was rejected on `rejected` of them.
+    pub fn from_counts(mutation: &Mutation, affected: usize, rejected: usize) -> Self {
+        ControlReport {
+            id: mutation.id,
+            description: mutation.description,
+            affected,
+            rejected,
+            verdict: if affected == 0 {
+                ControlVerdict::Inconclusive
+            } else if rejected == affected {
+                ControlVerdict::Rejected
+            } else {
+                ControlVerdict::NotRejected
+            },
+        }
+    }
+}
+
+/// A case on which a comparison failed, with the worst component.
+#[derive(Clone, Debug, Serialize)]
+pub struct Counterexample {
+    /// The case's index in the run: 0 is the stored counterexample where
+    /// the claim has one, then the drawn cases in order
+    /// (`cpva verify --only ID --seed S --case K` reruns it alone).
+    pub index: usize,
+    /// The case's parameters.
+    pub case: serde_json::Value,
+    /// Which component disagrees most.
+    pub component: String,
+    /// The reference value there.
+    pub reference: f64,
+    /// The candidate value there.
+    pub candidate: f64,
+    /// |reference - candidate|.
+    pub residual: f64,
+    /// The admissible residual.
+    pub tolerance: f64,
+}
+
+/// A case of a run, by its index and its parameters.
+#[derive(Clone, Debug, Serialize)]
+pub struct CaseRef {
+    /// As [`Counterexample::index`].
+    pub index: usize,
+    /// The case's parameters.
+    pub case: serde_json::Value,
+}
+
+/// The printed and corrected forms of an erratum, with a case that tells
+/// them apart.
+#[derive(Clone, Debug, Serialize)]
+pub struct ErratumReport {
+    /// Typo, error, limit of validity or convention.
+    pub kind: ErratumKind,
+    /// As printed.
+    pub printed: &'static str,
+    /// As corrected.
+    pub corrected: &'static str,
+    /// Why.
+    pub why: &'static str,
+    /// Cases on which the printed form fails.
+    pub printed_failures: usize,
+    /// Cases on which the printed form was judged.
+    pub printed_cases: usize,
+    /// The first case on which the printed form fails.
+    pub counterexample: Option<Counterexample>,
+    /// The first instance on which the exact check shows the printed form
+    /// wrong, with the exact difference.
+    pub exact_counterexample: Option<String>,
+}
+
+/// Everything a claim's run produced.
+#[derive(Clone, Debug, Serialize)]
+pub struct ClaimReport {
+    /// Stable id.
+    pub id: &'static str,
+    /// Short title.
+    pub title: &'static str,
+    /// Where in the paper.
+    pub source: Source,
+    /// The statement checked.
+    pub statement: &'static str,
+    /// The independent computation.
+    pub reference: &'static str,
+    /// The computation under test.
+    pub candidate: &'static str,
+    /// The verdict.
+    pub verdict: Verdict,
+    /// Cases judged (drawn and stored, leaving out those about which the
+    /// statement says nothing).
+    pub cases: usize,
+    /// Largest residual of the form the verdict rests on (the corrected form
+    /// for an erratum), at the case with the smallest margin.
+    pub worst_residual: Option<f64>,
+    /// The tolerance at that case.
+    pub tolerance: Option<f64>,
+    /// For an erratum: the printed and corrected forms.
+    pub erratum: Option<ErratumReport>,
+    /// For a failing claim: the first failing case.
+    pub counterexample: Option<Counterexample>,
+    /// Why a case could not be decided.
+    pub undecided: Option<String>,
+    /// The first case that could not be decided, where a drawn or stored
+    /// case is to blame (not the exact check).
+    pub undecided_case: Option<CaseRef>,
+    /// The negative controls of the numeric check.
+    pub controls: Vec<ControlReport>,
+    /// The exact check, where the claim has one.
+    pub exact: Option<ExactReport>,
+}
+
+impl ClaimReport {
+    /// Every negative control, numeric and exact.
+    pub fn all_controls(&self) -> impl Iterator<Item = &ControlReport> {
+        self.controls
+            .iter()
+            .chain(self.exact.iter().flat_map(|e| e.controls.iter()))
+    }
+
+    /// Each negative control's outcome over all the claim's checks: a
+    /// mutation is rejected when some check rejects it on every case where
+    /// it changes the value and no check lets it pass where it changes the
+    /// value; a check that the mutation does not reach (inconclusive there)
+    /// neither helps nor hurts.
+    pub fn control_verdicts(&self) -> Vec<(&'static str, ControlVerdict)> {
+        let mut out: Vec<(&'static str, ControlVerdict)> = Vec::new();
+        for c in self.all_controls() {
+            match out.iter_mut().find(|(id, _)| *id == c.id) {
+                None => out.push((c.id, c.verdict)),
+                Some((_, v)) => {
+                    *v = match (*v, c.verdict) {
+                        (ControlVerdict::NotRejected, _) | (_, ControlVerdict::NotRejected) => {
+                            ControlVerdict::NotRejected
+                        }
+                        (ControlVerdict::Rejected, _) | (_, ControlVerdict::Rejected) => {
+                            ControlVerdict::Rejected
+                        }
+                        _ => ControlVerdict::Inconclusive,
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// The verdict is acceptable and every control is rejected.
+    pub fn ok(&self) -> bool {
+        let controls = self.control_verdicts();
+        self.verdict.acceptable()
+            && !controls.is_empty()
+            && controls.iter().all(|(_, v)| *v == ControlVerdict::Rejected)
+    }
+}
