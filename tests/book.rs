@@ -231,6 +231,8 @@ fn the_book_is_never_written_over_files_it_did_not_write() {
         book.join("src/math"),
         book.join("src/new"),
         book.join("src/../src/x"),
+        book.join("no-such/../src"),
+        book.join("no-such/../../book"),
     ] {
         let e = build_err(&book, &out);
         assert!(

@@ -569,28 +569,35 @@ fn stale_staging(parent: &Path, name: &str) -> Vec<PathBuf> {
 }
 
 /// `path` made absolute with its longest existing ancestor resolved
-/// (symbolic links, `..`), so that two spellings of one folder compare
-/// equal.
+/// (symbolic links, `..`) and the rest, which does not exist and so holds no
+/// link, resolved by its names (`..` takes one name off), so that two
+/// spellings of one folder compare equal.
 fn resolve(path: &Path) -> Result<PathBuf, String> {
+    use std::path::Component;
     let abs = std::path::absolute(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let mut existing = abs.clone();
-    let mut rest = Vec::new();
-    loop {
-        if let Ok(canonical) = existing.canonicalize() {
-            let mut p = canonical;
-            for part in rest.iter().rev() {
-                p.push(part);
-            }
-            return Ok(p);
+    let mut existing = PathBuf::new();
+    let mut components = abs.components().peekable();
+    while let Some(c) = components.peek() {
+        let next = existing.join(c.as_os_str());
+        if std::fs::symlink_metadata(&next).is_err() {
+            break;
         }
-        match (existing.file_name(), existing.parent()) {
-            (Some(name), Some(parent)) => {
-                rest.push(name.to_os_string());
-                existing = parent.to_path_buf();
+        existing = next;
+        components.next();
+    }
+    let mut out = existing
+        .canonicalize()
+        .map_err(|e| format!("{}: {e}", existing.display()))?;
+    for c in components {
+        match c {
+            Component::ParentDir => {
+                out.pop();
             }
-            _ => return Ok(abs),
+            Component::CurDir => {}
+            other => out.push(other.as_os_str()),
         }
     }
+    Ok(out)
 }
 
 fn read_only(path: &Path) -> bool {
