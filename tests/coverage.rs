@@ -128,3 +128,27 @@ fn the_coverage_command_prints_the_map() {
         "{text}"
     );
 }
+
+#[test]
+fn the_readme_counts_what_the_map_says() {
+    let items = map().unwrap();
+    let n = |s: Status| items.iter().filter(|i| i.status == s).count();
+    let readme = include_str!("../README.md")
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ");
+    let sentence = format!(
+        "Today {} items hold, {} are errata and {} are not yet checked",
+        n(Status::Holds),
+        n(Status::Erratum),
+        n(Status::NotYetChecked)
+    );
+    assert!(
+        readme.contains(&sentence),
+        "the README should say: {sentence}"
+    );
+    assert!(
+        readme.contains(&format!("{} items,", items.len())),
+        "the README gives the number of items"
+    );
+}
