@@ -241,7 +241,13 @@ pub fn run(
             quiet,
         } => {
             let progress = terminal.stderr && !quiet;
-            match report::book::build(&book, dir.as_deref(), &RunConfig::default(), progress) {
+            match build_book(
+                &book,
+                dir.as_deref(),
+                catalogue,
+                &RunConfig::default(),
+                progress,
+            ) {
                 Ok(_) if quiet => OK,
                 Ok(summary) => put(out, err, &format!("{summary}\n"), OK),
                 Err(e) => {
@@ -251,6 +257,43 @@ pub fn run(
             }
         }
     }
+}
+
+/// Run claims in parallel, showing `[k/n] id` on standard error as each
+/// finishes when `progress` is set (a terminal).
+pub fn run_claims(
+    claims: &[&'static dyn Claim],
+    config: &RunConfig,
+    progress: bool,
+) -> Vec<crate::claim::ClaimReport> {
+    if !progress {
+        return crate::claim::run_all(claims, config, &|_| {});
+    }
+    let total = claims.len();
+    let done = AtomicUsize::new(0);
+    let reports = crate::claim::run_all(claims, config, &|id| {
+        let count = done.fetch_add(1, Ordering::Relaxed) + 1;
+        let mut stderr = std::io::stderr().lock();
+        let _ = write!(stderr, "\r\x1b[2K[{count}/{total}] {id}");
+        let _ = stderr.flush();
+    });
+    let _ = write!(std::io::stderr(), "\r\x1b[2K");
+    reports
+}
+
+/// Build the book in `book` into `out`: check the output folder first (a
+/// refusal comes before any claim runs), run the catalogue once, and hand
+/// its reports to the book.
+pub fn build_book(
+    book: &Path,
+    out: Option<&Path>,
+    catalogue: &[&'static dyn Claim],
+    config: &RunConfig,
+    progress: bool,
+) -> Result<report::book::BookSummary, String> {
+    let prepared = report::book::prepare(book, out)?;
+    let reports = run_claims(catalogue, config, progress);
+    report::book::render(prepared, reports, config)
 }
 
 /// The unknown-id message: the closest ids first ("did you mean"), then
@@ -351,20 +394,7 @@ fn verify(
         .copied()
         .filter(|c| only.is_empty() || only.iter().any(|id| id == c.meta().id))
         .collect();
-    let reports = if progress {
-        let total = selected.len();
-        let done = AtomicUsize::new(0);
-        let reports = crate::claim::run_all(&selected, &config, &|id| {
-            let count = done.fetch_add(1, Ordering::Relaxed) + 1;
-            let mut stderr = std::io::stderr().lock();
-            let _ = write!(stderr, "\r\x1b[2K[{count}/{total}] {id}");
-            let _ = stderr.flush();
-        });
-        let _ = write!(err, "\r\x1b[2K");
-        reports
-    } else {
-        crate::claim::run_all(&selected, &config, &|_| {})
-    };
+    let reports = run_claims(&selected, &config, progress);
     let status = if report::all_ok(&reports) { OK } else { FAILED };
     let text = if json {
         let value = report::to_json(&reports, &config, Rounding::Digits);

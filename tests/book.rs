@@ -62,8 +62,14 @@ fn pages(out: &Path) -> Vec<(String, String)> {
 fn the_book_builds_with_every_claim_exactly_once() {
     let out = scratch("book-full").join("out");
     let book = Path::new(env!("CARGO_MANIFEST_DIR")).join("book");
-    let summary = cpva::report::book::build(&book, Some(&out), &RunConfig::default(), false)
-        .unwrap_or_else(|e| panic!("{e}"));
+    let summary = cpva::cli::build_book(
+        &book,
+        Some(&out),
+        &cpva::proofs::catalogue(),
+        &RunConfig::default(),
+        false,
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(summary.claims, cpva::proofs::ids().len());
     assert!(summary.plots >= 2);
     let pages = pages(&out);
@@ -105,20 +111,28 @@ fn the_same_inputs_give_the_same_book() {
     let book = Path::new(env!("CARGO_MANIFEST_DIR")).join("book");
     let a = scratch("book-a").join("out");
     let b = scratch("book-b").join("out");
-    cpva::report::book::build(&book, Some(&a), &quick(), false).unwrap();
-    cpva::report::book::build(&book, Some(&b), &quick(), false).unwrap();
+    cpva::cli::build_book(&book, Some(&a), &cpva::proofs::catalogue(), &quick(), false).unwrap();
+    cpva::cli::build_book(&book, Some(&b), &cpva::proofs::catalogue(), &quick(), false).unwrap();
     assert_eq!(pages(&a), pages(&b));
 }
 
 fn build_err(book: &Path, out: &Path) -> String {
-    cpva::report::book::build(book, Some(out), &quick(), false).expect_err("the build must fail")
+    cpva::cli::build_book(book, Some(out), &cpva::proofs::catalogue(), &quick(), false)
+        .expect_err("the build must fail")
 }
 
 #[test]
 fn a_broken_chapter_stops_the_build_and_keeps_earlier_output() {
     let book = book_copy("book-broken");
     let out = book.parent().unwrap().join("out");
-    cpva::report::book::build(&book, Some(&out), &quick(), false).unwrap();
+    cpva::cli::build_book(
+        &book,
+        Some(&out),
+        &cpva::proofs::catalogue(),
+        &quick(),
+        false,
+    )
+    .unwrap();
     let before = pages(&out);
 
     let chapter = book.join("src/conventions.md");
@@ -168,8 +182,14 @@ fn a_broken_chapter_stops_the_build_and_keeps_earlier_output() {
 
 #[test]
 fn a_missing_book_folder_is_a_clear_error() {
-    let e = cpva::report::book::build(Path::new("/nonexistent/book"), None, &quick(), false)
-        .expect_err("no book there");
+    let e = cpva::cli::build_book(
+        Path::new("/nonexistent/book"),
+        None,
+        &cpva::proofs::catalogue(),
+        &quick(),
+        false,
+    )
+    .expect_err("no book there");
     assert!(e.contains("no book.toml"), "{e}");
 }
 
@@ -276,14 +296,28 @@ fn a_rebuild_replaces_only_its_own_earlier_book() {
     let out = root.join("out");
     // an empty folder is fine, and so is cpva's own earlier output
     std::fs::create_dir_all(&out).unwrap();
-    cpva::report::book::build(&book, Some(&out), &quick(), false).unwrap();
+    cpva::cli::build_book(
+        &book,
+        Some(&out),
+        &cpva::proofs::catalogue(),
+        &quick(),
+        false,
+    )
+    .unwrap();
     let manifest = std::fs::read_to_string(out.join(cpva::report::book::MANIFEST)).unwrap();
     assert!(
         manifest.lines().any(|l| l.ends_with(" index.html")),
         "{manifest}"
     );
     let first = pages(&out);
-    cpva::report::book::build(&book, Some(&out), &quick(), false).unwrap();
+    cpva::cli::build_book(
+        &book,
+        Some(&out),
+        &cpva::proofs::catalogue(),
+        &quick(),
+        false,
+    )
+    .unwrap();
     assert_eq!(pages(&out), first);
     // a file of the book that the user edited, or a manifest forged to
     // list a user's file, is not cpva's to replace
@@ -316,7 +350,14 @@ fn a_rebuild_replaces_only_its_own_earlier_book() {
     std::fs::write(live.join(".cpva-staging"), "x").unwrap();
     let unmarked = root.join(".out.building-4000000001-0");
     std::fs::create_dir_all(&unmarked).unwrap();
-    cpva::report::book::build(&book, Some(&out), &quick(), false).unwrap();
+    cpva::cli::build_book(
+        &book,
+        Some(&out),
+        &cpva::proofs::catalogue(),
+        &quick(),
+        false,
+    )
+    .unwrap();
     assert!(!stale.exists(), "the stale staging folder is gone");
     assert!(live.exists(), "a running build's staging folder stays");
     assert!(unmarked.exists(), "a folder without cpva's mark stays");

@@ -431,50 +431,46 @@ fn cli_help(subcommand: &str) -> Result<String, String> {
     Ok(format!("```text\n{}\n```\n", help.to_string().trim_end()))
 }
 
-/// Build the book in `book_dir` into `out` (default `book_dir/out`).
+/// A book ready to be built: its sources loaded and its output folder
+/// checked and claimed (see [`OutputDir::prepare`]), before any claim runs.
+pub struct Prepared {
+    md: MDBook,
+    target: OutputDir,
+}
+
+/// Load the book in `book_dir` and check its output folder `out` (default
+/// `book_dir/out`).
 ///
-/// Nothing is lost: before the catalogue runs, the output folder is
-/// checked by [`OutputDir::prepare`] (new, empty, or written by an earlier
-/// build and holding nothing else; never the book's sources or a folder
-/// holding them; a parent that exists; writable). The HTML is written to a
-/// fresh folder beside `out`, which is removed on any failure, and moved
-/// into place only when the build and the link check succeed.
-pub fn build(
-    book_dir: &Path,
-    out: Option<&Path>,
-    config: &RunConfig,
-    progress: bool,
-) -> Result<BookSummary, String> {
+/// Nothing is lost: the output folder must be new, empty, or written by an
+/// earlier build and holding nothing else; never the book's sources or a
+/// folder holding them; a parent that exists; writable. Done before the
+/// catalogue runs, so that a refusal comes at once.
+pub fn prepare(book_dir: &Path, out: Option<&Path>) -> Result<Prepared, String> {
     if !book_dir.join("book.toml").is_file() {
         return Err(format!(
             "no book.toml in '{}' (run from the repository root, or pass --book DIR)",
             book_dir.display()
         ));
     }
-    let mut md = MDBook::load(book_dir).map_err(|e| format!("{e:#}"))?;
+    let md = MDBook::load(book_dir).map_err(|e| format!("{e:#}"))?;
     let out = out
         .map(Path::to_path_buf)
         .unwrap_or_else(|| book_dir.join("out"));
     let sources = md.root.join(&md.config.book.src);
     let target = OutputDir::prepare(&out, book_dir, &sources)?;
+    Ok(Prepared { md, target })
+}
 
-    let claims = crate::proofs::catalogue();
-    let reports = if progress {
-        let total = claims.len();
-        let done = std::sync::atomic::AtomicUsize::new(0);
-        let reports = crate::claim::run_all(&claims, config, &|id| {
-            use std::io::Write;
-            let count = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-            let mut err = std::io::stderr().lock();
-            let _ = write!(err, "\r\x1b[2K[{count}/{total}] {id}");
-            let _ = err.flush();
-        });
-        use std::io::Write;
-        let _ = write!(std::io::stderr(), "\r\x1b[2K");
-        reports
-    } else {
-        crate::claim::run_all(&claims, config, &|_| {})
-    };
+/// Build a prepared book with the finished reports of the catalogue (run
+/// with `config`). The HTML is written to the staging folder, which is
+/// removed on any failure, and moved into place only when the build and
+/// the link check succeed.
+pub fn render(
+    prepared: Prepared,
+    reports: Vec<ClaimReport>,
+    config: &RunConfig,
+) -> Result<BookSummary, String> {
+    let Prepared { mut md, target } = prepared;
     let evidence = Evidence {
         reports,
         config: *config,
