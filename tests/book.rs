@@ -111,9 +111,14 @@ fn the_same_inputs_give_the_same_book() {
     let book = Path::new(env!("CARGO_MANIFEST_DIR")).join("book");
     let a = scratch("book-a").join("out");
     let b = scratch("book-b").join("out");
-    cpva::cli::build_book(&book, Some(&a), &cpva::proofs::catalogue(), &quick(), false).unwrap();
-    cpva::cli::build_book(&book, Some(&b), &cpva::proofs::catalogue(), &quick(), false).unwrap();
+    build_ok(&book, &a);
+    build_ok(&book, &b);
     assert_eq!(pages(&a), pages(&b));
+}
+
+fn build_ok(book: &Path, out: &Path) {
+    cpva::cli::build_book(book, Some(out), &cpva::proofs::catalogue(), &quick(), false)
+        .unwrap_or_else(|e| panic!("{e}"));
 }
 
 fn build_err(book: &Path, out: &Path) -> String {
@@ -125,14 +130,7 @@ fn build_err(book: &Path, out: &Path) -> String {
 fn a_broken_chapter_stops_the_build_and_keeps_earlier_output() {
     let book = book_copy("book-broken");
     let out = book.parent().unwrap().join("out");
-    cpva::cli::build_book(
-        &book,
-        Some(&out),
-        &cpva::proofs::catalogue(),
-        &quick(),
-        false,
-    )
-    .unwrap();
+    build_ok(&book, &out);
     let before = pages(&out);
 
     let chapter = book.join("src/conventions.md");
@@ -296,28 +294,14 @@ fn a_rebuild_replaces_only_its_own_earlier_book() {
     let out = root.join("out");
     // an empty folder is fine, and so is cpva's own earlier output
     std::fs::create_dir_all(&out).unwrap();
-    cpva::cli::build_book(
-        &book,
-        Some(&out),
-        &cpva::proofs::catalogue(),
-        &quick(),
-        false,
-    )
-    .unwrap();
+    build_ok(&book, &out);
     let manifest = std::fs::read_to_string(out.join(cpva::report::book::MANIFEST)).unwrap();
     assert!(
         manifest.lines().any(|l| l.ends_with(" index.html")),
         "{manifest}"
     );
     let first = pages(&out);
-    cpva::cli::build_book(
-        &book,
-        Some(&out),
-        &cpva::proofs::catalogue(),
-        &quick(),
-        false,
-    )
-    .unwrap();
+    build_ok(&book, &out);
     assert_eq!(pages(&out), first);
     // a file of the book that the user edited, or a manifest forged to
     // list a user's file, is not cpva's to replace
@@ -350,14 +334,7 @@ fn a_rebuild_replaces_only_its_own_earlier_book() {
     std::fs::write(live.join(".cpva-staging"), "x").unwrap();
     let unmarked = root.join(".out.building-4000000001-0");
     std::fs::create_dir_all(&unmarked).unwrap();
-    cpva::cli::build_book(
-        &book,
-        Some(&out),
-        &cpva::proofs::catalogue(),
-        &quick(),
-        false,
-    )
-    .unwrap();
+    build_ok(&book, &out);
     assert!(!stale.exists(), "the stale staging folder is gone");
     assert!(live.exists(), "a running build's staging folder stays");
     assert!(unmarked.exists(), "a folder without cpva's mark stays");

@@ -159,3 +159,30 @@ fn the_same_seed_gives_the_same_report() {
     let c = serde_json::to_string(&claim.run(&RunConfig::new(8, 8))).unwrap();
     assert_ne!(a, c, "a different seed should draw different cases");
 }
+
+/// The cyclic-sum erratum states exactly where the printed sentences fail:
+/// at N = 1, i = 1 and nowhere else. The printed form is run over many
+/// cases, and over every small (N, i), against the direct sums; a slip in
+/// the printed branch (a failure anywhere else, or none at N = 1) fails
+/// this test.
+#[test]
+fn the_cyclic_sum_erratum_fails_exactly_at_n_1_i_1() {
+    use cpva::claim::{Check, Form, compare};
+    use cpva::proofs::s2_cyclic_sums::{CLAIM, CyclicCase};
+    let fails = |c: &CyclicCase| {
+        let reference = CLAIM.reference(c).unwrap();
+        let printed = CLAIM.candidate(c, Form::Printed).unwrap();
+        !compare(&reference, &printed, CLAIM.tolerance(c))
+            .unwrap()
+            .passes()
+    };
+    for n in 1u64..=12 {
+        for i in -40i64..=40 {
+            let c = CyclicCase { n, i };
+            assert_eq!(fails(&c), n == 1 && i == 1, "N = {n}, i = {i}");
+        }
+    }
+    for (_, c) in cpva::claim::indexed_cases(&CLAIM, &RunConfig::new(SEED, 512)) {
+        assert_eq!(fails(&c), c.n == 1 && c.i == 1, "{c:?}");
+    }
+}

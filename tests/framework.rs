@@ -486,17 +486,8 @@ fn the_verdicts_of_two_checks_combine_as_stated() {
             "a disagreement is explained, and only a disagreement: {n:?} with {e:?}"
         );
     }
-    // through a whole run: numeric holds, exact undecided
-    let mut report = exact_report(0, 0);
-    report.error = Some("no".into());
-    let claim = ExactToy {
-        inner: toy(Printed::Right),
-        report,
-    };
-    assert_eq!(
-        Claim::run(&claim, &RunConfig::new(1, 8)).verdict,
-        Verdict::Undecided
-    );
+    // through a whole run, numeric holds and exact undecided: see
+    // an_exact_check_that_errs_after_some_instances_is_undecided
 }
 
 #[test]
