@@ -117,6 +117,9 @@ pub fn closed_form_spectrum(
             let order = j * n + form.minus_shift;
             if !(form.skip_order_zero && j * n - 1 == 0) && (0..=max as i64).contains(&order) {
                 let (a, b) = minus(loads.coefficients(j * n - 1));
+                // sin(0 Omega t) = 0: a coefficient written on it (the
+                // printed j = 1 term at N = 1) contributes nothing
+                let b = if order == 0 { 0.0 } else { b };
                 out.add(order as usize, form.factor * a, form.factor * b);
             }
         }

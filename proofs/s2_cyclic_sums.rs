@@ -50,6 +50,7 @@ static META: Meta = Meta {
         latex: r"\sum_{k=1}^N \cos\psi_k = \sum_{k=1}^N \sin\psi_k = 0 \text{ only for } N \ge 2 \text{ (for } N = 1\text{, } \sum_k \cos\psi_k = 1\text{)}; \text{ in general } \sum_{k=1}^N \cos(i\psi_k) = N \text{ if } N \mid i \text{, else } 0,\ \sum_{k=1}^N \sin(i\psi_k) = 0",
         why: "The sums of cos psi_k and sin psi_k vanish only when N does not divide 1, that is for N >= 2: a single substructure has psi_1 = 0 and the cosine sum is 1. This is why the steady P_0 and S_0 survive at N = 1 (claims eq03, eq04, eq05). The other two statements hold for every N.",
         kind: ErratumKind::LimitOfValidity,
+        difference: r"\sum_k \cos\psi_k - 0 = 1 \text{ for } N = 1 \text{ (the first sentence, } i = 1\text{), and no other difference: every other case and the sine sums as printed}",
     }),
     reference: "direct sum of the N terms, i (k-1) reduced mod N in integers",
     candidate: "the printed sentences at (N, i); corrected: the lemma (N if N | i else 0, 0)",
@@ -114,6 +115,14 @@ impl Check for CyclicSums {
             values: vec![c, s],
             scale: big,
         })
+    }
+
+    fn declared(&self, case: &CyclicCase) -> Result<Declared<f64>, Undecided> {
+        let first_sentence_at_one = case.n == 1 && case.i == 1;
+        Ok(Declared::Difference(vec![
+            if first_sentence_at_one { 1.0 } else { 0.0 },
+            0.0,
+        ]))
     }
 
     fn tolerance(&self, case: &CyclicCase) -> Tolerance {

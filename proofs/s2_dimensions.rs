@@ -78,6 +78,7 @@ fn check() -> ExactReport {
         &META,
         "dimensions of every term of Eqs. (1), (2), (4)-(7)",
         equations,
+        &[],
     )
 }
 

@@ -37,6 +37,7 @@ static META: Meta = Meta {
         latex: r"F_x = \delta_{N1} P_0 + \frac12\{\dots\} \text{ (the last line of Eq. (3) plus } P_0 \textstyle\sum_k\cos\psi_k + S_0\sum_k\sin\psi_k = \delta_{N1}P_0\text{)}",
         why: "The last line drops the constant terms because the sums of cos psi_k and sin psi_k vanish; for N = 1 (psi_1 = 0) the cosine sum is 1, and F_x keeps the constant P_0. The expansion of the harmonic terms is right for every N.",
         kind: ErratumKind::LimitOfValidity,
+        difference: r"\delta_{N1} P_0 \text{ in the constant terms and in } F_x\text{; no harmonic term differs}",
     }),
     reference: "per harmonic: the products of Eqs. (1a) and (2) summed over k (and at a free angle); in total: sum_k F_xk",
     candidate: "the last line of Eq. (3), cyclic sums by direct summation",
@@ -185,6 +186,15 @@ impl Check for Eq03 {
         Ok(Candidate::all(values, l.force_scale()))
     }
 
+    fn declared(&self, case: &LoadCase) -> Result<Declared<f64>, Undecided> {
+        let l = &case.loads;
+        let steady = if l.n == 1 { l.p[0] } else { 0.0 };
+        let mut d = vec![steady];
+        d.extend(std::iter::repeat_n(0.0, 2 * l.truncation()));
+        d.push(steady);
+        Ok(Declared::Difference(d))
+    }
+
     fn has_exact(&self) -> bool {
         true
     }
@@ -228,6 +238,15 @@ impl Check for Eq03 {
                         total = &total + &Trig::constant(coefficients(0, truncation).0);
                     }
                     Ok(vec![Some(per_k), Some(total)])
+                },
+                |&n| {
+                    // delta_{N1} P_0 in the total, nothing at the free angle
+                    let steady = if n == 1 {
+                        Trig::constant(coefficients(0, 3 * n as i64 + 2).0)
+                    } else {
+                        Trig::zero()
+                    };
+                    Ok(Declared::Difference(vec![Trig::zero(), steady]))
                 },
             ))
         })

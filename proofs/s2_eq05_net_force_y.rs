@@ -15,7 +15,9 @@
 use super::s2_common::{
     closed_form_spectrum, force_settings, load_tolerance, net_loads, spectrum_component,
 };
-use super::s2_symbolic::{Net, closed_form, coefficient, exact_closed_form};
+use super::s2_symbolic::{
+    Net, closed_form, coefficient, coefficients, exact_closed_form, half, harmonic,
+};
 use crate::algebra::{Poly, Trig};
 use crate::claim::exact::ExactReport;
 use crate::claim::strategy::{LoadCase, arb_load_case};
@@ -41,6 +43,7 @@ static META: Meta = Meta {
         latex: r"F_y = -\delta_{N1}S_0 + \frac{N}{2}\Big\{\sum_{j\ge1,\ jN-1\ge1}\big[(P_{jN-1}-T_{jN-1})\sin[(jN-1)\Omega t] - (Q_{jN-1}+S_{jN-1})\cos[(jN-1)\Omega t]\big] + \sum_{j\ge0}\big[(Q_{jN+1}-S_{jN+1})\cos[(jN+1)\Omega t] - (P_{jN+1}+T_{jN+1})\sin[(jN+1)\Omega t]\big]\Big\}",
         why: "The jN + 1 branch must start at j = 0: the cyclic sum of cos[(i-1) psi_k] is N also for i = 1, so the first harmonic of the loads (a steady force in the fixed frame) survives at order 1 for every N. For N = 1 the steady -S_0 survives whole, where the printed j = 1 term at order jN - 1 = 0 gives -S_0 / 2.",
         kind: ErratumKind::Error,
+        difference: r"\frac{N}{2}\left[(Q_1 - S_1)\cos\Omega t - (P_1 + T_1)\sin\Omega t\right] - \delta_{N1}\frac{S_0}{2} \text{ (the } j = 0 \text{ term of the } jN + 1 \text{ branch; at } N = 1 \text{ the half of } -S_0 \text{ the printed order-0 term leaves out)}",
     }),
     reference: "sum over k of the geometric reaction vectors, projected on each order",
     candidate: "the closed form of Eq. (5), order by order",
@@ -105,6 +108,18 @@ impl Check for Eq05 {
         Ok(Candidate::all(spectrum.interleaved(), l.force_scale()))
     }
 
+    fn declared(&self, case: &LoadCase) -> Result<Declared<f64>, Undecided> {
+        let l = &case.loads;
+        let half = f64::from(l.n) / 2.0;
+        let (p1, q1, s1, t1) = l.coefficients(1);
+        let mut d = crate::numeric::Spectrum::zeros(l.truncation() + 1);
+        d.add(1, half * (q1 - s1), -half * (p1 + t1));
+        if l.n == 1 {
+            d.add(0, -l.s[0] / 2.0, 0.0);
+        }
+        Ok(Declared::Difference(d.interleaved()))
+    }
+
     fn has_exact(&self) -> bool {
         true
     }
@@ -112,7 +127,7 @@ impl Check for Eq05 {
     fn exact(&self) -> Option<ExactReport> {
         // computed once: it depends on neither seed nor case count
         static CELL: std::sync::OnceLock<Option<ExactReport>> = std::sync::OnceLock::new();
-        CELL.get_or_init(|| Some(exact_closed_form(&META, Net::Fy, symbolic)))
+        CELL.get_or_init(|| Some(exact_closed_form(&META, Net::Fy, symbolic, Some(declared))))
             .clone()
     }
 
@@ -146,4 +161,17 @@ pub fn symbolic(n: u64, form: Form) -> Trig {
         f = &f - &Trig::constant(coefficient("S", 0, truncation(n)));
     }
     f
+}
+
+/// What the correction declares the printed form leaves out, in exact
+/// algebra (derived minus printed).
+pub fn declared(n: u64) -> Trig {
+    let t = truncation(n);
+    let (p1, q1, s1, t1) = coefficients(1, t);
+    let mut d = harmonic(1, &(&half(n) * &(&q1 - &s1)), &-&(&half(n) * &(&p1 + &t1)));
+    if n == 1 {
+        d = &d
+            - &Trig::constant(&coefficient("S", 0, t) * &Poly::rational(crate::algebra::q(1, 2)));
+    }
+    d
 }

@@ -169,6 +169,7 @@ impl Check for Eq06 {
                     let (total, _) = per_k.cyclic_sum(psi(), n);
                     Ok(vec![Some(per_k), Some(total)])
                 },
+                exact::undeclared,
             ))
         })
         .clone()

@@ -103,7 +103,7 @@ impl Check for Eq07 {
     fn exact(&self) -> Option<ExactReport> {
         // computed once: it depends on neither seed nor case count
         static CELL: std::sync::OnceLock<Option<ExactReport>> = std::sync::OnceLock::new();
-        CELL.get_or_init(|| Some(exact_closed_form(&META, Net::Torque, symbolic)))
+        CELL.get_or_init(|| Some(exact_closed_form(&META, Net::Torque, symbolic, None)))
             .clone()
     }
 

@@ -42,6 +42,7 @@ static ORDERS_META: Meta = Meta {
         latex: r"n \in \{jN - 1 : j \ge 1\} \cup \{jN + 1 : j \ge 0\} \text{ (order 1 always; order 0 for } N = 1)",
         why: "Order 1 = 0 N + 1 is missing from the printed list: the first harmonic of the substructure loads, a steady force in the fixed frame, reaches the rotor at order 1 for every N (see eq04).",
         kind: ErratumKind::Error,
+        difference: r"\text{for } N \ge 3\text{, at order 1 only: } |F_{x,1}| = |F_{y,1}| = \frac{N}{2}\sqrt{(P_1+T_1)^2 + (Q_1-S_1)^2} \text{ where the printed list implies 0; no other order differs}",
     }),
     reference: "amplitude of each order of the directly summed F_x and F_y",
     candidate: "zero at every order outside the stated list",
@@ -70,6 +71,7 @@ static AMPLITUDES_META: Meta = Meta {
         latex: r"|F_{x,n}| = |F_{y,n}| \text{ at every order } n \ge 1 \text{ reached by only one of } jN-1 \ (j\ge1),\ jN+1 \ (j\ge0) \text{: every order when } N \ge 3",
         why: "Term by term the amplitudes are equal, since each order carries a circular whirl. For N = 1 and N = 2 the orders jN - 1 and j'N + 1 coincide (for N = 2, 2(j+1) - 1 = 2j + 1): a forward and a backward whirl share one frequency, their sum is an ellipse, and F_x and F_y no longer have equal amplitudes.",
         kind: ErratumKind::LimitOfValidity,
+        difference: r"|F_{x,n}| - |F_{y,n}| = N\left(\sqrt{P_n^2 + Q_n^2} - \sqrt{S_n^2 + T_n^2}\right) \text{ at the orders both branches reach (every } n \ge 1 \text{ for } N = 1\text{, odd } n \text{ for } N = 2\text{), and 0 elsewhere}",
     }),
     reference: "amplitude of each order of the directly summed F_x",
     candidate: "amplitude of the same order of the directly summed F_y",
@@ -92,6 +94,7 @@ static PHASE_META: Meta = Meta {
         latex: r"X_{x,n} = +i\,X_{y,n} \ (n = jN - 1,\ j \ge 1), \qquad X_{x,n} = -i\,X_{y,n} \ (n = jN + 1,\ j \ge 0)",
         why: "Under the one reading the workbench uses (X is phi relative to Y when X = e^{i phi} Y), F_x leads F_y by 90 degrees at jN - 1 (a forward whirl, F_x + i F_y proportional to e^{+i n Omega t}) and lags it by 90 degrees at jN + 1 (a backward whirl). The paper's signs hold under the opposite reading, 'phi relative to' as a lag. Orders shared by both branches (N <= 2) carry no single phase and are left out.",
         kind: ErratumKind::Convention,
+        difference: r"\text{every printed phase has the opposite sign: truth minus printed} = -2 \times \text{printed at each order one branch reaches; and for } N \le 2 \text{ at order 1, which the printed range gives to the } jN - 1 \text{ branch alone, both whirls are present: } X_{x,1} - \text{printed} = N[(P_1 - T_1) - i(Q_1 + S_1)]",
     }),
     reference: "complex amplitude X_x of each order of the directly summed F_x",
     candidate: "e^{i phi} times the complex amplitude X_y of the directly summed F_y",
@@ -165,6 +168,19 @@ impl Check for ForceOrders {
         })
     }
 
+    fn declared(&self, case: &LoadCase) -> Result<Declared<f64>, Undecided> {
+        let l = &case.loads;
+        let mut d = vec![0.0; 2 * (l.truncation() + 2)];
+        if l.n >= 3 {
+            // the j = 0 term of the jN + 1 branch, a circular whirl
+            let (p1, q1, s1, t1) = l.coefficients(1);
+            let amplitude = f64::from(l.n) / 2.0 * (p1 + t1).hypot(q1 - s1);
+            d[2] = amplitude;
+            d[3] = amplitude;
+        }
+        Ok(Declared::Difference(d))
+    }
+
     fn tolerance(&self, case: &LoadCase) -> Tolerance {
         load_tolerance(case)
     }
@@ -224,6 +240,24 @@ impl Check for EqualAmplitudes {
             values,
             scale: net.force_scale,
         })
+    }
+
+    fn declared(&self, case: &LoadCase) -> Result<Declared<f64>, Undecided> {
+        let l = &case.loads;
+        let orders = net_loads(case)?.fx.max_order();
+        let big_n = f64::from(l.n);
+        Ok(Declared::Difference(
+            (1..=orders)
+                .map(|n| {
+                    if branch(n, l.n, 0) == Branch::Both {
+                        let (p, q, s, t) = l.coefficients(n as i64);
+                        big_n * (p.hypot(q) - s.hypot(t))
+                    } else {
+                        0.0
+                    }
+                })
+                .collect(),
+        ))
     }
 
     fn tolerance(&self, case: &LoadCase) -> Tolerance {
@@ -287,6 +321,30 @@ impl Check for ForcePhase {
             values,
             scale: net.force_scale,
         })
+    }
+
+    fn declared(&self, case: &LoadCase) -> Result<Declared<f64>, Undecided> {
+        // a sign convention: the truth is minus the printed value; and at
+        // the order the printed range gives to one branch where the true
+        // range reaches both (order 1 for N <= 2), both whirls are present,
+        // X_x = N (P_1 - i Q_1), where the printed sentence gives
+        // -i X_y = N (T_1 + i S_1)
+        let l = &case.loads;
+        let printed = self.candidate(case, Form::Printed)?;
+        let mut d: Vec<f64> = printed
+            .values
+            .iter()
+            .map(|v| v.map_or(0.0, |v| -2.0 * v))
+            .collect();
+        for n in 1..=d.len() / 2 {
+            if branch(n, l.n, 1) != Branch::Both && branch(n, l.n, 0) == Branch::Both {
+                let (p, q, s, t) = l.coefficients(n as i64);
+                let big_n = f64::from(l.n);
+                d[2 * (n - 1)] = big_n * (p - t);
+                d[2 * (n - 1) + 1] = -big_n * (q + s);
+            }
+        }
+        Ok(Declared::Difference(d))
     }
 
     fn tolerance(&self, case: &LoadCase) -> Tolerance {

@@ -263,6 +263,7 @@ pub fn exact_closed_form(
     meta: &crate::claim::Meta,
     which: Net,
     closed: fn(u64, crate::claim::Form) -> Trig,
+    declared: Option<fn(u64) -> Trig>,
 ) -> crate::claim::exact::ExactReport {
     let what = match which {
         Net::Fx | Net::Fy => "Eqs. (1)-(2) with symbolic coefficients",
@@ -284,5 +285,9 @@ pub fn exact_closed_form(
             })
         },
         |&n, form| Ok(vec![Some(closed(n, form))]),
+        |&n| match declared {
+            Some(d) => Ok(crate::claim::Declared::Difference(vec![d(n)])),
+            None => crate::claim::exact::undeclared(&n),
+        },
     )
 }

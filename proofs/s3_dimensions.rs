@@ -23,6 +23,7 @@ static META: Meta = Meta {
         latex: r"2(l_g + r_g)\,\mu = -\frac{l_g}{r_g}\Omega^2 G_1 t^2 + 2(l_g+r_g)(G_2 t + G_3) \text{ in place of (21a) (see eq21)}",
         why: "In Eq. (21a) the term (l_g/r_g)(l_g + r_g) G_1 t^2 has the dimension length^2 time^2, where mu and the other terms are angles; the corrected drift (claim eq21) is homogeneous.",
         kind: ErratumKind::Error,
+        difference: r"\text{Eq. (21a) is the one printed equation that is not homogeneous; every other equation of Eqs. (14)-(23) is}",
     }),
     reference: "the dimension of every term, from the symbols' definitions",
     candidate: "the printed equations",
@@ -175,6 +176,7 @@ fn check() -> ExactReport {
         &META,
         "dimensions of every term of Eqs. (14)-(23) (N = 4, j = 1)",
         equations,
+        &["Eq. (21a)"],
     )
 }
 

@@ -28,6 +28,7 @@ static META: Meta = Meta {
         latex: r"-\ddot{x} \sin\beta_g^{(i)} + \ddot{y} \cos\beta_g^{(i)} + (l_g + r_g)\ddot{\mu} + \ddot{s}_g^{(i)} + 2\Omega\dot{x} \cos\beta_g^{(i)} + 2\Omega\dot{y} \sin\beta_g^{(i)} + \Omega^2 x \sin\beta_g^{(i)} - \Omega^2 y \cos\beta_g^{(i)} + \Omega^2 \frac{l_g}{r_g} s_g^{(i)} = 0",
         why: "Two slips of the transcription or typesetting: the arc term carries one dot where the other terms are accelerations (its dimension is length/time where every other term is length/time^2), and the rotation appears as u, a symbol the paper never defines, where mu is meant. With s double-dotted and u read as mu the equation is homogeneous; it is the form that gives Eq. (17) (claim eq17).",
         kind: ErratumKind::Typo,
+        difference: r"(l_g + r_g)\ddot{\mu} + \ddot{s}_g^{(i)} - \dot{s}_g^{(i)}\text{: the printed row has } \dot{s} \text{ in place of } \ddot{s}\text{, and its } (l_g + r_g)\ddot{u} \text{ names no coordinate; every other coefficient as printed}",
     }),
     reference: "the absorber's row of the linearized Lagrangian divided by its mass; and the dimension of every term",
     candidate: "the coefficients of Eq. (16); its terms",
@@ -155,6 +156,14 @@ impl Check for Eq16Claim {
         Ok(Candidate::all(values, scale))
     }
 
+    fn declared(&self, c: &AbsorberCase) -> Result<Declared<f64>, Undecided> {
+        let mut d = vec![0.0; 12 + 3 * (c.system.absorbers.len() - 1)];
+        d[2] = c.system.absorbers[c.absorber].arm(); // mu''
+        d[3] = 1.0; // s''
+        d[7] = -1.0; // s'
+        Ok(Declared::Difference(d))
+    }
+
     fn tolerance(&self, c: &AbsorberCase) -> Tolerance {
         Tolerance::roundoff(64 * c.system.dof())
     }
@@ -184,6 +193,7 @@ impl Check for Eq16Claim {
                 &META,
                 "dimensions of the terms of Eq. (16)",
                 equations,
+                &["Eq. (16)"],
             ))
         })
         .clone()

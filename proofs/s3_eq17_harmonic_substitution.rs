@@ -106,6 +106,7 @@ fn check() -> ExactReport {
             })
         },
         |&n, form| Ok(vec![Some(printed(n, form))]),
+        exact::undeclared,
     )
 }
 

@@ -30,6 +30,7 @@ static META: Meta = Meta {
         latex: r"\text{Eqs. (18a), (18b) for } N \ge 3; \text{ for } N \le 2 \text{ the balance at a shared order gives one relation between both families}",
         why: "Multiplying by one sine and integrating over a period separates the two families only when their frequencies differ. For N = 2, the order 2(j+1) - 1 of the first family is the order 2j + 1 of the second; sin[(2j+1) Omega t - beta] and sin[(2j+1) Omega t + beta] are not orthogonal in time, and the balance at that order gives a single relation mixing A_{j+1}, C and B_j, D. Eq. (18) does not follow from Eq. (17) alone there (for N = 1 every order is shared).",
         kind: ErratumKind::LimitOfValidity,
+        difference: r"\text{the part at a frequency differs from the single relation of (18a) or (18b) exactly when } N \le 2\text{; for every } N \ge 3 \text{ it is that relation}",
     }),
     reference: "the part of Eq. (16) (with Eqs. (14)-(15) substituted) at each frequency of Omega t",
     candidate: "Eq. (18a) or (18b), cross-multiplied, at that frequency",
@@ -117,6 +118,7 @@ fn check() -> ExactReport {
             Ok(Derived { parts, derivation })
         },
         |&n, form| Ok(relations(n, form)),
+        |&n| Ok(Declared::Fails(n <= 2)),
     )
 }
 

@@ -81,6 +81,7 @@ fn check_22() -> ExactReport {
             })
         },
         |&n, form| Ok(vec![Some(eq22(n, form))]),
+        exact::undeclared,
     )
 }
 
@@ -153,6 +154,7 @@ fn check_23() -> ExactReport {
             Ok(Derived { parts, derivation })
         },
         |&n, form| Ok(eq23(n, form)),
+        exact::undeclared,
     )
 }
 

@@ -22,6 +22,13 @@ struct Toy {
     corrected_right: bool,
     mutation_changes: bool,
     tolerance: Tolerance,
+    /// What the correction declares (truth minus printed); `None`: nothing.
+    declared: Option<fn(u32) -> Declared<f64>>,
+}
+
+/// The wrong printed form adds `x`: truth minus printed is `-x`.
+fn minus_x(x: u32) -> Declared<f64> {
+    Declared::Difference(vec![-f64::from(x)])
 }
 
 const MUTATIONS: &[Mutation] = &[Mutation {
@@ -49,6 +56,7 @@ fn toy(printed: Printed) -> Toy {
         corrected_right: true,
         mutation_changes: true,
         tolerance: Tolerance::roundoff(4),
+        declared: Some(minus_x),
     }
 }
 
@@ -106,6 +114,12 @@ impl Check for Toy {
     fn tolerance(&self, _: &u32) -> Tolerance {
         self.tolerance
     }
+
+    fn declared(&self, x: &u32) -> Result<Declared<f64>, Undecided> {
+        self.declared
+            .map(|d| d(*x))
+            .ok_or_else(|| Undecided("no declaration".into()))
+    }
 }
 
 fn run(c: &Toy) -> ClaimReport {
@@ -139,6 +153,7 @@ fn a_wrong_printed_form_with_a_right_correction_is_an_erratum() {
         latex: "x^2",
         why: "the printed form adds x",
         kind: ErratumKind::Typo,
+        difference: "-x",
     });
     let r = run(&t);
     assert_eq!(r.verdict, Verdict::Erratum);
@@ -161,8 +176,59 @@ fn a_correction_that_was_not_needed_leaves_the_claim_holding() {
         latex: "x^2",
         why: "none",
         kind: ErratumKind::Typo,
+        difference: "0",
     });
+    t.declared = Some(|_| Declared::Difference(vec![0.0]));
     assert_eq!(run(&t).verdict, Verdict::HoldsNumerically);
+    t.declared = Some(minus_x);
+    assert_eq!(
+        run(&t).verdict,
+        Verdict::Fails,
+        "a declared difference that the printed form does not show fails"
+    );
+}
+
+#[test]
+fn an_erratum_holds_only_with_the_difference_it_declares() {
+    let mut t = toy_with_correction();
+    let r = run(&t);
+    assert_eq!(r.verdict, Verdict::Erratum);
+    let e = r.erratum.expect("an erratum");
+    assert_eq!((e.difference, e.difference_cases), ("-x", 16));
+
+    // printed wrong by x, declared wrong by 2x: the slip is not the one declared
+    t.declared = Some(|x| Declared::Difference(vec![-2.0 * f64::from(x)]));
+    let r = run(&t);
+    assert_eq!(r.verdict, Verdict::Fails);
+    let c = r.counterexample.expect("the case that contradicts it");
+    assert!(
+        c.component.contains("declared difference"),
+        "{}",
+        c.component
+    );
+
+    // declared by its failure set: fails everywhere (true), nowhere (false)
+    t.declared = Some(|_| Declared::Fails(true));
+    assert_eq!(run(&t).verdict, Verdict::Erratum);
+    t.declared = Some(|_| Declared::Fails(false));
+    let r = run(&t);
+    assert_eq!(r.verdict, Verdict::Fails);
+    assert!(
+        r.counterexample
+            .expect("a case")
+            .component
+            .contains("outside the declared failure set")
+    );
+    t.declared = Some(|x| Declared::Fails(x % 2 == 0));
+    assert_eq!(run(&t).verdict, Verdict::Fails, "a failure set too small");
+
+    // a declaration of the wrong length, or none: undecided, not erratum
+    t.declared = Some(|_| Declared::Difference(vec![0.0, 0.0]));
+    assert_eq!(run(&t).verdict, Verdict::Undecided);
+    t.declared = None;
+    let r = run(&t);
+    assert_eq!(r.verdict, Verdict::Undecided);
+    assert!(r.undecided.expect("why").contains("no declaration"));
 }
 
 #[test]
@@ -307,6 +373,9 @@ impl Check for ExactToy {
     fn tolerance(&self, x: &u32) -> Tolerance {
         self.inner.tolerance(x)
     }
+    fn declared(&self, x: &u32) -> Result<Declared<f64>, Undecided> {
+        self.inner.declared(x)
+    }
     fn has_exact(&self) -> bool {
         true
     }
@@ -323,6 +392,8 @@ fn exact_report(printed_failures: usize, corrected_failures: usize) -> exact::Ex
         printed_counterexample: (printed_failures > 0).then(|| "N = 1: x".to_string()),
         corrected_failures,
         corrected_counterexample: (corrected_failures > 0).then(|| "N = 2: x".to_string()),
+        declared_failures: 0,
+        declared_counterexample: None,
         controls: vec![ControlReport::from_counts(&MUTATIONS[0], 4, 4)],
         derivation: None,
         error: None,
@@ -333,6 +404,7 @@ static CORRECTION: Correction = Correction {
     latex: "x^2",
     why: "toy",
     kind: ErratumKind::Error,
+    difference: "-x",
 };
 
 fn toy_with_correction() -> Toy {
@@ -493,13 +565,18 @@ fn the_verdicts_of_two_checks_combine_as_stated() {
 #[test]
 fn the_verdict_of_each_check_follows_its_counts() {
     use Verdict::*;
-    assert_eq!(numeric_verdict(false, 5, 0, false, 0), HoldsNumerically);
-    assert_eq!(numeric_verdict(true, 5, 0, false, 0), Undecided);
-    assert_eq!(numeric_verdict(false, 0, 0, false, 0), Undecided);
-    assert_eq!(numeric_verdict(false, 5, 1, false, 1), Fails);
-    assert_eq!(numeric_verdict(false, 5, 1, true, 3), Fails);
-    assert_eq!(numeric_verdict(false, 5, 0, true, 3), Erratum);
-    assert_eq!(numeric_verdict(false, 5, 0, true, 0), HoldsNumerically);
+    assert_eq!(numeric_verdict(false, 5, 0, false, 0, 0), HoldsNumerically);
+    assert_eq!(numeric_verdict(true, 5, 0, false, 0, 0), Undecided);
+    assert_eq!(numeric_verdict(false, 0, 0, false, 0, 0), Undecided);
+    assert_eq!(numeric_verdict(false, 5, 1, false, 1, 0), Fails);
+    assert_eq!(numeric_verdict(false, 5, 1, true, 3, 0), Fails);
+    assert_eq!(numeric_verdict(false, 5, 0, true, 3, 0), Erratum);
+    assert_eq!(numeric_verdict(false, 5, 0, true, 0, 0), HoldsNumerically);
+    assert_eq!(numeric_verdict(false, 5, 0, true, 3, 1), Fails);
+    assert_eq!(numeric_verdict(false, 5, 0, false, 0, 1), HoldsNumerically);
+    let mut undeclared = exact_report(1, 0);
+    undeclared.declared_failures = 1;
+    assert_eq!(exact_verdict(&undeclared, true), Fails);
     assert_eq!(exact_verdict(&exact_report(0, 0), false), HoldsExactly);
     assert_eq!(exact_verdict(&exact_report(1, 0), false), Fails);
     assert_eq!(exact_verdict(&exact_report(1, 0), true), Erratum);

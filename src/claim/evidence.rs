@@ -144,6 +144,12 @@ pub struct ErratumReport {
     pub corrected: &'static str,
     /// Why.
     pub why: &'static str,
+    /// What exactly the printed form gets wrong (truth minus printed, or
+    /// where it fails), as the correction declares it.
+    pub difference: &'static str,
+    /// Cases on which the declared difference was checked and confirmed
+    /// (the exact check counts its own, in [`ExactReport`]).
+    pub difference_cases: usize,
     /// Cases on which the printed form fails.
     pub printed_failures: usize,
     /// Cases on which the printed form was judged.

@@ -24,6 +24,12 @@ pub struct ExactReport {
     pub corrected_failures: usize,
     /// The first such instance.
     pub corrected_counterexample: Option<String>,
+    /// Instances on which the printed form differs from the derivation
+    /// otherwise than the correction declares (zero when the declaration is
+    /// exact).
+    pub declared_failures: usize,
+    /// The first such instance, with what is left over.
+    pub declared_counterexample: Option<String>,
     /// Mutations of the formula, each run on every instance.
     pub controls: Vec<ControlReport>,
     /// A sample derivation (the first instance), step by step.
@@ -42,6 +48,8 @@ impl ExactReport {
             printed_counterexample: None,
             corrected_failures: 0,
             corrected_counterexample: None,
+            declared_failures: 0,
+            declared_counterexample: None,
             controls: Vec::new(),
             derivation: None,
             error: None,
@@ -58,11 +66,22 @@ pub struct Derived {
     pub derivation: Derivation,
 }
 
+/// What an exact check's correction declares on one instance (see
+/// [`crate::claim::Declared`]): the parts of derived minus printed, or
+/// whether the printed form differs there at all.
+pub type ExactDeclared = crate::claim::Declared<Trig>;
+
+/// The declaration of a claim without a correction (never called).
+pub fn undeclared<I>(_: &I) -> Result<ExactDeclared, String> {
+    Err("the claim has no correction".into())
+}
+
 /// Run an exact check. `reference(instance, record)` derives the parts,
 /// recording the steps of its derivation only when `record` (the first
 /// instance; printing large expressions costs more than deriving them).
 /// `candidate` returns `None` for a part about which the form says nothing
-/// on that instance.
+/// on that instance. `declared` is what the correction declares the printed
+/// form gets wrong there (for a claim without a correction, [`undeclared`]).
 pub fn judge<I>(
     meta: &Meta,
     description: &str,
@@ -70,6 +89,7 @@ pub fn judge<I>(
     label: impl Fn(&I) -> String,
     reference: impl Fn(&I, bool) -> Result<Derived, String>,
     candidate: impl Fn(&I, Form) -> Result<Vec<Option<Trig>>, String>,
+    declared: impl Fn(&I) -> Result<ExactDeclared, String>,
 ) -> ExactReport {
     let has_correction = meta.correction.is_some();
     let base_form = if has_correction {
@@ -116,6 +136,36 @@ pub fn judge<I>(
                 Some(c) => differs(&derived, c)?,
                 None => None,
             };
+            let declared_diff = if has_correction {
+                match declared(inst)? {
+                    ExactDeclared::Difference(d) => {
+                        if d.len() != printed.len() {
+                            return Err(format!(
+                                "{} parts declared, {} claimed",
+                                d.len(),
+                                printed.len()
+                            ));
+                        }
+                        let amended: Vec<Option<Trig>> = printed
+                            .iter()
+                            .zip(&d)
+                            .map(|(p, d)| p.as_ref().map(|p| p + d))
+                            .collect();
+                        differs(&derived, &amended)?.map(|left| {
+                            format!("printed plus the declared difference leaves {left}")
+                        })
+                    }
+                    ExactDeclared::Fails(fails) => (fails != printed_diff.is_some()).then(|| {
+                        if fails {
+                            "the printed form holds here, inside the declared failure set".into()
+                        } else {
+                            "the printed form fails here, outside the declared failure set".into()
+                        }
+                    }),
+                }
+            } else {
+                None
+            };
             let base = corrected.clone().unwrap_or(printed.clone());
             let mut mutants = Vec::new();
             for m in 0..meta.mutations.len() {
@@ -124,13 +174,19 @@ pub fn judge<I>(
                 let fails = differs(&derived, &cand)?.is_some();
                 mutants.push((changed, fails));
             }
-            Ok::<_, String>((derived, printed_diff, corrected_diff, mutants))
+            Ok::<_, String>((
+                derived,
+                printed_diff,
+                corrected_diff,
+                declared_diff,
+                mutants,
+            ))
         })();
         match outcome {
             Err(e) => {
                 report.error.get_or_insert(format!("{}: {e}", label(inst)));
             }
-            Ok((derived, printed_diff, corrected_diff, mutants)) => {
+            Ok((derived, printed_diff, corrected_diff, declared_diff, mutants)) => {
                 report.instances += 1;
                 if report.derivation.is_none() {
                     report.derivation = Some(derived.derivation);
@@ -139,6 +195,12 @@ pub fn judge<I>(
                     report.printed_failures += 1;
                     report
                         .printed_counterexample
+                        .get_or_insert(format!("{}: {d}", label(inst)));
+                }
+                if let Some(d) = declared_diff {
+                    report.declared_failures += 1;
+                    report
+                        .declared_counterexample
                         .get_or_insert(format!("{}: {d}", label(inst)));
                 }
                 if let Some(d) = corrected_diff {
@@ -246,11 +308,14 @@ pub type EncodedEquation = (String, Vec<Trig>);
 
 /// Run a dimension check: every equation of the form must be homogeneous.
 /// Instances are the equations; a mutation counts as changing an instance
-/// when its terms differ there.
+/// when its terms differ there. `declared_failing` lists the equations the
+/// correction declares inhomogeneous as printed (empty without one); an
+/// equation that fails or holds otherwise counts as a declared failure.
 pub fn judge_dimensions(
     meta: &Meta,
     description: &str,
     equations: impl Fn(Form) -> Vec<EncodedEquation>,
+    declared_failing: &[&str],
 ) -> ExactReport {
     use crate::algebra::dimension::homogeneity;
     let printed = equations(Form::Printed);
@@ -274,6 +339,17 @@ pub fn judge_dimensions(
             ),
             h.describe().replace('_', "\\_"),
         );
+        if meta.correction.is_some() && declared_failing.contains(&label.as_str()) == h.holds() {
+            report.declared_failures += 1;
+            report.declared_counterexample.get_or_insert(format!(
+                "{label}: {}",
+                if h.holds() {
+                    "homogeneous as printed, where the correction declares it is not"
+                } else {
+                    "not homogeneous as printed, where the correction declares it is"
+                }
+            ));
+        }
         if !h.holds() {
             report.printed_failures += 1;
             report

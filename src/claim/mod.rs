@@ -77,6 +77,28 @@ pub struct Correction {
     pub why: &'static str,
     /// What kind of slip it is.
     pub kind: ErratumKind,
+    /// What exactly the printed form gets wrong, in words or LaTeX: the
+    /// closed form of the missing or extra terms (truth minus printed), or
+    /// the exact set of cases on which it fails. The check computes it
+    /// ([`Check::declared`], and in the exact check the claim's own
+    /// declaration) and verifies it on every case: a printed form that
+    /// fails in another way than declared fails the claim.
+    pub difference: &'static str,
+}
+
+/// What a correction declares the printed form gets wrong on one case (or
+/// one instance of an exact check), in a closed form of its own, so that a
+/// slip in the encoding of the printed form cannot pass as the erratum.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Declared<T> {
+    /// The missing or extra terms: reference minus printed, one per
+    /// component (components about which the printed form says nothing are
+    /// not compared). Checked: printed plus this equals the reference.
+    Difference(Vec<T>),
+    /// Whether the printed form fails on this case: an erratum stated by
+    /// its failure set (the exact `N`, `j`, `beta` where it fails). Checked:
+    /// the printed form fails here exactly when this says so.
+    Fails(bool),
 }
 
 /// A plausible wrong variant of the formula under test, which the check must
@@ -182,6 +204,18 @@ pub trait Check: Sync {
     /// The formula under test in the given form.
     fn candidate(&self, case: &Self::Case, form: Form) -> Result<Candidate, Undecided>;
 
+    /// For a claim with a correction: what the correction declares the
+    /// printed form gets wrong on this case (see [`Correction::difference`]),
+    /// computed from the case in a closed form of its own, not from the
+    /// reference. A claim with a correction must supply it: without one its
+    /// cases are undecided.
+    fn declared(&self, case: &Self::Case) -> Result<Declared<f64>, Undecided> {
+        let _ = case;
+        Err(Undecided(
+            "the correction declares no difference from the printed form".into(),
+        ))
+    }
+
     /// The tolerance for this case (it may grow with the case's size).
     fn tolerance(&self, case: &Self::Case) -> Tolerance;
 
@@ -282,6 +316,24 @@ pub fn compare(
         out.compared += 1;
     }
     Ok(out)
+}
+
+/// The printed candidate with the declared difference added: what the
+/// correction says the truth is, built from the printed form. `None` when the
+/// declaration has another length than the candidate.
+pub fn printed_plus(printed: &Candidate, difference: &[f64]) -> Option<Candidate> {
+    if difference.len() != printed.values.len() {
+        return None;
+    }
+    Some(Candidate {
+        values: printed
+            .values
+            .iter()
+            .zip(difference)
+            .map(|(p, d)| p.map(|p| p + d))
+            .collect(),
+        scale: printed.scale + difference.iter().map(|d| d.abs()).sum::<f64>(),
+    })
 }
 
 /// Whether a mutation changes the value of the statement on this case: on

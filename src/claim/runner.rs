@@ -155,6 +155,91 @@ fn counterexample<C: Check + ?Sized>(
     }
 }
 
+/// How a case bears on the correction's declared difference.
+enum DeclaredOutcome {
+    /// The printed form differs from the truth as declared.
+    Confirmed,
+    /// It does not: the case, with the component that shows it.
+    Contradicted(Box<Counterexample>),
+    /// The printed form says nothing on this case.
+    Silent,
+}
+
+/// Check the declared difference on one case: the printed form plus the
+/// declared terms must match the reference, or the printed form must fail
+/// exactly where the declared failure set says.
+fn check_declared<C: Check + ?Sized>(
+    claim: &C,
+    case: &C::Case,
+    reference: &super::Reference,
+    printed: &(Form, super::Candidate, super::Comparison),
+    tolerance: super::Tolerance,
+) -> Result<DeclaredOutcome, super::Undecided> {
+    let (_, printed_candidate, printed_cmp) = printed;
+    let contradicted = |cand: &super::Candidate, cmp: &super::Comparison, what: String| {
+        let mut c = counterexample(claim, 0, case, reference, cand, cmp);
+        c.component = format!("{}: {what}", c.component);
+        DeclaredOutcome::Contradicted(Box::new(c))
+    };
+    match claim.declared(case)? {
+        super::Declared::Difference(d) => {
+            let cand = super::printed_plus(printed_candidate, &d).ok_or_else(|| {
+                super::Undecided(format!(
+                    "the declared difference has {} components, the candidate {}",
+                    d.len(),
+                    printed_candidate.values.len()
+                ))
+            })?;
+            let cmp = compare(reference, &cand, tolerance)?;
+            // a difference declared where the printed form says nothing is
+            // not shown by it (a printed form repaired by leaving it out)
+            let unshown = printed_candidate
+                .values
+                .iter()
+                .zip(&d)
+                .position(|(p, d)| p.is_none() && d.abs() > cmp.bound);
+            Ok(if let Some(k) = unshown {
+                let mut c = counterexample(claim, 0, case, reference, &cand, &cmp);
+                c.component = format!(
+                    "{}: the printed form says nothing where the correction declares a difference of {}",
+                    claim.component(case, k),
+                    d[k]
+                );
+                DeclaredOutcome::Contradicted(Box::new(c))
+            } else if cmp.compared == 0 {
+                DeclaredOutcome::Silent
+            } else if cmp.passes() {
+                DeclaredOutcome::Confirmed
+            } else {
+                contradicted(
+                    &cand,
+                    &cmp,
+                    "the printed form plus the declared difference misses the reference".into(),
+                )
+            })
+        }
+        super::Declared::Fails(declared_fails) => {
+            if printed_cmp.compared == 0 {
+                return Ok(DeclaredOutcome::Silent);
+            }
+            let fails = !printed_cmp.passes();
+            Ok(if fails == declared_fails {
+                DeclaredOutcome::Confirmed
+            } else {
+                contradicted(
+                    printed_candidate,
+                    printed_cmp,
+                    if fails {
+                        "the printed form fails here, outside the declared failure set".into()
+                    } else {
+                        "the printed form holds here, inside the declared failure set".into()
+                    },
+                )
+            })
+        }
+    }
+}
+
 /// Run a claim: the verdict and every negative control.
 pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
     let meta: &Meta = claim.meta();
@@ -172,6 +257,7 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
 
     let mut printed = FormTally::new();
     let mut corrected = FormTally::new();
+    let mut declared = FormTally::new();
     let mut undecided: Option<String> = None;
     let mut undecided_case: Option<CaseRef> = None;
     let mut affected = vec![0usize; meta.mutations.len()];
@@ -190,15 +276,22 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
                 let cmp = compare(&reference, &cand, tolerance)?;
                 judged.push((form, cand, cmp));
             }
+            let declared = if has_correction {
+                Some(check_declared(
+                    claim, case, &reference, &judged[0], tolerance,
+                )?)
+            } else {
+                None
+            };
             let mut mutants = Vec::new();
             for m in 0..meta.mutations.len() {
                 let cand = claim.candidate(case, Form::Mutant(m))?;
                 let cmp = compare(&reference, &cand, tolerance)?;
                 mutants.push((cand, cmp));
             }
-            Ok::<_, super::Undecided>((reference, tolerance, judged, mutants))
+            Ok::<_, super::Undecided>((reference, tolerance, judged, declared, mutants))
         })();
-        let (reference, tolerance, judged, mutants) = match outcome {
+        let (reference, tolerance, judged, declared_outcome, mutants) = match outcome {
             Ok(x) => x,
             Err(e) => {
                 if undecided.is_none() {
@@ -211,6 +304,18 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
                 continue 'cases;
             }
         };
+        match declared_outcome {
+            Some(DeclaredOutcome::Confirmed) => declared.judged += 1,
+            Some(DeclaredOutcome::Contradicted(c)) => {
+                declared.judged += 1;
+                declared.failures += 1;
+                declared.first_failure.get_or_insert(Counterexample {
+                    index: *index,
+                    ..*c
+                });
+            }
+            Some(DeclaredOutcome::Silent) | None => {}
+        }
         let mut base_candidate = None;
         for (form, cand, cmp) in &judged {
             let tally = if *form == Form::Printed {
@@ -257,6 +362,7 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
             base.failures,
             has_correction,
             printed.failures,
+            declared.failures,
         )
     });
     if claim.numeric() && base.judged == 0 && undecided.is_none() {
@@ -294,6 +400,8 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
             printed: meta.printed,
             corrected: c.latex,
             why: c.why,
+            difference: c.difference,
+            difference_cases: declared.judged,
             printed_failures: printed.failures,
             printed_cases: printed.judged,
             counterexample: printed.first_failure.clone(),
@@ -320,7 +428,9 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
         tolerance: base.worst.map(|w| w.2),
         erratum,
         counterexample: if verdict == Verdict::Fails {
-            base.first_failure.clone()
+            base.first_failure
+                .clone()
+                .or_else(|| declared.first_failure.clone())
         } else {
             None
         },

@@ -8,17 +8,20 @@ use super::exact::ExactReport;
 /// The verdict of a numeric check from its tallies: undecided when some
 /// case could not be decided or none was judged; `fails` when the form the
 /// verdict rests on (the corrected one where there is a correction) fails
-/// on some case; `erratum` when only the printed form fails.
+/// on some case, or when the printed form differs from the truth otherwise
+/// than its correction declares on some case (`declared_failures`);
+/// `erratum` when only the printed form fails, as declared.
 pub fn numeric_verdict(
     some_undecided: bool,
     judged: usize,
     base_failures: usize,
     has_correction: bool,
     printed_failures: usize,
+    declared_failures: usize,
 ) -> Verdict {
     if some_undecided || judged == 0 {
         Verdict::Undecided
-    } else if base_failures > 0 {
+    } else if base_failures > 0 || (has_correction && declared_failures > 0) {
         Verdict::Fails
     } else if has_correction && printed_failures > 0 {
         Verdict::Erratum
@@ -29,12 +32,13 @@ pub fn numeric_verdict(
 
 /// The verdict of an exact check: undecided when it erred or covered no
 /// instance; `fails` when the corrected form (or, without a correction, the
-/// printed form) differs from the derivation; `erratum` when only the
-/// printed form does.
+/// printed form) differs from the derivation, or the printed form differs
+/// otherwise than its correction declares; `erratum` when only the printed
+/// form does, as declared.
 pub fn exact_verdict(e: &ExactReport, has_correction: bool) -> Verdict {
     if e.error.is_some() || e.instances == 0 {
         Verdict::Undecided
-    } else if has_correction && e.corrected_failures > 0 {
+    } else if has_correction && (e.corrected_failures > 0 || e.declared_failures > 0) {
         Verdict::Fails
     } else if e.printed_failures > 0 {
         if has_correction {

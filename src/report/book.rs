@@ -253,6 +253,11 @@ fn claim_block(r: &ClaimReport, config: &RunConfig) -> Result<String, String> {
         s.push_str(&format!("\n*As printed:* {}\n", formula(e.printed)));
         s.push_str(&format!("\n*Corrected:* {}\n", formula(e.corrected)));
         s.push_str(&format!("\n*Why:* {}\n", e.why));
+        s.push_str(&format!(
+            "\n*Declared difference* ({}): {}\n",
+            super::declared_evidence(r),
+            formula(e.difference)
+        ));
     }
     s.push_str("\n| evidence | |\n|---|---|\n");
     s.push_str(&format!("| reference | {} |\n", r.reference));
@@ -372,6 +377,11 @@ fn errata(reports: &[ClaimReport], link: &dyn Fn(&str) -> String) -> Result<Stri
             formula(e.printed),
             formula(e.corrected),
             e.why
+        ));
+        s.push_str(&format!(
+            "\n*Declared difference* ({}): {}\n",
+            super::declared_evidence(r),
+            formula(e.difference)
         ));
         if let Some(c) = &e.counterexample {
             s.push_str(&format!(

@@ -31,6 +31,26 @@ pub enum Rounding {
     Decade,
 }
 
+/// Where the declared difference of an erratum was confirmed: "on 65
+/// cases", "exactly on 64 instances", or both.
+pub fn declared_evidence(r: &ClaimReport) -> String {
+    let cases = r.erratum.as_ref().map_or(0, |e| e.difference_cases);
+    let exact = r
+        .exact
+        .as_ref()
+        .map(|x| x.instances.saturating_sub(x.declared_failures));
+    let count = |n: usize, unit: &str| format!("{n} {unit}{}", if n == 1 { "" } else { "s" });
+    match (cases, exact) {
+        (0, Some(x)) => format!("confirmed exactly on {}", count(x, "instance")),
+        (_, Some(x)) => format!(
+            "confirmed on {} and exactly on {}",
+            count(cases, "case"),
+            count(x, "instance")
+        ),
+        (_, None) => format!("confirmed on {}", count(cases, "case")),
+    }
+}
+
 /// Round `x` to `digits` significant digits.
 pub fn round_sig(x: f64, digits: usize) -> f64 {
     if x == 0.0 || !x.is_finite() {
@@ -109,6 +129,8 @@ pub fn to_json(reports: &[ClaimReport], config: &RunConfig, rounding: Rounding) 
                     "printed": e.printed,
                     "corrected": e.corrected,
                     "why": e.why,
+                    "difference": e.difference,
+                    "difference_cases": e.difference_cases,
                     "printed_failures": e.printed_failures,
                     "printed_cases": e.printed_cases,
                     "counterexample": e.counterexample.as_ref().map(counterexample),
@@ -121,6 +143,8 @@ pub fn to_json(reports: &[ClaimReport], config: &RunConfig, rounding: Rounding) 
                     "printed_counterexample": e.printed_counterexample,
                     "corrected_failures": e.corrected_failures,
                     "corrected_counterexample": e.corrected_counterexample,
+                    "declared_failures": e.declared_failures,
+                    "declared_counterexample": e.declared_counterexample,
                     "derivation_steps": e.derivation.as_ref().map_or(0, |d| d.steps.len()),
                     "negative_controls": e.controls.iter().map(control_json).collect::<Vec<_>>(),
                 })),
@@ -355,6 +379,12 @@ fn table(
                 );
             }
             let _ = writeln!(out, "    {}", e.why);
+            let _ = writeln!(
+                out,
+                "    declared difference ({}): {}",
+                declared_evidence(r),
+                e.difference
+            );
         }
     }
     let count = |v: Verdict| reports.iter().filter(|r| r.verdict == v).count();

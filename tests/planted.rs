@@ -1,0 +1,261 @@
+//! An erratum cannot be faked: a slip planted only in the printed branch of
+//! an erratum claim (a plausible mis-encoding of the printed equation, or a
+//! printed form quietly repaired) must turn its verdict from `erratum` into
+//! `fails`, because the printed form then differs from the truth otherwise
+//! than the correction declares.
+//!
+//! Each test wraps a catalogue claim, replaces its printed candidate (and,
+//! where the claim has one, its printed exact form) by the planted one, and
+//! runs the claim's own reference, correction and declaration unchanged.
+
+use cpva::algebra::Trig;
+use cpva::claim::exact::ExactReport;
+use cpva::claim::*;
+use cpva::proofs;
+use proptest::strategy::BoxedStrategy;
+
+/// A catalogue claim whose printed candidate went through `slip`.
+struct Planted<C: Check + 'static> {
+    inner: &'static C,
+    slip: fn(&C::Case, Candidate) -> Candidate,
+    exact: Option<fn() -> ExactReport>,
+}
+
+impl<C: Check + 'static> Check for Planted<C> {
+    type Case = C::Case;
+    fn meta(&self) -> &Meta {
+        self.inner.meta()
+    }
+    fn cases(&self) -> BoxedStrategy<C::Case> {
+        self.inner.cases()
+    }
+    fn counterexample(&self) -> Option<C::Case> {
+        self.inner.counterexample()
+    }
+    fn reference(&self, case: &C::Case) -> Result<Reference, Undecided> {
+        self.inner.reference(case)
+    }
+    fn candidate(&self, case: &C::Case, form: Form) -> Result<Candidate, Undecided> {
+        let c = self.inner.candidate(case, form)?;
+        Ok(if form == Form::Printed {
+            (self.slip)(case, c)
+        } else {
+            c
+        })
+    }
+    fn declared(&self, case: &C::Case) -> Result<Declared<f64>, Undecided> {
+        self.inner.declared(case)
+    }
+    fn tolerance(&self, case: &C::Case) -> Tolerance {
+        self.inner.tolerance(case)
+    }
+    fn has_exact(&self) -> bool {
+        self.exact.is_some()
+    }
+    fn exact(&self) -> Option<ExactReport> {
+        self.exact.map(|f| f())
+    }
+    fn component(&self, case: &C::Case, index: usize) -> String {
+        self.inner.component(case, index)
+    }
+}
+
+fn config() -> RunConfig {
+    RunConfig::new(DEFAULT_SEED, 32)
+}
+
+/// Without a slip the wrapper changes nothing: the claim is an erratum.
+fn unplanted<C: Check + 'static>(inner: &'static C) -> Planted<C> {
+    Planted {
+        inner,
+        slip: |_, c| c,
+        exact: None,
+    }
+}
+
+fn assert_fails<C: Check + 'static>(planted: &Planted<C>, what: &str) {
+    let r = Claim::run(planted, &config());
+    assert_eq!(
+        r.verdict,
+        Verdict::Fails,
+        "{} with {what}: {:?}",
+        r.id,
+        r.undecided
+    );
+    assert!(r.erratum.is_none());
+}
+
+#[test]
+fn the_wrapper_alone_leaves_every_erratum_an_erratum() {
+    let cfg = config();
+    for r in [
+        Claim::run(&unplanted(&proofs::s2_eq04_net_force_x::CLAIM), &cfg),
+        Claim::run(&unplanted(&proofs::s2_cyclic_sums::CLAIM), &cfg),
+        Claim::run(&unplanted(&proofs::s3_eq16_absorber_equation::CLAIM), &cfg),
+        Claim::run(&unplanted(&proofs::s2_force_sentences::PHASE), &cfg),
+        Claim::run(&unplanted(&proofs::s2_eq03_expansion::CLAIM), &cfg),
+        Claim::run(
+            &unplanted(&proofs::s2_force_sentences::EQUAL_AMPLITUDES),
+            &cfg,
+        ),
+    ] {
+        assert_eq!(r.verdict, Verdict::Erratum, "{}", r.id);
+        assert!(r.erratum.expect("erratum").difference_cases > 0);
+    }
+}
+
+/// Eq. (4) with its `jN - 1` terms placed at order `jN` in the printed
+/// branch only: the slip of the issue that found the gap.
+fn eq04_printed_at_order_jn(case: &cpva::claim::strategy::LoadCase, _: Candidate) -> Candidate {
+    use proofs::s2_common::{ForceForm, closed_form_spectrum};
+    let l = &case.loads;
+    let settings = ForceForm {
+        minus_shift: 0,
+        ..ForceForm::printed(l.n)
+    };
+    let spectrum = closed_form_spectrum(
+        l,
+        settings,
+        |(p, q, s, t)| (p - t, q + s),
+        |(p, q, s, t)| (p + t, q - s),
+    );
+    Candidate::all(spectrum.interleaved(), l.force_scale())
+}
+
+fn eq04_exact_at_order_jn() -> ExactReport {
+    use proofs::s2_eq04_net_force_x as eq04;
+    fn planted(n: u64, form: Form) -> Trig {
+        use proofs::s2_common::ForceForm;
+        if form != Form::Printed {
+            return eq04::symbolic(n, form);
+        }
+        let settings = ForceForm {
+            minus_shift: 0,
+            ..ForceForm::printed(n as u32)
+        };
+        proofs::s2_symbolic::closed_form(
+            n,
+            eq04::truncation(n),
+            settings,
+            |(p, q, s, t)| (&p - &t, &q + &s),
+            |(p, q, s, t)| (&p + &t, &q - &s),
+        )
+    }
+    proofs::s2_symbolic::exact_closed_form(
+        Check::meta(&eq04::CLAIM),
+        proofs::s2_symbolic::Net::Fx,
+        planted,
+        Some(eq04::declared),
+    )
+}
+
+#[test]
+fn eq04_with_the_printed_minus_branch_at_order_jn_fails_numerically_and_exactly() {
+    assert_fails(
+        &Planted {
+            inner: &proofs::s2_eq04_net_force_x::CLAIM,
+            slip: eq04_printed_at_order_jn,
+            exact: None,
+        },
+        "the jN - 1 terms at order jN (numeric)",
+    );
+    let exact = eq04_exact_at_order_jn();
+    assert!(exact.declared_failures > 0, "{exact:?}");
+    assert_eq!(exact_verdict(&exact, true), Verdict::Fails);
+    assert_fails(
+        &Planted {
+            inner: &proofs::s2_eq04_net_force_x::CLAIM,
+            slip: |_, c| c,
+            exact: Some(eq04_exact_at_order_jn),
+        },
+        "the jN - 1 terms at order jN (exact)",
+    );
+}
+
+#[test]
+fn the_cyclic_sum_sentence_with_a_sine_sum_of_n_fails() {
+    // the third sentence read as giving N for both sums at i = jN
+    assert_fails(
+        &Planted {
+            inner: &proofs::s2_cyclic_sums::CLAIM,
+            slip: |case, mut c| {
+                if case.i != 1 && case.i.rem_euclid(case.n as i64) == 0 {
+                    c.values[1] = Some(case.n as f64);
+                }
+                c
+            },
+            exact: None,
+        },
+        "a sine sum of N at multiples of N",
+    );
+}
+
+#[test]
+fn eq16_with_the_printed_coriolis_terms_halved_fails() {
+    assert_fails(
+        &Planted {
+            inner: &proofs::s3_eq16_absorber_equation::CLAIM,
+            slip: |_, mut c| {
+                for k in [4, 5] {
+                    c.values[k] = c.values[k].map(|v| v / 2.0);
+                }
+                c
+            },
+            exact: None,
+        },
+        "the Coriolis terms without their factor 2",
+    );
+}
+
+#[test]
+fn a_printed_form_repaired_in_place_fails() {
+    // the phase sentence read under the workbench's convention: the printed
+    // form then agrees with the truth, which is not what the paper prints
+    assert_fails(
+        &Planted {
+            inner: &proofs::s2_force_sentences::PHASE,
+            slip: |_, mut c| {
+                for v in c.values.iter_mut().flatten() {
+                    *v = -*v;
+                }
+                c
+            },
+            exact: None,
+        },
+        "the phase sentence repaired",
+    );
+    // Eq. (3) with the steady P_0 of N = 1 put back into the printed line
+    assert_fails(
+        &Planted {
+            inner: &proofs::s2_eq03_expansion::CLAIM,
+            slip: |case, mut c| {
+                if case.loads.n == 1 {
+                    let last = c.values.len() - 1;
+                    for k in [0, last] {
+                        c.values[k] = c.values[k].map(|v| v + case.loads.p[0]);
+                    }
+                }
+                c
+            },
+            exact: None,
+        },
+        "the constant terms restored",
+    );
+    // equal amplitudes with the shared orders left out of the printed form
+    assert_fails(
+        &Planted {
+            inner: &proofs::s2_force_sentences::EQUAL_AMPLITUDES,
+            slip: |case, mut c| {
+                use proofs::s2_common::{Branch, branch};
+                for (k, v) in c.values.iter_mut().enumerate() {
+                    if branch(k + 1, case.loads.n, 0) == Branch::Both {
+                        *v = None;
+                    }
+                }
+                c
+            },
+            exact: None,
+        },
+        "the shared orders left out",
+    );
+}
