@@ -28,6 +28,7 @@ pub mod s3_eq08_linear_model;
 pub mod s3_eq10_force_vector;
 pub mod s3_eq16_absorber_equation;
 pub mod s3_eq17_harmonic_substitution;
+pub mod s3_eq18_shared_orders;
 pub mod s3_eq18_translation_amplitudes;
 pub mod s3_eq21_secular;
 pub mod s3_eq22_23_rotation;
@@ -57,6 +58,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s3_eq16_absorber_equation::CLAIM,
         &s3_eq17_harmonic_substitution::CLAIM,
         &s3_eq18_translation_amplitudes::CLAIM,
+        &s3_eq18_shared_orders::CLAIM,
         &s3_eq21_secular::CLAIM,
         &s3_eq22_23_rotation::CLAIM_22,
         &s3_eq22_23_rotation::CLAIM_23,

@@ -3,14 +3,21 @@
 //!
 //! Exact: the responses with symbolic amplitudes `A_j, B_j, C_j, D_j` for
 //! `j = 1, 2`, differentiated exactly and substituted into Eq. (16) with its
-//! typos corrected (claim eq16), for `N = 1..=6`. The result is compared
-//! with Eq. (17): it equals `-Omega^2` times the first family of Eq. (17)
-//! plus `Omega^2` times the second. The two factors differ in sign, which
-//! does not matter for Eq. (17) as an equation whose families must vanish
-//! separately.
+//! typos corrected (claim eq16), for `N = 1..=6`. Eq. (17) is an equation
+//! (`= 0`), so it is compared as one: at every order of `Omega t` the
+//! balance of the substituted Eq. (16) and that of Eq. (17) as printed must
+//! be the same equation, that is each amplitude's coefficient over the first
+//! one's must agree (each side may carry its own non-zero factor). The
+//! substitution gives the first family times `-Omega^2` and the second
+//! times `+Omega^2`; the printed sum gives both the factor 1. For `N >= 3`
+//! the families never share an order and the factors do not matter; for
+//! `N <= 2` they share orders, and there the printed relative sign gives
+//! another equation. The corrected form, the identity with both factors,
+//! is checked in full.
 
 use super::s3_symbolic::{
-    Eq16, amp, eq16, int, n2, omega2, sin_tb, substitute, translational_response,
+    Eq16, amp, eq16, equation_ratios, int, n2, omega2, sin_tb, substituted_with,
+    translational_response,
 };
 use crate::algebra::Trig;
 use crate::algebra::derivation::Derivation;
@@ -24,11 +31,16 @@ static META: Meta = Meta {
         equation: "Eq. (17)",
         section: "§3.1",
     },
-    statement: r"\text{Eqs. (14)-(15) in Eq. (16)} = \sum_j -\Omega^2\{(jN)^2A_j + [(jN-1)^2-n_g^2]C_j\}\sin[(jN-1)\Omega t - \beta] + \Omega^2\{(jN)^2B_j - [(jN+1)^2-n_g^2]D_j\}\sin[(jN+1)\Omega t + \beta]",
+    statement: r"\text{Eqs. (14)-(15) in Eq. (16) give, at every order of } \Omega t\text{, the equation of Eq. (17) at that order}",
     printed: r"\sum_{j=1}^{\infty} \left(\left\{ (jN)^2 A_j + [(jN-1)^2 - n_g^2] C_{g,j}^{(i)} \right\} \sin[(jN-1)\Omega t - \beta_g^{(i)}] + \left\{ (jN)^2 B_j - [(jN+1)^2 - n_g^2] D_{g,j}^{(i)} \right\} \sin[(jN+1)\Omega t + \beta_g^{(i)}] \right) = 0 \quad (17)",
-    correction: None,
-    reference: "Eqs. (14a), (14b), (15) differentiated and substituted into Eq. (16) (corrected), exactly",
-    candidate: "Eq. (17), each family times its factor (-Omega^2, +Omega^2)",
+    correction: Some(Correction {
+        latex: r"\sum_{j=1}^{\infty} \left( -\Omega^2 \left\{ (jN)^2 A_j + [(jN-1)^2 - n_g^2] C_{g,j}^{(i)} \right\} \sin[(jN-1)\Omega t - \beta_g^{(i)}] + \Omega^2 \left\{ (jN)^2 B_j - [(jN+1)^2 - n_g^2] D_{g,j}^{(i)} \right\} \sin[(jN+1)\Omega t + \beta_g^{(i)}] \right) = 0",
+        why: "Substitution gives the two families with opposite factors, -Omega^2 and +Omega^2, where the printed sum gives both the factor 1. For N >= 3 the families have different orders and each must vanish on its own, so the printed equation is the right one. For N <= 2 they share orders (for N = 2, 2(j+1) - 1 = 2j + 1), and at a shared order the printed relative sign gives another equation: at beta = 0 the printed form asks {A-brace} + {B-brace} = 0 where the substitution asks {B-brace} - {A-brace} = 0. Both force each brace to vanish where sin 2 beta != 0 (claim eq18-shared-orders), and differ where sin 2 beta = 0.",
+        kind: ErratumKind::LimitOfValidity,
+        difference: r"\text{the balance differs exactly for } N \le 2\text{, at the orders both families reach: there the ratio of the coefficients of } B_j \text{ and } A_{j'} \text{ is } -\frac{(jN)^2}{(j'N)^2} e^{2i\beta} \text{ after substitution and } +\frac{(jN)^2}{(j'N)^2} e^{2i\beta} \text{ as printed; for } N \ge 3 \text{ no order differs}",
+    }),
+    reference: "Eqs. (14a), (14b), (15) differentiated and substituted into Eq. (16) (corrected), exactly: the whole, and at each order the ratio of every amplitude's coefficient to the first's",
+    candidate: "Eq. (17) as printed (each family with the factor 1), the same ratios; corrected: the identity with the factors -Omega^2, +Omega^2",
     mutations: &[
         Mutation {
             id: "first-brace-order",
@@ -45,10 +57,15 @@ static META: Meta = Meta {
     ],
 };
 
-const HARMONICS: i64 = 2;
+const HARMONICS: i64 = 3;
 
-/// Eq. (17)'s left side, each family with its factor.
-fn printed(n: i64, form: Form) -> Trig {
+/// Eq. (17)'s left side: as printed each family with the factor 1, as
+/// corrected the first times `-Omega^2` and the second times `+Omega^2`.
+fn family_sum(n: i64, form: Form) -> Trig {
+    let (first, second) = match form {
+        Form::Printed => (int(1), int(1)),
+        _ => (-&omega2(), omega2()),
+    };
     let mut out = Trig::zero();
     for j in 1..=HARMONICS {
         let jn2 = int((j * n) * (j * n));
@@ -63,17 +80,19 @@ fn printed(n: i64, form: Form) -> Trig {
         let b_brace = &(&jn2 * &amp("B", j))
             + &(&int(d_sign) * &(&(&int((j * n + 1) * (j * n + 1)) - &n2()) * &amp("D", j)));
         let beta_sign = if form == Form::Mutant(2) { 1 } else { -1 };
-        out += &sin_tb(j * n - 1, beta_sign).scale(&(&-&omega2() * &a_brace));
-        out += &sin_tb(j * n + 1, 1).scale(&(&omega2() * &b_brace));
+        out += &sin_tb(j * n - 1, beta_sign).scale(&(&first * &a_brace));
+        out += &sin_tb(j * n + 1, 1).scale(&(&second * &b_brace));
     }
     out
 }
 
-/// Eq. (16) (corrected) after substituting the translational response
-/// with harmonics `j = 1..=harmonics`.
-pub fn substituted_with(n: i64, harmonics: i64) -> Trig {
-    let (x, y, s) = translational_response(n, harmonics);
-    substitute(&eq16(Eq16::Corrected), &[("x", x), ("y", y), ("s", s)])
+/// The parts compared: the whole expression (about which the printed
+/// equation, `= 0`, says nothing), then the balance ratios order by order.
+fn parts(expr: Trig, n: i64, whole: bool) -> Result<Vec<Option<Trig>>, String> {
+    let ratios = equation_ratios(&expr, n, HARMONICS)?;
+    Ok(std::iter::once(whole.then_some(expr))
+        .chain(ratios.into_iter().map(Some))
+        .collect())
 }
 
 fn substituted(n: i64) -> Trig {
@@ -84,7 +103,7 @@ fn check() -> ExactReport {
     let instances: Vec<i64> = (1..=6).collect();
     exact::judge(
         &META,
-        "Eqs. (14a), (14b), (15) with j = 1, 2, substituted into Eq. (16) exactly; N = 1..=6",
+        "Eqs. (14a), (14b), (15) with j = 1, 2, 3, substituted into Eq. (16) exactly, against Eq. (17) order by order as an equation (the coefficient ratios of the balance at each order) and, corrected, as an identity; N = 1..=6",
         &instances,
         |n| format!("N = {n}"),
         |&n, record| {
@@ -92,21 +111,19 @@ fn check() -> ExactReport {
             let mut derivation = Derivation::new("eq17");
             if record {
                 let (x, _, s) = translational_response(n, HARMONICS);
-                derivation.step("Eq. (14a), j = 1, 2", x.latex());
-                derivation.step("Eq. (15), j = 1, 2", s.latex());
+                derivation.step("Eq. (14a), j = 1, 2, 3", x.latex());
+                derivation.step("Eq. (15), j = 1, 2, 3", s.latex());
                 derivation.step("Eq. (16), corrected", eq16(Eq16::Corrected).latex());
                 derivation.step(
                     format!("responses and their exact time derivatives substituted, N = {n}"),
                     result.latex(),
                 );
             }
-            Ok(Derived {
-                parts: vec![result],
-                derivation,
-            })
+            let parts = parts(result, n, true)?.into_iter().flatten().collect();
+            Ok(Derived { parts, derivation })
         },
-        |&n, form| Ok(vec![Some(printed(n, form))]),
-        exact::undeclared,
+        |&n, form| parts(family_sum(n, form), n, form != Form::Printed),
+        |&n| Ok(Declared::Fails(n <= 2)),
     )
 }
 

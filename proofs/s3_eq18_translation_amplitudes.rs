@@ -7,11 +7,11 @@
 //! `jN - 1` is exactly the relation (18a), and the part at `jN + 1` exactly
 //! (18b). That needs the two families never to share a frequency: true for
 //! `N >= 3`; for `N = 2` the orders `2(j+1) - 1` and `2j + 1` coincide, and for
-//! `N = 1` every order is shared.
+//! `N = 1` every order from 2 up is shared. Where Eq. (18) still follows at
+//! a shared order (for `sin 2 beta != 0`) is claim eq18-shared-orders.
 
 use super::s2_symbolic::theta;
-use super::s3_eq17_harmonic_substitution::substituted_with;
-use super::s3_symbolic::{amp, int, n2, omega2, sin_tb};
+use super::s3_symbolic::{amp, int, n2, omega2, sin_tb, substituted_with};
 use crate::algebra::Trig;
 use crate::algebra::derivation::Derivation;
 use crate::claim::exact::{self, Derived, ExactOnly, ExactReport};
@@ -27,8 +27,8 @@ static META: Meta = Meta {
     statement: r"(jN)^2 A_j = [n_g^2-(jN-1)^2]\,C_{g,j}^{(i)}, \quad (jN)^2 B_j = -[n_g^2-(jN+1)^2]\,D_{g,j}^{(i)} \text{ are the harmonic balance of Eq. (17)}",
     printed: r"A_j = \frac{n_g^2 - (jN-1)^2}{(jN)^2} C_{g,j}^{(i)}, \quad (18a) \qquad B_j = -\frac{n_g^2 - (jN+1)^2}{(jN)^2} D_{g,j}^{(i)}, \quad (18b) \qquad i = 1, 2, \dots, N_g, \quad g = 1, 2, \dots, p, \quad j = 1, 2, \dots, \infty. \quad (18c)",
     correction: Some(Correction {
-        latex: r"\text{Eqs. (18a), (18b) for } N \ge 3; \text{ for } N \le 2 \text{ the balance at a shared order gives one relation between both families}",
-        why: "Multiplying by one sine and integrating over a period separates the two families only when their frequencies differ. For N = 2, the order 2(j+1) - 1 of the first family is the order 2j + 1 of the second; sin[(2j+1) Omega t - beta] and sin[(2j+1) Omega t + beta] are not orthogonal in time, and the balance at that order gives a single relation mixing A_{j+1}, C and B_j, D. Eq. (18) does not follow from Eq. (17) alone there (for N = 1 every order is shared).",
+        latex: r"\text{Eqs. (18a), (18b) for } N \ge 3\text{; for } N \le 2\text{, at an order both families share, for the absorbers with } \sin 2\beta_g^{(i)} \ne 0 \text{ only (claim eq18-shared-orders)}",
+        why: "Multiplying by one sine and integrating over a period separates the two families only when their frequencies differ. For N = 2 the order 2(j+1) - 1 of the first family is the order 2j + 1 of the second (for N = 1 every order from 2 up is shared), so the part of the balance there holds both families. Its sine and cosine parts are still two real equations in the two braces, with determinant -(1/4) Omega^4 (jN)^2 (j'N)^2 sin 2 beta: (18a) and (18b) follow for every absorber with sin 2 beta != 0, and not for absorbers at beta = 0, 90, 180 or 270 degrees, where a single relation mixes A_{j+1}, C and B_j, D.",
         kind: ErratumKind::LimitOfValidity,
         difference: r"\text{the part at a frequency differs from the single relation of (18a) or (18b) exactly when } N \le 2\text{; for every } N \ge 3 \text{ it is that relation}",
     }),

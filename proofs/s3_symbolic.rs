@@ -144,3 +144,89 @@ pub fn rotational_response(n: i64, harmonics: i64) -> (Trig, Trig) {
 pub fn int(v: i64) -> Poly {
     Poly::int(v)
 }
+
+/// Eq. (16) (corrected) with the translational response of harmonics
+/// `j = 1..=harmonics` (Eqs. (14a), (14b), (15)) substituted: what Eqs.
+/// (17) and (18) are derived from.
+pub fn substituted_with(n: i64, harmonics: i64) -> Trig {
+    let (x, y, s) = translational_response(n, harmonics);
+    substitute(&eq16(Eq16::Corrected), &[("x", x), ("y", y), ("s", s)])
+}
+
+/// The distinct orders (multiples of `Omega t`) the translational response
+/// of harmonics `1..=harmonics` reaches, in increasing order.
+pub fn response_orders(n: i64, harmonics: i64) -> Vec<i64> {
+    let mut orders: Vec<i64> = (1..=harmonics)
+        .flat_map(|j| [j * n - 1, j * n + 1])
+        .collect();
+    orders.sort_unstable();
+    orders.dedup();
+    orders
+}
+
+/// The amplitudes of Eqs. (14)-(15) at order `f`: `A_j, C_j` where
+/// `jN - 1 = f`, then `B_j, D_j` where `jN + 1 = f`.
+pub fn amplitudes_at(n: i64, harmonics: i64, f: i64) -> Vec<Sym> {
+    let mut out = Vec::new();
+    for j in 1..=harmonics {
+        if j * n - 1 == f {
+            out.extend([Sym::indexed("A", j), Sym::indexed("C", j)]);
+        }
+    }
+    for j in 1..=harmonics {
+        if j * n + 1 == f {
+            out.extend([Sym::indexed("B", j), Sym::indexed("D", j)]);
+        }
+    }
+    out
+}
+
+/// The complex coefficient of amplitude `z` in the balance of `expr` at
+/// order `f`: the part of `expr` at `f Omega t` is `X e^{i f theta} + conj`,
+/// `X` linear in the amplitudes; this is `dX / dz`, a trigonometric
+/// polynomial in `beta`. At `f = 0` the part is real and depends on `beta`
+/// through `sin beta` alone; its `e^{-i beta}` half stands for it.
+fn balance_coefficient(expr: &Trig, f: i64, z: Sym) -> Trig {
+    let x = expr.phasor(theta(), f).coefficient_derivative(z);
+    if f == 0 { x.phasor(beta(), -1) } else { x }
+}
+
+/// The balance of `expr = 0` at every order of the response, as the ratios
+/// of each amplitude's coefficient to the first one's at that order. Two
+/// expressions with the same ratios give the same equation at every order
+/// (each is the other times a non-zero factor there), whatever the factor.
+pub fn equation_ratios(expr: &Trig, n: i64, harmonics: i64) -> Result<Vec<Trig>, String> {
+    let mut out = Vec::new();
+    for f in response_orders(n, harmonics) {
+        let amplitudes = amplitudes_at(n, harmonics, f);
+        let pivot = balance_coefficient(expr, f, amplitudes[0]);
+        for z in &amplitudes[1..] {
+            let ratio = balance_coefficient(expr, f, *z)
+                .divide_by_term(&pivot)
+                .ok_or_else(|| {
+                    format!(
+                        "order {f}: the coefficient of {} is not a single term: {}",
+                        amplitudes[0].name(),
+                        pivot.latex()
+                    )
+                })?;
+            out.push(ratio);
+        }
+    }
+    Ok(out)
+}
+
+/// The determinant of the two real equations that the balance of
+/// `expr = 0` at order `f > 0` gives in the amplitudes `u` and `v`:
+/// `Re X = 0` and `Im X = 0` with `X = X_u u + X_v v + ...`, so
+/// `Re X_u Im X_v - Im X_u Re X_v = Im(conj(X_u) X_v)`.
+pub fn balance_determinant(expr: &Trig, f: i64, u: Sym, v: Sym) -> Trig {
+    let xu = balance_coefficient(expr, f, u);
+    let xv = balance_coefficient(expr, f, v);
+    let z = &xu.conj() * &xv;
+    let minus_half_i = Poly::constant(crate::algebra::number::Cq::new(
+        crate::algebra::q(0, 1),
+        crate::algebra::q(-1, 2),
+    ));
+    (&z - &z.conj()).scale(&minus_half_i)
+}

@@ -120,6 +120,25 @@ proptest! {
     }
 
     #[test]
+    fn division_by_a_term_undoes_multiplication(f in arb_trig(), k in -3i64..=3, n in 1i64..=5, ea in 0u32..=2) {
+        // by = (n / 2) a^ea e^{i k theta}: a single term
+        let mut m = Poly::rational(q(n, 2));
+        for _ in 0..ea {
+            m = &m * &Poly::sym("a");
+        }
+        let by = Trig::exp(Freq::of(theta(), k), m);
+        let product = &f * &by;
+        prop_assert_eq!(product.divide_by_term(&by), Some(f.clone()));
+        // the conjugate of a real function is itself; of a product, the product of conjugates
+        prop_assert_eq!((&f * &by).conj(), &f.conj() * &by.conj());
+        // the phasor at f and -f rebuild the slice
+        let slice = f.slice(theta(), 1);
+        let rebuilt = &(&f.phasor(theta(), 1) * &Trig::exp(Freq::of(theta(), 1), Poly::int(1)))
+            + &(&f.phasor(theta(), -1) * &Trig::exp(Freq::of(theta(), -1), Poly::int(1)));
+        prop_assert_eq!(rebuilt, slice);
+    }
+
+    #[test]
     fn cyclic_sum_rule_agrees_with_direct_summation(f in arb_trig(), n in 1u64..=7, t in -2.0f64..2.0) {
         let (sum, rule) = f.cyclic_sum(psi(), n);
         prop_assert_eq!(rule.kept + rule.dropped, f.len());
@@ -176,4 +195,16 @@ fn dimensions_catch_a_missing_dot() {
     assert_eq!(h.dimensions.len(), 2, "{}", h.describe());
     let unknown = Trig::constant(Poly::sym(r"\ddot{u}"));
     assert!(!homogeneity(&[unknown]).holds());
+}
+
+#[test]
+fn division_refuses_what_is_no_single_term_or_no_polynomial() {
+    let a = Poly::sym("a");
+    let two_terms = Trig::cos(Freq::of(theta(), 1));
+    assert_eq!(Trig::constant(a.clone()).divide_by_term(&two_terms), None);
+    // 1 / a is no polynomial
+    let by_a = Trig::constant(a.clone());
+    assert_eq!(Trig::constant(Poly::int(1)).divide_by_term(&by_a), None);
+    // division by zero
+    assert_eq!(Trig::constant(a).divide_by_term(&Trig::zero()), None);
 }

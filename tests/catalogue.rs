@@ -90,6 +90,7 @@ claim_tests! {
     eq16 => "eq16",
     eq17 => "eq17",
     eq18 => "eq18",
+    eq18_shared_orders => "eq18-shared-orders",
     eq21 => "eq21",
     eq22 => "eq22",
     eq23 => "eq23",
@@ -184,5 +185,37 @@ fn the_cyclic_sum_erratum_fails_exactly_at_n_1_i_1() {
     }
     for (_, c) in cpva::claim::indexed_cases(&CLAIM, &RunConfig::new(SEED, 512)) {
         assert_eq!(fails(&c), c.n == 1 && c.i == 1, "{c:?}");
+    }
+}
+
+#[test]
+fn eq18_at_a_shared_order_holds_exactly_where_sin_2_beta_is_not_zero() {
+    use cpva::algebra::Sym;
+    use std::collections::HashMap;
+    use std::f64::consts::PI;
+    for n in [1, 2] {
+        let dets = proofs::s3_eq18_shared_orders::determinants(n);
+        assert!(!dets.is_empty(), "N = {n} has shared orders");
+        for d in &dets {
+            let at = |beta: f64| {
+                let values =
+                    HashMap::from([(Sym::new(r"\beta"), beta), (Sym::new(r"\Omega"), 3.0)]);
+                let (re, im) = d.eval(&values).expect("only beta and Omega");
+                assert!(im.abs() < 1e-9, "the determinant is real");
+                re
+            };
+            // sin 2 beta = 0: one relation between the two brackets
+            for beta in [0.0, PI / 2.0, PI, 1.5 * PI] {
+                assert!(
+                    at(beta).abs() < 1e-6,
+                    "N = {n}, beta = {beta}: {}",
+                    at(beta)
+                );
+            }
+            // elsewhere two independent relations: (18a) and (18b) follow
+            for beta in [PI / 4.0, 1.0, 2.0, -0.3] {
+                assert!(at(beta).abs() > 1.0, "N = {n}, beta = {beta}: {}", at(beta));
+            }
+        }
     }
 }

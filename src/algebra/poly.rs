@@ -56,6 +56,18 @@ impl Monomial {
         Monomial(out)
     }
 
+    /// `self / o`, when `o` divides `self` (every power of `o` at most that
+    /// of `self`).
+    pub fn divide(&self, o: &Monomial) -> Option<Monomial> {
+        let mut out = self.0.clone();
+        for (s, e) in &o.0 {
+            let slot = out.iter_mut().find(|(x, _)| x == s)?;
+            slot.1 = slot.1.checked_sub(*e)?;
+        }
+        out.retain(|(_, e)| *e > 0);
+        Some(Monomial(out))
+    }
+
     /// The power of `s` in this monomial.
     pub fn degree(&self, s: Sym) -> u32 {
         self.0.iter().find(|(x, _)| *x == s).map_or(0, |(_, e)| *e)
@@ -129,6 +141,26 @@ impl Poly {
             terms.insert(m, c);
         }
         Poly { terms }
+    }
+
+    /// `self / (c m)`, when the monomial `m` divides every term and `c` is
+    /// not zero; `None` otherwise (a quotient that is no polynomial).
+    pub fn divide_by_term(&self, m: &Monomial, c: &Cq) -> Option<Poly> {
+        let inv = c.inv()?;
+        let mut terms = BTreeMap::new();
+        for (k, v) in &self.terms {
+            terms.insert(k.divide(m)?, v * &inv);
+        }
+        Some(Poly { terms })
+    }
+
+    /// The single term `(m, c)` of a one-term polynomial.
+    pub fn single_term(&self) -> Option<(&Monomial, &Cq)> {
+        let mut it = self.terms.iter();
+        match (it.next(), it.next()) {
+            (Some(t), None) => Some(t),
+            _ => None,
+        }
     }
 
     /// Whether zero.

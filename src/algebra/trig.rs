@@ -294,6 +294,64 @@ impl Trig {
         out
     }
 
+    /// `self / by` for a single exponential term `by = c m exp(i k . angles)`
+    /// (one frequency, one monomial): every frequency shifted by `-k`,
+    /// every coefficient divided by `c m`. `None` when `by` is not such a
+    /// term or `m` does not divide a coefficient.
+    pub fn divide_by_term(&self, by: &Trig) -> Option<Trig> {
+        let (k, c) = by.single_term()?;
+        let (m, cq) = c.single_term()?;
+        let shift = k.neg();
+        let mut out = Trig::zero();
+        for (f, v) in &self.terms {
+            out.add_term(f.add(&shift), v.divide_by_term(m, cq)?);
+        }
+        Some(out)
+    }
+
+    /// The single term of a one-term trigonometric polynomial.
+    pub fn single_term(&self) -> Option<(&Freq, &Poly)> {
+        let mut it = self.terms.iter();
+        match (it.next(), it.next()) {
+            (Some(t), None) => Some(t),
+            _ => None,
+        }
+    }
+
+    /// The complex conjugate, for real angles and symbols: every frequency
+    /// negated, every coefficient conjugated.
+    pub fn conj(&self) -> Trig {
+        let mut out = Trig::zero();
+        for (k, c) in &self.terms {
+            out.add_term(k.neg(), c.conj());
+        }
+        out
+    }
+
+    /// The derivative with respect to a coefficient symbol `s` (the
+    /// coefficients' partial derivative; the angles are left alone).
+    pub fn coefficient_derivative(&self, s: Sym) -> Trig {
+        let mut out = Trig::zero();
+        for (k, c) in &self.terms {
+            out.add_term(k.clone(), c.derivative(s));
+        }
+        out
+    }
+
+    /// The complex amplitude at frequency `f >= 0` of `angle`: the terms
+    /// whose multiple of `angle` is exactly `f`, with `angle` removed, so
+    /// that the slice at `f` is `X e^{i f angle} + conj` (for `f > 0`) or `X`
+    /// (for `f = 0`).
+    pub fn phasor(&self, angle: Sym, f: i64) -> Trig {
+        let mut out = Trig::zero();
+        for (k, c) in &self.terms {
+            if k.get(angle) == f {
+                out.add_term(k.without(angle), c.clone());
+            }
+        }
+        out
+    }
+
     /// The part at one frequency `f` of `angle`: every term whose multiple
     /// of `angle` is `f` or `-f` (whatever the other angles), so the part is
     /// real when the whole is.
