@@ -219,3 +219,28 @@ fn eq18_at_a_shared_order_holds_exactly_where_sin_2_beta_is_not_zero() {
         }
     }
 }
+
+#[test]
+fn the_free_integration_is_decided_on_the_seeds_that_once_left_it_undecided() {
+    // seeds 3, 16 and 19 once drew layouts on which the negative control
+    // (the equations without velocity terms) could not be integrated, which
+    // left the claim undecided; now the claim is decided on the real
+    // equations, and the control is judged on the cases it can be computed on
+    let claim = proofs::find("x-conservation").expect("in the catalogue");
+    let mut not_computable = 0;
+    for seed in [3, 16, 19] {
+        let r = claim.run(&RunConfig::new(seed, cpva::claim::DEFAULT_CASES));
+        assert_eq!(
+            r.verdict,
+            Verdict::HoldsNumerically,
+            "seed {seed}: {:?}",
+            r.undecided
+        );
+        assert!(r.ok(), "seed {seed}");
+        not_computable += r.controls[0].undecided;
+    }
+    assert!(
+        not_computable > 0,
+        "the mutant blows up on some of these cases"
+    );
+}

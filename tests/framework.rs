@@ -21,6 +21,9 @@ struct Toy {
     printed: Printed,
     corrected_right: bool,
     mutation_changes: bool,
+    /// The mutant cannot be computed on cases `x` with `x % this == 0`
+    /// (a wrong variant that blows up); 0: always computable.
+    mutant_fails_every: u32,
     tolerance: Tolerance,
     /// What the correction declares (truth minus printed); `None`: nothing.
     declared: Option<fn(u32) -> Declared<f64>>,
@@ -55,6 +58,7 @@ fn toy(printed: Printed) -> Toy {
         printed,
         corrected_right: true,
         mutation_changes: true,
+        mutant_fails_every: 0,
         tolerance: Tolerance::roundoff(4),
         declared: Some(minus_x),
     }
@@ -99,6 +103,12 @@ impl Check for Toy {
                 } else {
                     right - x
                 }
+            }
+            Form::Mutant(_)
+                if self.mutant_fails_every > 0
+                    && (x as u32).is_multiple_of(self.mutant_fails_every) =>
+            {
+                return Err(Undecided("the mutant blew up".into()));
             }
             Form::Mutant(_) => {
                 if self.mutation_changes {
@@ -651,4 +661,29 @@ fn the_worst_residual_is_the_one_with_the_smallest_margin() {
         first != residual || last != residual,
         "the cases do not tell the rule apart"
     );
+}
+
+#[test]
+fn a_mutant_that_cannot_be_computed_leaves_the_verdict_alone() {
+    // on some cases: the verdict stands, the control is judged on the rest
+    let mut t = toy(Printed::Right);
+    t.mutant_fails_every = 3;
+    let r = run(&t);
+    assert_eq!(r.verdict, Verdict::HoldsNumerically, "{:?}", r.undecided);
+    let c = &r.controls[0];
+    assert!(c.undecided > 0 && c.affected > 0, "{c:?}");
+    assert_eq!(c.affected + c.undecided, 16);
+    assert_eq!(c.verdict, ControlVerdict::Rejected);
+    assert!(r.ok());
+    // on every case: the control is inconclusive, and that is not ok
+    t.mutant_fails_every = 1;
+    let r = run(&t);
+    assert_eq!(r.verdict, Verdict::HoldsNumerically);
+    assert_eq!(r.controls[0].verdict, ControlVerdict::Inconclusive);
+    assert_eq!(r.controls[0].undecided, 16);
+    assert!(!r.ok());
+    // the printed form that cannot be computed is another matter: undecided,
+    // and the message names the form
+    let r = run(&toy(Printed::NotFinite));
+    assert_eq!(r.verdict, Verdict::Undecided);
 }

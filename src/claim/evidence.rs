@@ -80,6 +80,15 @@ pub struct ControlReport {
     pub rejected: usize,
     /// Rejected when `rejected == affected > 0`.
     pub verdict: ControlVerdict,
+    /// Cases on which the mutant could not be computed at all (a wrong
+    /// variant may, for example, make an integration fail); they count
+    /// neither way.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub undecided: usize,
+}
+
+fn is_zero(n: &usize) -> bool {
+    *n == 0
 }
 
 impl ControlReport {
@@ -91,6 +100,7 @@ impl ControlReport {
             description: mutation.description,
             affected,
             rejected,
+            undecided: 0,
             verdict: if affected == 0 {
                 ControlVerdict::Inconclusive
             } else if rejected == affected {
@@ -99,6 +109,14 @@ impl ControlReport {
                 ControlVerdict::NotRejected
             },
         }
+    }
+}
+
+impl ControlReport {
+    /// The same report, with `undecided` cases on which the mutant could
+    /// not be computed.
+    pub fn with_undecided(self, undecided: usize) -> Self {
+        ControlReport { undecided, ..self }
     }
 }
 

@@ -262,14 +262,23 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
     let mut undecided_case: Option<CaseRef> = None;
     let mut affected = vec![0usize; meta.mutations.len()];
     let mut rejected = vec![0usize; meta.mutations.len()];
+    let mut undecided_controls = vec![0usize; meta.mutations.len()];
 
     'cases: for (index, case) in &cases {
         let outcome = (|| {
             let reference = claim.reference(case)?;
             let tolerance = claim.tolerance(case);
-            let mut forms = vec![(Form::Printed, claim.candidate(case, Form::Printed)?)];
+            let named = |form: Form, what: &str| {
+                claim
+                    .candidate(case, form)
+                    .map_err(|e| super::Undecided(format!("{what}: {}", e.0)))
+            };
+            let mut forms = vec![(Form::Printed, named(Form::Printed, "the printed form")?)];
             if has_correction {
-                forms.push((Form::Corrected, claim.candidate(case, Form::Corrected)?));
+                forms.push((
+                    Form::Corrected,
+                    named(Form::Corrected, "the corrected form")?,
+                ));
             }
             let mut judged = Vec::new();
             for (form, cand) in forms {
@@ -283,12 +292,16 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
             } else {
                 None
             };
-            let mut mutants = Vec::new();
-            for m in 0..meta.mutations.len() {
-                let cand = claim.candidate(case, Form::Mutant(m))?;
-                let cmp = compare(&reference, &cand, tolerance)?;
-                mutants.push((cand, cmp));
-            }
+            // a mutant that cannot be computed on this case (a wrong
+            // variant may blow up) leaves the case to the verdict and
+            // counts against its own control only
+            let mutants: Vec<Option<_>> = (0..meta.mutations.len())
+                .map(|m| {
+                    let cand = claim.candidate(case, Form::Mutant(m)).ok()?;
+                    let cmp = compare(&reference, &cand, tolerance).ok()?;
+                    Some((cand, cmp))
+                })
+                .collect();
             Ok::<_, super::Undecided>((reference, tolerance, judged, declared, mutants))
         })();
         let (reference, tolerance, judged, declared_outcome, mutants) = match outcome {
@@ -343,7 +356,11 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
             }
         }
         let Some(base) = base_candidate else { continue };
-        for (m, (cand, cmp)) in mutants.iter().enumerate() {
+        for (m, outcome) in mutants.iter().enumerate() {
+            let Some((cand, cmp)) = outcome else {
+                undecided_controls[m] += 1;
+                continue;
+            };
             let bound = tolerance.bound(reference.scale.max(base.scale).max(cand.scale));
             if changes_value(&reference, &base, cand, bound) {
                 affected[m] += 1;
@@ -391,7 +408,10 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
     let controls = numeric_mutations
         .iter()
         .enumerate()
-        .map(|(m, mutation)| ControlReport::from_counts(mutation, affected[m], rejected[m]))
+        .map(|(m, mutation)| {
+            ControlReport::from_counts(mutation, affected[m], rejected[m])
+                .with_undecided(undecided_controls[m])
+        })
         .collect();
 
     let erratum = meta.correction.as_ref().and_then(|c| {

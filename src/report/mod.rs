@@ -168,14 +168,36 @@ pub fn to_json(reports: &[ClaimReport], config: &RunConfig, rounding: Rounding) 
     })
 }
 
+/// One control in a line of the table: `id verdict k/n`, with the cases
+/// on which the mutant could not be computed.
+fn control_text(c: &crate::claim::ControlReport) -> String {
+    let undecided = if c.undecided > 0 {
+        format!(
+            " ({} case{} not computable)",
+            c.undecided,
+            if c.undecided == 1 { "" } else { "s" }
+        )
+    } else {
+        String::new()
+    };
+    format!(
+        "{} {} {}/{}{undecided}",
+        c.id, c.verdict, c.rejected, c.affected
+    )
+}
+
 fn control_json(c: &crate::claim::ControlReport) -> Value {
-    json!({
+    let mut v = json!({
         "id": c.id,
         "description": c.description,
         "affected": c.affected,
         "rejected": c.rejected,
         "verdict": c.verdict,
-    })
+    });
+    if c.undecided > 0 {
+        v["undecided"] = json!(c.undecided);
+    }
+    v
 }
 
 /// `rejected`, `not-rejected` or `inconclusive`: the weakest of a claim's
@@ -289,11 +311,7 @@ fn table(
         );
         let _ = writeln!(out, "    compared: {}", r.reference);
         let _ = writeln!(out, "          vs: {}", r.candidate);
-        let details: Vec<String> = r
-            .controls
-            .iter()
-            .map(|c| format!("{} {} {}/{}", c.id, c.verdict, c.rejected, c.affected))
-            .collect();
+        let details: Vec<String> = r.controls.iter().map(control_text).collect();
         let _ = writeln!(out, "    controls: {}", details.join(", "));
         if let Some(e) = &r.exact {
             let _ = writeln!(
@@ -308,11 +326,7 @@ fn table(
                     e.printed_failures, e.instances
                 );
             }
-            let details: Vec<String> = e
-                .controls
-                .iter()
-                .map(|c| format!("{} {} {}/{}", c.id, c.verdict, c.rejected, c.affected))
-                .collect();
+            let details: Vec<String> = e.controls.iter().map(control_text).collect();
             let _ = writeln!(out, "    exact controls: {}", details.join(", "));
         }
         if let Some(u) = &r.undecided {

@@ -157,9 +157,17 @@ impl ode_solvers::System<f64, DVector<f64>> for Free<'_> {
     }
 }
 
+/// At most this many steps per integration: a regular motion of the
+/// catalogue's layouts takes a few thousand per revolution; an integration
+/// that needs more (a wrong variant of the equations blowing up, or a
+/// motion far outside the drawn regime) stops with an error at a bounded
+/// cost instead of running towards a step-size underflow.
+pub const MAX_STEPS: usize = 100_000;
+
 /// Integrate the free system from `(q0, qd0)` over `duration` seconds with
-/// the Dormand-Prince 8(5,3) method at relative tolerance `rtol`; returns
-/// the final `(q, q')` and the number of accepted steps.
+/// the Dormand-Prince 8(5,3) method at relative tolerance `rtol`, in at most
+/// [`MAX_STEPS`] steps; returns the final `(q, q')` and the number of
+/// accepted steps.
 pub fn integrate(
     system: &System,
     q0: &[f64],
@@ -167,6 +175,19 @@ pub fn integrate(
     duration: f64,
     rtol: f64,
     equations: Equations,
+) -> Result<(Vec<f64>, Vec<f64>, usize), String> {
+    integrate_within(system, q0, qd0, duration, rtol, equations, MAX_STEPS)
+}
+
+/// [`integrate`] in at most `max_steps` steps.
+pub fn integrate_within(
+    system: &System,
+    q0: &[f64],
+    qd0: &[f64],
+    duration: f64,
+    rtol: f64,
+    equations: Equations,
+    max_steps: usize,
 ) -> Result<(Vec<f64>, Vec<f64>, usize), String> {
     let n = system.dof();
     let mut y0 = DVector::zeros(2 * n);
@@ -200,7 +221,7 @@ pub fn integrate(
         6.0,
         duration,
         0.0,
-        1_000_000,
+        u32::try_from(max_steps).unwrap_or(u32::MAX),
         1000,
         ode_solvers::dop_shared::OutputType::Sparse,
     );
