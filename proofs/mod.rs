@@ -33,6 +33,7 @@ pub mod s3_eq18_translation_amplitudes;
 pub mod s3_eq21_secular;
 pub mod s3_eq22_23_rotation;
 pub mod s3_matrix_structure;
+pub mod s3_projection_phase;
 pub mod s3_symbolic;
 
 /// Every claim, in the order of the paper.
@@ -57,6 +58,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s3_eq10_force_vector::CLAIM,
         &s3_eq16_absorber_equation::CLAIM,
         &s3_eq17_harmonic_substitution::CLAIM,
+        &s3_projection_phase::CLAIM,
         &s3_eq18_translation_amplitudes::CLAIM,
         &s3_eq18_shared_orders::CLAIM,
         &s3_eq21_secular::CLAIM,

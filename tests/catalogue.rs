@@ -89,6 +89,7 @@ claim_tests! {
     eq10 => "eq10",
     eq16 => "eq16",
     eq17 => "eq17",
+    s3_projection_phase => "s3-projection-phase",
     eq18 => "eq18",
     eq18_shared_orders => "eq18-shared-orders",
     eq21 => "eq21",
