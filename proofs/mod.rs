@@ -9,6 +9,7 @@ use crate::claim::Claim;
 
 pub mod beyond;
 pub mod coverage;
+pub mod figures;
 pub mod s2_common;
 pub mod s2_cyclic_sums;
 pub mod s2_dimensions;

@@ -2,9 +2,9 @@
 //! harmonic orders of the printed and corrected force formulas, and the
 //! directly computed (reference) loads.
 
-use crate::claim::strategy::LoadCase;
 use crate::claim::{Tolerance, Undecided};
 use crate::system::NetLoads;
+use crate::system::strategy::LoadCase;
 
 /// Round-off of a §2 load computation: a sum over `N` substructures of `I`
 /// harmonics whose arguments `i theta` reach `2 pi I`, then a projection

@@ -16,9 +16,9 @@
 //! cosine sum is 1: the general lemma is the corrected form, and the stored
 //! counterexample is `N = 1, i = 1`.
 
-use crate::claim::strategy::{arb_n_cyclic, arb_order_near_multiple};
 use crate::claim::*;
 use crate::numeric::direct_cyclic_sums;
+use crate::system::strategy::{arb_n_cyclic, arb_order_near_multiple};
 use proptest::prelude::*;
 use serde::Serialize;
 

@@ -6,9 +6,9 @@
 //! Eq. (6) implies, see `s2-r2-sign`). Eq. (1) holds for any angle, so cases
 //! mix arbitrary angles with the cyclic ones.
 
-use crate::claim::strategy::{arb_angle, arb_coefficient, arb_n_blades};
 use crate::claim::*;
 use crate::system::Substructures;
+use crate::system::strategy::{arb_angle, arb_coefficient, arb_n_blades};
 use proptest::prelude::*;
 use serde::Serialize;
 use std::f64::consts::TAU;

@@ -12,10 +12,10 @@
 //! coefficients so obtained are the same for every `k`.
 
 use super::s2_common::load_tolerance;
-use crate::claim::strategy::{LoadCase, arb_load_case};
 use crate::claim::*;
 use crate::numeric::cyclic::reduced_cos_sin;
 use crate::numeric::{AngleTable, Spectrum};
+use crate::system::strategy::{LoadCase, arb_load_case};
 use nalgebra::Rotation2;
 use proptest::prelude::*;
 use std::f64::consts::TAU;

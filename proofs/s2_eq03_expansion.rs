@@ -13,9 +13,9 @@ use super::s2_common::load_tolerance;
 use super::s2_symbolic::{coefficients, freq, loads, psi, reaction, theta};
 use crate::algebra::{Freq, Poly, Trig, q};
 use crate::claim::exact::{self, Derived, ExactReport};
-use crate::claim::strategy::{LoadCase, arb_load_case};
 use crate::claim::*;
 use crate::numeric::cyclic::{direct_cyclic_sums, reduced_cos_sin};
+use crate::system::strategy::{LoadCase, arb_load_case};
 use proptest::prelude::*;
 
 /// The claim.
@@ -221,7 +221,7 @@ impl Check for Eq03 {
                     if record {
                         derivation.step(
                         format!("F_xk = R_1k cos psi + R_2k sin psi, I = {truncation}, expanded ({} terms); the constant terms P_0 cos psi + S_0 sin psi set apart", fx.len()),
-                        super::s2_symbolic::abbreviate(&harmonic_part.latex()),
+                        crate::algebra::derivation::abbreviate(&harmonic_part.latex()),
                     );
                     }
                     let total = super::s2_symbolic::cyclic_sum_recorded(&fx, n, &mut derivation, record);

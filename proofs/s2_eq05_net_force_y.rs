@@ -20,8 +20,8 @@ use super::s2_symbolic::{
 };
 use crate::algebra::{Poly, Trig};
 use crate::claim::exact::ExactReport;
-use crate::claim::strategy::{LoadCase, arb_load_case};
 use crate::claim::*;
+use crate::system::strategy::{LoadCase, arb_load_case};
 use proptest::prelude::*;
 
 /// The claim.

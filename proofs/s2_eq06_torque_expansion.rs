@@ -11,9 +11,9 @@ use super::s2_common::load_tolerance;
 use super::s2_symbolic::{coefficients, freq, loads, psi, theta};
 use crate::algebra::{Freq, Poly, Trig};
 use crate::claim::exact::{self, Derived, ExactReport};
-use crate::claim::strategy::{LoadCase, arb_load_case};
 use crate::claim::*;
 use crate::numeric::cyclic::{direct_cyclic_sums, reduced_cos_sin};
+use crate::system::strategy::{LoadCase, arb_load_case};
 use proptest::prelude::*;
 
 /// The claim.
@@ -155,7 +155,7 @@ impl Check for Eq06 {
                     if record {
                         derivation.step(
                             format!("-L R_2k, I = {truncation} ({} terms)", per_k.len()),
-                            super::s2_symbolic::abbreviate(&per_k.latex()),
+                            crate::algebra::derivation::abbreviate(&per_k.latex()),
                         );
                     }
                     let total = super::s2_symbolic::cyclic_sum_recorded(&per_k, n, &mut derivation, record);

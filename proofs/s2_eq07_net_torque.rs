@@ -10,9 +10,9 @@ use super::s2_common::{load_tolerance, net_loads, spectrum_component};
 use super::s2_symbolic::{Net, coefficient, exact_closed_form, harmonic};
 use crate::algebra::{Poly, Trig};
 use crate::claim::exact::ExactReport;
-use crate::claim::strategy::{LoadCase, arb_load_case};
 use crate::claim::*;
 use crate::numeric::Spectrum;
+use crate::system::strategy::{LoadCase, arb_load_case};
 use proptest::prelude::*;
 
 /// The claim.

@@ -9,9 +9,9 @@
 //! `X_x = e^{i phi} X_y`.
 
 use super::s2_common::{Branch, branch, load_tolerance, net_loads};
-use crate::claim::strategy::{LoadCase, arb_load_case};
 use crate::claim::*;
 use crate::system::NetLoads;
+use crate::system::strategy::{LoadCase, arb_load_case};
 use num_complex::Complex64;
 use proptest::prelude::*;
 

@@ -3,7 +3,7 @@
 //! spacing angle `psi`, with the Fourier coefficients `P_i, Q_i, S_i, T_i`
 //! as symbols, and the net loads by the cyclic-sum rule.
 
-use crate::algebra::derivation::Derivation;
+use crate::algebra::derivation::{Derivation, abbreviate};
 use crate::algebra::{Freq, Poly, Sym, Trig, q};
 
 /// `theta = Omega t`.
@@ -152,47 +152,6 @@ impl Recorder<'_> {
 
 fn derivation_of(r: Recorder<'_>) -> Derivation {
     r.d.clone()
-}
-
-/// Long expressions cut to their first terms, for readable derivations.
-/// The cut falls between two terms, outside every brace; inside a
-/// `\left( ... \right)` coefficient only when the first term alone is too
-/// long, and then the parenthesis is closed again.
-pub fn abbreviate(latex: &str) -> String {
-    const MAX: usize = 600;
-    if latex.len() <= MAX {
-        return latex.to_string();
-    }
-    let bytes = latex.as_bytes();
-    let (mut braces, mut lefts) = (0i32, 0i32);
-    let (mut outer, mut inner) = (None, None);
-    let mut i = 0;
-    while i < latex.len() && i < MAX {
-        let rest = &latex[i..];
-        if rest.starts_with("\\left") {
-            lefts += 1;
-        } else if rest.starts_with("\\right") {
-            lefts -= 1;
-        }
-        match bytes[i] {
-            b'{' => braces += 1,
-            b'}' => braces -= 1,
-            b' ' if braces == 0 && (rest.starts_with(" + ") || rest.starts_with(" - ")) => {
-                if lefts == 0 {
-                    outer = Some(i);
-                } else if lefts == 1 {
-                    inner = Some(i);
-                }
-            }
-            _ => {}
-        }
-        i += 1;
-    }
-    match (outer, inner) {
-        (Some(cut), _) => format!("{} + \\dots", &latex[..cut]),
-        (None, Some(cut)) => format!("{} + \\dots\\right)", &latex[..cut]),
-        (None, None) => "\\dots".to_string(),
-    }
 }
 
 /// `c (a cos(n theta) + b sin(n theta))` for polynomials `a`, `b`.

@@ -6,8 +6,8 @@
 //! statement says nothing about the multiples.
 
 use super::s2_common::{load_tolerance, net_loads};
-use crate::claim::strategy::{LoadCase, arb_load_case};
 use crate::claim::*;
+use crate::system::strategy::{LoadCase, arb_load_case};
 use proptest::prelude::*;
 
 /// The claim.

@@ -12,11 +12,11 @@
 //! model` reports the offset); the comparison is then of the quadratic part
 //! of the Lagrangian at `q = 0`, which is what the closed form states.
 
-use crate::claim::strategy::arb_system;
 use crate::claim::*;
 use crate::system::System;
 use crate::system::lagrangian::linearize;
 use crate::system::linear::{Linear, Slip};
+use crate::system::strategy::arb_system;
 use proptest::prelude::*;
 
 /// The claim.

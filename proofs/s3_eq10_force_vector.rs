@@ -8,9 +8,9 @@
 //! derivative taken by automatic differentiation at `q = 0`. Candidate: Eq.
 //! (10) with `F_x, F_y` summed from Eq. (1) and `T` from Eq. (6).
 
-use crate::claim::strategy::{arb_coefficient, arb_system};
 use crate::claim::*;
 use crate::system::lagrangian::HyperDual;
+use crate::system::strategy::{arb_coefficient, arb_system};
 use crate::system::{Substructures, System};
 use proptest::prelude::*;
 use serde::Serialize;
@@ -62,7 +62,7 @@ fn arb_forcing() -> impl Strategy<Value = ForcingCase> {
     (
         arb_system(),
         1u32..=8,
-        crate::claim::strategy::arb_magnitude(-1.0, 1.0),
+        crate::system::strategy::arb_magnitude(-1.0, 1.0),
     )
         .prop_flat_map(|(system, n, radius)| {
             (

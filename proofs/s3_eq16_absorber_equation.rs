@@ -9,10 +9,10 @@
 use super::s3_symbolic::{Eq16, eq16, omega2};
 use crate::algebra::{Freq, Poly, Trig};
 use crate::claim::exact::{self, ExactReport};
-use crate::claim::strategy::arb_system;
 use crate::claim::*;
 use crate::system::System;
 use crate::system::lagrangian::linearize;
+use crate::system::strategy::arb_system;
 use proptest::prelude::*;
 
 static META: Meta = Meta {

@@ -6,8 +6,8 @@
 //! factorization of `M`, which succeeds only for a positive definite
 //! matrix. Candidate: the closed-form matrices.
 
-use crate::claim::strategy::arb_system;
 use crate::claim::*;
+use crate::system::strategy::arb_system;
 use crate::system::{Linear, System};
 use proptest::prelude::*;
 

@@ -293,7 +293,31 @@ pub fn build_book(
 ) -> Result<report::book::BookSummary, String> {
     let prepared = report::book::prepare(book, out)?;
     let reports = run_claims(catalogue, config, progress);
-    report::book::render(prepared, reports, config)
+    let inputs = report::book::Inputs {
+        reports,
+        coverage: crate::proofs::coverage::map()?,
+        figures: crate::proofs::figures::all()?,
+        help: help_pages(),
+    };
+    report::book::render(prepared, inputs, config)
+}
+
+/// The long help of the command line and of each subcommand, by name
+/// (`""` for the top level), for the book's reference chapter.
+pub fn help_pages() -> Vec<(String, String)> {
+    use clap::CommandFactory;
+    let names: Vec<String> = Cli::command()
+        .get_subcommands()
+        .map(|c| c.get_name().to_string())
+        .collect();
+    let mut pages = vec![(String::new(), Cli::command().render_long_help().to_string())];
+    for name in names {
+        let mut command = Cli::command();
+        if let Some(sub) = command.find_subcommand_mut(&name) {
+            pages.push((name, sub.render_long_help().to_string()));
+        }
+    }
+    pages
 }
 
 /// The unknown-id message: the closest ids first ("did you mean"), then

@@ -5,10 +5,10 @@
 //! substructure 1, which sits at psi_1 = 0: `delta R_1(t)` along e1, of
 //! amplitude `|delta| sqrt(P_n^2 + Q_n^2)` at order n.
 
-use cpva::claim::strategy::{LoadCase, arb_load_case};
 use cpva::claim::*;
 use cpva::numeric::{AngleTable, Spectrum};
 use cpva::system::Substructures;
+use cpva::system::strategy::{LoadCase, arb_load_case};
 use proptest::prelude::*;
 use serde::Serialize;
 use std::f64::consts::TAU;

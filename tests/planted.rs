@@ -106,7 +106,7 @@ fn the_wrapper_alone_leaves_every_erratum_an_erratum() {
 
 /// Eq. (4) with its `jN - 1` terms placed at order `jN` in the printed
 /// branch only: the slip of the issue that found the gap.
-fn eq04_printed_at_order_jn(case: &cpva::claim::strategy::LoadCase, _: Candidate) -> Candidate {
+fn eq04_printed_at_order_jn(case: &cpva::system::strategy::LoadCase, _: Candidate) -> Candidate {
     use proofs::s2_common::{ForceForm, closed_form_spectrum};
     let l = &case.loads;
     let settings = ForceForm {

@@ -19,10 +19,10 @@
 //! rotor at 1.2 rad/s, 0.1 J of bearing vibration against a barrier of
 //! 3e-4 J): such motions are not drawn, and not checked here.
 
-use crate::claim::strategy::arb_system;
 use crate::claim::*;
 use crate::system::System;
 use crate::system::dynamics::{Equations, integrate_within, invariants};
+use crate::system::strategy::arb_system;
 use proptest::prelude::*;
 use serde::Serialize;
 

@@ -8,11 +8,11 @@
 //! definition, differentiated automatically (`D = -dQ/dq'`, `Omega H =
 //! -dQ/dq`). Candidate: the closed-form `D` and `Omega H`.
 
-use crate::claim::strategy::arb_damped_system;
 use crate::claim::*;
 use crate::system::System;
 use crate::system::dynamics::damping_matrices;
 use crate::system::linear::{Linear, Slip};
+use crate::system::strategy::arb_damped_system;
 use proptest::prelude::*;
 
 /// The claim.

@@ -68,3 +68,44 @@ impl Derivation {
         out
     }
 }
+
+/// Long expressions cut to their first terms, for readable derivations.
+/// The cut falls between two terms, outside every brace; inside a
+/// `\left( ... \right)` coefficient only when the first term alone is too
+/// long, and then the parenthesis is closed again.
+pub fn abbreviate(latex: &str) -> String {
+    const MAX: usize = 600;
+    if latex.len() <= MAX {
+        return latex.to_string();
+    }
+    let bytes = latex.as_bytes();
+    let (mut braces, mut lefts) = (0i32, 0i32);
+    let (mut outer, mut inner) = (None, None);
+    let mut i = 0;
+    while i < latex.len() && i < MAX {
+        let rest = &latex[i..];
+        if rest.starts_with("\\left") {
+            lefts += 1;
+        } else if rest.starts_with("\\right") {
+            lefts -= 1;
+        }
+        match bytes[i] {
+            b'{' => braces += 1,
+            b'}' => braces -= 1,
+            b' ' if braces == 0 && (rest.starts_with(" + ") || rest.starts_with(" - ")) => {
+                if lefts == 0 {
+                    outer = Some(i);
+                } else if lefts == 1 {
+                    inner = Some(i);
+                }
+            }
+            _ => {}
+        }
+        i += 1;
+    }
+    match (outer, inner) {
+        (Some(cut), _) => format!("{} + \\dots", &latex[..cut]),
+        (None, Some(cut)) => format!("{} + \\dots\\right)", &latex[..cut]),
+        (None, None) => "\\dots".to_string(),
+    }
+}

@@ -12,8 +12,9 @@
 //! comparisons into a [`ClaimReport`] with a [`Verdict`] and the outcome of
 //! every negative control.
 
+pub mod coverage;
 pub mod exact;
-pub mod strategy;
+pub mod figure;
 pub mod tolerance;
 
 pub mod evidence;

@@ -8,10 +8,10 @@
 //!   negative controls. Every claim of the catalogue must appear exactly
 //!   once in the book.
 //! - `{{#claims-table}}`: one line per claim.
-//! - `{{#coverage}}`: the coverage map of the paper (see
-//!   [`crate::proofs::coverage`]).
+//! - `{{#coverage}}`: the coverage map of the paper ([`Inputs::coverage`]).
 //! - `{{#errata}}`: every erratum with its counterexample.
-//! - `{{#plot NAME}}`: an SVG plot (see [`super::plots`]).
+//! - `{{#plot NAME}}`: one of [`Inputs::figures`], drawn as SVG by
+//!   [`super::plots`].
 //! - `{{#cli-help SUBCOMMAND}}`: the command line's help text.
 //! - `{{#derivation ID}}`: the steps of a claim's exact derivation.
 //!
@@ -66,8 +66,22 @@ impl fmt::Display for BookSummary {
     }
 }
 
+/// Everything a book shows, finished before it is built: the claims'
+/// reports, the coverage map, the figures, and the command line's help
+/// pages (`""` for the top level, then each subcommand by name).
+pub struct Inputs {
+    /// The catalogue's reports.
+    pub reports: Vec<ClaimReport>,
+    /// The coverage map.
+    pub coverage: Vec<crate::claim::coverage::Item>,
+    /// The figures a chapter may ask for.
+    pub figures: Vec<crate::claim::figure::Figure>,
+    /// The help pages.
+    pub help: Vec<(String, String)>,
+}
+
 struct Evidence {
-    reports: Vec<ClaimReport>,
+    inputs: Inputs,
     config: RunConfig,
     shown: Mutex<BTreeMap<String, Vec<String>>>,
     homes: Mutex<BTreeMap<String, String>>,
@@ -101,7 +115,7 @@ impl Evidence {
             }
         });
         let shown = self.shown.lock().expect("lock");
-        for report in &self.reports {
+        for report in &self.inputs.reports {
             match shown.get(report.id).map(Vec::len) {
                 None => errors.push(format!("claim {} is not shown in the book", report.id)),
                 Some(1) => {}
@@ -130,10 +144,14 @@ impl Evidence {
     }
 
     fn report(&self, id: &str) -> Result<&ClaimReport, String> {
-        self.reports.iter().find(|r| r.id == id).ok_or_else(|| {
-            let ids: Vec<&str> = self.reports.iter().map(|r| r.id).collect();
-            format!("unknown claim '{id}' (valid: {})", ids.join(", "))
-        })
+        self.inputs
+            .reports
+            .iter()
+            .find(|r| r.id == id)
+            .ok_or_else(|| {
+                let ids: Vec<&str> = self.inputs.reports.iter().map(|r| r.id).collect();
+                format!("unknown claim '{id}' (valid: {})", ids.join(", "))
+            })
     }
 
     fn expand(&self, chapter: &str, content: &str) -> Result<String, String> {
@@ -159,18 +177,41 @@ impl Evidence {
                         .push(chapter.to_string());
                     claim_block(report, &self.config)?
                 }
-                "claims-table" => claims_table(&self.reports, &|id| self.link(id)),
+                "claims-table" => claims_table(&self.inputs.reports, &|id| self.link(id)),
                 "coverage" => {
-                    let items = crate::proofs::coverage::map()?;
-                    super::coverage::to_markdown(&items, &|id| self.link(id))
+                    super::coverage::to_markdown(&self.inputs.coverage, &|id| self.link(id))
                 }
-                "errata" => errata(&self.reports, &|id| self.link(id))?,
+                "errata" => errata(&self.inputs.reports, &|id| self.link(id))?,
                 "plot" => {
                     *self.plots.lock().expect("lock") += 1;
-                    let svg = plots::render(args)?;
+                    let figure = self
+                        .inputs
+                        .figures
+                        .iter()
+                        .find(|f| f.name == args)
+                        .ok_or_else(|| {
+                            format!(
+                                "unknown plot '{args}' (known: {})",
+                                self.inputs
+                                    .figures
+                                    .iter()
+                                    .map(|f| f.name)
+                                    .collect::<Vec<_>>()
+                                    .join(", ")
+                            )
+                        })?;
+                    let svg = plots::render(figure)?;
                     format!("<div class=\"cpva-plot\">\n{}\n</div>\n", svg.trim())
                 }
-                "cli-help" => cli_help(args)?,
+                "cli-help" => {
+                    let (_, help) = self
+                        .inputs
+                        .help
+                        .iter()
+                        .find(|(name, _)| name == args)
+                        .ok_or_else(|| format!("cli-help: no subcommand '{args}'"))?;
+                    format!("```text\n{}\n```\n", help.trim_end())
+                }
                 "derivation" => {
                     let report = self.report(args)?;
                     let exact = report
@@ -421,24 +462,10 @@ fn exact_difference(c: &str) -> String {
         Some((label, latex)) => format!(
             "\nExactly, at {}: the derivation minus the printed form is\n\n$${}$$\n",
             label.trim_end_matches(": "),
-            crate::proofs::s2_symbolic::abbreviate(latex)
+            crate::algebra::derivation::abbreviate(latex)
         ),
         None => format!("\nExactly: `{c}`\n"),
     }
-}
-
-fn cli_help(subcommand: &str) -> Result<String, String> {
-    use clap::CommandFactory;
-    let mut command = crate::cli::Cli::command();
-    let help = if subcommand.is_empty() {
-        command.render_long_help()
-    } else {
-        command
-            .find_subcommand_mut(subcommand)
-            .ok_or_else(|| format!("cli-help: no subcommand '{subcommand}'"))?
-            .render_long_help()
-    };
-    Ok(format!("```text\n{}\n```\n", help.to_string().trim_end()))
 }
 
 /// A book ready to be built: its sources loaded and its output folder
@@ -477,19 +504,19 @@ pub fn prepare(book_dir: &Path, out: Option<&Path>) -> Result<Prepared, String> 
 /// the link check succeed.
 pub fn render(
     prepared: Prepared,
-    reports: Vec<ClaimReport>,
+    inputs: Inputs,
     config: &RunConfig,
 ) -> Result<BookSummary, String> {
     let Prepared { mut md, target } = prepared;
     let evidence = Evidence {
-        reports,
+        inputs,
         config: *config,
         shown: Mutex::new(BTreeMap::new()),
         homes: Mutex::new(BTreeMap::new()),
         plots: Mutex::new(0),
         chapters: Mutex::new(0),
     };
-    let claims_count = evidence.reports.len();
+    let claims_count = evidence.inputs.reports.len();
 
     md.config.build.build_dir = target.staging.clone();
     let plots = std::sync::Arc::new(evidence);

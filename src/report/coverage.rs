@@ -3,7 +3,7 @@
 //! `cpva-coverage`) or a Markdown table for the book.
 
 use super::SCHEMA_VERSION;
-use crate::proofs::coverage::{Item, Kind, Status};
+use crate::claim::coverage::{Item, Kind, Status};
 use serde_json::json;
 use std::fmt::Write;
 

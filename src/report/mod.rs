@@ -389,7 +389,7 @@ fn table(
                 let _ = writeln!(
                     out,
                     "    exactly: {}",
-                    crate::proofs::s2_symbolic::abbreviate(c)
+                    crate::algebra::derivation::abbreviate(c)
                 );
             }
             let _ = writeln!(out, "    {}", e.why);

@@ -10,6 +10,9 @@
 //!   relative equilibrium.
 //! - [`linear`]: the closed-form matrices of Eq. (8).
 //! - [`dynamics`]: the nonlinear equations of motion, damping, integration.
+//! - [`strategy`]: the proptest strategies (`arb_*`) that draw rotors,
+//!   layouts, substructure loads and cyclic indices for the claims and the
+//!   tests.
 //! - [`Summary`]: what `cpva model` shows of a system, computed here so that
 //!   the report only renders it.
 
@@ -17,6 +20,7 @@ pub mod dynamics;
 pub mod lagrangian;
 pub mod layout;
 pub mod linear;
+pub mod strategy;
 pub mod substructures;
 
 pub use layout::{Absorber, Group, ModelError, Rotor, Single, System, SystemBuilder, SystemSpec};

@@ -5,7 +5,7 @@
 //! multiples of `N`, coefficients over six decades with random signs and
 //! some exact zeros.
 
-use crate::system::Substructures;
+use super::Substructures;
 use proptest::prelude::*;
 use serde::Serialize;
 use std::f64::consts::TAU;
