@@ -23,3 +23,23 @@ fn every_stored_formula_renders() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+#[test]
+fn every_figure_draws_as_svg_with_its_legend() {
+    let figures = cpva::proofs::figures::all().expect("figures");
+    assert!(!figures.is_empty());
+    for f in &figures {
+        let svg = cpva::report::plots::render(f).expect("drawn");
+        assert!(svg.starts_with("<svg"), "{}", f.name);
+        for layer in &f.layers {
+            assert!(!layer.points.is_empty(), "{}: {}", f.name, layer.label);
+            assert!(svg.contains(&layer.label), "{}: legend {}", f.name, layer.label);
+        }
+    }
+    // a figure with no points still draws (empty axes), never panics
+    let mut empty = figures[0].clone();
+    for layer in &mut empty.layers {
+        layer.points.clear();
+    }
+    assert!(cpva::report::plots::render(&empty).is_ok());
+}
