@@ -352,3 +352,36 @@ fn a_rebuild_replaces_only_its_own_earlier_book() {
     assert_eq!(pages(&out), first, "the earlier book is untouched");
     no_staging_left(&root);
 }
+
+#[test]
+fn directives_parse_into_their_kinds_or_a_message_that_names_them() {
+    use cpva::report::book::Directive;
+    assert_eq!(Directive::parse("claim eq04"), Ok(Directive::Claim("eq04")));
+    assert_eq!(
+        Directive::parse("plot  force-spectrum "),
+        Ok(Directive::Plot("force-spectrum"))
+    );
+    assert_eq!(Directive::parse("cli-help"), Ok(Directive::CliHelp("")));
+    assert_eq!(
+        Directive::parse("cli-help verify"),
+        Ok(Directive::CliHelp("verify"))
+    );
+    assert_eq!(Directive::parse("claims-table"), Ok(Directive::ClaimsTable));
+    assert_eq!(Directive::parse("coverage"), Ok(Directive::Coverage));
+    assert_eq!(Directive::parse("errata"), Ok(Directive::Errata));
+    assert_eq!(
+        Directive::parse("derivation eq17"),
+        Ok(Directive::Derivation("eq17"))
+    );
+    assert_eq!(
+        Directive::parse("include ../x.rs"),
+        Ok(Directive::Mdbook("include ../x.rs"))
+    );
+    let e = Directive::parse("claim").unwrap_err();
+    assert!(e.contains("needs a claim id"), "{e}");
+    let e = Directive::parse("clam eq04").unwrap_err();
+    assert!(
+        e.contains("unknown directive '{{#clam}}'") && e.contains("claims-table"),
+        "{e}"
+    );
+}

@@ -33,7 +33,12 @@ fn every_figure_draws_as_svg_with_its_legend() {
         assert!(svg.starts_with("<svg"), "{}", f.name);
         for layer in &f.layers {
             assert!(!layer.points.is_empty(), "{}: {}", f.name, layer.label);
-            assert!(svg.contains(&layer.label), "{}: legend {}", f.name, layer.label);
+            assert!(
+                svg.contains(&layer.label),
+                "{}: legend {}",
+                f.name,
+                layer.label
+            );
         }
     }
     // a figure with no points still draws (empty axes), never panics

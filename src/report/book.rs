@@ -134,6 +134,60 @@ impl Evidence {
     }
 }
 
+/// A `{{#...}}` directive of a chapter, parsed before it is expanded (as
+/// mdBook's own `links` preprocessor parses its `LinkType`s).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Directive<'a> {
+    /// `{{#claim ID}}`: a claim's statement, forms and evidence.
+    Claim(&'a str),
+    /// `{{#claims-table}}`: one line per claim.
+    ClaimsTable,
+    /// `{{#coverage}}`: the coverage map.
+    Coverage,
+    /// `{{#errata}}`: every erratum.
+    Errata,
+    /// `{{#plot NAME}}`: a figure.
+    Plot(&'a str),
+    /// `{{#cli-help SUBCOMMAND}}`: a help page (empty: the top level).
+    CliHelp(&'a str),
+    /// `{{#derivation ID}}`: an exact derivation's steps.
+    Derivation(&'a str),
+    /// One of mdBook's own directives (`include`, ...), passed on whole.
+    Mdbook(&'a str),
+}
+
+impl<'a> Directive<'a> {
+    /// Parse the inside of `{{#...}}`: a name and its argument, or an error
+    /// that names the directive and lists the known ones.
+    pub fn parse(inner: &'a str) -> Result<Self, String> {
+        let (name, args) = inner.split_once(char::is_whitespace).unwrap_or((inner, ""));
+        let args = args.trim();
+        let needs = |what: &str| {
+            if args.is_empty() {
+                Err(format!("directive '{{{{#{name}}}}}' needs {what}"))
+            } else {
+                Ok(args)
+            }
+        };
+        Ok(match name {
+            "claim" => Directive::Claim(needs("a claim id")?),
+            "claims-table" => Directive::ClaimsTable,
+            "coverage" => Directive::Coverage,
+            "errata" => Directive::Errata,
+            "plot" => Directive::Plot(needs("a plot name")?),
+            "cli-help" => Directive::CliHelp(args),
+            "derivation" => Directive::Derivation(needs("a claim id")?),
+            n if MDBOOK_DIRECTIVES.contains(&n) => Directive::Mdbook(inner),
+            other => {
+                return Err(format!(
+                    "unknown directive '{{{{#{other}}}}}' (known: claim, claims-table, coverage, errata, plot, cli-help, derivation, and mdbook's {})",
+                    MDBOOK_DIRECTIVES.join(", ")
+                ));
+            }
+        })
+    }
+}
+
 impl Evidence {
     fn link(&self, id: &str) -> String {
         let homes = self.homes.lock().expect("lock");
@@ -164,11 +218,9 @@ impl Evidence {
                 .find("}}")
                 .ok_or_else(|| format!("unclosed directive '{{{{#{}'", first_line(after)))?;
             let inner = after[..end].trim();
-            let (name, args) = inner.split_once(char::is_whitespace).unwrap_or((inner, ""));
-            let args = args.trim();
-            let expansion = match name {
-                "claim" => {
-                    let report = self.report(args)?;
+            let expansion = match Directive::parse(inner)? {
+                Directive::Claim(id) => {
+                    let report = self.report(id)?;
                     self.shown
                         .lock()
                         .expect("lock")
@@ -177,21 +229,20 @@ impl Evidence {
                         .push(chapter.to_string());
                     claim_block(report, &self.config)?
                 }
-                "claims-table" => claims_table(&self.inputs.reports, &|id| self.link(id)),
-                "coverage" => {
+                Directive::ClaimsTable => claims_table(&self.inputs.reports, &|id| self.link(id)),
+                Directive::Coverage => {
                     super::coverage::to_markdown(&self.inputs.coverage, &|id| self.link(id))
                 }
-                "errata" => errata(&self.inputs.reports, &|id| self.link(id))?,
-                "plot" => {
-                    *self.plots.lock().expect("lock") += 1;
+                Directive::Errata => errata(&self.inputs.reports, &|id| self.link(id))?,
+                Directive::Plot(name) => {
                     let figure = self
                         .inputs
                         .figures
                         .iter()
-                        .find(|f| f.name == args)
+                        .find(|f| f.name == name)
                         .ok_or_else(|| {
                             format!(
-                                "unknown plot '{args}' (known: {})",
+                                "unknown plot '{name}' (known: {})",
                                 self.inputs
                                     .figures
                                     .iter()
@@ -200,37 +251,32 @@ impl Evidence {
                                     .join(", ")
                             )
                         })?;
+                    *self.plots.lock().expect("lock") += 1;
                     let svg = plots::render(figure)?;
                     format!("<div class=\"cpva-plot\">\n{}\n</div>\n", svg.trim())
                 }
-                "cli-help" => {
+                Directive::CliHelp(subcommand) => {
                     let (_, help) = self
                         .inputs
                         .help
                         .iter()
-                        .find(|(name, _)| name == args)
-                        .ok_or_else(|| format!("cli-help: no subcommand '{args}'"))?;
+                        .find(|(name, _)| name == subcommand)
+                        .ok_or_else(|| format!("cli-help: no subcommand '{subcommand}'"))?;
                     format!("```text\n{}\n```\n", help.trim_end())
                 }
-                "derivation" => {
-                    let report = self.report(args)?;
+                Directive::Derivation(id) => {
+                    let report = self.report(id)?;
                     let exact = report
                         .exact
                         .as_ref()
-                        .ok_or_else(|| format!("derivation: claim '{args}' has no exact check"))?;
+                        .ok_or_else(|| format!("derivation: claim '{id}' has no exact check"))?;
                     let d = exact.derivation.clone().unwrap_or_default();
                     format!(
-                        "\n<details class=\"cpva-derivation\"><summary>Derivation of <code>{args}</code> (first instance; <code>cpva derive {args}</code> prints it)</summary>\n\n{}\n</details>\n\n",
+                        "\n<details class=\"cpva-derivation\"><summary>Derivation of <code>{id}</code> (first instance; <code>cpva derive {id}</code> prints it)</summary>\n\n{}\n</details>\n\n",
                         d.markdown()
                     )
                 }
-                n if MDBOOK_DIRECTIVES.contains(&n) => format!("{{{{#{inner}}}}}"),
-                other => {
-                    return Err(format!(
-                        "unknown directive '{{{{#{other}}}}}' (known: claim, claims-table, coverage, errata, plot, cli-help, derivation, and mdbook's {})",
-                        MDBOOK_DIRECTIVES.join(", ")
-                    ));
-                }
+                Directive::Mdbook(inner) => format!("{{{{#{inner}}}}}"),
             };
             out.push_str(&expansion);
             rest = &after[end + 2..];
