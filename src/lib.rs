@@ -6,12 +6,31 @@
 //! absorbers tuned to orders `jN - 1` and `jN + 1` cancel a rotor's in-plane
 //! translation at harmonic `j`, and order `jN` cancels its rotation.
 //!
-//! - [`claim`]: claims, cases, evidence, verdicts, tolerances, strategies.
-//! - [`proofs`]: the catalogue, one module per step of the paper
-//!   (compiled from the top-level `proofs/` folder).
-//! - [`system`]: the physical system (so far the substructures of §2).
+//! The data flows one way: [`algebra`] and [`numeric`] <- [`system`] <-
+//! [`claim`] <- [`proofs`] <- [`report`] <- [`cli`].
+//!
+//! - [`algebra`]: the exact algebra (rationals, polynomials, trigonometric
+//!   polynomials, dimensions, derivations); no floating point.
 //! - [`numeric`]: reduced angles, direct cyclic sums, harmonic projection.
-//! - [`report`]: the `verify` table and its JSON.
+//! - [`system`]: the physics: the rotor, its absorbers and substructures,
+//!   the Lagrangian and its linearization, the matrices of Eq. (8), the
+//!   nonlinear dynamics, and the proptest strategies (`arb_*`) that draw
+//!   them.
+//! - [`claim`]: the generic framework: claims, forms, mutations, declared
+//!   differences, tolerances, the runner, verdicts, evidence, figures and
+//!   coverage items as data. It knows no physics.
+//! - [`proofs`]: the catalogue, one module per step of the paper (compiled
+//!   from the top-level `proofs/` folder), the coverage map and the
+//!   figures.
+//! - [`report`]: renders finished reports (the `verify` table and JSON,
+//!   `cpva model`, `cpva coverage`, the book); it computes nothing.
+//! - [`cli`]: the command line.
+//!
+//! Rooms for what comes next (not yet built): `system::modal` (the
+//! eigen-solutions of Eqs. (11)-(13)), `system::response` (the steady state
+//! in the frequency domain, Eqs. (14)-(23) on the full model), the forced
+//! time domain beside `system::dynamics`, and in `algebra` a frequency type
+//! with symbolic `N` and `j`.
 //!
 //! ```
 //! use cpva::claim::RunConfig;
