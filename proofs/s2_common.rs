@@ -134,9 +134,10 @@ pub fn closed_form_spectrum(
 
 /// The settings of a form of Eqs. (4)-(5), shared by both: the assembly,
 /// and the signs `(minus, plus)` (each `1` or `-1`) that the mutations
-/// `0` and `3` flip on one coefficient of the `jN - 1` and `jN + 1`
-/// branches. Mutation 1 places the `jN - 1` branch at order `jN`,
-/// mutation 2 uses the factor `N` in place of `N / 2`.
+/// `minus-branch-*-sign` and `plus-branch-*-sign` flip on one coefficient
+/// of the `jN - 1` and `jN + 1` branches (eq04 and eq05 name the
+/// coefficient each flips). `order-jN` places the `jN - 1` branch at order
+/// `jN`, `factor-N` uses the factor `N` in place of `N / 2`.
 pub fn force_settings(n: u32, form: crate::claim::Form) -> (ForceForm, f64, f64) {
     use crate::claim::Form;
     let mut settings = match form {
@@ -144,11 +145,17 @@ pub fn force_settings(n: u32, form: crate::claim::Form) -> (ForceForm, f64, f64)
         _ => ForceForm::corrected(n),
     };
     match form {
-        Form::Mutant(1) => settings.minus_shift = 0,
-        Form::Mutant(2) => settings.factor = f64::from(n),
+        Form::Mutant("order-jN") => settings.minus_shift = 0,
+        Form::Mutant("factor-N") => settings.factor = f64::from(n),
         _ => {}
     }
-    let minus = if form == Form::Mutant(0) { -1.0 } else { 1.0 };
-    let plus = if form == Form::Mutant(3) { -1.0 } else { 1.0 };
+    let minus = match form {
+        Form::Mutant("minus-branch-T-sign" | "minus-branch-cos-sign") => -1.0,
+        _ => 1.0,
+    };
+    let plus = match form {
+        Form::Mutant("plus-branch-S-sign" | "plus-branch-sin-sign") => -1.0,
+        _ => 1.0,
+    };
     (settings, minus, plus)
 }

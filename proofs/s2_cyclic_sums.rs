@@ -107,8 +107,12 @@ impl Check for CyclicSums {
             Form::Printed if divides(case.i) => (Some(big), None),
             Form::Printed => (Some(0.0), Some(0.0)),
             Form::Corrected => (Some(if divides(case.i) { big } else { 0.0 }), Some(0.0)),
-            Form::Mutant(0) => (Some(if divides(case.i + 1) { big } else { 0.0 }), Some(0.0)),
-            Form::Mutant(1) => (Some(0.0), Some(if divides(case.i) { big } else { 0.0 })),
+            Form::Mutant("off-by-one") => {
+                (Some(if divides(case.i + 1) { big } else { 0.0 }), Some(0.0))
+            }
+            Form::Mutant("sin-for-cos") => {
+                (Some(0.0), Some(if divides(case.i) { big } else { 0.0 }))
+            }
             Form::Mutant(_) => (Some(if case.i == 0 { big } else { 0.0 }), Some(0.0)),
         };
         Ok(Candidate {

@@ -39,7 +39,7 @@ fn equations(form: Form) -> Vec<EncodedEquation> {
     let s = Trig::sin(Freq::of(psi(), 1));
     let (rr1, rr2) = (sym("R_{1k}"), sym("R_{2k}"));
     let mut eq07 = super::s2_eq07_net_torque::symbolic(n, Form::Printed);
-    if form == Form::Mutant(0) {
+    if form == Form::Mutant("torque-without-radius") {
         eq07 = eq07.substitute_poly(crate::algebra::Sym::new("L"), &Poly::int(1));
     }
     let _ = (coefficients(0, truncation), freq(0, 0));

@@ -92,7 +92,7 @@ impl Check for Eq01 {
         let (r1, r2) = (c.r1, c.r2);
         let v = match form {
             Form::Printed | Form::Corrected => vec![r1 * co + r2 * s, r1 * s - r2 * co],
-            Form::Mutant(0) => vec![r1 * co - r2 * s, r1 * s + r2 * co],
+            Form::Mutant("r2-with-rotation") => vec![r1 * co - r2 * s, r1 * s + r2 * co],
             Form::Mutant(_) => vec![r1 * s + r2 * co, r1 * s - r2 * co],
         };
         Ok(Candidate::all(v, r1.abs() + r2.abs()))

@@ -95,7 +95,7 @@ impl Check for Eq02 {
             let s2 = Spectrum::project(&r2, case.theta, order, &table).map_err(Undecided)?;
             for i in 0..=order {
                 let (c, s) = match form {
-                    Form::Mutant(1) => {
+                    Form::Mutant("phase-not-multiplied") => {
                         let (s, c) = l.psi(k).sin_cos();
                         (c, s)
                     }
@@ -106,7 +106,7 @@ impl Check for Eq02 {
                 };
                 // a cos + b sin (of i Omega t) = P cos[i(Omega t + phase)] + Q sin[...]
                 let to_basis = |a: f64, b: f64| match form {
-                    Form::Mutant(0) => (a * c + b * s, -a * s + b * c),
+                    Form::Mutant("lagging-phase") => (a * c + b * s, -a * s + b * c),
                     _ => (a * c - b * s, a * s + b * c),
                 };
                 let (p, q) = to_basis(s1.cos[i], s1.sin[i]);

@@ -74,16 +74,20 @@ fn last_line_term(
     let (p, q, ss, t) = case.loads.coefficients(i as i64);
     let (si, ci) = ((i as f64) * case.theta).sin_cos();
     let (up, down) = match form {
-        Form::Mutant(2) => (i as i64 - 1, i as i64 + 1),
+        Form::Mutant("swap-i-plus-minus") => (i as i64 - 1, i as i64 + 1),
         _ => (i as i64 + 1, i as i64 - 1),
     };
-    let first_t = if form == Form::Mutant(0) { -t } else { t };
-    let third = if form == Form::Mutant(1) {
+    let first_t = if form == Form::Mutant("first-bracket-T-sign") {
+        -t
+    } else {
+        t
+    };
+    let third = if form == Form::Mutant("third-bracket-sign") {
         (p - t) * si
     } else {
         (t - p) * si
     };
-    let fourth = if form == Form::Mutant(3) {
+    let fourth = if form == Form::Mutant("fourth-bracket-sign") {
         (p + t) * si
     } else {
         -(p + t) * si
@@ -278,20 +282,20 @@ pub fn last_line_symbolic(truncation: i64, form: Form) -> Trig {
         let ci = Trig::cos(Freq::of(theta(), i));
         let si = Trig::sin(Freq::of(theta(), i));
         let (up, down) = match form {
-            Form::Mutant(2) => (i - 1, i + 1),
+            Form::Mutant("swap-i-plus-minus") => (i - 1, i + 1),
             _ => (i + 1, i - 1),
         };
-        let first_t = if form == Form::Mutant(0) {
+        let first_t = if form == Form::Mutant("first-bracket-T-sign") {
             -&t
         } else {
             t.clone()
         };
-        let third = if form == Form::Mutant(1) {
+        let third = if form == Form::Mutant("third-bracket-sign") {
             &p - &t
         } else {
             &t - &p
         };
-        let fourth = if form == Form::Mutant(3) {
+        let fourth = if form == Form::Mutant("fourth-bracket-sign") {
             &p + &t
         } else {
             -&(&p + &t)

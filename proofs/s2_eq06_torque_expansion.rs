@@ -60,14 +60,18 @@ fn last_line_term(
     let (_, _, ss, t) = case.loads.coefficients(i as i64);
     let (si, ci) = ((i as f64) * case.theta).sin_cos();
     let first = match form {
-        Form::Mutant(1) => ss * si + t * ci,
+        Form::Mutant("cosine-bracket-swapped") => ss * si + t * ci,
         _ => ss * ci + t * si,
     };
     let second = match form {
-        Form::Mutant(0) => t * ci + ss * si,
+        Form::Mutant("sine-bracket-sign") => t * ci + ss * si,
         _ => t * ci - ss * si,
     };
-    let sign = if form == Form::Mutant(2) { 1.0 } else { -1.0 };
+    let sign = if form == Form::Mutant("no-minus") {
+        1.0
+    } else {
+        -1.0
+    };
     sign * case.loads.radius * (first * c(i as i64) + second * s(i as i64))
 }
 
@@ -125,7 +129,11 @@ impl Check for Eq06 {
         let cyclic: Vec<f64> = (1..=order)
             .map(|i| last_line_term(case, i, form, &cyc_c, &cyc_s))
             .collect();
-        let sign = if form == Form::Mutant(2) { 1.0 } else { -1.0 };
+        let sign = if form == Form::Mutant("no-minus") {
+            1.0
+        } else {
+            -1.0
+        };
         let total = sign * f64::from(l.n) * l.radius * l.s[0] + cyclic.iter().sum::<f64>();
         let mut values = cyclic;
         values.extend((1..=order).map(|i| last_line_term(case, i, form, &free_c, &free_s)));
@@ -193,18 +201,22 @@ impl Check for Eq06 {
 /// (the constant `N L S_0` as `L S_0` per substructure), in exact algebra.
 pub fn last_line_symbolic(truncation: i64, form: Form) -> Trig {
     let l = Poly::sym("L");
-    let sign = Poly::int(if form == Form::Mutant(2) { 1 } else { -1 });
+    let sign = Poly::int(if form == Form::Mutant("no-minus") {
+        1
+    } else {
+        -1
+    });
     let mut inner = Trig::constant(&l * &coefficients(0, truncation).2);
     for i in 1..=truncation {
         let (_, _, s, t) = coefficients(i, truncation);
         let ci = Trig::cos(Freq::of(theta(), i));
         let si = Trig::sin(Freq::of(theta(), i));
         let first = match form {
-            Form::Mutant(1) => &si.scale(&s) + &ci.scale(&t),
+            Form::Mutant("cosine-bracket-swapped") => &si.scale(&s) + &ci.scale(&t),
             _ => &ci.scale(&s) + &si.scale(&t),
         };
         let second = match form {
-            Form::Mutant(0) => &ci.scale(&t) + &si.scale(&s),
+            Form::Mutant("sine-bracket-sign") => &ci.scale(&t) + &si.scale(&s),
             _ => &ci.scale(&t) - &si.scale(&s),
         };
         let term = &(&first * &Trig::cos(freq(0, i))) + &(&second * &Trig::sin(freq(0, i)));

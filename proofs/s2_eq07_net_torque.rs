@@ -72,9 +72,13 @@ impl Check for Eq07 {
         let l = &case.loads;
         let max = l.truncation() + 1;
         let nl = f64::from(l.n) * l.radius;
-        let sign = if form == Form::Mutant(0) { 1.0 } else { -1.0 };
+        let sign = if form == Form::Mutant("no-minus") {
+            1.0
+        } else {
+            -1.0
+        };
         let mut spectrum = Spectrum::zeros(max);
-        let steady = if form == Form::Mutant(2) {
+        let steady = if form == Form::Mutant("steady-without-N") {
             l.radius
         } else {
             nl
@@ -83,7 +87,7 @@ impl Check for Eq07 {
         let n = l.n as usize;
         for order in (n..=max).step_by(n) {
             let (_, _, s, t) = l.coefficients(order as i64);
-            let (a, b) = if form == Form::Mutant(1) {
+            let (a, b) = if form == Form::Mutant("cos-sin-swapped") {
                 (t, s)
             } else {
                 (s, t)
@@ -120,9 +124,13 @@ impl Check for Eq07 {
 pub fn symbolic(n: u64, form: Form) -> Trig {
     let truncation = 3 * n as i64 + 2;
     let l = Poly::sym("L");
-    let sign = if form == Form::Mutant(0) { 1 } else { -1 };
+    let sign = if form == Form::Mutant("no-minus") {
+        1
+    } else {
+        -1
+    };
     let nl = &Poly::int(sign * n as i64) * &l;
-    let steady = if form == Form::Mutant(2) {
+    let steady = if form == Form::Mutant("steady-without-N") {
         &Poly::int(sign) * &l
     } else {
         nl.clone()
@@ -135,7 +143,7 @@ pub fn symbolic(n: u64, form: Form) -> Trig {
             coefficient("S", order, truncation),
             coefficient("T", order, truncation),
         );
-        let (a, b) = if form == Form::Mutant(1) {
+        let (a, b) = if form == Form::Mutant("cos-sin-swapped") {
             (tt, s)
         } else {
             (s, tt)

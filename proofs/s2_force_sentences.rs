@@ -154,8 +154,10 @@ impl Check for ForceOrders {
         let values = (0..=l.truncation() + 1)
             .flat_map(|n| {
                 let listed = match form {
-                    Form::Mutant(0) => n % big_n == 0,
-                    Form::Mutant(_) => n == 1 || n + 1 == big_n || n == big_n + 1,
+                    Form::Mutant("torque-orders") => n % big_n == 0,
+                    Form::Mutant(_first_harmonic_only) => {
+                        n == 1 || n + 1 == big_n || n == big_n + 1
+                    }
                     _ => branch(n, l.n, j_min_plus(form)) != Branch::None,
                 };
                 let v = if listed { None } else { Some(0.0) };
@@ -306,8 +308,8 @@ impl Check for ForcePhase {
                 // e^{i phi} for phi = +-90 degrees is exactly +-i
                 let rotation = match (branch(n, case.loads.n, j_min_plus(form)), form) {
                     (Branch::Both | Branch::None, _) => None,
-                    (_, Form::Mutant(0)) => Some(Complex64::new(1.0, 0.0)),
-                    (_, Form::Mutant(_)) => Some(i),
+                    (_, Form::Mutant("in-phase")) => Some(Complex64::new(1.0, 0.0)),
+                    (_, Form::Mutant(_same_sign)) => Some(i),
                     (Branch::Minus, Form::Printed) => Some(-i),
                     (Branch::Plus, Form::Printed) => Some(i),
                     (Branch::Minus, _) => Some(i),

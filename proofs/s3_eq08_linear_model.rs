@@ -81,9 +81,9 @@ impl Check for Eq08 {
 
     fn candidate(&self, system: &System, form: Form) -> Result<Candidate, Undecided> {
         let slip = match form {
-            Form::Mutant(0) => Slip::CoriolisSign,
-            Form::Mutant(1) => Slip::PivotArm,
-            Form::Mutant(2) => Slip::CentrifugalStiffness,
+            Form::Mutant("coriolis-sign") => Slip::CoriolisSign,
+            Form::Mutant("pivot-arm") => Slip::PivotArm,
+            Form::Mutant("centrifugal-stiffness") => Slip::CentrifugalStiffness,
             _ => Slip::None,
         };
         let lin = Linear::with_slip(system, slip);

@@ -131,13 +131,13 @@ impl Check for Eq10 {
             t += -c.radius * r2;
             scale += (r1.abs() + r2.abs()) * (1.0 + c.radius);
         }
-        if form == Form::Mutant(0) {
+        if form == Form::Mutant("torque-sign") {
             t = -t;
         }
         let mut values = vec![fx, fy, t];
         for a in &c.system.absorbers {
             let (s, co) = a.angle.sin_cos();
-            values.push(if form == Form::Mutant(1) {
+            values.push(if form == Form::Mutant("loads-on-absorbers") {
                 -fx * s + fy * co
             } else {
                 0.0

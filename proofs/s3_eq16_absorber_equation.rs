@@ -47,7 +47,7 @@ static META: Meta = Meta {
 fn equations(form: Form) -> Vec<exact::EncodedEquation> {
     let e = match form {
         Form::Printed => eq16(Eq16::Printed),
-        Form::Corrected | Form::Mutant(1) => eq16(Eq16::Corrected),
+        Form::Corrected | Form::Mutant("coriolis-once") => eq16(Eq16::Corrected),
         Form::Mutant(_) => {
             let sb = Trig::sin(Freq::of(super::s3_symbolic::beta(), 1));
             let x = Poly::sym("x");
@@ -129,8 +129,16 @@ impl Check for Eq16Claim {
         let (sb, cb) = a.angle.sin_cos();
         let o2 = omega * omega;
         let printed = form == Form::Printed;
-        let coriolis = if form == Form::Mutant(1) { 1.0 } else { 2.0 };
-        let x_stiffness = if form == Form::Mutant(0) { sb } else { o2 * sb };
+        let coriolis = if form == Form::Mutant("coriolis-once") {
+            1.0
+        } else {
+            2.0
+        };
+        let x_stiffness = if form == Form::Mutant("stiffness-without-omega") {
+            sb
+        } else {
+            o2 * sb
+        };
         // printed: (l + r) multiplies u'' (not mu''), and s carries one dot
         let (mu_dd, s_dd, s_d) = if printed {
             (0.0, 0.0, 1.0)

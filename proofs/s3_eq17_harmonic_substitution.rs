@@ -69,17 +69,25 @@ fn family_sum(n: i64, form: Form) -> Trig {
     let mut out = Trig::zero();
     for j in 1..=HARMONICS {
         let jn2 = int((j * n) * (j * n));
-        let first_order = if form == Form::Mutant(0) {
+        let first_order = if form == Form::Mutant("first-brace-order") {
             j * n + 1
         } else {
             j * n - 1
         };
         let a_brace =
             &(&jn2 * &amp("A", j)) + &(&(&int(first_order * first_order) - &n2()) * &amp("C", j));
-        let d_sign = if form == Form::Mutant(1) { 1 } else { -1 };
+        let d_sign = if form == Form::Mutant("second-brace-sign") {
+            1
+        } else {
+            -1
+        };
         let b_brace = &(&jn2 * &amp("B", j))
             + &(&int(d_sign) * &(&(&int((j * n + 1) * (j * n + 1)) - &n2()) * &amp("D", j)));
-        let beta_sign = if form == Form::Mutant(2) { 1 } else { -1 };
+        let beta_sign = if form == Form::Mutant("phase-sign") {
+            1
+        } else {
+            -1
+        };
         out += &sin_tb(j * n - 1, beta_sign).scale(&(&first * &a_brace));
         out += &sin_tb(j * n + 1, 1).scale(&(&second * &b_brace));
     }

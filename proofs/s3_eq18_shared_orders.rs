@@ -93,15 +93,19 @@ fn stated(n: i64, form: Form) -> Vec<Option<Trig>> {
         .into_iter()
         .map(|(_, j_first, j_second)| {
             let (a, b) = (j_first * n, j_second * n);
-            let squares = if form == Form::Mutant(2) {
+            let squares = if form == Form::Mutant("same-index") {
                 int(b * b * b * b)
             } else {
                 int(a * a * b * b)
             };
-            let sign = if form == Form::Mutant(0) { 1 } else { -1 };
+            let sign = if form == Form::Mutant("printed-relative-sign") {
+                1
+            } else {
+                -1
+            };
             let factor = &(&Poly::rational(q(sign, 4)) * &squares) * &(&omega2() * &omega2());
             let two_beta = Freq::of(beta(), 2);
-            let angle = if form == Form::Mutant(1) {
+            let angle = if form == Form::Mutant("cos-2beta") {
                 Trig::cos(two_beta)
             } else {
                 Trig::sin(two_beta)

@@ -72,12 +72,12 @@ fn relations(n: i64, form: Form) -> Vec<Option<Trig>> {
     let mut out = Vec::new();
     for j in 1..=HARMONICS {
         let jn = j * n;
-        let denominator = if form == Form::Mutant(2) {
+        let denominator = if form == Form::Mutant("18a-denominator") {
             int((jn - 1) * (jn - 1))
         } else {
             int(jn * jn)
         };
-        let order_a = if form == Form::Mutant(0) {
+        let order_a = if form == Form::Mutant("18a-order") {
             jn + 1
         } else {
             jn - 1
@@ -86,7 +86,11 @@ fn relations(n: i64, form: Form) -> Vec<Option<Trig>> {
         let rel_a =
             &(&denominator * &amp("A", j)) - &(&(&n2() - &int(order_a * order_a)) * &amp("C", j));
         // (18b): (jN)^2 B + (n^2 - (jN+1)^2) D = 0
-        let sign_b = if form == Form::Mutant(1) { -1 } else { 1 };
+        let sign_b = if form == Form::Mutant("18b-sign") {
+            -1
+        } else {
+            1
+        };
         let rel_b = &(&int(jn * jn) * &amp("B", j))
             + &(&int(sign_b) * &(&(&n2() - &int((jn + 1) * (jn + 1))) * &amp("D", j)));
         out.push(Some(sin_tb(jn - 1, -1).scale(&(&-&omega2() * &rel_a))));

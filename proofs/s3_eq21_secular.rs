@@ -60,7 +60,9 @@ fn residuals(form: Form) -> Vec<Option<Trig>> {
         ),
         // mu = -n^2 Omega^2 G1 t^2 / (2 (l + r)): W mu'' = -2 n^2 Omega^2 G1
         Form::Corrected => (&Poly::int(-2) * &(&(&n2() * &omega2()) * &g1p), g1p.clone()),
-        Form::Mutant(0) => (&Poly::int(-4) * &(&(&n2() * &omega2()) * &g1p), g1p.clone()),
+        Form::Mutant("without-half") => {
+            (&Poly::int(-4) * &(&(&n2() * &omega2()) * &g1p), g1p.clone())
+        }
         Form::Mutant(_) => (&Poly::int(-2) * &(&(&n2() * &omega2()) * &g1p), -&g1p),
     };
     residuals_of(&w_mu_dd, &offset, true)

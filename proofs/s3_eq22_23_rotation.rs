@@ -49,12 +49,16 @@ fn eq22(n: i64, form: Form) -> Trig {
     let mut out = Trig::zero();
     for j in 1..=HARMONICS {
         let jn = j * n;
-        let arm = if form == Form::Mutant(1) {
+        let arm = if form == Form::Mutant("no-arm") {
             int(1)
         } else {
             l_plus_r()
         };
-        let h_order = if form == Form::Mutant(0) { jn - 1 } else { jn };
+        let h_order = if form == Form::Mutant("h-brace-order") {
+            jn - 1
+        } else {
+            jn
+        };
         let brace = &(&(&arm * &int(jn * jn)) * &amp("E", j))
             + &(&(&int(h_order * h_order) - &n2()) * &amp("H", j));
         out += &sin_tb(jn, 0).scale(&(&-&omega2() * &brace));
@@ -116,12 +120,16 @@ fn eq23(n: i64, form: Form) -> Vec<Option<Trig>> {
     (1..=HARMONICS)
         .map(|j| {
             let jn = j * n;
-            let arm = if form == Form::Mutant(0) {
+            let arm = if form == Form::Mutant("no-arm") {
                 int(1)
             } else {
                 l_plus_r()
             };
-            let order = if form == Form::Mutant(1) { jn - 1 } else { jn };
+            let order = if form == Form::Mutant("force-order") {
+                jn - 1
+            } else {
+                jn
+            };
             // arm (jN)^2 E - (n^2 - order^2) H = 0
             let rel = &(&(&arm * &int(jn * jn)) * &amp("E", j))
                 - &(&(&n2() - &int(order * order)) * &amp("H", j));

@@ -83,8 +83,8 @@ fn stated(n: i64, form: Form) -> Vec<Option<Trig>> {
     let weight = match form {
         Form::Printed => Trig::constant(half),
         Form::Corrected => Trig::cos(Freq::of(beta(), 2)).scale(&half),
-        Form::Mutant(0) => Trig::sin(Freq::of(beta(), 2)).scale(&half),
-        Form::Mutant(1) => Trig::cos(Freq::of(beta(), 1)).scale(&half),
+        Form::Mutant("sin-2beta") => Trig::sin(Freq::of(beta(), 2)).scale(&half),
+        Form::Mutant("cos-beta") => Trig::cos(Freq::of(beta(), 1)).scale(&half),
         Form::Mutant(_) => Trig::cos(Freq::of(beta(), 2)),
     };
     (1..=HARMONICS)

@@ -43,6 +43,13 @@ fn check_claim(id: &str) {
                 .collect::<Vec<_>>()
         );
     }
+    // every declared mutation reached (rejected above, so it changed the
+    // value somewhere) and told apart from every other one
+    assert!(
+        report.indistinct_controls.is_empty(),
+        "{id}: mutations no case tells apart: {:?}",
+        report.indistinct_controls
+    );
     // The same claim as a proptest property, from another seed, with
     // shrinking of any failure.
     let other = RunConfig {

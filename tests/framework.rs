@@ -110,6 +110,7 @@ impl Check for Toy {
             {
                 return Err(Undecided("the mutant blew up".into()));
             }
+            Form::Mutant("triple") => 3.0 * right,
             Form::Mutant(_) => {
                 if self.mutation_changes {
                     2.0 * right
@@ -407,6 +408,7 @@ fn exact_report(printed_failures: usize, corrected_failures: usize) -> exact::Ex
         controls: vec![ControlReport::from_counts(&MUTATIONS[0], 4, 4)],
         derivation: None,
         error: None,
+        distinct: Vec::new(),
     }
 }
 
@@ -686,4 +688,83 @@ fn a_mutant_that_cannot_be_computed_leaves_the_verdict_alone() {
     // and the message names the form
     let r = run(&toy(Printed::NotFinite));
     assert_eq!(r.verdict, Verdict::Undecided);
+}
+
+#[test]
+fn two_mutations_that_no_case_tells_apart_are_no_controls_of_their_own() {
+    static TWICE: &[Mutation] = &[
+        Mutation {
+            id: "double",
+            description: "2 x^2",
+        },
+        Mutation {
+            id: "double-again",
+            description: "2 x^2, declared a second time",
+        },
+    ];
+    static DISTINCT: &[Mutation] = &[
+        Mutation {
+            id: "double",
+            description: "2 x^2",
+        },
+        Mutation {
+            id: "triple",
+            description: "3 x^2",
+        },
+    ];
+    let mut t = toy(Printed::Right);
+    t.meta.mutations = TWICE;
+    let r = run(&t);
+    assert!(
+        r.control_verdicts()
+            .iter()
+            .all(|(_, v)| *v == ControlVerdict::Rejected)
+    );
+    assert_eq!(r.indistinct_controls, vec![("double", "double-again")]);
+    assert!(!r.ok());
+    t.meta.mutations = DISTINCT;
+    let r = run(&t);
+    assert!(r.indistinct_controls.is_empty());
+    assert!(r.ok());
+}
+
+#[test]
+fn the_exact_check_tells_mutations_apart_only_where_they_differ() {
+    use cpva::algebra::{Poly, Trig};
+    static TWO: &[Mutation] = &[
+        Mutation {
+            id: "plus-one",
+            description: "1",
+        },
+        Mutation {
+            id: "plus-one-again",
+            description: "1, declared twice",
+        },
+    ];
+    let mut meta = toy(Printed::Right).meta;
+    meta.mutations = TWO;
+    let judge = |second: i64| {
+        exact::judge(
+            &meta,
+            "toy",
+            &[1i64, 2],
+            |n| format!("N = {n}"),
+            |_, _| {
+                Ok(exact::Derived {
+                    parts: vec![Trig::zero()],
+                    derivation: Default::default(),
+                })
+            },
+            |_, form| {
+                Ok(vec![Some(match form {
+                    Form::Mutant("plus-one-again") => Trig::constant(Poly::int(second)),
+                    Form::Mutant(_) => Trig::constant(Poly::int(1)),
+                    _ => Trig::zero(),
+                })])
+            },
+            exact::undeclared,
+        )
+    };
+    assert!(judge(1).distinct.is_empty(), "the same mutant twice");
+    assert_eq!(judge(2).distinct, vec![("plus-one", "plus-one-again")]);
 }

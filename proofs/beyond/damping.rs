@@ -69,8 +69,8 @@ impl Check for Damping {
 
     fn candidate(&self, system: &System, form: Form) -> Result<Candidate, Undecided> {
         let slip = match form {
-            Form::Mutant(0) => Slip::RotatingDamper,
-            Form::Mutant(1) => Slip::CirculatorySign,
+            Form::Mutant("rotating-damper") => Slip::RotatingDamper,
+            Form::Mutant("circulatory-sign") => Slip::CirculatorySign,
             _ => Slip::None,
         };
         let lin = Linear::with_slip(system, slip);

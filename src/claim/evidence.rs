@@ -215,6 +215,11 @@ pub struct ClaimReport {
     pub undecided_case: Option<CaseRef>,
     /// The negative controls of the numeric check.
     pub controls: Vec<ControlReport>,
+    /// Pairs of declared mutations that no case (and no exact instance)
+    /// tells apart: one of each pair is no control of its own (a mutation
+    /// matched to the wrong effect, or declared twice).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub indistinct_controls: Vec<(&'static str, &'static str)>,
     /// The exact check, where the claim has one.
     pub exact: Option<ExactReport>,
 }
@@ -253,10 +258,12 @@ impl ClaimReport {
         out
     }
 
-    /// The verdict is acceptable and every control is rejected.
+    /// The verdict is acceptable, every control is rejected, and every two
+    /// controls are told apart.
     pub fn ok(&self) -> bool {
         let controls = self.control_verdicts();
         self.verdict.acceptable()
+            && self.indistinct_controls.is_empty()
             && !controls.is_empty()
             && controls.iter().all(|(_, v)| *v == ControlVerdict::Rejected)
     }

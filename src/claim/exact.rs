@@ -36,6 +36,29 @@ pub struct ExactReport {
     pub derivation: Option<Derivation>,
     /// Why an instance could not be derived.
     pub error: Option<String>,
+    /// The pairs of declared mutations that differ on some instance (a
+    /// mutation that no check tells from another is no control of its own;
+    /// see [`crate::claim::ClaimReport::indistinct_controls`]).
+    #[serde(skip)]
+    pub distinct: Vec<(&'static str, &'static str)>,
+}
+
+/// The pairs `(i, j)`, `i < j`, of a claim's mutations for which `differs`
+/// holds, by id.
+pub fn distinct_pairs(
+    meta: &Meta,
+    differs: impl Fn(usize, usize) -> bool,
+) -> Vec<(&'static str, &'static str)> {
+    let m = meta.mutations;
+    let mut out = Vec::new();
+    for i in 0..m.len() {
+        for j in i + 1..m.len() {
+            if differs(i, j) {
+                out.push((m[i].id, m[j].id));
+            }
+        }
+    }
+    out
 }
 
 impl ExactReport {
@@ -53,6 +76,7 @@ impl ExactReport {
             controls: Vec::new(),
             derivation: None,
             error: None,
+            distinct: Vec::new(),
         }
     }
 }
@@ -98,6 +122,7 @@ pub fn judge<I>(
         Form::Printed
     };
     let mut report = ExactReport::empty(description);
+    let mut seen_distinct: Vec<(&'static str, &'static str)> = Vec::new();
     let mut affected = vec![0usize; meta.mutations.len()];
     let mut rejected = vec![0usize; meta.mutations.len()];
     let differs = |derived: &Derived, cand: &[Option<Trig>]| -> Result<Option<String>, String> {
@@ -168,11 +193,18 @@ pub fn judge<I>(
             };
             let base = corrected.clone().unwrap_or(printed.clone());
             let mut mutants = Vec::new();
+            let mut candidates = Vec::new();
             for m in 0..meta.mutations.len() {
-                let cand = candidate(inst, Form::Mutant(m))?;
+                let cand = candidate(inst, Form::Mutant(meta.mutations[m].id))?;
                 let changed = cand != base;
                 let fails = differs(&derived, &cand)?.is_some();
                 mutants.push((changed, fails));
+                candidates.push(cand);
+            }
+            for (i, j) in distinct_pairs(meta, |i, j| candidates[i] != candidates[j]) {
+                if !seen_distinct.contains(&(i, j)) {
+                    seen_distinct.push((i, j));
+                }
             }
             Ok::<_, String>((
                 derived,
@@ -221,6 +253,7 @@ pub fn judge<I>(
         }
     }
     let _ = base_form;
+    report.distinct = seen_distinct;
     report.controls = meta
         .mutations
         .iter()
@@ -369,14 +402,19 @@ pub fn judge_dimensions(
             }
         }
     }
+    let mutants: Vec<Vec<EncodedEquation>> = meta
+        .mutations
+        .iter()
+        .map(|m| equations(Form::Mutant(m.id)))
+        .collect();
+    report.distinct = distinct_pairs(meta, |i, j| mutants[i] != mutants[j]);
     report.controls = meta
         .mutations
         .iter()
-        .enumerate()
-        .map(|(m, mutation)| {
-            let mutant = equations(Form::Mutant(m));
+        .zip(&mutants)
+        .map(|(mutation, mutant)| {
             let (mut affected, mut rejected) = (0, 0);
-            for ((_, b), (_, t)) in base.iter().zip(&mutant) {
+            for ((_, b), (_, t)) in base.iter().zip(mutant) {
                 if b != t {
                     affected += 1;
                     if !homogeneity(t).holds() {

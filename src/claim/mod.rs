@@ -40,8 +40,10 @@ pub enum Form {
     Printed,
     /// The corrected form, for claims whose printed form fails.
     Corrected,
-    /// The declared mutation with this index in [`Meta::mutations`].
-    Mutant(usize),
+    /// The declared mutation with this id in [`Meta::mutations`]: named,
+    /// so that a candidate matches a mutation by what it is, not by its
+    /// place in the list.
+    Mutant(&'static str),
 }
 
 /// What kind of slip an erratum is.

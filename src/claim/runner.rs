@@ -263,6 +263,7 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
     let mut affected = vec![0usize; meta.mutations.len()];
     let mut rejected = vec![0usize; meta.mutations.len()];
     let mut undecided_controls = vec![0usize; meta.mutations.len()];
+    let mut distinct: Vec<(&'static str, &'static str)> = Vec::new();
 
     'cases: for (index, case) in &cases {
         let outcome = (|| {
@@ -297,7 +298,9 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
             // counts against its own control only
             let mutants: Vec<Option<_>> = (0..meta.mutations.len())
                 .map(|m| {
-                    let cand = claim.candidate(case, Form::Mutant(m)).ok()?;
+                    let cand = claim
+                        .candidate(case, Form::Mutant(meta.mutations[m].id))
+                        .ok()?;
                     let cmp = compare(&reference, &cand, tolerance).ok()?;
                     Some((cand, cmp))
                 })
@@ -356,6 +359,17 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
             }
         }
         let Some(base) = base_candidate else { continue };
+        for (i, j) in super::exact::distinct_pairs(meta, |i, j| match (&mutants[i], &mutants[j]) {
+            (Some((a, _)), Some((b, _))) => {
+                let bound = tolerance.bound(reference.scale.max(a.scale).max(b.scale));
+                changes_value(&reference, a, b, bound) || changes_value(&reference, b, a, bound)
+            }
+            _ => false,
+        }) {
+            if !distinct.contains(&(i, j)) {
+                distinct.push((i, j));
+            }
+        }
         for (m, outcome) in mutants.iter().enumerate() {
             let Some((cand, cmp)) = outcome else {
                 undecided_controls[m] += 1;
@@ -414,6 +428,20 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
         })
         .collect();
 
+    // a pair of mutations that neither check tells apart
+    if let Some(e) = &exact {
+        for pair in &e.distinct {
+            if !distinct.contains(pair) {
+                distinct.push(*pair);
+            }
+        }
+    }
+    let indistinct_controls: Vec<(&'static str, &'static str)> =
+        super::exact::distinct_pairs(meta, |_, _| true)
+            .into_iter()
+            .filter(|pair| !distinct.contains(pair))
+            .collect();
+
     let erratum = meta.correction.as_ref().and_then(|c| {
         (verdict == Verdict::Erratum).then(|| ErratumReport {
             kind: c.kind,
@@ -457,6 +485,7 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
         undecided,
         undecided_case,
         controls,
+        indistinct_controls,
         exact,
     }
 }

@@ -111,7 +111,7 @@ pub fn to_json(reports: &[ClaimReport], config: &RunConfig, rounding: Rounding) 
                     "tolerance": round(c.tolerance, rounding),
                 })
             };
-            json!({
+            let mut claim = json!({
                 "id": r.id,
                 "title": r.title,
                 "source": { "equation": r.source.equation, "section": r.source.section },
@@ -155,7 +155,11 @@ pub fn to_json(reports: &[ClaimReport], config: &RunConfig, rounding: Rounding) 
                     "case": c.case,
                 })),
                 "ok": r.ok(),
-            })
+            });
+            if !r.indistinct_controls.is_empty() {
+                claim["indistinct_controls"] = json!(r.indistinct_controls);
+            }
+            claim
         })
         .collect();
     json!({
@@ -313,6 +317,18 @@ fn table(
         let _ = writeln!(out, "          vs: {}", r.candidate);
         let details: Vec<String> = r.controls.iter().map(control_text).collect();
         let _ = writeln!(out, "    controls: {}", details.join(", "));
+        if !r.indistinct_controls.is_empty() {
+            let pairs: Vec<String> = r
+                .indistinct_controls
+                .iter()
+                .map(|(a, b)| format!("{a} = {b}"))
+                .collect();
+            let _ = writeln!(
+                out,
+                "    controls no case tells apart: {}",
+                pairs.join(", ")
+            );
+        }
         if let Some(e) = &r.exact {
             let _ = writeln!(
                 out,
