@@ -14,10 +14,14 @@
 //! amplitudes `A_{j'}` and `B_j`, `Im(conj(X_A) X_B)`, computed from the
 //! substituted equation alone, must be `-(1/4) Omega^4 (jN)^2 (j'N)^2 sin
 //! 2 beta`, worked out by hand from the families' factors and phases. So
-//! Eq. (18) holds at a shared order for every absorber whose pivot angle
-//! has `sin 2 beta != 0`, and fails for those at `beta = 0, pi/2, pi, 3 pi/2`,
-//! where the balance gives one relation between the two braces
-//! (`tests/catalogue.rs` evaluates it on both sides of the condition).
+//! Eq. (18) follows at a shared order from the equation of every absorber
+//! whose pivot angle has `sin 2 beta != 0`, and does not follow from the
+//! equation of one at `beta = 0, pi/2, pi, 3 pi/2`, where the balance gives
+//! one relation between the two braces (`tests/catalogue.rs` evaluates the
+//! determinant on both sides of the condition). Not checked here: for
+//! `N = 1` the order 0 (`j = 1` of the first family) is reached by one
+//! family only, and its balance reads `Omega^2 sin(beta) {A_1-brace} = 0`,
+//! so (18a) at `j = 1` needs `sin beta != 0` there.
 
 use super::s3_symbolic::{
     balance_determinant, beta, int, omega2, response_orders, substituted_with,

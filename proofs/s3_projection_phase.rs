@@ -12,8 +12,14 @@
 //! average is the brace times `cos(2 beta) / 2` (times its family's
 //! factor): the coefficients are isolated only where `cos 2 beta != 0`,
 //! and the printed projection is blind for absorbers at 45 degrees (and
-//! 135, 225, 315). The multipliers with the terms' own phases give the
-//! brace times 1/2 for every `beta`.
+//! 135, 225, 315); the conclusion, that every coefficient vanishes, still
+//! holds (it follows from the other projections). The paper does not say
+//! what the average is; the printed form encodes the usual reading (the
+//! brace times 1/2), and the braces carry the factors of the substituted
+//! equation (`-Omega^2`, `+Omega^2`), not printed Eq. (17)'s 1. Not
+//! computed: the multipliers with the terms' own phases (1/2 for every
+//! `beta`), and `N <= 2`, where a printed multiplier also picks up the other
+//! family.
 
 use super::s2_symbolic::theta;
 use super::s3_symbolic::{amp, beta, int, n2, omega2, sin_tb, substituted_with};
@@ -32,10 +38,10 @@ static META: Meta = Meta {
     statement: r"\frac{\Omega}{2\pi}\int_0^{2\pi/\Omega} (\text{Eq. (17)}) \sin[(mN \mp 1)\Omega t \pm \beta]\, dt = \tfrac12 \cos 2\beta \times (\text{the brace of order } mN \mp 1 \text{, with its factor})",
     printed: r"\text{Multiplication of Eq. (17) by } \sin[(mN-1)\Omega t + \beta_g^{(i)}] \text{ for integer } m \text{ (and subsequently } \sin[(mN+1)\Omega t - \beta_g^{(i)}]\text{) and integration over the interval } [0, 2\pi/\Omega] \text{ yields that all coefficients in Eq. (17) vanish.}",
     correction: Some(Correction {
-        latex: r"\text{the printed multipliers yield each coefficient times } \tfrac12\cos 2\beta_g^{(i)}\text{, so all coefficients vanish only for absorbers with } \cos 2\beta_g^{(i)} \ne 0\text{; the multipliers } \sin[(mN-1)\Omega t - \beta_g^{(i)}] \text{ and } \sin[(mN+1)\Omega t + \beta_g^{(i)}] \text{ yield each coefficient times } \tfrac12 \text{ for every } \beta_g^{(i)}",
+        latex: r"N \ge 3\text{: the printed multipliers yield each coefficient times } \tfrac12\cos 2\beta_g^{(i)}\text{, so they show every coefficient vanishing only for absorbers with } \cos 2\beta_g^{(i)} \ne 0 \text{ (the multipliers } \sin[(mN-1)\Omega t - \beta_g^{(i)}] \text{ and } \sin[(mN+1)\Omega t + \beta_g^{(i)}] \text{, with the terms' own phases, would give } \tfrac12 \text{; not computed here)}",
         why: "The terms of Eq. (17) carry sin[(mN - 1) Omega t - beta] and sin[(mN + 1) Omega t + beta]; the printed multipliers have the opposite sign of beta, and the average of sin(u - beta) sin(u + beta) over a period is cos(2 beta) / 2, not 1/2. The conclusion (every coefficient vanishes) still follows where cos 2 beta != 0, and for every absorber with the multipliers' phases turned; at beta = 45 degrees the printed projection gives 0 = 0.",
         kind: ErratumKind::Typo,
-        difference: r"\tfrac12(\cos 2\beta_g^{(i)} - 1) \times (\text{the brace, with its factor}) \text{ on every projection: the printed reading takes the average to be } \tfrac12 \text{ where it is } \tfrac12\cos 2\beta_g^{(i)}",
+        difference: r"\tfrac12(\cos 2\beta_g^{(i)} - 1) \times (\text{the brace, with its factor}) \text{ on every projection: the workbench reads the sentence as the usual orthogonality, each projection the brace times } \tfrac12\text{; it is the brace times } \tfrac12\cos 2\beta_g^{(i)}",
     }),
     reference: "the absorber equation with Eqs. (14)-(15) substituted, times the printed multiplier, averaged over a period (its part at frequency zero of Omega t)",
     candidate: "the brace of Eq. (17) at that order times its factor (-Omega^2 or +Omega^2) and 1/2, as the sentence reads it; corrected: times cos(2 beta) / 2",

@@ -387,10 +387,17 @@ fn table(
         let _ = writeln!(out, "\nerrata (printed form fails, corrected form holds):");
         for r in errata {
             let e = r.erratum.as_ref().expect("filtered");
+            // an exact-only erratum counts instances, not drawn cases
+            let (failures, of, unit) = match &r.exact {
+                Some(x) if e.printed_cases == 0 => {
+                    (x.printed_failures, x.instances, "exact instances")
+                }
+                _ => (e.printed_failures, e.printed_cases, "cases"),
+            };
             let _ = writeln!(
                 out,
-                "  {} ({}): printed form fails on {} of {} cases",
-                r.id, e.kind, e.printed_failures, e.printed_cases
+                "  {} ({}): printed form fails on {failures} of {of} {unit}",
+                r.id, e.kind
             );
             if let Some(c) = &e.counterexample {
                 let _ = writeln!(
