@@ -2,15 +2,26 @@
 //!
 //! The steady torque `-N L S_0` of Eq. (7) accelerates the rotor; Eq. (21)
 //! gives the quadratic drift of `mu` and the constant offset of the
-//! absorbers. Exact check: the printed solution substituted into Eqs.
-//! (20a)-(20b) (one group; `l_g = n_g^2 r_g`), with `G_1 = Num / Den` from
-//! Eq. (21c) cleared of its denominator, must leave no residual.
+//! absorbers. Two checks:
+//!
+//! - numerically, on the model's own rows: the drift and offset of each form
+//!   are put into the linear model of Eq. (8) (its matrices `M`, `G`, `K`
+//!   from the Lagrangian's closed form, not retyped), `M q'' + Omega G q' +
+//!   K q`, at two times, and compared with the generalized force of the
+//!   steady torque, `(0, 0, T_0, 0, ..., 0)`; over random rotors and one
+//!   balanced group of 2 to 6 absorbers, with random `G_2`, `G_3`;
+//! - exactly: the steady part substituted into Eqs. (20a)-(20b) (one group;
+//!   `l_g = n_g^2 r_g`), with `G_1 = Num / Den` from Eq. (21c) cleared of its
+//!   denominator, must leave no residual.
 
 use super::s3_symbolic::{l_plus_r, n2, omega2};
 use crate::algebra::derivation::Derivation;
 use crate::algebra::{Poly, Sym, Trig};
-use crate::claim::exact::{self, Derived, ExactOnly, ExactReport};
+use crate::claim::exact::{self, Derived, ExactReport};
 use crate::claim::*;
+use crate::system::{Linear, System, SystemBuilder};
+use proptest::prelude::*;
+use serde::Serialize;
 
 static META: Meta = Meta {
     id: "eq21",
@@ -27,8 +38,8 @@ static META: Meta = Meta {
         kind: ErratumKind::Error,
         difference: r"\mu_{\text{printed}} - \mu = \left[\frac{l_g}{r_g}(l_g + r_g) + \frac{l_g\,\Omega^2}{2 r_g (l_g + r_g)}\right] G_1 t^2, \qquad \bar{s}_{g,\text{printed}} - \bar{s}_g = -2 G_1",
     }),
-    reference: "Eqs. (20a)-(20b) with the steady torque, cleared of denominators",
-    candidate: "the residual left by the steady part of Eq. (21)",
+    reference: "the generalized force of the steady torque, (0, 0, T_0, 0, ...); exactly: Eqs. (20a)-(20b) with the steady torque, cleared of denominators",
+    candidate: "the model's rows M q'' + Omega G q' + K q at the drift and offset of Eq. (21), at two times; exactly: the residual left by the steady part of Eq. (21)",
     mutations: &[
         Mutation {
             id: "without-half",
@@ -117,7 +128,7 @@ fn residuals_of(w_mu_dd: &Poly, offset: &Poly, torque: bool) -> Vec<Option<Trig>
     ]
 }
 
-fn check() -> ExactReport {
+fn exact_check() -> ExactReport {
     exact::judge(
         &META,
         "steady part of Eq. (21) in Eqs. (20a)-(20b), one group, denominators cleared",
@@ -151,5 +162,230 @@ fn check() -> ExactReport {
     )
 }
 
+/// A rotor with one balanced group under a steady torque, and the
+/// constants of the drift.
+#[derive(Clone, Debug, Serialize)]
+pub struct DriftCase {
+    /// The system.
+    pub system: System,
+    /// The steady torque `T_0 = -N L S_0`.
+    pub torque: f64,
+    /// The free constants `G_2` (rad/s) and `G_3` (rad) of the drift.
+    pub g2: f64,
+    /// See `g2`.
+    pub g3: f64,
+    /// The times at which the rows are compared.
+    pub times: [f64; 2],
+}
+
+fn arb_drift_case() -> impl Strategy<Value = DriftCase> {
+    use crate::system::strategy::{arb_angle, arb_magnitude};
+    (
+        (
+            arb_magnitude(0.0, 3.0),
+            arb_magnitude(-1.0, 2.0),
+            arb_magnitude(3.0, 7.0),
+            arb_magnitude(0.0, 3.0),
+        ),
+        (
+            2u32..=6,
+            arb_magnitude(-2.0, 0.0),
+            0.1f64..1.0,
+            0.5f64..8.0,
+            arb_angle(),
+        ),
+        (arb_magnitude(-2.0, 3.0), any::<bool>()),
+        (-1.0f64..1.0, -1.0f64..1.0, 0.01f64..3.0),
+    )
+        .prop_filter_map(
+            "a valid layout",
+            |(
+                (mass, inertia, k, speed),
+                (count, m, pivot, order, offset),
+                (t, sign),
+                (g2, g3, later),
+            )| {
+                let system = SystemBuilder::new(mass, inertia, k, speed)
+                    .group(count, m, pivot, order, offset.to_degrees())
+                    .build()
+                    .ok()?;
+                let period = std::f64::consts::TAU / speed;
+                Some(DriftCase {
+                    torque: if sign { t } else { -t },
+                    g2: g2 * speed,
+                    g3,
+                    times: [0.0, later * period],
+                    system,
+                })
+            },
+        )
+}
+
+impl DriftCase {
+    /// `J = J_r + sum N_g m_g (l_g + r_g)^2`, `l_g`, `r_g`, and `G_1` of
+    /// Eq. (21c) (with `N L S_0 = -T_0`).
+    fn constants(&self) -> (f64, f64, f64, f64) {
+        let a = &self.system.absorbers[0];
+        let (l, r) = (a.pivot_radius, a.path_radius);
+        let j = self.system.rotor.inertia
+            + self
+                .system
+                .absorbers
+                .iter()
+                .map(|a| a.mass * a.arm() * a.arm())
+                .sum::<f64>();
+        let o2 = self.system.rotor.speed * self.system.rotor.speed;
+        let g1 = -self.torque * r * (l + r) / (j * l * o2);
+        (j, l, r, g1)
+    }
+
+    /// `(q, q', q'')` at time `t` of the drift `mu = c t^2 + G_2 t + G_3`
+    /// with every absorber at `offset`.
+    fn state(&self, c: f64, offset: f64, t: f64) -> [Vec<f64>; 3] {
+        let n = self.system.dof();
+        let (mut q, mut qd, mut qdd) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        q[2] = c * t * t + self.g2 * t + self.g3;
+        qd[2] = 2.0 * c * t + self.g2;
+        qdd[2] = 2.0 * c;
+        for v in &mut q[3..] {
+            *v = offset;
+        }
+        [q, qd, qdd]
+    }
+
+    /// The model's rows at `(q, q', q'')`: `M q'' + (D + Omega G) q' + (K +
+    /// Omega H) q`, one vector per time, concatenated.
+    fn rows(&self, c: f64, offset: f64) -> (Vec<f64>, f64) {
+        let lin = Linear::of(&self.system);
+        let omega = self.system.rotor.speed;
+        let damping = &lin.D + &lin.G * omega;
+        let stiffness = &lin.stiffness(omega) + &lin.H * omega;
+        let mut values = Vec::new();
+        let mut scale = 0.0;
+        for &t in &self.times {
+            let [q, qd, qdd] = self.state(c, offset, t);
+            let (q, qd, qdd) = (
+                nalgebra::DVector::from_vec(q),
+                nalgebra::DVector::from_vec(qd),
+                nalgebra::DVector::from_vec(qdd),
+            );
+            let terms = [&lin.M * &qdd, &damping * &qd, &stiffness * &q];
+            // the size of every product summed, before anything cancels
+            // (the balanced group's terms cancel in the rows of x and y)
+            let sizes = [
+                lin.M.abs() * qdd.abs(),
+                damping.abs() * qd.abs(),
+                stiffness.abs() * q.abs(),
+            ];
+            for k in 0..q.len() {
+                values.push(terms.iter().map(|v| v[k]).sum());
+                scale += sizes.iter().map(|v| v[k]).sum::<f64>();
+            }
+            // the entries of the mu column in the rows of x and y are
+            // themselves sums over the absorbers that cancel for a balanced
+            // group: their round-off is relative to sum m (l + r)
+            let inertial: f64 = self.system.absorbers.iter().map(|a| a.mass * a.arm()).sum();
+            scale +=
+                inertial * (qdd[2].abs() + 2.0 * omega * qd[2].abs() + omega * omega * q[2].abs());
+        }
+        (values, scale)
+    }
+}
+
+/// The claim.
+pub struct Eq21;
+
 /// The catalogue entry.
-pub static CLAIM: ExactOnly = ExactOnly::new(&META, check);
+pub static CLAIM: Eq21 = Eq21;
+
+impl Check for Eq21 {
+    type Case = DriftCase;
+
+    fn meta(&self) -> &Meta {
+        &META
+    }
+
+    fn cases(&self) -> BoxedStrategy<DriftCase> {
+        arb_drift_case().boxed()
+    }
+
+    fn counterexample(&self) -> Option<DriftCase> {
+        // four absorbers tuned to order 4 on a rotor at 100 rad/s, 1 N m
+        let system = SystemBuilder::new(10.0, 1.0, 1.0e5, 100.0)
+            .group(4, 0.1, 0.2, 4.0, 0.0)
+            .build()
+            .ok()?;
+        Some(DriftCase {
+            system,
+            torque: -1.0,
+            g2: 0.0,
+            g3: 0.0,
+            times: [0.0, std::f64::consts::TAU / 100.0],
+        })
+    }
+
+    fn reference(&self, case: &DriftCase) -> Result<Reference, Undecided> {
+        let n = case.system.dof();
+        let mut values = vec![0.0; 2 * n];
+        values[2] = case.torque;
+        values[n + 2] = case.torque;
+        Ok(Reference {
+            values,
+            scale: 2.0 * case.torque.abs(),
+        })
+    }
+
+    fn candidate(&self, case: &DriftCase, form: Form) -> Result<Candidate, Undecided> {
+        let (_, l, r, g1) = case.constants();
+        let o2 = case.system.rotor.speed * case.system.rotor.speed;
+        // the t^2 coefficient and the offset of each form
+        let (c, offset) = match form {
+            // (21a)-(21b) as printed: (l/r)(l + r) G_1 t^2, offset -G_1
+            Form::Printed => (l / r * (l + r) * g1, -g1),
+            // corrected: -(l Omega^2 / (2 r (l + r))) G_1 t^2, offset +G_1
+            Form::Corrected => (-l * o2 / (2.0 * r * (l + r)) * g1, g1),
+            Form::Mutant("without-half") => (-l * o2 / (r * (l + r)) * g1, g1),
+            Form::Mutant(_printed_offset_sign) => (-l * o2 / (2.0 * r * (l + r)) * g1, -g1),
+        };
+        let (values, scale) = case.rows(c, offset);
+        Ok(Candidate::all(values, scale))
+    }
+
+    fn declared(&self, case: &DriftCase) -> Result<Declared<f64>, Undecided> {
+        // printed minus corrected, in closed form: the t^2 coefficient
+        // [(l/r)(l + r) + l Omega^2 / (2 r (l + r))] G_1 and the offset
+        // -2 G_1; through the model's rows (linear), with the sign turned
+        let (_, l, r, g1) = case.constants();
+        let o2 = case.system.rotor.speed * case.system.rotor.speed;
+        let dc = (l / r * (l + r) + l * o2 / (2.0 * r * (l + r))) * g1;
+        let mut shifted = case.clone();
+        shifted.g2 = 0.0;
+        shifted.g3 = 0.0;
+        let (rows, _) = shifted.rows(dc, -2.0 * g1);
+        Ok(Declared::Difference(rows.into_iter().map(|v| -v).collect()))
+    }
+
+    fn tolerance(&self, case: &DriftCase) -> Tolerance {
+        Tolerance::roundoff(16 * case.system.dof())
+    }
+
+    fn component(&self, case: &DriftCase, index: usize) -> String {
+        let n = case.system.dof();
+        let row = match index % n {
+            0 => "x".to_string(),
+            1 => "y".to_string(),
+            2 => "mu".to_string(),
+            k => format!("s of {}", case.system.absorbers[k - 3].origin),
+        };
+        format!("row {row} at t = {:.3e}", case.times[index / n])
+    }
+
+    fn has_exact(&self) -> bool {
+        true
+    }
+
+    fn exact(&self) -> Option<ExactReport> {
+        static CELL: std::sync::OnceLock<ExactReport> = std::sync::OnceLock::new();
+        Some(exact::once(&CELL, exact_check))
+    }
+}
