@@ -36,6 +36,7 @@ pub mod s3_eq22_23_rotation;
 pub mod s3_matrix_structure;
 pub mod s3_projection_phase;
 pub mod s3_symbolic;
+pub mod s4_torque_coefficients;
 
 /// Every claim, in the order of the paper.
 pub fn catalogue() -> Vec<&'static dyn Claim> {
@@ -66,6 +67,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s3_eq22_23_rotation::CLAIM_22,
         &s3_eq22_23_rotation::CLAIM_23,
         &s3_dimensions::CLAIM,
+        &s4_torque_coefficients::CLAIM,
         &beyond::conservation::CLAIM,
         &beyond::damping::CLAIM,
     ]

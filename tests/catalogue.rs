@@ -103,6 +103,7 @@ claim_tests! {
     eq22 => "eq22",
     eq23 => "eq23",
     s3_dimensions => "s3-dimensions",
+    s4_torque_coefficients => "s4-torque-coefficients",
     x_conservation => "x-conservation",
     x_damping => "x-damping",
 }
