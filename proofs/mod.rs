@@ -22,6 +22,7 @@ pub mod s2_eq06_torque_expansion;
 pub mod s2_eq07_net_torque;
 pub mod s2_force_sentences;
 pub mod s2_r2_sign;
+pub mod s2_spacing_sentence;
 pub mod s2_symbolic;
 pub mod s2_torque_orders;
 pub mod s3_dimensions;
@@ -45,6 +46,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s2_eq01_reactions::CLAIM,
         &s2_r2_sign::CLAIM,
         &s2_eq02_identical_substructures::CLAIM,
+        &s2_spacing_sentence::CLAIM,
         &s2_eq03_expansion::CLAIM,
         &s2_eq04_net_force_x::CLAIM,
         &s2_eq05_net_force_y::CLAIM,

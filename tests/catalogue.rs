@@ -81,6 +81,7 @@ claim_tests! {
     eq01 => "eq01",
     s2_r2_sign => "s2-r2-sign",
     eq02 => "eq02",
+    s2_spacing_sentence => "s2-spacing-sentence",
     eq03 => "eq03",
     eq04 => "eq04",
     eq05 => "eq05",
