@@ -95,10 +95,19 @@ fn status_labels_agree_with_the_verdicts_both_ways() {
                 "{} is labelled erratum but its claims say {verdicts:?}",
                 i.key
             ),
+            Status::Noted => assert!(
+                i.claims.is_empty() && i.kind == Kind::Slip && i.note.is_some(),
+                "{} is labelled noted: it must be a slip, with a note and no claim",
+                i.key
+            ),
         }
         // and the other way: what the verdicts say is what the label says
         if i.claims.is_empty() {
-            assert_eq!(i.status, Status::NotYetChecked, "{}", i.key);
+            assert!(
+                matches!(i.status, Status::NotYetChecked | Status::Noted),
+                "{}",
+                i.key
+            );
         } else if any_erratum {
             assert_eq!(i.status, Status::Erratum, "{}: {verdicts:?}", i.key);
         } else if all_hold {
@@ -138,9 +147,10 @@ fn the_readme_counts_what_the_map_says() {
         .collect::<Vec<_>>()
         .join(" ");
     let sentence = format!(
-        "Today {} items hold, {} are errata and {} are not yet checked",
+        "Today {} items hold, {} are errata, {} are slips of notation noted in the errata, and {} are not yet checked",
         n(Status::Holds),
         n(Status::Erratum),
+        n(Status::Noted),
         n(Status::NotYetChecked)
     );
     assert!(

@@ -28,6 +28,9 @@ pub enum Status {
     Erratum,
     /// No claim checks it yet.
     NotYetChecked,
+    /// A slip of notation, recorded in the errata: there is nothing to
+    /// compute, so no claim can check it.
+    Noted,
 }
 
 impl std::fmt::Display for Status {
@@ -36,6 +39,7 @@ impl std::fmt::Display for Status {
             Status::Holds => "holds",
             Status::Erratum => "erratum",
             Status::NotYetChecked => "not yet checked",
+            Status::Noted => "noted (notation)",
         })
     }
 }

@@ -233,7 +233,11 @@ impl Evidence {
                 Directive::Coverage => {
                     super::coverage::to_markdown(&self.inputs.coverage, &|id| self.link(id))
                 }
-                Directive::Errata => errata(&self.inputs.reports, &|id| self.link(id))?,
+                Directive::Errata => {
+                    let mut s = errata(&self.inputs.reports, &|id| self.link(id))?;
+                    s.push_str(&noted_slips(&self.inputs.coverage));
+                    s
+                }
                 Directive::Plot(name) => {
                     let figure = self
                         .inputs
@@ -445,6 +449,32 @@ fn claims_table(reports: &[ClaimReport], link: &dyn Fn(&str) -> String) -> Strin
             total,
             id = r.id,
             href = link(r.id),
+        ));
+    }
+    s
+}
+
+/// The slips of notation the coverage map records: nothing to compute, so
+/// no claim; listed so the errata are complete.
+fn noted_slips(items: &[crate::claim::coverage::Item]) -> String {
+    use crate::claim::coverage::Status;
+    let noted: Vec<_> = items.iter().filter(|i| i.status == Status::Noted).collect();
+    if noted.is_empty() {
+        return String::new();
+    }
+    let mut s = String::from(
+        "\n### Slips of notation\n\nRecorded, not computed (there is nothing to compute):\n\n",
+    );
+    for i in noted {
+        s.push_str(&format!(
+            "- **{}** ({}): {}{}\n",
+            i.key,
+            i.section,
+            i.what,
+            i.note
+                .as_ref()
+                .map(|n| format!(" *{n}*"))
+                .unwrap_or_default()
         ));
     }
     s
