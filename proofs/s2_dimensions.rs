@@ -4,7 +4,8 @@
 //! I = 11; the dimensions do not depend on N) and every term's dimension is
 //! computed from the symbols' definitions.
 
-use super::s2_symbolic::{coefficients, freq, loads, psi};
+use super::s2_common::ForceForm;
+use super::s2_symbolic::{closed_form, coefficient, harmonic, loads, psi};
 use crate::algebra::{Freq, Poly, Trig};
 use crate::claim::exact::{self, EncodedEquation, ExactOnly, ExactReport};
 use crate::claim::*;
@@ -38,11 +39,41 @@ fn equations(form: Form) -> Vec<EncodedEquation> {
     let c = Trig::cos(Freq::of(psi(), 1));
     let s = Trig::sin(Freq::of(psi(), 1));
     let (rr1, rr2) = (sym("R_{1k}"), sym("R_{2k}"));
-    let mut eq07 = super::s2_eq07_net_torque::symbolic(n, Form::Printed);
-    if form == Form::Mutant("torque-without-radius") {
-        eq07 = eq07.substitute_poly(crate::algebra::Sym::new("L"), &Poly::int(1));
+    // Eqs. (4), (5), (7) as printed, term by term (this claim's own
+    // encoding: only the dimensions of the terms matter here)
+    let printed = ForceForm::printed(n as u32);
+    let eq04 = closed_form(
+        n,
+        truncation,
+        printed,
+        |(p, q, s, t)| (&p - &t, &q + &s),
+        |(p, q, s, t)| (&p + &t, &q - &s),
+    );
+    let eq05 = closed_form(
+        n,
+        truncation,
+        printed,
+        |(p, q, s, t)| (-&(&q + &s), &p - &t),
+        |(p, q, s, t)| (&q - &s, -&(&p + &t)),
+    );
+    // Eq. (7): -N L (S_0 + sum_j S_jN cos jN theta + T_jN sin jN theta)
+    let radius = if form == Form::Mutant("torque-without-radius") {
+        Poly::int(1)
+    } else {
+        Poly::sym("L")
+    };
+    let nl = &Poly::int(-(n as i64)) * &radius;
+    let mut eq07 = Trig::constant(coefficient("S", 0, truncation));
+    let mut order = n as i64;
+    while order <= truncation {
+        eq07 += &harmonic(
+            order,
+            &coefficient("S", order, truncation),
+            &coefficient("T", order, truncation),
+        );
+        order += n as i64;
     }
-    let _ = (coefficients(0, truncation), freq(0, 0));
+    let eq07 = eq07.scale(&nl);
     vec![
         (
             "Eq. (1a)".into(),
@@ -54,20 +85,8 @@ fn equations(form: Form) -> Vec<EncodedEquation> {
         ),
         ("Eq. (2a)".into(), vec![rr1.clone(), r1]),
         ("Eq. (2b)".into(), vec![rr2.clone(), r2.clone()]),
-        (
-            "Eq. (4)".into(),
-            vec![
-                sym("F_x"),
-                super::s2_eq04_net_force_x::symbolic(n, Form::Printed),
-            ],
-        ),
-        (
-            "Eq. (5)".into(),
-            vec![
-                sym("F_y"),
-                super::s2_eq05_net_force_y::symbolic(n, Form::Printed),
-            ],
-        ),
+        ("Eq. (4)".into(), vec![sym("F_x"), eq04]),
+        ("Eq. (5)".into(), vec![sym("F_y"), eq05]),
         ("Eq. (6)".into(), vec![sym("T"), r2.scale(&Poly::sym("L"))]),
         ("Eq. (7)".into(), vec![sym("T"), eq07]),
     ]

@@ -8,8 +8,8 @@
 //! reference is Eq. (6)'s summand, the candidate the virtual work of the
 //! printed Eq. (1) force, so a sign slip in either shows.
 
-use super::s2_eq01_reactions::{ReactionCase, arb_reaction_case};
 use crate::claim::*;
+use crate::system::strategy::{ReactionCase, arb_reaction_case};
 use nalgebra::{Rotation2, Vector2};
 use proptest::prelude::*;
 

@@ -234,3 +234,28 @@ pub fn arb_damped_system() -> impl Strategy<Value = crate::system::System> {
         system
     })
 }
+
+/// One reaction at one angle.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ReactionCase {
+    /// Radial reaction `R_1`.
+    pub r1: f64,
+    /// Tangential reaction `R_2`.
+    pub r2: f64,
+    /// Angle `psi` of the substructure from `e1`.
+    pub psi: f64,
+}
+
+/// Radial and tangential reactions over six decades, at an arbitrary angle
+/// or at a cyclic angle `psi_k`.
+pub fn arb_reaction_case() -> impl Strategy<Value = ReactionCase> {
+    let cyclic = (arb_n_blades(), 0u32..64)
+        .prop_map(|(n, k)| TAU * f64::from(k % n) / f64::from(n))
+        .boxed();
+    let angle = prop_oneof![arb_angle().boxed(), cyclic];
+    (arb_coefficient(), arb_coefficient(), angle).prop_map(|(r1, r2, psi)| ReactionCase {
+        r1,
+        r2,
+        psi,
+    })
+}
