@@ -294,44 +294,39 @@ impl ExactOnly {
     }
 }
 
-impl super::Check for ExactOnly {
-    type Case = ();
+impl ExactOnly {
+    /// The exact check's report, computed on first use.
+    pub fn report(&self) -> ExactReport {
+        once(&self.cache, self.check)
+    }
+}
 
+/// An exact-only claim implements only the exact half: no cases, no
+/// numeric reference or candidate.
+impl super::Claim for ExactOnly {
     fn meta(&self) -> &Meta {
         self.meta
     }
-
-    fn cases(&self) -> proptest::strategy::BoxedStrategy<()> {
-        use proptest::strategy::{Just, Strategy};
-        Just(()).boxed()
+    fn run(&self, _: &super::RunConfig) -> super::ClaimReport {
+        super::runner::run_exact(self.meta, self.report())
     }
-
-    fn numeric(&self) -> bool {
-        false
+    fn property(&self, config: &super::RunConfig) -> Result<(), String> {
+        // nothing is drawn: the property is the exact check itself
+        let report = self.run(config);
+        if report.verdict.acceptable() {
+            Ok(())
+        } else {
+            Err(format!(
+                "{}: {} ({:?})",
+                self.meta.id, report.verdict, report.undecided
+            ))
+        }
     }
-
+    fn exact_report(&self) -> Option<ExactReport> {
+        Some(self.report())
+    }
     fn has_exact(&self) -> bool {
         true
-    }
-
-    fn exact(&self) -> Option<ExactReport> {
-        Some(once(&self.cache, self.check))
-    }
-
-    fn reference(&self, _: &()) -> Result<super::Reference, super::Undecided> {
-        Err(super::Undecided(
-            "an exact-only claim has no numeric reference".into(),
-        ))
-    }
-
-    fn candidate(&self, _: &(), _: Form) -> Result<super::Candidate, super::Undecided> {
-        Err(super::Undecided(
-            "an exact-only claim has no numeric candidate".into(),
-        ))
-    }
-
-    fn tolerance(&self, _: &()) -> super::Tolerance {
-        super::Tolerance { abs: 0.0, rel: 0.0 }
     }
 }
 

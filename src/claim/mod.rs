@@ -228,12 +228,6 @@ pub trait Check: Sync {
         None
     }
 
-    /// Whether the claim has a numeric check (drawn cases). An exact-only
-    /// claim returns `false` and supplies [`Check::exact`].
-    fn numeric(&self) -> bool {
-        true
-    }
-
     /// The exact (symbolic) check, if the claim has one. It depends on
     /// neither seed nor case count, so implementations compute it once
     /// (see [`exact::once`]).

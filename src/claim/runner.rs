@@ -118,6 +118,7 @@ pub fn indexed_cases<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> Vec<(u
     }
 }
 
+#[derive(Clone)]
 struct FormTally {
     judged: usize,
     failures: usize,
@@ -240,8 +241,31 @@ fn check_declared<C: Check + ?Sized>(
     }
 }
 
+/// What the numeric check of a claim found: the tallies of each form, the
+/// first undecided case, and the negative controls.
+struct NumericOutcome {
+    verdict: Verdict,
+    printed: FormTally,
+    base: FormTally,
+    declared: FormTally,
+    undecided: Option<String>,
+    undecided_case: Option<CaseRef>,
+    controls: Vec<ControlReport>,
+    distinct: Vec<(&'static str, &'static str)>,
+}
+
 /// Run a claim: the verdict and every negative control.
 pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
+    finish(claim.meta(), Some(numeric(claim, config)), claim.exact())
+}
+
+/// The report of a claim checked only exactly.
+pub fn run_exact(meta: &Meta, exact: super::exact::ExactReport) -> ClaimReport {
+    finish(meta, None, Some(exact))
+}
+
+/// The numeric check: draw the cases, compare every form, run the controls.
+fn numeric<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> NumericOutcome {
     let meta: &Meta = claim.meta();
     let has_correction = meta.correction.is_some();
     let base_form = if has_correction {
@@ -249,11 +273,7 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
     } else {
         Form::Printed
     };
-    let cases: Vec<(usize, C::Case)> = if claim.numeric() {
-        indexed_cases(claim, config)
-    } else {
-        Vec::new()
-    };
+    let cases: Vec<(usize, C::Case)> = indexed_cases(claim, config);
 
     let mut printed = FormTally::new();
     let mut corrected = FormTally::new();
@@ -385,18 +405,20 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
         }
     }
 
-    let base = if has_correction { &corrected } else { &printed };
-    let numeric = claim.numeric().then(|| {
-        numeric_verdict(
-            undecided.is_some(),
-            base.judged,
-            base.failures,
-            has_correction,
-            printed.failures,
-            declared.failures,
-        )
-    });
-    if claim.numeric() && base.judged == 0 && undecided.is_none() {
+    let (base, printed) = if has_correction {
+        (corrected, printed)
+    } else {
+        (printed.clone(), printed)
+    };
+    let verdict = numeric_verdict(
+        undecided.is_some(),
+        base.judged,
+        base.failures,
+        has_correction,
+        printed.failures,
+        declared.failures,
+    );
+    if base.judged == 0 && undecided.is_none() {
         undecided = Some(if config.case.is_some() {
             format!(
                 "case {} is not one of this run's (0 to {}), or says nothing about the statement",
@@ -408,18 +430,8 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
             "no case applied to the statement".to_string()
         });
     }
-    let exact = claim.exact();
-    let exact_of = exact.as_ref().map(|e| exact_verdict(e, has_correction));
-    if let Some(e) = exact.as_ref().and_then(|e| e.error.clone()) {
-        undecided.get_or_insert(e);
-    }
-    let (verdict, disagreement) = combine(numeric, exact_of);
-    if let Some(d) = disagreement {
-        undecided.get_or_insert(d);
-    }
-
-    let numeric_mutations: &[super::Mutation] = if claim.numeric() { meta.mutations } else { &[] };
-    let controls = numeric_mutations
+    let controls = meta
+        .mutations
         .iter()
         .enumerate()
         .map(|(m, mutation)| {
@@ -427,8 +439,47 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
                 .with_undecided(undecided_controls[m])
         })
         .collect();
+    NumericOutcome {
+        verdict,
+        printed,
+        base,
+        declared,
+        undecided,
+        undecided_case,
+        controls,
+        distinct,
+    }
+}
+
+/// A claim's report from its numeric outcome and its exact check (either
+/// may be absent): the verdicts combined, the erratum, the controls, and
+/// the pairs of mutations neither check tells apart.
+fn finish(
+    meta: &Meta,
+    numeric: Option<NumericOutcome>,
+    exact: Option<super::exact::ExactReport>,
+) -> ClaimReport {
+    let has_correction = meta.correction.is_some();
+    let mut undecided = numeric.as_ref().and_then(|n| n.undecided.clone());
+    let exact_of = exact.as_ref().map(|e| exact_verdict(e, has_correction));
+    if let Some(e) = exact.as_ref().and_then(|e| e.error.clone()) {
+        undecided.get_or_insert(e);
+    }
+    let (verdict, disagreement) = combine(numeric.as_ref().map(|n| n.verdict), exact_of);
+    if let Some(d) = disagreement {
+        undecided.get_or_insert(d);
+    }
+    let empty = FormTally::new();
+    let (printed, base, declared) = match &numeric {
+        Some(n) => (&n.printed, &n.base, &n.declared),
+        None => (&empty, &empty, &empty),
+    };
 
     // a pair of mutations that neither check tells apart
+    let mut distinct: Vec<(&'static str, &'static str)> = numeric
+        .as_ref()
+        .map(|n| n.distinct.clone())
+        .unwrap_or_default();
     if let Some(e) = &exact {
         for pair in &e.distinct {
             if !distinct.contains(pair) {
@@ -467,7 +518,7 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
         reference: meta.reference,
         candidate: meta.candidate,
         verdict,
-        cases: if claim.numeric() {
+        cases: if numeric.is_some() {
             base.judged
         } else {
             exact.as_ref().map_or(0, |e| e.instances)
@@ -483,8 +534,8 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
             None
         },
         undecided,
-        undecided_case,
-        controls,
+        undecided_case: numeric.as_ref().and_then(|n| n.undecided_case.clone()),
+        controls: numeric.map(|n| n.controls).unwrap_or_default(),
         indistinct_controls,
         exact,
     }
@@ -496,18 +547,6 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
 /// proptest found. Undecidable cases fail too.
 pub fn property<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> Result<(), String> {
     let meta = claim.meta();
-    if !claim.numeric() {
-        // nothing is drawn: the property is the exact check itself
-        let report = run(claim, config);
-        return if report.verdict.acceptable() {
-            Ok(())
-        } else {
-            Err(format!(
-                "{}: {} ({:?})",
-                meta.id, report.verdict, report.undecided
-            ))
-        };
-    }
     let form = if meta.correction.is_some() {
         Form::Corrected
     } else {
