@@ -11,13 +11,14 @@
 //!
 //! - [`algebra`]: the exact algebra (rationals, polynomials, trigonometric
 //!   polynomials, dimensions, derivations); no floating point.
-//! - [`numeric`]: reduced angles, direct cyclic sums, harmonic projection.
+//! - [`numeric`]: reduced angles, direct cyclic sums, harmonic projection,
+//!   and the one tolerance type (the claims and the model both use it).
 //! - [`system`]: the physics: the rotor, its absorbers and substructures,
 //!   the Lagrangian and its linearization, the matrices of Eq. (8), the
 //!   nonlinear dynamics, and the proptest strategies (`arb_*`) that draw
 //!   them.
 //! - [`claim`]: the generic framework: claims, forms, mutations, declared
-//!   differences, tolerances, the runner, verdicts, evidence, figures and
+//!   differences, the runner, verdicts, evidence, figures and
 //!   coverage items as data. It knows no physics.
 //! - [`proofs`]: the catalogue, one module per step of the paper (compiled
 //!   from the top-level `proofs/` folder), the coverage map and the

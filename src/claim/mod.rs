@@ -15,7 +15,9 @@
 pub mod coverage;
 pub mod exact;
 pub mod figure;
-pub mod tolerance;
+/// The tolerance type lives with the numerics (the model uses it too); the
+/// claims use it from here.
+pub use crate::numeric::tolerance;
 
 pub mod evidence;
 pub mod runner;

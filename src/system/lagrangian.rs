@@ -255,6 +255,17 @@ pub fn rest_hessian(system: &System, q0: &[f64]) -> DMatrix<f64> {
 /// it converges in a handful where it converges at all.
 const NEWTON_STEPS: usize = 12;
 
+/// Where Newton's method for the relative equilibrium stops: the largest
+/// generalized force left, per unit of the force scale `k_r * arm + 1`.
+const NEWTON_RESIDUAL: crate::numeric::Tolerance = crate::numeric::Tolerance::iterative(1e-12);
+
+/// A residual this many times the first one means Newton runs away.
+const NEWTON_DIVERGENCE: f64 = 1e6;
+
+/// The arm (m) the force scale takes at least, so that a layout of tiny
+/// absorbers still has a scale.
+const SHORTEST_ARM: f64 = 1e-3;
+
 /// The relative equilibrium of the undamped system: the configuration at
 /// rest in the frame turning at `Omega` where every generalized force
 /// vanishes, found by Newton's method from `q = 0` with `mu = 0` held (the
@@ -272,18 +283,18 @@ pub fn relative_equilibrium(system: &System) -> Result<(Vec<f64>, f64), String> 
             .absorbers
             .iter()
             .map(|a| a.arm())
-            .fold(1e-3, f64::max)
+            .fold(SHORTEST_ARM, f64::max)
         + 1.0;
     let mut first = None;
     for _ in 0..NEWTON_STEPS {
         let f = rest_forces(system, &q);
         let residual = free.iter().map(|&k| f[k].abs()).fold(0.0, f64::max);
-        if residual <= 1e-12 * force_scale {
+        if residual <= NEWTON_RESIDUAL.bound(force_scale) {
             return Ok((q, residual));
         }
         // Newton converges in a few steps or not at all: stop a run away
         let start = *first.get_or_insert(residual);
-        if !residual.is_finite() || residual > 1e6 * start {
+        if !residual.is_finite() || residual > NEWTON_DIVERGENCE * start {
             return Err(format!(
                 "no relative equilibrium: Newton's method diverges from q = 0 (the generalized force grew from {start:.3e} to {residual:.3e}; is the speed above a critical speed?)"
             ));

@@ -53,7 +53,7 @@ impl Summary {
                 // each sample sums N substructures of I + 1 harmonics, then
                 // the projection sums the samples
                 let ops = loads.samples + (s.truncation() + 1) * 8;
-                crate::claim::Tolerance::roundoff(ops).bound(loads.force_scale * (1.0 + s.radius))
+                crate::numeric::Tolerance::roundoff(ops).bound(loads.force_scale * (1.0 + s.radius))
             }
             _ => 0.0,
         };

@@ -45,6 +45,13 @@ impl Tolerance {
         }
     }
 
+    /// The stopping rule of an iterative solve (Newton's method): the
+    /// residual it may leave, per unit of the problem's force scale. Above
+    /// round-off by design, so that the iteration ends in a few steps.
+    pub const fn iterative(rel: f64) -> Self {
+        Tolerance { abs: 0.0, rel }
+    }
+
     /// The admissible residual for a computation of magnitude `scale`.
     pub fn bound(&self, scale: f64) -> f64 {
         self.abs + self.rel * scale.abs()
