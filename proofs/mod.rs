@@ -1,9 +1,50 @@
 //! The catalogue: one module per step of the paper, named after it.
 //!
+//! # Overview
+//!
 //! A reader holding the paper finds each step here by its equation number:
 //! `s2_eq04_net_force_x` is Eq. (4) of §2. Each module stores the printed
-//! equation verbatim, the corrected form where the printed one fails, the
-//! two computations compared, and the declared negative controls.
+//! equation verbatim, the corrected form where the printed one fails with
+//! the exact difference it declares, the two computations compared, and the
+//! declared negative controls. What two claims share lives in a module both
+//! import (`s2_common`, `s2_symbolic`, `s3_symbolic`), never in one of them.
+//!
+//! # Key results (as the verdicts stand; the snapshots hold them)
+//!
+//! - The substructure forces reach the rotor at orders `jN +- 1` and the
+//!   torque at `jN`, but the `jN + 1` branch starts at `j = 0`: order 1 is
+//!   always excited (Eqs. (4), (5) and the list of orders are errata).
+//! - Eq. (17) is the right equation for `N >= 3`; for `N <= 2` the two
+//!   families share orders, and Eq. (18) follows there only for absorbers
+//!   with `sin 2 beta != 0` (exact determinant).
+//! - The steady drift of Eq. (21) is wrong in dimension and sign; the
+//!   corrected one solves both Eqs. (20a)-(20b) and the model's rows.
+//! - Eqs. (22)-(23) hold exactly: one group at `jN` removes the rotation.
+//!
+//! # Contents
+//!
+//! - §2, the substructure loads: the cyclic sums (`s2_cyclic_sums`), Eq. (1)
+//!   (`s2_eq01_reactions`, `s2_r2_sign`), Eq. (2) (`s2_eq02_...`,
+//!   `s2_spacing_sentence`), Eqs. (3)-(5) and their sentences
+//!   (`s2_eq03_expansion`, `s2_eq04_net_force_x`, `s2_eq05_net_force_y`,
+//!   `s2_force_sentences`), Eqs. (6)-(7) (`s2_eq06_...`, `s2_eq07_...`,
+//!   `s2_torque_orders`), dimensions (`s2_dimensions`).
+//! - §3, the model and the tuning: Eq. (8) (`s3_eq08_linear_model`,
+//!   `s3_matrix_structure`), Eq. (10) (`s3_eq10_force_vector`), Eqs.
+//!   (16)-(18) (`s3_eq16_...`, `s3_eq17_...`, `s3_projection_phase`,
+//!   `s3_eq18_translation_amplitudes`, `s3_eq18_shared_orders`), Eqs.
+//!   (21)-(23) (`s3_eq21_secular`, `s3_eq22_23_rotation`), dimensions
+//!   (`s3_dimensions`).
+//! - §4: one slip of the text (`s4_torque_coefficients`); the tuning
+//!   conclusions are not yet checked.
+//! - Beyond the paper: the free nonlinear model conserves energy and angular
+//!   momentum, and its dampers are what they say (`beyond`).
+//! - The coverage map of the whole paper (`coverage`, data in
+//!   `coverage.toml`) and the book's figures (`figures`).
+//!
+//! Not yet checked: the eigenproblem and modal equations (11)-(13), the
+//! forced response on the full model, §4's tuning conclusions and §5 (see
+//! the coverage map).
 
 use crate::claim::Claim;
 
