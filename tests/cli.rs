@@ -133,6 +133,17 @@ fn derive_prints_an_exact_derivation() {
     let out = cpva(&["derive", "eq17", "--latex"]);
     assert_eq!(out.status.code(), Some(0));
     assert!(text(&out.stdout).contains("\\begin{enumerate}"));
+
+    // a representative instance in full (N = 4, not the degenerate N = 1),
+    // the others by their outcome
+    let out = cpva(&["derive", "eq17"]);
+    let t = text(&out.stdout);
+    assert!(t.contains("derivation shown: N = 4"), "{t}");
+    assert!(t.contains("printed form identical at: N = 3, N = 4, N = 5, N = 6"), "{t}");
+    assert!(t.contains("printed form differs at: N = 1, N = 2"), "{t}");
+    let v: serde_json::Value =
+        serde_json::from_slice(&cpva(&["derive", "eq04", "--json"]).stdout).expect("JSON");
+    assert_eq!(v["derivation_instance"], "N = 4");
 }
 
 #[test]

@@ -409,6 +409,8 @@ fn exact_report(printed_failures: usize, corrected_failures: usize) -> exact::Ex
         derivation: None,
         error: None,
         distinct: Vec::new(),
+        derivation_instance: None,
+        outcomes: Vec::new(),
     }
 }
 

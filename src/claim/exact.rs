@@ -32,8 +32,17 @@ pub struct ExactReport {
     pub declared_counterexample: Option<String>,
     /// Mutations of the formula, each run on every instance.
     pub controls: Vec<ControlReport>,
-    /// A sample derivation (the first instance), step by step.
+    /// A sample derivation, step by step: of the instance `N = 4` where
+    /// there is one (small instances such as `N = 1` are degenerate), else
+    /// of the first.
     pub derivation: Option<Derivation>,
+    /// The instance the derivation is of.
+    #[serde(skip)]
+    pub derivation_instance: Option<String>,
+    /// Every instance judged, with whether the printed form is identical
+    /// to the derivation there.
+    #[serde(skip)]
+    pub outcomes: Vec<(String, bool)>,
     /// Why an instance could not be derived.
     pub error: Option<String>,
     /// The pairs of declared mutations that differ on some instance (a
@@ -75,6 +84,8 @@ impl ExactReport {
             declared_counterexample: None,
             controls: Vec::new(),
             derivation: None,
+            derivation_instance: None,
+            outcomes: Vec::new(),
             error: None,
             distinct: Vec::new(),
         }
@@ -101,8 +112,9 @@ pub fn undeclared<I>(_: &I) -> Result<ExactDeclared, String> {
 }
 
 /// Run an exact check. `reference(instance, record)` derives the parts,
-/// recording the steps of its derivation only when `record` (the first
-/// instance; printing large expressions costs more than deriving them).
+/// recording the steps of its derivation only when `record` (for one
+/// representative instance, `N = 4` where the instances have it, else the
+/// first; printing large expressions costs more than deriving them).
 /// `candidate` returns `None` for a part about which the form says nothing
 /// on that instance. `declared` is what the correction declares the printed
 /// form gets wrong there (for a claim without a correction, [`undeclared`]).
@@ -147,9 +159,13 @@ pub fn judge<I>(
         }
         Ok(None)
     };
-    for inst in instances {
+    let representative = instances
+        .iter()
+        .position(|i| label(i) == "N = 4")
+        .unwrap_or(0);
+    for (index, inst) in instances.iter().enumerate() {
         let outcome = (|| {
-            let derived = reference(inst, report.derivation.is_none())?;
+            let derived = reference(inst, index == representative)?;
             let printed = candidate(inst, Form::Printed)?;
             let printed_diff = differs(&derived, &printed)?;
             let corrected = if has_correction {
@@ -220,8 +236,10 @@ pub fn judge<I>(
             }
             Ok((derived, printed_diff, corrected_diff, declared_diff, mutants)) => {
                 report.instances += 1;
-                if report.derivation.is_none() {
+                report.outcomes.push((label(inst), printed_diff.is_none()));
+                if index == representative {
                     report.derivation = Some(derived.derivation);
+                    report.derivation_instance = Some(label(inst));
                 }
                 if let Some(d) = printed_diff {
                     report.printed_failures += 1;

@@ -276,7 +276,11 @@ impl Evidence {
                         .ok_or_else(|| format!("derivation: claim '{id}' has no exact check"))?;
                     let d = exact.derivation.clone().unwrap_or_default();
                     format!(
-                        "\n<details class=\"cpva-derivation\"><summary>Derivation of <code>{id}</code> (first instance; <code>cpva derive {id}</code> prints it)</summary>\n\n{}\n</details>\n\n",
+                        "\n<details class=\"cpva-derivation\"><summary>Derivation of <code>{id}</code> ({}; <code>cpva derive {id}</code> prints it)</summary>\n\n{}\n</details>\n\n",
+                        exact
+                            .derivation_instance
+                            .clone()
+                            .unwrap_or_else(|| "one instance".into()),
                         d.markdown()
                     )
                 }

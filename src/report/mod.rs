@@ -533,6 +533,7 @@ pub fn derivation_text(
             "corrected": meta.correction.as_ref().map(|c| c.latex),
             "description": exact.description,
             "instances": exact.instances,
+            "derivation_instance": exact.derivation_instance,
             "steps": derivation.steps,
             "printed_failures": exact.printed_failures,
             "printed_counterexample": exact.printed_counterexample,
@@ -561,8 +562,40 @@ pub fn derivation_text(
         );
         let _ = writeln!(out, "checked: {}", exact.description);
         let _ = writeln!(out, "printed: {}", meta.printed);
+        if let Some(at) = &exact.derivation_instance {
+            let _ = writeln!(out, "derivation shown: {at}");
+        }
         out.push_str(&derivation.text());
         out.push('\n');
+        if exact.outcomes.len() > 1 {
+            let by = |identical: bool| {
+                exact
+                    .outcomes
+                    .iter()
+                    .filter(|(_, i)| *i == identical)
+                    .map(|(l, _)| l.as_str())
+                    .collect::<Vec<_>>()
+            };
+            let (same, differ) = (by(true), by(false));
+            let list = |v: &[&str]| {
+                if v.len() > 8 {
+                    format!(
+                        "{}, ..., {} ({})",
+                        v[..3].join(", "),
+                        v[v.len() - 1],
+                        v.len()
+                    )
+                } else {
+                    v.join(", ")
+                }
+            };
+            if !same.is_empty() {
+                let _ = writeln!(out, "printed form identical at: {}", list(&same));
+            }
+            if !differ.is_empty() {
+                let _ = writeln!(out, "printed form differs at: {}", list(&differ));
+            }
+        }
     }
     let _ = writeln!(
         out,
