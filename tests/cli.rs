@@ -139,7 +139,10 @@ fn derive_prints_an_exact_derivation() {
     let out = cpva(&["derive", "eq17"]);
     let t = text(&out.stdout);
     assert!(t.contains("derivation shown: N = 4"), "{t}");
-    assert!(t.contains("printed form identical at: N = 3, N = 4, N = 5, N = 6"), "{t}");
+    assert!(
+        t.contains("printed form identical at: N = 3, N = 4, N = 5, N = 6"),
+        "{t}"
+    );
     assert!(t.contains("printed form differs at: N = 1, N = 2"), "{t}");
     let v: serde_json::Value =
         serde_json::from_slice(&cpva(&["derive", "eq04", "--json"]).stdout).expect("JSON");
