@@ -770,3 +770,47 @@ fn the_exact_check_tells_mutations_apart_only_where_they_differ() {
     assert!(judge(1).distinct.is_empty(), "the same mutant twice");
     assert_eq!(judge(2).distinct, vec![("plus-one", "plus-one-again")]);
 }
+
+#[test]
+fn an_exact_erratum_repaired_by_saying_nothing_fails() {
+    use cpva::algebra::{Poly, Trig};
+    let mut meta = toy(Printed::Right).meta;
+    meta.correction = Some(CORRECTION.clone());
+    // derived 1; printed claims nothing, corrected 1; declared: derived
+    // minus printed is 1, which the silent printed part does not show
+    let judge = |printed_silent: bool| {
+        exact::judge(
+            &meta,
+            "toy",
+            &[1i64],
+            |n| format!("N = {n}"),
+            |_, _| {
+                Ok(exact::Derived {
+                    parts: vec![Trig::constant(Poly::int(1))],
+                    derivation: Default::default(),
+                })
+            },
+            |_, form| {
+                Ok(vec![match form {
+                    Form::Printed if printed_silent => None,
+                    Form::Printed => Some(Trig::zero()),
+                    Form::Corrected => Some(Trig::constant(Poly::int(1))),
+                    Form::Mutant(_) => Some(Trig::constant(Poly::int(2))),
+                }])
+            },
+            |_| Ok(Declared::Difference(vec![Trig::constant(Poly::int(1))])),
+        )
+    };
+    let shown = judge(false);
+    assert_eq!(shown.declared_failures, 0);
+    assert_eq!(exact_verdict(&shown, true), Verdict::Erratum);
+    let silent = judge(true);
+    assert_eq!(silent.declared_failures, 1, "{silent:?}");
+    assert!(
+        silent
+            .declared_counterexample
+            .as_deref()
+            .is_some_and(|c| c.contains("says nothing"))
+    );
+    assert_eq!(exact_verdict(&silent, true), Verdict::Fails);
+}

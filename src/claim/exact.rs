@@ -187,14 +187,27 @@ pub fn judge<I>(
                                 printed.len()
                             ));
                         }
+                        // as in the numeric check: a difference declared
+                        // where the printed form says nothing is not shown
+                        let unshown = printed
+                            .iter()
+                            .zip(&d)
+                            .position(|(p, d)| p.is_none() && !d.is_zero());
                         let amended: Vec<Option<Trig>> = printed
                             .iter()
                             .zip(&d)
                             .map(|(p, d)| p.as_ref().map(|p| p + d))
                             .collect();
-                        differs(&derived, &amended)?.map(|left| {
-                            format!("printed plus the declared difference leaves {left}")
-                        })
+                        match unshown {
+                            Some(k) => Some(format!(
+                                "part {}: the printed form says nothing where the correction declares {}",
+                                k + 1,
+                                d[k].latex()
+                            )),
+                            None => differs(&derived, &amended)?.map(|left| {
+                                format!("printed plus the declared difference leaves {left}")
+                            }),
+                        }
                     }
                     ExactDeclared::Fails(fails) => (fails != printed_diff.is_some()).then(|| {
                         if fails {
