@@ -2,7 +2,7 @@
 //! the directly summed loads of `cpva::system` against the printed closed
 //! forms. The report draws them (`cpva::report::plots`).
 
-use super::s2_common::{ForceForm, closed_form_spectrum};
+use crate::claim::Form;
 use crate::claim::figure::{Figure, Frame, Layer, Mark};
 use crate::system::strategy::LoadCase;
 use crate::system::{NetLoads, Substructures};
@@ -37,12 +37,7 @@ fn net(l: &Substructures) -> Result<NetLoads, String> {
 fn force_spectrum() -> Result<Figure, String> {
     let loads = four_bladed();
     let direct = net(&loads)?;
-    let printed = closed_form_spectrum(
-        &loads,
-        ForceForm::printed(loads.n),
-        |(p, q, s, t)| (p - t, q + s),
-        |(p, q, s, t)| (p + t, q - s),
-    );
+    let printed = super::s2_eq04_net_force_x::spectrum(&loads, Form::Printed);
     let max = direct.fx.max_order();
     Ok(Figure {
         name: "force-spectrum",

@@ -92,17 +92,10 @@ impl Check for Eq04 {
 
     fn candidate(&self, case: &LoadCase, form: Form) -> Result<Candidate, Undecided> {
         let l = &case.loads;
-        let (settings, minus_t, plus_s) = force_settings(l.n, form);
-        let mut spectrum = closed_form_spectrum(
-            l,
-            settings,
-            |(p, q, s, t)| (p - minus_t * t, q + s),
-            |(p, q, s, t)| (p + t, q - plus_s * s),
-        );
-        if form != Form::Printed && l.n == 1 {
-            spectrum.add(0, l.p[0], 0.0);
-        }
-        Ok(Candidate::all(spectrum.interleaved(), l.force_scale()))
+        Ok(Candidate::all(
+            spectrum(l, form).interleaved(),
+            l.force_scale(),
+        ))
     }
 
     fn declared(&self, case: &LoadCase) -> Result<Declared<f64>, Undecided> {
@@ -135,6 +128,22 @@ impl Check for Eq04 {
     fn component(&self, _: &LoadCase, index: usize) -> String {
         spectrum_component("F_x", index)
     }
+}
+
+/// The spectrum of `F_x` by Eq. (4) in the given form (the book's figure
+/// draws the printed one).
+pub fn spectrum(l: &crate::system::Substructures, form: Form) -> crate::numeric::Spectrum {
+    let (settings, minus_t, plus_s) = force_settings(l.n, form);
+    let mut spectrum = closed_form_spectrum(
+        l,
+        settings,
+        |(p, q, s, t)| (p - minus_t * t, q + s),
+        |(p, q, s, t)| (p + t, q - plus_s * s),
+    );
+    if form != Form::Printed && l.n == 1 {
+        spectrum.add(0, l.p[0], 0.0);
+    }
+    spectrum
 }
 
 /// The truncation of the exact check: `I = 3N + 2`.

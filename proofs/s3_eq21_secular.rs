@@ -227,13 +227,7 @@ impl DriftCase {
     fn constants(&self) -> (f64, f64, f64, f64) {
         let a = &self.system.absorbers[0];
         let (l, r) = (a.pivot_radius, a.path_radius);
-        let j = self.system.rotor.inertia
-            + self
-                .system
-                .absorbers
-                .iter()
-                .map(|a| a.mass * a.arm() * a.arm())
-                .sum::<f64>();
+        let j = self.system.total_inertia();
         let o2 = self.system.rotor.speed * self.system.rotor.speed;
         let g1 = -self.torque * r * (l + r) / (j * l * o2);
         (j, l, r, g1)

@@ -117,8 +117,7 @@ pub const BEARING_PERIODS: f64 = 40.0;
 /// shorter.
 pub fn duration(system: &System) -> f64 {
     let r = &system.rotor;
-    let masses: f64 = system.absorbers.iter().map(|a| a.mass).sum();
-    let bearing = (r.bearing_stiffness / (r.mass + masses)).sqrt();
+    let bearing = (r.bearing_stiffness / system.total_mass()).sqrt();
     let tau = std::f64::consts::TAU;
     (tau / r.speed).min(BEARING_PERIODS * tau / bearing)
 }
@@ -140,16 +139,9 @@ pub fn barrier(system: &System) -> f64 {
 /// small-angle oscillation (stiffness `m Omega^2 l / r`, Eq. (16)).
 pub fn vibration_energy(system: &System, q: &[f64], qd: &[f64]) -> f64 {
     let r = &system.rotor;
-    let masses: f64 = system.absorbers.iter().map(|a| a.mass).sum();
-    let inertia: f64 = r.inertia
-        + system
-            .absorbers
-            .iter()
-            .map(|a| a.mass * a.arm() * a.arm())
-            .sum::<f64>();
     let mut e = 0.5 * r.bearing_stiffness * (q[0] * q[0] + q[1] * q[1])
-        + 0.5 * (r.mass + masses) * (qd[0] * qd[0] + qd[1] * qd[1])
-        + 0.5 * inertia * qd[2] * qd[2];
+        + 0.5 * system.total_mass() * (qd[0] * qd[0] + qd[1] * qd[1])
+        + 0.5 * system.total_inertia() * qd[2] * qd[2];
     for (k, a) in system.absorbers.iter().enumerate() {
         let stiffness = a.mass * r.speed * r.speed * a.pivot_radius / a.path_radius;
         e += 0.5 * a.mass * qd[3 + k] * qd[3 + k] + 0.5 * stiffness * q[3 + k] * q[3 + k];

@@ -628,6 +628,17 @@ impl System {
         self.rotor.mass + self.absorbers.iter().map(|a| a.mass).sum::<f64>()
     }
 
+    /// The rotational inertia about the rotor's centre with the absorbers
+    /// at rest: `J_r + sum m (l + r)^2`.
+    pub fn total_inertia(&self) -> f64 {
+        self.rotor.inertia
+            + self
+                .absorbers
+                .iter()
+                .map(|a| a.mass * a.arm() * a.arm())
+                .sum::<f64>()
+    }
+
     /// The names of the coordinates, in order.
     pub fn coordinates(&self) -> Vec<String> {
         let mut v = vec!["x".to_string(), "y".to_string(), "mu".to_string()];
