@@ -48,9 +48,13 @@ pub enum Command {
     /// shown with the command that reruns it alone (`--only ID --seed S
     /// --case K`).
     ///
+    /// An erratum is a verdict only when the printed form differs from the
+    /// truth exactly as its correction declares (the table shows the
+    /// declared difference and where it was confirmed).
+    ///
     /// Exit status: 0 when every verdict is holds-exactly, holds-numerically
-    /// or erratum and every negative control is rejected; 1 otherwise; 2 for
-    /// usage errors.
+    /// or erratum, every negative control is rejected and every two controls
+    /// of a claim are told apart; 1 otherwise; 2 for usage errors.
     Verify {
         /// Seed of the case generator; the same seed gives the same output.
         #[arg(long, default_value_t = DEFAULT_SEED)]
@@ -82,7 +86,8 @@ pub enum Command {
     List,
     /// The coverage map: every numbered equation of the paper and every
     /// sentence of §2-§5 that states a result, with the claims that check it
-    /// and its status (holds, erratum, not yet checked).
+    /// and its status (holds, erratum, noted: a slip of notation with nothing
+    /// to compute, or not yet checked).
     ///
     /// The statuses are labels that the test suite holds against the
     /// verdicts both ways. Exit status: 0 printed, 2 usage error.
@@ -107,6 +112,9 @@ pub enum Command {
     },
     /// Print the exact derivation of a claim step by step: the inputs, each
     /// rule applied, the result, and its comparison with the printed form.
+    ///
+    /// One instance is shown in full (N = 4 where the check has it); the
+    /// others are listed by their outcome.
     ///
     /// Exit status: 0 when the exact check holds (or is an erratum whose
     /// corrected form holds), 1 otherwise, 2 for usage errors (an unknown id,
