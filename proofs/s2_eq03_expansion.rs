@@ -11,6 +11,7 @@
 
 use super::s2_common::load_tolerance;
 use super::s2_symbolic::{coefficients, freq, loads, psi, reaction, theta};
+use crate::algebra::derivation::Certificate;
 use crate::algebra::{Freq, Poly, Trig, q};
 use crate::claim::exact::{self, Derived, ExactReport};
 use crate::claim::*;
@@ -223,9 +224,19 @@ impl Check for Eq03 {
                     let harmonic_part = &fx - &constant;
                     let mut derivation = crate::algebra::derivation::Derivation::new("eq03");
                     if record {
-                        derivation.step(
+                        derivation.certified(
                         format!("F_xk = R_1k cos psi + R_2k sin psi, I = {truncation}, expanded ({} terms); the constant terms P_0 cos psi + S_0 sin psi set apart", fx.len()),
                         crate::algebra::derivation::abbreviate(&harmonic_part.latex()),
+                        vec![
+                            Certificate::Given(vec![r1.clone(), r2.clone()]),
+                            Certificate::Products {
+                                took: vec![
+                                    (r1.clone(), Trig::cos(Freq::of(psi(), 1))),
+                                    (r2.clone(), Trig::sin(Freq::of(psi(), 1))),
+                                ],
+                                gave: fx.clone(),
+                            },
+                        ],
                     );
                     }
                     let total = super::s2_symbolic::cyclic_sum_recorded(&fx, n, &mut derivation, record);

@@ -9,6 +9,7 @@
 
 use super::s2_common::load_tolerance;
 use super::s2_symbolic::{coefficients, freq, loads, psi, theta};
+use crate::algebra::derivation::Certificate;
 use crate::algebra::{Freq, Poly, Trig};
 use crate::claim::exact::{self, Derived, ExactReport};
 use crate::claim::*;
@@ -161,9 +162,16 @@ impl Check for Eq06 {
                     let per_k = r2.scale(&Poly::sym("L")).scale(&Poly::int(-1));
                     let mut derivation = crate::algebra::derivation::Derivation::new("eq06");
                     if record {
-                        derivation.step(
+                        derivation.certified(
                             format!("-L R_2k, I = {truncation} ({} terms)", per_k.len()),
                             crate::algebra::derivation::abbreviate(&per_k.latex()),
+                            vec![
+                                Certificate::Given(vec![r2.clone()]),
+                                Certificate::Products {
+                                    took: vec![(r2.clone(), Trig::constant(-&Poly::sym("L")))],
+                                    gave: per_k.clone(),
+                                },
+                            ],
                         );
                     }
                     let total = super::s2_symbolic::cyclic_sum_recorded(&per_k, n, &mut derivation, record);

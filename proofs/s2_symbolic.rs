@@ -3,7 +3,7 @@
 //! spacing angle `psi`, with the Fourier coefficients `P_i, Q_i, S_i, T_i`
 //! as symbols, and the net loads by the cyclic-sum rule.
 
-use crate::algebra::derivation::{Derivation, abbreviate};
+use crate::algebra::derivation::{Certificate, Derivation, abbreviate};
 use crate::algebra::{Freq, Poly, Sym, Trig, q};
 
 /// `theta = Omega t`.
@@ -87,8 +87,24 @@ pub fn net(which: Net, n: u64, truncation: i64, record: bool) -> (Trig, Derivati
             r1.len()
         ),
         || abbreviate(&r1.latex()),
+        || vec![Certificate::Given(vec![r1.clone(), r2.clone()])],
     );
     let (fx, fy) = reaction(&r1, &r2);
+    let (c, s) = (Trig::cos(Freq::of(psi(), 1)), Trig::sin(Freq::of(psi(), 1)));
+    // the pairs whose products sum to the load of one substructure
+    let pairs = match which {
+        Net::Fx => vec![(r1.clone(), c), (r2.clone(), s)],
+        Net::Fy => vec![(r1.clone(), s), (r2.clone(), -&c)],
+        Net::Torque => {
+            let l = Poly::sym("L");
+            // L (cos psi F_yk - sin psi F_xk), F_xk and F_yk by Eq. (1)
+            let (cl, sl) = (c.scale(&l), s.scale(&l));
+            vec![
+                (r1.clone(), &(&cl * &s) - &(&sl * &c)),
+                (r2.clone(), -&(&(&cl * &c) + &(&sl * &s))),
+            ]
+        }
+    };
     let one = match which {
         Net::Fx => fx,
         Net::Fy => fy,
@@ -110,6 +126,12 @@ pub fn net(which: Net, n: u64, truncation: i64, record: bool) -> (Trig, Derivati
             one.len()
         ),
         || abbreviate(&one.latex()),
+        || {
+            vec![Certificate::Products {
+                took: pairs.clone(),
+                gave: one.clone(),
+            }]
+        },
     );
     let sum = cyclic_sum_recorded(&one, n, d.d, d.on);
     (sum, derivation_of(d))
@@ -125,12 +147,18 @@ pub fn cyclic_sum_recorded(
 ) -> Trig {
     let (sum, rule) = per_k.cyclic_sum(psi(), n);
     if record {
-        derivation.step(
+        derivation.certified(
             format!(
                 "cyclic-sum rule over psi_k = 2 pi (k-1)/{n}: sum_k e^(i m psi_k) = {n} if {n} | m, else 0 (kept {}, dropped {})",
                 rule.kept, rule.dropped
             ),
             abbreviate(&sum.latex()),
+            vec![Certificate::CyclicSum {
+                angle: psi(),
+                n,
+                took: per_k.clone(),
+                gave: sum.clone(),
+            }],
         );
     }
     sum
@@ -143,9 +171,14 @@ struct Recorder<'a> {
 }
 
 impl Recorder<'_> {
-    fn step(&mut self, rule: String, latex: impl FnOnce() -> String) {
+    fn step(
+        &mut self,
+        rule: String,
+        latex: impl FnOnce() -> String,
+        certificate: impl FnOnce() -> Vec<Certificate>,
+    ) {
         if self.on {
-            self.d.step(rule, latex());
+            self.d.certified(rule, latex(), certificate());
         }
     }
 }

@@ -16,8 +16,7 @@
 //! is checked in full.
 
 use super::s3_symbolic::{
-    Eq16, amp, eq16, equation_ratios, int, n2, omega2, sin_tb, substituted_with,
-    translational_response,
+    amp, equation_ratios, int, n2, omega2, record_translational, sin_tb, substituted_with,
 };
 use crate::algebra::Trig;
 use crate::algebra::derivation::Derivation;
@@ -115,18 +114,12 @@ fn check() -> ExactReport {
         &instances,
         |n| format!("N = {n}"),
         |&n, record| {
-            let result = substituted(n);
             let mut derivation = Derivation::new("eq17");
-            if record {
-                let (x, _, s) = translational_response(n, HARMONICS);
-                derivation.step("Eq. (14a), j = 1, 2, 3", x.latex());
-                derivation.step("Eq. (15), j = 1, 2, 3", s.latex());
-                derivation.step("Eq. (16), corrected", eq16(Eq16::Corrected).latex());
-                derivation.step(
-                    format!("responses and their exact time derivatives substituted, N = {n}"),
-                    result.latex(),
-                );
-            }
+            let result = if record {
+                record_translational(&mut derivation, n, HARMONICS)
+            } else {
+                substituted(n)
+            };
             let parts = parts(result, n, true)?.into_iter().flatten().collect();
             Ok(Derived { parts, derivation })
         },

@@ -24,9 +24,9 @@
 //! so (18a) at `j = 1` needs `sin beta != 0` there.
 
 use super::s3_symbolic::{
-    balance_determinant, beta, int, omega2, response_orders, substituted_with,
+    balance_determinant, beta, int, omega2, record_translational, response_orders, substituted_with,
 };
-use crate::algebra::derivation::Derivation;
+use crate::algebra::derivation::{Certificate, Derivation, Operation};
 use crate::algebra::{Freq, Poly, Sym, Trig, q};
 use crate::claim::exact::{self, Derived, ExactOnly, ExactReport};
 use crate::claim::*;
@@ -130,12 +130,20 @@ fn check() -> ExactReport {
             let parts = determinants(n);
             let mut derivation = Derivation::new("eq18-shared-orders");
             if record {
-                for ((f, j_first, j_second), d) in shared_orders(n).iter().zip(&parts) {
-                    derivation.step(
+                let whole = record_translational(&mut derivation, n, HARMONICS);
+                for (&(f, j_first, j_second), d) in shared_orders(n).iter().zip(&parts) {
+                    let (u, v) = (Sym::indexed("A", j_first), Sym::indexed("B", j_second));
+                    derivation.certified(
                         format!(
                             "order {f} = {j_first} N - 1 = {j_second} N + 1, N = {n}: Im(conj(X_A) X_B) in A_{{{j_first}}}, B_{{{j_second}}}"
                         ),
                         d.latex(),
+                        vec![Certificate::Apply {
+                            name: format!("determinant of the balance at order {f}"),
+                            operation: Operation::new(move |t| balance_determinant(&t[0], f, u, v)),
+                            took: vec![whole.clone()],
+                            gave: d.clone(),
+                        }],
                     );
                 }
             }

@@ -11,8 +11,9 @@
 //! a shared order (for `sin 2 beta != 0`) is claim eq18-shared-orders.
 
 use super::s2_symbolic::theta;
-use super::s3_symbolic::{amp, int, n2, omega2, sin_tb, substituted_with};
+use super::s3_symbolic::{amp, int, n2, omega2, record_translational, sin_tb, substituted_with};
 use crate::algebra::Trig;
+use crate::algebra::derivation::Certificate;
 use crate::algebra::derivation::Derivation;
 use crate::claim::exact::{self, Derived, ExactOnly, ExactReport};
 use crate::claim::*;
@@ -110,12 +111,19 @@ fn check() -> ExactReport {
             let parts = parts(n);
             let mut derivation = Derivation::new("eq18");
             if record {
+                let whole = record_translational(&mut derivation, n, HARMONICS);
                 for (k, p) in parts.iter().enumerate() {
                     let j = k as i64 / 2 + 1;
                     let order = if k % 2 == 0 { j * n - 1 } else { j * n + 1 };
-                    derivation.step(
+                    derivation.certified(
                         format!("part at frequency {order} Omega, N = {n}"),
                         p.latex(),
+                        vec![Certificate::Slice {
+                            angle: theta(),
+                            order,
+                            took: whole.clone(),
+                            gave: p.clone(),
+                        }],
                     );
                 }
             }

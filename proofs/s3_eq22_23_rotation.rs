@@ -7,10 +7,11 @@
 
 use super::s2_symbolic::theta;
 use super::s3_symbolic::{
-    Eq16, amp, eq16, int, l_plus_r, n2, omega2, rotational_response, sin_tb, substitute,
+    Eq16, amp, eq16, int, l_plus_r, n2, omega2, record_rotational, rotational_response, sin_tb,
+    substitute,
 };
 use crate::algebra::Trig;
-use crate::algebra::derivation::Derivation;
+use crate::algebra::derivation::{Certificate, Derivation};
 use crate::claim::exact::{self, Derived, ExactOnly, ExactReport};
 use crate::claim::*;
 
@@ -74,11 +75,12 @@ fn check_22() -> ExactReport {
         &instances,
         |n| format!("N = {n}"),
         |&n, record| {
-            let result = substituted(n);
             let mut derivation = Derivation::new("eq22");
-            if record {
-                derivation.step(format!("substituted, N = {n}"), result.latex());
-            }
+            let result = if record {
+                record_rotational(&mut derivation, n, HARMONICS)
+            } else {
+                substituted(n)
+            };
             Ok(Derived {
                 parts: vec![result],
                 derivation,
@@ -146,16 +148,27 @@ fn check_23() -> ExactReport {
         &instances,
         |n| format!("N = {n}"),
         |&n, record| {
-            let whole = substituted(n);
+            let mut derivation = Derivation::new("eq23");
+            let whole = if record {
+                record_rotational(&mut derivation, n, HARMONICS)
+            } else {
+                substituted(n)
+            };
             let parts: Vec<Trig> = (1..=HARMONICS)
                 .map(|j| whole.slice(theta(), j * n))
                 .collect();
-            let mut derivation = Derivation::new("eq23");
             if record {
                 for (k, p) in parts.iter().enumerate() {
-                    derivation.step(
-                        format!("part at frequency {} Omega, N = {n}", (k as i64 + 1) * n),
+                    let order = (k as i64 + 1) * n;
+                    derivation.certified(
+                        format!("part at frequency {order} Omega, N = {n}"),
                         p.latex(),
+                        vec![Certificate::Slice {
+                            angle: theta(),
+                            order,
+                            took: whole.clone(),
+                            gave: p.clone(),
+                        }],
                     );
                 }
             }

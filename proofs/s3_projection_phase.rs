@@ -22,8 +22,10 @@
 //! family.
 
 use super::s2_symbolic::theta;
-use super::s3_symbolic::{amp, beta, int, n2, omega2, sin_tb, substituted_with};
-use crate::algebra::derivation::Derivation;
+use super::s3_symbolic::{
+    amp, beta, int, n2, omega2, record_translational, sin_tb, substituted_with,
+};
+use crate::algebra::derivation::{Certificate, Derivation};
 use crate::algebra::{Freq, Poly, Trig, q};
 use crate::claim::exact::{self, Derived, ExactOnly, ExactReport};
 use crate::claim::*;
@@ -120,16 +122,33 @@ fn check() -> ExactReport {
             let parts = projections(n);
             let mut derivation = Derivation::new("s3-projection-phase");
             if record {
+                let whole = record_translational(&mut derivation, n, HARMONICS);
+                let multipliers: Vec<Trig> = (1..=HARMONICS)
+                    .flat_map(|m| [sin_tb(m * n - 1, 1), sin_tb(m * n + 1, -1)])
+                    .collect();
                 for (k, p) in parts.iter().enumerate() {
+                    let product = &whole * &multipliers[k];
                     let m = k as i64 / 2 + 1;
                     let multiplier = if k % 2 == 0 {
                         format!("sin[({m}N - 1) Omega t + beta]")
                     } else {
                         format!("sin[({m}N + 1) Omega t - beta]")
                     };
-                    derivation.step(
+                    derivation.certified(
                         format!("average of the equation times {multiplier}, N = {n}"),
                         p.latex(),
+                        vec![
+                            Certificate::Products {
+                                took: vec![(whole.clone(), multipliers[k].clone())],
+                                gave: product.clone(),
+                            },
+                            Certificate::Slice {
+                                angle: theta(),
+                                order: 0,
+                                took: product,
+                                gave: p.clone(),
+                            },
+                        ],
                     );
                 }
             }

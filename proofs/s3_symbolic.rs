@@ -7,6 +7,7 @@
 //! needed.
 
 use super::s2_symbolic::theta;
+use crate::algebra::derivation::{Certificate, Derivation, Operation};
 use crate::algebra::{Clock, Freq, Poly, Sym, Trig};
 
 /// The absorber's pivot angle.
@@ -81,18 +82,118 @@ pub fn eq16(which: Eq16) -> Trig {
 /// Replace the jets of each named coordinate by a response and its
 /// derivatives (a coordinate not given is set to zero).
 pub fn substitute(equation: &Trig, responses: &[(&str, Trig)]) -> Trig {
+    jets_of(responses)
+        .iter()
+        .fold(equation.clone(), |out, (sym, value)| {
+            out.substitute(*sym, value)
+        })
+}
+
+/// [`substitute`] with the certificates of its rules, for a replay: each
+/// response's time derivatives, then the substitution of every jet.
+pub fn substitute_certified(
+    equation: &Trig,
+    responses: &[(&str, Trig)],
+) -> (Trig, Vec<Certificate>) {
+    let jets = jets_of(responses);
+    let mut certificates = Vec::new();
+    // three jets per coordinate: value, first and second derivative
+    for jet in jets.chunks(3) {
+        for pair in jet.windows(2) {
+            certificates.push(Certificate::Apply {
+                name: "time derivative, theta = Omega t".to_string(),
+                operation: Operation::new(time_derivative),
+                took: vec![pair[0].1.clone()],
+                gave: pair[1].1.clone(),
+            });
+        }
+    }
+    let result = jets.iter().fold(equation.clone(), |out, (sym, value)| {
+        out.substitute(*sym, value)
+    });
+    certificates.push(Certificate::Substitution {
+        took: equation.clone(),
+        by: jets,
+        gave: result.clone(),
+    });
+    (result, certificates)
+}
+
+/// Record, certified, the translational responses (Eqs. (14a), (14b),
+/// (15)) with harmonics `1..=harmonics`, Eq. (16) corrected, and their
+/// substitution: the first steps of the §3.1 derivations. Returns the
+/// substituted equation (what [`substituted_with`] gives).
+pub fn record_translational(derivation: &mut Derivation, n: i64, harmonics: i64) -> Trig {
+    let (x, y, s) = translational_response(n, harmonics);
+    let j = (1..=harmonics)
+        .map(|j| j.to_string())
+        .collect::<Vec<_>>()
+        .join(", ");
+    derivation.certified(
+        format!("Eqs. (14a)-(14b), j = {j} (x shown)"),
+        x.latex(),
+        vec![Certificate::Given(vec![x.clone(), y.clone()])],
+    );
+    derivation.certified(
+        format!("Eq. (15), j = {j}"),
+        s.latex(),
+        vec![Certificate::Given(vec![s.clone()])],
+    );
+    record_substitution(derivation, n, &[("x", x), ("y", y), ("s", s)])
+}
+
+/// Record, certified, the oscillating parts of Eqs. (21a)-(21b) with
+/// harmonics `1..=harmonics`, Eq. (16) corrected, and their substitution.
+pub fn record_rotational(derivation: &mut Derivation, n: i64, harmonics: i64) -> Trig {
+    let (mu, s) = rotational_response(n, harmonics);
+    let j = (1..=harmonics)
+        .map(|j| j.to_string())
+        .collect::<Vec<_>>()
+        .join(", ");
+    derivation.certified(
+        format!("Eqs. (21a)-(21b), oscillating parts, j = {j} (mu shown)"),
+        mu.latex(),
+        vec![Certificate::Given(vec![mu.clone(), s.clone()])],
+    );
+    record_substitution(derivation, n, &[(r"\mu", mu), ("s", s)])
+}
+
+fn record_substitution(derivation: &mut Derivation, n: i64, responses: &[(&str, Trig)]) -> Trig {
+    let equation = eq16(Eq16::Corrected);
+    derivation.certified(
+        "Eq. (16), corrected",
+        equation.latex(),
+        vec![Certificate::Given(vec![equation.clone()])],
+    );
+    let (result, certificates) = substitute_certified(&equation, responses);
+    derivation.certified(
+        format!("responses and their exact time derivatives substituted, N = {n}"),
+        result.latex(),
+        certificates,
+    );
+    result
+}
+
+fn time_derivative(t: &[Trig]) -> Trig {
+    t[0].derivative(&Clock::paper())
+}
+
+/// Each coordinate's jet symbols with the response and its derivatives, in
+/// the order value, first, second derivative.
+fn jets_of(responses: &[(&str, Trig)]) -> Vec<(Sym, Trig)> {
     let clock = Clock::paper();
-    let mut out = equation.clone();
+    let mut out = Vec::new();
     for name in ["x", "y", r"\mu", "s"] {
         let response = responses
             .iter()
             .find(|(n, _)| *n == name)
             .map(|(_, r)| r.clone())
             .unwrap_or_default();
-        let jets = jet(name);
-        for (order, sym) in jets.iter().enumerate() {
-            let value = response.derivative_n(&clock, order as u32);
-            out = out.substitute(*sym, &value);
+        let mut value = response;
+        for sym in jet(name) {
+            let next = value.derivative(&clock);
+            out.push((sym, value));
+            value = next;
         }
     }
     out

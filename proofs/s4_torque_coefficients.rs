@@ -12,7 +12,7 @@
 //! shows two.
 
 use super::s2_symbolic::{Net, net};
-use crate::algebra::derivation::Derivation;
+use crate::algebra::derivation::{Certificate, Derivation, Operation};
 use crate::algebra::{Poly, Sym, Trig};
 use crate::claim::exact::{self, Derived, ExactOnly, ExactReport};
 use crate::claim::*;
@@ -77,20 +77,31 @@ fn check() -> ExactReport {
         &instances,
         |n| format!("N = {n}"),
         |&n, record| {
-            let (torque, _) = net(Net::Torque, n, 3 * n as i64 + 2, false);
-            let mut derivation = Derivation::new("s4-torque-coefficients");
+            // the net torque's own derivation comes first, certified
+            let (torque, net_steps) = net(Net::Torque, n, 3 * n as i64 + 2, record);
+            let mut derivation = Derivation {
+                claim: "s4-torque-coefficients".to_string(),
+                ..net_steps
+            };
             let mut parts = Vec::new();
             for j in 1..=2i64 {
                 for name in NAMES {
-                    let d = torque.coefficient_derivative(Sym::indexed(name, j * n as i64));
+                    let by = Sym::indexed(name, j * n as i64);
+                    let d = torque.coefficient_derivative(by);
                     if record {
-                        derivation.step(
+                        derivation.certified(
                             format!("d(torque)/d {name}_{{{}}}, N = {n}", j * n as i64),
                             if d.is_zero() {
                                 "0".to_string()
                             } else {
                                 d.latex()
                             },
+                            vec![Certificate::Apply {
+                                name: format!("derivative with respect to {}", by.name()),
+                                operation: Operation::new(move |t| t[0].coefficient_derivative(by)),
+                                took: vec![torque.clone()],
+                                gave: d.clone(),
+                            }],
                         );
                     }
                     parts.push(one(!d.is_zero()));
