@@ -15,12 +15,42 @@
 use crate::claim::*;
 use crate::system::System;
 use crate::system::lagrangian::linearize;
-use crate::system::linear::{Linear, Slip};
+use crate::system::linear::{Linear, MU, S1, X, Y};
 use crate::system::strategy::arb_system;
 use proptest::prelude::*;
 
 /// The claim.
 pub struct Eq08;
+
+/// The closed form of Eq. (8), or one of the negative controls' slips
+/// planted in it: the Coriolis coupling of `x` and `y` with its sign turned,
+/// `M[mu, s_i]` with the pivot distance `l_i` in place of the arm
+/// `l_i + r_i`, the absorbers' centrifugal stiffness `(l_i + r_i) / r_i` in
+/// place of `l_i / r_i`.
+fn mutated(system: &System, form: Form) -> Linear {
+    let mut lin = Linear::of(system);
+    match form {
+        Form::Mutant("coriolis-sign") => {
+            // G[y, x] = 2 m_tot = -G[x, y] holds the rotor part alone
+            lin.G[(Y, X)] = -lin.G[(Y, X)];
+            lin.G[(X, Y)] = -lin.G[(X, Y)];
+        }
+        Form::Mutant("pivot-arm") => {
+            for (k, a) in system.absorbers.iter().enumerate() {
+                let v = a.mass * a.pivot_radius;
+                lin.M[(MU, S1 + k)] = v;
+                lin.M[(S1 + k, MU)] = v;
+            }
+        }
+        Form::Mutant("centrifugal-stiffness") => {
+            for (k, a) in system.absorbers.iter().enumerate() {
+                lin.K_Omega[(S1 + k, S1 + k)] = -a.mass * a.arm() / a.path_radius;
+            }
+        }
+        _ => {}
+    }
+    lin
+}
 
 /// The catalogue entry.
 pub static CLAIM: Eq08 = Eq08;
@@ -80,13 +110,7 @@ impl Check for Eq08 {
     }
 
     fn candidate(&self, system: &System, form: Form) -> Result<Candidate, Undecided> {
-        let slip = match form {
-            Form::Mutant("coriolis-sign") => Slip::CoriolisSign,
-            Form::Mutant("pivot-arm") => Slip::PivotArm,
-            Form::Mutant("centrifugal-stiffness") => Slip::CentrifugalStiffness,
-            _ => Slip::None,
-        };
-        let lin = Linear::with_slip(system, slip);
+        let lin = mutated(system, form);
         let omega = system.rotor.speed;
         let values = flatten(&lin.M, &(&lin.G * omega), &lin.stiffness(omega));
         let scale = values.iter().map(|v| v.abs()).sum();

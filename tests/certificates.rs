@@ -129,7 +129,9 @@ fn a_tampered_derivation_is_rejected() {
         *took = Trig::cos(Freq::of(Sym::new(r"\psi"), 4));
         *gave = took.cyclic_sum(Sym::new(r"\psi"), 4).0;
     }
-    let e = wrong_input.replay().expect_err("an unsourced input must fail");
+    let e = wrong_input
+        .replay()
+        .expect_err("an unsourced input must fail");
     assert!(e.reason.contains("no earlier step"), "{e}");
 
     // the substitution of a §3 derivation with a derivative changed

@@ -636,7 +636,7 @@ fn the_fuzzer_reaches_every_kind_of_outcome() {
 
 #[test]
 fn the_free_system_conserves_energy_and_momentum() {
-    use cpva::system::dynamics::{Equations, integrate, invariants};
+    use cpva::system::dynamics::{self, integrate, integrate_law, invariants, lagrange_parts};
     let system = four_bladed();
     let n = system.dof();
     let mut q0 = vec![0.0; n];
@@ -649,8 +649,7 @@ fn the_free_system_conserves_energy_and_momentum() {
     let period = std::f64::consts::TAU / system.rotor.speed;
     let mut last = f64::INFINITY;
     for rtol in [1e-6, 1e-9, 1e-12] {
-        let (q, qd, steps) =
-            integrate(&system, &q0, &qd0, 2.0 * period, rtol, Equations::Lagrange).unwrap();
+        let (q, qd, steps) = integrate(&system, &q0, &qd0, 2.0 * period, rtol).unwrap();
         let (e, h) = invariants(&system, &q, &qd);
         let drift = ((e - e0) / e0).abs().max(((h - h0) / h0).abs());
         println!("rtol {rtol:e}: {steps} steps, relative drift {drift:e}");
@@ -661,13 +660,18 @@ fn the_free_system_conserves_energy_and_momentum() {
         last = drift;
     }
     assert!(last < 1e-9);
-    let (q, qd, _) = integrate(
-        &system,
+    // the velocity term L_{q'q} q' of d/dt L_{q'} forgotten
+    let without_velocity_terms = |q: &[f64], qd: &[f64]| {
+        let parts = lagrange_parts(&system, q, qd);
+        parts.solve(&parts.forces)
+    };
+    let (q, qd, _) = integrate_law(
+        &without_velocity_terms,
         &q0,
         &qd0,
         2.0 * period,
         1e-12,
-        Equations::WithoutVelocityTerms,
+        dynamics::MAX_STEPS,
     )
     .unwrap();
     let (e, _) = invariants(&system, &q, &qd);
@@ -679,7 +683,7 @@ fn the_free_system_conserves_energy_and_momentum() {
 
 #[test]
 fn dampers_take_energy_out() {
-    use cpva::system::dynamics::{Equations, integrate, invariants};
+    use cpva::system::dynamics::{integrate, invariants};
     let build = |bearing: f64, path: f64| {
         SystemBuilder::new(50.0, 2.0, 1.0e6, 30.0)
             .group(4, 0.5, 0.3, 3.0, 0.0)
@@ -696,7 +700,7 @@ fn dampers_take_energy_out() {
         qd0[4] = 0.1;
         let (e0, _) = invariants(system, &q0, &qd0);
         let period = std::f64::consts::TAU / system.rotor.speed;
-        let (q, qd, _) = integrate(system, &q0, &qd0, period, 1e-10, Equations::Lagrange).unwrap();
+        let (q, qd, _) = integrate(system, &q0, &qd0, period, 1e-10).unwrap();
         let (e1, _) = invariants(system, &q, &qd);
         (e0 - e1) / e0
     };

@@ -21,7 +21,7 @@
 
 use crate::claim::*;
 use crate::system::System;
-use crate::system::dynamics::{Equations, integrate_within, invariants};
+use crate::system::dynamics::{Law, accelerations, integrate_law, invariants, lagrange_parts};
 use crate::system::strategy::arb_system;
 use proptest::prelude::*;
 use serde::Serialize;
@@ -173,20 +173,19 @@ impl Check for Conservation {
     }
 
     fn candidate(&self, c: &MotionCase, form: Form) -> Result<Candidate, Undecided> {
-        let equations = match form {
-            Form::Mutant(_) => Equations::WithoutVelocityTerms,
-            _ => Equations::Lagrange,
+        let system = &c.system;
+        let lagrange = |q: &[f64], qd: &[f64]| accelerations(system, q, qd);
+        // the mutant forgets the velocity term L_{q'q} q' of d/dt L_{q'}
+        let without_velocity_terms = |q: &[f64], qd: &[f64]| {
+            let parts = lagrange_parts(system, q, qd);
+            parts.solve(&parts.forces)
         };
-        let (q, qd, _) = integrate_within(
-            &c.system,
-            &c.q0,
-            &c.qd0,
-            duration(&c.system),
-            RTOL,
-            equations,
-            STEPS,
-        )
-        .map_err(Undecided)?;
+        let law: Law<'_> = match form {
+            Form::Mutant(_) => &without_velocity_terms,
+            _ => &lagrange,
+        };
+        let (q, qd, _) =
+            integrate_law(law, &c.q0, &c.qd0, duration(system), RTOL, STEPS).map_err(Undecided)?;
         let (e, h) = invariants(&c.system, &q, &qd);
         Ok(Candidate::all(
             vec![e, h],

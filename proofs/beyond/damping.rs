@@ -11,7 +11,7 @@
 use crate::claim::*;
 use crate::system::System;
 use crate::system::dynamics::damping_matrices;
-use crate::system::linear::{Linear, Slip};
+use crate::system::linear::Linear;
 use crate::system::strategy::arb_damped_system;
 use proptest::prelude::*;
 
@@ -68,12 +68,14 @@ impl Check for Damping {
     }
 
     fn candidate(&self, system: &System, form: Form) -> Result<Candidate, Undecided> {
-        let slip = match form {
-            Form::Mutant("rotating-damper") => Slip::RotatingDamper,
-            Form::Mutant("circulatory-sign") => Slip::CirculatorySign,
-            _ => Slip::None,
-        };
-        let lin = Linear::with_slip(system, slip);
+        let mut lin = Linear::of(system);
+        match form {
+            // the bearing damper taken to act in the rotating frame
+            Form::Mutant("rotating-damper") => lin.H.fill(0.0),
+            // the circulatory terms with their sign turned
+            Form::Mutant("circulatory-sign") => lin.H = -lin.H,
+            _ => {}
+        }
         let values = flatten(&lin.D, &(&lin.H * system.rotor.speed));
         let scale = values.iter().map(|v| v.abs()).sum();
         Ok(Candidate::all(values, scale))

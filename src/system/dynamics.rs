@@ -13,16 +13,6 @@ use super::layout::System;
 use nalgebra::{DMatrix, DVector};
 use ode_solvers::dop853::Dop853;
 
-/// Which equations to integrate (the mutant is a negative control).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Equations {
-    /// Lagrange's equations (with the dampers' generalized forces).
-    Lagrange,
-    /// Without the velocity-dependent term `L_{q'q} q'` (Coriolis and
-    /// gyroscopic forces forgotten).
-    WithoutVelocityTerms,
-}
-
 fn seeded(v: &[f64], i: Option<usize>, j: Option<usize>, offset: usize) -> Vec<HyperDual> {
     v.iter()
         .enumerate()
@@ -54,19 +44,44 @@ pub fn damping_forces(system: &System, q: &[HyperDual], qd: &[HyperDual]) -> Vec
     f
 }
 
-/// `q''` at `(q, q')`.
-pub fn accelerations(
-    system: &System,
-    q: &[f64],
-    qd: &[f64],
-    equations: Equations,
-) -> Result<Vec<f64>, String> {
+/// The parts of Lagrange's equations at `(q, q')`: the mass matrix
+/// `M = L_{q'q'}`, the forces `L_q + Q` (with the dampers' generalized
+/// forces `Q`), and the velocity term `L_{q'q} q'` of `d/dt L_{q'}`, so that
+/// `M q'' = forces - velocity_terms`. A claim builds a wrong variant of the
+/// equations from these pieces (for its negative control) without the model
+/// knowing of it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LagrangeParts {
+    /// `L_{q'q'}`.
+    pub mass: DMatrix<f64>,
+    /// `L_q + Q`.
+    pub forces: DVector<f64>,
+    /// `L_{q'q} q'`.
+    pub velocity_terms: DVector<f64>,
+}
+
+impl LagrangeParts {
+    /// `q''` from `M q'' = rhs`.
+    pub fn solve(&self, rhs: &DVector<f64>) -> Result<Vec<f64>, String> {
+        let chol = self
+            .mass
+            .clone()
+            .cholesky()
+            .ok_or_else(|| "the mass matrix is not positive definite".to_string())?;
+        Ok(chol.solve(rhs).iter().copied().collect())
+    }
+}
+
+/// The parts of Lagrange's equations at `(q, q')`, by automatic
+/// differentiation of the Lagrangian.
+pub fn lagrange_parts(system: &System, q: &[f64], qd: &[f64]) -> LagrangeParts {
     let n = system.dof();
     let eval = |i: Option<usize>, j: Option<usize>| {
         lagrangian(system, &seeded(q, i, j, 0), &seeded(qd, i, j, n))
     };
-    let mut m = DMatrix::zeros(n, n);
-    let mut rhs = DVector::zeros(n);
+    let mut mass = DMatrix::zeros(n, n);
+    let mut forces = DVector::zeros(n);
+    let mut velocity_terms = DVector::zeros(n);
     let constant = |v: &[f64]| {
         v.iter()
             .map(|&x| HyperDual::constant(x))
@@ -75,24 +90,32 @@ pub fn accelerations(
     let damping = damping_forces(system, &constant(q), &constant(qd));
     for a in 0..n {
         // L_q (first derivative along e1), and the dampers' forces
-        rhs[a] = eval(Some(a), None).b + damping[a].a;
+        forces[a] = eval(Some(a), None).b + damping[a].a;
         for b in 0..n {
             if b >= a {
                 let v = eval(Some(n + a), Some(n + b)).d;
-                m[(a, b)] = v;
-                m[(b, a)] = v;
+                mass[(a, b)] = v;
+                mass[(b, a)] = v;
             }
-            if equations == Equations::Lagrange {
-                // d/dt (L_q'_a) contains L_{q'_a q_b} q'_b
-                rhs[a] -= eval(Some(n + a), Some(b)).d * qd[b];
-            }
+            // d/dt (L_q'_a) contains L_{q'_a q_b} q'_b
+            velocity_terms[a] += eval(Some(n + a), Some(b)).d * qd[b];
         }
     }
-    let chol = m
-        .cholesky()
-        .ok_or_else(|| "the mass matrix is not positive definite".to_string())?;
-    Ok(chol.solve(&rhs).iter().copied().collect())
+    LagrangeParts {
+        mass,
+        forces,
+        velocity_terms,
+    }
 }
+
+/// `q''` at `(q, q')` by Lagrange's equations.
+pub fn accelerations(system: &System, q: &[f64], qd: &[f64]) -> Result<Vec<f64>, String> {
+    let parts = lagrange_parts(system, q, qd);
+    parts.solve(&(&parts.forces - &parts.velocity_terms))
+}
+
+/// A law of motion: `q''` from `(q, q')`.
+pub type Law<'a> = &'a (dyn Fn(&[f64], &[f64]) -> Result<Vec<f64>, String> + 'a);
 
 /// Inertial energy (kinetic plus bearing) and angular momentum about the
 /// bearing centre, from positions and velocities.
@@ -133,16 +156,16 @@ pub fn invariants(system: &System, q: &[f64], qd: &[f64]) -> (f64, f64) {
 }
 
 struct Free<'a> {
-    system: &'a System,
-    equations: Equations,
+    dof: usize,
+    law: Law<'a>,
     failed: std::rc::Rc<std::cell::RefCell<Option<String>>>,
 }
 
 impl ode_solvers::System<f64, DVector<f64>> for Free<'_> {
     fn system(&self, _t: f64, y: &DVector<f64>, dy: &mut DVector<f64>) {
-        let n = self.system.dof();
+        let n = self.dof;
         let (q, qd) = (&y.as_slice()[..n], &y.as_slice()[n..]);
-        match accelerations(self.system, q, qd, self.equations) {
+        match (self.law)(q, qd) {
             Ok(a) => {
                 for k in 0..n {
                     dy[k] = qd[k];
@@ -164,32 +187,39 @@ impl ode_solvers::System<f64, DVector<f64>> for Free<'_> {
 /// cost instead of running towards a step-size underflow.
 pub const MAX_STEPS: usize = 100_000;
 
-/// Integrate the free system from `(q0, qd0)` over `duration` seconds with
-/// the Dormand-Prince 8(5,3) method at relative tolerance `rtol`, in at most
-/// [`MAX_STEPS`] steps; returns the final `(q, q')` and the number of
-/// accepted steps.
+/// Integrate the free system by Lagrange's equations from `(q0, qd0)` over
+/// `duration` seconds with the Dormand-Prince 8(5,3) method at relative
+/// tolerance `rtol`, in at most [`MAX_STEPS`] steps; returns the final
+/// `(q, q')` and the number of accepted steps.
 pub fn integrate(
     system: &System,
     q0: &[f64],
     qd0: &[f64],
     duration: f64,
     rtol: f64,
-    equations: Equations,
 ) -> Result<(Vec<f64>, Vec<f64>, usize), String> {
-    integrate_within(system, q0, qd0, duration, rtol, equations, MAX_STEPS)
+    let law = |q: &[f64], qd: &[f64]| accelerations(system, q, qd);
+    integrate_law(&law, q0, qd0, duration, rtol, MAX_STEPS)
 }
 
-/// [`integrate`] in at most `max_steps` steps.
-pub fn integrate_within(
-    system: &System,
+/// Integrate a law of motion (Lagrange's equations, or a variant a claim
+/// builds from [`lagrange_parts`]) in at most `max_steps` steps.
+pub fn integrate_law(
+    law: Law<'_>,
     q0: &[f64],
     qd0: &[f64],
     duration: f64,
     rtol: f64,
-    equations: Equations,
     max_steps: usize,
 ) -> Result<(Vec<f64>, Vec<f64>, usize), String> {
-    let n = system.dof();
+    let n = q0.len();
+    if qd0.len() != n {
+        return Err(format!(
+            "{} positions but {} velocities",
+            q0.len(),
+            qd0.len()
+        ));
+    }
     let mut y0 = DVector::zeros(2 * n);
     for k in 0..n {
         y0[k] = q0[k];
@@ -197,8 +227,8 @@ pub fn integrate_within(
     }
     let failed = std::rc::Rc::new(std::cell::RefCell::new(None));
     let free = Free {
-        system,
-        equations,
+        dof: n,
+        law,
         failed: failed.clone(),
     };
     // absolute tolerance scaled to the initial state, sparse output (one

@@ -53,34 +53,13 @@ pub const X: usize = 0;
 pub const Y: usize = 1;
 /// The index of `mu`.
 pub const MU: usize = 2;
-
-/// Which entry a mutation of the closed form alters (negative controls).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Slip {
-    /// None: the closed form as derived.
-    None,
-    /// The Coriolis coupling of `x` and `y` with the wrong sign.
-    CoriolisSign,
-    /// `M[mu, s]` with the pivot distance `l` in place of the arm `l + r`.
-    PivotArm,
-    /// The absorbers' centrifugal stiffness `(l + r) / r` in place of `l / r`.
-    CentrifugalStiffness,
-    /// The bearing damper taken to act in the rotating frame (no
-    /// circulatory terms).
-    RotatingDamper,
-    /// The circulatory terms with the wrong sign.
-    CirculatorySign,
-}
+/// The index of the first absorber's `s`.
+pub const S1: usize = 3;
 
 impl Linear {
     /// The closed form for a system.
-    pub fn of(system: &System) -> Linear {
-        Linear::with_slip(system, Slip::None)
-    }
-
-    /// The closed form with one planted slip (for negative controls).
     #[allow(non_snake_case)]
-    pub fn with_slip(system: &System, slip: Slip) -> Linear {
+    pub fn of(system: &System) -> Linear {
         let n = system.dof();
         let mut M = DMatrix::zeros(n, n);
         let mut G = DMatrix::zeros(n, n);
@@ -91,30 +70,20 @@ impl Linear {
         let c_b = system.rotor.bearing_damping;
         D[(X, X)] = c_b;
         D[(Y, Y)] = c_b;
-        let circulatory = match slip {
-            Slip::RotatingDamper => 0.0,
-            Slip::CirculatorySign => -c_b,
-            _ => c_b,
-        };
-        H[(Y, X)] = circulatory;
-        H[(X, Y)] = -circulatory;
+        H[(Y, X)] = c_b;
+        H[(X, Y)] = -c_b;
         let m_tot = system.total_mass();
         M[(X, X)] = m_tot;
         M[(Y, Y)] = m_tot;
         M[(MU, MU)] = system.rotor.inertia;
-        let coriolis = if slip == Slip::CoriolisSign {
-            -2.0
-        } else {
-            2.0
-        };
-        G[(Y, X)] = coriolis * m_tot;
-        G[(X, Y)] = -coriolis * m_tot;
+        G[(Y, X)] = 2.0 * m_tot;
+        G[(X, Y)] = -2.0 * m_tot;
         K_b[(X, X)] = system.rotor.bearing_stiffness;
         K_b[(Y, Y)] = system.rotor.bearing_stiffness;
         K_Omega[(X, X)] = m_tot;
         K_Omega[(Y, Y)] = m_tot;
         for (k, a) in system.absorbers.iter().enumerate() {
-            let i = 3 + k;
+            let i = S1 + k;
             let (m, rho) = (a.mass, a.arm());
             let (s, c) = a.angle.sin_cos();
             M[(MU, MU)] += m * rho * rho;
@@ -123,15 +92,7 @@ impl Linear {
                 (Y, MU, m * rho * c),
                 (X, i, -m * s),
                 (Y, i, m * c),
-                (
-                    MU,
-                    i,
-                    if slip == Slip::PivotArm {
-                        m * a.pivot_radius
-                    } else {
-                        m * rho
-                    },
-                ),
+                (MU, i, m * rho),
             ] {
                 M[(row, col)] += v;
                 M[(col, row)] += v;
@@ -156,12 +117,7 @@ impl Linear {
                 K_Omega[(row, col)] += v;
                 K_Omega[(col, row)] += v;
             }
-            let ratio = if slip == Slip::CentrifugalStiffness {
-                rho / a.path_radius
-            } else {
-                a.pivot_radius / a.path_radius
-            };
-            K_Omega[(i, i)] = -m * ratio;
+            K_Omega[(i, i)] = -m * a.pivot_radius / a.path_radius;
         }
         Linear {
             M,
