@@ -185,10 +185,6 @@ pub const MAX_HARMONIC: usize = 200;
 /// taken to be one place.
 const SAME_PLACE: f64 = 1e-9;
 
-/// The relative size of an imbalance, against `m_tot` times the largest
-/// arm, below which a layout counts as balanced (round-off of the angles).
-const BALANCE_ROUNDOFF: f64 = 1e-12;
-
 /// A value as a reader would write it: `1e-200`, not two hundred zeros.
 fn shown(v: f64) -> String {
     if v != 0.0 && v.is_finite() && (v.abs() < 1e-4 || v.abs() >= 1e16) {
@@ -646,12 +642,15 @@ impl System {
         v
     }
 
-    /// Whether the imbalance vanishes up to the round-off of the angles
-    /// (relative to `m_tot` times the largest arm).
+    /// Whether the imbalance vanishes up to round-off: of the angles
+    /// (each a few operations from its input, reduced to one turn), their
+    /// sines and cosines, and the sum, against the sum of the terms'
+    /// magnitudes `sum m (l + r)`.
     pub fn is_balanced(&self) -> bool {
         let (ix, iy) = self.imbalance();
-        let arm = self.absorbers.iter().map(Absorber::arm).fold(0.0, f64::max);
-        ix.hypot(iy) <= BALANCE_ROUNDOFF * self.total_mass() * arm
+        let scale: f64 = self.absorbers.iter().map(|a| a.mass * a.arm()).sum();
+        let tolerance = crate::numeric::Tolerance::roundoff(4 * self.absorbers.len() + 8);
+        ix.hypot(iy) <= tolerance.bound(scale)
     }
 
     /// `sum m (l + r) (cos beta, sin beta)`: zero for a balanced layout.
