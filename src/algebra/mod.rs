@@ -3,14 +3,18 @@
 //! - [`number`]: rationals and Gaussian rationals `Q(i)`.
 //! - [`symbol`]: interned symbols named in the paper's LaTeX.
 //! - [`poly`]: multivariate polynomials over `Q(i)`.
+//! - [`freq`]: frequencies, integer multiples of angle symbols.
 //! - [`trig`]: trigonometric polynomials in angle variables over those
 //!   polynomials, in the complex-exponential basis, with exact time
-//!   derivatives, the cyclic-sum rule, and a real (cos/sin) form for LaTeX.
+//!   derivatives and a real (cos/sin) form for LaTeX.
+//! - [`cyclic`]: the cyclic-sum rule (the root-of-unity lemma) on them.
 //! - [`dimension`]: physical dimensions of symbols, and homogeneity.
 //! - [`derivation`]: a derivation as a replayable list of steps.
 
+pub mod cyclic;
 pub mod derivation;
 pub mod dimension;
+pub mod freq;
 pub mod number;
 pub mod poly;
 pub mod symbol;

@@ -5,131 +5,13 @@
 //! (a map from frequency vector to coefficient, zeros dropped) makes
 //! equality a comparison.
 
+pub use super::cyclic::CyclicSumRule;
+pub use super::freq::Freq;
 use super::number::Cq;
 use super::poly::Poly;
 use super::symbol::Sym;
 use std::collections::{BTreeMap, HashMap};
 use std::ops::{Add, Mul, Neg, Sub};
-
-/// A frequency vector: integer multiples of angle symbols, sorted, no zeros.
-#[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Default)]
-pub struct Freq(pub Vec<(Sym, i64)>);
-
-impl Freq {
-    /// The zero frequency.
-    pub fn zero() -> Self {
-        Freq(Vec::new())
-    }
-
-    /// `k` times one angle.
-    pub fn of(angle: Sym, k: i64) -> Self {
-        Freq::from_pairs(&[(angle, k)])
-    }
-
-    /// From `(angle, multiple)` pairs (any order, repeats added).
-    pub fn from_pairs(pairs: &[(Sym, i64)]) -> Self {
-        let mut m: BTreeMap<Sym, i64> = BTreeMap::new();
-        for (s, k) in pairs {
-            *m.entry(*s).or_insert(0) += k;
-        }
-        Freq(m.into_iter().filter(|(_, k)| *k != 0).collect())
-    }
-
-    /// The sum of two frequencies.
-    pub fn add(&self, o: &Freq) -> Freq {
-        // merge of two sorted lists
-        let mut out = Vec::with_capacity(self.0.len() + o.0.len());
-        let (mut i, mut j) = (0, 0);
-        while i < self.0.len() || j < o.0.len() {
-            match (self.0.get(i), o.0.get(j)) {
-                (Some(a), Some(b)) if a.0 == b.0 => {
-                    if a.1 + b.1 != 0 {
-                        out.push((a.0, a.1 + b.1));
-                    }
-                    i += 1;
-                    j += 1;
-                }
-                (Some(a), Some(b)) if a.0 < b.0 => {
-                    out.push(*a);
-                    i += 1;
-                }
-                (Some(_), Some(b)) | (None, Some(b)) => {
-                    out.push(*b);
-                    j += 1;
-                }
-                (Some(a), None) => {
-                    out.push(*a);
-                    i += 1;
-                }
-                (None, None) => break,
-            }
-        }
-        Freq(out)
-    }
-
-    /// The opposite frequency.
-    pub fn neg(&self) -> Freq {
-        Freq(self.0.iter().map(|(s, k)| (*s, -k)).collect())
-    }
-
-    /// The multiple of `angle`.
-    pub fn get(&self, angle: Sym) -> i64 {
-        self.0
-            .iter()
-            .find(|(s, _)| *s == angle)
-            .map_or(0, |(_, k)| *k)
-    }
-
-    /// This frequency without `angle`.
-    pub fn without(&self, angle: Sym) -> Freq {
-        Freq(
-            self.0
-                .iter()
-                .filter(|(s, _)| *s != angle)
-                .copied()
-                .collect(),
-        )
-    }
-
-    /// Whether zero.
-    pub fn is_zero(&self) -> bool {
-        self.0.is_empty()
-    }
-
-    /// Pairs sorted by angle name (for printing and for choosing the
-    /// representative of `k` and `-k`).
-    fn by_name(&self) -> Vec<(String, i64)> {
-        let mut v: Vec<(String, i64)> = self.0.iter().map(|(s, k)| (s.name(), *k)).collect();
-        v.sort();
-        v
-    }
-
-    /// Whether this is the representative of `{k, -k}`: its first nonzero
-    /// multiple, by angle name, is positive.
-    pub fn is_positive(&self) -> bool {
-        self.by_name().first().is_some_and(|(_, k)| *k > 0)
-    }
-
-    /// LaTeX, e.g. `3\theta - \beta`.
-    pub fn latex(&self) -> String {
-        let mut out = String::new();
-        for (i, (name, k)) in self.by_name().iter().enumerate() {
-            let sign = if *k < 0 { "-" } else { "+" };
-            if i == 0 {
-                if *k < 0 {
-                    out.push('-');
-                }
-            } else {
-                out.push_str(&format!(" {sign} "));
-            }
-            if k.abs() != 1 {
-                out.push_str(&k.abs().to_string());
-            }
-            out.push_str(name);
-        }
-        out
-    }
-}
 
 /// A trigonometric polynomial.
 #[derive(Clone, Debug, PartialEq, Eq, Default)]
@@ -195,7 +77,7 @@ impl Trig {
         self.terms.get(k).cloned().unwrap_or_default()
     }
 
-    fn add_term(&mut self, k: Freq, c: Poly) {
+    pub(super) fn add_term(&mut self, k: Freq, c: Poly) {
         if c.is_zero() {
             return;
         }
@@ -242,30 +124,6 @@ impl Trig {
     /// The `n`-th time derivative.
     pub fn derivative_n(&self, clock: &Clock, n: u32) -> Trig {
         (0..n).fold(self.clone(), |f, _| f.derivative(clock))
-    }
-
-    /// The cyclic sum over `psi_k = 2 pi (k - 1) / n`, `k = 1..=n`, of a
-    /// trigonometric polynomial in the angle `psi`, by the root-of-unity
-    /// lemma: `sum_k exp(i m psi_k) = n` if `n | m`, else `0`. Returns the
-    /// sum and how often each branch of the rule applied.
-    pub fn cyclic_sum(&self, psi: Sym, n: u64) -> (Trig, CyclicSumRule) {
-        let mut out = Trig::zero();
-        let mut rule = CyclicSumRule {
-            n,
-            kept: 0,
-            dropped: 0,
-        };
-        let n_poly = Poly::int(n as i64);
-        for (k, c) in &self.terms {
-            let m = k.get(psi);
-            if m.rem_euclid(n as i64) == 0 {
-                rule.kept += 1;
-                out.add_term(k.without(psi), c * &n_poly);
-            } else {
-                rule.dropped += 1;
-            }
-        }
-        (out, rule)
     }
 
     /// Replace the symbol `s` in every coefficient by the trigonometric
@@ -449,17 +307,6 @@ fn paren(s: &str) -> String {
     } else {
         s.to_string()
     }
-}
-
-/// How often the root-of-unity lemma kept or dropped a term.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct CyclicSumRule {
-    /// The number of angles `N`.
-    pub n: u64,
-    /// Terms whose multiple of `psi` is divisible by `N` (kept, times `N`).
-    pub kept: usize,
-    /// Terms dropped.
-    pub dropped: usize,
 }
 
 /// The rates at which the angles turn, and the time symbol.
