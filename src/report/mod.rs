@@ -1,8 +1,8 @@
 //! Rendering, and nothing else: every function here receives finished
 //! reports and writes them. One file per output: `cpva verify`'s table and
-//! JSON ([`verify`]), `cpva derive` ([`derive`]), `cpva model` ([`model`]),
+//! JSON ([`verify`]), `cpva derive` ([`mod@derive`]), `cpva model` ([`model`]),
 //! `cpva coverage` ([`coverage`]), the book ([`book`]), with the shared
-//! formatting in [`format`], LaTeX to MathML in [`math`] and SVG figures in
+//! formatting in [`mod@format`], LaTeX to MathML in [`math`] and SVG figures in
 //! [`plots`].
 //!
 //! Residuals and tolerances are printed to [`RESIDUAL_DIGITS`] significant
