@@ -6,7 +6,7 @@
 use std::time::Instant;
 
 fn main() {
-    use cpva::proofs::s2_symbolic::{Net, net};
+    use cpva::system::exact::loads::{Net, net};
     let start = Instant::now();
     let (fx, _) = net(Net::Fx, 64, 194, false);
     let one = start.elapsed();

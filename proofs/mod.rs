@@ -7,7 +7,8 @@
 //! equation verbatim, the corrected form where the printed one fails with
 //! the exact difference it declares, the two computations compared, and the
 //! declared negative controls. What two claims share lives in a module both
-//! import (`s2_common`, `s2_symbolic`, `s3_symbolic`), never in one of them.
+//! import (`s2_common`), never in one of them; the physics they derive
+//! from, in exact algebra, is `crate::system::exact`.
 //!
 //! # Key results (as the verdicts stand; the snapshots hold them)
 //!
@@ -64,7 +65,6 @@ pub mod s2_eq07_net_torque;
 pub mod s2_force_sentences;
 pub mod s2_r2_sign;
 pub mod s2_spacing_sentence;
-pub mod s2_symbolic;
 pub mod s2_torque_orders;
 pub mod s3_dimensions;
 pub mod s3_eq08_linear_model;
@@ -77,7 +77,6 @@ pub mod s3_eq21_secular;
 pub mod s3_eq22_23_rotation;
 pub mod s3_matrix_structure;
 pub mod s3_projection_phase;
-pub mod s3_symbolic;
 pub mod s4_torque_coefficients;
 
 /// Every claim, in the order of the paper.

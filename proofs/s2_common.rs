@@ -2,8 +2,10 @@
 //! harmonic orders of the printed and corrected force formulas, and the
 //! directly computed (reference) loads.
 
+use crate::algebra::{Poly, Trig};
 use crate::claim::{Tolerance, Undecided};
 use crate::system::NetLoads;
+use crate::system::exact::loads::{Net, SymbolicCoefficients, coefficients, harmonic, net};
 use crate::system::strategy::LoadCase;
 
 /// Round-off of a §2 load computation: a sum over `N` substructures of `I`
@@ -158,4 +160,74 @@ pub fn force_settings(n: u32, form: crate::claim::Form) -> (ForceForm, f64, f64)
         _ => 1.0,
     };
     (settings, minus, plus)
+}
+
+/// The closed forms of Eqs. (4)-(5) in exact algebra, assembled exactly as
+/// [`closed_form_spectrum`] assembles the numeric ones.
+pub fn closed_form(
+    n: u64,
+    truncation: i64,
+    form: ForceForm,
+    minus: impl Fn(SymbolicCoefficients) -> (Poly, Poly),
+    plus: impl Fn(SymbolicCoefficients) -> (Poly, Poly),
+) -> Trig {
+    let factor = Poly::rational(crate::algebra::number::Q::new(
+        num_bigint::BigInt::from((form.factor * 2.0).round() as i64),
+        num_bigint::BigInt::from(2),
+    ));
+    let max = truncation + 1;
+    let n = n as i64;
+    let mut out = Trig::zero();
+    let mut j: i64 = 0;
+    while j * n - 1 <= max {
+        if j >= 1 {
+            let order = j * n + form.minus_shift;
+            if !(form.skip_order_zero && j * n - 1 == 0) && (0..=max).contains(&order) {
+                let (a, b) = minus(coefficients(j * n - 1, truncation));
+                out += &harmonic(order, &(&a * &factor), &(&b * &factor));
+            }
+        }
+        if j >= form.j_min_plus as i64 && j * n < max {
+            let (a, b) = plus(coefficients(j * n + 1, truncation));
+            out += &harmonic(j * n + 1, &(&a * &factor), &(&b * &factor));
+        }
+        j += 1;
+    }
+    out
+}
+
+/// The exact check of a closed form of §2 (Eqs. (4), (5), (7)): the net
+/// load derived from Eqs. (1)-(2) with the cyclic-sum rule for every
+/// `N = 1..=64` at `I = 3N + 2`, against `closed(N, form)`.
+pub fn exact_closed_form(
+    meta: &crate::claim::Meta,
+    which: Net,
+    closed: fn(u64, crate::claim::Form) -> Trig,
+    declared: Option<fn(u64) -> Trig>,
+) -> crate::claim::exact::ExactReport {
+    let what = match which {
+        Net::Fx | Net::Fy => "Eqs. (1)-(2) with symbolic coefficients",
+        Net::Torque => "the torque L e_r x F_k of the Eq. (1) force with symbolic Eq. (2) loads",
+    };
+    let instances: Vec<u64> = (1..=64).collect();
+    crate::claim::exact::judge(
+        meta,
+        &format!(
+            "{what}, summed over k by the cyclic-sum rule, against the closed form; N = 1..=64, I = 3N + 2"
+        ),
+        &instances,
+        |n| format!("N = {n}"),
+        |&n, record| {
+            let (part, derivation) = net(which, n, 3 * n as i64 + 2, record);
+            Ok(crate::claim::exact::Derived {
+                parts: vec![part],
+                derivation,
+            })
+        },
+        |&n, form| Ok(vec![Some(closed(n, form))]),
+        |&n| match declared {
+            Some(d) => Ok(crate::claim::Declared::Difference(vec![d(n)])),
+            None => crate::claim::exact::undeclared(&n),
+        },
+    )
 }

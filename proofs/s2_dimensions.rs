@@ -5,10 +5,11 @@
 //! computed from the symbols' definitions.
 
 use super::s2_common::ForceForm;
-use super::s2_symbolic::{closed_form, coefficient, harmonic, loads, psi};
+use super::s2_common::closed_form;
 use crate::algebra::{Freq, Poly, Trig};
 use crate::claim::exact::{self, EncodedEquation, ExactOnly, ExactReport};
 use crate::claim::*;
+use crate::system::exact::loads::{coefficient, harmonic, loads, psi};
 
 static META: Meta = Meta {
     id: "s2-dimensions",

@@ -10,12 +10,12 @@
 //! `cos psi_k` and `sin psi_k` vanish": true for `N >= 2`, not for `N = 1`.
 
 use super::s2_common::load_tolerance;
-use super::s2_symbolic::{coefficients, freq, loads, psi, reaction, theta};
 use crate::algebra::derivation::Certificate;
 use crate::algebra::{Freq, Poly, Trig, q};
 use crate::claim::exact::{self, Derived, ExactReport};
 use crate::claim::*;
 use crate::numeric::cyclic::{direct_cyclic_sums, reduced_cos_sin};
+use crate::system::exact::loads::{coefficients, freq, loads, psi, reaction, theta};
 use crate::system::strategy::{LoadCase, arb_load_case};
 use proptest::prelude::*;
 
@@ -239,7 +239,7 @@ impl Check for Eq03 {
                         ],
                     );
                     }
-                    let total = super::s2_symbolic::cyclic_sum_recorded(&fx, n, &mut derivation, record);
+                    let total = crate::system::exact::loads::cyclic_sum_recorded(&fx, n, &mut derivation, record);
                     Ok(Derived {
                         parts: vec![harmonic_part, total],
                         derivation,

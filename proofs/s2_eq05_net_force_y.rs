@@ -13,14 +13,13 @@
 //! gives only half of it).
 
 use super::s2_common::{
-    closed_form_spectrum, force_settings, load_tolerance, net_loads, spectrum_component,
-};
-use super::s2_symbolic::{
-    Net, closed_form, coefficient, coefficients, exact_closed_form, half, harmonic,
+    closed_form, closed_form_spectrum, exact_closed_form, force_settings, load_tolerance,
+    net_loads, spectrum_component,
 };
 use crate::algebra::{Poly, Trig};
 use crate::claim::exact::ExactReport;
 use crate::claim::*;
+use crate::system::exact::loads::{Net, coefficient, coefficients, half, harmonic};
 use crate::system::strategy::{LoadCase, arb_load_case};
 use proptest::prelude::*;
 

@@ -8,12 +8,12 @@
 //! by virtual work in `s2-r2-sign`.
 
 use super::s2_common::load_tolerance;
-use super::s2_symbolic::{coefficients, freq, loads, psi, theta};
 use crate::algebra::derivation::Certificate;
 use crate::algebra::{Freq, Poly, Trig};
 use crate::claim::exact::{self, Derived, ExactReport};
 use crate::claim::*;
 use crate::numeric::cyclic::{direct_cyclic_sums, reduced_cos_sin};
+use crate::system::exact::loads::{coefficients, freq, loads, psi, theta};
 use crate::system::strategy::{LoadCase, arb_load_case};
 use proptest::prelude::*;
 
@@ -174,7 +174,7 @@ impl Check for Eq06 {
                             ],
                         );
                     }
-                    let total = super::s2_symbolic::cyclic_sum_recorded(&per_k, n, &mut derivation, record);
+                    let total = crate::system::exact::loads::cyclic_sum_recorded(&per_k, n, &mut derivation, record);
                     Ok(Derived {
                         parts: vec![per_k, total],
                         derivation,

@@ -6,12 +6,13 @@
 //! onto each order. Candidate: the printed closed form: a constant
 //! `-N L S_0` and the orders `jN` only.
 
+use super::s2_common::exact_closed_form;
 use super::s2_common::{load_tolerance, net_loads, spectrum_component};
-use super::s2_symbolic::{Net, coefficient, exact_closed_form, harmonic};
 use crate::algebra::{Poly, Trig};
 use crate::claim::exact::ExactReport;
 use crate::claim::*;
 use crate::numeric::Spectrum;
+use crate::system::exact::loads::{Net, coefficient, harmonic};
 use crate::system::strategy::{LoadCase, arb_load_case};
 use proptest::prelude::*;
 

@@ -5,10 +5,10 @@
 //! Relations with a division are encoded cross-multiplied; `l_g / r_g` is
 //! written `n_g^2`, as the paper defines it.
 
-use super::s3_symbolic::{amp, cos_tb, int, l_plus_r, n2, omega2, sin_tb};
 use crate::algebra::{Poly, Trig};
 use crate::claim::exact::{self, EncodedEquation, ExactOnly, ExactReport};
 use crate::claim::*;
+use crate::system::exact::absorber::{amp, cos_tb, int, l_plus_r, n2, omega2, sin_tb};
 
 static META: Meta = Meta {
     id: "s3-dimensions",

@@ -6,11 +6,11 @@
 //! Lagrangian (claim eq08's reference), divided by the absorber's mass, over
 //! random layouts.
 
-use super::s3_symbolic::{Eq16, eq16, omega2};
 use crate::algebra::{Freq, Poly, Trig};
 use crate::claim::exact::{self, ExactReport};
 use crate::claim::*;
 use crate::system::System;
+use crate::system::exact::absorber::{absorber_equation, jet, l_plus_r, omega2};
 use crate::system::lagrangian::linearize;
 use crate::system::strategy::arb_system;
 use proptest::prelude::*;
@@ -44,14 +44,25 @@ static META: Meta = Meta {
     ],
 };
 
+/// Eq. (16) as printed: `(l_g + r_g) \ddot{u}` in place of
+/// `(l_g + r_g) \ddot{\mu}`, and a single dot on `s` where the absorber's
+/// inertia needs two.
+fn printed() -> Trig {
+    let [_, _, mudd] = jet(r"\mu").map(Poly::var);
+    let [_, sd, sdd] = jet("s").map(Poly::var);
+    let rot = &l_plus_r() * &mudd;
+    let rot_printed = &l_plus_r() * &Poly::sym(r"\ddot{u}");
+    &(&absorber_equation() - &Trig::constant(&rot + &sdd)) + &Trig::constant(&rot_printed + &sd)
+}
+
 fn equations(form: Form) -> Vec<exact::EncodedEquation> {
     let e = match form {
-        Form::Printed => eq16(Eq16::Printed),
-        Form::Corrected | Form::Mutant("coriolis-once") => eq16(Eq16::Corrected),
+        Form::Printed => printed(),
+        Form::Corrected | Form::Mutant("coriolis-once") => absorber_equation(),
         Form::Mutant(_) => {
-            let sb = Trig::sin(Freq::of(super::s3_symbolic::beta(), 1));
+            let sb = Trig::sin(Freq::of(crate::system::exact::absorber::beta(), 1));
             let x = Poly::sym("x");
-            &(&eq16(Eq16::Corrected) - &sb.scale(&(&omega2() * &x))) + &sb.scale(&x)
+            &(&absorber_equation() - &sb.scale(&(&omega2() * &x))) + &sb.scale(&x)
         }
     };
     vec![("Eq. (16)".to_string(), vec![e])]

@@ -15,13 +15,13 @@
 //! another equation. The corrected form, the identity with both factors,
 //! is checked in full.
 
-use super::s3_symbolic::{
-    amp, equation_ratios, int, n2, omega2, record_translational, sin_tb, substituted_with,
-};
 use crate::algebra::Trig;
 use crate::algebra::derivation::Derivation;
 use crate::claim::exact::{self, Derived, ExactOnly, ExactReport};
 use crate::claim::*;
+use crate::system::exact::absorber::{
+    amp, equation_ratios, int, n2, omega2, record_translational, sin_tb, substituted_with,
+};
 
 static META: Meta = Meta {
     id: "eq17",

@@ -23,13 +23,13 @@
 //! family only, and its balance reads `Omega^2 sin(beta) {A_1-brace} = 0`,
 //! so (18a) at `j = 1` needs `sin beta != 0` there.
 
-use super::s3_symbolic::{
-    balance_determinant, beta, int, omega2, record_translational, response_orders, substituted_with,
-};
 use crate::algebra::derivation::{Certificate, Derivation, Operation};
 use crate::algebra::{Freq, Poly, Sym, Trig, q};
 use crate::claim::exact::{self, Derived, ExactOnly, ExactReport};
 use crate::claim::*;
+use crate::system::exact::absorber::{
+    balance_determinant, beta, int, omega2, record_translational, response_orders, substituted_with,
+};
 
 static META: Meta = Meta {
     id: "eq18-shared-orders",

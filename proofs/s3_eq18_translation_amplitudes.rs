@@ -10,13 +10,15 @@
 //! `N = 1` every order from 2 up is shared. Where Eq. (18) still follows at
 //! a shared order (for `sin 2 beta != 0`) is claim eq18-shared-orders.
 
-use super::s2_symbolic::theta;
-use super::s3_symbolic::{amp, int, n2, omega2, record_translational, sin_tb, substituted_with};
 use crate::algebra::Trig;
 use crate::algebra::derivation::Certificate;
 use crate::algebra::derivation::Derivation;
 use crate::claim::exact::{self, Derived, ExactOnly, ExactReport};
 use crate::claim::*;
+use crate::system::exact::absorber::{
+    amp, int, n2, omega2, record_translational, sin_tb, substituted_with,
+};
+use crate::system::exact::loads::theta;
 
 static META: Meta = Meta {
     id: "eq18",

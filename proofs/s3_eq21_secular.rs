@@ -14,11 +14,11 @@
 //!   `l_g = n_g^2 r_g`), with `G_1 = Num / Den` from Eq. (21c) cleared of its
 //!   denominator, must leave no residual.
 
-use super::s3_symbolic::{l_plus_r, n2, omega2};
 use crate::algebra::derivation::Derivation;
 use crate::algebra::{Poly, Sym, Trig};
 use crate::claim::exact::{self, Derived, ExactReport};
 use crate::claim::*;
+use crate::system::exact::absorber::{l_plus_r, n2, omega2};
 use crate::system::{Linear, System, SystemBuilder};
 use proptest::prelude::*;
 use serde::Serialize;

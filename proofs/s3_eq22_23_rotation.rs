@@ -5,21 +5,21 @@
 //! (the oscillating parts of Eqs. (21a)-(21b), `j = 1, 2`), `x = y = 0`,
 //! substituted into Eq. (16) (corrected), for `N = 1..=6`.
 
-use super::s2_symbolic::theta;
-use super::s3_symbolic::{
-    Eq16, amp, eq16, int, l_plus_r, n2, omega2, record_rotational, rotational_response, sin_tb,
-    substitute,
-};
 use crate::algebra::Trig;
 use crate::algebra::derivation::{Certificate, Derivation};
 use crate::claim::exact::{self, Derived, ExactOnly, ExactReport};
 use crate::claim::*;
+use crate::system::exact::absorber::{
+    absorber_equation, amp, int, l_plus_r, n2, omega2, record_rotational, rotational_response,
+    sin_tb, substitute,
+};
+use crate::system::exact::loads::theta;
 
 const HARMONICS: i64 = 2;
 
 fn substituted(n: i64) -> Trig {
     let (mu, s) = rotational_response(n, HARMONICS);
-    substitute(&eq16(Eq16::Corrected), &[(r"\mu", mu), ("s", s)])
+    substitute(&absorber_equation(), &[(r"\mu", mu), ("s", s)])
 }
 
 static META_22: Meta = Meta {

@@ -21,14 +21,14 @@
 //! `beta`), and `N <= 2`, where a printed multiplier also picks up the other
 //! family.
 
-use super::s2_symbolic::theta;
-use super::s3_symbolic::{
-    amp, beta, int, n2, omega2, record_translational, sin_tb, substituted_with,
-};
 use crate::algebra::derivation::{Certificate, Derivation};
 use crate::algebra::{Freq, Poly, Trig, q};
 use crate::claim::exact::{self, Derived, ExactOnly, ExactReport};
 use crate::claim::*;
+use crate::system::exact::absorber::{
+    amp, beta, int, n2, omega2, record_translational, sin_tb, substituted_with,
+};
+use crate::system::exact::loads::theta;
 
 static META: Meta = Meta {
     id: "s3-projection-phase",

@@ -11,11 +11,11 @@
 //! its derivative is not zero. The sentence names all four; the derivation
 //! shows two.
 
-use super::s2_symbolic::{Net, net};
 use crate::algebra::derivation::{Certificate, Derivation, Operation};
 use crate::algebra::{Poly, Sym, Trig};
 use crate::claim::exact::{self, Derived, ExactOnly, ExactReport};
 use crate::claim::*;
+use crate::system::exact::loads::{Net, net};
 
 static META: Meta = Meta {
     id: "s4-torque-coefficients",

@@ -133,7 +133,7 @@ fn eq04_exact_at_order_jn() -> ExactReport {
             minus_shift: 0,
             ..ForceForm::printed(n as u32)
         };
-        proofs::s2_symbolic::closed_form(
+        proofs::s2_common::closed_form(
             n,
             eq04::truncation(n),
             settings,
@@ -141,9 +141,9 @@ fn eq04_exact_at_order_jn() -> ExactReport {
             |(p, q, s, t)| (&p + &t, &q - &s),
         )
     }
-    proofs::s2_symbolic::exact_closed_form(
+    proofs::s2_common::exact_closed_form(
         Check::meta(&eq04::CLAIM),
-        proofs::s2_symbolic::Net::Fx,
+        cpva::system::exact::loads::Net::Fx,
         planted,
         Some(eq04::declared),
     )

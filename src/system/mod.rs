@@ -10,6 +10,8 @@
 //!   relative equilibrium.
 //! - [`linear`]: the closed-form matrices of Eq. (8).
 //! - [`dynamics`]: the nonlinear equations of motion, damping, integration.
+//! - [`exact`]: the same physics in exact algebra, for the exact checks:
+//!   the loads of §2 and the absorber equation of §3.
 //! - [`strategy`]: the proptest strategies (`arb_*`) that draw rotors,
 //!   layouts, substructure loads and cyclic indices for the claims and the
 //!   tests.
@@ -17,6 +19,7 @@
 //!   the report only renders it.
 
 pub mod dynamics;
+pub mod exact;
 pub mod lagrangian;
 pub mod layout;
 pub mod linear;

@@ -1,12 +1,14 @@
-//! The §3 setting in exact algebra: the absorber equation (16) as a
-//! polynomial in the rotor and absorber coordinates and their time
-//! derivatives (jets), and its substitution by trigonometric responses.
+//! §3 in exact algebra: the absorber equation (16) as a polynomial in the
+//! rotor and absorber coordinates and their time derivatives (jets), the
+//! responses of Eqs. (14)-(15) and (21), their substitution (certified, for
+//! a replay), and the harmonic balance that follows: coefficient ratios and
+//! determinants at each order.
 //!
 //! The tuning order enters as `n_g^2` for `l_g / r_g` (the paper defines
 //! `n_g = sqrt(l_g / r_g)` right after Eq. (17)), so that no division is
 //! needed.
 
-use super::s2_symbolic::theta;
+use super::loads::theta;
 use crate::algebra::derivation::{Certificate, Derivation, Operation};
 use crate::algebra::{Clock, Freq, Poly, Sym, Trig};
 
@@ -43,28 +45,18 @@ pub fn l_plus_r() -> Poly {
     &p("l_g") + &p("r_g")
 }
 
-/// Which Eq. (16).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Eq16 {
-    /// As printed: `(l_g + r_g) \ddot{u}` and a single dot on `s`.
-    Printed,
-    /// With `\ddot{\mu}` and `\ddot{s}`.
-    Corrected,
-}
-
-/// Eq. (16) as a trigonometric polynomial in `beta` over the jets of
+/// The absorber equation, Eq. (16) with `\ddot{\mu}` and `\ddot{s}` (the
+/// claim eq16 checks it against the model's own rows and reports the printed
+/// form's slips), as a trigonometric polynomial in `beta` over the jets of
 /// `x, y, mu, s`.
-pub fn eq16(which: Eq16) -> Trig {
+pub fn absorber_equation() -> Trig {
     let sb = Trig::sin(Freq::of(beta(), 1));
     let cb = Trig::cos(Freq::of(beta(), 1));
     let [x, xd, xdd] = jet("x").map(Poly::var);
     let [y, yd, ydd] = jet("y").map(Poly::var);
     let [_, _, mudd] = jet(r"\mu").map(Poly::var);
-    let [s, sd, sdd] = jet("s").map(Poly::var);
-    let (rot, arc) = match which {
-        Eq16::Printed => (p(r"\ddot{u}"), sd),
-        Eq16::Corrected => (mudd, sdd),
-    };
+    let [s, _, sdd] = jet("s").map(Poly::var);
+    let (rot, arc) = (mudd, sdd);
     let two_omega = &Poly::int(2) * &p(r"\Omega");
     let mut e = Trig::zero();
     e += &sb.scale(&-&xdd);
@@ -159,7 +151,7 @@ pub fn record_rotational(derivation: &mut Derivation, n: i64, harmonics: i64) ->
 }
 
 fn record_substitution(derivation: &mut Derivation, n: i64, responses: &[(&str, Trig)]) -> Trig {
-    let equation = eq16(Eq16::Corrected);
+    let equation = absorber_equation();
     derivation.certified(
         "Eq. (16), corrected",
         equation.latex(),
@@ -251,7 +243,7 @@ pub fn int(v: i64) -> Poly {
 /// (17) and (18) are derived from.
 pub fn substituted_with(n: i64, harmonics: i64) -> Trig {
     let (x, y, s) = translational_response(n, harmonics);
-    substitute(&eq16(Eq16::Corrected), &[("x", x), ("y", y), ("s", s)])
+    substitute(&absorber_equation(), &[("x", x), ("y", y), ("s", s)])
 }
 
 /// The distinct orders (multiples of `Omega t`) the translational response
