@@ -1,6 +1,9 @@
 //! What the §2 claims share: the tolerance of a load computation, the
-//! harmonic orders of the printed and corrected force formulas, and the
-//! directly computed (reference) loads.
+//! directly computed (reference) loads, the harmonic orders of the printed
+//! and corrected force formulas (`ForceForm`, `branch`), and their closed
+//! forms of Eqs. (4)-(5) assembled in floating point
+//! (`closed_form_spectrum`) and in exact algebra (`closed_form`), with the
+//! exact check that Eqs. (4), (5) and (7) share (`exact_closed_form`).
 
 use crate::algebra::{Poly, Trig};
 use crate::claim::{Tolerance, Undecided};

@@ -1,5 +1,11 @@
 //! Checks the paper does not make: of the model itself, and of rotors the
 //! paper's theorems do not cover (mistuned, unevenly spaced, damped).
+//!
+//! - [`conservation`]: the free nonlinear model conserves the inertial
+//!   energy and the angular momentum about the bearing centre (claim
+//!   x-conservation), in the small-vibration regime it states.
+//! - [`damping`]: the damping matrices of Eq. (8)'s extension are the
+//!   derivatives of the dampers' physical forces (claim x-damping).
 
 pub mod conservation;
 pub mod damping;
