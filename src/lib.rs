@@ -15,7 +15,8 @@
 //!   and the one tolerance type (the claims and the model both use it).
 //! - [`system`]: the physics: the rotor, its absorbers and substructures,
 //!   the Lagrangian and its linearization, the matrices of Eq. (8), the
-//!   nonlinear dynamics, and the proptest strategies (`arb_*`) that draw
+//!   nonlinear dynamics, the same physics in exact algebra
+//!   ([`system::exact`]), and the proptest strategies (`arb_*`) that draw
 //!   them.
 //! - [`claim`]: the generic framework: claims, forms, mutations, declared
 //!   differences, the runner, verdicts, evidence, figures and
