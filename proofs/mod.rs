@@ -69,6 +69,8 @@ pub mod s2_torque_orders;
 pub mod s3_dimensions;
 pub mod s3_eq08_linear_model;
 pub mod s3_eq10_force_vector;
+pub mod s3_eq11_eigenproblem;
+pub mod s3_eq12_state_space;
 pub mod s3_eq16_absorber_equation;
 pub mod s3_eq17_harmonic_substitution;
 pub mod s3_eq18_shared_orders;
@@ -100,6 +102,8 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s3_eq08_linear_model::CLAIM,
         &s3_matrix_structure::CLAIM,
         &s3_eq10_force_vector::CLAIM,
+        &s3_eq11_eigenproblem::CLAIM,
+        &s3_eq12_state_space::CLAIM,
         &s3_eq16_absorber_equation::CLAIM,
         &s3_eq17_harmonic_substitution::CLAIM,
         &s3_projection_phase::CLAIM,

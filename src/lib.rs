@@ -7,7 +7,7 @@
 //! translation at harmonic `j`, and order `jN` cancels its rotation.
 //!
 //! The data flows one way: [`algebra`] and [`numeric`] <- [`system`] <-
-//! [`claim`] <- [`proofs`] <- [`report`] <- [`cli`].
+//! [`modal`] <- [`proofs`]; [`claim`] <- [`proofs`] <- [`report`] <- [`cli`].
 //!
 //! - [`algebra`]: the exact algebra (rationals, polynomials, trigonometric
 //!   polynomials, dimensions, derivations); no floating point.
@@ -28,11 +28,15 @@
 //!   `cpva model`, `cpva coverage`, the book); it computes nothing.
 //! - [`cli`]: the command line.
 //!
-//! Rooms for what comes next (not yet built): `system::modal` (the
-//! eigen-solutions of Eqs. (11)-(13)), `system::response` (the steady state
+//! - [`modal`]: the eigen-solutions of Eq. (11) with the rigid-body
+//!   rotation treated explicitly, repeated frequencies as subspaces, and
+//!   the mode types of §3.1 measured.
+//!
+//! Rooms for what comes next (not yet built): `response` (the steady state
 //! in the frequency domain, Eqs. (14)-(23) on the full model), the forced
-//! time domain beside `system::dynamics`, and in `algebra` a frequency type
-//! with symbolic `N` and `j`.
+//! time domain beside `system::dynamics`, and in `algebra` frequencies
+//! ([`algebra::freq`]) and the cyclic-sum rule ([`algebra::cyclic`]) with
+//! symbolic `N` and `j`.
 //!
 //! ```
 //! use cpva::claim::RunConfig;
@@ -44,6 +48,7 @@
 pub mod algebra;
 pub mod claim;
 pub mod cli;
+pub mod modal;
 pub mod numeric;
 #[path = "../proofs/mod.rs"]
 pub mod proofs;

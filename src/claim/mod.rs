@@ -172,7 +172,27 @@ pub struct Candidate {
     pub scale: f64,
 }
 
+impl Reference {
+    /// Counts (or categories coded as integers), compared exactly under
+    /// [`Tolerance::exact`]; the scale is their sum.
+    pub fn counts(counts: &[usize]) -> Self {
+        Reference {
+            values: counts.iter().map(|&c| c as f64).collect(),
+            scale: counts.iter().sum::<usize>() as f64,
+        }
+    }
+}
+
 impl Candidate {
+    /// Counts a form states, `None` where it states none; compared exactly
+    /// under [`Tolerance::exact`].
+    pub fn counts(counts: &[Option<usize>]) -> Self {
+        Candidate {
+            values: counts.iter().map(|c| c.map(|c| c as f64)).collect(),
+            scale: counts.iter().flatten().sum::<usize>() as f64,
+        }
+    }
+
     /// A candidate that makes a claim about every component.
     pub fn all(values: Vec<f64>, scale: f64) -> Self {
         Candidate {

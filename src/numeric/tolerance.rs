@@ -52,6 +52,12 @@ impl Tolerance {
         Tolerance { abs: 0.0, rel }
     }
 
+    /// Equality: for categorical values (counts, or categories coded as
+    /// integers), which either agree or do not.
+    pub const fn exact() -> Self {
+        Tolerance { abs: 0.0, rel: 0.0 }
+    }
+
     /// The admissible residual for a computation of magnitude `scale`.
     pub fn bound(&self, scale: f64) -> f64 {
         self.abs + self.rel * scale.abs()

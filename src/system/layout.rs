@@ -100,6 +100,10 @@ pub struct SystemSpec {
 pub struct Absorber {
     /// Where it came from: `groups[1][2]` or `absorbers[0]`.
     pub origin: String,
+    /// The index of its group in the file's `groups`, or `None` for a
+    /// single absorber (`origin` says the same in words).
+    #[serde(skip)]
+    pub group: Option<usize>,
     /// Mass `m`.
     pub mass: f64,
     /// Pivot distance `l`.
@@ -522,6 +526,7 @@ impl System {
                 .rem_euclid(TAU);
                 absorbers.push(Absorber {
                     origin: format!("{at}[{i}]"),
+                    group: Some(g),
                     mass: group.mass,
                     pivot_radius: group.pivot_radius,
                     path_radius: path,
@@ -539,6 +544,7 @@ impl System {
             let path = path_radius(&at, a.pivot_radius, a.path_radius, a.tuning_order)?;
             absorbers.push(Absorber {
                 origin: at,
+                group: None,
                 mass: a.mass,
                 pivot_radius: a.pivot_radius,
                 path_radius: path,
@@ -633,6 +639,25 @@ impl System {
                 .iter()
                 .map(|a| a.mass * a.arm() * a.arm())
                 .sum::<f64>()
+    }
+
+    /// The absorbers of each group of the file, by index into
+    /// [`System::absorbers`] (groups in file order; single absorbers in
+    /// none).
+    pub fn groups(&self) -> Vec<Vec<usize>> {
+        let count = self
+            .absorbers
+            .iter()
+            .filter_map(|a| a.group)
+            .max()
+            .map_or(0, |g| g + 1);
+        let mut out = vec![Vec::new(); count];
+        for (k, a) in self.absorbers.iter().enumerate() {
+            if let Some(g) = a.group {
+                out[g].push(k);
+            }
+        }
+        out
     }
 
     /// The names of the coordinates, in order.

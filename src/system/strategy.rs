@@ -222,6 +222,63 @@ pub fn arb_system() -> impl Strategy<Value = crate::system::System> {
         })
 }
 
+/// A balanced, undamped layout for the modal claims: one to three groups
+/// of two to six evenly spaced absorbers each (no single absorbers: a
+/// layout that is not balanced has no rigid-body rotation about `q = 0`),
+/// tuning orders over `0.5..6`, rotor parameters over decades, and the
+/// speed from a tenth to five times the bearing critical speed
+/// `sqrt(k_r / m_tot)`, so that both sides of it are drawn.
+pub fn arb_balanced_system() -> impl Strategy<Value = crate::system::System> {
+    use crate::system::{Group, Rotor, SystemSpec};
+    let group = (
+        2u32..=6,
+        arb_magnitude(-2.0, 0.0),
+        0.1f64..1.0,
+        0.5f64..6.0,
+        0.0f64..360.0,
+    )
+        .prop_map(|(count, mass, pivot_radius, order, offset_deg)| Group {
+            count,
+            mass,
+            pivot_radius,
+            path_radius: None,
+            tuning_order: Some(order),
+            offset_deg,
+            damping: 0.0,
+        });
+    (
+        arb_magnitude(0.0, 3.0),
+        arb_magnitude(-1.0, 2.0),
+        arb_magnitude(3.0, 7.0),
+        arb_magnitude(-1.0, 0.7),
+        prop::collection::vec(group, 1..=3),
+    )
+        .prop_filter_map(
+            "pivots must not coincide",
+            |(mass, inertia, bearing_stiffness, ratio, groups)| {
+                let m_tot = mass
+                    + groups
+                        .iter()
+                        .map(|g| g.mass * f64::from(g.count))
+                        .sum::<f64>();
+                let rotor = Rotor {
+                    mass,
+                    inertia,
+                    bearing_stiffness,
+                    speed: ratio * (bearing_stiffness / m_tot).sqrt(),
+                    bearing_damping: 0.0,
+                };
+                crate::system::System::from_spec(SystemSpec {
+                    rotor,
+                    groups,
+                    absorbers: Vec::new(),
+                    substructures: None,
+                })
+                .ok()
+            },
+        )
+}
+
 /// A layout of [`arb_system`] with viscous damping: on the bearing and on
 /// the absorbers' paths, zero one time in four, else over three decades.
 pub fn arb_damped_system() -> impl Strategy<Value = crate::system::System> {

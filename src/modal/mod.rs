@@ -1,0 +1,292 @@
+//! The modes of the undamped rotor-absorber system: the eigen-solutions of
+//! Eq. (11), `(lambda^2 M + lambda Omega G + K) phi = 0` with
+//! `K = K_b - Omega^2 K_Omega`, for a balanced layout.
+//!
+//! **The rigid-body rotation, treated explicitly.** For a balanced layout
+//! `K e_mu = 0` and `G e_mu = 0`: a constant rotation and a constant
+//! rotation rate of the rotor are solutions, so `lambda = 0` is a double
+//! eigenvalue with a single eigenvector (a Jordan block of the first-order
+//! form). A dense eigen-decomposition of the state matrix computes such a
+//! root to only about half the digits (`sqrt(eps)`), and smears the error
+//! into its neighbours. Here it is removed exactly: in mass-normalized
+//! coordinates with the rotation first (see [`modes`]) the first-order
+//! form's columns for the rotation and its rate vanish outside the
+//! rotation's row, so the plane they span is invariant and the other
+//! `2n - 2` eigenvalues are those of the first-order matrix with those two
+//! rows and columns deleted. That matrix has no zero eigenvalue (a layout
+//! whose reduced matrix has one is reported, not solved). The mass
+//! normalization and a scaled time also give the matrix entries of one
+//! size, so the eigenvalues come out with real parts of round-off size
+//! (the undamped system's are exactly imaginary where it is stable).
+//!
+//! **Repeated frequencies as subspaces.** Eigenvalues closer than
+//! [`CLUSTER`] (relative to the largest) form one cluster: the absorber
+//! modes of a group of `N_g >= 4` absorbers share one frequency exactly.
+//! A cluster of `k` eigenvalues gets `k` orthonormal vectors spanning the
+//! null space of the shifted reduced matrix (the right singular vectors of
+//! its `k` smallest singular values), never `k` separately computed and
+//! nearly parallel vectors. The `mu` entry of each shape follows from the
+//! first row of Eq. (11) divided by `lambda`.
+//!
+//! Cost: one real Schur decomposition of order `2n - 2` and one complex
+//! singular value decomposition of that order per distinct eigenvalue:
+//! `O(n^4)` in the number of coordinates `n = 3 + N_a` (the `modes`
+//! benchmark measures it).
+
+use crate::numeric::Tolerance;
+use crate::system::linear::{Linear, MU};
+use nalgebra::{Complex, DMatrix, DVector};
+
+pub mod classify;
+pub mod state;
+
+/// A complex number.
+pub type C64 = Complex<f64>;
+
+/// Eigenvalues closer than this, relative to the largest modulus, are one
+/// cluster (a repeated frequency). A Schur decomposition returns a
+/// semisimple repeated eigenvalue spread by round-off times the
+/// eigenvectors' condition, far below this; distinct frequencies of the
+/// drawn layouts lie far above it.
+pub const CLUSTER: Tolerance = Tolerance::iterative(1e-9);
+
+/// A null space is accepted when its largest singular value is below this
+/// bound on the scale of the reduced matrix (backward round-off of the
+/// decomposition, with a margin for the cluster's spread).
+pub const NULL_SPACE: Tolerance = Tolerance::iterative(1e-7);
+
+/// One eigen-solution of Eq. (11).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Mode {
+    /// The eigenvalue `lambda`.
+    pub lambda: C64,
+    /// The eigenvector `phi` over `q = (x, y, mu, s_1, ...)`, unit length.
+    pub shape: DVector<C64>,
+    /// Which cluster of equal eigenvalues it belongs to (index into
+    /// [`Modes::clusters`]).
+    pub cluster: usize,
+}
+
+/// The modes of a system.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Modes {
+    /// The speed `Omega`.
+    pub omega: f64,
+    /// The `2n - 2` modes other than the rigid-body rotation, in pairs of
+    /// conjugates, sorted by the imaginary part of the eigenvalue.
+    pub modes: Vec<Mode>,
+    /// The clusters: for each, the indices of its modes in [`Modes::modes`].
+    pub clusters: Vec<Vec<usize>>,
+    /// The rigid-body rotation: the unit vector along `mu` (its eigenvalue
+    /// zero is double, with this one eigenvector).
+    pub rigid: DVector<f64>,
+}
+
+/// Why the modes could not be computed.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum ModalError {
+    /// The rigid-body rotation is not a mode of the linearization at
+    /// `q = 0`: the layout is unbalanced.
+    #[error(
+        "the rotation mu is not a rigid-body mode of this layout (|K e_mu| = {stiffness:e}, |G e_mu| = {gyroscopic:e}, relative): an unbalanced layout needs its relative equilibrium"
+    )]
+    Unbalanced {
+        /// `|K e_mu|` relative to `|K|`.
+        stiffness: f64,
+        /// `|G e_mu|` relative to `|G|`.
+        gyroscopic: f64,
+    },
+    /// The mass matrix is not positive definite.
+    #[error("the mass matrix is not positive definite")]
+    Mass,
+    /// The Schur decomposition did not converge.
+    #[error("the Schur decomposition of the state matrix did not converge")]
+    Schur,
+    /// A cluster's null space is smaller than its number of eigenvalues:
+    /// the eigenvalue is defective (or the cluster ill-separated).
+    #[error(
+        "the eigenvalue {lambda} (repeated {count} times) has a null space of dimension below {count} (singular value {sigma:e} against bound {bound:e})"
+    )]
+    Defective {
+        /// The eigenvalue.
+        lambda: C64,
+        /// How often it is repeated.
+        count: usize,
+        /// The singular value that should have been zero.
+        sigma: f64,
+        /// The bound it exceeds.
+        bound: f64,
+    },
+    /// The reduced matrix has a zero eigenvalue: a second rigid-body motion.
+    #[error("a zero eigenvalue besides the rigid-body rotation (|lambda| = {0:e})")]
+    ExtraZero(f64),
+}
+
+fn norm1(m: &DMatrix<f64>) -> f64 {
+    m.iter().map(|v| v.abs()).sum()
+}
+
+/// The modes of a system at its own speed, from the closed-form matrices
+/// of Eq. (8).
+pub fn of(system: &crate::system::System) -> Result<Modes, ModalError> {
+    modes(&Linear::of(system), system.rotor.speed)
+}
+
+/// The first-order state matrix `C` of Eq. (8) without forcing: `z' = C z`,
+/// `z = (q, q')`, `C = [[0, I], [-M^-1 K, -M^-1 Omega G]]`.
+pub fn state_matrix(lin: &Linear, omega: f64) -> Result<DMatrix<f64>, ModalError> {
+    let n = lin.M.nrows();
+    let minv = lin.M.clone().cholesky().ok_or(ModalError::Mass)?.inverse();
+    let k = lin.stiffness(omega);
+    let g = &lin.G * omega;
+    let mut c = DMatrix::zeros(2 * n, 2 * n);
+    for i in 0..n {
+        c[(i, n + i)] = 1.0;
+    }
+    let mk = -(&minv * &k);
+    let mg = -(&minv * &g);
+    c.view_mut((n, 0), (n, n)).copy_from(&mk);
+    c.view_mut((n, n), (n, n)).copy_from(&mg);
+    Ok(c)
+}
+
+/// The modes of the undamped system of `lin` at speed `omega`.
+///
+/// The first-order form is taken in mass-normalized coordinates and a
+/// scaled time, so that its entries are of one size: with the coordinates
+/// ordered `mu` first, `M = L L^T` (Cholesky, `L` lower triangular) and
+/// `x = L^T q`, Eq. (11) reads `(lambda^2 + lambda G~ + K~) x = 0` with
+/// `K~ = L^-1 K L^-T` symmetric and `G~ = L^-1 Omega G L^-T` skew; because
+/// `L`'s first row is `(L_00, 0, ...)`, the rotation stays the first
+/// coordinate, and `K~ e_1 = G~ e_1 = 0` for a balanced layout. Time is
+/// scaled by `s = sqrt(|K~| + |G~|^2)`.
+pub fn modes(lin: &Linear, omega: f64) -> Result<Modes, ModalError> {
+    let n = lin.M.nrows();
+    let k = lin.stiffness(omega);
+    let g = &lin.G * omega;
+    // the rigid-body rotation must be a mode
+    let ke = k.column(MU).iter().map(|v| v.abs()).sum::<f64>() / norm1(&k).max(f64::MIN_POSITIVE);
+    let ge = g.column(MU).iter().map(|v| v.abs()).sum::<f64>() / norm1(&g).max(f64::MIN_POSITIVE);
+    let rigid_tolerance = Tolerance::roundoff(8 * n);
+    if ke > rigid_tolerance.bound(1.0) || ge > rigid_tolerance.bound(1.0) {
+        return Err(ModalError::Unbalanced {
+            stiffness: ke,
+            gyroscopic: ge,
+        });
+    }
+    // mu first
+    let order: Vec<usize> = std::iter::once(MU)
+        .chain((0..n).filter(|&i| i != MU))
+        .collect();
+    let permute = |m: &DMatrix<f64>| DMatrix::from_fn(n, n, |i, j| m[(order[i], order[j])]);
+    let chol = permute(&lin.M).cholesky().ok_or(ModalError::Mass)?;
+    let l = chol.l();
+    let congruent = |m: &DMatrix<f64>| {
+        // L^-1 m L^-T by two triangular solves
+        let left = l.solve_lower_triangular(m).expect("L is regular");
+        let both = l
+            .solve_lower_triangular(&left.transpose())
+            .expect("L is regular");
+        both.transpose()
+    };
+    let mut kt = congruent(&permute(&k));
+    let mut gt = congruent(&permute(&g));
+    // exact symmetries, up to the round-off the solves left
+    kt = (&kt + kt.transpose()) * 0.5;
+    gt = (&gt - gt.transpose()) * 0.5;
+    let inf = |m: &DMatrix<f64>| {
+        m.row_iter()
+            .map(|r| r.iter().map(|v| v.abs()).sum::<f64>())
+            .fold(0.0, f64::max)
+    };
+    let s = (inf(&kt) + inf(&gt).powi(2)).sqrt().max(f64::MIN_POSITIVE);
+    // the first-order form without the rotation (index 0) and its rate
+    let r = 2 * (n - 1);
+    let mut reduced = DMatrix::zeros(r, r);
+    for i in 0..n - 1 {
+        reduced[(i, n - 1 + i)] = 1.0;
+        for j in 0..n - 1 {
+            reduced[(n - 1 + i, j)] = -kt[(i + 1, j + 1)] / (s * s);
+            reduced[(n - 1 + i, n - 1 + j)] = -gt[(i + 1, j + 1)] / s;
+        }
+    }
+    let scale = inf(&reduced).max(1.0);
+    let schur = nalgebra::linalg::Schur::try_new(reduced.clone(), f64::EPSILON, 10_000)
+        .ok_or(ModalError::Schur)?;
+    let mut lambdas: Vec<C64> = schur.complex_eigenvalues().iter().copied().collect();
+    lambdas.sort_by(|a, b| a.im.total_cmp(&b.im).then(a.re.total_cmp(&b.re)));
+    let largest = lambdas.iter().map(|l| l.norm()).fold(0.0, f64::max);
+    if let Some(z) = lambdas
+        .iter()
+        .map(|l| l.norm())
+        .find(|&m| m <= CLUSTER.bound(largest))
+    {
+        return Err(ModalError::ExtraZero(z * s));
+    }
+    // clusters of equal eigenvalues
+    let mut clusters: Vec<Vec<usize>> = Vec::new();
+    for (i, l) in lambdas.iter().enumerate() {
+        match clusters.last_mut() {
+            Some(last) if (lambdas[last[0]] - l).norm() <= CLUSTER.bound(largest) => last.push(i),
+            _ => clusters.push(vec![i]),
+        }
+    }
+    let complex = reduced.map(|v| C64::new(v, 0.0));
+    let lt = l.transpose();
+    let mut modes = vec![None; lambdas.len()];
+    for (ci, members) in clusters.iter().enumerate() {
+        let count = members.len();
+        let mean = members.iter().map(|&i| lambdas[i]).sum::<C64>() / count as f64;
+        let shifted = &complex - DMatrix::from_diagonal_element(r, r, mean);
+        let svd = shifted.svd(false, true);
+        let v_t = svd.v_t.expect("requested");
+        // the null space: the right singular vectors of the `count`
+        // smallest singular values
+        let mut by_size: Vec<usize> = (0..r).collect();
+        by_size.sort_by(|&a, &b| svd.singular_values[b].total_cmp(&svd.singular_values[a]));
+        let sigma = svd.singular_values[by_size[r - count]];
+        let bound = NULL_SPACE.bound(scale);
+        if sigma > bound {
+            return Err(ModalError::Defective {
+                lambda: mean * s,
+                count,
+                sigma,
+                bound,
+            });
+        }
+        for (slot, &row) in members.iter().zip(&by_size[r - count..]) {
+            let z: DVector<C64> = v_t.row(row).adjoint();
+            let scaled = lambdas[*slot];
+            // x: the rotation from the first row of the scaled Eq. (11),
+            // lambda x_0 + (G~ x)_0 / s = 0 (its stiffness row vanishes)
+            let mut x = DVector::from_element(n, C64::new(0.0, 0.0));
+            let mut g_row = C64::new(0.0, 0.0);
+            for i in 1..n {
+                x[i] = z[i - 1];
+                g_row += gt[(0, i)] / s * x[i];
+            }
+            x[0] = -g_row / scaled;
+            // q = P^T L^-T x
+            let lt_c = lt.map(|v| C64::new(v, 0.0));
+            let y = lt_c.solve_upper_triangular(&x).expect("L is regular");
+            let mut phi = DVector::from_element(n, C64::new(0.0, 0.0));
+            for (i, &o) in order.iter().enumerate() {
+                phi[o] = y[i];
+            }
+            let norm = phi.norm();
+            modes[*slot] = Some(Mode {
+                lambda: scaled * s,
+                shape: phi / C64::new(norm, 0.0),
+                cluster: ci,
+            });
+        }
+    }
+    let mut rigid = DVector::zeros(n);
+    rigid[MU] = 1.0;
+    Ok(Modes {
+        omega,
+        modes: modes.into_iter().map(|m| m.expect("filled")).collect(),
+        clusters,
+        rigid,
+    })
+}

@@ -1,0 +1,114 @@
+//! The modal solver on a layout whose structure is known by hand: three
+//! groups (of four, two and three absorbers) at three speeds, one of them
+//! far above the bearing critical speed.
+
+use cpva::modal::classify::{Kind, content, kind};
+use cpva::modal::{self, C64, ModalError};
+use cpva::system::{Linear, System, SystemBuilder};
+
+fn layout(speed: f64) -> System {
+    SystemBuilder::new(2.0, 0.5, 400.0, speed)
+        .group(4, 0.05, 0.3, 4.0, 10.0)
+        .group(2, 0.03, 0.25, 3.0, 0.0)
+        .group(3, 0.02, 0.2, 2.0, 33.0)
+        .build()
+        .unwrap()
+}
+
+fn residual(lin: &Linear, omega: f64, lambda: C64, phi: &nalgebra::DVector<C64>) -> f64 {
+    let k = lin.stiffness(omega);
+    let q = lin.M.map(|v| C64::new(v, 0.0)) * lambda * lambda
+        + lin.G.map(|v| C64::new(v * omega, 0.0)) * lambda
+        + k.map(|v| C64::new(v, 0.0));
+    let scale = (lambda.norm_sqr() * lin.M.abs().sum()
+        + lambda.norm() * omega * lin.G.abs().sum()
+        + k.abs().sum())
+        * phi.iter().map(|v| v.norm()).sum::<f64>();
+    (q * phi).norm() / scale
+}
+
+#[test]
+fn every_mode_solves_eq11_and_the_spectrum_is_imaginary() {
+    for speed in [0.5, 3.0, 30.0] {
+        let system = layout(speed);
+        let lin = Linear::of(&system);
+        let m = modal::of(&system).unwrap();
+        // 3 + 9 coordinates: 24 eigenvalues, 2 of them the rigid-body pair
+        assert_eq!(m.modes.len(), 22);
+        for mode in &m.modes {
+            assert!(residual(&lin, speed, mode.lambda, &mode.shape) < 1e-13);
+            assert!(
+                mode.lambda.re.abs() < 1e-12 * mode.lambda.norm(),
+                "{}",
+                mode.lambda
+            );
+        }
+    }
+}
+
+#[test]
+fn the_mode_types_are_counted_as_the_groups_say() {
+    // groups of 4, 2, 3: rotational 3 pairs (one per group), absorber
+    // modes 4 - 3 = 1 pair, translational 2 + 2 + 1 + 2 = 7 pairs
+    for speed in [0.5, 3.0, 30.0] {
+        let system = layout(speed);
+        let m = modal::of(&system).unwrap();
+        let count = |k: Kind| {
+            m.modes
+                .iter()
+                .filter(|mode| kind(content(&system, &mode.shape)) == k)
+                .count()
+        };
+        assert_eq!(count(Kind::Rotational), 6, "speed {speed}");
+        assert_eq!(count(Kind::Absorber), 2, "speed {speed}");
+        assert_eq!(count(Kind::Translational), 14, "speed {speed}");
+        assert_eq!(count(Kind::Mixed), 0, "speed {speed}");
+        // the absorber mode of the group of four sits at its order, 4
+        for mode in &m.modes {
+            if kind(content(&system, &mode.shape)) == Kind::Absorber {
+                assert!((mode.lambda.im.abs() / speed - 4.0).abs() < 1e-12);
+            }
+        }
+    }
+}
+
+#[test]
+fn an_unbalanced_layout_is_refused_with_a_reason() {
+    let system = SystemBuilder::new(2.0, 0.5, 400.0, 3.0)
+        .absorber(0.05, 0.3, 4.0, 10.0)
+        .build()
+        .unwrap();
+    match modal::of(&system) {
+        Err(ModalError::Unbalanced { stiffness, .. }) => assert!(stiffness > 1e-6),
+        other => panic!("expected an unbalanced layout to be refused, got {other:?}"),
+    }
+}
+
+#[test]
+fn a_repeated_absorber_frequency_is_a_subspace() {
+    // a group of six: three absorber mode pairs at exactly 2 Omega
+    let system = SystemBuilder::new(1.0, 0.3, 100.0, 4.0)
+        .group(6, 0.02, 0.3, 2.0, 0.0)
+        .build()
+        .unwrap();
+    let m = modal::of(&system).unwrap();
+    let absorber: Vec<usize> = (0..m.modes.len())
+        .filter(|&i| kind(content(&system, &m.modes[i].shape)) == Kind::Absorber)
+        .collect();
+    assert_eq!(absorber.len(), 6);
+    let sizes: Vec<usize> = absorber
+        .iter()
+        .map(|&i| m.clusters[m.modes[i].cluster].len())
+        .collect();
+    assert!(sizes.iter().all(|&s| s == 3), "{sizes:?}");
+    // the three vectors of one cluster span three dimensions
+    let cluster = &m.clusters[m.modes[absorber[0]].cluster];
+    let basis = nalgebra::DMatrix::from_columns(
+        &cluster
+            .iter()
+            .map(|&i| m.modes[i].shape.clone())
+            .collect::<Vec<_>>(),
+    );
+    let sv = basis.svd(false, false).singular_values;
+    assert!(sv.iter().all(|&s| s > 1e-3), "{sv}");
+}
