@@ -133,6 +133,22 @@ impl Check for Eq12 {
         arb_state_case().boxed()
     }
 
+    fn counterexample(&self) -> Option<StateCase> {
+        // one group of three at twice the bearing critical speed, unit
+        // rates: any layout with M != K shows the swap
+        let system = crate::system::SystemBuilder::new(2.0, 0.5, 400.0, 28.0)
+            .group(3, 0.05, 0.3, 2.0, 0.0)
+            .build()
+            .ok()?;
+        let n = system.dof();
+        Some(StateCase {
+            system,
+            q: vec![1.0; n],
+            qd: vec![0.5; n],
+            qdd: vec![-2.0; n],
+        })
+    }
+
     fn reference(&self, c: &StateCase) -> Result<Reference, Undecided> {
         let lin = Linear::of(&c.system);
         let omega = c.system.rotor.speed;

@@ -3,8 +3,8 @@
 //! `conj(U)^T B U = -diag(0, 0, lambda_2, conj(lambda_2), ...)`.
 //!
 //! Reference: the modes of Eq. (11) ([`crate::modal`]) as state vectors
-//! `u = (lambda phi, phi)`, made `A`-orthogonal inside each cluster of a
-//! repeated eigenvalue and scaled to `|conj(u)^T A u| = 1`, with the
+//! `u = (lambda phi, phi)`, recombined on the pencil inside each cluster of
+//! close eigenvalues and scaled to `|conj(u)^T A u| = 1`, with the
 //! rigid-body vector `u_1 = (0, e_mu)` and its conjugate in the first two
 //! columns; `A`, `B` as derived (claim eq12). Then both products, entry by
 //! entry. What normalization cannot make true by itself is what the check
@@ -46,7 +46,7 @@ static META: Meta = Meta {
         kind: ErratumKind::LimitOfValidity,
         difference: r"\text{the printed relations fail exactly where } \mathbf{K}_b - \Omega^2\mathbf{K}_\Omega \text{ has a negative eigenvalue; then as many diagonal entries as it has negative eigenvalues are } -1 \text{ in place of } 1",
     }),
-    reference: "the modes of Eq. (11) as state vectors (lambda phi, phi), A-orthogonalized within repeated eigenvalues and scaled to |conj(u)^T A u| = 1, the rigid-body (0, e_mu) twice first; conj(U)^T A U and conj(U)^T B U with A, B as derived; the signs on the diagonal counted",
+    reference: "the modes of Eq. (11) as state vectors (lambda phi, phi), recombined on the pencil within each cluster of close eigenvalues and scaled to |conj(u)^T A u| = 1, the rigid-body (0, e_mu) twice first; conj(U)^T A U and conj(U)^T B U with A, B as derived (B's entries over the largest |lambda|); the signs on the diagonal counted",
     candidate: "the printed diagonal matrices (or, corrected, the zero off-diagonals, B_kk = -lambda_k A_kk and the count of -1 from the negative eigenvalues of K)",
     mutations: &[
         Mutation {
@@ -102,20 +102,29 @@ fn products(system: &System) -> Result<Products, Undecided> {
     })
 }
 
-/// `max |lambda| / min |lambda_i - lambda_k|` over distinct eigenvalues
-/// (at least 1).
+/// The largest `|lambda|` (at least the smallest positive number).
+fn largest(lambdas: &[C64]) -> f64 {
+    lambdas
+        .iter()
+        .map(|l| l.norm())
+        .fold(f64::MIN_POSITIVE, f64::max)
+}
+
+/// `max |lambda| / min |lambda_i - lambda_k|` over eigenvalues of distinct
+/// clusters (at least 1): inside a cluster the vectors are recombined on
+/// the pencil (see [`crate::modal::state::energy_normalized`]).
 fn separation(lambdas: &[C64]) -> f64 {
-    let largest = lambdas.iter().map(|l| l.norm()).fold(0.0, f64::max);
+    let top = largest(lambdas);
     let mut gap = f64::INFINITY;
     for (i, a) in lambdas.iter().enumerate() {
         for b in &lambdas[i + 1..] {
             let d = (a - b).norm();
-            if d > modal::CLUSTER.bound(largest) {
+            if d > modal::CLUSTER.bound(top) {
                 gap = gap.min(d);
             }
         }
     }
-    (largest / gap).max(1.0)
+    (top / gap).max(1.0)
 }
 
 /// Negative eigenvalues of `K = K_b - Omega^2 K_Omega`, from `K` alone.
@@ -148,23 +157,32 @@ impl Check for Orthogonality {
         arb_balanced_system().boxed()
     }
 
+    fn counterexample(&self) -> Option<System> {
+        // above the speed where K stops being positive semi-definite
+        crate::system::SystemBuilder::new(2.0, 0.5, 400.0, 30.0)
+            .group(4, 0.05, 0.3, 4.0, 10.0)
+            .group(3, 0.02, 0.2, 2.0, 33.0)
+            .build()
+            .ok()
+    }
+
     fn reference(&self, system: &System) -> Result<Reference, Undecided> {
         let p = products(system)?;
         let size = p.lambdas.len();
+        // every entry of order one: B's divided by the largest |lambda|
+        let unit = largest(&p.lambdas);
         let mut values = Vec::new();
-        let mut scale = 0.0;
-        for (m, _) in [(&p.a, 0), (&p.b, 1)] {
+        for (m, factor) in [(&p.a, 1.0), (&p.b, unit)] {
             for j in 0..size {
                 for i in 0..size {
-                    values.push(m[(i, j)].re);
-                    values.push(m[(i, j)].im);
-                    scale += m[(i, j)].norm();
+                    values.push(m[(i, j)].re / factor);
+                    values.push(m[(i, j)].im / factor);
                 }
             }
         }
         let (mut negative, mut zero) = (0, 0);
         for k in 0..size {
-            let r = p.b[(k, k)] + p.lambdas[k] * p.a[(k, k)];
+            let r = (p.b[(k, k)] + p.lambdas[k] * p.a[(k, k)]) / unit;
             values.push(r.re);
             values.push(r.im);
             let d = p.a[(k, k)].re;
@@ -176,12 +194,13 @@ impl Check for Orthogonality {
         }
         values.push(negative as f64);
         values.push(zero as f64);
-        scale += p.lambdas.iter().map(|l| l.norm()).sum::<f64>();
-        // an eigenvector's round-off grows as the inverse of the relative
-        // distance to the nearest other eigenvalue (clusters excepted: they
-        // are orthogonalized as subspaces)
-        scale *= separation(&p.lambdas[2..]);
-        Ok(Reference { values, scale })
+        // entries of order one, each the sum of about 4 n^2 products;
+        // between two clusters the round-off of the eigenvectors grows as
+        // the inverse of their relative distance
+        Ok(Reference {
+            values,
+            scale: separation(&p.lambdas[2..]),
+        })
     }
 
     fn candidate(&self, system: &System, form: Form) -> Result<Candidate, Undecided> {
@@ -223,7 +242,7 @@ impl Check for Orthogonality {
                         } else {
                             -1.0
                         };
-                        Some(p.lambdas[i] * sign)
+                        Some(p.lambdas[i] * sign / largest)
                     };
                     values.push(v.map(|c| c.re));
                     values.push(v.map(|c| c.im));
@@ -248,8 +267,7 @@ impl Check for Orthogonality {
         };
         values.push(Some(negative as f64));
         values.push(Some(zeros as f64));
-        let scale = p.lambdas.iter().map(|l| l.norm()).sum::<f64>() + size as f64;
-        Ok(Candidate { values, scale })
+        Ok(Candidate { values, scale: 1.0 })
     }
 
     fn declared(&self, system: &System) -> Result<Declared<f64>, Undecided> {
@@ -257,7 +275,7 @@ impl Check for Orthogonality {
     }
 
     fn tolerance(&self, system: &System) -> Tolerance {
-        Tolerance::roundoff(256 * system.dof())
+        Tolerance::roundoff(16 * system.dof() * system.dof())
     }
 
     fn component(&self, system: &System, index: usize) -> String {

@@ -95,6 +95,10 @@ claim_tests! {
     eq08 => "eq08",
     s3_matrix_structure => "s3-matrix-structure",
     eq10 => "eq10",
+    eq11 => "eq11",
+    eq12 => "eq12",
+    s3_orthogonality => "s3-orthogonality",
+    s3_mode_types => "s3-mode-types",
     eq16 => "eq16",
     eq17 => "eq17",
     s3_projection_phase => "s3-projection-phase",
@@ -107,6 +111,7 @@ claim_tests! {
     s4_torque_coefficients => "s4-torque-coefficients",
     x_conservation => "x-conservation",
     x_damping => "x-damping",
+    x_mode_counts => "x-mode-counts",
 }
 
 #[test]

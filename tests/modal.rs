@@ -2,7 +2,7 @@
 //! groups (of four, two and three absorbers) at three speeds, one of them
 //! far above the bearing critical speed.
 
-use cpva::modal::classify::{Kind, content, kind};
+use cpva::modal::classify::Kind;
 use cpva::modal::{self, C64, ModalError};
 use cpva::system::{Linear, System, SystemBuilder};
 
@@ -53,19 +53,15 @@ fn the_mode_types_are_counted_as_the_groups_say() {
     for speed in [0.5, 3.0, 30.0] {
         let system = layout(speed);
         let m = modal::of(&system).unwrap();
-        let count = |k: Kind| {
-            m.modes
-                .iter()
-                .filter(|mode| kind(content(&system, &mode.shape)) == k)
-                .count()
-        };
+        let kinds = m.kinds(&system);
+        let count = |k: Kind| kinds.iter().filter(|&&x| x == k).count();
         assert_eq!(count(Kind::Rotational), 6, "speed {speed}");
         assert_eq!(count(Kind::Absorber), 2, "speed {speed}");
         assert_eq!(count(Kind::Translational), 14, "speed {speed}");
         assert_eq!(count(Kind::Mixed), 0, "speed {speed}");
         // the absorber mode of the group of four sits at its order, 4
-        for mode in &m.modes {
-            if kind(content(&system, &mode.shape)) == Kind::Absorber {
+        for (mode, k) in m.modes.iter().zip(&kinds) {
+            if *k == Kind::Absorber {
                 assert!((mode.lambda.im.abs() / speed - 4.0).abs() < 1e-12);
             }
         }
@@ -92,8 +88,9 @@ fn a_repeated_absorber_frequency_is_a_subspace() {
         .build()
         .unwrap();
     let m = modal::of(&system).unwrap();
+    let kinds = m.kinds(&system);
     let absorber: Vec<usize> = (0..m.modes.len())
-        .filter(|&i| kind(content(&system, &m.modes[i].shape)) == Kind::Absorber)
+        .filter(|&i| kinds[i] == Kind::Absorber)
         .collect();
     assert_eq!(absorber.len(), 6);
     let sizes: Vec<usize> = absorber
@@ -111,4 +108,23 @@ fn a_repeated_absorber_frequency_is_a_subspace() {
     );
     let sv = basis.svd(false, false).singular_values;
     assert!(sv.iter().all(|&s| s > 1e-3), "{sv}");
+}
+
+#[test]
+fn the_state_space_pencil_is_singular_on_the_rotation() {
+    // (0, e_mu) in z = (q', q): A and B both annihilate it, so
+    // lambda A + B is singular for every lambda
+    let system = layout(3.0);
+    let lin = Linear::of(&system);
+    let (a, b) = cpva::modal::state::state_space(&lin, 3.0);
+    let n = system.dof();
+    let mut u = nalgebra::DVector::zeros(2 * n);
+    u[n + cpva::system::linear::MU] = 1.0;
+    let scale = a.abs().max() + b.abs().max();
+    assert!((&a * &u).norm() < 1e-13 * scale);
+    assert!((&b * &u).norm() < 1e-13 * scale);
+    // while the rotor's translation is not in their common kernel
+    let mut v = nalgebra::DVector::zeros(2 * n);
+    v[n] = 1.0;
+    assert!((&a * &v).norm() > 1e-3 * scale);
 }

@@ -6,6 +6,9 @@
 //!   x-conservation), in the small-vibration regime it states.
 //! - [`damping`]: the damping matrices of Eq. (8)'s extension are the
 //!   derivatives of the dampers' physical forces (claim x-damping).
+//! - [`mode_counts`]: how many rotational, translational and absorber modes
+//!   a layout of balanced groups has (claim x-mode-counts).
 
 pub mod conservation;
 pub mod damping;
+pub mod mode_counts;

@@ -17,12 +17,17 @@ use crate::system::linear::{MU, S1, X, Y};
 use nalgebra::DVector;
 use serde::Serialize;
 
-/// A part of a mode whose share of the kinetic norm is below this is
-/// absent. The shares are squares of amplitudes: this admits an amplitude
-/// of `1e-7` of the mode's, far above the round-off of the eigenvectors of
-/// the drawn layouts and far below the share of any part a mode really
-/// carries.
-pub const PURITY: Tolerance = Tolerance::iterative(1e-14);
+/// The round-off of an eigenvector's entries, relative to the vector, is
+/// that of the solve (about `n` operations chained per entry:
+/// [`Tolerance::roundoff`] of `n`) times the separation of its cluster from
+/// the rest of the spectrum, `max |lambda| / distance`. A part of a mode
+/// whose amplitude (square root of its share of the kinetic norm) is below
+/// that is absent. (Measured, the absent parts of the drawn layouts' modes
+/// lie three decades and more below this bound; the weakest coupling a
+/// translational mode near its group's order has lies above it.)
+pub fn absent_amplitude(n: usize, separation: f64) -> f64 {
+    Tolerance::roundoff(n).bound(separation)
+}
 
 /// The shares of a mode's kinetic norm.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -89,13 +94,102 @@ pub fn content(system: &System, shape: &DVector<C64>) -> Content {
     }
 }
 
-/// The type of a mode with this content.
-pub fn kind(c: Content) -> Kind {
-    let absent = |share: f64| share <= PURITY.bound(1.0);
+/// The type of a mode with this content, a part being absent below the
+/// amplitude `absent` (see [`absent_amplitude`]).
+pub fn kind(c: Content, absent: f64) -> Kind {
+    let absent = |share: f64| share.sqrt() <= absent;
     match (absent(c.translation), absent(c.rotation)) {
         (true, true) => Kind::Absorber,
         (true, false) => Kind::Rotational,
         (false, true) => Kind::Translational,
         (false, false) => Kind::Mixed,
     }
+}
+
+/// How many modes (eigenvectors, conjugates counted) of each kind, in the
+/// order of [`Kind::ALL`].
+///
+/// Counted cluster by cluster, as subspaces: inside a cluster of equal
+/// eigenvalues the basis is arbitrary (a weakly coupled translational mode
+/// at a group's order mixes with that group's absorber modes), so the
+/// counts are ranks. With the rotor's parts of the cluster's vectors
+/// weighted by inertia (each vector of unit kinetic norm), `r` the rank of
+/// the whole rotor part, `r_t` of the translation and `r_r` of the
+/// rotation: `k - r` absorber modes, `r_t` translational and `r_r`
+/// rotational when the two subspaces are apart (`r = r_t + r_r`), else `r`
+/// mixed.
+pub fn census(system: &System, modes: &super::Modes) -> [usize; 4] {
+    census_with_margin(system, modes).0
+}
+
+/// A classification is resolved when every rotor part of every cluster is
+/// either [`RESOLVED`] times below the round-off bound or as many times
+/// above it: a part in between (a translational mode so weakly coupled at
+/// its group's order that its rotor motion is near the round-off of the
+/// solve, or round-off itself near its bound) cannot be told from
+/// round-off, and the layout's census is not decided. The claims that count
+/// mode types speak of resolved layouts only.
+pub const RESOLVED: f64 = 1e2;
+
+/// Whether the census of these modes is resolved (see [`RESOLVED`]).
+pub fn resolved(system: &System, modes: &super::Modes) -> bool {
+    census_with_margin(system, modes).1
+}
+
+fn census_with_margin(system: &System, modes: &super::Modes) -> ([usize; 4], bool) {
+    let m_tot = system.total_mass().sqrt();
+    let j = system.total_inertia().sqrt();
+    let mut out = [0; 4];
+    let mut resolved = true;
+    let n = system.dof();
+    for (ci, members) in modes.clusters.iter().enumerate() {
+        let k = members.len();
+        let absent = absent_amplitude(n, modes.separation(ci));
+        let unit: Vec<DVector<C64>> = members
+            .iter()
+            .map(|&i| {
+                let phi = &modes.modes[i].shape;
+                let c = kinetic_norm(system, phi);
+                phi / C64::new(c, 0.0)
+            })
+            .collect();
+        let mut rank = |rows: &[(usize, f64)]| {
+            let m =
+                nalgebra::DMatrix::from_fn(rows.len(), k, |r, c| unit[c][rows[r].0] * rows[r].1);
+            let values = m.svd(false, false).singular_values;
+            if values
+                .iter()
+                .any(|&v| v > absent / RESOLVED && v <= RESOLVED * absent)
+            {
+                resolved = false;
+            }
+            values.iter().filter(|&&v| v > absent).count()
+        };
+        let r_t = rank(&[(X, m_tot), (Y, m_tot)]);
+        let r_r = rank(&[(MU, j)]);
+        let r = rank(&[(X, m_tot), (Y, m_tot), (MU, j)]);
+        out[2] += k - r;
+        if r == r_t + r_r {
+            out[0] += r_r;
+            out[1] += r_t;
+        } else {
+            // the rotor-moving part does not split into translation and
+            // rotation: every one of its modes counts as mixed
+            out[3] += r;
+        }
+    }
+    (out, resolved)
+}
+
+/// `sqrt(m_tot |x, y|^2 + J |mu|^2 + sum m |s|^2)`.
+fn kinetic_norm(system: &System, phi: &DVector<C64>) -> f64 {
+    let t = system.total_mass() * (phi[X].norm_sqr() + phi[Y].norm_sqr());
+    let r = system.total_inertia() * phi[MU].norm_sqr();
+    let a: f64 = system
+        .absorbers
+        .iter()
+        .enumerate()
+        .map(|(k, ab)| ab.mass * phi[S1 + k].norm_sqr())
+        .sum();
+    (t + r + a).sqrt()
 }

@@ -48,7 +48,7 @@ pub type C64 = Complex<f64>;
 /// semisimple repeated eigenvalue spread by round-off times the
 /// eigenvectors' condition, far below this; distinct frequencies of the
 /// drawn layouts lie far above it.
-pub const CLUSTER: Tolerance = Tolerance::iterative(1e-9);
+pub const CLUSTER: Tolerance = Tolerance::iterative(1e-7);
 
 /// A null space is accepted when its largest singular value is below this
 /// bound on the scale of the reduced matrix (backward round-off of the
@@ -238,7 +238,7 @@ pub fn modes(lin: &Linear, omega: f64) -> Result<Modes, ModalError> {
         let count = members.len();
         let mean = members.iter().map(|&i| lambdas[i]).sum::<C64>() / count as f64;
         let shifted = &complex - DMatrix::from_diagonal_element(r, r, mean);
-        let svd = shifted.svd(false, true);
+        let svd = shifted.clone().svd(false, true);
         let v_t = svd.v_t.expect("requested");
         // the null space: the right singular vectors of the `count`
         // smallest singular values
@@ -254,9 +254,16 @@ pub fn modes(lin: &Linear, omega: f64) -> Result<Modes, ModalError> {
                 bound,
             });
         }
-        for (slot, &row) in members.iter().zip(&by_size[r - count..]) {
-            let z: DVector<C64> = v_t.row(row).adjoint();
-            let scaled = lambdas[*slot];
+        let start: Vec<DVector<C64>> = by_size[r - count..]
+            .iter()
+            .map(|&row| v_t.row(row).adjoint())
+            .collect();
+        let pairs = if count == 1 {
+            vec![(lambdas[members[0]], start[0].clone())]
+        } else {
+            invariant_subspace(&complex, &shifted, start)
+        };
+        for (&slot, (scaled, z)) in members.iter().zip(pairs) {
             // x: the rotation from the first row of the scaled Eq. (11),
             // lambda x_0 + (G~ x)_0 / s = 0 (its stiffness row vanishes)
             let mut x = DVector::from_element(n, C64::new(0.0, 0.0));
@@ -274,7 +281,7 @@ pub fn modes(lin: &Linear, omega: f64) -> Result<Modes, ModalError> {
                 phi[o] = y[i];
             }
             let norm = phi.norm();
-            modes[*slot] = Some(Mode {
+            modes[slot] = Some(Mode {
                 lambda: scaled * s,
                 shape: phi / C64::new(norm, 0.0),
                 cluster: ci,
@@ -283,10 +290,148 @@ pub fn modes(lin: &Linear, omega: f64) -> Result<Modes, ModalError> {
     }
     let mut rigid = DVector::zeros(n);
     rigid[MU] = 1.0;
+    let mut modes: Vec<Mode> = modes.into_iter().map(|m| m.expect("filled")).collect();
+    // the Ritz values inside a cluster refine its eigenvalues: keep the
+    // order by imaginary part within each cluster
+    for members in &clusters {
+        let mut sorted: Vec<Mode> = members.iter().map(|&i| modes[i].clone()).collect();
+        sorted.sort_by(|a, b| a.lambda.im.total_cmp(&b.lambda.im));
+        for (&i, m) in members.iter().zip(sorted) {
+            modes[i] = m;
+        }
+    }
     Ok(Modes {
         omega,
-        modes: modes.into_iter().map(|m| m.expect("filled")).collect(),
+        modes,
         clusters,
         rigid,
     })
+}
+
+/// Eigenvalues of a cluster's Rayleigh quotient closer than this (relative
+/// to the largest) are one repeated eigenvalue: its eigenvectors are taken
+/// as one null space.
+pub const REPEAT: Tolerance = Tolerance::iterative(1e-12);
+
+impl Modes {
+    /// `max |lambda| / d`, with `d` the distance from the cluster's
+    /// eigenvalues to the nearest eigenvalue outside it (at least 1): how
+    /// much the round-off of the solve is amplified in the cluster's
+    /// vectors.
+    pub fn separation(&self, cluster: usize) -> f64 {
+        let largest = self
+            .modes
+            .iter()
+            .map(|m| m.lambda.norm())
+            .fold(0.0, f64::max);
+        let inside = &self.clusters[cluster];
+        let mut gap = f64::INFINITY;
+        for &i in inside {
+            for (j, m) in self.modes.iter().enumerate() {
+                if !inside.contains(&j) {
+                    gap = gap.min((m.lambda - self.modes[i].lambda).norm());
+                }
+            }
+        }
+        (largest / gap).max(1.0)
+    }
+
+    /// The kind of each mode (see [`classify::kind`]), a part absent below
+    /// the round-off of its cluster.
+    pub fn kinds(&self, system: &crate::system::System) -> Vec<classify::Kind> {
+        let n = system.dof();
+        self.modes
+            .iter()
+            .map(|m| {
+                classify::kind(
+                    classify::content(system, &m.shape),
+                    classify::absent_amplitude(n, self.separation(m.cluster)),
+                )
+            })
+            .collect()
+    }
+
+    /// The groups of exactly repeated eigenvalues (within [`REPEAT`]):
+    /// indices into [`Modes::modes`]. Inside a group any basis of the
+    /// eigenspace is as good as another; a cluster may hold several groups
+    /// whose eigenvalues are close but distinct.
+    pub fn repeats(&self) -> Vec<Vec<usize>> {
+        let largest = self
+            .modes
+            .iter()
+            .map(|m| m.lambda.norm())
+            .fold(0.0, f64::max);
+        let mut out: Vec<Vec<usize>> = Vec::new();
+        for members in &self.clusters {
+            let mut groups: Vec<Vec<usize>> = Vec::new();
+            for &i in members {
+                match groups.iter_mut().find(|g| {
+                    (self.modes[g[0]].lambda - self.modes[i].lambda).norm() <= REPEAT.bound(largest)
+                }) {
+                    Some(g) => g.push(i),
+                    None => groups.push(vec![i]),
+                }
+            }
+            out.extend(groups);
+        }
+        out
+    }
+}
+
+/// The invariant subspace of a cluster of `k` close eigenvalues, from the
+/// null space of the shifted matrix refined by two steps of block inverse
+/// iteration, and inside it the eigenpairs of the `k x k` Rayleigh quotient
+/// (Rayleigh-Ritz): close but distinct eigenvalues get their own vectors,
+/// exactly repeated ones (by symmetry) an orthonormal basis of their common
+/// null space.
+fn invariant_subspace(
+    matrix: &DMatrix<C64>,
+    shifted: &DMatrix<C64>,
+    start: Vec<DVector<C64>>,
+) -> Vec<(C64, DVector<C64>)> {
+    let k = start.len();
+    let mut w = DMatrix::from_columns(&start);
+    let lu = shifted.clone().lu();
+    for _ in 0..2 {
+        match lu.solve(&w) {
+            Some(next) if next.iter().all(|v| v.re.is_finite() && v.im.is_finite()) => {
+                w = next.qr().q();
+            }
+            _ => break,
+        }
+    }
+    let h = w.adjoint() * matrix * &w;
+    // the Ritz values: a Schur decomposition of the small matrix (bounded
+    // iterations; the diagonal of the quotient if it does not converge)
+    let thetas: Vec<C64> = nalgebra::linalg::Schur::try_new(h.clone(), f64::EPSILON, 1000)
+        .and_then(|schur| schur.eigenvalues())
+        .map(|e| e.iter().copied().collect())
+        .unwrap_or_else(|| (0..k).map(|i| h[(i, i)]).collect());
+    let largest = thetas.iter().map(|t| t.norm()).fold(0.0, f64::max);
+    // group the Ritz values into repeated ones
+    let mut sorted = thetas;
+    sorted.sort_by(|a, b| a.im.total_cmp(&b.im).then(a.re.total_cmp(&b.re)));
+    let mut groups: Vec<Vec<C64>> = Vec::new();
+    for t in sorted {
+        match groups.last_mut() {
+            Some(g) if (g[0] - t).norm() <= REPEAT.bound(largest) => g.push(t),
+            _ => groups.push(vec![t]),
+        }
+    }
+    let mut out = Vec::with_capacity(k);
+    for g in groups {
+        let m = g.len();
+        let mean = g.iter().sum::<C64>() / m as f64;
+        let svd = (&h - DMatrix::from_diagonal_element(k, k, mean)).svd(false, true);
+        let v_t = svd.v_t.expect("requested");
+        let mut by_size: Vec<usize> = (0..k).collect();
+        by_size.sort_by(|&a, &b| svd.singular_values[b].total_cmp(&svd.singular_values[a]));
+        for (t, &row) in g.iter().zip(&by_size[k - m..]) {
+            let y: DVector<C64> = v_t.row(row).adjoint();
+            let z = &w * y;
+            let norm = z.norm();
+            out.push((*t, z / C64::new(norm, 0.0)));
+        }
+    }
+    out
 }

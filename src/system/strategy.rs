@@ -225,14 +225,16 @@ pub fn arb_system() -> impl Strategy<Value = crate::system::System> {
 /// A balanced, undamped layout for the modal claims: one to three groups
 /// of two to six evenly spaced absorbers each (no single absorbers: a
 /// layout that is not balanced has no rigid-body rotation about `q = 0`),
-/// tuning orders over `0.5..6`, rotor parameters over decades, and the
-/// speed from a tenth to five times the bearing critical speed
-/// `sqrt(k_r / m_tot)`, so that both sides of it are drawn.
+/// tuning orders over `0.5..6`, each absorber's mass from a thousandth to
+/// a tenth of the rotor's (the range of practice, and couplings the modal
+/// classification resolves), rotor parameters over decades, and the speed
+/// from a tenth to five times the bearing critical speed `sqrt(k_r /
+/// m_tot)`, so that both sides of it are drawn.
 pub fn arb_balanced_system() -> impl Strategy<Value = crate::system::System> {
     use crate::system::{Group, Rotor, SystemSpec};
     let group = (
         2u32..=6,
-        arb_magnitude(-2.0, 0.0),
+        arb_magnitude(-3.0, -1.0),
         0.1f64..1.0,
         0.5f64..6.0,
         0.0f64..360.0,
@@ -255,7 +257,11 @@ pub fn arb_balanced_system() -> impl Strategy<Value = crate::system::System> {
     )
         .prop_filter_map(
             "pivots must not coincide",
-            |(mass, inertia, bearing_stiffness, ratio, groups)| {
+            |(mass, inertia, bearing_stiffness, ratio, mut groups)| {
+                // the absorbers' masses were drawn relative to the rotor's
+                for g in &mut groups {
+                    g.mass *= mass;
+                }
                 let m_tot = mass
                     + groups
                         .iter()
