@@ -78,6 +78,7 @@ pub mod s3_eq18_translation_amplitudes;
 pub mod s3_eq21_secular;
 pub mod s3_eq22_23_rotation;
 pub mod s3_matrix_structure;
+pub mod s3_mode_shapes;
 pub mod s3_mode_types;
 pub mod s3_orthogonality;
 pub mod s3_projection_phase;
@@ -108,6 +109,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s3_eq12_state_space::CLAIM,
         &s3_orthogonality::CLAIM,
         &s3_mode_types::CLAIM,
+        &s3_mode_shapes::CLAIM,
         &s3_eq16_absorber_equation::CLAIM,
         &s3_eq17_harmonic_substitution::CLAIM,
         &s3_projection_phase::CLAIM,

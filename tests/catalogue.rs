@@ -99,6 +99,7 @@ claim_tests! {
     eq12 => "eq12",
     s3_orthogonality => "s3-orthogonality",
     s3_mode_types => "s3-mode-types",
+    s3_mode_shapes => "s3-mode-shapes",
     eq16 => "eq16",
     eq17 => "eq17",
     s3_projection_phase => "s3-projection-phase",
