@@ -1,4 +1,4 @@
-//! §3.1, the mode properties the paper takes from its references [6,7]:
+//! §3.1, the mode properties the paper takes from its references \[6,7\]:
 //! rotational modes move a group's absorbers alike; in a translational
 //! mode "the two rotor translational modal deflections x_i and y_i are
 //! either 90 deg or -90 deg out-of-phase with equal amplitude", and the

@@ -1,5 +1,5 @@
 //! §3, before Eq. (12): "There are only three mode types for the
-//! rotor-absorber system [6,7]: rotational, translational, and absorber
+//! rotor-absorber system \[6,7\]: rotational, translational, and absorber
 //! modes."
 //!
 //! Reference: the modes of Eq. (11) ([`crate::modal`]) classified by what

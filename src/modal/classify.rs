@@ -5,8 +5,9 @@
 //! The measure of a shape `phi` weighs each part by its inertia:
 //! translation `m_tot (|x|^2 + |y|^2)`, rotation `J |mu|^2` with `J` the
 //! rotor's inertia including the absorbers, absorbers `sum m_i |s_i|^2`,
-//! each divided by their sum. A part counts as absent when its share is
-//! below [`PURITY`]; the type is then categorical: rotational (no
+//! each divided by their sum. A part counts as absent when its amplitude is
+//! below the round-off of the eigenvector ([`absent_amplitude`]); the type
+//! is then categorical: rotational (no
 //! translation, some rotation), translational (no rotation, some
 //! translation), absorber (no rotor motion), or mixed (neither).
 
