@@ -24,11 +24,11 @@
 //! one by one; claim s3-mode-types counts them.
 
 use crate::claim::*;
-use crate::modal::classify::{Kind, resolved};
+use crate::modal::classify::Kind;
+use crate::modal::strategy::arb_resolved_system;
 use crate::modal::{self, C64};
 use crate::system::System;
 use crate::system::linear::{S1, X, Y};
-use crate::system::strategy::arb_balanced_system;
 use proptest::prelude::*;
 
 static META: Meta = Meta {
@@ -212,11 +212,7 @@ impl Check for ModeShapes {
     }
 
     fn cases(&self) -> BoxedStrategy<System> {
-        arb_balanced_system()
-            .prop_filter("a mode's rotor part is near round-off", |s| {
-                modal::of(s).is_ok_and(|m| resolved(s, &m))
-            })
-            .boxed()
+        arb_resolved_system().boxed()
     }
 
     fn counterexample(&self) -> Option<System> {

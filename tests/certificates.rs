@@ -90,21 +90,20 @@ fn a_derivation_shows_the_representative_instance() {
     assert_eq!(sums, vec![4]);
 }
 
+/// The first certificate that `is` picks: its step and its place there.
+fn first(d: &Derivation, is: impl Fn(&Certificate) -> bool) -> Option<(usize, usize)> {
+    d.steps
+        .iter()
+        .enumerate()
+        .find_map(|(i, s)| s.certificates.iter().position(&is).map(|k| (i, k)))
+}
+
 /// A tampered derivation must not replay: a result changed, a rule's
 /// parameter changed, or an input that no earlier step gave.
 #[test]
 fn a_tampered_derivation_is_rejected() {
     let d = derivation("eq04");
-    let (step, k) = d
-        .steps
-        .iter()
-        .enumerate()
-        .find_map(|(i, s)| {
-            s.certificates
-                .iter()
-                .position(|c| matches!(c, Certificate::CyclicSum { .. }))
-                .map(|k| (i, k))
-        })
+    let (step, k) = first(&d, |c| matches!(c, Certificate::CyclicSum { .. }))
         .expect("eq04 applies the cyclic-sum rule");
 
     // the sum over 3 substructures recorded as the sum over 4
@@ -137,16 +136,7 @@ fn a_tampered_derivation_is_rejected() {
     // the substitution of a §3 derivation with a derivative changed
     let d = derivation("eq17");
     let mut wrong_derivative = d.clone();
-    let (i, k) = wrong_derivative
-        .steps
-        .iter()
-        .enumerate()
-        .find_map(|(i, s)| {
-            s.certificates
-                .iter()
-                .position(|c| matches!(c, Certificate::Apply { .. }))
-                .map(|k| (i, k))
-        })
+    let (i, k) = first(&d, |c| matches!(c, Certificate::Apply { .. }))
         .expect("eq17 differentiates the responses");
     if let Certificate::Apply { gave, .. } = &mut wrong_derivative.steps[i].certificates[k] {
         *gave = -&*gave;

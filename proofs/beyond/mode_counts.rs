@@ -18,10 +18,10 @@
 //! s3-mode-shapes.)
 
 use crate::claim::*;
-use crate::modal::classify::{Kind, census, resolved};
+use crate::modal::classify::{Kind, census};
+use crate::modal::strategy::arb_resolved_system;
 use crate::modal::{self};
 use crate::system::System;
-use crate::system::strategy::arb_balanced_system;
 use proptest::prelude::*;
 
 static META: Meta = Meta {
@@ -62,12 +62,7 @@ impl Check for ModeCounts {
     }
 
     fn cases(&self) -> BoxedStrategy<System> {
-        // layouts whose modes the solve resolves (see classify::RESOLVED)
-        arb_balanced_system()
-            .prop_filter("a mode's rotor part is near round-off", |s| {
-                modal::of(s).is_ok_and(|m| resolved(s, &m))
-            })
-            .boxed()
+        arb_resolved_system().boxed()
     }
 
     fn reference(&self, system: &System) -> Result<Reference, Undecided> {

@@ -39,6 +39,7 @@ use nalgebra::{Complex, DMatrix, DVector};
 
 pub mod classify;
 pub mod state;
+pub mod strategy;
 
 /// A complex number.
 pub type C64 = Complex<f64>;
@@ -130,24 +131,6 @@ fn norm1(m: &DMatrix<f64>) -> f64 {
 /// of Eq. (8).
 pub fn of(system: &crate::system::System) -> Result<Modes, ModalError> {
     modes(&Linear::of(system), system.rotor.speed)
-}
-
-/// The first-order state matrix `C` of Eq. (8) without forcing: `z' = C z`,
-/// `z = (q, q')`, `C = [[0, I], [-M^-1 K, -M^-1 Omega G]]`.
-pub fn state_matrix(lin: &Linear, omega: f64) -> Result<DMatrix<f64>, ModalError> {
-    let n = lin.M.nrows();
-    let minv = lin.M.clone().cholesky().ok_or(ModalError::Mass)?.inverse();
-    let k = lin.stiffness(omega);
-    let g = &lin.G * omega;
-    let mut c = DMatrix::zeros(2 * n, 2 * n);
-    for i in 0..n {
-        c[(i, n + i)] = 1.0;
-    }
-    let mk = -(&minv * &k);
-    let mg = -(&minv * &g);
-    c.view_mut((n, 0), (n, n)).copy_from(&mk);
-    c.view_mut((n, n), (n, n)).copy_from(&mg);
-    Ok(c)
 }
 
 /// The modes of the undamped system of `lin` at speed `omega`.
