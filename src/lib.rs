@@ -7,7 +7,7 @@
 //! translation at harmonic `j`, and order `jN` cancels its rotation.
 //!
 //! The data flows one way: [`algebra`] and [`numeric`] <- [`system`] <-
-//! [`modal`] <- [`proofs`]; [`claim`] <- [`proofs`] <- [`report`] <- [`cli`].
+//! [`modal`], [`response`] <- [`proofs`]; [`claim`] <- [`proofs`] <- [`report`] <- [`cli`].
 //!
 //! - [`algebra`]: the exact algebra (rationals, polynomials, trigonometric
 //!   polynomials, dimensions, derivations); no floating point.
@@ -32,8 +32,10 @@
 //!   rotation treated explicitly, repeated frequencies as subspaces, and
 //!   the mode types of §3.1 measured.
 //!
-//! Rooms for what comes next (not yet built): `response` (the steady state
-//! in the frequency domain, Eqs. (14)-(23) on the full model), the forced
+//! - [`response`]: the forced steady state of Eq. (8), one harmonic at a
+//!   time, exact at exact tuning, a true resonance reported as one.
+//!
+//! Rooms for what comes next (not yet built): the forced
 //! time domain beside `system::dynamics`, and in `algebra` frequencies
 //! ([`algebra::freq`]) and the cyclic-sum rule ([`algebra::cyclic`]) with
 //! symbolic `N` and `j`.
@@ -53,6 +55,7 @@ pub mod numeric;
 #[path = "../proofs/mod.rs"]
 pub mod proofs;
 pub mod report;
+pub mod response;
 pub mod system;
 
 pub use claim::{Claim, ClaimReport, RunConfig, Verdict};

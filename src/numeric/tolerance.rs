@@ -28,10 +28,11 @@ impl Tolerance {
     /// Round-off of a computation that chains `ops` floating-point
     /// operations per value: the classical bound `ops * eps * scale`, times a
     /// small safety factor. Worst case, not a statistical estimate.
-    pub fn roundoff(ops: usize) -> Self {
+    pub const fn roundoff(ops: usize) -> Self {
+        let ops = if ops == 0 { 1 } else { ops };
         Tolerance {
             abs: 0.0,
-            rel: ROUNDOFF_FACTOR * f64::EPSILON * (ops.max(1) as f64),
+            rel: ROUNDOFF_FACTOR * f64::EPSILON * (ops as f64),
         }
     }
 

@@ -1,0 +1,465 @@
+//! The forced steady state of Eq. (8), one harmonic at a time.
+//!
+//! A harmonic of the force vector of Eq. (10) at order `n`,
+//! `F(t) = Re(F e^{i n Omega t})` in the rotating basis, drives the steady
+//! response `q(t) = Re(q e^{i n Omega t})` with
+//! `Z(n Omega) q = F`, `Z(w) = -w^2 M + i w (Omega G + D) + K_b -
+//! Omega^2 K_Omega + Omega H` (the matrices of [`crate::system::Linear`]).
+//!
+//! # Exact at exact tuning
+//!
+//! The absorbers couple only through the rotor, so the absorber block of
+//! `Z` is diagonal, `d_i = m_i Omega^2 (n_i^2 - n^2) + i n Omega c_i`. An
+//! absorber whose diagonal is not zero is eliminated exactly (a 3 x 3
+//! Schur complement on the rotor, cost linear in the number of
+//! absorbers). An undamped absorber tuned to the forcing order has
+//! `d_i = 0`: it is decided so when `d_i` vanishes to the round-off of its
+//! two terms, and then it is not eliminated. Its row says
+//! `z_i . (x, y, mu) = 0`, a constraint on the rotor; its amplitude is an
+//! unknown of the rotor rows. With `C` the tuned rows and `B` their columns
+//! in the rotor rows, the rotor lies in the null space of `C` and the
+//! rotor rows are solved in the complement of the range of `B`, both from
+//! singular value decompositions with rank decided at round-off. A group
+//! of three or more evenly spaced absorbers tuned to `n != 0, 1` gives `C`
+//! rank three: the rotor response is then exactly zero, not small. The
+//! tuned absorbers' amplitudes are the minimum-norm solution; the
+//! dimension of what is left free (the absorber modes at this frequency,
+//! which exert nothing on the rotor) is [`Steady::free`].
+//!
+//! A forcing that drives a free mode of the undamped model at its own
+//! frequency has no steady state: reported as [`ResponseError::Resonance`],
+//! never as large numbers. A rotor response the equations leave
+//! undetermined is [`ResponseError::RotorUndetermined`].
+//!
+//! The linear model is about `q = 0`, which is the relative equilibrium of
+//! a balanced layout only; an unbalanced layout is refused
+//! ([`ResponseError::Unbalanced`]). Order 0 (the steady torque drives the
+//! rigid rotation, Eq. (21)) is refused too.
+
+use crate::numeric::Tolerance;
+use crate::system::System;
+use crate::system::linear::{Linear, S1};
+use nalgebra::{DMatrix, Matrix3, SVD, Vector3};
+use num_complex::Complex64 as C64;
+use serde::Serialize;
+
+/// Singular values below this fraction of the largest are zero (the rank
+/// of a matrix whose entries each come from a few operations on the
+/// model's parameters).
+pub const RANK: Tolerance = Tolerance::roundoff(64);
+
+/// One harmonic of the force vector of Eq. (10).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Harmonic {
+    /// The order `n`: the frequency is `n Omega` in the rotating frame.
+    pub order: f64,
+    /// Complex amplitude of `F_x`: `a cos + b sin` is `a - i b`.
+    pub fx: C64,
+    /// Complex amplitude of `F_y`.
+    pub fy: C64,
+    /// Complex amplitude of the torque `T`.
+    pub torque: C64,
+}
+
+impl Harmonic {
+    /// Order `n` of the substructure loads (their spectra, in the rotating
+    /// basis).
+    pub fn of_loads(loads: &crate::system::NetLoads, order: usize) -> Harmonic {
+        Harmonic {
+            order: order as f64,
+            fx: loads.fx.phasor(order),
+            fy: loads.fy.phasor(order),
+            torque: loads.torque.phasor(order),
+        }
+    }
+
+    /// The rotor-row forcing `(F_x, F_y, T)`.
+    fn vector(&self) -> Vector3<C64> {
+        Vector3::new(self.fx, self.fy, self.torque)
+    }
+
+    /// The Euclidean norm of `(F_x, F_y, T)`, in the units of the input
+    /// (the scale of the consistency test of a singular solve).
+    fn norm(&self) -> f64 {
+        self.vector().norm()
+    }
+}
+
+/// What a steady solve cannot give.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum ResponseError {
+    /// The order is not positive and finite.
+    #[error(
+        "order {0}: the steady response is solved at positive orders (order 0, the steady torque, drives the rigid rotation: Eq. (21))"
+    )]
+    Order(f64),
+    /// The layout is not balanced.
+    #[error(
+        "the layout is not balanced (sum m (l + r) e^{{i beta}} != 0): q = 0 is not its relative equilibrium, and the response about that equilibrium is not yet built"
+    )]
+    Unbalanced,
+    /// The forcing drives a free undamped mode at its own frequency.
+    #[error(
+        "resonance at order {order}: a free mode of the undamped model has frequency {order} Omega and the forcing drives it, so no steady state exists (the response grows without bound)"
+    )]
+    Resonance {
+        /// The order.
+        order: f64,
+    },
+    /// The rotor response is not determined by the equations.
+    #[error(
+        "order {order}: a free mode with rotor motion has this frequency and the forcing does not drive it, so the rotor's steady response is not unique"
+    )]
+    RotorUndetermined {
+        /// The order.
+        order: f64,
+    },
+}
+
+/// The steady response to one harmonic.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Steady {
+    /// The order.
+    pub order: f64,
+    /// Complex amplitudes of `x, y, mu` (unique).
+    pub rotor: [C64; 3],
+    /// Complex amplitudes of the absorbers; where [`Steady::free`] is not
+    /// zero, the minimum-norm one among the tuned absorbers.
+    pub absorbers: Vec<C64>,
+    /// The absorbers at exact tuning (a zero on the diagonal of `Z`).
+    pub tuned: Vec<usize>,
+    /// Dimension of the absorber motions the forcing leaves free: the
+    /// absorber modes at this frequency, which exert nothing on the rotor.
+    pub free: usize,
+}
+
+impl Steady {
+    /// The forward whirl `(x + i y) / 2`: `x + i y = W_f e^{i n Omega t} +
+    /// W_b e^{-i n Omega t}`; the paper's `A_j` at order `jN - 1`.
+    pub fn forward(&self) -> C64 {
+        (self.rotor[0] + C64::i() * self.rotor[1]) / 2.0
+    }
+
+    /// The backward whirl `W_b = conj(x - i y) / 2`; the paper's `B_j` at
+    /// order `jN + 1`.
+    pub fn backward(&self) -> C64 {
+        (self.rotor[0] - C64::i() * self.rotor[1]).conj() / 2.0
+    }
+
+    /// The rotor translation's size at this order, `sqrt(|x|^2 + |y|^2)`.
+    pub fn translation(&self) -> f64 {
+        self.rotor[0].norm().hypot(self.rotor[1].norm())
+    }
+
+    /// `|mu|`.
+    pub fn rotation(&self) -> f64 {
+        self.rotor[2].norm()
+    }
+}
+
+/// The blocks of `Z` for one system, built once from [`Linear`] and used
+/// at any order: the rotor block, the couplings, the absorbers' diagonal.
+#[derive(Clone, Debug)]
+pub struct Plant {
+    omega: f64,
+    /// Rotor block of `M`, `Omega G + D`, `K + Omega H`.
+    rotor: [Matrix3<f64>; 3],
+    /// Rotor rows, absorber columns (3 x N_a) of the same three.
+    rows: [DMatrix<f64>; 3],
+    /// Absorber rows, rotor columns (N_a x 3).
+    cols: [DMatrix<f64>; 3],
+    /// The absorbers' diagonal of the three.
+    diagonal: [Vec<f64>; 3],
+}
+
+impl Plant {
+    /// The blocks of a balanced system at its speed.
+    pub fn of(system: &System) -> Result<Plant, ResponseError> {
+        if !system.is_balanced() {
+            return Err(ResponseError::Unbalanced);
+        }
+        Ok(Plant::of_linear(&Linear::of(system), system.rotor.speed))
+    }
+
+    /// The blocks of given matrices at speed `omega`. The absorber block of
+    /// each must be diagonal (absorbers couple only through the rotor), as
+    /// Eq. (8)'s is.
+    pub fn of_linear(linear: &Linear, omega: f64) -> Plant {
+        let mass = linear.M.clone();
+        let velocity = &linear.G * omega + &linear.D;
+        let stiffness = linear.stiffness(omega) + &linear.H * omega;
+        let n = mass.nrows();
+        let na = n - S1;
+        let parts = [mass, velocity, stiffness];
+        let rotor = parts.each_ref().map(|p| Matrix3::from_fn(|i, j| p[(i, j)]));
+        let rows = parts
+            .each_ref()
+            .map(|p| p.view((0, S1), (S1, na)).into_owned());
+        let cols = parts
+            .each_ref()
+            .map(|p| p.view((S1, 0), (na, S1)).into_owned());
+        let diagonal = parts
+            .each_ref()
+            .map(|p| (0..na).map(|i| p[(S1 + i, S1 + i)]).collect());
+        Plant {
+            omega,
+            rotor,
+            rows,
+            cols,
+            diagonal,
+        }
+    }
+
+    /// Number of absorbers.
+    pub fn absorbers(&self) -> usize {
+        self.diagonal[0].len()
+    }
+
+    /// `-w^2 a + i w b + c` for the parts `(a, b, c)` at `w = n Omega`.
+    fn combine(&self, w: f64, a: f64, b: f64, c: f64) -> C64 {
+        C64::new(c - w * w * a, w * b)
+    }
+
+    /// The magnitude of that combination's terms (for round-off bounds).
+    fn magnitude(w: f64, a: f64, b: f64, c: f64) -> f64 {
+        c.abs() + w * w * a.abs() + w * b.abs()
+    }
+
+    fn rotor_block(&self, w: f64) -> (Matrix3<C64>, f64) {
+        let [m, b, k] = &self.rotor;
+        let z = Matrix3::from_fn(|i, j| self.combine(w, m[(i, j)], b[(i, j)], k[(i, j)]));
+        let size = (0..9)
+            .map(|e| Self::magnitude(w, m[e], b[e], k[e]))
+            .fold(0.0, f64::max);
+        (z, size)
+    }
+
+    fn row(&self, w: f64, i: usize) -> Vector3<C64> {
+        let [m, b, k] = &self.rows;
+        Vector3::from_fn(|r, _| self.combine(w, m[(r, i)], b[(r, i)], k[(r, i)]))
+    }
+
+    fn col(&self, w: f64, i: usize) -> Vector3<C64> {
+        let [m, b, k] = &self.cols;
+        Vector3::from_fn(|c, _| self.combine(w, m[(i, c)], b[(i, c)], k[(i, c)]))
+    }
+
+    /// The absorber's diagonal entry and whether it is zero to round-off
+    /// (an undamped absorber at exact tuning).
+    fn diagonal(&self, w: f64, i: usize) -> (C64, bool) {
+        let [m, b, k] = &self.diagonal;
+        let d = self.combine(w, m[i], b[i], k[i]);
+        let bound = Tolerance::roundoff(4).bound(Self::magnitude(w, m[i], b[i], k[i]));
+        let tuned = b[i] == 0.0 && d.norm() <= bound;
+        (d, tuned)
+    }
+
+    /// The rotor with its absorbers locked (`s = 0`, their masses carried
+    /// rigidly): the baseline the tuning claims measure against.
+    pub fn locked(&self, h: &Harmonic) -> Result<[C64; 3], ResponseError> {
+        let w = self.frequency(h)?;
+        let (z, size) = self.rotor_block(w);
+        let r = solve_small(
+            &DMatrix::from_iterator(3, 3, z.iter().copied()),
+            &h.vector(),
+            size,
+            h,
+        )?;
+        Ok([r[0], r[1], r[2]])
+    }
+
+    fn frequency(&self, h: &Harmonic) -> Result<f64, ResponseError> {
+        if !(h.order.is_finite() && h.order > 0.0) {
+            return Err(ResponseError::Order(h.order));
+        }
+        Ok(h.order * self.omega)
+    }
+
+    /// The steady response to one harmonic.
+    pub fn steady(&self, h: &Harmonic) -> Result<Steady, ResponseError> {
+        let w = self.frequency(h)?;
+        let na = self.absorbers();
+        let (mut z, mut size) = self.rotor_block(w);
+        let mut tuned = Vec::new();
+        let mut diagonals = Vec::with_capacity(na);
+        for i in 0..na {
+            let (d, is_tuned) = self.diagonal(w, i);
+            diagonals.push(d);
+            if is_tuned {
+                tuned.push(i);
+            } else {
+                let (row, col) = (self.row(w, i), self.col(w, i));
+                let update = row * col.transpose() / d;
+                z -= update;
+                size = size.max(update.iter().map(|e| e.norm()).fold(0.0, f64::max));
+            }
+        }
+        let f = h.vector();
+        let (rotor, tuned_amplitudes, free) = if tuned.is_empty() {
+            let zd = DMatrix::from_iterator(3, 3, z.iter().copied());
+            (solve_small(&zd, &f, size, h)?, Vec::new(), 0)
+        } else {
+            self.bordered(w, &z, size, &tuned, &f, h)?
+        };
+        let mut absorbers = vec![C64::new(0.0, 0.0); na];
+        for (k, &i) in tuned.iter().enumerate() {
+            absorbers[i] = tuned_amplitudes[k];
+        }
+        for (i, a) in absorbers.iter_mut().enumerate() {
+            if !tuned.contains(&i) {
+                *a = -self.col(w, i).dot(&rotor) / diagonals[i];
+            }
+        }
+        Ok(Steady {
+            order: h.order,
+            rotor: [rotor[0], rotor[1], rotor[2]],
+            absorbers,
+            tuned,
+            free,
+        })
+    }
+
+    /// The rotor rows with the tuned absorbers as unknowns and their rows as
+    /// constraints: `[Z B; C 0] (r, s) = (F, 0)`.
+    fn bordered(
+        &self,
+        w: f64,
+        z: &Matrix3<C64>,
+        size: f64,
+        tuned: &[usize],
+        f: &Vector3<C64>,
+        h: &Harmonic,
+    ) -> Result<(Vector3<C64>, Vec<C64>, usize), ResponseError> {
+        let t = tuned.len();
+        let padded = t.max(3);
+        // C: the tuned rows (t x 3), padded with zero rows so that the
+        // decomposition returns all three right singular vectors
+        let mut c = DMatrix::<C64>::zeros(padded, 3);
+        let mut b = DMatrix::<C64>::zeros(3, padded);
+        for (k, &i) in tuned.iter().enumerate() {
+            c.set_row(k, &self.col(w, i).transpose());
+            b.set_column(k, &self.row(w, i));
+        }
+        let c_svd = SVD::new(c, false, true);
+        let c_null = null_vectors(&c_svd, true);
+        let b_svd = SVD::new(b.clone(), true, true);
+        let b_complement = null_vectors(&b_svd, false);
+        let zd = DMatrix::from_iterator(3, 3, z.iter().copied());
+        let fd = DMatrix::from_iterator(3, 1, f.iter().copied());
+        let scale = f.norm();
+        // r = N y with P^H Z N y = P^H F
+        let rotor: DMatrix<C64> = if c_null.ncols() == 0 {
+            DMatrix::zeros(3, 1)
+        } else {
+            let e = b_complement.adjoint() * &zd * &c_null;
+            let rhs = b_complement.adjoint() * &fd;
+            if e.nrows() == 0 {
+                return Err(ResponseError::RotorUndetermined { order: h.order });
+            }
+            let e_svd = SVD::new(e.clone(), true, true);
+            let top = e_svd.singular_values.max();
+            let rank = e_svd
+                .singular_values
+                .iter()
+                .filter(|&&s| s > RANK.bound(size.max(top)))
+                .count();
+            if rank < e.ncols() {
+                return Err(ResponseError::RotorUndetermined { order: h.order });
+            }
+            let y = e_svd
+                .solve(&rhs, RANK.bound(size.max(top)))
+                .map_err(|_| ResponseError::RotorUndetermined { order: h.order })?;
+            &c_null * y
+        };
+        // what the tuned absorbers must balance: F - Z r, in the range of B
+        let rest = &fd - &zd * &rotor;
+        let outside = b_complement.adjoint() * &rest;
+        if outside.norm() > RANK.bound(scale + size * rotor.norm()) {
+            return Err(ResponseError::Resonance { order: h.order });
+        }
+        let top = b_svd.singular_values.max();
+        let s = b_svd
+            .solve(&rest, RANK.bound(top))
+            .map_err(|_| ResponseError::Resonance { order: h.order })?;
+        let rank_b = 3 - b_complement.ncols();
+        let amplitudes = (0..t).map(|k| s[k]).collect();
+        Ok((
+            Vector3::new(rotor[0], rotor[1], rotor[2]),
+            amplitudes,
+            t - rank_b.min(t),
+        ))
+    }
+}
+
+/// The singular vectors of zero singular values, as columns of a 3-row
+/// matrix: right ones (`right`, the null space of a matrix with 3 columns)
+/// or left ones (the complement of the range of a matrix with 3 rows).
+fn null_vectors(svd: &SVD<C64, nalgebra::Dyn, nalgebra::Dyn>, right: bool) -> DMatrix<C64> {
+    let top = svd.singular_values.max();
+    let zero = |s: f64| s <= RANK.bound(top);
+    let mut out = Vec::new();
+    if right {
+        let v_t = svd.v_t.as_ref().expect("asked for V");
+        for (k, &s) in svd.singular_values.iter().enumerate() {
+            if zero(s) {
+                out.push(v_t.row(k).adjoint());
+            }
+        }
+    } else {
+        let u = svd.u.as_ref().expect("asked for U");
+        for (k, &s) in svd.singular_values.iter().enumerate() {
+            if zero(s) {
+                out.push(u.column(k).into_owned());
+            }
+        }
+    }
+    if out.is_empty() {
+        DMatrix::zeros(3, 0)
+    } else {
+        DMatrix::from_columns(&out)
+    }
+}
+
+/// `Z r = F` for a 3 x 3 `Z` with rank decided at round-off: the solution,
+/// or a resonance (F outside the range), or an undetermined rotor.
+fn solve_small(
+    z: &DMatrix<C64>,
+    f: &Vector3<C64>,
+    size: f64,
+    h: &Harmonic,
+) -> Result<Vector3<C64>, ResponseError> {
+    let svd = SVD::new(z.clone(), true, true);
+    let bound = RANK.bound(size.max(svd.singular_values.max()));
+    if svd.singular_values.iter().all(|&s| s > bound) {
+        let fd = DMatrix::from_iterator(3, 1, f.iter().copied());
+        let r = svd
+            .solve(&fd, bound)
+            .map_err(|_| ResponseError::Resonance { order: h.order })?;
+        return Ok(Vector3::new(r[0], r[1], r[2]));
+    }
+    let complement = null_vectors_square(&svd, bound);
+    let fd = DMatrix::from_iterator(3, 1, f.iter().copied());
+    if (complement.adjoint() * fd).norm() > RANK.bound(h.norm()) {
+        Err(ResponseError::Resonance { order: h.order })
+    } else {
+        Err(ResponseError::RotorUndetermined { order: h.order })
+    }
+}
+
+fn null_vectors_square(svd: &SVD<C64, nalgebra::Dyn, nalgebra::Dyn>, bound: f64) -> DMatrix<C64> {
+    let u = svd.u.as_ref().expect("asked for U");
+    let cols: Vec<_> = svd
+        .singular_values
+        .iter()
+        .enumerate()
+        .filter(|(_, s)| **s <= bound)
+        .map(|(k, _)| u.column(k).into_owned())
+        .collect();
+    DMatrix::from_columns(&cols)
+}
+
+/// The steady response of a system to one harmonic (the blocks built for
+/// this call; build a [`Plant`] once to solve many).
+pub fn steady(system: &System, h: &Harmonic) -> Result<Steady, ResponseError> {
+    Plant::of(system)?.steady(h)
+}

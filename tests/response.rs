@@ -1,0 +1,210 @@
+//! The steady-state solver against a dense solve of the whole `Z`, at
+//! exact tuning, in the damped limit, and at true resonances.
+
+use cpva::response::{Harmonic, Plant, ResponseError};
+use cpva::system::strategy::arb_balanced_system;
+use cpva::system::{Linear, System, SystemBuilder};
+use nalgebra::{DMatrix, DVector};
+use num_complex::Complex64 as C64;
+use proptest::prelude::*;
+
+/// `Z(n Omega)` assembled entry by entry from the matrices of Eq. (8).
+fn dense(system: &System, order: f64) -> DMatrix<C64> {
+    let l = Linear::of(system);
+    let omega = system.rotor.speed;
+    let w = order * omega;
+    let k = l.stiffness(omega) + &l.H * omega;
+    let c = &l.G * omega + &l.D;
+    DMatrix::from_fn(l.M.nrows(), l.M.ncols(), |i, j| {
+        C64::new(k[(i, j)] - w * w * l.M[(i, j)], w * c[(i, j)])
+    })
+}
+
+fn forcing(order: f64, fx: (f64, f64), fy: (f64, f64), t: (f64, f64)) -> Harmonic {
+    Harmonic {
+        order,
+        fx: C64::new(fx.0, fx.1),
+        fy: C64::new(fy.0, fy.1),
+        torque: C64::new(t.0, t.1),
+    }
+}
+
+/// The residual `|Z q - F|` of a response, relative to `|Z| |q| + |F|`.
+fn residual(system: &System, h: &Harmonic, rotor: &[C64; 3], absorbers: &[C64]) -> f64 {
+    let z = dense(system, h.order);
+    let mut q = vec![rotor[0], rotor[1], rotor[2]];
+    q.extend_from_slice(absorbers);
+    let q = DVector::from_vec(q);
+    let mut f = DVector::zeros(q.len());
+    f[0] = h.fx;
+    f[1] = h.fy;
+    f[2] = h.torque;
+    (&z * &q - &f).norm() / (z.norm() * q.norm() + f.norm())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+    /// Off tuning, the Schur complement agrees with an LU solve of the
+    /// whole dynamic stiffness.
+    #[test]
+    fn agrees_with_the_dense_solve(
+        system in arb_balanced_system(),
+        order in 0.3f64..9.0,
+        f in prop::array::uniform6(-1.0f64..1.0),
+    ) {
+        let h = forcing(order, (f[0], f[1]), (f[2], f[3]), (f[4], f[5]));
+        let plant = Plant::of(&system).unwrap();
+        let Ok(steady) = plant.steady(&h) else { return Ok(()) };
+        let z = dense(&system, order);
+        let mut rhs = DVector::zeros(z.nrows());
+        rhs[0] = h.fx;
+        rhs[1] = h.fy;
+        rhs[2] = h.torque;
+        let q = z.clone().lu().solve(&rhs).unwrap();
+        // both are solutions; they agree to the conditioning of Z
+        let cond = {
+            let s = z.clone().singular_values();
+            s.max() / s.min()
+        };
+        let difference: f64 = (0..3).map(|i| (q[i] - steady.rotor[i]).norm()).sum::<f64>()
+            + (0..steady.absorbers.len()).map(|i| (q[3 + i] - steady.absorbers[i]).norm()).sum::<f64>();
+        prop_assert!(difference <= 1e-13 * cond * q.norm(), "difference {difference}, cond {cond}");
+        prop_assert!(residual(&system, &h, &steady.rotor, &steady.absorbers) < 1e-13);
+    }
+}
+
+fn tuned_system(count: u32, order: f64, damping: f64) -> System {
+    SystemBuilder::new(2.0, 0.7, 900.0, 11.0)
+        .group(count, 0.04, 0.3, order, 15.0)
+        .group(3, 0.02, 0.2, 2.3, 40.0)
+        .damping(0.0, damping)
+        .build()
+        .unwrap()
+}
+
+#[test]
+fn a_tuned_group_of_three_or_more_holds_the_rotor_exactly_still() {
+    let h = forcing(3.0, (1.0, 0.2), (-0.3, 0.8), (0.5, -0.1));
+    for count in [3, 4, 5, 8, 12] {
+        let system = tuned_system(count, 3.0, 0.0);
+        let steady = Plant::of(&system).unwrap().steady(&h).unwrap();
+        assert_eq!(steady.rotor, [C64::new(0.0, 0.0); 3], "N_g = {count}");
+        assert_eq!(steady.tuned, (0..count as usize).collect::<Vec<_>>());
+        assert_eq!(
+            steady.free,
+            count as usize - 3,
+            "absorber modes at the order"
+        );
+        assert!(residual(&system, &h, &steady.rotor, &steady.absorbers) < 1e-14);
+    }
+}
+
+#[test]
+fn a_tuned_pair_does_not() {
+    let h = forcing(3.0, (1.0, 0.2), (-0.3, 0.8), (0.5, -0.1));
+    let system = tuned_system(2, 3.0, 0.0);
+    let steady = Plant::of(&system).unwrap().steady(&h).unwrap();
+    assert_eq!(steady.tuned.len(), 2);
+    assert_eq!(steady.free, 0);
+    assert!(steady.translation() > 1e-6, "a pair leaves translation");
+    assert!(steady.rotation() < 1e-16, "but a pair holds the rotation");
+    assert!(residual(&system, &h, &steady.rotor, &steady.absorbers) < 1e-14);
+}
+
+#[test]
+fn detuning_and_damping_approach_the_exact_solution() {
+    let h = forcing(3.0, (1.0, 0.2), (-0.3, 0.8), (0.5, -0.1));
+    let mut last = f64::INFINITY;
+    for eps in [1e-2, 1e-4, 1e-6, 1e-8] {
+        let system = tuned_system(4, 3.0 * (1.0 + eps), 0.0);
+        let steady = Plant::of(&system).unwrap().steady(&h).unwrap();
+        assert!(steady.tuned.is_empty());
+        let size = steady.translation() + steady.rotation();
+        assert!(
+            size < last / 50.0,
+            "rotor falls with the detuning: {size} after {last}"
+        );
+        last = size;
+    }
+    let exact = Plant::of(&tuned_system(3, 3.0, 0.0))
+        .unwrap()
+        .steady(&h)
+        .unwrap();
+    let mut last = f64::INFINITY;
+    for c in [1e-2, 1e-4, 1e-6, 1e-8] {
+        let steady = Plant::of(&tuned_system(3, 3.0, c))
+            .unwrap()
+            .steady(&h)
+            .unwrap();
+        let gap: f64 = steady
+            .absorbers
+            .iter()
+            .zip(&exact.absorbers)
+            .map(|(a, b)| (a - b).norm())
+            .sum::<f64>()
+            + steady.translation()
+            + steady.rotation();
+        assert!(
+            gap < last / 50.0,
+            "damped response tends to the undamped: {gap} after {last}"
+        );
+        last = gap;
+    }
+}
+
+/// A rotor with no absorbers, `m = 1`, `k_r = 4`, `Omega = 1`: its
+/// forward whirl has frequency `(n + 1) Omega = 2 Omega` at order 1, its
+/// backward whirl at order 1 is the static deflection in the fixed frame.
+fn bare_rotor() -> System {
+    SystemBuilder::new(1.0, 1.0, 4.0, 1.0).build().unwrap()
+}
+
+#[test]
+fn a_true_resonance_is_reported_as_one() {
+    let plant = Plant::of(&bare_rotor()).unwrap();
+    // forward whirl at order 1: x = cos, y = sin
+    let forward = forcing(1.0, (1.0, 0.0), (0.0, -1.0), (0.0, 0.0));
+    assert_eq!(
+        plant.steady(&forward),
+        Err(ResponseError::Resonance { order: 1.0 })
+    );
+    assert_eq!(
+        plant.locked(&forward),
+        Err(ResponseError::Resonance { order: 1.0 })
+    );
+    // the backward whirl at the same order is the static deflection F / k_r
+    let backward = forcing(1.0, (1.0, 0.0), (0.0, 1.0), (0.0, 0.0));
+    assert_eq!(
+        plant.steady(&backward),
+        Err(ResponseError::RotorUndetermined { order: 1.0 })
+    );
+    let message = ResponseError::Resonance { order: 1.0 }.to_string();
+    assert!(message.contains("resonance") && message.contains("without bound"));
+}
+
+#[test]
+fn order_zero_and_unbalanced_layouts_are_refused() {
+    let plant = Plant::of(&bare_rotor()).unwrap();
+    for order in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        let h = forcing(order, (1.0, 0.0), (0.0, 0.0), (0.0, 0.0));
+        let error = plant.steady(&h).unwrap_err();
+        assert!(matches!(error, ResponseError::Order(_)), "{error}");
+        assert!(error.to_string().contains("positive orders"));
+    }
+    let unbalanced = SystemBuilder::new(1.0, 1.0, 4.0, 1.0)
+        .absorber(0.1, 0.3, 0.1, 0.0)
+        .build()
+        .unwrap();
+    let error = Plant::of(&unbalanced).unwrap_err();
+    assert_eq!(error, ResponseError::Unbalanced);
+    assert!(error.to_string().contains("not balanced"));
+}
+
+#[test]
+fn with_no_absorbers_the_locked_rotor_is_the_rotor() {
+    let plant = Plant::of(&bare_rotor()).unwrap();
+    let h = forcing(2.5, (1.0, 0.3), (0.2, -0.4), (0.7, 0.1));
+    let steady = plant.steady(&h).unwrap();
+    assert_eq!(plant.locked(&h).unwrap(), steady.rotor);
+}
