@@ -82,6 +82,8 @@ pub mod s3_mode_shapes;
 pub mod s3_mode_types;
 pub mod s3_orthogonality;
 pub mod s3_projection_phase;
+pub mod s3_rotation_tuning;
+pub mod s3_translation_tuning;
 pub mod s4_torque_coefficients;
 
 /// Every claim, in the order of the paper.
@@ -115,14 +117,17 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s3_projection_phase::CLAIM,
         &s3_eq18_translation_amplitudes::CLAIM,
         &s3_eq18_shared_orders::CLAIM,
+        &s3_translation_tuning::CLAIM,
         &s3_eq21_secular::CLAIM,
         &s3_eq22_23_rotation::CLAIM_22,
         &s3_eq22_23_rotation::CLAIM_23,
+        &s3_rotation_tuning::CLAIM,
         &s3_dimensions::CLAIM,
         &s4_torque_coefficients::CLAIM,
         &beyond::conservation::CLAIM,
         &beyond::damping::CLAIM,
         &beyond::mode_counts::CLAIM,
+        &beyond::order_one::CLAIM,
     ]
 }
 

@@ -105,14 +105,17 @@ claim_tests! {
     s3_projection_phase => "s3-projection-phase",
     eq18 => "eq18",
     eq18_shared_orders => "eq18-shared-orders",
+    s3_translation_tuning => "s3-translation-tuning",
     eq21 => "eq21",
     eq22 => "eq22",
     eq23 => "eq23",
+    s3_rotation_tuning => "s3-rotation-tuning",
     s3_dimensions => "s3-dimensions",
     s4_torque_coefficients => "s4-torque-coefficients",
     x_conservation => "x-conservation",
     x_damping => "x-damping",
     x_mode_counts => "x-mode-counts",
+    x_order_one => "x-order-one",
 }
 
 #[test]

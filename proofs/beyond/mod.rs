@@ -8,7 +8,11 @@
 //!   derivatives of the dampers' physical forces (claim x-damping).
 //! - [`mode_counts`]: how many rotational, translational and absorber modes
 //!   a layout of balanced groups has (claim x-mode-counts).
+//! - [`order_one`]: the order-1 force the printed Eqs. (4)-(5) omit is the
+//!   static deflection of the bearing, which no absorber tuning cancels
+//!   (claim x-order-one).
 
 pub mod conservation;
 pub mod damping;
 pub mod mode_counts;
+pub mod order_one;

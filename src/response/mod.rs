@@ -43,6 +43,8 @@ use nalgebra::{DMatrix, Matrix3, SVD, Vector3};
 use num_complex::Complex64 as C64;
 use serde::Serialize;
 
+pub mod strategy;
+
 /// Singular values below this fraction of the largest are zero (the rank
 /// of a matrix whose entries each come from a few operations on the
 /// model's parameters).

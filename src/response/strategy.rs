@@ -1,0 +1,300 @@
+//! Cases for the tuning claims: a rotor with `N` substructures, a harmonic
+//! `j`, and groups of absorbers each tuned to one order with a role.
+
+use super::{Harmonic, Plant, ResponseError, Steady};
+use crate::system::strategy::arb_magnitude;
+use crate::system::{Group, NetLoads, Rotor, Substructures, System, SystemSpec};
+use num_complex::Complex64 as C64;
+use proptest::prelude::*;
+use serde::Serialize;
+
+/// What order a group is tuned to, for harmonic `j` of `N` substructures.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub enum Role {
+    /// `jN - 1`: the order of `A_j`.
+    Minus,
+    /// `jN + 1`: the order of `B_j`.
+    Plus,
+    /// `jN`: the order of `E_j`.
+    Rotation,
+    /// Order 1 (unity tuning).
+    Unity,
+    /// `N - 1`, the first harmonic's (another harmonic's when `j >= 2`).
+    FirstMinus,
+    /// `N + 1`.
+    FirstPlus,
+    /// An order drawn at random, `0.5` to `(j + 1) N + 2`.
+    Other,
+}
+
+/// A tuning case.
+#[derive(Clone, Debug, Serialize)]
+pub struct TuningCase {
+    /// The rotor, its groups (one per role, in order) and substructures.
+    pub system: System,
+    /// The harmonic.
+    pub j: u32,
+    /// Each group's role.
+    pub roles: Vec<Role>,
+}
+
+/// The rotor's steady response at one order, beside the same rotor with
+/// its absorbers locked.
+#[derive(Clone, Debug)]
+pub struct Against {
+    /// With the absorbers free.
+    pub steady: Steady,
+    /// `x, y, mu` with the absorbers locked.
+    pub locked: [C64; 3],
+}
+
+impl Against {
+    /// Translation at this order, relative to the locked rotor's.
+    pub fn translation(&self) -> f64 {
+        self.steady.translation() / self.locked[0].norm().hypot(self.locked[1].norm())
+    }
+
+    /// Rotation relative to the locked rotor's.
+    pub fn rotation(&self) -> f64 {
+        self.steady.rotation() / self.locked[2].norm()
+    }
+}
+
+impl TuningCase {
+    /// The number of substructures.
+    pub fn n(&self) -> u32 {
+        self.system.substructures.as_ref().map_or(1, |s| s.n)
+    }
+
+    /// The group sizes of the groups tuned to `order` exactly.
+    pub fn sizes_at(&self, order: f64) -> Vec<usize> {
+        let groups = self.system.groups();
+        self.roles
+            .iter()
+            .enumerate()
+            .filter(|(_, r)| role_order(**r, self.n(), self.j) == Some(order))
+            .map(|(g, _)| groups[g].len())
+            .collect()
+    }
+
+    /// Whether a group is tuned to `order`.
+    pub fn tuned_to(&self, order: f64) -> bool {
+        !self.sizes_at(order).is_empty()
+    }
+
+    /// Whether a group of three or more is tuned to `order`.
+    pub fn isotropic_at(&self, order: f64) -> bool {
+        self.sizes_at(order).iter().any(|&n| n >= 3)
+    }
+
+    /// The substructure loads.
+    pub fn loads(&self) -> Result<NetLoads, String> {
+        self.system
+            .substructures
+            .as_ref()
+            .ok_or("the case has no substructures")?
+            .net_loads(0.0)
+    }
+
+    /// The response at `order` (an integer order of the loads) against the
+    /// locked rotor.
+    pub fn at(&self, loads: &NetLoads, order: usize) -> Result<Against, ResponseError> {
+        let plant = Plant::of(&self.system)?;
+        let h = Harmonic::of_loads(loads, order);
+        Ok(Against {
+            steady: plant.steady(&h)?,
+            locked: plant.locked(&h)?,
+        })
+    }
+}
+
+impl TuningCase {
+    /// A fixed case (for stored counterexamples): `N` substructures with
+    /// every coefficient up to order `(j + 1) N + 1` nonzero, a rotor of
+    /// mass 2, inertia 0.7, bearing stiffness 900 at speed 11 (above the
+    /// bearing critical speed), and one group per `(role, size)`, other
+    /// roles at order 2.5.
+    pub fn example(n: u32, j: u32, groups: &[(Role, u32)]) -> Option<TuningCase> {
+        let order = ((j + 1) * n + 1) as usize;
+        let list = |base: f64| -> Vec<f64> {
+            (0..=order)
+                .map(|i| {
+                    base * (1.0 + 0.3 * i as f64).recip() * if i % 2 == 0 { 1.0 } else { -0.7 }
+                })
+                .collect()
+        };
+        let (p, mut q, s, mut t) = (list(3.0), list(1.5), list(-2.0), list(0.8));
+        q[0] = 0.0;
+        t[0] = 0.0;
+        let spec = SystemSpec {
+            rotor: Rotor {
+                mass: 2.0,
+                inertia: 0.7,
+                bearing_stiffness: 900.0,
+                speed: 11.0,
+                bearing_damping: 0.0,
+            },
+            groups: groups
+                .iter()
+                .enumerate()
+                .map(|(k, (role, count))| Group {
+                    count: *count,
+                    mass: 0.03 + 0.01 * k as f64,
+                    pivot_radius: 0.3,
+                    path_radius: None,
+                    tuning_order: Some(role_order(*role, n, j).unwrap_or(2.5)),
+                    offset_deg: 17.0 * k as f64,
+                    damping: 0.0,
+                })
+                .collect(),
+            absorbers: Vec::new(),
+            substructures: Some(Substructures {
+                n,
+                radius: 0.8,
+                p,
+                q,
+                s,
+                t,
+            }),
+        };
+        let system = System::from_spec(spec).ok()?;
+        Some(TuningCase {
+            system,
+            j,
+            roles: groups.iter().map(|(r, _)| *r).collect(),
+        })
+    }
+}
+
+/// The order a role tunes to, `None` for [`Role::Other`] (drawn).
+pub fn role_order(role: Role, n: u32, j: u32) -> Option<f64> {
+    let (n, j) = (f64::from(n), f64::from(j));
+    match role {
+        Role::Minus => Some(j * n - 1.0),
+        Role::Plus => Some(j * n + 1.0),
+        Role::Rotation => Some(j * n),
+        Role::Unity => Some(1.0),
+        Role::FirstMinus => Some(n - 1.0),
+        Role::FirstPlus => Some(n + 1.0),
+        Role::Other => None,
+    }
+}
+
+/// Tuning cases: `N` from 3 to 8, `j` from 1 to 3; each of the groups at
+/// `jN - 1`, `jN + 1`, `jN` present or not (one time in two), and up to
+/// two more at order 1, `N -+ 1` or a random order; groups of two to six
+/// absorbers (a pair one time in five), each absorber's mass from a
+/// thousandth to a tenth of the rotor's; rotor parameters over decades,
+/// the speed from a tenth to five times the bearing critical speed;
+/// substructure coefficients up to order `(j + 1) N + 1`, each of either
+/// sign over six decades.
+pub fn arb_tuning_case() -> impl Strategy<Value = TuningCase> {
+    let extra = prop_oneof![
+        Just(Role::Unity),
+        Just(Role::FirstMinus),
+        Just(Role::FirstPlus),
+        Just(Role::Other)
+    ];
+    let size = prop_oneof![1 => Just(2u32), 4 => 3u32..=6];
+    let group = (
+        size,
+        arb_magnitude(-3.0, -1.0),
+        0.1f64..1.0,
+        0.0f64..1.0,
+        0.0f64..360.0,
+    );
+    (
+        3u32..=8,
+        1u32..=3,
+        prop::array::uniform3(any::<bool>()),
+        prop::collection::vec(extra, 0..=2),
+        prop::collection::vec(group, 5),
+        (
+            arb_magnitude(0.0, 3.0),
+            arb_magnitude(-1.0, 2.0),
+            arb_magnitude(3.0, 7.0),
+            arb_magnitude(-1.0, 0.7),
+        ),
+        (
+            arb_magnitude(-1.0, 0.5),
+            prop::collection::vec((arb_magnitude(-2.0, 4.0), any::<bool>()), 4 * 34),
+        ),
+    )
+        .prop_filter_map(
+            "pivots must not coincide",
+            |(n, j, main, extra, groups, rotor, (radius, coefficients))| {
+                let mut roles: Vec<Role> = [Role::Minus, Role::Plus, Role::Rotation]
+                    .into_iter()
+                    .zip(main)
+                    .filter(|(_, on)| *on)
+                    .map(|(r, _)| r)
+                    .collect();
+                // one group per order: a second group at an order already
+                // taken (N - 1 = jN - 1 when j = 1) is left out
+                for role in extra {
+                    let order = role_order(role, n, j);
+                    if order.is_none() || roles.iter().all(|r| role_order(*r, n, j) != order) {
+                        roles.push(role);
+                    }
+                }
+                if roles.is_empty() {
+                    roles.push(Role::Other);
+                }
+                let (mass, inertia, bearing_stiffness, ratio) = rotor;
+                let top = f64::from((j + 1) * n + 2);
+                let groups: Vec<Group> = roles
+                    .iter()
+                    .zip(groups)
+                    .map(|(role, (count, m, pivot_radius, u, offset_deg))| Group {
+                        count,
+                        mass: m * mass,
+                        pivot_radius,
+                        path_radius: None,
+                        tuning_order: Some(
+                            role_order(*role, n, j).unwrap_or(0.5 + u * (top - 0.5)),
+                        ),
+                        offset_deg,
+                        damping: 0.0,
+                    })
+                    .collect();
+                let m_tot = mass
+                    + groups
+                        .iter()
+                        .map(|g| g.mass * f64::from(g.count))
+                        .sum::<f64>();
+                let order = ((j + 1) * n + 1) as usize;
+                let mut c = coefficients
+                    .iter()
+                    .map(|(v, negative)| if *negative { -v } else { *v });
+                let mut list = || {
+                    (0..=order)
+                        .map(|_| c.next().unwrap_or(0.0))
+                        .collect::<Vec<f64>>()
+                };
+                let (p, mut q, s, mut t) = (list(), list(), list(), list());
+                q[0] = 0.0;
+                t[0] = 0.0;
+                System::from_spec(SystemSpec {
+                    rotor: Rotor {
+                        mass,
+                        inertia,
+                        bearing_stiffness,
+                        speed: ratio * (bearing_stiffness / m_tot).sqrt(),
+                        bearing_damping: 0.0,
+                    },
+                    groups,
+                    absorbers: Vec::new(),
+                    substructures: Some(Substructures {
+                        n,
+                        radius,
+                        p,
+                        q,
+                        s,
+                        t,
+                    }),
+                })
+                .ok()
+                .map(|system| TuningCase { system, j, roles })
+            },
+        )
+}
