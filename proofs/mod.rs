@@ -66,6 +66,7 @@ pub mod s2_force_sentences;
 pub mod s2_r2_sign;
 pub mod s2_spacing_sentence;
 pub mod s2_torque_orders;
+pub mod s3_amplitudes_on_model;
 pub mod s3_dimensions;
 pub mod s3_eq08_linear_model;
 pub mod s3_eq10_force_vector;
@@ -117,6 +118,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s3_projection_phase::CLAIM,
         &s3_eq18_translation_amplitudes::CLAIM,
         &s3_eq18_shared_orders::CLAIM,
+        &s3_amplitudes_on_model::CLAIM,
         &s3_translation_tuning::CLAIM,
         &s3_eq21_secular::CLAIM,
         &s3_eq22_23_rotation::CLAIM_22,

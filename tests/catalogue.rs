@@ -105,6 +105,7 @@ claim_tests! {
     s3_projection_phase => "s3-projection-phase",
     eq18 => "eq18",
     eq18_shared_orders => "eq18-shared-orders",
+    s3_amplitudes_on_model => "s3-amplitudes-on-model",
     s3_translation_tuning => "s3-translation-tuning",
     eq21 => "eq21",
     eq22 => "eq22",

@@ -208,3 +208,30 @@ fn with_no_absorbers_the_locked_rotor_is_the_rotor() {
     let steady = plant.steady(&h).unwrap();
     assert_eq!(plant.locked(&h).unwrap(), steady.rotor);
 }
+
+#[test]
+fn a_harmonic_splits_into_whirls_and_cleaning_removes_only_round_off() {
+    let h = forcing(4.0, (0.3, -0.2), (1.1, 0.5), (0.7, 0.1));
+    let (f, b) = h.whirls();
+    // x + i y at theta = n Omega t, from the phasors and from the whirls
+    for theta in [0.0f64, 0.4, 1.3, 2.9] {
+        let e = C64::from_polar(1.0, theta);
+        let x = (h.fx * e).re;
+        let y = (h.fy * e).re;
+        let z = f * e + b * e.conj();
+        assert!((z - C64::new(x, y)).norm() < 1e-15);
+    }
+    assert_eq!(h.cleaned(0.0), h);
+    let tiny = forcing(4.0, (1.0, 0.0), (0.0, -1.0 + 1e-18), (1e-19, 0.0));
+    let clean = tiny.cleaned(1e-15);
+    assert_eq!(
+        clean.whirls().1,
+        C64::new(0.0, 0.0),
+        "round-off whirl removed"
+    );
+    assert_eq!(clean.torque, C64::new(0.0, 0.0));
+    assert!(
+        (clean.whirls().0 - tiny.whirls().0).norm() < 1e-16,
+        "forcing kept"
+    );
+}

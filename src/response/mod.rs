@@ -75,6 +75,41 @@ impl Harmonic {
         }
     }
 
+    /// The forward and backward whirls of the force, `F_x + i F_y = Phi_f
+    /// e^{i n Omega t} + Phi_b e^{-i n Omega t}`.
+    pub fn whirls(&self) -> (C64, C64) {
+        let i = C64::i();
+        (
+            (self.fx + i * self.fy) / 2.0,
+            (self.fx - i * self.fy).conj() / 2.0,
+        )
+    }
+
+    /// The same harmonic with each whirl of the force, and the torque, set
+    /// to zero where its modulus is at most `floor` (unchanged where none
+    /// is): what a direct sum
+    /// leaves at an order where the exact loads vanish is round-off, and
+    /// an amplifying solve would take it for forcing.
+    pub fn cleaned(&self, floor: f64) -> Harmonic {
+        let (mut f, mut b) = self.whirls();
+        let zero = C64::new(0.0, 0.0);
+        let mut out = *self;
+        if f.norm() <= floor || b.norm() <= floor {
+            if f.norm() <= floor {
+                f = zero;
+            }
+            if b.norm() <= floor {
+                b = zero;
+            }
+            out.fx = f + b.conj();
+            out.fy = -C64::i() * (f - b.conj());
+        }
+        if self.torque.norm() <= floor {
+            out.torque = zero;
+        }
+        out
+    }
+
     /// The rotor-row forcing `(F_x, F_y, T)`.
     fn vector(&self) -> Vector3<C64> {
         Vector3::new(self.fx, self.fy, self.torque)

@@ -96,11 +96,17 @@ impl TuningCase {
             .net_loads(0.0)
     }
 
-    /// The response at `order` (an integer order of the loads) against the
-    /// locked rotor.
+    /// The response at `order` (an integer order of the loads, its whirls
+    /// and torque below the round-off of the direct sums set to zero)
+    /// against the locked rotor.
     pub fn at(&self, loads: &NetLoads, order: usize) -> Result<Against, ResponseError> {
         let plant = Plant::of(&self.system)?;
-        let h = Harmonic::of_loads(loads, order);
+        let floor = self
+            .system
+            .substructures
+            .as_ref()
+            .map_or(0.0, |s| s.roundoff(loads));
+        let h = Harmonic::of_loads(loads, order).cleaned(floor);
         Ok(Against {
             steady: plant.steady(&h)?,
             locked: plant.locked(&h)?,

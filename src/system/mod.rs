@@ -52,12 +52,7 @@ impl Summary {
     pub fn of(system: &System) -> Summary {
         let forcing = system.substructures.as_ref().map(|s| s.net_loads(0.0));
         let forcing_roundoff = match (&forcing, &system.substructures) {
-            (Some(Ok(loads)), Some(s)) => {
-                // each sample sums N substructures of I + 1 harmonics, then
-                // the projection sums the samples
-                let ops = loads.samples + (s.truncation() + 1) * 8;
-                crate::numeric::Tolerance::roundoff(ops).bound(loads.force_scale * (1.0 + s.radius))
-            }
+            (Some(Ok(loads)), Some(s)) => s.roundoff(loads),
             _ => 0.0,
         };
         Summary {

@@ -198,6 +198,16 @@ impl Substructures {
         2 * (self.truncation() + 1) + 3
     }
 
+    /// The round-off bound of [`Substructures::net_loads`]' coefficients:
+    /// one below it is zero as far as the computation can tell. Each sample
+    /// sums `N` substructures of `I + 1` harmonics, then the projection sums
+    /// the samples; the scale is the force scale times `1 + L` (forces and
+    /// torques alike).
+    pub fn roundoff(&self, loads: &NetLoads) -> f64 {
+        let ops = loads.samples + (self.truncation() + 1) * 8;
+        crate::numeric::Tolerance::roundoff(ops).bound(loads.force_scale * (1.0 + self.radius))
+    }
+
     /// The net force and torque of all substructures, summed directly over
     /// `k` at `M` rotor angles `theta_0 + 2 pi m / M` and projected onto
     /// orders `0..=I+1`. Every angle `i (theta_m + psi_k)` is reduced in

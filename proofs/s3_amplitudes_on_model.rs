@@ -1,0 +1,262 @@
+//! Eqs. (14), (15), (18a), (18b) and (23) read off the forced model: the
+//! amplitudes the paper's argument names, `A_j`, `B_j`, `C_{g,j}^{(i)}`,
+//! `D_{g,j}^{(i)}`, `E_j`, `H_{g,j}`, extracted from the full model's steady
+//! response to the substructure loads, and the printed relations between
+//! them checked off tuning too (at exact tuning they read `0 = 0 x
+//! something`).
+//!
+//! With `theta = n Omega t` and `q(t) = Re(q e^{i theta})` at order `n`:
+//! The paper's amplitudes are real; a forcing phase `phi` common to one
+//! order turns each into `|A| e^{i phi}`, and the relations hold for these
+//! complex amplitudes (the phase cancels). Eq. (14) at `jN - 1`, `x = |A|
+//! cos(theta + phi)`, `y = |A| sin(theta + phi)`, gives `A = (x + i y) / 2`
+//! and `x - i y = 0`, `mu = 0`; at `jN + 1`, `x = |B| cos`, `y = -|B| sin`,
+//! gives `B = (x - i y) / 2` and `x + i y = 0`. Eq. (15), `s_i = |C|
+//! sin(theta + phi - beta_i)`, gives `C_i = i s_i e^{i beta_i}`, and at
+//! order `jN + 1` it gives `D_i = i s_i e^{-i beta_i}`. Eq. (21) at `jN`:
+//! `mu = |E| sin`, `s = |H| sin`, so `E = i mu`, `H = i s_i`.
+//!
+//! Reference: the left-hand sides (`A_j`, `B_j`, `E_j`, and the whirl and
+//! rotation Eq. (14) says are absent) from the rotor's amplitudes.
+//! Candidate: the printed right-hand sides from each absorber's amplitude.
+//! All relative to the locked rotor's amplitude at the order. A pair of
+//! absorbers anywhere in the layout makes the translation elliptical (claim
+//! s3-mode-shapes), so the second whirl is not zero and Eq. (18) does not
+//! hold for the pair's neighbours either, except at an order where a tuned
+//! group of three or more holds the rotor still: limit of validity,
+//! declared by its failure set. Eq. (23) holds with pairs.
+
+use crate::claim::*;
+use crate::response::strategy::{Role, TuningCase, arb_tuning_case};
+use num_complex::Complex64 as C64;
+use proptest::prelude::*;
+
+static META: Meta = Meta {
+    id: "s3-amplitudes-on-model",
+    title: "Eqs. (14), (15), (18), (23) on the forced model",
+    source: Source {
+        equation: "(14), (15), (18), (23)",
+        section: "§3",
+    },
+    statement: r"\text{the forced model's amplitudes at } jN \mp 1 \text{ and } jN \text{ have the forms of Eqs. (14), (15), (21) and satisfy (18a), (18b), (23) for every absorber, tuned or not}",
+    printed: r"A_j = \frac{n_g^2 - (jN-1)^2}{(jN)^2} C_{g,j}^{(i)}, \quad B_j = -\frac{n_g^2 - (jN+1)^2}{(jN)^2} D_{g,j}^{(i)}, \quad E_j = \frac{n_g^2 - (jN)^2}{(l_g + r_g)(jN)^2} H_{g,j}, \text{ with } x, y \text{ of Eq. (14) and } s \text{ of Eq. (15)}",
+    correction: Some(Correction {
+        latex: r"\text{the same at an order } jN \mp 1 \text{ where every group has } N_g \ge 3 \text{ absorbers or one of them is tuned to it; (23) always}",
+        why: "Eq. (14) takes the translation at jN - 1 and jN + 1 to be circular whirls, which needs every group to be isotropic (three or more evenly spaced absorbers). A pair pushes along its line: the translation at the order is elliptical, the other whirl is not zero, and the absorber row is no longer Eq. (17)'s, so (18a) or (18b) fails for every absorber, unless a group of three or more tuned to that order holds the rotor still. The rotation is not affected: a pair's net torque comes only from the rotation, and Eq. (23) holds.",
+        kind: ErratumKind::LimitOfValidity,
+        difference: r"\text{the printed (14), (18a), (18b) fail exactly at an order } jN \mp 1 \text{ of a layout with a pair, unless a group of three or more is tuned to it}",
+    }),
+    reference: "from the full model's steady response to the substructure loads (exact at exact tuning): A_j = (x + i y)/2 at jN - 1, B_j = (x - i y)/2 at jN + 1, E_j = i mu at jN, and the other whirl and mu at jN -+ 1, each relative to the locked rotor's amplitude at its order",
+    candidate: "the printed right-hand sides of (18a), (18b), (23) with C_i = i s_i e^{i beta_i} and D_i = i s_i e^{-i beta_i} (Eq. (15)), H = i s_i (Eq. (21)), from each absorber's own amplitude; zero for the whirl and the rotation Eq. (14) leaves out (corrected: nothing about the translation at an order where a pair makes it elliptical)",
+    mutations: &[
+        Mutation {
+            id: "phase-turned",
+            description: "Eq. (15) with the phases turned: C_i from sin(theta + beta_i), D_i from sin(theta - beta_i)",
+        },
+        Mutation {
+            id: "plain-denominator",
+            description: "Eq. (23) without the arm: E_j = (n_g^2 - (jN)^2) / (jN)^2 H_{g,j}",
+        },
+        Mutation {
+            id: "sign-18a",
+            description: "(18a) with the sign of (18b): A_j = -(n_g^2 - (jN-1)^2) / (jN)^2 C",
+        },
+    ],
+};
+
+/// The claim.
+pub struct AmplitudesOnModel;
+
+/// The catalogue entry.
+pub static CLAIM: AmplitudesOnModel = AmplitudesOnModel;
+
+/// The amplitudes of one case, relative to the locked rotor at each order.
+struct Read {
+    /// `A_j`, `B_j`, `E_j`.
+    left: [C64; 3],
+    /// The whirl absent at `jN - 1`, the one absent at `jN + 1`, `mu` at
+    /// both.
+    absent: [C64; 4],
+    /// Per absorber: `(n_g^2, l + r, beta, s at jN - 1, s at jN + 1, s at
+    /// jN)`, the amplitudes relative as above.
+    absorbers: Vec<(f64, f64, f64, [C64; 3])>,
+    jn: f64,
+}
+
+fn read(case: &TuningCase) -> Result<Read, Undecided> {
+    let loads = case.loads().map_err(Undecided)?;
+    let jn = case.j * case.n();
+    let mut at = Vec::new();
+    for order in [jn - 1, jn + 1, jn] {
+        let a = case
+            .at(&loads, order as usize)
+            .map_err(|e| Undecided(e.to_string()))?;
+        let locked = a.locked;
+        let size = if order == jn {
+            locked[2].norm()
+        } else {
+            locked[0].norm().hypot(locked[1].norm())
+        };
+        if size == 0.0 {
+            return Err(Undecided(format!("no forcing at order {order}")));
+        }
+        at.push((a.steady, size));
+    }
+    let rel = |k: usize, v: C64| v / at[k].1;
+    let (minus, plus, rot) = (&at[0].0, &at[1].0, &at[2].0);
+    let absorbers = case
+        .system
+        .absorbers
+        .iter()
+        .enumerate()
+        .map(|(i, a)| {
+            (
+                a.pivot_radius / a.path_radius,
+                a.arm(),
+                a.angle,
+                [
+                    rel(0, minus.absorbers[i]),
+                    rel(1, plus.absorbers[i]),
+                    rel(2, rot.absorbers[i]),
+                ],
+            )
+        })
+        .collect();
+    Ok(Read {
+        left: [
+            rel(0, minus.forward()),
+            rel(1, plus.backward().conj()),
+            rel(2, C64::i() * rot.rotor[2]),
+        ],
+        absent: [
+            rel(0, minus.backward()),
+            rel(1, plus.forward()),
+            rel(0, minus.rotor[2]),
+            rel(1, plus.rotor[2]),
+        ],
+        absorbers,
+        jn: f64::from(jn),
+    })
+}
+
+fn parts(values: &[C64]) -> Vec<f64> {
+    values.iter().flat_map(|v| [v.re, v.im]).collect()
+}
+
+/// Whether the translation at `order` is elliptical: a pair in the layout,
+/// and no group of three or more tuned to the order to hold the rotor
+/// still there.
+fn elliptical(case: &TuningCase, order: f64) -> bool {
+    case.system.groups().iter().any(|g| g.len() == 2) && !case.isotropic_at(order)
+}
+
+/// `[elliptical at jN - 1, elliptical at jN + 1]`.
+fn failing(case: &TuningCase) -> [bool; 2] {
+    let jn = f64::from(case.j * case.n());
+    [elliptical(case, jn - 1.0), elliptical(case, jn + 1.0)]
+}
+
+impl Check for AmplitudesOnModel {
+    type Case = TuningCase;
+
+    fn meta(&self) -> &Meta {
+        &META
+    }
+
+    fn cases(&self) -> BoxedStrategy<TuningCase> {
+        arb_tuning_case().boxed()
+    }
+
+    fn counterexample(&self) -> Option<TuningCase> {
+        // a pair beside a group of four, neither tuned to harmonic 1
+        TuningCase::example(4, 1, &[(Role::Other, 4), (Role::Unity, 2)])
+    }
+
+    fn reference(&self, case: &TuningCase) -> Result<Reference, Undecided> {
+        let r = read(case)?;
+        let mut values = Vec::new();
+        for _ in &r.absorbers {
+            values.extend(parts(&r.left));
+        }
+        values.extend(parts(&r.absent));
+        let scale = 1.0 + r.left.iter().map(|v| v.norm()).sum::<f64>();
+        Ok(Reference { values, scale })
+    }
+
+    fn candidate(&self, case: &TuningCase, form: Form) -> Result<Candidate, Undecided> {
+        let r = read(case)?;
+        // the corrected form says nothing of the translation at an order
+        // where a pair makes it elliptical
+        let [silent_minus, silent_plus] = if form == Form::Corrected {
+            failing(case)
+        } else {
+            [false, false]
+        };
+        let jn = r.jn;
+        let i = C64::i();
+        let mut values = Vec::new();
+        let mut scale = 1.0;
+        for &(n2, arm, beta, [s_minus, s_plus, s_rot]) in &r.absorbers {
+            let turned = form == Form::Mutant("phase-turned");
+            let e = C64::from_polar(1.0, if turned { -beta } else { beta });
+            let c = i * s_minus * e;
+            let d = i * s_plus * e.conj();
+            let h = i * s_rot;
+            let sign_a = if form == Form::Mutant("sign-18a") {
+                -1.0
+            } else {
+                1.0
+            };
+            let a = c * (sign_a * (n2 - (jn - 1.0).powi(2)) / (jn * jn));
+            let b = d * (-(n2 - (jn + 1.0).powi(2)) / (jn * jn));
+            let arm = if form == Form::Mutant("plain-denominator") {
+                1.0
+            } else {
+                arm
+            };
+            let e_j = h * ((n2 - jn * jn) / (arm * jn * jn));
+            scale += a.norm() + b.norm() + e_j.norm();
+            let [a, b, e_j] = [(a, silent_minus), (b, silent_plus), (e_j, false)]
+                .map(|(v, silent)| (!silent).then_some(v));
+            for v in [a, b, e_j] {
+                values.extend([v.map(|v| v.re), v.map(|v| v.im)]);
+            }
+        }
+        for silent in [silent_minus, silent_plus, false, false] {
+            values.extend([(!silent).then_some(0.0); 2]);
+        }
+        Ok(Candidate { values, scale })
+    }
+
+    fn declared(&self, case: &TuningCase) -> Result<Declared<f64>, Undecided> {
+        Ok(Declared::Fails(failing(case).iter().any(|&f| f)))
+    }
+
+    fn tolerance(&self, case: &TuningCase) -> Tolerance {
+        Tolerance::roundoff(64 * case.system.dof())
+    }
+
+    fn component(&self, case: &TuningCase, index: usize) -> String {
+        let na = case.system.absorbers.len();
+        let part = ["Re", "Im"][index % 2];
+        if index < 6 * na {
+            let (absorber, which) = (index / 6, (index % 6) / 2);
+            format!(
+                "{part} {} from absorber s{} (relative to the locked rotor)",
+                ["A_j (18a)", "B_j (18b)", "E_j (23)"][which],
+                absorber + 1
+            )
+        } else {
+            let k = (index - 6 * na) / 2;
+            format!(
+                "{part} {} (zero by Eq. (14))",
+                [
+                    "backward whirl at jN - 1",
+                    "forward whirl at jN + 1",
+                    "mu at jN - 1",
+                    "mu at jN + 1"
+                ][k]
+            )
+        }
+    }
+}
