@@ -110,6 +110,69 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Read a system file with substructures and print the steady response
+    /// of the linear model, Eq. (8), to the substructure loads of §2, order
+    /// by order, against the same rotor with its absorbers locked.
+    ///
+    /// Each forced order n (frequency n Omega in the rotating frame) is
+    /// solved on its own, exactly at exact tuning: an undamped absorber
+    /// tuned to the order is a constraint on the rotor, and a group of three
+    /// or more so tuned holds the rotor still (translation 0, not a small
+    /// number). A forcing that drives a free undamped mode at its own
+    /// frequency is reported as a resonance in its row. The layout must be
+    /// balanced (the model is about q = 0).
+    ///
+    /// Exit status: 0 printed (resonances included); 1 the file cannot be
+    /// read, is invalid, has no substructures or is not balanced; 2 usage
+    /// error.
+    Response {
+        /// The system file (TOML; see examples/ and the book's reference).
+        #[arg(value_name = "FILE")]
+        file: PathBuf,
+        /// Print JSON (schema `cpva-response`, with a version field): per
+        /// order the force (complex amplitudes [re, im] of F_x, F_y, T with
+        /// a cos + b sin written a - i b, and its whirls), the response (x,
+        /// y, mu, every absorber, the absorbers at exact tuning, how many
+        /// absorber modes are left free), the locked rotor, or the error.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Sweep the tuning order of one group and print the rotor's steady
+    /// response at every forced order against it (CSV by default).
+    ///
+    /// The group's path radius follows the tuning, r = l / n^2, its pivot
+    /// stays. Columns: tuning_order, then translation_n and rotation_n for
+    /// each forced order n (empty where there is no steady state: a
+    /// resonance). The locked-absorber baseline is in the JSON.
+    ///
+    /// Exit status: 0 written; 1 the file cannot be read or is invalid, or
+    /// the plot cannot be written; 2 usage error.
+    Sweep {
+        /// The system file (TOML).
+        #[arg(value_name = "FILE")]
+        file: PathBuf,
+        /// The group to retune, numbered from 0 in the order of the file's
+        /// `[[groups]]`.
+        #[arg(long, value_name = "G")]
+        group: usize,
+        /// The range of tuning orders, e.g. `2.5..5.5`.
+        #[arg(long, value_name = "A..B", value_parser = parse_range)]
+        orders: (f64, f64),
+        /// Number of evenly spaced tuning orders, ends included.
+        #[arg(long, default_value_t = 201, value_name = "K")]
+        points: usize,
+        /// Print JSON (schema `cpva-sweep`) instead of CSV.
+        #[arg(long)]
+        json: bool,
+        /// Also draw the sweep as an SVG figure into this file: log10 of
+        /// the response relative to the locked absorbers, per order. An
+        /// existing file is replaced only if an earlier sweep wrote it.
+        #[arg(long, value_name = "FILE.svg")]
+        plot: Option<PathBuf>,
+        /// No progress bar on standard error.
+        #[arg(long, short)]
+        quiet: bool,
+    },
     /// Print the exact derivation of a claim step by step: the inputs, each
     /// rule applied, the result, and its comparison with the printed form.
     ///
@@ -243,6 +306,27 @@ pub fn run(
         }
         Command::Derive { id, latex, json } => derive(catalogue, &id, latex, json, out, err),
         Command::Model { file, json } => model(&file, json, out, err),
+        Command::Response { file, json } => response(&file, json, out, err),
+        Command::Sweep {
+            file,
+            group,
+            orders,
+            points,
+            json,
+            plot,
+            quiet,
+        } => {
+            let progress = terminal.stderr && !quiet;
+            let args = SweepArgs {
+                group,
+                orders,
+                points,
+                json,
+                plot,
+                progress,
+            };
+            sweep(&file, &args, out, err)
+        }
         Command::Book {
             book,
             out: dir,
@@ -484,19 +568,8 @@ fn derive(
 }
 
 fn model(file: &Path, json: bool, out: &mut dyn Write, err: &mut dyn Write) -> u8 {
-    let text = match read_bounded(file) {
-        Ok(t) => t,
-        Err(e) => {
-            let _ = writeln!(err, "error: cannot read {}: {e}", file.display());
-            return FAILED;
-        }
-    };
-    let system = match crate::system::System::from_toml(&text) {
-        Ok(system) => system,
-        Err(e) => {
-            let _ = writeln!(err, "error: {}: {e}", file.display());
-            return FAILED;
-        }
+    let Some(system) = system_file(file, err) else {
+        return FAILED;
     };
     let summary = crate::system::Summary::of(&system);
     let written = if json {
@@ -512,6 +585,179 @@ fn model(file: &Path, json: bool, out: &mut dyn Write, err: &mut dyn Write) -> u
             FAILED
         }
     }
+}
+
+/// `A..B` as two numbers.
+fn parse_range(text: &str) -> Result<(f64, f64), String> {
+    let (a, b) = text
+        .split_once("..")
+        .ok_or_else(|| format!("expected A..B (for example 2.5..5.5), got {text:?}"))?;
+    let number = |t: &str| {
+        t.trim()
+            .parse::<f64>()
+            .map_err(|e| format!("{t:?} is not a number ({e})"))
+    };
+    Ok((number(a)?, number(b)?))
+}
+
+/// A system file, read and validated, or the message (already written).
+fn system_file(file: &Path, err: &mut dyn Write) -> Option<crate::system::System> {
+    let text = match read_bounded(file) {
+        Ok(t) => t,
+        Err(e) => {
+            let _ = writeln!(err, "error: cannot read {}: {e}", file.display());
+            return None;
+        }
+    };
+    match crate::system::System::from_toml(&text) {
+        Ok(system) => Some(system),
+        Err(e) => {
+            let _ = writeln!(err, "error: {}: {e}", file.display());
+            None
+        }
+    }
+}
+
+fn response(file: &Path, json: bool, out: &mut dyn Write, err: &mut dyn Write) -> u8 {
+    let Some(system) = system_file(file, err) else {
+        return FAILED;
+    };
+    let rows = match crate::response::table::table(&system) {
+        Ok(rows) => rows,
+        Err(e) => {
+            let _ = writeln!(err, "error: {}: {e}", file.display());
+            return FAILED;
+        }
+    };
+    if json {
+        match report::response::json(&system, &rows) {
+            Ok(text) => put(out, err, &text, OK),
+            Err(e) => {
+                let _ = writeln!(err, "error: {e}");
+                FAILED
+            }
+        }
+    } else {
+        put(out, err, &report::response::text(&system, &rows), OK)
+    }
+}
+
+/// The options of `cpva sweep`.
+struct SweepArgs {
+    group: usize,
+    orders: (f64, f64),
+    points: usize,
+    json: bool,
+    plot: Option<PathBuf>,
+    progress: bool,
+}
+
+/// The first line of a figure `cpva sweep` writes, by which a later sweep
+/// knows it may replace the file.
+const SWEEP_MARK: &str = "<!-- written by cpva sweep -->";
+
+fn sweep(file: &Path, args: &SweepArgs, out: &mut dyn Write, err: &mut dyn Write) -> u8 {
+    let Some(system) = system_file(file, err) else {
+        return FAILED;
+    };
+    // refuse a plot file that is not ours before computing anything
+    if let Some(plot) = &args.plot
+        && let Err(e) = check_plot_target(plot)
+    {
+        let _ = writeln!(err, "error: --plot {}: {e}", plot.display());
+        return FAILED;
+    }
+    let total = args.points;
+    let step = (total / 100).max(1);
+    let mut progress = |k: usize| {
+        if args.progress && (k.is_multiple_of(step) || k == total) {
+            let mut stderr = std::io::stderr().lock();
+            let _ = write!(stderr, "\r\x1b[2K[{k}/{total}] tuning orders");
+            if k == total {
+                let _ = writeln!(stderr);
+            }
+        }
+    };
+    let result = match crate::response::table::sweep(
+        &system,
+        args.group,
+        args.orders,
+        args.points,
+        &mut progress,
+    ) {
+        Ok(r) => r,
+        Err(e) => {
+            let _ = writeln!(err, "error: {}: {e}", file.display());
+            return FAILED;
+        }
+    };
+    if let Some(plot) = &args.plot {
+        let figure = report::response::sweep_figure(&result, 12);
+        let written = report::plots::render(&figure)
+            .and_then(|svg| write_plot(plot, &format!("{SWEEP_MARK}\n{svg}")));
+        if let Err(e) = written {
+            let _ = writeln!(err, "error: --plot {}: {e}", plot.display());
+            return FAILED;
+        }
+    }
+    let text = if args.json {
+        match report::response::sweep_json(&result) {
+            Ok(t) => t,
+            Err(e) => {
+                let _ = writeln!(err, "error: {e}");
+                return FAILED;
+            }
+        }
+    } else {
+        report::response::sweep_csv(&result)
+    };
+    put(out, err, &text, OK)
+}
+
+/// A plot may go where nothing is, or over a figure an earlier sweep wrote.
+fn check_plot_target(path: &Path) -> Result<(), String> {
+    match std::fs::symlink_metadata(path) {
+        Err(e) if e.kind() == ErrorKind::NotFound => {
+            let parent = path
+                .parent()
+                .filter(|p| !p.as_os_str().is_empty())
+                .unwrap_or(Path::new("."));
+            if parent.is_dir() {
+                Ok(())
+            } else {
+                Err(format!("its folder {} does not exist", parent.display()))
+            }
+        }
+        Err(e) => Err(e.to_string()),
+        Ok(m) if !m.is_file() => Err("exists and is not a regular file; not replaced".into()),
+        Ok(_) => {
+            let head = read_bounded(path).unwrap_or_default();
+            if head.starts_with(SWEEP_MARK) {
+                Ok(())
+            } else {
+                Err("exists and was not written by cpva sweep; not replaced (remove it or choose another name)".into())
+            }
+        }
+    }
+}
+
+/// Write the figure beside its target and move it into place, so that a
+/// failure leaves no partial file.
+fn write_plot(path: &Path, svg: &str) -> Result<(), String> {
+    check_plot_target(path)?;
+    let name = path
+        .file_name()
+        .ok_or("has no file name")?
+        .to_string_lossy()
+        .into_owned();
+    let staging = path.with_file_name(format!(".{name}.cpva-{}", std::process::id()));
+    let result = std::fs::write(&staging, svg)
+        .and_then(|()| std::fs::rename(&staging, path))
+        .map_err(|e| e.to_string());
+    if result.is_err() {
+        let _ = std::fs::remove_file(&staging);
+    }
+    result
 }
 
 /// The largest system file read, in bytes: far above any real layout (a

@@ -711,3 +711,146 @@ fn a_closed_reader_ends_quietly_and_other_write_errors_are_reported() {
         assert!(err.is_empty(), "{args:?}: {}", text(&err));
     }
 }
+
+fn scratch(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("cpva-cli-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+#[test]
+fn response_shows_exact_cancellation_and_its_json_has_a_schema() {
+    let out = cpva(&["response", "examples/four-bladed-3-5.toml"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let table = text(&out.stdout);
+    assert!(table.contains("4 absorber(s) at exact tuning"), "{table}");
+    let out = cpva(&["response", "examples/four-bladed-3-5.toml", "--json"]);
+    assert_eq!(out.status.code(), Some(0));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
+    assert_eq!(v["schema"], "cpva-response");
+    assert_eq!(v["version"], 1);
+    let orders = v["orders"].as_array().unwrap();
+    let at = |n: f64| orders.iter().find(|o| o["order"] == n).unwrap();
+    // the groups at 3 and 5 hold the rotor exactly still there
+    for n in [3.0, 5.0] {
+        assert_eq!(at(n)["response"]["rotor"]["translation"], 0.0);
+        assert!(at(n)["locked"]["translation"].as_f64().unwrap() > 1e-6);
+        assert_eq!(at(n)["response"]["free"], 1);
+    }
+    // order 1 (the term Eqs. (4)-(5) omit) is not cancelled
+    let one = at(1.0);
+    assert_eq!(
+        one["response"]["rotor"]["translation"],
+        one["locked"]["translation"]
+    );
+}
+
+#[test]
+fn response_refuses_what_it_cannot_solve_with_the_reason() {
+    let out = cpva(&["response", "examples/four-bladed-4.toml"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(text(&out.stderr).contains("no [substructures]"));
+    let dir = scratch("unbalanced");
+    let file = dir.join("one.toml");
+    std::fs::write(
+        &file,
+        "[rotor]\nmass = 1.0\ninertia = 1.0\nbearing_stiffness = 100.0\nspeed = 3.0\n\n\
+         [[absorbers]]\nmass = 0.1\npivot_radius = 0.3\npath_radius = 0.1\nangle_deg = 0.0\n\n\
+         [substructures]\nn = 3\nradius = 1.0\np = [0.0, 1.0]\nq = [0.0, 0.0]\ns = [0.0, 0.0]\nt = [0.0, 0.0]\n",
+    )
+    .unwrap();
+    let out = cpva(&["response", file.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1), "{}", text(&out.stderr));
+    assert!(
+        text(&out.stderr).contains("not balanced"),
+        "{}",
+        text(&out.stderr)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn sweep_writes_csv_json_and_a_plot_it_may_replace() {
+    let args = [
+        "sweep",
+        "examples/four-bladed-3-5.toml",
+        "--group",
+        "0",
+        "--orders",
+        "2..4",
+        "--points",
+        "5",
+    ];
+    let out = cpva(&args);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let csv = text(&out.stdout);
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines.len(), 6, "{csv}");
+    assert!(lines[0].starts_with("tuning_order,translation_1,rotation_1,translation_3"));
+    // at the tuning order 3 the translation at order 3 is exactly zero
+    let row: Vec<&str> = lines[3].split(',').collect();
+    assert_eq!(row[0], "3");
+    assert_eq!(row[3].parse::<f64>().unwrap(), 0.0);
+    let row: Vec<&str> = lines[1].split(',').collect();
+    assert!(row[3].parse::<f64>().unwrap() > 0.0);
+    let mut json = args.to_vec();
+    json.push("--json");
+    let v: serde_json::Value = serde_json::from_slice(&cpva(&json).stdout).unwrap();
+    assert_eq!(v["schema"], "cpva-sweep");
+    assert_eq!(v["points"].as_array().unwrap().len(), 5);
+
+    let dir = scratch("sweep-plot");
+    let plot = dir.join("sweep.svg");
+    let mut with_plot = args.to_vec();
+    with_plot.extend(["--plot", plot.to_str().unwrap()]);
+    let out = cpva(&with_plot);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let svg = std::fs::read_to_string(&plot).unwrap();
+    assert!(svg.contains("<svg") && svg.contains("translation at order 3"));
+    // its own figure is replaced, a user's file is not
+    assert_eq!(cpva(&with_plot).status.code(), Some(0));
+    std::fs::write(&plot, "my notes").unwrap();
+    let out = cpva(&with_plot);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(text(&out.stderr).contains("not written by cpva sweep"));
+    assert_eq!(std::fs::read_to_string(&plot).unwrap(), "my notes");
+    assert!(
+        out.stdout.is_empty(),
+        "nothing written when the plot is refused"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn sweep_names_the_bad_argument() {
+    for (args, needle) in [
+        (vec!["--group", "7", "--orders", "2..4"], "--group 7"),
+        (vec!["--group", "0", "--orders", "4..2"], "below the last"),
+        (vec!["--group", "0", "--orders", "0..4"], "[0.001, 1000]"),
+        (
+            vec!["--group", "0", "--orders", "2..4", "--points", "1"],
+            "--points",
+        ),
+    ] {
+        let mut full = vec!["sweep", "examples/four-bladed-3-5.toml"];
+        full.extend(args);
+        let out = cpva(&full);
+        assert_eq!(out.status.code(), Some(1), "{full:?}");
+        assert!(
+            text(&out.stderr).contains(needle),
+            "{full:?}: {}",
+            text(&out.stderr)
+        );
+    }
+    let out = cpva(&[
+        "sweep",
+        "examples/four-bladed-3-5.toml",
+        "--group",
+        "0",
+        "--orders",
+        "2-4",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(text(&out.stderr).contains("expected A..B"));
+}

@@ -12,6 +12,9 @@ pub enum Mark {
     /// A line through the points, a dot at the first and a triangle at the
     /// seventh (where it goes next).
     Path,
+    /// A line through the points, nothing more (a curve against a swept
+    /// parameter).
+    Line,
 }
 
 /// How the axes are framed.
@@ -21,6 +24,8 @@ pub enum Frame {
     Spectrum,
     /// A square centred on the origin, wide enough for every layer.
     Square,
+    /// The points' own extent on both axes (curves against a parameter).
+    Lines,
 }
 
 /// One layer of a figure.

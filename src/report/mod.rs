@@ -1,7 +1,8 @@
 //! Rendering, and nothing else: every function here receives finished
 //! reports and writes them. One file per output: `cpva verify`'s table and
 //! JSON ([`verify`]), `cpva derive` ([`mod@derive`]), `cpva model` ([`model`]),
-//! `cpva coverage` ([`coverage`]), the book ([`book`]), with the shared
+//! `cpva coverage` ([`coverage`]), `cpva response` and `cpva sweep`
+//! ([`response`]), the book ([`book`]), with the shared
 //! formatting in [`mod@format`], LaTeX to MathML in [`math`] and SVG figures in
 //! [`plots`].
 //!
@@ -16,6 +17,7 @@ pub mod format;
 pub mod math;
 pub mod model;
 pub mod plots;
+pub mod response;
 pub mod verify;
 
 pub use derive::derivation_text;

@@ -5,12 +5,29 @@
 use crate::claim::figure::{Figure, Frame, Mark};
 use plotters::prelude::*;
 
+/// The smallest and largest of finite values (a unit range when they
+/// coincide or there are none).
+fn extent(values: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (lo, hi) = values
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+            (lo.min(v), hi.max(v))
+        });
+    if lo.is_finite() && hi > lo {
+        (lo, hi)
+    } else if lo.is_finite() {
+        (lo - 0.5, lo + 0.5)
+    } else {
+        (0.0, 1.0)
+    }
+}
+
 fn err(e: impl std::fmt::Display) -> String {
     format!("plot: {e}")
 }
 
 /// The colours of the layers, in order.
-const COLOURS: [RGBColor; 3] = [BLUE, RED, GREEN];
+const COLOURS: [RGBColor; 6] = [BLUE, RED, GREEN, MAGENTA, RGBColor(255, 140, 0), BLACK];
 
 /// Draw a figure.
 pub fn render(figure: &Figure) -> Result<String, String> {
@@ -32,6 +49,12 @@ pub fn render(figure: &Figure) -> Result<String, String> {
                     * 1.6;
                 (-r..r, -r..r, 10)
             }
+            Frame::Lines => {
+                let (x0, x1) = extent(points().map(|p| p.0));
+                let (y0, y1) = extent(points().map(|p| p.1));
+                let pad = (y1 - y0) * 0.05;
+                (x0..x1, y0 - pad..y1 + pad, 10)
+            }
         };
         let mut chart = ChartBuilder::on(&root)
             .caption(&figure.caption, ("sans-serif", 18))
@@ -48,7 +71,7 @@ pub fn render(figure: &Figure) -> Result<String, String> {
                     .x_label_formatter(&|x| format!("{x:.0}"))
                     .disable_x_mesh();
             }
-            Frame::Square => {
+            Frame::Square | Frame::Lines => {
                 mesh.x_label_formatter(&|v| format!("{:.1}", v + 0.0))
                     .y_label_formatter(&|v| format!("{:.1}", v + 0.0));
             }
@@ -80,6 +103,18 @@ pub fn render(figure: &Figure) -> Result<String, String> {
                         .label(&layer.label)
                         .legend(move |(x, y)| Cross::new((x + 6, y), 5, colour.stroke_width(2)));
                 }
+                Mark::Line => {
+                    chart
+                        .draw_series(LineSeries::new(
+                            layer.points.iter().copied(),
+                            colour.stroke_width(2),
+                        ))
+                        .map_err(err)?
+                        .label(&layer.label)
+                        .legend(move |(x, y)| {
+                            PathElement::new(vec![(x, y), (x + 16, y)], colour.stroke_width(2))
+                        });
+                }
                 Mark::Path => {
                     chart
                         .draw_series(LineSeries::new(
@@ -106,8 +141,14 @@ pub fn render(figure: &Figure) -> Result<String, String> {
             }
         }
         let mut labels = chart.configure_series_labels();
-        if figure.frame == Frame::Square {
-            labels.position(SeriesLabelPosition::LowerRight);
+        match figure.frame {
+            Frame::Square => {
+                labels.position(SeriesLabelPosition::LowerRight);
+            }
+            Frame::Lines => {
+                labels.position(SeriesLabelPosition::UpperRight);
+            }
+            Frame::Spectrum => {}
         }
         labels
             .background_style(WHITE.mix(0.9))

@@ -4,7 +4,8 @@
 //! `F(t) = Re(F e^{i n Omega t})` in the rotating basis, drives the steady
 //! response `q(t) = Re(q e^{i n Omega t})` with
 //! `Z(n Omega) q = F`, `Z(w) = -w^2 M + i w (Omega G + D) + K_b -
-//! Omega^2 K_Omega + Omega H` (the matrices of [`crate::system::Linear`]).
+//! Omega^2 K_Omega + Omega H` (the matrices of [`crate::system::Linear`],
+//! taken entry by entry).
 //!
 //! # Exact at exact tuning
 //!
@@ -38,12 +39,13 @@
 
 use crate::numeric::Tolerance;
 use crate::system::System;
-use crate::system::linear::{Linear, S1};
+use crate::system::linear::{Part, S1, entries};
 use nalgebra::{DMatrix, Matrix3, SVD, Vector3};
 use num_complex::Complex64 as C64;
 use serde::Serialize;
 
 pub mod strategy;
+pub mod table;
 
 /// Singular values below this fraction of the largest are zero (the rank
 /// of a matrix whose entries each come from a few operations on the
@@ -194,19 +196,23 @@ impl Steady {
     }
 }
 
-/// The blocks of `Z` for one system, built once from [`Linear`] and used
-/// at any order: the rotor block, the couplings, the absorbers' diagonal.
+/// The blocks of `Z` for one system, built once from the entries of Eq. (8)
+/// ([`crate::system::linear::entries`], in time linear in the number of
+/// absorbers) and used at any order: the rotor block, the couplings, the
+/// absorbers' diagonal, each as its three parts `M`, `Omega G + D` and
+/// `K_b - Omega^2 K_Omega + Omega H`.
 #[derive(Clone, Debug)]
 pub struct Plant {
     omega: f64,
-    /// Rotor block of `M`, `Omega G + D`, `K + Omega H`.
+    /// Rotor block of the three parts.
     rotor: [Matrix3<f64>; 3],
-    /// Rotor rows, absorber columns (3 x N_a) of the same three.
-    rows: [DMatrix<f64>; 3],
-    /// Absorber rows, rotor columns (N_a x 3).
-    cols: [DMatrix<f64>; 3],
-    /// The absorbers' diagonal of the three.
-    diagonal: [Vec<f64>; 3],
+    /// Per absorber `i`, per part: the column `Z[r, s_i]` over the rotor
+    /// rows `r`.
+    rows: Vec<[[f64; 3]; 3]>,
+    /// Per absorber, per part: the row `Z[s_i, r]`.
+    cols: Vec<[[f64; 3]; 3]>,
+    /// Per absorber, per part: `Z[s_i, s_i]`.
+    diagonal: Vec<[f64; 3]>,
 }
 
 impl Plant {
@@ -215,41 +221,42 @@ impl Plant {
         if !system.is_balanced() {
             return Err(ResponseError::Unbalanced);
         }
-        Ok(Plant::of_linear(&Linear::of(system), system.rotor.speed))
-    }
-
-    /// The blocks of given matrices at speed `omega`. The absorber block of
-    /// each must be diagonal (absorbers couple only through the rotor), as
-    /// Eq. (8)'s is.
-    pub fn of_linear(linear: &Linear, omega: f64) -> Plant {
-        let mass = linear.M.clone();
-        let velocity = &linear.G * omega + &linear.D;
-        let stiffness = linear.stiffness(omega) + &linear.H * omega;
-        let n = mass.nrows();
-        let na = n - S1;
-        let parts = [mass, velocity, stiffness];
-        let rotor = parts.each_ref().map(|p| Matrix3::from_fn(|i, j| p[(i, j)]));
-        let rows = parts
-            .each_ref()
-            .map(|p| p.view((0, S1), (S1, na)).into_owned());
-        let cols = parts
-            .each_ref()
-            .map(|p| p.view((S1, 0), (na, S1)).into_owned());
-        let diagonal = parts
-            .each_ref()
-            .map(|p| (0..na).map(|i| p[(S1 + i, S1 + i)]).collect());
-        Plant {
+        let omega = system.rotor.speed;
+        let na = system.absorbers.len();
+        let mut plant = Plant {
             omega,
-            rotor,
-            rows,
-            cols,
-            diagonal,
-        }
+            rotor: [Matrix3::zeros(); 3],
+            rows: vec![[[0.0; 3]; 3]; na],
+            cols: vec![[[0.0; 3]; 3]; na],
+            diagonal: vec![[0.0; 3]; na],
+        };
+        let mut coupled = false;
+        entries(system, |part, row, col, v| {
+            // the part of Z and its factor
+            let (k, v) = match part {
+                Part::M => (0, v),
+                Part::G => (1, omega * v),
+                Part::D => (1, v),
+                Part::K_b => (2, v),
+                Part::K_Omega => (2, -omega * omega * v),
+                Part::H => (2, omega * v),
+            };
+            match (row < S1, col < S1) {
+                (true, true) => plant.rotor[k][(row, col)] += v,
+                (true, false) => plant.rows[col - S1][k][row] += v,
+                (false, true) => plant.cols[row - S1][k][col] += v,
+                (false, false) if row == col => plant.diagonal[row - S1][k] += v,
+                (false, false) => coupled |= v != 0.0,
+            }
+        });
+        // Eq. (8) couples absorbers only through the rotor
+        assert!(!coupled, "an absorber-absorber entry off the diagonal");
+        Ok(plant)
     }
 
     /// Number of absorbers.
     pub fn absorbers(&self) -> usize {
-        self.diagonal[0].len()
+        self.diagonal.len()
     }
 
     /// `-w^2 a + i w b + c` for the parts `(a, b, c)` at `w = n Omega`.
@@ -272,22 +279,22 @@ impl Plant {
     }
 
     fn row(&self, w: f64, i: usize) -> Vector3<C64> {
-        let [m, b, k] = &self.rows;
-        Vector3::from_fn(|r, _| self.combine(w, m[(r, i)], b[(r, i)], k[(r, i)]))
+        let [m, b, k] = &self.rows[i];
+        Vector3::from_fn(|r, _| self.combine(w, m[r], b[r], k[r]))
     }
 
     fn col(&self, w: f64, i: usize) -> Vector3<C64> {
-        let [m, b, k] = &self.cols;
-        Vector3::from_fn(|c, _| self.combine(w, m[(i, c)], b[(i, c)], k[(i, c)]))
+        let [m, b, k] = &self.cols[i];
+        Vector3::from_fn(|c, _| self.combine(w, m[c], b[c], k[c]))
     }
 
     /// The absorber's diagonal entry and whether it is zero to round-off
     /// (an undamped absorber at exact tuning).
     fn diagonal(&self, w: f64, i: usize) -> (C64, bool) {
-        let [m, b, k] = &self.diagonal;
-        let d = self.combine(w, m[i], b[i], k[i]);
-        let bound = Tolerance::roundoff(4).bound(Self::magnitude(w, m[i], b[i], k[i]));
-        let tuned = b[i] == 0.0 && d.norm() <= bound;
+        let [m, b, k] = self.diagonal[i];
+        let d = self.combine(w, m, b, k);
+        let bound = Tolerance::roundoff(4).bound(Self::magnitude(w, m, b, k));
+        let tuned = b == 0.0 && d.norm() <= bound;
         (d, tuned)
     }
 

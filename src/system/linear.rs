@@ -56,77 +56,112 @@ pub const MU: usize = 2;
 /// The index of the first absorber's `s`.
 pub const S1: usize = 3;
 
+/// Which matrix of Eq. (8) an entry belongs to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[allow(non_camel_case_types)] // the paper's names
+pub enum Part {
+    /// `M`.
+    M,
+    /// `G`.
+    G,
+    /// `K_b`.
+    K_b,
+    /// `K_Omega`.
+    K_Omega,
+    /// `D`.
+    D,
+    /// `H`.
+    H,
+}
+
+/// The non-zero entries of the matrices of Eq. (8), each given once to
+/// `add(part, row, column, value)` to be added in (an entry may come in
+/// several parts that sum). The one place the closed form is written:
+/// [`Linear::of`] collects it into dense matrices, the steady-state solver
+/// into blocks ([`crate::response::Plant`]), in time linear in the number
+/// of absorbers.
+pub fn entries(system: &System, mut add: impl FnMut(Part, usize, usize, f64)) {
+    let c_b = system.rotor.bearing_damping;
+    add(Part::D, X, X, c_b);
+    add(Part::D, Y, Y, c_b);
+    add(Part::H, Y, X, c_b);
+    add(Part::H, X, Y, -c_b);
+    let m_tot = system.total_mass();
+    add(Part::M, X, X, m_tot);
+    add(Part::M, Y, Y, m_tot);
+    add(Part::M, MU, MU, system.rotor.inertia);
+    add(Part::G, Y, X, 2.0 * m_tot);
+    add(Part::G, X, Y, -2.0 * m_tot);
+    add(Part::K_b, X, X, system.rotor.bearing_stiffness);
+    add(Part::K_b, Y, Y, system.rotor.bearing_stiffness);
+    add(Part::K_Omega, X, X, m_tot);
+    add(Part::K_Omega, Y, Y, m_tot);
+    for (k, a) in system.absorbers.iter().enumerate() {
+        let i = S1 + k;
+        let (m, rho) = (a.mass, a.arm());
+        let (s, c) = a.angle.sin_cos();
+        add(Part::M, MU, MU, m * rho * rho);
+        for (row, col, v) in [
+            (X, MU, -m * rho * s),
+            (Y, MU, m * rho * c),
+            (X, i, -m * s),
+            (Y, i, m * c),
+            (MU, i, m * rho),
+        ] {
+            add(Part::M, row, col, v);
+            add(Part::M, col, row, v);
+        }
+        add(Part::M, i, i, m);
+        add(Part::D, i, i, a.damping);
+        for (row, col, v) in [
+            (MU, X, 2.0 * m * rho * c),
+            (MU, Y, 2.0 * m * rho * s),
+            (i, X, 2.0 * m * c),
+            (i, Y, 2.0 * m * s),
+        ] {
+            add(Part::G, row, col, v);
+            add(Part::G, col, row, -v);
+        }
+        for (row, col, v) in [
+            (X, MU, -m * rho * s),
+            (Y, MU, m * rho * c),
+            (X, i, -m * s),
+            (Y, i, m * c),
+        ] {
+            add(Part::K_Omega, row, col, v);
+            add(Part::K_Omega, col, row, v);
+        }
+        add(Part::K_Omega, i, i, -m * a.pivot_radius / a.path_radius);
+    }
+}
+
 impl Linear {
-    /// The closed form for a system.
+    /// The closed form for a system ([`entries`] collected into dense
+    /// matrices).
     #[allow(non_snake_case)]
     pub fn of(system: &System) -> Linear {
         let n = system.dof();
-        let mut M = DMatrix::zeros(n, n);
-        let mut G = DMatrix::zeros(n, n);
-        let mut K_b = DMatrix::zeros(n, n);
-        let mut K_Omega = DMatrix::zeros(n, n);
-        let mut D = DMatrix::zeros(n, n);
-        let mut H = DMatrix::zeros(n, n);
-        let c_b = system.rotor.bearing_damping;
-        D[(X, X)] = c_b;
-        D[(Y, Y)] = c_b;
-        H[(Y, X)] = c_b;
-        H[(X, Y)] = -c_b;
-        let m_tot = system.total_mass();
-        M[(X, X)] = m_tot;
-        M[(Y, Y)] = m_tot;
-        M[(MU, MU)] = system.rotor.inertia;
-        G[(Y, X)] = 2.0 * m_tot;
-        G[(X, Y)] = -2.0 * m_tot;
-        K_b[(X, X)] = system.rotor.bearing_stiffness;
-        K_b[(Y, Y)] = system.rotor.bearing_stiffness;
-        K_Omega[(X, X)] = m_tot;
-        K_Omega[(Y, Y)] = m_tot;
-        for (k, a) in system.absorbers.iter().enumerate() {
-            let i = S1 + k;
-            let (m, rho) = (a.mass, a.arm());
-            let (s, c) = a.angle.sin_cos();
-            M[(MU, MU)] += m * rho * rho;
-            for (row, col, v) in [
-                (X, MU, -m * rho * s),
-                (Y, MU, m * rho * c),
-                (X, i, -m * s),
-                (Y, i, m * c),
-                (MU, i, m * rho),
-            ] {
-                M[(row, col)] += v;
-                M[(col, row)] += v;
-            }
-            M[(i, i)] = m;
-            D[(i, i)] = a.damping;
-            for (row, col, v) in [
-                (MU, X, 2.0 * m * rho * c),
-                (MU, Y, 2.0 * m * rho * s),
-                (i, X, 2.0 * m * c),
-                (i, Y, 2.0 * m * s),
-            ] {
-                G[(row, col)] += v;
-                G[(col, row)] -= v;
-            }
-            for (row, col, v) in [
-                (X, MU, -m * rho * s),
-                (Y, MU, m * rho * c),
-                (X, i, -m * s),
-                (Y, i, m * c),
-            ] {
-                K_Omega[(row, col)] += v;
-                K_Omega[(col, row)] += v;
-            }
-            K_Omega[(i, i)] = -m * a.pivot_radius / a.path_radius;
-        }
-        Linear {
-            M,
-            G,
-            K_b,
-            K_Omega,
-            D,
-            H,
-        }
+        let zeros = || DMatrix::zeros(n, n);
+        let mut l = Linear {
+            M: zeros(),
+            G: zeros(),
+            K_b: zeros(),
+            K_Omega: zeros(),
+            D: zeros(),
+            H: zeros(),
+        };
+        entries(system, |part, row, col, v| {
+            let m = match part {
+                Part::M => &mut l.M,
+                Part::G => &mut l.G,
+                Part::K_b => &mut l.K_b,
+                Part::K_Omega => &mut l.K_Omega,
+                Part::D => &mut l.D,
+                Part::H => &mut l.H,
+            };
+            m[(row, col)] += v;
+        });
+        l
     }
 
     /// `K_b - Omega^2 K_Omega` at the system's speed.

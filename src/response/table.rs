@@ -1,0 +1,205 @@
+//! What `cpva response` and `cpva sweep` show: the steady response to the
+//! substructure loads order by order against the locked-absorber baseline,
+//! and the rotor's response against the tuning order of one group.
+//! Computed here; the report only writes it.
+
+use super::{Harmonic, Plant, ResponseError, Steady};
+use crate::system::System;
+use crate::system::layout::ORDER_RANGE;
+use num_complex::Complex64 as C64;
+
+/// The most points a sweep takes.
+pub const MAX_POINTS: usize = 1_000_000;
+
+/// One order of the forcing with its responses.
+#[derive(Clone, Debug)]
+pub struct Row {
+    /// The forcing (whirls and torque below the round-off of the direct
+    /// sums set to zero).
+    pub harmonic: Harmonic,
+    /// With the absorbers free.
+    pub steady: Result<Steady, ResponseError>,
+    /// With the absorbers locked: `x, y, mu`.
+    pub locked: Result<[C64; 3], ResponseError>,
+    /// Round-off of this row's translations (m): a translation below it,
+    /// or a rotation below it divided by the substructure radius, is zero
+    /// as far as the solve can tell (what couples into it is the round-off
+    /// of sums that vanish exactly).
+    pub noise: f64,
+    /// The substructure radius `L` (m), the arm that turns a rotation into
+    /// a length for that comparison.
+    pub arm: f64,
+}
+
+impl Row {
+    /// Whether a translation is at round-off.
+    pub fn is_noise_translation(&self, t: f64) -> bool {
+        t <= self.noise
+    }
+
+    /// Whether a rotation is at round-off.
+    pub fn is_noise_rotation(&self, r: f64) -> bool {
+        r * self.arm <= self.noise
+    }
+}
+
+/// The orders of the substructure loads that force the rotor (positive
+/// orders whose force or torque is above round-off), cleaned.
+pub fn forcing(system: &System) -> Result<Vec<Harmonic>, String> {
+    let s = system.substructures.as_ref().ok_or(
+        "the file has no [substructures]: nothing forces the rotor (the response is driven by the substructure loads of §2)",
+    )?;
+    let loads = s.net_loads(0.0)?;
+    let floor = s.roundoff(&loads);
+    Ok((1..=loads.fx.max_order())
+        .map(|n| Harmonic::of_loads(&loads, n).cleaned(floor))
+        .filter(|h| h.fx.norm() + h.fy.norm() + h.torque.norm() > 0.0)
+        .collect())
+}
+
+/// The translation and rotation of a rotor response, each set to zero where
+/// it is at round-off of the two together (the rotation measured as a
+/// length at the arm `arm`), as in the table of `cpva response`.
+fn sizes(rotor: &[C64; 3], arm: f64, tolerance: crate::numeric::Tolerance) -> (f64, f64) {
+    let t = rotor[0].norm().hypot(rotor[1].norm());
+    let r = rotor[2].norm();
+    let noise = tolerance.bound(t + r * arm);
+    (
+        if t <= noise { 0.0 } else { t },
+        if r * arm <= noise { 0.0 } else { r },
+    )
+}
+
+/// The response at every forced order.
+pub fn table(system: &System) -> Result<Vec<Row>, String> {
+    let plant = Plant::of(system).map_err(|e| e.to_string())?;
+    let arm = system.substructures.as_ref().map_or(1.0, |s| s.radius);
+    let tolerance = crate::numeric::Tolerance::roundoff(64 * system.dof());
+    Ok(forcing(system)?
+        .into_iter()
+        .map(|harmonic| {
+            let steady = plant.steady(&harmonic);
+            let locked = plant.locked(&harmonic);
+            let size = |r: &[C64; 3]| r[0].norm().hypot(r[1].norm()) + r[2].norm() * arm;
+            let scale =
+                steady.as_ref().map_or(0.0, |s| size(&s.rotor)) + locked.as_ref().map_or(0.0, size);
+            Row {
+                steady,
+                locked,
+                harmonic,
+                noise: tolerance.bound(scale),
+                arm,
+            }
+        })
+        .collect())
+}
+
+/// The rotor's response at each forced order for one tuning of the swept
+/// group: `None` where it has no steady state (a resonance) or it is not
+/// unique; zero where it is zero to round-off.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Point {
+    /// The group's tuning order.
+    pub tuning: f64,
+    /// `sqrt(|x|^2 + |y|^2)` per forced order.
+    pub translation: Vec<Option<f64>>,
+    /// `|mu|` per forced order.
+    pub rotation: Vec<Option<f64>>,
+}
+
+/// A sweep of one group's tuning order.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sweep {
+    /// The group (index into the file's `groups`).
+    pub group: usize,
+    /// The forced orders, in the order of each point's lists.
+    pub orders: Vec<f64>,
+    /// The locked rotor's translation and rotation per forced order (the
+    /// baseline: it does not depend on the tuning).
+    pub locked: Vec<(Option<f64>, Option<f64>)>,
+    /// The points, tuning orders evenly spaced from the first to the last.
+    pub points: Vec<Point>,
+}
+
+/// Sweep group `group`'s tuning order from `from` to `to` in `points`
+/// evenly spaced steps (the path radius changes, `r = l / n^2`, the pivot
+/// stays); `progress(k)` is called after each point.
+pub fn sweep(
+    system: &System,
+    group: usize,
+    (from, to): (f64, f64),
+    points: usize,
+    progress: &mut dyn FnMut(usize),
+) -> Result<Sweep, String> {
+    let groups = system.groups();
+    if group >= groups.len() {
+        return Err(format!(
+            "--group {group}: the file has {} group(s), numbered from 0 in the order of its [[groups]]",
+            groups.len()
+        ));
+    }
+    let (lo, hi) = ORDER_RANGE;
+    for (name, v) in [("from", from), ("to", to)] {
+        if !(v.is_finite() && (lo..=hi).contains(&v)) {
+            return Err(format!(
+                "--orders: the {name} order must be a number in [{lo}, {hi}], got {v}"
+            ));
+        }
+    }
+    if from >= to {
+        return Err(format!(
+            "--orders {from}..{to}: the first order must be below the last"
+        ));
+    }
+    if !(2..=MAX_POINTS).contains(&points) {
+        return Err(format!(
+            "--points: between 2 and {MAX_POINTS}, got {points}"
+        ));
+    }
+    let forcing = forcing(system)?;
+    let base = Plant::of(system).map_err(|e| e.to_string())?;
+    let arm = system.substructures.as_ref().map_or(1.0, |s| s.radius);
+    let tolerance = crate::numeric::Tolerance::roundoff(64 * system.dof());
+    let locked = forcing
+        .iter()
+        .map(|h| match base.locked(h) {
+            Ok(r) => {
+                let (t, r) = sizes(&r, arm, tolerance);
+                (Some(t), Some(r))
+            }
+            Err(_) => (None, None),
+        })
+        .collect();
+    let mut out = Vec::with_capacity(points);
+    let mut retuned = system.clone();
+    for k in 0..points {
+        let tuning = from + (to - from) * k as f64 / (points - 1) as f64;
+        for &i in &groups[group] {
+            let a = &mut retuned.absorbers[i];
+            a.path_radius = a.pivot_radius / (tuning * tuning);
+        }
+        let plant = Plant::of(&retuned).map_err(|e| e.to_string())?;
+        let (mut translation, mut rotation) = (Vec::new(), Vec::new());
+        for h in &forcing {
+            let s = plant.steady(h).ok();
+            let (t, r) = s.map_or((None, None), |s| {
+                let (t, r) = sizes(&s.rotor, arm, tolerance);
+                (Some(t), Some(r))
+            });
+            translation.push(t);
+            rotation.push(r);
+        }
+        out.push(Point {
+            tuning,
+            translation,
+            rotation,
+        });
+        progress(k + 1);
+    }
+    Ok(Sweep {
+        group,
+        orders: forcing.iter().map(|h| h.order).collect(),
+        locked,
+        points: out,
+    })
+}
