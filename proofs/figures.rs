@@ -10,7 +10,7 @@ use std::f64::consts::TAU;
 
 /// Every figure, by name.
 pub fn all() -> Result<Vec<Figure>, String> {
-    Ok(vec![force_spectrum()?, force_orbits()?])
+    Ok(vec![force_spectrum()?, force_orbits()?, tuning_sweep()?])
 }
 
 /// Loads of a four-bladed rotor with every harmonic up to 14 present:
@@ -103,5 +103,69 @@ fn force_orbits() -> Result<Figure, String> {
             path(orbit(&four, 5), "N = 4, order 5 = N + 1: backward whirl"),
             path(orbit(&two, 3), "N = 2, order 3 = 2N - 1 = N + 1: both"),
         ],
+    })
+}
+
+/// One group of four absorbers on the four-bladed rotor of
+/// `examples/four-bladed-3-5.toml` (its first group alone), swept from
+/// order 2 to 6: the rotor's `|A_1|` (translation at order 3), `|B_1|`
+/// (at 5) and `|E_1|` (rotation at 4), each relative to the same rotor with
+/// the absorbers locked, from the steady solver the tuning claims use.
+fn tuning_sweep() -> Result<Figure, String> {
+    let mut loads = four_bladed();
+    loads.radius = 1.2;
+    let system = crate::system::SystemBuilder::new(50.0, 2.0, 1.0e6, 30.0)
+        .group(4, 0.5, 0.3, 3.0, 0.0)
+        .substructures(loads)
+        .build()
+        .map_err(|e| e.to_string())?;
+    let sweep = crate::response::table::sweep(&system, 0, (2.0, 6.0), 801, &mut |_| {})?;
+    let index = |order: f64| {
+        sweep
+            .orders
+            .iter()
+            .position(|&o| o == order)
+            .ok_or(format!("order {order} is not forced"))
+    };
+    let mut layers = Vec::new();
+    for (label, order, rotation) in [
+        ("|A_1|: translation at order 3 (jN - 1)", 3.0, false),
+        ("|E_1|: rotation at order 4 (jN)", 4.0, true),
+        ("|B_1|: translation at order 5 (jN + 1)", 5.0, false),
+    ] {
+        let k = index(order)?;
+        let base = if rotation {
+            sweep.locked[k].1
+        } else {
+            sweep.locked[k].0
+        }
+        .filter(|b| *b > 0.0)
+        .ok_or(format!("no locked response at order {order}"))?;
+        let points = sweep
+            .points
+            .iter()
+            .filter_map(|p| {
+                let v = if rotation {
+                    p.rotation[k]
+                } else {
+                    p.translation[k]
+                }?;
+                (v > 0.0).then(|| (p.tuning, (v / base).log10()))
+            })
+            .collect();
+        layers.push(Layer {
+            label: label.into(),
+            mark: Mark::Line,
+            points,
+        });
+    }
+    Ok(Figure {
+        name: "tuning-sweep",
+        caption: "N = 4, one group of four absorbers: the rotor against its tuning order".into(),
+        x_desc: "tuning order n_g of the group".into(),
+        y_desc: "log10 (amplitude / absorbers locked)".into(),
+        size: (720, 400),
+        frame: Frame::Lines,
+        layers,
     })
 }
