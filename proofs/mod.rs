@@ -86,6 +86,7 @@ pub mod s3_projection_phase;
 pub mod s3_rotation_tuning;
 pub mod s3_translation_tuning;
 pub mod s4_torque_coefficients;
+pub mod s4_unity_tuning;
 
 /// Every claim, in the order of the paper.
 pub fn catalogue() -> Vec<&'static dyn Claim> {
@@ -126,6 +127,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s3_rotation_tuning::CLAIM,
         &s3_dimensions::CLAIM,
         &s4_torque_coefficients::CLAIM,
+        &s4_unity_tuning::CLAIM,
         &beyond::conservation::CLAIM,
         &beyond::damping::CLAIM,
         &beyond::mode_counts::CLAIM,

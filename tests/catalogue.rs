@@ -113,6 +113,7 @@ claim_tests! {
     s3_rotation_tuning => "s3-rotation-tuning",
     s3_dimensions => "s3-dimensions",
     s4_torque_coefficients => "s4-torque-coefficients",
+    s4_unity_tuning => "s4-unity-tuning",
     x_conservation => "x-conservation",
     x_damping => "x-damping",
     x_mode_counts => "x-mode-counts",

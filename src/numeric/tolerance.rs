@@ -59,6 +59,15 @@ impl Tolerance {
         Tolerance { abs: 0.0, rel: 0.0 }
     }
 
+    /// The same tolerance times `factor`: round-off amplified by a stated
+    /// conditioning (for example `1 + k / |k - m w^2|` near a resonance).
+    pub fn scaled(self, factor: f64) -> Self {
+        Tolerance {
+            abs: self.abs * factor,
+            rel: self.rel * factor,
+        }
+    }
+
     /// The admissible residual for a computation of magnitude `scale`.
     pub fn bound(&self, scale: f64) -> f64 {
         self.abs + self.rel * scale.abs()

@@ -195,6 +195,22 @@ pub fn role_order(role: Role, n: u32, j: u32) -> Option<f64> {
 /// substructure coefficients up to order `(j + 1) N + 1`, each of either
 /// sign over six decades.
 pub fn arb_tuning_case() -> impl Strategy<Value = TuningCase> {
+    arb_case(3..=8, 1..=3, None)
+}
+
+/// Cases of two substructures (`N = 2`, `j = 1`) with a group at order 1
+/// always (unity tuning, §4), the rest drawn as in [`arb_tuning_case`].
+pub fn arb_unity_case() -> impl Strategy<Value = TuningCase> {
+    arb_case(2..=2, 1..=1, Some(Role::Unity))
+}
+
+/// Tuning cases over `ns` substructures and harmonics `js`, with a group in
+/// role `always` in every case when given.
+fn arb_case(
+    ns: std::ops::RangeInclusive<u32>,
+    js: std::ops::RangeInclusive<u32>,
+    always: Option<Role>,
+) -> impl Strategy<Value = TuningCase> {
     let extra = prop_oneof![
         Just(Role::Unity),
         Just(Role::FirstMinus),
@@ -210,8 +226,8 @@ pub fn arb_tuning_case() -> impl Strategy<Value = TuningCase> {
         0.0f64..360.0,
     );
     (
-        3u32..=8,
-        1u32..=3,
+        ns,
+        js,
         prop::array::uniform3(any::<bool>()),
         prop::collection::vec(extra, 0..=2),
         prop::collection::vec(group, 5),
@@ -228,13 +244,19 @@ pub fn arb_tuning_case() -> impl Strategy<Value = TuningCase> {
     )
         .prop_filter_map(
             "pivots must not coincide",
-            |(n, j, main, extra, groups, rotor, (radius, coefficients))| {
-                let mut roles: Vec<Role> = [Role::Minus, Role::Plus, Role::Rotation]
+            move |(n, j, main, extra, groups, rotor, (radius, coefficients))| {
+                let mut roles: Vec<Role> = always.into_iter().collect();
+                for role in [Role::Minus, Role::Plus, Role::Rotation]
                     .into_iter()
                     .zip(main)
                     .filter(|(_, on)| *on)
                     .map(|(r, _)| r)
-                    .collect();
+                {
+                    let order = role_order(role, n, j);
+                    if roles.iter().all(|r| role_order(*r, n, j) != order) {
+                        roles.push(role);
+                    }
+                }
                 // one group per order: a second group at an order already
                 // taken (N - 1 = jN - 1 when j = 1) is left out
                 for role in extra {
