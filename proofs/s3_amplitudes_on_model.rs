@@ -39,7 +39,7 @@ static META: Meta = Meta {
         section: "§3",
     },
     statement: r"\text{the forced model's amplitudes at } jN \mp 1 \text{ and } jN \text{ have the forms of Eqs. (14), (15), (21) and satisfy (18a), (18b), (23) for every absorber, tuned or not}",
-    printed: r"A_j = \frac{n_g^2 - (jN-1)^2}{(jN)^2} C_{g,j}^{(i)}, \quad B_j = -\frac{n_g^2 - (jN+1)^2}{(jN)^2} D_{g,j}^{(i)}, \quad E_j = \frac{n_g^2 - (jN)^2}{(l_g + r_g)(jN)^2} H_{g,j}, \text{ with } x, y \text{ of Eq. (14) and } s \text{ of Eq. (15)}",
+    printed: r"x(t) = \sum_{j=1}^{\infty} \{A_j \cos[(jN-1)\Omega t] + B_j \cos[(jN+1)\Omega t]\}, \quad y(t) = \sum_{j=1}^{\infty} \{A_j \sin[(jN-1)\Omega t] - B_j \sin[(jN+1)\Omega t]\}, \quad \hat{s}_g^{(i)}(t) = \sum_{j=1}^{\infty} \left\{ C_{g,j}^{(i)} \sin[(jN-1)\Omega t - \beta_g^{(i)}] + D_{g,j}^{(i)} \sin[(jN+1)\Omega t + \beta_g^{(i)}] \right\}, \quad A_j = \frac{n_g^2 - (jN-1)^2}{(jN)^2} C_{g,j}^{(i)}, \quad B_j = -\frac{n_g^2 - (jN+1)^2}{(jN)^2} D_{g,j}^{(i)}, \quad E_j = \frac{n_g^2 - (jN)^2}{(l_g + r_g) (jN)^2} H_{g,j}",
     correction: Some(Correction {
         latex: r"\text{the same at an order } jN \mp 1 \text{ where every group has } N_g \ge 3 \text{ absorbers or one of them is tuned to it; (23) always}",
         why: "Eq. (14) takes the translation at jN - 1 and jN + 1 to be circular whirls, which needs every group to be isotropic (three or more evenly spaced absorbers). A pair pushes along its line: the translation at the order is elliptical, the other whirl is not zero, and the absorber row is no longer Eq. (17)'s, so (18a) or (18b) fails for every absorber, unless a group of three or more tuned to that order holds the rotor still. The rotation is not affected: a pair's net torque comes only from the rotation, and Eq. (23) holds.",
@@ -56,6 +56,10 @@ static META: Meta = Meta {
         Mutation {
             id: "plain-denominator",
             description: "Eq. (23) without the arm: E_j = (n_g^2 - (jN)^2) / (jN)^2 H_{g,j}",
+        },
+        Mutation {
+            id: "sign-18b",
+            description: "(18b) with the sign of (18a): B_j = +(n_g^2 - (jN+1)^2) / (jN)^2 D",
         },
         Mutation {
             id: "sign-18a",
@@ -208,14 +212,24 @@ impl Check for AmplitudesOnModel {
                 1.0
             };
             let a = c * (sign_a * (n2 - (jn - 1.0).powi(2)) / (jn * jn));
-            let b = d * (-(n2 - (jn + 1.0).powi(2)) / (jn * jn));
+            let sign_b = if form == Form::Mutant("sign-18b") {
+                1.0
+            } else {
+                -1.0
+            };
+            let b = d * (sign_b * (n2 - (jn + 1.0).powi(2)) / (jn * jn));
             let arm = if form == Form::Mutant("plain-denominator") {
                 1.0
             } else {
                 arm
             };
             let e_j = h * ((n2 - jn * jn) / (arm * jn * jn));
-            scale += a.norm() + b.norm() + e_j.norm();
+            // the terms' magnitudes: the factors n_g^2 - n^2 cancel at and
+            // near tuning, where the absorber amplitudes can be large
+            let jn2 = jn * jn;
+            scale += c.norm() * (n2 + (jn - 1.0).powi(2)) / jn2
+                + d.norm() * (n2 + (jn + 1.0).powi(2)) / jn2
+                + h.norm() * (n2 + jn2) / (arm * jn2);
             let [a, b, e_j] = [(a, silent_minus), (b, silent_plus), (e_j, false)]
                 .map(|(v, silent)| (!silent).then_some(v));
             for v in [a, b, e_j] {

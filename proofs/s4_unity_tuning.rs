@@ -48,7 +48,7 @@ static META: Meta = Meta {
     mutations: &[
         Mutation {
             id: "forward-left",
-            description: "the group at order 1 leaves the forward whirl as the locked rotor has it",
+            description: "the group at order 1 leaves the forward whirl as the locked rotor has it (and the translation with it)",
         },
         Mutation {
             id: "rotating-static",
@@ -131,7 +131,14 @@ impl Check for UnityTuning {
         let c = closed(case, &h, case.system.rotor.bearing_stiffness);
         let values = match form {
             Form::Corrected => vec![0.0, c.remainder / c.locked_translation],
-            Form::Mutant("forward-left") => vec![c.locked_forward / c.locked_translation, 0.0],
+            Form::Mutant("forward-left") => {
+                let t =
+                    (c.remainder * c.remainder + 2.0 * c.locked_forward * c.locked_forward).sqrt();
+                vec![
+                    c.locked_forward / c.locked_translation,
+                    t / c.locked_translation,
+                ]
+            }
             Form::Mutant("rotating-static") => {
                 let s = &case.system;
                 let soft =

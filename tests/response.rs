@@ -235,3 +235,13 @@ fn a_harmonic_splits_into_whirls_and_cleaning_removes_only_round_off() {
         "forcing kept"
     );
 }
+
+#[test]
+fn a_force_that_is_not_finite_is_refused_by_name() {
+    let plant = Plant::of(&bare_rotor()).unwrap();
+    let h = forcing(2.0, (f64::NAN, 0.0), (0.0, 0.0), (0.0, 0.0));
+    let error = plant.steady(&h).unwrap_err();
+    assert!(error.to_string().contains("F_x"), "{error}");
+    let h = forcing(2.0, (0.0, 0.0), (0.0, 0.0), (0.0, f64::INFINITY));
+    assert!(plant.locked(&h).unwrap_err().to_string().contains("T"));
+}

@@ -32,6 +32,13 @@
 //! never as large numbers. A rotor response the equations leave
 //! undetermined is [`ResponseError::RotorUndetermined`].
 //!
+//! Known limit: an undamped absorber tuned within about `1e-8` of the
+//! order but not to round-off is eliminated like any other, with an update
+//! of size `1 / d` to the rotor block; the rotor's answer then loses digits
+//! in proportion (for a tuned pair, whose update has rank two, it can be
+//! wrongly declared singular). Keeping such absorbers in the bordered
+//! system with their small diagonal is the fix, not yet made.
+//!
 //! The linear model is about `q = 0`, which is the relative equilibrium of
 //! a balanced layout only; an unbalanced layout is refused
 //! ([`ResponseError::Unbalanced`]). Order 0 (the steady torque drives the
@@ -127,6 +134,14 @@ impl Harmonic {
 /// What a steady solve cannot give.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ResponseError {
+    /// A force amplitude is NaN or infinite.
+    #[error("order {order}: the force amplitudes must be finite, got {what}")]
+    NotFinite {
+        /// The order.
+        order: f64,
+        /// Which amplitude.
+        what: &'static str,
+    },
     /// The order is not positive and finite.
     #[error(
         "order {0}: the steady response is solved at positive orders (order 0, the steady torque, drives the rigid rotation: Eq. (21))"
@@ -179,8 +194,9 @@ impl Steady {
         (self.rotor[0] + C64::i() * self.rotor[1]) / 2.0
     }
 
-    /// The backward whirl `W_b = conj(x - i y) / 2`; the paper's `B_j` at
-    /// order `jN + 1`.
+    /// The backward whirl `W_b = conj(x - i y) / 2`; at order `jN + 1` the
+    /// paper's `B_j`, real there, is `|W_b|`; with complex amplitudes
+    /// (a forcing phase) it is the conjugate `(x - i y) / 2`.
     pub fn backward(&self) -> C64 {
         (self.rotor[0] - C64::i() * self.rotor[1]).conj() / 2.0
     }
@@ -316,6 +332,14 @@ impl Plant {
         if !(h.order.is_finite() && h.order > 0.0) {
             return Err(ResponseError::Order(h.order));
         }
+        for (what, v) in [("F_x", h.fx), ("F_y", h.fy), ("T", h.torque)] {
+            if !v.is_finite() {
+                return Err(ResponseError::NotFinite {
+                    order: h.order,
+                    what,
+                });
+            }
+        }
         Ok(h.order * self.omega)
     }
 
@@ -346,11 +370,13 @@ impl Plant {
             self.bordered(w, &z, size, &tuned, &f, h)?
         };
         let mut absorbers = vec![C64::new(0.0, 0.0); na];
+        let mut is_tuned = vec![false; na];
         for (k, &i) in tuned.iter().enumerate() {
             absorbers[i] = tuned_amplitudes[k];
+            is_tuned[i] = true;
         }
         for (i, a) in absorbers.iter_mut().enumerate() {
-            if !tuned.contains(&i) {
+            if !is_tuned[i] {
                 *a = -self.col(w, i).dot(&rotor) / diagonals[i];
             }
         }
@@ -402,13 +428,27 @@ impl Plant {
             }
             let e_svd = SVD::new(e.clone(), true, true);
             let top = e_svd.singular_values.max();
-            let rank = e_svd
-                .singular_values
-                .iter()
-                .filter(|&&s| s > RANK.bound(size.max(top)))
-                .count();
+            let bound = RANK.bound(size.max(top));
+            let rank = e_svd.singular_values.iter().filter(|&&s| s > bound).count();
             if rank < e.ncols() {
-                return Err(ResponseError::RotorUndetermined { order: h.order });
+                // the constrained rotor has a free mode here: driven by the
+                // forcing (a resonance) or not (the rotor is undetermined)
+                // the part of P^H F outside the range of e
+                let u = e_svd.u.as_ref().expect("asked for U");
+                let mut outside = rhs.clone();
+                for (k, &s) in e_svd.singular_values.iter().enumerate() {
+                    if s > bound {
+                        let c = u.column(k);
+                        let along = (c.adjoint() * &rhs)[(0, 0)];
+                        outside -= c * along;
+                    }
+                }
+                let driven = outside.norm() > RANK.bound(scale);
+                return Err(if driven {
+                    ResponseError::Resonance { order: h.order }
+                } else {
+                    ResponseError::RotorUndetermined { order: h.order }
+                });
             }
             let y = e_svd
                 .solve(&rhs, RANK.bound(size.max(top)))

@@ -117,8 +117,8 @@ impl TuningCase {
 impl TuningCase {
     /// A fixed case (for stored counterexamples): `N` substructures with
     /// every coefficient up to order `(j + 1) N + 1` nonzero, a rotor of
-    /// mass 2, inertia 0.7, bearing stiffness 900 at speed 11 (above the
-    /// bearing critical speed), and one group per `(role, size)`, other
+    /// mass 2, inertia 0.7, bearing stiffness 900 at speed 11 (below the
+    /// bearing critical speed, about 20 with the absorbers), and one group per `(role, size)`, other
     /// roles at order 2.5.
     pub fn example(n: u32, j: u32, groups: &[(Role, u32)]) -> Option<TuningCase> {
         let order = ((j + 1) * n + 1) as usize;
