@@ -132,6 +132,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &beyond::damping::CLAIM,
         &beyond::mode_counts::CLAIM,
         &beyond::order_one::CLAIM,
+        &beyond::mistuning::CLAIM,
     ]
 }
 

@@ -118,6 +118,7 @@ claim_tests! {
     x_damping => "x-damping",
     x_mode_counts => "x-mode-counts",
     x_order_one => "x-order-one",
+    x_mistuning => "x-mistuning",
 }
 
 #[test]

@@ -8,11 +8,14 @@
 //!   derivatives of the dampers' physical forces (claim x-damping).
 //! - [`mode_counts`]: how many rotational, translational and absorber modes
 //!   a layout of balanced groups has (claim x-mode-counts).
+//! - [`mistuning`]: a tuned group whose orders spread leaves a rotor
+//!   residual linear in the spread (claim x-mistuning).
 //! - [`order_one`]: the order-1 force the printed Eqs. (4)-(5) omit is the
 //!   static deflection of the bearing, which no absorber tuning cancels
 //!   (claim x-order-one).
 
 pub mod conservation;
 pub mod damping;
+pub mod mistuning;
 pub mod mode_counts;
 pub mod order_one;

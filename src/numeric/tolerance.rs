@@ -53,6 +53,13 @@ impl Tolerance {
         Tolerance { abs: 0.0, rel }
     }
 
+    /// The error of a first-order law: the neglected higher orders, a
+    /// stated fraction `rel` of the value (chosen from the size of the
+    /// perturbation, far above round-off).
+    pub const fn truncation(rel: f64) -> Self {
+        Tolerance { abs: 0.0, rel }
+    }
+
     /// Equality: for categorical values (counts, or categories coded as
     /// integers), which either agree or do not.
     pub const fn exact() -> Self {
