@@ -35,17 +35,21 @@
 //!   (16)-(18) (`s3_eq16_...`, `s3_eq17_...`, `s3_projection_phase`,
 //!   `s3_eq18_translation_amplitudes`, `s3_eq18_shared_orders`), Eqs.
 //!   (21)-(23) (`s3_eq21_secular`, `s3_eq22_23_rotation`), dimensions
-//!   (`s3_dimensions`).
-//! - §4: one slip of the text (`s4_torque_coefficients`); the tuning
+//!   (`s3_dimensions`); the modes, Eqs. (11)-(13) (`s3_eq11_...`,
+//!   `s3_eq12_...`, `s3_orthogonality`, `s3_eq13_modal_equations`,
+//!   `s3_mode_types`, `s3_mode_shapes`); the tuning on the forced model
+//!   (`s3_translation_tuning`, `s3_rotation_tuning`,
+//!   `s3_amplitudes_on_model`).
+//! - §4: one slip of the text (`s4_torque_coefficients`), unity tuning
+//!   (`s4_unity_tuning`); the other tuning
 //!   conclusions are not yet checked.
 //! - Beyond the paper: the free nonlinear model conserves energy and angular
 //!   momentum, and its dampers are what they say (`beyond`).
 //! - The coverage map of the whole paper (`coverage`, data in
 //!   `coverage.toml`) and the book's figures (`figures`).
 //!
-//! Not yet checked: the eigenproblem and modal equations (11)-(13), the
-//! forced response on the full model, §4's tuning conclusions and §5 (see
-//! the coverage map).
+//! Not yet checked: which loads excite which modes, most of §4's tuning
+//! conclusions (unity tuning is), and §5 (see the coverage map).
 
 use crate::claim::Claim;
 
@@ -72,6 +76,7 @@ pub mod s3_eq08_linear_model;
 pub mod s3_eq10_force_vector;
 pub mod s3_eq11_eigenproblem;
 pub mod s3_eq12_state_space;
+pub mod s3_eq13_modal_equations;
 pub mod s3_eq16_absorber_equation;
 pub mod s3_eq17_harmonic_substitution;
 pub mod s3_eq18_shared_orders;
@@ -112,6 +117,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s3_eq11_eigenproblem::CLAIM,
         &s3_eq12_state_space::CLAIM,
         &s3_orthogonality::CLAIM,
+        &s3_eq13_modal_equations::CLAIM,
         &s3_mode_types::CLAIM,
         &s3_mode_shapes::CLAIM,
         &s3_eq16_absorber_equation::CLAIM,

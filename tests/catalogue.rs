@@ -98,6 +98,7 @@ claim_tests! {
     eq11 => "eq11",
     eq12 => "eq12",
     s3_orthogonality => "s3-orthogonality",
+    eq13 => "eq13",
     s3_mode_types => "s3-mode-types",
     s3_mode_shapes => "s3-mode-shapes",
     eq16 => "eq16",
