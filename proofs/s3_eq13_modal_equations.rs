@@ -44,7 +44,7 @@ static META: Meta = Meta {
         latex: r"\dot a_i - \lambda_i a_i = e_i\,\bar\lambda_i \bar\phi_i^T \mathbf F \text{ with } e_i = \bar{\mathbf u}_i^T \mathbf A \mathbf u_i = \pm 1",
         why: "Premultiplying A z' + B z = (F, 0) by conj(u_i)^T gives e_i (a_i' - lambda_i a_i) = conj(lambda_i) conj(phi_i)^T F, where e_i is the mode's energy form. The printed equation takes e_i = 1 for every mode (the printed orthogonality relation); above the speed where K_b - Omega^2 K_Omega is no longer positive semi-definite some stable modes have e_i = -1 (claim s3-orthogonality), and for them the printed forcing has the wrong sign.",
         kind: ErratumKind::LimitOfValidity,
-        difference: r"\text{the printed superposition fails exactly where a translational mode has negative energy } (e_i = -1)",
+        difference: r"\text{the printed superposition misses } -2\sum_{e_i = -1} \bar\lambda_i (\bar\phi_i^T \mathbf F)\,\phi_i / (i n\Omega - \lambda_i) \text{: its terms for the negative-energy modes have the wrong sign}",
     }),
     reference: "the steady response of the full model to one harmonic of in-plane force (x, y, every absorber), solved directly from Z(n Omega), independent of the modes",
     candidate: "the superposition of Eq. (13)'s steady modal responses over every mode but the rigid-body pair, with the energy-normalized state vectors (e_i = 1 printed, the mode's energy sign corrected)",
@@ -52,6 +52,10 @@ static META: Meta = Meta {
         Mutation {
             id: "lambda-unconjugated",
             description: "lambda_i in place of conj(lambda_i) on the right-hand side",
+        },
+        Mutation {
+            id: "half",
+            description: "the steady modal response with a factor 1/2 (the real forcing split into its two exponentials, counted once)",
         },
         Mutation {
             id: "phi-unconjugated",
@@ -99,8 +103,6 @@ struct Solved {
     order: f64,
     reference: DVector<C64>,
     terms: Vec<(C64, C64, C64, i8, DVector<C64>)>,
-    /// `|F|`.
-    force: f64,
 }
 
 fn solve(case: &ForcedCase) -> Result<Solved, Undecided> {
@@ -149,18 +151,16 @@ fn solve(case: &ForcedCase) -> Result<Solved, Undecided> {
             )));
         }
         let phi = m.u.rows(n, n).into_owned();
-        let fx = phi[0];
-        let fy = phi[1];
+        let (px, py) = (phi[0], phi[1]);
         // conj(phi)^T F and phi^T F over the rotor rows x, y
-        let projection = fx.conj() * f[0] + fy.conj() * f[1];
-        let plain = fx * f[0] + fy * f[1];
+        let projection = px.conj() * f[0] + py.conj() * f[1];
+        let plain = px * f[0] + py * f[1];
         terms.push((m.lambda, projection, plain, m.sign, phi));
     }
     Ok(Solved {
         order,
         reference: DVector::from_vec(reference),
         terms,
-        force: f[0].norm().hypot(f[1].norm()),
     })
 }
 
@@ -239,7 +239,12 @@ impl Check for ModalEquations {
             } else {
                 *projection
             };
-            let coefficient = l * p * e / (w - lambda);
+            let half = if form == Form::Mutant("half") {
+                0.5
+            } else {
+                1.0
+            };
+            let coefficient = l * p * e * half / (w - lambda);
             scale += coefficient.norm() * phi.norm();
             q += phi * coefficient;
         }
@@ -251,14 +256,16 @@ impl Check for ModalEquations {
 
     fn declared(&self, case: &ForcedCase) -> Result<Declared<f64>, Undecided> {
         let s = solve(case)?;
-        // a negative-energy mode that the in-plane force reaches: one with
-        // rotor translation (a translational mode), its projection above
-        // the resolution of the eigenvectors
-        Ok(Declared::Fails(s.terms.iter().any(
-            |(_, p, _, sign, phi)| {
-                *sign < 0 && p.norm() > modal::CLUSTER.bound(s.force * phi.norm())
-            },
-        )))
+        // truth - printed = sum (e_i - 1) term_i: the negative-energy
+        // modes' terms, twice, with the sign turned
+        let w = C64::new(0.0, s.order * case.system.rotor.speed);
+        let mut missing = DVector::from_element(s.reference.len(), C64::new(0.0, 0.0));
+        for (lambda, projection, _, sign, phi) in &s.terms {
+            if *sign < 0 {
+                missing -= phi * (lambda.conj() * projection * 2.0 / (w - lambda));
+            }
+        }
+        Ok(Declared::Difference(parts(&missing)))
     }
 
     fn tolerance(&self, case: &ForcedCase) -> Tolerance {

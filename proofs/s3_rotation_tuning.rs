@@ -64,15 +64,9 @@ impl Check for RotationTuning {
     }
 
     fn reference(&self, case: &TuningCase) -> Result<Reference, Undecided> {
-        let loads = case.loads().map_err(Undecided)?;
-        let values = orders(case)
-            .iter()
-            .map(|&o| {
-                case.at(&loads, o as usize)
-                    .map(|a| a.rotation())
-                    .map_err(|e| Undecided(e.to_string()))
-            })
-            .collect::<Result<Vec<_>, _>>()?;
+        let values = case
+            .measure(&orders(case), |a| a.rotation())
+            .map_err(Undecided)?;
         Ok(Reference { values, scale: 1.0 })
     }
 

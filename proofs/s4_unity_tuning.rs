@@ -66,12 +66,7 @@ pub static CLAIM: UnityTuning = UnityTuning;
 /// The order-1 forcing of a case, cleaned of round-off.
 fn order_one(case: &TuningCase) -> Result<Harmonic, Undecided> {
     let loads = case.loads().map_err(Undecided)?;
-    let floor = case
-        .system
-        .substructures
-        .as_ref()
-        .map_or(0.0, |s| s.roundoff(&loads));
-    Ok(Harmonic::of_loads(&loads, 1).cleaned(floor))
+    Ok(case.harmonic(&loads, 1))
 }
 
 /// The closed forms: the locked rotor's whirls at order 1 and the

@@ -8,12 +8,14 @@
 //! more, with `n_i = n (1 + eps delta_i)`, those updates dominate and the
 //! rotor's response is `eps` times a fixed vector plus `O(eps^2)`: linear in
 //! the spread. The fixed vector comes from `sum_i z_i z_i^* / delta_i` over
-//! the group (`z_i` the absorber's coupling to the rotor), definite when
-//! every `delta_i` has the same sign: a spread to one side. A spread to
-//! both sides can make it singular, and then a coupled mode of the
-//! absorbers sits at the order and the residual does not vanish with the
-//! spread: the claim speaks of one-sided spreads, `delta_i` in `[0.2, 1]`
-//! or all in `[-1, -0.2]`.
+//! the group (`z_i` the absorber's coupling to the rotor, Hermitian),
+//! definite when every `delta_i` has the same sign: a spread to one side.
+//! For a group of three the sum is nonsingular for any signs; for four or
+//! more a spread to both sides can make it singular (on a set of patterns
+//! of one dimension less), and then a coupled mode of the absorbers sits at
+//! the order and the residual does not vanish with the spread. The claim
+//! speaks of one-sided spreads, `delta_i` in `[0.2, 1]` or all in
+//! `[-1, -0.2]`.
 //!
 //! Reference: the full model's steady response to the substructure loads
 //! ([`crate::response`]) at the group's order (`jN - 1`, `jN + 1` or `jN`),
@@ -114,7 +116,13 @@ fn residual(m: &MistuningCase, eps: f64) -> Result<f64, Undecided> {
     for (k, &i) in members.iter().enumerate() {
         let a = &mut spread.system.absorbers[i];
         let rho = a.arm();
-        let n = order * (1.0 + eps * first_order_scale(m, order) * m.pattern[k]);
+        let scale = first_order_scale(m, order);
+        if !(scale.is_finite() && scale > 0.0) {
+            return Err(Undecided(format!(
+                "no first-order scale (another absorber at the order): {scale}"
+            )));
+        }
+        let n = order * (1.0 + eps * scale * m.pattern[k]);
         a.pivot_radius = rho * n * n / (1.0 + n * n);
         a.path_radius = rho / (1.0 + n * n);
     }
@@ -162,7 +170,8 @@ pub fn arb_mistuning_case() -> impl Strategy<Value = MistuningCase> {
                 }
                 let group = candidates[pick.index(candidates.len())];
                 let sign = if below { -1.0 } else { 1.0 };
-                let pattern = pattern[..groups[group].len()]
+                let pattern = pattern
+                    .get(..groups[group].len())?
                     .iter()
                     .map(|d| sign * d)
                     .collect();
@@ -216,6 +225,6 @@ impl Check for Mistuning {
     }
 
     fn component(&self, _m: &MistuningCase, _index: usize) -> String {
-        "residual at spread 2e-6 over residual at 1e-6".into()
+        "residual at spread 2 eps over residual at eps".into()
     }
 }

@@ -18,8 +18,8 @@
 //! 1 among them.
 
 use crate::claim::*;
+use crate::response::Plant;
 use crate::response::strategy::{TuningCase, arb_tuning_case};
-use crate::response::{Harmonic, Plant};
 use num_complex::Complex64 as C64;
 use proptest::prelude::*;
 
@@ -66,12 +66,7 @@ impl Check for OrderOne {
 
     fn reference(&self, case: &TuningCase) -> Result<Reference, Undecided> {
         let loads = case.loads().map_err(Undecided)?;
-        let floor = case
-            .system
-            .substructures
-            .as_ref()
-            .map_or(0.0, |s| s.roundoff(&loads));
-        let h = Harmonic::of_loads(&loads, 1).cleaned(floor);
+        let h = case.harmonic(&loads, 1);
         let plant = Plant::of(&case.system).map_err(|e| Undecided(e.to_string()))?;
         let steady = plant.steady(&h).map_err(|e| Undecided(e.to_string()))?;
         let phi_b = (h.fx - C64::i() * h.fy).conj() / 2.0;

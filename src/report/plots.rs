@@ -103,19 +103,7 @@ pub fn render(figure: &Figure) -> Result<String, String> {
                         .label(&layer.label)
                         .legend(move |(x, y)| Cross::new((x + 6, y), 5, colour.stroke_width(2)));
                 }
-                Mark::Line => {
-                    chart
-                        .draw_series(LineSeries::new(
-                            layer.points.iter().copied(),
-                            colour.stroke_width(2),
-                        ))
-                        .map_err(err)?
-                        .label(&layer.label)
-                        .legend(move |(x, y)| {
-                            PathElement::new(vec![(x, y), (x + 16, y)], colour.stroke_width(2))
-                        });
-                }
-                Mark::Path => {
+                Mark::Line | Mark::Path => {
                     chart
                         .draw_series(LineSeries::new(
                             layer.points.iter().copied(),
@@ -127,8 +115,9 @@ pub fn render(figure: &Figure) -> Result<String, String> {
                             PathElement::new(vec![(x, y), (x + 16, y)], colour.stroke_width(2))
                         });
                     // where the path starts (dot) and where it goes next (triangle)
-                    if let (Some(&start), Some(&later)) =
-                        (layer.points.first(), layer.points.get(6))
+                    if layer.mark == Mark::Path
+                        && let (Some(&start), Some(&later)) =
+                            (layer.points.first(), layer.points.get(6))
                     {
                         chart
                             .draw_series([Circle::new(start, 4, colour.filled())])

@@ -96,17 +96,40 @@ impl TuningCase {
             .net_loads(0.0)
     }
 
-    /// The response at `order` (an integer order of the loads, its whirls
-    /// and torque below the round-off of the direct sums set to zero)
-    /// against the locked rotor.
-    pub fn at(&self, loads: &NetLoads, order: usize) -> Result<Against, ResponseError> {
-        let plant = Plant::of(&self.system)?;
+    /// Order `order` of the loads, its whirls and torque below the
+    /// round-off of the direct sums set to zero.
+    pub fn harmonic(&self, loads: &NetLoads, order: usize) -> Harmonic {
         let floor = self
             .system
             .substructures
             .as_ref()
             .map_or(0.0, |s| s.roundoff(loads));
-        let h = Harmonic::of_loads(loads, order).cleaned(floor);
+        Harmonic::of_loads(loads, order).cleaned(floor)
+    }
+
+    /// One measure of the response against the locked rotor at each of
+    /// `orders` (integer orders of the loads), or why it has none.
+    pub fn measure(
+        &self,
+        orders: &[f64],
+        what: impl Fn(&Against) -> f64,
+    ) -> Result<Vec<f64>, String> {
+        let loads = self.loads()?;
+        orders
+            .iter()
+            .map(|&o| {
+                self.at(&loads, o as usize)
+                    .map(|a| what(&a))
+                    .map_err(|e| e.to_string())
+            })
+            .collect()
+    }
+
+    /// The response at `order` (an integer order of the loads, cleaned as
+    /// [`TuningCase::harmonic`]) against the locked rotor.
+    pub fn at(&self, loads: &NetLoads, order: usize) -> Result<Against, ResponseError> {
+        let plant = Plant::of(&self.system)?;
+        let h = self.harmonic(loads, order);
         Ok(Against {
             steady: plant.steady(&h)?,
             locked: plant.locked(&h)?,
