@@ -41,7 +41,8 @@
 //!   (`s3_translation_tuning`, `s3_rotation_tuning`,
 //!   `s3_amplitudes_on_model`).
 //! - §4: one slip of the text (`s4_torque_coefficients`), unity tuning
-//!   (`s4_unity_tuning`); the other tuning
+//!   (`s4_unity_tuning`), forces not from substructures
+//!   (`s4_general_forces`); the other tuning
 //!   conclusions are not yet checked.
 //! - Beyond the paper: the free nonlinear model conserves energy and angular
 //!   momentum, and its dampers are what they say (`beyond`).
@@ -90,6 +91,7 @@ pub mod s3_orthogonality;
 pub mod s3_projection_phase;
 pub mod s3_rotation_tuning;
 pub mod s3_translation_tuning;
+pub mod s4_general_forces;
 pub mod s4_torque_coefficients;
 pub mod s4_unity_tuning;
 
@@ -134,6 +136,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s3_dimensions::CLAIM,
         &s4_torque_coefficients::CLAIM,
         &s4_unity_tuning::CLAIM,
+        &s4_general_forces::CLAIM,
         &beyond::conservation::CLAIM,
         &beyond::damping::CLAIM,
         &beyond::mode_counts::CLAIM,

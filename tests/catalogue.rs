@@ -115,6 +115,7 @@ claim_tests! {
     s3_dimensions => "s3-dimensions",
     s4_torque_coefficients => "s4-torque-coefficients",
     s4_unity_tuning => "s4-unity-tuning",
+    s4_general_forces => "s4-general-forces",
     x_conservation => "x-conservation",
     x_damping => "x-damping",
     x_mode_counts => "x-mode-counts",
