@@ -99,7 +99,7 @@ fn read(case: &TuningCase) -> Result<Read, Undecided> {
         let size = if order == jn {
             locked[2].norm()
         } else {
-            locked[0].norm().hypot(locked[1].norm())
+            crate::response::translation(&locked)
         };
         if size == 0.0 {
             return Err(Undecided(format!("no forcing at order {order}")));

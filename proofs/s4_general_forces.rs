@@ -89,7 +89,7 @@ fn measured(case: &ForcedOrder, form: Option<Form>) -> Result<Vec<f64>, Undecide
     let h = case.harmonic();
     let locked = plant.locked(&h).map_err(|e| Undecided(e.to_string()))?;
     let i = C64::i();
-    let translation = locked[0].norm().hypot(locked[1].norm());
+    let translation = crate::response::translation(&locked);
     let rotation = locked[2].norm();
     if translation == 0.0 || rotation == 0.0 {
         return Err(Undecided("the locked rotor does not move".into()));

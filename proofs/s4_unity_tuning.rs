@@ -25,7 +25,7 @@
 
 use crate::claim::*;
 use crate::response::strategy::{Role, TuningCase, arb_unity_case};
-use crate::response::{Harmonic, Plant};
+use crate::response::{Harmonic, translation};
 use proptest::prelude::*;
 
 static META: Meta = Meta {
@@ -107,11 +107,9 @@ impl Check for UnityTuning {
     }
 
     fn reference(&self, case: &TuningCase) -> Result<Reference, Undecided> {
-        let h = order_one(case)?;
-        let plant = Plant::of(&case.system).map_err(|e| Undecided(e.to_string()))?;
-        let steady = plant.steady(&h).map_err(|e| Undecided(e.to_string()))?;
-        let locked = plant.locked(&h).map_err(|e| Undecided(e.to_string()))?;
-        let base = locked[0].norm().hypot(locked[1].norm());
+        let loads = case.loads().map_err(Undecided)?;
+        let a = case.at(&loads, 1).map_err(|e| Undecided(e.to_string()))?;
+        let (steady, base) = (a.steady, translation(&a.locked));
         if base == 0.0 {
             return Err(Undecided("no order-1 forcing".into()));
         }

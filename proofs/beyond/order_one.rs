@@ -20,7 +20,6 @@
 use crate::claim::*;
 use crate::response::Plant;
 use crate::response::strategy::{TuningCase, arb_tuning_case};
-use num_complex::Complex64 as C64;
 use proptest::prelude::*;
 
 static META: Meta = Meta {
@@ -69,7 +68,7 @@ impl Check for OrderOne {
         let h = case.harmonic(&loads, 1);
         let plant = Plant::of(&case.system).map_err(|e| Undecided(e.to_string()))?;
         let steady = plant.steady(&h).map_err(|e| Undecided(e.to_string()))?;
-        let phi_b = (h.fx - C64::i() * h.fy).conj() / 2.0;
+        let phi_b = h.whirls().1;
         if phi_b.norm() == 0.0 {
             return Err(Undecided("no order-1 force".into()));
         }

@@ -76,7 +76,7 @@ pub fn text(system: &System, rows: &[Row]) -> String {
         match (&row.steady, &row.locked) {
             (Ok(st), locked) => {
                 let (lt, lr) = match locked {
-                    Ok(l) => (l[0].norm().hypot(l[1].norm()), l[2].norm()),
+                    Ok(l) => (crate::response::translation(l), l[2].norm()),
                     Err(_) => (f64::NAN, f64::NAN),
                 };
                 let mut note = String::new();
@@ -161,7 +161,7 @@ fn rotor(r: &[C64; 3]) -> RotorDoc {
         x: pair(r[0]),
         y: pair(r[1]),
         mu: pair(r[2]),
-        translation: r[0].norm().hypot(r[1].norm()),
+        translation: crate::response::translation(r),
         rotation: r[2].norm(),
     }
 }

@@ -203,7 +203,7 @@ impl Steady {
 
     /// The rotor translation's size at this order, `sqrt(|x|^2 + |y|^2)`.
     pub fn translation(&self) -> f64 {
-        self.rotor[0].norm().hypot(self.rotor[1].norm())
+        translation(&self.rotor)
     }
 
     /// `|mu|`.
@@ -540,6 +540,11 @@ fn null_vectors_square(svd: &SVD<C64, nalgebra::Dyn, nalgebra::Dyn>, bound: f64)
         .map(|(k, _)| u.column(k).into_owned())
         .collect();
     DMatrix::from_columns(&cols)
+}
+
+/// `sqrt(|x|^2 + |y|^2)` of rotor amplitudes `(x, y, mu)`.
+pub fn translation(rotor: &[C64; 3]) -> f64 {
+    rotor[0].norm().hypot(rotor[1].norm())
 }
 
 /// The steady response of a system to one harmonic (the blocks built for

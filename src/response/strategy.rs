@@ -51,7 +51,7 @@ pub struct Against {
 impl Against {
     /// Translation at this order, relative to the locked rotor's.
     pub fn translation(&self) -> f64 {
-        self.steady.translation() / self.locked[0].norm().hypot(self.locked[1].norm())
+        self.steady.translation() / super::translation(&self.locked)
     }
 
     /// Rotation relative to the locked rotor's.

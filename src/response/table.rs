@@ -61,7 +61,7 @@ pub fn forcing(system: &System) -> Result<Vec<Harmonic>, String> {
 /// it is at round-off of the two together (the rotation measured as a
 /// length at the arm `arm`), as in the table of `cpva response`.
 fn sizes(rotor: &[C64; 3], arm: f64, tolerance: crate::numeric::Tolerance) -> (f64, f64) {
-    let t = rotor[0].norm().hypot(rotor[1].norm());
+    let t = super::translation(rotor);
     let r = rotor[2].norm();
     let noise = tolerance.bound(t + r * arm);
     (
@@ -80,7 +80,7 @@ pub fn table(system: &System) -> Result<Vec<Row>, String> {
         .map(|harmonic| {
             let steady = plant.steady(&harmonic);
             let locked = plant.locked(&harmonic);
-            let size = |r: &[C64; 3]| r[0].norm().hypot(r[1].norm()) + r[2].norm() * arm;
+            let size = |r: &[C64; 3]| super::translation(r) + r[2].norm() * arm;
             let scale =
                 steady.as_ref().map_or(0.0, |s| size(&s.rotor)) + locked.as_ref().map_or(0.0, size);
             Row {
