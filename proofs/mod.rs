@@ -37,7 +37,9 @@
 //!   (21)-(23) (`s3_eq21_secular`, `s3_eq22_23_rotation`), dimensions
 //!   (`s3_dimensions`); the modes, Eqs. (11)-(13) (`s3_eq11_...`,
 //!   `s3_eq12_...`, `s3_orthogonality`, `s3_eq13_modal_equations`,
-//!   `s3_mode_types`, `s3_mode_shapes`); the tuning on the forced model
+//!   `s3_mode_types`, `s3_mode_shapes`), which loads reach which modes
+//!   (`s3_whirl_excitation`, `s3_mode_excitation`); the tuning on the
+//!   forced model
 //!   (`s3_translation_tuning`, `s3_rotation_tuning`,
 //!   `s3_amplitudes_on_model`).
 //! - §4: one slip of the text (`s4_torque_coefficients`), unity tuning
@@ -49,8 +51,8 @@
 //! - The coverage map of the whole paper (`coverage`, data in
 //!   `coverage.toml`) and the book's figures (`figures`).
 //!
-//! Not yet checked: which loads excite which modes, most of §4's tuning
-//! conclusions (unity tuning is), and §5 (see the coverage map).
+//! Not yet checked: most of §4's tuning conclusions (unity tuning is), and
+//! §5 (see the coverage map).
 
 use crate::claim::Claim;
 
@@ -85,12 +87,14 @@ pub mod s3_eq18_translation_amplitudes;
 pub mod s3_eq21_secular;
 pub mod s3_eq22_23_rotation;
 pub mod s3_matrix_structure;
+pub mod s3_mode_excitation;
 pub mod s3_mode_shapes;
 pub mod s3_mode_types;
 pub mod s3_orthogonality;
 pub mod s3_projection_phase;
 pub mod s3_rotation_tuning;
 pub mod s3_translation_tuning;
+pub mod s3_whirl_excitation;
 pub mod s4_general_forces;
 pub mod s4_torque_coefficients;
 pub mod s4_unity_tuning;
@@ -122,6 +126,8 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s3_eq13_modal_equations::CLAIM,
         &s3_mode_types::CLAIM,
         &s3_mode_shapes::CLAIM,
+        &s3_whirl_excitation::CLAIM,
+        &s3_mode_excitation::CLAIM,
         &s3_eq16_absorber_equation::CLAIM,
         &s3_eq17_harmonic_substitution::CLAIM,
         &s3_projection_phase::CLAIM,

@@ -113,11 +113,7 @@ fn measure(system: &System) -> Result<Measured, Undecided> {
             .sum::<f64>()
             .sqrt();
         let i = C64::new(0.0, 1.0);
-        let sigma = if (phi[X] - i * phi[Y]).norm() <= (phi[X] + i * phi[Y]).norm() {
-            1.0
-        } else {
-            -1.0
-        };
+        let sigma = crate::modal::excite::whirl_sign(phi);
         sigmas.push(sigma);
         let mags: Vec<f64> = groups
             .iter()

@@ -101,6 +101,8 @@ claim_tests! {
     eq13 => "eq13",
     s3_mode_types => "s3-mode-types",
     s3_mode_shapes => "s3-mode-shapes",
+    s3_whirl_excitation => "s3-whirl-excitation",
+    s3_mode_excitation => "s3-mode-excitation",
     eq16 => "eq16",
     eq17 => "eq17",
     s3_projection_phase => "s3-projection-phase",

@@ -182,8 +182,9 @@ fn census_with_margin(system: &System, modes: &super::Modes) -> ([usize; 4], boo
     (out, resolved)
 }
 
-/// `sqrt(m_tot |x, y|^2 + J |mu|^2 + sum m |s|^2)`.
-fn kinetic_norm(system: &System, phi: &DVector<C64>) -> f64 {
+/// `sqrt(m_tot |x, y|^2 + J |mu|^2 + sum m |s|^2)`: the kinetic norm the
+/// shares of [`content`] divide.
+pub fn kinetic_norm(system: &System, phi: &DVector<C64>) -> f64 {
     let t = system.total_mass() * (phi[X].norm_sqr() + phi[Y].norm_sqr());
     let r = system.total_inertia() * phi[MU].norm_sqr();
     let a: f64 = system

@@ -1,0 +1,159 @@
+//! §3.1 and §3.2: which loads reach which mode type, and what the
+//! absorbers push on the rotor with in each. "Translational modes are the
+//! only modes relevant to translation of the rotor. They are also the only
+//! mode type that is excited by the net forces F_x and F_y from the
+//! substructures. In translational modes, the absorbers exert a net force
+//! on the rotor but not a net torque \[6,7\]." (§3.1); "The net torque T from
+//! the substructures excites only the rotational modes, and they are the
+//! only modes relevant to rotor rotation. The absorbers exert a net torque
+//! but no net force on the rotor for rotational modes \[6,7\]." (§3.2);
+//! "Absorber modes are not excited by the substructure forces and do not
+//! contribute to the steady state response, as seen in Eq. (13)." (§3.1).
+//!
+//! Reference: the modes of Eq. (11) ([`crate::modal`]), classified, and
+//! for each mode of unit kinetic norm ([`crate::modal::excite`]): its
+//! modal forcing `conj(phi)^T F` by the two unit circular in-plane forces
+//! and by the unit torque, and the net force and torque the absorbers
+//! exert on the rotor in it, assembled from the absorbers' own terms of
+//! the rotor rows of Eq. (8) (the layout's entries less the rotor body's),
+//! each relative to the sum of the moduli of its terms. Candidate: the
+//! sentences: zero in-plane forcing and zero net absorber force for
+//! rotational and absorber modes, zero torque forcing and zero net
+//! absorber torque for translational and absorber modes; the nonzero parts
+//! are not stated as numbers (the controls show they are not zero). Modes
+//! of a cluster of close eigenvalues are measured only where every vector
+//! of the cluster is an absorber mode (then every vector of the subspace
+//! has no rotor part, whatever the basis); a cluster holding a weakly
+//! coupled translational mode is one subspace, its basis arbitrary.
+
+use crate::claim::*;
+use crate::modal::classify::Kind;
+use crate::modal::excite::{Surveyed, survey};
+use crate::modal::strategy::arb_resolved_system;
+use crate::modal::{self};
+use crate::system::System;
+use proptest::prelude::*;
+
+static META: Meta = Meta {
+    id: "s3-mode-excitation",
+    title: "the in-plane force reaches only translational modes, the torque only rotational ones",
+    source: Source {
+        equation: "",
+        section: "§3.1, §3.2",
+    },
+    statement: r"\text{translational: } \bar\phi^T (0, 0, T) = 0,\ \text{no net absorber torque; rotational: } \bar\phi^T (F_x, F_y, 0) = 0,\ \text{no net absorber force; absorber modes: neither load, neither reaction}",
+    printed: r"\text{Translational modes are the only modes relevant to translation of the rotor. They are also the only mode type that is excited by the net forces } F_x \text{ and } F_y \text{ from the substructures. In translational modes, the absorbers exert a net force on the rotor but not a net torque [6,7].} \ldots \text{ The net torque T from the substructures excites only the rotational modes, and they are the only modes relevant to rotor rotation. The absorbers exert a net torque but no net force on the rotor for rotational modes [6,7].} \ldots \text{ Absorber modes are not excited by the substructure forces and do not contribute to the steady state response, as seen in Eq. (13).}",
+    correction: None,
+    reference: "the modes of Eq. (11), classified; per mode of unit kinetic norm, the moduli of its modal forcing conj(phi)^T F by the unit circular in-plane forces (F_x = +-i F_y) and the unit torque, and the absorbers' net force and torque on the rotor (their own terms of the rotor rows of Eq. (8) applied to the mode, relative to the sum of the terms' moduli)",
+    candidate: "the sentences: zero in-plane forcing and no net absorber force in rotational and absorber modes; zero torque forcing and no net absorber torque in translational and absorber modes",
+    mutations: &[
+        Mutation {
+            id: "swapped-reactions",
+            description: "the reactions the other way round: no net absorber force in translational modes, no net absorber torque in rotational ones",
+        },
+        Mutation {
+            id: "rigid-only",
+            description: "the torque reaches only the rigid-body rotation (as on a rotor without absorbers): zero torque forcing on the rotational modes",
+        },
+    ],
+};
+
+/// The claim.
+pub struct ModeExcitation;
+
+/// The catalogue entry.
+pub static CLAIM: ModeExcitation = ModeExcitation;
+
+/// The measured modes (isolated ones, and those of clusters of absorber
+/// modes only), and the largest separation of the layout's clusters.
+fn measure(system: &System) -> Result<(Vec<Surveyed>, f64), Undecided> {
+    let modes = modal::of(system).map_err(|e| Undecided(e.to_string()))?;
+    let separation = (0..modes.clusters.len())
+        .map(|c| modes.separation(c))
+        .fold(1.0, f64::max);
+    let all = survey(system, &modes);
+    let only_absorber = |cluster: usize| {
+        all.iter()
+            .filter(|m| m.cluster == cluster)
+            .all(|m| m.kind == Kind::Absorber)
+    };
+    let measured = all
+        .iter()
+        .filter(|m| m.isolated || only_absorber(m.cluster))
+        .cloned()
+        .collect();
+    Ok((measured, separation))
+}
+
+fn values(m: &Surveyed) -> [f64; 5] {
+    [
+        m.forcing.plus,
+        m.forcing.minus,
+        m.forcing.torque,
+        m.reaction.force,
+        m.reaction.torque,
+    ]
+}
+
+impl Check for ModeExcitation {
+    type Case = System;
+
+    fn meta(&self) -> &Meta {
+        &META
+    }
+
+    fn cases(&self) -> BoxedStrategy<System> {
+        arb_resolved_system().boxed()
+    }
+
+    fn reference(&self, system: &System) -> Result<Reference, Undecided> {
+        let (modes, separation) = measure(system)?;
+        Ok(Reference {
+            values: modes.iter().flat_map(values).collect(),
+            scale: separation,
+        })
+    }
+
+    fn candidate(&self, system: &System, form: Form) -> Result<Candidate, Undecided> {
+        let (modes, _) = measure(system)?;
+        let zero = Some(0.0);
+        let values = modes
+            .iter()
+            .flat_map(|m| match (m.kind, form) {
+                (Kind::Translational, Form::Mutant("swapped-reactions")) => {
+                    [None, None, zero, zero, None]
+                }
+                (Kind::Translational, _) => [None, None, zero, None, zero],
+                (Kind::Rotational, Form::Mutant("swapped-reactions")) => {
+                    [zero, zero, None, None, zero]
+                }
+                (Kind::Rotational, Form::Mutant("rigid-only")) => [zero, zero, zero, zero, None],
+                (Kind::Rotational, _) => [zero, zero, None, zero, None],
+                (Kind::Absorber, _) => [zero; 5],
+                // no mixed mode occurs (claim s3-mode-types); the
+                // sentences say nothing of one
+                (Kind::Mixed, _) => [None; 5],
+            })
+            .collect();
+        Ok(Candidate { values, scale: 1.0 })
+    }
+
+    fn tolerance(&self, system: &System) -> Tolerance {
+        // the round-off of a shape's absent parts (as claim s3-mode-shapes)
+        Tolerance::roundoff(16 * system.dof() * system.dof())
+    }
+
+    fn component(&self, _system: &System, index: usize) -> String {
+        format!(
+            "mode {}: {}",
+            index / 5 + 1,
+            [
+                "forcing by F_x = i F_y",
+                "forcing by F_x = -i F_y",
+                "forcing by the torque",
+                "net absorber force on the rotor",
+                "net absorber torque on the rotor"
+            ][index % 5]
+        )
+    }
+}

@@ -1,0 +1,186 @@
+//! §3.1, after Eq. (13): each circular component of the in-plane force
+//! excites only the translational modes that whirl its own way. "When
+//! considering a translational mode whose two rotor translational modal
+//! deflections are -90 deg out-of-phase, the right-hand side of the first
+//! equality of Eq. (13) vanishes when calculated for the F_x and F_y
+//! components that are 90 deg out-of-phase. Thus, these components of F_x
+//! and F_y cannot excite these modes. They do, however, excite the
+//! translational modes where the x and y translations are 90 deg
+//! out-of-phase."
+//!
+//! The sentence pairs a force component with the modes of the same label,
+//! and labels forces and modes by the same relation between `x` and `y`
+//! (their complex amplitudes): read with the book's convention it says a
+//! force with `F_x = tau i F_y` gives no modal forcing to a mode with `x =
+//! -tau i y` and does drive the modes with `x = tau i y`. The pairing does
+//! not depend on which of the two labels is called +90 deg (the slip of
+//! the labels is item s3-phase-labels of the coverage map).
+//!
+//! Reference: the modes of Eq. (11) ([`crate::modal`]), classified, and the
+//! modal forcing `conj(phi)^T F` of each isolated translational mode (unit
+//! kinetic norm) by the two unit circular forces and the in-plane force
+//! along a line ([`crate::modal::excite::forcing`]); `sigma` is the sign
+//! for which `x = sigma i y` fits the shape best; and the forcing of every
+//! isolated rotational and absorber mode by the two circular forces.
+//! Candidate: the sentence: the force with `tau = -sigma` gives a
+//! translational mode zero, and neither circular force reaches the other
+//! modes (the force along a line is claim s3-mode-excitation's). Modes of
+//! a cluster of close eigenvalues are one subspace, their basis arbitrary:
+//! not measured one by one. With a pair of absorbers every translational mode whirls on an
+//! ellipse (claim s3-mode-shapes), and both circular components reach it.
+
+use crate::claim::*;
+use crate::modal::classify::Kind;
+use crate::modal::excite::survey;
+use crate::modal::strategy::arb_resolved_system;
+use crate::modal::{self};
+use crate::system::System;
+use proptest::prelude::*;
+
+static META: Meta = Meta {
+    id: "s3-whirl-excitation",
+    title: "a circular force drives only the translational modes of its own whirl",
+    source: Source {
+        equation: "",
+        section: "§3.1",
+    },
+    statement: r"\bar\phi_i^T \mathbf F = 0 \text{ for a translational mode with } x_i = -\tau i y_i \text{ and a force with } F_x = \tau i F_y",
+    printed: r"\text{When considering a translational mode whose two rotor translational modal deflections are } -90^\circ \text{ out-of-phase, the right-hand side of the first equality of Eq. (13) vanishes when calculated for the } F_x \text{ and } F_y \text{ components that are } 90^\circ \text{ out-of-phase. Thus, these components of } F_x \text{ and } F_y \text{ cannot excite these modes. They do, however, excite the translational modes where the x and y translations are } 90^\circ \text{ out-of-phase.}",
+    correction: Some(Correction {
+        latex: r"\text{the same, for layouts whose groups all have } N_g \ge 3 \text{ absorbers}",
+        why: "The modal forcing of a translational mode by F_x = tau i F_y is conj(y) F_y (1 + sigma tau) when x = sigma i y exactly, zero for tau = -sigma. The circular whirl needs every group isotropic, three or more evenly spaced absorbers (claim s3-mode-shapes): a pair pushes the rotor along its own line, every translational mode of a layout with a pair is elliptical, and both circular components of the force reach it.",
+        kind: ErratumKind::LimitOfValidity,
+        difference: r"\text{the printed selectivity fails exactly on layouts with a group of two absorbers}",
+    }),
+    reference: "the modes of Eq. (11), classified; for each isolated translational mode of unit kinetic norm, the modulus of its modal forcing conj(phi)^T F by the unit circular forces F_x = -sigma i F_y and F_x = sigma i F_y and by the unit force along the line F_x = F_y; for each isolated rotational and absorber mode, by the two circular forces",
+    candidate: "the sentence: zero for the circular force of the opposite whirl (corrected: nothing on the translational modes of layouts with a pair), zero for both circular forces on the other modes; nothing about the rest",
+    mutations: &[
+        Mutation {
+            id: "opposite-whirl",
+            description: "the force of the mode's own whirl gives zero (the labels paired crosswise)",
+        },
+        Mutation {
+            id: "line-force-silent",
+            description: "an in-plane force along a line (F_x, F_y in phase) excites no translational mode",
+        },
+    ],
+};
+
+/// The claim.
+pub struct WhirlExcitation;
+
+/// The catalogue entry.
+pub static CLAIM: WhirlExcitation = WhirlExcitation;
+
+fn has_pair(system: &System) -> bool {
+    system.groups().iter().any(|g| g.len() == 2)
+}
+
+/// One measured mode: whether it is translational, and its three forcings.
+type Row = (bool, [f64; 3]);
+
+/// Per isolated mode: whether it is translational, and the three
+/// forcings (a translational mode's ordered by its sign `sigma`: opposite
+/// whirl, own whirl, line; another mode's `tau = +1`, `tau = -1`, line);
+/// and the largest separation of the layout's clusters.
+fn measure(system: &System) -> Result<(Vec<Row>, f64), Undecided> {
+    let modes = modal::of(system).map_err(|e| Undecided(e.to_string()))?;
+    let separation = (0..modes.clusters.len())
+        .map(|c| modes.separation(c))
+        .fold(1.0, f64::max);
+    let rows = survey(system, &modes)
+        .into_iter()
+        .filter(|m| m.isolated && m.kind != Kind::Mixed)
+        .map(|m| {
+            let f = m.forcing;
+            if m.kind == Kind::Translational {
+                (true, [f.circular(-m.sigma), f.circular(m.sigma), f.line])
+            } else {
+                (false, [f.plus, f.minus, f.line])
+            }
+        })
+        .collect();
+    Ok((rows, separation))
+}
+
+impl Check for WhirlExcitation {
+    type Case = System;
+
+    fn meta(&self) -> &Meta {
+        &META
+    }
+
+    fn cases(&self) -> BoxedStrategy<System> {
+        arb_resolved_system().boxed()
+    }
+
+    fn counterexample(&self) -> Option<System> {
+        // a pair beside a group of four: elliptical whirl
+        crate::system::SystemBuilder::new(2.0, 0.5, 400.0, 3.0)
+            .group(4, 0.05, 0.3, 4.0, 10.0)
+            .group(2, 0.03, 0.25, 3.0, 0.0)
+            .build()
+            .ok()
+    }
+
+    fn reference(&self, system: &System) -> Result<Reference, Undecided> {
+        let (rows, separation) = measure(system)?;
+        Ok(Reference {
+            values: rows.into_iter().flat_map(|(_, v)| v).collect(),
+            scale: separation,
+        })
+    }
+
+    fn candidate(&self, system: &System, form: Form) -> Result<Candidate, Undecided> {
+        let (rows, _) = measure(system)?;
+        let silent = form == Form::Corrected && has_pair(system);
+        let values = rows
+            .iter()
+            .flat_map(|(translational, _)| match form {
+                // a circular force reaches no rotational or absorber mode;
+                // the force along a line is claim s3-mode-excitation's
+                _ if !translational => [Some(0.0), Some(0.0), None],
+                _ if silent => [None, None, None],
+                Form::Mutant("opposite-whirl") => [None, Some(0.0), None],
+                Form::Mutant("line-force-silent") => [Some(0.0), None, Some(0.0)],
+                _ => [Some(0.0), None, None],
+            })
+            .collect();
+        Ok(Candidate { values, scale: 1.0 })
+    }
+
+    fn declared(&self, system: &System) -> Result<Declared<f64>, Undecided> {
+        Ok(Declared::Fails(has_pair(system)))
+    }
+
+    fn tolerance(&self, system: &System) -> Tolerance {
+        // the round-off of a shape's absent parts (as claim s3-mode-shapes)
+        Tolerance::roundoff(16 * system.dof() * system.dof())
+    }
+
+    fn component(&self, system: &System, index: usize) -> String {
+        let translational = measure(system)
+            .ok()
+            .and_then(|(rows, _)| rows.get(index / 3).map(|r| r.0))
+            .unwrap_or(true);
+        let loads = if translational {
+            [
+                "F_x = -sigma i F_y (opposite whirl)",
+                "F_x = sigma i F_y (own whirl)",
+                "F_x = F_y (along a line)",
+            ]
+        } else {
+            ["F_x = i F_y", "F_x = -i F_y", "F_x = F_y (along a line)"]
+        };
+        let kind = if translational {
+            "translational"
+        } else {
+            "rotational or absorber"
+        };
+        format!(
+            "mode {} ({kind}): forcing by {}",
+            index / 3 + 1,
+            loads[index % 3]
+        )
+    }
+}
