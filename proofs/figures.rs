@@ -10,7 +10,12 @@ use std::f64::consts::TAU;
 
 /// Every figure, by name.
 pub fn all() -> Result<Vec<Figure>, String> {
-    Ok(vec![force_spectrum()?, force_orbits()?, tuning_sweep()?])
+    Ok(vec![
+        force_spectrum()?,
+        force_orbits()?,
+        tuning_sweep()?,
+        campbell()?,
+    ])
 }
 
 /// Loads of a four-bladed rotor with every harmonic up to 14 present:
@@ -168,4 +173,27 @@ fn tuning_sweep() -> Result<Figure, String> {
         frame: Frame::Lines,
         layers,
     })
+}
+
+/// The Campbell diagram of the rotor of `examples/four-bladed-3-5.toml`
+/// (two groups of four, orders 3 and 5), from a tenth to twice the bearing
+/// critical speed `sqrt(k_r / m_tot)`: every mode's frequency, by the type
+/// the modal claims check, and the groups' order lines.
+fn campbell() -> Result<Figure, String> {
+    let system = crate::system::SystemBuilder::new(50.0, 2.0, 1.0e6, 30.0)
+        .group(4, 0.5, 0.3, 3.0, 0.0)
+        .group(4, 0.4, 0.25, 5.0, 45.0)
+        .build()
+        .map_err(|e| e.to_string())?;
+    let critical = (system.rotor.bearing_stiffness / system.total_mass()).sqrt();
+    let diagram =
+        crate::modal::table::campbell(&system, (0.1 * critical, 2.0 * critical), 191, &mut |_| {})?;
+    if let Some(e) = diagram.modes.iter().find_map(|m| m.as_ref().err()) {
+        return Err(format!("campbell: {e}"));
+    }
+    let mut figure = crate::report::modes::campbell_figure(&diagram, "campbell");
+    figure.caption = format!(
+        "N = 4 rotor with groups of four at orders 3 and 5: mode frequencies from 0.1 to 2 times the bearing critical speed ({critical:.0} rad/s), by type"
+    );
+    Ok(figure)
 }

@@ -173,6 +173,53 @@ pub enum Command {
         #[arg(long, short)]
         quiet: bool,
     },
+    /// Read a system file and list the modes of Eq. (11) at its speed:
+    /// frequency (rad/s and as an order of Omega), type, whirl, the shares
+    /// of the kinetic norm, which unit loads reach the mode, and the counts
+    /// of each type. With `--speeds` and `--plot`, also draw the Campbell
+    /// diagram of the layout (mode frequencies against speed, by type, with
+    /// the groups' order lines).
+    ///
+    /// The modes are those of the undamped linear model about steady
+    /// rotation (the layout must be balanced); the rigid-body rotation (a
+    /// double zero eigenvalue) is not listed. Each row stands for a mode and
+    /// its conjugate. A type is decided against the round-off of the
+    /// eigenvector; modes of a cluster of equal eigenvalues are vectors of
+    /// one subspace, and the counts are ranks of those subspaces. A mode
+    /// whose eigenvalue has left the imaginary axis (the undamped layout
+    /// flutters) is marked with its growth rate.
+    ///
+    /// Exit status: 0 printed; 1 the file cannot be read, is invalid or is
+    /// not balanced, or the plot cannot be written; 2 usage error.
+    Modes {
+        /// The system file (TOML; see examples/ and the book's reference).
+        #[arg(value_name = "FILE")]
+        file: PathBuf,
+        /// Print JSON (schema `cpva-modes`, with a version field): per mode
+        /// lambda [re, im], frequency, order, kind, sigma (x = sigma i y,
+        /// translational modes), content (kinetic shares), forcing (modal
+        /// forcing of the unit-kinetic mode by the unit loads F_x = i F_y,
+        /// F_x = -i F_y, F_x = F_y and the torque), reaction (the
+        /// absorbers' net force and torque on the rotor, relative),
+        /// roundoff, cluster_size, growth, shape; the counts; with
+        /// `--speeds`, the Campbell diagram's points.
+        #[arg(long)]
+        json: bool,
+        /// The range of rotor speeds of the Campbell diagram, in rad/s, e.g.
+        /// `10..400` (both positive). Needs `--plot` or `--json`.
+        #[arg(long, value_name = "A..B", value_parser = parse_range)]
+        speeds: Option<(f64, f64)>,
+        /// Number of evenly spaced speeds, ends included.
+        #[arg(long, default_value_t = 101, value_name = "K", requires = "speeds")]
+        points: usize,
+        /// Draw the Campbell diagram as an SVG figure into this file. An
+        /// existing file is replaced only if an earlier cpva plot wrote it.
+        #[arg(long, value_name = "FILE.svg", requires = "speeds")]
+        plot: Option<PathBuf>,
+        /// No progress bar on standard error.
+        #[arg(long, short)]
+        quiet: bool,
+    },
     /// Print the exact derivation of a claim step by step: the inputs, each
     /// rule applied, the result, and its comparison with the printed form.
     ///
@@ -326,6 +373,23 @@ pub fn run(
                 progress,
             };
             sweep(&file, &args, out, err)
+        }
+        Command::Modes {
+            file,
+            json,
+            speeds,
+            points,
+            plot,
+            quiet,
+        } => {
+            let args = ModesArgs {
+                json,
+                speeds,
+                points,
+                plot,
+                progress: terminal.stderr && !quiet,
+            };
+            modes(&file, &args, out, err)
         }
         Command::Book {
             book,
@@ -652,9 +716,16 @@ struct SweepArgs {
     progress: bool,
 }
 
-/// The first line of a figure `cpva sweep` writes, by which a later sweep
+/// The first line of a figure `cpva sweep` writes, by which a later run
 /// knows it may replace the file.
 const SWEEP_MARK: &str = "<!-- written by cpva sweep -->";
+
+/// The first line of a figure `cpva modes` writes.
+const MODES_MARK: &str = "<!-- written by cpva modes -->";
+
+/// What every figure cpva writes begins with: a figure that begins so may
+/// be replaced by another.
+const PLOT_MARK: &str = "<!-- written by cpva ";
 
 fn sweep(file: &Path, args: &SweepArgs, out: &mut dyn Write, err: &mut dyn Write) -> u8 {
     let Some(system) = system_file(file, err) else {
@@ -714,7 +785,86 @@ fn sweep(file: &Path, args: &SweepArgs, out: &mut dyn Write, err: &mut dyn Write
     put(out, err, &text, OK)
 }
 
-/// A plot may go where nothing is, or over a figure an earlier sweep wrote.
+/// The options of `cpva modes`.
+struct ModesArgs {
+    json: bool,
+    speeds: Option<(f64, f64)>,
+    points: usize,
+    plot: Option<PathBuf>,
+    progress: bool,
+}
+
+fn modes(file: &Path, args: &ModesArgs, out: &mut dyn Write, err: &mut dyn Write) -> u8 {
+    if args.speeds.is_some() && args.plot.is_none() && !args.json {
+        let _ = writeln!(
+            err,
+            "error: --speeds draws a Campbell diagram: give --plot FILE.svg, --json, or both"
+        );
+        return USAGE;
+    }
+    let Some(system) = system_file(file, err) else {
+        return FAILED;
+    };
+    if let Some(plot) = &args.plot
+        && let Err(e) = check_plot_target(plot)
+    {
+        let _ = writeln!(err, "error: --plot {}: {e}", plot.display());
+        return FAILED;
+    }
+    let table = match crate::modal::table::table(&system) {
+        Ok(t) => t,
+        Err(e) => {
+            let _ = writeln!(err, "error: {}: {e}", file.display());
+            return FAILED;
+        }
+    };
+    let campbell = match args.speeds {
+        None => None,
+        Some(range) => {
+            let total = args.points;
+            let step = (total / 100).max(1);
+            let mut progress = |k: usize| {
+                if args.progress && (k.is_multiple_of(step) || k == total) {
+                    let mut stderr = std::io::stderr().lock();
+                    let _ = write!(stderr, "\r\x1b[2K[{k}/{total}] speeds");
+                    if k == total {
+                        let _ = writeln!(stderr);
+                    }
+                }
+            };
+            match crate::modal::table::campbell(&system, range, total, &mut progress) {
+                Ok(c) => Some(c),
+                Err(e) => {
+                    let _ = writeln!(err, "error: {}: {e}", file.display());
+                    return FAILED;
+                }
+            }
+        }
+    };
+    if let (Some(plot), Some(c)) = (&args.plot, &campbell) {
+        let figure = report::modes::campbell_figure(c, "campbell");
+        let written = report::plots::render(&figure)
+            .and_then(|svg| write_plot(plot, &format!("{MODES_MARK}\n{svg}")));
+        if let Err(e) = written {
+            let _ = writeln!(err, "error: --plot {}: {e}", plot.display());
+            return FAILED;
+        }
+    }
+    if args.json {
+        match report::modes::json(&system, &table, campbell.as_ref()) {
+            Ok(text) => put(out, err, &text, OK),
+            Err(e) => {
+                let _ = writeln!(err, "error: {e}");
+                FAILED
+            }
+        }
+    } else {
+        put(out, err, &report::modes::text(&system, &table), OK)
+    }
+}
+
+/// A plot may go where nothing is, or over a figure an earlier `cpva
+/// sweep` or `cpva modes` wrote.
 fn check_plot_target(path: &Path) -> Result<(), String> {
     match std::fs::symlink_metadata(path) {
         Err(e) if e.kind() == ErrorKind::NotFound => {
@@ -732,10 +882,10 @@ fn check_plot_target(path: &Path) -> Result<(), String> {
         Ok(m) if !m.is_file() => Err("exists and is not a regular file; not replaced".into()),
         Ok(_) => {
             let head = read_bounded(path).unwrap_or_default();
-            if head.starts_with(SWEEP_MARK) {
+            if head.starts_with(PLOT_MARK) {
                 Ok(())
             } else {
-                Err("exists and was not written by cpva sweep; not replaced (remove it or choose another name)".into())
+                Err("exists and was not written by cpva sweep or cpva modes; not replaced (remove it or choose another name)".into())
             }
         }
     }

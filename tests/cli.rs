@@ -854,3 +854,128 @@ fn sweep_names_the_bad_argument() {
     assert_eq!(out.status.code(), Some(2));
     assert!(text(&out.stderr).contains("expected A..B"));
 }
+
+#[test]
+fn modes_lists_types_and_counts_and_its_json_has_a_schema() {
+    let out = cpva(&["modes", "examples/four-bladed-3-5.toml"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let table = text(&out.stdout);
+    assert!(
+        table.contains("4 rotational, 12 translational, 4 absorber, 0 mixed"),
+        "{table}"
+    );
+    let out = cpva(&["modes", "examples/four-bladed-3-5.toml", "--json"]);
+    assert_eq!(out.status.code(), Some(0));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
+    assert_eq!(v["schema"], "cpva-modes");
+    assert_eq!(v["version"], 1);
+    let modes = v["modes"].as_array().unwrap();
+    // half of the 2n - 2 modes, n = 3 + 8
+    assert_eq!(modes.len(), 10);
+    assert!(v["campbell"].is_null());
+    for m in modes {
+        let kind = m["kind"].as_str().unwrap();
+        let f = &m["forcing"];
+        let roundoff = m["roundoff"].as_f64().unwrap();
+        let reached = |load: &str| f[load].as_f64().unwrap() > roundoff;
+        match kind {
+            // a translational mode is reached by the force of its own whirl
+            // only, never by the torque; a rotational one by the torque only
+            "translational" => {
+                let own = if m["sigma"] == 1.0 { "plus" } else { "minus" };
+                let other = if own == "plus" { "minus" } else { "plus" };
+                assert!(reached(own) && !reached(other) && !reached("torque"), "{m}");
+            }
+            "rotational" => assert!(reached("torque") && !reached("plus") && !reached("minus")),
+            "absorber" => {
+                assert!(!reached("torque") && !reached("plus") && !reached("minus"));
+                // at the group's order
+                let order = m["order"].as_f64().unwrap();
+                assert!((order - 3.0).abs() < 1e-9 || (order - 5.0).abs() < 1e-9);
+            }
+            other => panic!("a {other} mode"),
+        }
+        assert_eq!(m["shape"].as_array().unwrap().len(), 11);
+    }
+}
+
+#[test]
+fn modes_draws_a_campbell_diagram_it_may_replace() {
+    let dir = scratch("modes-plot");
+    let plot = dir.join("campbell.svg");
+    let args = [
+        "modes",
+        "examples/four-bladed-3-5.toml",
+        "--speeds",
+        "10..200",
+        "--points",
+        "7",
+        "--plot",
+        plot.to_str().unwrap(),
+        "--json",
+    ];
+    let out = cpva(&args);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let points = v["campbell"]["points"].as_array().unwrap();
+    assert_eq!(points.len(), 7);
+    assert_eq!(points[0]["speed"], 10.0);
+    assert_eq!(points[0]["modes"].as_array().unwrap().len(), 10);
+    let svg = std::fs::read_to_string(&plot).unwrap();
+    assert!(svg.contains("<svg") && svg.contains("rotational modes"));
+    // its own figure is replaced, and so is a sweep's; a user's file is not
+    assert_eq!(cpva(&args).status.code(), Some(0));
+    std::fs::write(&plot, "my notes").unwrap();
+    let out = cpva(&args);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(text(&out.stderr).contains("not replaced"));
+    assert_eq!(std::fs::read_to_string(&plot).unwrap(), "my notes");
+    assert!(
+        out.stdout.is_empty(),
+        "nothing written when the plot is refused"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn modes_names_the_bad_argument() {
+    for (args, code, needle) in [
+        (vec!["--speeds", "0..10", "--json"], 1, "positive"),
+        (vec!["--speeds", "20..10", "--json"], 1, "below the last"),
+        (
+            vec!["--speeds", "1..10", "--points", "1", "--json"],
+            1,
+            "--points",
+        ),
+        (vec!["--speeds", "1..10"], 2, "give --plot"),
+        (vec!["--plot", "x.svg"], 2, "--speeds"),
+        (vec!["--speeds", "1-10", "--json"], 2, "expected A..B"),
+    ] {
+        let mut full = vec!["modes", "examples/four-bladed-3-5.toml"];
+        full.extend(args);
+        let out = cpva(&full);
+        assert_eq!(out.status.code(), Some(code), "{full:?}");
+        assert!(
+            text(&out.stderr).contains(needle),
+            "{full:?}: {}",
+            text(&out.stderr)
+        );
+    }
+    // an unbalanced layout is refused with the reason
+    let dir = scratch("modes-unbalanced");
+    let file = dir.join("one.toml");
+    std::fs::write(
+        &file,
+        "[rotor]\nmass = 1.0\ninertia = 1.0\nbearing_stiffness = 100.0\nspeed = 3.0\n\n\
+         [[absorbers]]\nmass = 0.1\npivot_radius = 0.3\npath_radius = 0.1\nangle_deg = 0.0\n",
+    )
+    .unwrap();
+    let out = cpva(&["modes", file.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        text(&out.stderr).contains("unbalanced"),
+        "{}",
+        text(&out.stderr)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -41,6 +41,7 @@ pub mod classify;
 pub mod excite;
 pub mod state;
 pub mod strategy;
+pub mod table;
 
 /// A complex number.
 pub type C64 = Complex<f64>;

@@ -16,6 +16,7 @@ pub mod derive;
 pub mod format;
 pub mod math;
 pub mod model;
+pub mod modes;
 pub mod plots;
 pub mod response;
 pub mod verify;
