@@ -10,25 +10,45 @@
 //! "Absorber modes are not excited by the substructure forces and do not
 //! contribute to the steady state response, as seen in Eq. (13)." (§3.1).
 //!
-//! Reference: the modes of Eq. (11) ([`crate::modal`]), classified, and
-//! for each mode of unit kinetic norm ([`crate::modal::excite`]): its
-//! modal forcing `conj(phi)^T F` by the two unit circular in-plane forces
-//! and by the unit torque, and the net force and torque the absorbers
-//! exert on the rotor in it, assembled from the absorbers' own terms of
-//! the rotor rows of Eq. (8) (the layout's entries less the rotor body's),
-//! each relative to the sum of the moduli of its terms. Candidate: the
-//! sentences: zero in-plane forcing and zero net absorber force for
-//! rotational and absorber modes, zero torque forcing and zero net
-//! absorber torque for translational and absorber modes; the nonzero parts
-//! are not stated as numbers (the controls show they are not zero). Modes
-//! of a cluster of close eigenvalues are measured only where every vector
-//! of the cluster is an absorber mode (then every vector of the subspace
-//! has no rotor part, whatever the basis); a cluster holding a weakly
-//! coupled translational mode is one subspace, its basis arbitrary.
+//! Reference, two computations: (1) the modes of Eq. (11)
+//! ([`crate::modal`]), classified, and for each mode of unit kinetic norm
+//! ([`crate::modal::excite`]) its modal forcing `conj(phi)^T F` by the two
+//! unit circular in-plane forces and by the unit torque, and the net force
+//! and torque the absorbers exert on the rotor in it, assembled from the
+//! absorbers' own terms of the rotor rows of Eq. (8) (the layout's entries
+//! less the rotor body's), each relative to the sum of the moduli of its
+//! terms; (2) without the modes, the direct steady solve of the forced
+//! model ([`crate::response`]) at an order between the modes: the
+//! rotation's share of the rotor's response to a unit `F_x` or `F_y`, and
+//! the translation's share of its response to a unit torque. Candidate:
+//! the sentences: zero in-plane forcing and zero net absorber force for
+//! rotational and absorber modes, zero torque forcing and zero net absorber
+//! torque for translational and absorber modes, and a forced response in
+//! which the in-plane force does not turn the rotor nor the torque move it.
+//! The nonzero parts are not stated as numbers: the controls show that the
+//! reactions and the torque's forcing of rotational modes are not zero
+//! (that the in-plane force reaches the translational modes is shown by
+//! claim s3-whirl-excitation's controls). Modes of a cluster of close
+//! eigenvalues are measured only where every vector of the cluster is an
+//! absorber mode (then every vector of the subspace has no rotor part,
+//! whatever the basis); a cluster holding a weakly coupled translational
+//! mode is one subspace, its basis arbitrary.
+//!
+//! Part (1) is the mode types read through Eq. (13) and the rotor body's
+//! law of motion: the torque's forcing of a mode is the square root of its
+//! rotation share, and in a free mode the absorbers' push equals the rotor
+//! body's own terms (its inertia and bearing), so no net torque means no
+//! rotation and no net force means no translation. It is computed as the
+//! paper states it, so a misplaced coupling term or a conjugate slip would
+//! show, but it adds little to claim s3-mode-types for the modes
+//! themselves. Part (2) is the evidence that does not lean on the modes.
+//! That the absorber modes "do not contribute to the steady state
+//! response" follows through Eq. (13) (claim eq13) and is not measured
+//! apart.
 
 use crate::claim::*;
 use crate::modal::classify::Kind;
-use crate::modal::excite::{Surveyed, survey};
+use crate::modal::excite::{Probe, Surveyed, probe, survey};
 use crate::modal::strategy::arb_resolved_system;
 use crate::modal::{self};
 use crate::system::System;
@@ -44,8 +64,8 @@ static META: Meta = Meta {
     statement: r"\text{translational: } \bar\phi^T (0, 0, T) = 0,\ \text{no net absorber torque; rotational: } \bar\phi^T (F_x, F_y, 0) = 0,\ \text{no net absorber force; absorber modes: neither load, neither reaction}",
     printed: r"\text{Translational modes are the only modes relevant to translation of the rotor. They are also the only mode type that is excited by the net forces } F_x \text{ and } F_y \text{ from the substructures. In translational modes, the absorbers exert a net force on the rotor but not a net torque [6,7].} \ldots \text{ The net torque T from the substructures excites only the rotational modes, and they are the only modes relevant to rotor rotation. The absorbers exert a net torque but no net force on the rotor for rotational modes [6,7].} \ldots \text{ Absorber modes are not excited by the substructure forces and do not contribute to the steady state response, as seen in Eq. (13).}",
     correction: None,
-    reference: "the modes of Eq. (11), classified; per mode of unit kinetic norm, the moduli of its modal forcing conj(phi)^T F by the unit circular in-plane forces (F_x = +-i F_y) and the unit torque, and the absorbers' net force and torque on the rotor (their own terms of the rotor rows of Eq. (8) applied to the mode, relative to the sum of the terms' moduli)",
-    candidate: "the sentences: zero in-plane forcing and no net absorber force in rotational and absorber modes; zero torque forcing and no net absorber torque in translational and absorber modes",
+    reference: "the modes of Eq. (11), classified; per mode of unit kinetic norm, the moduli of its modal forcing conj(phi)^T F by the unit circular in-plane forces (F_x = +-i F_y) and the unit torque, and the absorbers' net force and torque on the rotor (their own terms of the rotor rows of Eq. (8) applied to the mode, relative to the sum of the terms' moduli); and, without the modes, the direct steady response at an order between the modes: the rotation's share under a unit F_x or F_y, the translation's share under a unit torque",
+    candidate: "the sentences: zero in-plane forcing and no net absorber force in rotational and absorber modes; zero torque forcing and no net absorber torque in translational and absorber modes; no rotation from the in-plane force and no translation from the torque in the forced response",
     mutations: &[
         Mutation {
             id: "swapped-reactions",
@@ -66,12 +86,13 @@ pub static CLAIM: ModeExcitation = ModeExcitation;
 
 /// The measured modes (isolated ones, and those of clusters of absorber
 /// modes only), and the largest separation of the layout's clusters.
-fn measure(system: &System) -> Result<(Vec<Surveyed>, f64), Undecided> {
+fn measure(system: &System) -> Result<(Vec<Surveyed>, Probe, f64), Undecided> {
     let modes = modal::of(system).map_err(|e| Undecided(e.to_string()))?;
     let separation = (0..modes.clusters.len())
         .map(|c| modes.separation(c))
         .fold(1.0, f64::max);
     let all = survey(system, &modes);
+    let probe = probe(system, &modes).map_err(Undecided)?;
     let only_absorber = |cluster: usize| {
         all.iter()
             .filter(|m| m.cluster == cluster)
@@ -82,7 +103,7 @@ fn measure(system: &System) -> Result<(Vec<Surveyed>, f64), Undecided> {
         .filter(|m| m.isolated || only_absorber(m.cluster))
         .cloned()
         .collect();
-    Ok((measured, separation))
+    Ok((measured, probe, separation))
 }
 
 fn values(m: &Surveyed) -> [f64; 5] {
@@ -107,17 +128,19 @@ impl Check for ModeExcitation {
     }
 
     fn reference(&self, system: &System) -> Result<Reference, Undecided> {
-        let (modes, separation) = measure(system)?;
+        let (modes, probe, separation) = measure(system)?;
+        let mut values: Vec<f64> = modes.iter().flat_map(values).collect();
+        values.extend([probe.in_plane_rotation, probe.torque_translation]);
         Ok(Reference {
-            values: modes.iter().flat_map(values).collect(),
+            values,
             scale: separation,
         })
     }
 
     fn candidate(&self, system: &System, form: Form) -> Result<Candidate, Undecided> {
-        let (modes, _) = measure(system)?;
+        let (modes, _, _) = measure(system)?;
         let zero = Some(0.0);
-        let values = modes
+        let mut values: Vec<Option<f64>> = modes
             .iter()
             .flat_map(|m| match (m.kind, form) {
                 (Kind::Translational, Form::Mutant("swapped-reactions")) => {
@@ -135,6 +158,9 @@ impl Check for ModeExcitation {
                 (Kind::Mixed, _) => [None; 5],
             })
             .collect();
+        // the forced response: no rotation from the in-plane force, no
+        // translation from the torque
+        values.extend([zero, zero]);
         Ok(Candidate { values, scale: 1.0 })
     }
 
@@ -143,7 +169,15 @@ impl Check for ModeExcitation {
         Tolerance::roundoff(16 * system.dof() * system.dof())
     }
 
-    fn component(&self, _system: &System, index: usize) -> String {
+    fn component(&self, system: &System, index: usize) -> String {
+        let measured = measure(system).map_or(0, |m| m.0.len());
+        if index >= 5 * measured {
+            return [
+                "forced response: rotation's share under a unit F_x or F_y",
+                "forced response: translation's share under a unit torque",
+            ][(index - 5 * measured).min(1)]
+            .into();
+        }
         format!(
             "mode {}: {}",
             index / 5 + 1,

@@ -16,22 +16,39 @@
 //! not depend on which of the two labels is called +90 deg (the slip of
 //! the labels is item s3-phase-labels of the coverage map).
 //!
-//! Reference: the modes of Eq. (11) ([`crate::modal`]), classified, and the
-//! modal forcing `conj(phi)^T F` of each isolated translational mode (unit
-//! kinetic norm) by the two unit circular forces and the in-plane force
-//! along a line ([`crate::modal::excite::forcing`]); `sigma` is the sign
-//! for which `x = sigma i y` fits the shape best; and the forcing of every
-//! isolated rotational and absorber mode by the two circular forces.
-//! Candidate: the sentence: the force with `tau = -sigma` gives a
-//! translational mode zero, and neither circular force reaches the other
-//! modes (the force along a line is claim s3-mode-excitation's). Modes of
-//! a cluster of close eigenvalues are one subspace, their basis arbitrary:
-//! not measured one by one. With a pair of absorbers every translational mode whirls on an
-//! ellipse (claim s3-mode-shapes), and both circular components reach it.
+//! Reference, two computations: (1) the modes of Eq. (11)
+//! ([`crate::modal`]), classified, and the modal forcing `conj(phi)^T F`
+//! of each isolated translational mode (unit kinetic norm) by the two unit
+//! circular forces and the in-plane force along a line
+//! ([`crate::modal::excite::forcing`]), `sigma` being the sign for which
+//! `x = sigma i y` fits the shape best, and of every isolated rotational
+//! and absorber mode by the two circular forces; (2) without the modes,
+//! the direct steady solve of the forced model ([`crate::response`]) at an
+//! order between the modes under each unit circular force, and the whirl
+//! defect `|x - tau i y| / (|x| + |y|)` of the rotor's response, zero when
+//! only modes of the force's own whirl answer. Candidate: the sentence: the
+//! force with `tau = -sigma` gives a translational mode zero, neither
+//! circular force reaches the other modes, and the response whirls the
+//! force's way; the force along a line is not stated on (its control shows
+//! it does reach the translational modes). Modes of a cluster of close
+//! eigenvalues are one subspace, their basis arbitrary: not measured one
+//! by one.
+//!
+//! Part (1) is the mode shape read through Eq. (13): with `x = sigma i y`
+//! the zero is arithmetic, and the opposite-whirl forcing is the whirl
+//! defect claim s3-mode-shapes measures, scaled. It is computed as the
+//! paper states it, so a slip of a conjugate or a sign in the forcing
+//! would show. Part (2) is the evidence that does not lean on the modes.
+//! With a pair of absorbers no translational mode whirls circularly (claim
+//! s3-mode-shapes): the sentence's premise fails, and so does its
+//! conclusion, since the opposite circular force reaches every
+//! translational mode and the response to a circular force is elliptical.
+//! This is the same limit of validity as s3-mode-shapes', seen in the
+//! forcing.
 
 use crate::claim::*;
 use crate::modal::classify::Kind;
-use crate::modal::excite::survey;
+use crate::modal::excite::{probe, survey};
 use crate::modal::strategy::arb_resolved_system;
 use crate::modal::{self};
 use crate::system::System;
@@ -48,12 +65,12 @@ static META: Meta = Meta {
     printed: r"\text{When considering a translational mode whose two rotor translational modal deflections are } -90^\circ \text{ out-of-phase, the right-hand side of the first equality of Eq. (13) vanishes when calculated for the } F_x \text{ and } F_y \text{ components that are } 90^\circ \text{ out-of-phase. Thus, these components of } F_x \text{ and } F_y \text{ cannot excite these modes. They do, however, excite the translational modes where the x and y translations are } 90^\circ \text{ out-of-phase.}",
     correction: Some(Correction {
         latex: r"\text{the same, for layouts whose groups all have } N_g \ge 3 \text{ absorbers}",
-        why: "The modal forcing of a translational mode by F_x = tau i F_y is conj(y) F_y (1 + sigma tau) when x = sigma i y exactly, zero for tau = -sigma. The circular whirl needs every group isotropic, three or more evenly spaced absorbers (claim s3-mode-shapes): a pair pushes the rotor along its own line, every translational mode of a layout with a pair is elliptical, and both circular components of the force reach it.",
+        why: "The modal forcing of a translational mode by F_x = tau i F_y is conj(y) F_y (1 + sigma tau) when x = sigma i y exactly, zero for tau = -sigma. The circular whirl needs every group isotropic, three or more evenly spaced absorbers (claim s3-mode-shapes): a pair pushes the rotor along its own line, no translational mode of a layout with a pair whirls circularly, so the sentence's premise fails, and so does its conclusion: both circular components of the force reach every translational mode, and the steady response to a circular force is elliptical. The same limit of validity as the circular whirl's (claim s3-mode-shapes), seen in the forcing.",
         kind: ErratumKind::LimitOfValidity,
         difference: r"\text{the printed selectivity fails exactly on layouts with a group of two absorbers}",
     }),
-    reference: "the modes of Eq. (11), classified; for each isolated translational mode of unit kinetic norm, the modulus of its modal forcing conj(phi)^T F by the unit circular forces F_x = -sigma i F_y and F_x = sigma i F_y and by the unit force along the line F_x = F_y; for each isolated rotational and absorber mode, by the two circular forces",
-    candidate: "the sentence: zero for the circular force of the opposite whirl (corrected: nothing on the translational modes of layouts with a pair), zero for both circular forces on the other modes; nothing about the rest",
+    reference: "the modes of Eq. (11), classified; for each isolated translational mode of unit kinetic norm, the modulus of its modal forcing conj(phi)^T F by the unit circular forces F_x = -sigma i F_y and F_x = sigma i F_y and by the unit force along the line F_x = F_y; for each isolated rotational and absorber mode, by the two circular forces; and, without the modes, the whirl defect |x - tau i y| / (|x| + |y|) of the direct steady response to each unit circular force F_x = tau i F_y at an order between the modes",
+    candidate: "the sentence: zero for the circular force of the opposite whirl, zero for both circular forces on the other modes, a response that whirls the force's way (corrected: nothing on the translational modes and the response of layouts with a pair); nothing about the rest",
     mutations: &[
         Mutation {
             id: "opposite-whirl",
@@ -83,11 +100,12 @@ type Row = (bool, [f64; 3]);
 /// forcings (a translational mode's ordered by its sign `sigma`: opposite
 /// whirl, own whirl, line; another mode's `tau = +1`, `tau = -1`, line);
 /// and the largest separation of the layout's clusters.
-fn measure(system: &System) -> Result<(Vec<Row>, f64), Undecided> {
+fn measure(system: &System) -> Result<(Vec<Row>, [f64; 2], f64), Undecided> {
     let modes = modal::of(system).map_err(|e| Undecided(e.to_string()))?;
     let separation = (0..modes.clusters.len())
         .map(|c| modes.separation(c))
         .fold(1.0, f64::max);
+    let defect = probe(system, &modes).map_err(Undecided)?.whirl_defect;
     let rows = survey(system, &modes)
         .into_iter()
         .filter(|m| m.isolated && m.kind != Kind::Mixed)
@@ -100,7 +118,7 @@ fn measure(system: &System) -> Result<(Vec<Row>, f64), Undecided> {
             }
         })
         .collect();
-    Ok((rows, separation))
+    Ok((rows, defect, separation))
 }
 
 impl Check for WhirlExcitation {
@@ -124,17 +142,19 @@ impl Check for WhirlExcitation {
     }
 
     fn reference(&self, system: &System) -> Result<Reference, Undecided> {
-        let (rows, separation) = measure(system)?;
+        let (rows, defect, separation) = measure(system)?;
+        let mut values: Vec<f64> = rows.into_iter().flat_map(|(_, v)| v).collect();
+        values.extend(defect);
         Ok(Reference {
-            values: rows.into_iter().flat_map(|(_, v)| v).collect(),
+            values,
             scale: separation,
         })
     }
 
     fn candidate(&self, system: &System, form: Form) -> Result<Candidate, Undecided> {
-        let (rows, _) = measure(system)?;
+        let (rows, _, _) = measure(system)?;
         let silent = form == Form::Corrected && has_pair(system);
-        let values = rows
+        let mut values: Vec<Option<f64>> = rows
             .iter()
             .flat_map(|(translational, _)| match form {
                 // a circular force reaches no rotational or absorber mode;
@@ -146,6 +166,13 @@ impl Check for WhirlExcitation {
                 _ => [Some(0.0), None, None],
             })
             .collect();
+        // the forced response to a circular force whirls the force's way
+        // (the opposite-whirl control says the other way: nothing stated)
+        values.extend(match form {
+            _ if silent => [None, None],
+            Form::Mutant("opposite-whirl") => [None, None],
+            _ => [Some(0.0), Some(0.0)],
+        });
         Ok(Candidate { values, scale: 1.0 })
     }
 
@@ -159,10 +186,14 @@ impl Check for WhirlExcitation {
     }
 
     fn component(&self, system: &System, index: usize) -> String {
-        let translational = measure(system)
-            .ok()
-            .and_then(|(rows, _)| rows.get(index / 3).map(|r| r.0))
-            .unwrap_or(true);
+        let rows = measure(system).map_or(Vec::new(), |m| m.0);
+        if index >= 3 * rows.len() {
+            let tau = ["+1", "-1"][(index - 3 * rows.len()).min(1)];
+            return format!(
+                "forced response to F_x = tau i F_y, tau = {tau}: whirl defect |x - tau i y| / (|x| + |y|)"
+            );
+        }
+        let translational = rows.get(index / 3).is_none_or(|r| r.0);
         let loads = if translational {
             [
                 "F_x = -sigma i F_y (opposite whirl)",
