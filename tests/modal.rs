@@ -128,3 +128,65 @@ fn the_state_space_pencil_is_singular_on_the_rotation() {
     v[n] = 1.0;
     assert!((&a * &v).norm() > 1e-3 * scale);
 }
+
+/// The dense and the cyclic solver's eigenvalues, both sorted by
+/// imaginary part: the largest distance relative to the largest modulus.
+fn spectra_distance(system: &System) -> (f64, usize, usize) {
+    let dense = modal::of(system).expect("balanced");
+    let reduced = modal::cyclic::modes(system).expect("cyclic");
+    let a: Vec<C64> = dense.modes.iter().map(|m| m.lambda).collect();
+    let mut b = reduced.eigenvalues();
+    let (na, nb) = (a.len(), b.len());
+    let largest = a.iter().map(|l| l.norm()).fold(0.0, f64::max);
+    // each dense eigenvalue against the nearest reduced one not yet taken
+    // (a fluttering quartet +-a +-ib has two at one imaginary part)
+    let mut d: f64 = 0.0;
+    for x in &a {
+        let Some(k) = (0..b.len()).min_by(|&i, &j| (x - b[i]).norm().total_cmp(&(x - b[j]).norm()))
+        else {
+            break;
+        };
+        d = d.max((x - b[k]).norm());
+        b.swap_remove(k);
+    }
+    (d / largest, na, nb)
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(64))]
+
+    #[test]
+    fn the_cyclic_solver_agrees_with_the_dense_one(
+        system in cpva::system::strategy::arb_balanced_system()
+    ) {
+        proptest::prop_assume!(modal::of(&system).is_ok());
+        let (d, dense, reduced) = spectra_distance(&system);
+        proptest::prop_assert_eq!(dense, reduced);
+        proptest::prop_assert!(d < 1e-12, "relative distance {:e}", d);
+        // the reduced solver's shapes solve Eq. (11) on the full matrices
+        let lin = Linear::of(&system);
+        let omega = system.rotor.speed;
+        let modes = modal::cyclic::modes(&system).unwrap();
+        for (w, v) in &modes.rotational {
+            let phi = v.map(|x| C64::new(x, 0.0));
+            let r = residual(&lin, omega, C64::new(0.0, *w), &phi);
+            proptest::prop_assert!(r < 1e-12, "rotational residual {:e}", r);
+        }
+        for m in &modes.translational.modes {
+            let phi = modes.full_shape(&m.shape);
+            let r = residual(&lin, omega, m.lambda, &phi);
+            proptest::prop_assert!(r < 1e-12, "translational residual {:e}", r);
+        }
+    }
+}
+
+#[test]
+fn the_cyclic_solver_refuses_what_is_not_symmetric() {
+    let single = SystemBuilder::new(2.0, 0.5, 400.0, 3.0)
+        .group(4, 0.05, 0.3, 4.0, 10.0)
+        .absorber(0.01, 0.2, 3.0, 30.0)
+        .build()
+        .unwrap();
+    let e = modal::cyclic::modes(&single).unwrap_err();
+    assert!(e.to_string().contains("belongs to no group"), "{e}");
+}

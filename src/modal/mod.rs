@@ -38,6 +38,7 @@ use crate::system::linear::{Linear, MU};
 use nalgebra::{Complex, DMatrix, DVector};
 
 pub mod classify;
+pub mod cyclic;
 pub mod excite;
 pub mod state;
 pub mod strategy;
