@@ -15,6 +15,7 @@ pub fn all() -> Result<Vec<Figure>, String> {
         force_orbits()?,
         tuning_sweep()?,
         campbell()?,
+        mode_purity()?,
     ])
 }
 
@@ -196,4 +197,53 @@ fn campbell() -> Result<Figure, String> {
         "N = 4 rotor with groups of four at orders 3 and 5: mode frequencies from 0.1 to 2 times the bearing critical speed ({critical:.0} rad/s), by type"
     );
     Ok(figure)
+}
+
+/// The rotor of `examples/four-bladed-3-5.toml` with its first group's
+/// orders spread by `eps` in a fixed pattern: the largest impurity of the
+/// well-separated modes (claim x-mode-purity's measure) against `eps`, on
+/// logarithmic axes, with the first-order line through the smallest
+/// spread.
+fn mode_purity() -> Result<Figure, String> {
+    use crate::proofs::beyond::mode_purity::{PurityCase, impurity_at};
+    let system = crate::system::SystemBuilder::new(50.0, 2.0, 1.0e6, 30.0)
+        .group(4, 0.5, 0.3, 3.0, 0.0)
+        .group(4, 0.4, 0.25, 5.0, 45.0)
+        .build()
+        .map_err(|e| e.to_string())?;
+    let case = PurityCase {
+        system,
+        group: 0,
+        pattern: vec![1.0, -0.5, 0.25, -0.75],
+    };
+    let mut points = Vec::new();
+    for k in 0..=24 {
+        let eps = 10f64.powf(-7.0 + 0.25 * k as f64);
+        let (impurity, _, _) = impurity_at(&case, eps).map_err(|e| e.0)?;
+        if impurity > 0.0 {
+            points.push((eps.log10(), impurity.log10()));
+        }
+    }
+    let &(x0, y0) = points.first().ok_or("no impurity measured")?;
+    let last = points.last().map_or(x0, |p| p.0);
+    Ok(Figure {
+        name: "mode-purity",
+        caption: "N = 4 rotor, groups of four at orders 3 and 5, the first group's orders spread by eps (pattern 1, -1/2, 1/4, -3/4): how far the modes depart from the three types".into(),
+        x_desc: "log10 eps (relative spread of the orders)".into(),
+        y_desc: "log10 largest impurity".into(),
+        size: (720, 400),
+        frame: Frame::Lines,
+        layers: vec![
+            Layer {
+                label: "largest impurity of the well-separated modes".into(),
+                mark: Mark::Line,
+                points,
+            },
+            Layer {
+                label: "first order (slope 1)".into(),
+                mark: Mark::Line,
+                points: vec![(x0, y0), (last, y0 + last - x0)],
+            },
+        ],
+    })
 }

@@ -146,6 +146,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &beyond::conservation::CLAIM,
         &beyond::damping::CLAIM,
         &beyond::mode_counts::CLAIM,
+        &beyond::mode_purity::CLAIM,
         &beyond::order_one::CLAIM,
         &beyond::mistuning::CLAIM,
     ]

@@ -121,6 +121,7 @@ claim_tests! {
     x_conservation => "x-conservation",
     x_damping => "x-damping",
     x_mode_counts => "x-mode-counts",
+    x_mode_purity => "x-mode-purity",
     x_order_one => "x-order-one",
     x_mistuning => "x-mistuning",
 }

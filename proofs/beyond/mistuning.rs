@@ -115,16 +115,13 @@ fn residual(m: &MistuningCase, eps: f64) -> Result<f64, Undecided> {
     let members = c.system.groups()[m.group].clone();
     for (k, &i) in members.iter().enumerate() {
         let a = &mut spread.system.absorbers[i];
-        let rho = a.arm();
         let scale = first_order_scale(m, order);
         if !(scale.is_finite() && scale > 0.0) {
             return Err(Undecided(format!(
                 "no first-order scale (another absorber at the order): {scale}"
             )));
         }
-        let n = order * (1.0 + eps * scale * m.pattern[k]);
-        a.pivot_radius = rho * n * n / (1.0 + n * n);
-        a.path_radius = rho / (1.0 + n * n);
+        a.retune_keeping_arm(order * (1.0 + eps * scale * m.pattern[k]));
     }
     let loads = spread.loads().map_err(Undecided)?;
     let at = spread

@@ -8,6 +8,8 @@
 //!   derivatives of the dampers' physical forces (claim x-damping).
 //! - [`mode_counts`]: how many rotational, translational and absorber modes
 //!   a layout of balanced groups has (claim x-mode-counts).
+//! - [`mode_purity`]: the modes of a layout with one group mistuned depart
+//!   from the three types linearly in the mistuning (claim x-mode-purity).
 //! - [`mistuning`]: a tuned group whose orders spread leaves a rotor
 //!   residual linear in the spread (claim x-mistuning).
 //! - [`order_one`]: the order-1 force the printed Eqs. (4)-(5) omit is the
@@ -18,4 +20,5 @@ pub mod conservation;
 pub mod damping;
 pub mod mistuning;
 pub mod mode_counts;
+pub mod mode_purity;
 pub mod order_one;

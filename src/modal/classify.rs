@@ -107,6 +107,19 @@ pub fn kind(c: Content, absent: f64) -> Kind {
     }
 }
 
+/// How far a mode is from the nearest of the three types: the amplitude
+/// of the part that type lacks (the square root of its share), the least
+/// of `sqrt(translation)` (as a rotational mode), `sqrt(rotation)` (as a
+/// translational one) and `sqrt(translation + rotation)` (as an absorber
+/// mode). Zero for a pure mode; a mixed mode of a mistuned layout has it of
+/// the size of the mistuning.
+pub fn impurity(c: Content) -> f64 {
+    c.translation
+        .sqrt()
+        .min(c.rotation.sqrt())
+        .min((c.translation + c.rotation).sqrt())
+}
+
 /// How many modes (eigenvectors, conjugates counted) of each kind, in the
 /// order of [`Kind::ALL`].
 ///

@@ -126,6 +126,15 @@ impl Absorber {
     pub fn order(&self) -> f64 {
         (self.pivot_radius / self.path_radius).sqrt()
     }
+
+    /// Retune to order `n` keeping the arm `rho = l + r`, so that a
+    /// balanced layout stays balanced: `l = rho n^2 / (1 + n^2)`, `r = rho
+    /// / (1 + n^2)`.
+    pub fn retune_keeping_arm(&mut self, n: f64) {
+        let rho = self.arm();
+        self.pivot_radius = rho * n * n / (1.0 + n * n);
+        self.path_radius = rho / (1.0 + n * n);
+    }
 }
 
 /// A validated system: every absorber expanded, in the order of `q`.

@@ -1,0 +1,217 @@
+//! Mistuned modes, for engineers: how far the modes of a mistuned layout
+//! depart from the three types of §3.1. To first order the departure is
+//! proportional to the mistuning.
+//!
+//! The three types are exact for groups of identical, evenly spaced
+//! absorbers (claims s3-mode-types, s3-mode-shapes). Spread one group's
+//! orders, `n_i = n (1 + eps delta_i)` with each absorber's arm `l + r`
+//! kept so the layout stays balanced, and the group is no longer symmetric:
+//! its patterns couple the rotation to the translation, and every mode
+//! gains a part its type lacks. The stiffness perturbation is `eps` times a
+//! fixed matrix, so the eigenvectors move by `eps` times a fixed vector
+//! (also where the group's repeated absorber modes split: their zeroth-order
+//! vectors are fixed by the pattern, not by `eps`), and the impurity, the
+//! amplitude of the missing part ([`crate::modal::classify::impurity`]),
+//! grows linearly.
+//!
+//! Reference: the modes of Eq. (11) ([`crate::modal`]) of the layout with
+//! one group's orders spread by `eps` and by `2 eps` in a drawn pattern,
+//! the largest impurity over the well-separated modes at each spread (each
+//! apart from every other mode and from every absorber's own frequency by
+//! a thousandth of the largest eigenvalue),
+//! and their ratio. `eps = 1e-6`, so that the second order (the mistuning
+//! over the gap to the nearest mode) stays small. The modes left out are a
+//! group's absorber modes, which the mistuning splits by about `eps`, and
+//! the translational modes weakly coupled next to them: there the gap is
+//! itself of the order of the mistuning and no first-order law holds.
+//! Candidate: 2, the first-order law. Tolerance: the neglected second
+//! order with a margin, a stated hundredth of the value. The claim speaks
+//! of layouts with such modes whose impurity at the smaller spread stands
+//! a hundred times above the eigenvectors' round-off; the strategy draws
+//! only those (and patterns away from uniform: a uniform spread retunes
+//! the group and keeps it symmetric).
+
+use crate::claim::*;
+use crate::modal::classify::{absent_amplitude, content, impurity};
+use crate::modal::strategy::arb_resolved_system;
+use crate::modal::{self};
+use crate::system::System;
+use proptest::prelude::*;
+
+static META: Meta = Meta {
+    id: "x-mode-purity",
+    title: "mistuned modes: the departure from the three types grows linearly",
+    source: Source {
+        equation: "",
+        section: "beyond",
+    },
+    statement: r"\max_i \min\left(\sqrt{t_i}, \sqrt{r_i}, \sqrt{t_i + r_i}\right) = c\,\varepsilon + O(\varepsilon^2) \text{ for orders } n_i = n(1 + \varepsilon\delta_i) \text{ in one group}",
+    printed: r"\text{(not in the paper: its symmetric setting has pure modes, claim s3-mode-types)}",
+    correction: None,
+    reference: "the modes of Eq. (11) of the layout with one group's orders spread by eps and 2 eps in a drawn pattern (arms kept, so the layout stays balanced), eps = 1e-6: the largest impurity (the amplitude of the kinetic share the nearest type lacks) over the modes apart from every other mode and from every absorber's frequency by a thousandth of the largest eigenvalue, at each spread, and their ratio",
+    candidate: "2: the impurity is first order in the mistuning",
+    mutations: &[
+        Mutation {
+            id: "share-linear",
+            description: "the missing kinetic share (not its amplitude) first order in the mistuning: ratio sqrt 2",
+        },
+        Mutation {
+            id: "robust",
+            description: "the modes stay pure to first order (ratio 1: a residual impurity that does not grow)",
+        },
+    ],
+};
+
+/// The claim.
+pub struct ModePurity;
+
+/// The catalogue entry.
+pub static CLAIM: ModePurity = ModePurity;
+
+/// A layout, the group whose orders spread, and the pattern `delta`.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct PurityCase {
+    /// The layout (balanced, modes resolved).
+    pub system: System,
+    /// The group that is mistuned.
+    pub group: usize,
+    /// Its spread pattern, one entry per absorber, in `[-1, 1]`.
+    pub pattern: Vec<f64>,
+}
+
+/// The spreads.
+const SPREADS: [f64; 2] = [1e-6, 2e-6];
+
+/// The modes measured stand apart from every other mode, and from every
+/// absorber's own frequency `n_i Omega`, by at least the inverse of this
+/// times the largest eigenvalue: the first order dominates while the
+/// mistuning is small against the gap, and a group's absorber modes, which
+/// the mistuning splits by about `eps`, and the modes weakly coupled next
+/// to an absorber's frequency (which the mistuning rearranges) are left
+/// out.
+const SEPARATED: f64 = 1e3;
+
+/// The largest impurity of the measured modes (see the module header) with the
+/// group's orders spread by `eps`, their number, and the largest round-off
+/// of their parts.
+pub fn impurity_at(case: &PurityCase, eps: f64) -> Result<(f64, usize, f64), Undecided> {
+    let mut system = case.system.clone();
+    let members = system.groups()[case.group].clone();
+    for (k, &i) in members.iter().enumerate() {
+        let a = &mut system.absorbers[i];
+        let n = a.order();
+        a.retune_keeping_arm(n * (1.0 + eps * case.pattern[k]));
+    }
+    let modes = modal::of(&system).map_err(|e| Undecided(e.to_string()))?;
+    let n = system.dof();
+    let mut worst: f64 = 0.0;
+    let mut count = 0;
+    let mut roundoff: f64 = 0.0;
+    let largest = modes
+        .modes
+        .iter()
+        .map(|m| m.lambda.norm())
+        .fold(0.0, f64::max);
+    let speed = system.rotor.speed;
+    let near_an_order = |w: f64| {
+        system
+            .absorbers
+            .iter()
+            .any(|a| (w - a.order() * speed).abs() * SEPARATED < largest)
+    };
+    for m in &modes.modes {
+        if modes.clusters[m.cluster].len() != 1
+            || modes.separation(m.cluster) > SEPARATED
+            || near_an_order(m.lambda.im.abs())
+        {
+            continue;
+        }
+        count += 1;
+        worst = worst.max(impurity(content(&system, &m.shape)));
+        roundoff = roundoff.max(absent_amplitude(n, modes.separation(m.cluster)));
+    }
+    Ok((worst, count, roundoff))
+}
+
+/// Resolved layouts, one group (of two or more) and a pattern away from
+/// uniform (a uniform spread retunes the group and keeps it symmetric).
+pub fn arb_purity_case() -> impl Strategy<Value = PurityCase> {
+    (
+        arb_resolved_system(),
+        any::<prop::sample::Index>(),
+        prop::collection::vec(-1.0f64..1.0, 6),
+    )
+        .prop_filter_map("a pattern away from uniform", |(system, pick, pattern)| {
+            let groups = system.groups();
+            let group = pick.index(groups.len());
+            let pattern: Vec<f64> = pattern.get(..groups[group].len())?.to_vec();
+            let mean = pattern.iter().sum::<f64>() / pattern.len() as f64;
+            let spread = pattern.iter().map(|d| (d - mean).abs()).fold(0.0, f64::max);
+            (spread > 0.2).then_some(PurityCase {
+                system,
+                group,
+                pattern,
+            })
+        })
+        .prop_filter("the impurity stands above round-off", |case| {
+            ratio(case).is_ok()
+        })
+}
+
+/// The ratio of the largest impurities at the two spreads, or why it is
+/// not measured.
+fn ratio(case: &PurityCase) -> Result<f64, Undecided> {
+    let (small, n_small, roundoff) = impurity_at(case, SPREADS[0])?;
+    let (large, n_large, _) = impurity_at(case, SPREADS[1])?;
+    if n_small != n_large || n_small == 0 {
+        return Err(Undecided(format!(
+            "{n_small} measured modes at the smaller spread, {n_large} at the larger"
+        )));
+    }
+    if small <= 100.0 * roundoff {
+        return Err(Undecided(format!(
+            "impurity {small:e} within a hundred times the round-off {roundoff:e}"
+        )));
+    }
+    Ok(large / small)
+}
+
+impl Check for ModePurity {
+    type Case = PurityCase;
+
+    fn meta(&self) -> &Meta {
+        &META
+    }
+
+    fn cases(&self) -> BoxedStrategy<PurityCase> {
+        arb_purity_case().boxed()
+    }
+
+    fn reference(&self, case: &PurityCase) -> Result<Reference, Undecided> {
+        Ok(Reference {
+            values: vec![ratio(case)?],
+            scale: 2.0,
+        })
+    }
+
+    fn candidate(&self, _case: &PurityCase, form: Form) -> Result<Candidate, Undecided> {
+        let ratio = SPREADS[1] / SPREADS[0];
+        let value = match form {
+            Form::Mutant("share-linear") => ratio.sqrt(),
+            Form::Mutant("robust") => 1.0,
+            _ => ratio,
+        };
+        Ok(Candidate::all(vec![value], value))
+    }
+
+    fn tolerance(&self, _case: &PurityCase) -> Tolerance {
+        // the second order is the mistuning over the gaps between modes:
+        // within 6e-3 of 2 for seeds 1-6 at 300 cases each (eps = 1e-6,
+        // gaps of a thousandth); a hundredth leaves a margin
+        Tolerance::truncation(1e-2)
+    }
+
+    fn component(&self, _case: &PurityCase, _index: usize) -> String {
+        "largest impurity at spread 2 eps over that at eps".into()
+    }
+}
