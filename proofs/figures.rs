@@ -16,6 +16,7 @@ pub fn all() -> Result<Vec<Figure>, String> {
         tuning_sweep()?,
         campbell()?,
         mode_purity()?,
+        mode_phases()?,
     ])
 }
 
@@ -245,5 +246,72 @@ fn mode_purity() -> Result<Figure, String> {
                 points: vec![(x0, y0), (last, y0 + last - x0)],
             },
         ],
+    })
+}
+
+/// The rotor of `examples/four-bladed-3-5.toml` at its speed: the phase of
+/// each absorber's motion against its pivot angle in three of its modes
+/// (the lowest translational mode of each whirl and the lowest rotational
+/// one), from the modal solver: Eq. (15)'s phases `-sigma beta` for the
+/// translational modes, one phase for the rotational one.
+fn mode_phases() -> Result<Figure, String> {
+    use crate::modal::classify::Kind;
+    let system = crate::system::SystemBuilder::new(50.0, 2.0, 1.0e6, 30.0)
+        .group(4, 0.5, 0.3, 3.0, 0.0)
+        .group(4, 0.4, 0.25, 5.0, 45.0)
+        .build()
+        .map_err(|e| e.to_string())?;
+    let table = crate::modal::table::table(&system).map_err(|e| e.to_string())?;
+    let pick = |kind: Kind, sigma: f64| {
+        table
+            .modes
+            .iter()
+            .find(|m| m.mode.kind == kind && (kind != Kind::Translational || m.mode.sigma == sigma))
+            .ok_or(format!("no {} mode", kind.name()))
+    };
+    let mut order: Vec<usize> = (0..system.absorbers.len()).collect();
+    order.sort_by(|&a, &b| {
+        system.absorbers[a]
+            .angle
+            .total_cmp(&system.absorbers[b].angle)
+    });
+    let mut layers = Vec::new();
+    for (label, kind, sigma) in [
+        ("translational, x = +i y", Kind::Translational, 1.0),
+        ("translational, x = -i y", Kind::Translational, -1.0),
+        ("rotational", Kind::Rotational, 0.0),
+    ] {
+        let m = pick(kind, sigma)?;
+        let s = |k: usize| m.shape[crate::system::linear::S1 + k];
+        let reference = s(order[0]);
+        // the phase relative to the first absorber, unwrapped along the
+        // pivot angles
+        let mut points = Vec::new();
+        let mut last = 0.0f64;
+        for &k in &order {
+            let mut phase = (s(k) / reference).arg().to_degrees();
+            while phase - last > 180.0 {
+                phase -= 360.0;
+            }
+            while phase - last < -180.0 {
+                phase += 360.0;
+            }
+            last = phase;
+            points.push((system.absorbers[k].angle.to_degrees(), phase));
+        }
+        layers.push(Layer {
+            label: format!("{label} at order {:.3}", m.frequency() / system.rotor.speed),
+            mark: Mark::Line,
+            points,
+        });
+    }
+    Ok(Figure {
+        name: "mode-phases",
+        caption: "N = 4 rotor, groups of four at orders 3 and 5 (pivots at 0, 45, 90, ... deg): the phase of each absorber's motion in three modes against its pivot angle".into(),
+        x_desc: "pivot angle beta_i (deg)".into(),
+        y_desc: "phase of s_i relative to the first absorber (deg)".into(),
+        size: (720, 400),
+        frame: Frame::Lines,
+        layers,
     })
 }
