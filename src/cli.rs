@@ -187,7 +187,11 @@ pub enum Command {
     /// eigenvector; modes of a cluster of equal eigenvalues are vectors of
     /// one subspace, and the counts are ranks of those subspaces. A mode
     /// whose eigenvalue has left the imaginary axis (the undamped layout
-    /// flutters) is marked with its growth rate.
+    /// flutters) is marked with its growth rate. A layout made only of
+    /// groups is solved block by block from its cyclic symmetry (a
+    /// thousand absorbers in under a second), any other densely (its cost
+    /// grows as the fourth power of the absorber count: about a second at
+    /// 100 absorbers).
     ///
     /// Exit status: 0 printed; 1 the file cannot be read, is invalid or is
     /// not balanced, or the plot cannot be written; 2 usage error.

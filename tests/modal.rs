@@ -190,3 +190,39 @@ fn the_cyclic_solver_refuses_what_is_not_symmetric() {
     let e = modal::cyclic::modes(&single).unwrap_err();
     assert!(e.to_string().contains("belongs to no group"), "{e}");
 }
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(48))]
+
+    #[test]
+    fn the_cyclic_modes_classify_as_the_dense_ones(
+        system in cpva::modal::strategy::arb_resolved_system()
+    ) {
+        use cpva::modal::classify::census;
+        let dense = modal::of(&system).unwrap();
+        let cyclic = modal::cyclic::modes(&system).unwrap().to_modes(&system);
+        proptest::prop_assert_eq!(dense.modes.len(), cyclic.modes.len());
+        proptest::prop_assert_eq!(census(&system, &dense), census(&system, &cyclic));
+        // mode by mode where a mode is alone in its cluster (inside a
+        // cluster the basis is arbitrary: the census above compares ranks)
+        let isolated = |m: &modal::Modes| {
+            let kinds = m.kinds(&system);
+            let mut v: Vec<_> = m
+                .modes
+                .iter()
+                .zip(kinds)
+                .filter(|(x, _)| m.clusters[x.cluster].len() == 1)
+                .map(|(_, k)| k)
+                .collect();
+            v.sort();
+            v
+        };
+        proptest::prop_assert_eq!(isolated(&dense), isolated(&cyclic));
+        // every shape solves Eq. (11) on the full matrices
+        let lin = Linear::of(&system);
+        for m in &cyclic.modes {
+            let r = residual(&lin, system.rotor.speed, m.lambda, &m.shape);
+            proptest::prop_assert!(r < 1e-12, "residual {:e}", r);
+        }
+    }
+}

@@ -121,6 +121,66 @@ impl CyclicModes {
         all
     }
 
+    /// The same modes in the dense solver's form ([`Modes`]): every
+    /// eigenvalue with a unit shape over the full coordinates (the
+    /// absorber modes' shapes are the Fourier patterns `e^{i k beta_i} /
+    /// sqrt(N_g)`, `k = 2, ..., N_g - 2`, of their group), sorted by
+    /// imaginary part, clustered as the dense solver clusters
+    /// ([`super::CLUSTER`]). What the dense solver gives costs `O(n^4)`;
+    /// this costs the reduced solves plus the shapes, `O(n)` each.
+    pub fn to_modes(&self, system: &System) -> Modes {
+        let n = system.dof();
+        let omega = self.translational.omega;
+        let mut all: Vec<(C64, DVector<C64>)> = Vec::new();
+        for (w, v) in &self.rotational {
+            let shape = v.map(|x| C64::new(x, 0.0));
+            all.push((C64::new(0.0, *w), shape.clone()));
+            all.push((C64::new(0.0, -*w), shape));
+        }
+        for m in &self.translational.modes {
+            all.push((m.lambda, self.full_shape(&m.shape)));
+        }
+        for members in system.groups() {
+            let count = members.len();
+            if count < 4 {
+                continue;
+            }
+            let w = omega * system.absorbers[members[0]].order();
+            let norm = 1.0 / (count as f64).sqrt();
+            for k in 2..=count - 2 {
+                let mut shape = DVector::zeros(n);
+                for &i in &members {
+                    shape[S1 + i] = C64::from_polar(norm, k as f64 * system.absorbers[i].angle);
+                }
+                all.push((C64::new(0.0, w), shape.clone()));
+                all.push((C64::new(0.0, -w), shape));
+            }
+        }
+        all.sort_by(|a, b| a.0.im.total_cmp(&b.0.im).then(a.0.re.total_cmp(&b.0.re)));
+        let largest = all.iter().map(|m| m.0.norm()).fold(0.0, f64::max);
+        let mut clusters: Vec<Vec<usize>> = Vec::new();
+        let mut modes = Vec::with_capacity(all.len());
+        for (i, (lambda, shape)) in all.into_iter().enumerate() {
+            let joins = clusters.last().is_some_and(|c| {
+                let first: &super::Mode = &modes[c[0]];
+                (first.lambda - lambda).norm() <= super::CLUSTER.bound(largest)
+            });
+            if !joins {
+                clusters.push(Vec::new());
+            }
+            let cluster = clusters.len() - 1;
+            clusters[cluster].push(i);
+            modes.push(super::Mode {
+                lambda,
+                shape,
+                cluster,
+            });
+        }
+        let mut rigid = DVector::zeros(n);
+        rigid[MU] = 1.0;
+        Modes::new(omega, modes, clusters, rigid)
+    }
+
     /// A translational mode's shape over the full coordinates (unit
     /// length: the basis is orthonormal).
     pub fn full_shape(&self, reduced: &DVector<C64>) -> DVector<C64> {

@@ -84,6 +84,10 @@ pub struct Modes {
     /// The rigid-body rotation: the unit vector along `mu` (its eigenvalue
     /// zero is double, with this one eigenvector).
     pub rigid: DVector<f64>,
+    /// Per cluster, [`Modes::separation`] (computed once: a cluster of
+    /// many repeated absorber modes would otherwise cost its size times
+    /// the spectrum per mode).
+    separations: Vec<f64>,
 }
 
 /// Why the modes could not be computed.
@@ -134,6 +138,18 @@ fn norm1(m: &DMatrix<f64>) -> f64 {
 /// of Eq. (8).
 pub fn of(system: &crate::system::System) -> Result<Modes, ModalError> {
     modes(&Linear::of(system), system.rotor.speed)
+}
+
+/// The modes of a system at its own speed, by the cheaper solver: block by
+/// block ([`cyclic`]) for a cyclically symmetric layout, densely
+/// ([`of`]) for any other. The two agree to round-off (`tests/modal.rs`);
+/// the claims use [`of`], `cpva modes` this.
+pub fn solve(system: &crate::system::System) -> Result<Modes, ModalError> {
+    match cyclic::modes(system) {
+        Ok(c) => Ok(c.to_modes(system)),
+        Err(cyclic::CyclicError::Modal(e)) => Err(e),
+        Err(_) => of(system),
+    }
 }
 
 /// The modes of the undamped system of `lin` at speed `omega`.
@@ -286,12 +302,7 @@ pub fn modes(lin: &Linear, omega: f64) -> Result<Modes, ModalError> {
             modes[i] = m;
         }
     }
-    Ok(Modes {
-        omega,
-        modes,
-        clusters,
-        rigid,
-    })
+    Ok(Modes::new(omega, modes, clusters, rigid))
 }
 
 /// Eigenvalues of a cluster's Rayleigh quotient closer than this (relative
@@ -300,26 +311,44 @@ pub fn modes(lin: &Linear, omega: f64) -> Result<Modes, ModalError> {
 pub const REPEAT: Tolerance = Tolerance::iterative(1e-12);
 
 impl Modes {
+    /// The modes with their clusters and the rigid-body rotation.
+    pub fn new(
+        omega: f64,
+        modes: Vec<Mode>,
+        clusters: Vec<Vec<usize>>,
+        rigid: DVector<f64>,
+    ) -> Modes {
+        let largest = modes.iter().map(|m| m.lambda.norm()).fold(0.0, f64::max);
+        let separations = clusters
+            .iter()
+            .enumerate()
+            .map(|(c, inside)| {
+                let mut gap = f64::INFINITY;
+                for &i in inside {
+                    for m in &modes {
+                        if m.cluster != c {
+                            gap = gap.min((m.lambda - modes[i].lambda).norm());
+                        }
+                    }
+                }
+                (largest / gap).max(1.0)
+            })
+            .collect();
+        Modes {
+            omega,
+            modes,
+            clusters,
+            rigid,
+            separations,
+        }
+    }
+
     /// `max |lambda| / d`, with `d` the distance from the cluster's
     /// eigenvalues to the nearest eigenvalue outside it (at least 1): how
     /// much the round-off of the solve is amplified in the cluster's
     /// vectors.
     pub fn separation(&self, cluster: usize) -> f64 {
-        let largest = self
-            .modes
-            .iter()
-            .map(|m| m.lambda.norm())
-            .fold(0.0, f64::max);
-        let inside = &self.clusters[cluster];
-        let mut gap = f64::INFINITY;
-        for &i in inside {
-            for (j, m) in self.modes.iter().enumerate() {
-                if !inside.contains(&j) {
-                    gap = gap.min((m.lambda - self.modes[i].lambda).norm());
-                }
-            }
-        }
-        (largest / gap).max(1.0)
+        self.separations[cluster]
     }
 
     /// The kind of each mode (see [`classify::kind`]), a part absent below

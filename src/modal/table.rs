@@ -59,7 +59,7 @@ fn eigenvalue_roundoff(n: usize, separation: f64, largest: f64) -> f64 {
 
 /// The listed modes of a layout at its own speed.
 pub fn table(system: &System) -> Result<Table, ModalError> {
-    let modes = super::of(system)?;
+    let modes = super::solve(system)?;
     Ok(list(system, &modes))
 }
 
@@ -144,13 +144,17 @@ pub fn campbell(
         let mut at = system.clone();
         at.rotor.speed = speed;
         modes.push(
-            super::of(&at)
+            super::solve(&at)
                 .map(|m| {
-                    list(&at, &m)
+                    let mut listed: Vec<(f64, Kind)> = m
                         .modes
                         .iter()
-                        .map(|l| (l.frequency(), l.mode.kind))
-                        .collect()
+                        .zip(m.kinds(&at))
+                        .filter(|(mode, _)| mode.lambda.im >= 0.0)
+                        .map(|(mode, kind)| (mode.lambda.im, kind))
+                        .collect();
+                    listed.sort_by(|a, b| a.0.total_cmp(&b.0));
+                    listed
                 })
                 .map_err(|e| e.to_string()),
         );
