@@ -147,6 +147,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &beyond::damping::CLAIM,
         &beyond::mode_counts::CLAIM,
         &beyond::mode_purity::CLAIM,
+        &beyond::rotational_orders::CLAIM,
         &beyond::order_one::CLAIM,
         &beyond::mistuning::CLAIM,
     ]

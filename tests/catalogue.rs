@@ -122,6 +122,7 @@ claim_tests! {
     x_damping => "x-damping",
     x_mode_counts => "x-mode-counts",
     x_mode_purity => "x-mode-purity",
+    x_rotational_orders => "x-rotational-orders",
     x_order_one => "x-order-one",
     x_mistuning => "x-mistuning",
 }

@@ -10,6 +10,8 @@
 //!   a layout of balanced groups has (claim x-mode-counts).
 //! - [`mode_purity`]: the modes of a layout with one group mistuned depart
 //!   from the three types linearly in the mistuning (claim x-mode-purity).
+//! - [`rotational_orders`]: the rotational modes sit at orders of the
+//!   speed that do not depend on it (claim x-rotational-orders).
 //! - [`mistuning`]: a tuned group whose orders spread leaves a rotor
 //!   residual linear in the spread (claim x-mistuning).
 //! - [`order_one`]: the order-1 force the printed Eqs. (4)-(5) omit is the
@@ -22,3 +24,4 @@ pub mod mistuning;
 pub mod mode_counts;
 pub mod mode_purity;
 pub mod order_one;
+pub mod rotational_orders;
