@@ -189,6 +189,23 @@ fn the_cyclic_solver_refuses_what_is_not_symmetric() {
         .unwrap();
     let e = modal::cyclic::modes(&single).unwrap_err();
     assert!(e.to_string().contains("belongs to no group"), "{e}");
+    // a group of four balanced but unevenly spaced (0, 60, 180, 240 deg)
+    let mut uneven = layout(3.0);
+    let group: Vec<usize> = uneven.groups()[0].clone();
+    for (k, deg) in group.iter().zip([0.0f64, 60.0, 180.0, 240.0]) {
+        uneven.absorbers[*k].angle = deg.to_radians();
+    }
+    assert!(uneven.is_balanced());
+    let e = modal::cyclic::modes(&uneven).unwrap_err();
+    assert!(e.to_string().contains("not evenly spaced"), "{e}");
+    // the dense solver still takes it
+    assert!(modal::solve(&uneven).is_ok());
+    // unequal absorbers in a group
+    let mut unequal = layout(3.0);
+    let first = unequal.groups()[0][0];
+    unequal.absorbers[first].damping = 0.1;
+    let e = modal::cyclic::modes(&unequal).unwrap_err();
+    assert!(e.to_string().contains("not identical"), "{e}");
 }
 
 proptest::proptest! {

@@ -30,9 +30,10 @@
 //! through the (sparse) basis in time linear in the number of absorbers;
 //! the solves are of order `p` and `2 + 2p`, independent of the group
 //! sizes. That the cross blocks between the rotational and translational
-//! bases vanish is checked (to round-off), not assumed; a layout with a
-//! single absorber, unequal absorbers in a group, or an unbalanced group is
-//! refused.
+//! bases vanish is checked (to round-off, each part against its own size),
+//! not assumed; a layout with a single absorber, a group of one, unequal
+//! absorbers in a group or unevenly spaced pivots is refused
+//! ([`super::solve`] then solves it densely).
 
 use super::{C64, ModalError, Modes};
 use crate::numeric::Tolerance;
@@ -52,6 +53,9 @@ pub enum CyclicError {
     /// The absorbers of a group differ.
     #[error("the absorbers of group {0} are not identical")]
     Unequal(usize),
+    /// A group's pivots are not evenly spaced.
+    #[error("the pivots of group {0} are not evenly spaced")]
+    Uneven(usize),
     /// The rotational and translational bases are coupled beyond round-off.
     #[error(
         "the rotational and translational patterns are coupled ({0:e}, relative): the layout is not cyclically symmetric"
@@ -226,6 +230,20 @@ fn bases(system: &System) -> Result<Bases, CyclicError> {
         if !members.iter().all(|&k| same(&system.absorbers[k])) {
             return Err(CyclicError::Unequal(g));
         }
+        // evenly spaced: every gap between the sorted pivots is 2 pi / N_g
+        // (what makes the patterns orthonormal and the completion
+        // decoupled)
+        let mut angles: Vec<f64> = members.iter().map(|&k| system.absorbers[k].angle).collect();
+        angles.sort_by(f64::total_cmp);
+        let step = std::f64::consts::TAU / count as f64;
+        let spacing = Tolerance::roundoff(4 * count).bound(std::f64::consts::TAU);
+        let even = angles
+            .windows(2)
+            .all(|w| (w[1] - w[0] - step).abs() <= spacing)
+            && (angles[0] + std::f64::consts::TAU - angles[count - 1] - step).abs() <= spacing;
+        if !even {
+            return Err(CyclicError::Uneven(g));
+        }
         let uniform = 1.0 / (count as f64).sqrt();
         for &k in members {
             rot[S1 + k].push(r, uniform);
@@ -273,7 +291,7 @@ pub fn modes(system: &System) -> Result<CyclicModes, CyclicError> {
     let (mut m_r, mut k_r, mut g_r) = (zeros(r, r), zeros(r, r), zeros(r, r));
     // the cross blocks T_rot^T Z T_trans, signed, for M, G and K
     let mut blocks = vec![zeros(r, t); 3];
-    let mut size = 0.0f64;
+    let mut sizes = [0.0f64; 3];
     entries(system, |part, row, col, v| {
         let (target, cross, factor) = match part {
             Part::M => (&mut lin.M, 0, 1.0),
@@ -282,7 +300,7 @@ pub fn modes(system: &System) -> Result<CyclicModes, CyclicError> {
             Part::K_Omega => (&mut lin.K_Omega, 2, -omega * omega),
             Part::D | Part::H => return,
         };
-        size += (v * factor).abs();
+        sizes[cross] += (v * factor).abs();
         for &(a, wa) in trans[row].iter() {
             for &(b, wb) in trans[col].iter() {
                 target[(a, b)] += wa * v * wb;
@@ -308,12 +326,14 @@ pub fn modes(system: &System) -> Result<CyclicModes, CyclicError> {
         }
     });
     // the gyroscopic terms inside the rotational block must vanish too
-    let coupling = blocks
-        .iter()
-        .chain(std::iter::once(&g_r))
-        .map(|m| m.iter().map(|v| v.abs()).fold(0.0, f64::max))
-        .fold(0.0, f64::max)
-        / size.max(f64::MIN_POSITIVE);
+    // each part's cross block against that part's own size (mass against
+    // mass, stiffness against stiffness), and the rotational block's
+    // gyroscopic terms against the gyroscopic part
+    let largest = |m: &DMatrix<f64>| m.iter().map(|v| v.abs()).fold(0.0, f64::max);
+    let relative = |v: f64, k: usize| v / sizes[k].max(f64::MIN_POSITIVE);
+    let coupling = (0..3)
+        .map(|k| relative(largest(&blocks[k]), k))
+        .fold(relative(largest(&g_r), 1), f64::max);
     if coupling > Tolerance::roundoff(system.dof()).bound(1.0) {
         return Err(CyclicError::Coupled(coupling));
     }

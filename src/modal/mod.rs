@@ -147,7 +147,8 @@ pub fn of(system: &crate::system::System) -> Result<Modes, ModalError> {
 pub fn solve(system: &crate::system::System) -> Result<Modes, ModalError> {
     match cyclic::modes(system) {
         Ok(c) => Ok(c.to_modes(system)),
-        Err(cyclic::CyclicError::Modal(e)) => Err(e),
+        // not symmetric, or a block the reduced solve could not take: the
+        // dense solver decides
         Err(_) => of(system),
     }
 }
