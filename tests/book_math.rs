@@ -48,3 +48,27 @@ fn every_figure_draws_as_svg_with_its_legend() {
     }
     assert!(cpva::report::plots::render(&empty).is_ok());
 }
+
+#[test]
+fn the_chapters_hold_no_control_characters() {
+    // a formula typed through an escaping layer can lose its backslash
+    // ("\v" of \varepsilon becoming a vertical tab) and still render
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("book/src");
+    let mut checked = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "md") {
+            let text = std::fs::read_to_string(&path).unwrap();
+            for (n, line) in text.lines().enumerate() {
+                assert!(
+                    !line.chars().any(|c| c.is_control() && c != '\t'),
+                    "{}:{}: a control character",
+                    path.display(),
+                    n + 1
+                );
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked > 5, "the chapters were read");
+}

@@ -5,14 +5,21 @@
 //! The three types are exact for groups of identical, evenly spaced
 //! absorbers (claims s3-mode-types, s3-mode-shapes). Spread one group's
 //! orders, `n_i = n (1 + eps delta_i)` with each absorber's arm `l + r`
-//! kept so the layout stays balanced, and the group is no longer symmetric:
-//! its patterns couple the rotation to the translation, and every mode
-//! gains a part its type lacks. The stiffness perturbation is `eps` times a
-//! fixed matrix, so the eigenvectors move by `eps` times a fixed vector
-//! (also where the group's repeated absorber modes split: their zeroth-order
-//! vectors are fixed by the pattern, not by `eps`), and the impurity, the
-//! amplitude of the missing part ([`crate::modal::classify::impurity`]),
-//! grows linearly.
+//! kept so the layout stays balanced, and the group is no longer symmetric.
+//! The perturbation of its diagonal couples its pattern `k` to its pattern
+//! `k'` through the Fourier component `k - k'` of `delta`: the uniform
+//! pattern (which the rotation sees) to the cosine and sine patterns (which
+//! the translation sees) through `delta_hat_1 = sum_i delta_i e^{i
+//! beta_i} / N_g`. The stiffness perturbation is `eps` times a fixed
+//! matrix, so where `delta_hat_1 != 0` the rotational and translational
+//! modes gain, to first order in `eps`, a part their type lacks: the
+//! impurity, the amplitude of that part
+//! ([`crate::modal::classify::impurity`]), grows linearly. Where
+//! `delta_hat_1 = 0` (for instance `delta = (1, -1, 1, -1)` on four
+//! absorbers) the coupling is of second order: on the four-bladed example
+//! at `eps = 1e-6` that pattern leaves the impurity at round-off (6e-14
+//! against a round-off bound of 2e-11). Such patterns are outside the
+//! claim.
 //!
 //! Reference: the modes of Eq. (11) ([`crate::modal`]) of the layout with
 //! one group's orders spread by `eps` and by `2 eps` in a drawn pattern,
@@ -26,10 +33,12 @@
 //! itself of the order of the mistuning and no first-order law holds.
 //! Candidate: 2, the first-order law. Tolerance: the neglected second
 //! order with a margin, a stated hundredth of the value. The claim speaks
-//! of layouts with such modes whose impurity at the smaller spread stands
-//! a hundred times above the eigenvectors' round-off; the strategy draws
-//! only those (and patterns away from uniform: a uniform spread retunes
-//! the group and keeps it symmetric).
+//! of patterns with `|delta_hat_1| >= 0.1` and of layouts with such modes
+//! whose impurity at both spreads stands ten thousand times above the
+//! eigenvectors' round-off (so that round-off moves the ratio by less than
+//! a ten-thousandth); the strategy draws only those. Layouts it leaves
+//! out: a solve that fails, no well-separated mode, or an impurity too
+//! close to round-off.
 
 use crate::claim::*;
 use crate::modal::classify::{absent_amplitude, content, impurity};
@@ -45,7 +54,7 @@ static META: Meta = Meta {
         equation: "",
         section: "beyond",
     },
-    statement: r"\max_i \min\left(\sqrt{t_i}, \sqrt{r_i}, \sqrt{t_i + r_i}\right) = c\,\varepsilon + O(\varepsilon^2) \text{ for orders } n_i = n(1 + \varepsilon\delta_i) \text{ in one group}",
+    statement: r"\max_{i \text{ well separated}} \min\left(\sqrt{t_i}, \sqrt{r_i}\right) = c\,\varepsilon + O(\varepsilon^2) \text{ for orders } n_i = n(1 + \varepsilon\delta_i) \text{ in one group, } \textstyle\sum_i \delta_i e^{i\beta_i} \ne 0",
     printed: r"\text{(not in the paper: its symmetric setting has pure modes, claim s3-mode-types)}",
     correction: None,
     reference: "the modes of Eq. (11) of the layout with one group's orders spread by eps and 2 eps in a drawn pattern (arms kept, so the layout stays balanced), eps = 1e-6: the largest impurity (the amplitude of the kinetic share the nearest type lacks) over the modes apart from every other mode and from every absorber's frequency by a thousandth of the largest eigenvalue, at each spread, and their ratio",
@@ -56,8 +65,8 @@ static META: Meta = Meta {
             description: "the missing kinetic share (not its amplitude) first order in the mistuning: ratio sqrt 2",
         },
         Mutation {
-            id: "robust",
-            description: "the modes stay pure to first order (ratio 1: a residual impurity that does not grow)",
+            id: "second-order",
+            description: "the modes stay pure to first order, the impurity growing as eps^2 (ratio 4)",
         },
     ],
 };
@@ -133,21 +142,28 @@ pub fn impurity_at(case: &PurityCase, eps: f64) -> Result<(f64, usize, f64), Und
     Ok((worst, count, roundoff))
 }
 
-/// Resolved layouts, one group (of two or more) and a pattern away from
-/// uniform (a uniform spread retunes the group and keeps it symmetric).
+/// Resolved layouts, one group (of two or more) and a pattern whose first
+/// Fourier component over the group's pivots is at least 0.1 (the mean
+/// removed: a uniform spread retunes the group and keeps it symmetric).
 pub fn arb_purity_case() -> impl Strategy<Value = PurityCase> {
     (
         arb_resolved_system(),
         any::<prop::sample::Index>(),
         prop::collection::vec(-1.0f64..1.0, 6),
     )
-        .prop_filter_map("a pattern away from uniform", |(system, pick, pattern)| {
+        .prop_filter_map("a first Fourier component", |(system, pick, pattern)| {
             let groups = system.groups();
             let group = pick.index(groups.len());
             let pattern: Vec<f64> = pattern.get(..groups[group].len())?.to_vec();
             let mean = pattern.iter().sum::<f64>() / pattern.len() as f64;
-            let spread = pattern.iter().map(|d| (d - mean).abs()).fold(0.0, f64::max);
-            (spread > 0.2).then_some(PurityCase {
+            let first = pattern
+                .iter()
+                .zip(&groups[group])
+                .map(|(d, &k)| crate::modal::C64::from_polar(d - mean, system.absorbers[k].angle))
+                .sum::<crate::modal::C64>()
+                .norm()
+                / pattern.len() as f64;
+            (first >= 0.1).then_some(PurityCase {
                 system,
                 group,
                 pattern,
@@ -161,16 +177,17 @@ pub fn arb_purity_case() -> impl Strategy<Value = PurityCase> {
 /// The ratio of the largest impurities at the two spreads, or why it is
 /// not measured.
 fn ratio(case: &PurityCase) -> Result<f64, Undecided> {
-    let (small, n_small, roundoff) = impurity_at(case, SPREADS[0])?;
-    let (large, n_large, _) = impurity_at(case, SPREADS[1])?;
+    let (small, n_small, roundoff_small) = impurity_at(case, SPREADS[0])?;
+    let (large, n_large, roundoff_large) = impurity_at(case, SPREADS[1])?;
+    let roundoff = roundoff_small.max(roundoff_large);
     if n_small != n_large || n_small == 0 {
         return Err(Undecided(format!(
             "{n_small} measured modes at the smaller spread, {n_large} at the larger"
         )));
     }
-    if small <= 100.0 * roundoff {
+    if small <= 1e4 * roundoff {
         return Err(Undecided(format!(
-            "impurity {small:e} within a hundred times the round-off {roundoff:e}"
+            "impurity {small:e} within ten thousand times the round-off {roundoff:e}"
         )));
     }
     Ok(large / small)
@@ -198,7 +215,7 @@ impl Check for ModePurity {
         let ratio = SPREADS[1] / SPREADS[0];
         let value = match form {
             Form::Mutant("share-linear") => ratio.sqrt(),
-            Form::Mutant("robust") => 1.0,
+            Form::Mutant("second-order") => ratio * ratio,
             _ => ratio,
         };
         Ok(Candidate::all(vec![value], value))
