@@ -16,8 +16,8 @@
 //! unit circular in-plane forces and by the unit torque, and the net force
 //! and torque the absorbers exert on the rotor in it, assembled from the
 //! absorbers' own terms of the rotor rows of Eq. (8) (the layout's entries
-//! less the rotor body's), each relative to the sum of the moduli of its
-//! terms; (2) without the modes, the direct steady solve of the forced
+//! less the rotor body's), each over the inertia force of the unit-kinetic
+//! mode at its frequency; (2) without the modes, the direct steady solve of the forced
 //! model ([`crate::response`]) at an order between the modes: the
 //! rotation's share of the rotor's response to a unit `F_x` or `F_y`, and
 //! the translation's share of its response to a unit torque. Candidate:
@@ -64,7 +64,7 @@ static META: Meta = Meta {
     statement: r"\text{translational: } \bar\phi^T (0, 0, T) = 0,\ \text{no net absorber torque; rotational: } \bar\phi^T (F_x, F_y, 0) = 0,\ \text{no net absorber force; absorber modes: neither load, neither reaction}",
     printed: r"\text{Translational modes are the only modes relevant to translation of the rotor. They are also the only mode type that is excited by the net forces } F_x \text{ and } F_y \text{ from the substructures. In translational modes, the absorbers exert a net force on the rotor but not a net torque [6,7].} \ldots \text{ The net torque T from the substructures excites only the rotational modes, and they are the only modes relevant to rotor rotation. The absorbers exert a net torque but no net force on the rotor for rotational modes [6,7].} \ldots \text{ Absorber modes are not excited by the substructure forces and do not contribute to the steady state response, as seen in Eq. (13).}",
     correction: None,
-    reference: "the modes of Eq. (11), classified; per mode of unit kinetic norm, the moduli of its modal forcing conj(phi)^T F by the unit circular in-plane forces (F_x = +-i F_y) and the unit torque, and the absorbers' net force and torque on the rotor (their own terms of the rotor rows of Eq. (8) applied to the mode, relative to the sum of the terms' moduli); and, without the modes, the direct steady response at an order between the modes: the rotation's share under a unit F_x or F_y, the translation's share under a unit torque",
+    reference: "the modes of Eq. (11), classified; per mode of unit kinetic norm, the moduli of its modal forcing conj(phi)^T F by the unit circular in-plane forces (F_x = +-i F_y) and the unit torque, and the absorbers' net force and torque on the rotor (their own terms of the rotor rows of Eq. (8) applied to the mode, over the mode's inertia force at its frequency); and, without the modes, the direct steady response at an order between the modes: the rotation's share under a unit F_x or F_y, the translation's share under a unit torque",
     candidate: "the sentences: zero in-plane forcing and no net absorber force in rotational and absorber modes; zero torque forcing and no net absorber torque in translational and absorber modes; no rotation from the in-plane force and no translation from the torque in the forced response",
     mutations: &[
         Mutation {

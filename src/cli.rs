@@ -204,7 +204,8 @@ pub enum Command {
         /// translational modes), content (kinetic shares), forcing (modal
         /// forcing of the unit-kinetic mode by the unit loads F_x = i F_y,
         /// F_x = -i F_y, F_x = F_y and the torque), reaction (the
-        /// absorbers' net force and torque on the rotor, relative),
+        /// absorbers' net force and torque on the rotor, over the inertia
+        /// force of the unit-kinetic mode at its frequency),
         /// roundoff, cluster_size, growth, shape; the counts; with
         /// `--speeds`, the Campbell diagram's points.
         #[arg(long)]

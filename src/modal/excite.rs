@@ -18,9 +18,13 @@
 //! the absorbers push on the rotor with minus their terms applied to the
 //! mode: [`reaction`] assembles them from [`crate::system::linear::entries`]
 //! (the full layout's entries less those of the rotor alone), never from
-//! the rotor body's equation, and reports the net force and torque each as
-//! a fraction of the sum of the moduli of the terms added (so a sum that
-//! cancels to round-off reads as round-off).
+//! the rotor body's equation. It reports them for the mode at unit kinetic
+//! norm, each over the inertia force that norm carries at the mode's
+//! frequency, `(|lambda|^2 + Omega^2) sqrt(m_tot)` for the force and
+//! `(|lambda|^2 + Omega^2) sqrt(J)` for the torque: dimensionless, and of
+//! the round-off of the shape where the absorbers' push cancels. (Over the
+//! sum of the terms' moduli instead, a heavy rotor's round-off rotation
+//! would be amplified by the rotor's inertia against the absorbers'.)
 
 use super::C64;
 use super::classify::kinetic_norm;
@@ -71,14 +75,15 @@ pub fn forcing(system: &System, phi: &DVector<C64>) -> Forcing {
     }
 }
 
-/// The net force and torque the absorbers exert on the rotor in a mode,
-/// each relative to the sum of the moduli of its terms (see the module
-/// header): `0` when the terms cancel, at most `1`.
+/// The net force and torque the absorbers exert on the rotor in a mode of
+/// unit kinetic norm, each over the inertia force of that norm at the
+/// mode's frequency (see the module header): `0` when the absorbers' push
+/// cancels.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct Reaction {
-    /// `|(F_x, F_y)|` over the sum of its terms' moduli.
+    /// `|(F_x, F_y)| / ((|lambda|^2 + Omega^2) sqrt(m_tot))`.
     pub force: f64,
-    /// `|T|` over the sum of its terms' moduli.
+    /// `|T| / ((|lambda|^2 + Omega^2) sqrt(J))`.
     pub torque: f64,
 }
 
@@ -119,18 +124,17 @@ pub fn reaction(system: &System, lambda: C64, phi: &DVector<C64>) -> Reaction {
             absorbers[(r, c)] -= body[(r, c)];
         }
     }
-    let row = |r: usize| {
-        let terms = (0..phi.len()).map(|c| -absorbers[(r, c)] * phi[c]);
-        let sum: C64 = terms.clone().sum();
-        let moduli: f64 = terms.map(|t| t.norm()).sum();
-        (sum, moduli.max(f64::MIN_POSITIVE))
+    let c = kinetic_norm(system, phi).max(f64::MIN_POSITIVE);
+    let row = |r: usize| -> C64 {
+        (0..phi.len())
+            .map(|k| -absorbers[(r, k)] * phi[k] / c)
+            .sum()
     };
-    let (fx, sx) = row(X);
-    let (fy, sy) = row(Y);
-    let (t, st) = row(MU);
+    let (fx, fy, t) = (row(X), row(Y), row(MU));
+    let frequency = (lambda.norm_sqr() + system.rotor.speed.powi(2)).max(f64::MIN_POSITIVE);
     Reaction {
-        force: (fx.norm_sqr() + fy.norm_sqr()).sqrt() / (sx + sy),
-        torque: t.norm() / st,
+        force: (fx.norm_sqr() + fy.norm_sqr()).sqrt() / (frequency * system.total_mass().sqrt()),
+        torque: t.norm() / (frequency * system.total_inertia().sqrt()),
     }
 }
 
@@ -302,7 +306,7 @@ mod tests {
     }
 
     #[test]
-    fn the_rotor_alone_gets_no_reaction() {
+    fn the_absorbers_masses_push_back_on_a_moving_rotor() {
         let system = layout();
         let mut phi = DVector::zeros(system.dof());
         phi[X] = C64::new(1.0, 0.0);
@@ -310,6 +314,6 @@ mod tests {
         // the rotor moves, the absorbers do not: their masses still follow
         // the rotor, so they push back on it
         let r = reaction(&system, C64::new(0.0, 7.0), &phi);
-        assert!(r.force > 0.1 && r.torque > 0.1, "{r:?}");
+        assert!(r.force > 1e-2 && r.torque > 1e-2, "{r:?}");
     }
 }
