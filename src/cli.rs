@@ -711,6 +711,21 @@ fn response(file: &Path, json: bool, out: &mut dyn Write, err: &mut dyn Write) -
     }
 }
 
+/// A progress line on standard error for `total` steps of `what` (a
+/// hundred updates at most), or nothing when `enabled` is false.
+fn progress_bar(total: usize, what: &'static str, enabled: bool) -> impl FnMut(usize) {
+    let step = (total / 100).max(1);
+    move |k: usize| {
+        if enabled && (k.is_multiple_of(step) || k == total) {
+            let mut stderr = std::io::stderr().lock();
+            let _ = write!(stderr, "\r\x1b[2K[{k}/{total}] {what}");
+            if k == total {
+                let _ = writeln!(stderr);
+            }
+        }
+    }
+}
+
 /// The options of `cpva sweep`.
 struct SweepArgs {
     group: usize,
@@ -743,17 +758,7 @@ fn sweep(file: &Path, args: &SweepArgs, out: &mut dyn Write, err: &mut dyn Write
         let _ = writeln!(err, "error: --plot {}: {e}", plot.display());
         return FAILED;
     }
-    let total = args.points;
-    let step = (total / 100).max(1);
-    let mut progress = |k: usize| {
-        if args.progress && (k.is_multiple_of(step) || k == total) {
-            let mut stderr = std::io::stderr().lock();
-            let _ = write!(stderr, "\r\x1b[2K[{k}/{total}] tuning orders");
-            if k == total {
-                let _ = writeln!(stderr);
-            }
-        }
-    };
+    let mut progress = progress_bar(args.points, "tuning orders", args.progress);
     let result = match crate::response::table::sweep(
         &system,
         args.group,
@@ -827,16 +832,7 @@ fn modes(file: &Path, args: &ModesArgs, out: &mut dyn Write, err: &mut dyn Write
         None => None,
         Some(range) => {
             let total = args.points;
-            let step = (total / 100).max(1);
-            let mut progress = |k: usize| {
-                if args.progress && (k.is_multiple_of(step) || k == total) {
-                    let mut stderr = std::io::stderr().lock();
-                    let _ = write!(stderr, "\r\x1b[2K[{k}/{total}] speeds");
-                    if k == total {
-                        let _ = writeln!(stderr);
-                    }
-                }
-            };
+            let mut progress = progress_bar(total, "speeds", args.progress);
             match crate::modal::table::campbell(&system, range, total, &mut progress) {
                 Ok(c) => Some(c),
                 Err(e) => {
