@@ -182,11 +182,7 @@ fn tuning_sweep() -> Result<Figure, String> {
 /// critical speed `sqrt(k_r / m_tot)`: every mode's frequency, by the type
 /// the modal claims check, and the groups' order lines.
 fn campbell() -> Result<Figure, String> {
-    let system = crate::system::SystemBuilder::new(50.0, 2.0, 1.0e6, 30.0)
-        .group(4, 0.5, 0.3, 3.0, 0.0)
-        .group(4, 0.4, 0.25, 5.0, 45.0)
-        .build()
-        .map_err(|e| e.to_string())?;
+    let system = four_bladed_3_5()?;
     let critical = (system.rotor.bearing_stiffness / system.total_mass()).sqrt();
     let diagram =
         crate::modal::table::campbell(&system, (0.1 * critical, 2.0 * critical), 191, &mut |_| {})?;
@@ -207,11 +203,7 @@ fn campbell() -> Result<Figure, String> {
 /// spread.
 fn mode_purity() -> Result<Figure, String> {
     use crate::proofs::beyond::mode_purity::{PurityCase, impurity_at};
-    let system = crate::system::SystemBuilder::new(50.0, 2.0, 1.0e6, 30.0)
-        .group(4, 0.5, 0.3, 3.0, 0.0)
-        .group(4, 0.4, 0.25, 5.0, 45.0)
-        .build()
-        .map_err(|e| e.to_string())?;
+    let system = four_bladed_3_5()?;
     let case = PurityCase {
         system,
         group: 0,
@@ -256,11 +248,7 @@ fn mode_purity() -> Result<Figure, String> {
 /// translational modes, one phase for the rotational one.
 fn mode_phases() -> Result<Figure, String> {
     use crate::modal::classify::Kind;
-    let system = crate::system::SystemBuilder::new(50.0, 2.0, 1.0e6, 30.0)
-        .group(4, 0.5, 0.3, 3.0, 0.0)
-        .group(4, 0.4, 0.25, 5.0, 45.0)
-        .build()
-        .map_err(|e| e.to_string())?;
+    let system = four_bladed_3_5()?;
     let table = crate::modal::table::table(&system).map_err(|e| e.to_string())?;
     let pick = |kind: Kind, sigma: f64| {
         table
@@ -314,4 +302,14 @@ fn mode_phases() -> Result<Figure, String> {
         frame: Frame::Lines,
         layers,
     })
+}
+
+/// The layout of `examples/four-bladed-3-5.toml` without its substructures:
+/// groups of four at orders 3 and 5 (pivots at 0 and 45 degrees).
+fn four_bladed_3_5() -> Result<crate::system::System, String> {
+    crate::system::SystemBuilder::new(50.0, 2.0, 1.0e6, 30.0)
+        .group(4, 0.5, 0.3, 3.0, 0.0)
+        .group(4, 0.4, 0.25, 5.0, 45.0)
+        .build()
+        .map_err(|e| e.to_string())
 }

@@ -25,7 +25,7 @@
 
 use crate::claim::*;
 use crate::modal::classify::Kind;
-use crate::modal::strategy::arb_resolved_system;
+use crate::modal::strategy::{arb_resolved_system, elliptical_layout, has_pair};
 use crate::modal::{self, C64};
 use crate::system::System;
 use crate::system::linear::{S1, X, Y};
@@ -190,10 +190,6 @@ fn measure(system: &System) -> Result<Measured, Undecided> {
     })
 }
 
-fn has_pair(system: &System) -> bool {
-    system.groups().iter().any(|g| g.len() == 2)
-}
-
 /// The claim.
 pub struct ModeShapes;
 
@@ -212,12 +208,7 @@ impl Check for ModeShapes {
     }
 
     fn counterexample(&self) -> Option<System> {
-        // a pair beside a group of four: elliptical whirl
-        crate::system::SystemBuilder::new(2.0, 0.5, 400.0, 3.0)
-            .group(4, 0.05, 0.3, 4.0, 10.0)
-            .group(2, 0.03, 0.25, 3.0, 0.0)
-            .build()
-            .ok()
+        elliptical_layout()
     }
 
     fn reference(&self, system: &System) -> Result<Reference, Undecided> {

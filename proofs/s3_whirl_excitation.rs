@@ -49,7 +49,7 @@
 use crate::claim::*;
 use crate::modal::classify::Kind;
 use crate::modal::excite::{probe, survey};
-use crate::modal::strategy::arb_resolved_system;
+use crate::modal::strategy::{arb_resolved_system, elliptical_layout, has_pair};
 use crate::modal::{self};
 use crate::system::System;
 use proptest::prelude::*;
@@ -88,10 +88,6 @@ pub struct WhirlExcitation;
 
 /// The catalogue entry.
 pub static CLAIM: WhirlExcitation = WhirlExcitation;
-
-fn has_pair(system: &System) -> bool {
-    system.groups().iter().any(|g| g.len() == 2)
-}
 
 /// One measured mode: whether it is translational, and its three forcings.
 type Row = (bool, [f64; 3]);
@@ -133,12 +129,7 @@ impl Check for WhirlExcitation {
     }
 
     fn counterexample(&self) -> Option<System> {
-        // a pair beside a group of four: elliptical whirl
-        crate::system::SystemBuilder::new(2.0, 0.5, 400.0, 3.0)
-            .group(4, 0.05, 0.3, 4.0, 10.0)
-            .group(2, 0.03, 0.25, 3.0, 0.0)
-            .build()
-            .ok()
+        elliptical_layout()
     }
 
     fn reference(&self, system: &System) -> Result<Reference, Undecided> {
