@@ -17,6 +17,8 @@ pub fn all() -> Result<Vec<Figure>, String> {
         campbell()?,
         mode_purity()?,
         mode_phases()?,
+        time_history()?,
+        damped_limit()?,
     ])
 }
 
@@ -312,4 +314,158 @@ fn four_bladed_3_5() -> Result<crate::system::System, String> {
         .group(4, 0.4, 0.25, 5.0, 45.0)
         .build()
         .map_err(|e| e.to_string())
+}
+
+/// The rotor's rotation in time on the four-bladed example (loads with a
+/// torque at order 4), settled, over two revolutions: its group of four
+/// tuned to the blade order with absorber damping ratio 0.01, against the
+/// same rotor with the absorbers locked (a rigid rotor of the same mass and
+/// inertia), each simulated on the nonlinear model, and the linear steady
+/// state of the tuned one at every other sample. The mean and the slow
+/// drift of each simulated rotation over the window are taken off (the
+/// rotation has no stiffness: its mean is where the start left it).
+fn time_history() -> Result<Figure, String> {
+    use crate::simulate::{SAMPLES, settled};
+    let tuned = crate::simulate::strategy::four_bladed_with(1e-3, 0.01, 0.03).system;
+    let r = &tuned.rotor;
+    let mut locked = crate::system::SystemBuilder::new(
+        tuned.total_mass(),
+        tuned.total_inertia(),
+        r.bearing_stiffness,
+        r.speed,
+    )
+    .damping(r.bearing_damping, 0.0);
+    if let Some(subs) = &tuned.substructures {
+        locked = locked.substructures(subs.clone());
+    }
+    let locked = locked.build().map_err(|e| e.to_string())?;
+    let omega = r.speed;
+    let window = 2 * SAMPLES + 1;
+    // the points of the window and its sample times
+    type Curve = (Vec<(f64, f64)>, Vec<f64>);
+    let curve = |system: &crate::system::System| -> Result<Curve, String> {
+        let (history, _, _) = settled(system, 2, &mut |_| {}).map_err(|e| e.to_string())?;
+        let start = history.t.len() - window;
+        let t0 = history.t[start];
+        // the rotation's mean and its slow drift (a mean torque of second
+        // order in the amplitude) over the window, by the harmonic fit
+        let fitted =
+            crate::simulate::fit(&history, 2, SAMPLES / 2 - 1).map_err(|e| e.to_string())?;
+        let (mean, drift, curvature) = (fitted.mean[2], fitted.drift[2], fitted.curvature[2]);
+        let points = history.t[start..]
+            .iter()
+            .zip(&history.q[start..])
+            .map(|(t, q)| {
+                let dt = t - t0;
+                let slow = mean + drift * dt + curvature * dt * dt;
+                ((t - t0) * omega / TAU, q[2] - slow)
+            })
+            .collect();
+        Ok((points, history.t[start..].to_vec()))
+    };
+    let (simulated_locked, _) = curve(&locked)?;
+    let (simulated_tuned, times) = curve(&tuned)?;
+    let t0 = times[0];
+    // the linear steady state of the tuned layout, order by order
+    let plant = crate::response::Plant::of(&tuned).map_err(|e| e.to_string())?;
+    let mut rotation = Vec::new();
+    for h in crate::response::table::harmonics(&tuned)? {
+        let s = plant.steady(&h).map_err(|e| e.to_string())?;
+        rotation.push((h.order, s.rotor[2]));
+    }
+    let linear: Vec<(f64, f64)> = times
+        .iter()
+        .step_by(2)
+        .map(|&t| {
+            let mu: f64 = rotation
+                .iter()
+                .map(|(n, a)| (a * num_complex::Complex64::from_polar(1.0, n * omega * t)).re)
+                .sum();
+            ((t - t0) * omega / TAU, mu)
+        })
+        .collect();
+    Ok(Figure {
+        name: "time-history",
+        caption: "four blades, a torque at order 4: the rotor's rotation in time, settled, on the nonlinear model".into(),
+        x_desc: "revolutions (after settling)".into(),
+        y_desc: "rotation mu about its mean (rad)".into(),
+        size: (760, 400),
+        frame: Frame::Lines,
+        layers: vec![
+            Layer {
+                label: "absorbers locked (simulated)".into(),
+                mark: Mark::Line,
+                points: simulated_locked,
+            },
+            Layer {
+                label: "group tuned to 4 = N, damping ratio 0.01 (simulated)".into(),
+                mark: Mark::Line,
+                points: simulated_tuned,
+            },
+            Layer {
+                label: "group tuned to 4 (linear steady state)".into(),
+                mark: Mark::Crosses,
+                points: linear,
+            },
+        ],
+    })
+}
+
+/// The damped limit of exact tuning on the four-bladed example rotor: one
+/// group of four tuned to order 4, a unit torque at order 4, the rotation
+/// over the locked rotor's against the group's damping ratio (log-log),
+/// from the damped steady solve and from the first-order law of claim
+/// x-damped-limit, `2 zeta J_tot / (N_g m rho^2)`.
+fn damped_limit() -> Result<Figure, String> {
+    let build = |zeta: f64| {
+        let (m, order, speed) = (0.5, 4.0, 30.0);
+        crate::system::SystemBuilder::new(50.0, 2.0, 1.0e6, speed)
+            .group(4, m, 0.3, order, 0.0)
+            .damping(0.0, 2.0 * zeta * m * order * speed)
+            .build()
+            .map_err(|e| e.to_string())
+    };
+    let h = crate::response::Harmonic {
+        order: 4.0,
+        fx: num_complex::Complex64::new(0.0, 0.0),
+        fy: num_complex::Complex64::new(0.0, 0.0),
+        torque: num_complex::Complex64::new(1.0, 0.0),
+    };
+    let mut solved = Vec::new();
+    let mut law = Vec::new();
+    for k in 0..=40 {
+        let log_zeta = -4.0 + 3.5 * f64::from(k) / 40.0;
+        let zeta = 10f64.powf(log_zeta);
+        let system = build(zeta)?;
+        let plant = crate::response::Plant::of(&system).map_err(|e| e.to_string())?;
+        let locked = plant.locked(&h).map_err(|e| e.to_string())?[2].norm();
+        let steady = plant.steady(&h).map_err(|e| e.to_string())?;
+        solved.push((log_zeta, (steady.rotor[2].norm() / locked).log10()));
+        if k % 4 == 0 {
+            let a = &system.absorbers[0];
+            let slope = 2.0 * system.total_inertia()
+                / (system.absorbers.len() as f64 * a.mass * a.arm() * a.arm());
+            law.push((log_zeta, (slope * zeta).log10()));
+        }
+    }
+    Ok(Figure {
+        name: "damped-limit",
+        caption: "four blades, one group tuned to 4: the rotation left at order 4 against the absorbers' damping ratio".into(),
+        x_desc: "log10 damping ratio of the absorbers".into(),
+        y_desc: "log10 (rotation / absorbers locked)".into(),
+        size: (720, 400),
+        frame: Frame::Lines,
+        layers: vec![
+            Layer {
+                label: "damped steady solve".into(),
+                mark: Mark::Line,
+                points: solved,
+            },
+            Layer {
+                label: "first-order law 2 zeta J_tot / (N_g m rho^2)".into(),
+                mark: Mark::Crosses,
+                points: law,
+            },
+        ],
+    })
 }

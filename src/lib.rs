@@ -7,7 +7,7 @@
 //! translation at harmonic `j`, and order `jN` cancels its rotation.
 //!
 //! The data flows one way: [`algebra`] and [`numeric`] <- [`system`] <-
-//! [`modal`], [`response`] <- [`proofs`]; [`claim`] <- [`proofs`] <- [`report`] <- [`cli`].
+//! [`modal`], [`response`] <- [`simulate`] <- [`proofs`]; [`claim`] <- [`proofs`] <- [`report`] <- [`cli`].
 //!
 //! - [`algebra`]: the exact algebra (rationals, polynomials, trigonometric
 //!   polynomials, dimensions, derivations); no floating point.
@@ -35,8 +35,10 @@
 //! - [`response`]: the forced steady state of Eq. (8), one harmonic at a
 //!   time, exact at exact tuning, a true resonance reported as one.
 //!
-//! Rooms for what comes next (not yet built): the forced
-//! time domain beside `system::dynamics`, and in `algebra` frequencies
+//! - [`simulate`]: the forced time domain: the nonlinear equations driven
+//!   by the substructure loads, settled, and their harmonics read off.
+//!
+//! Rooms for what comes next (not yet built): in `algebra` frequencies
 //! ([`algebra::freq`]) and the cyclic-sum rule ([`algebra::cyclic`]) with
 //! symbolic `N` and `j`.
 //!
@@ -56,6 +58,7 @@ pub mod numeric;
 pub mod proofs;
 pub mod report;
 pub mod response;
+pub mod simulate;
 pub mod system;
 
 pub use claim::{Claim, ClaimReport, RunConfig, Verdict};

@@ -245,3 +245,27 @@ fn a_force_that_is_not_finite_is_refused_by_name() {
     let h = forcing(2.0, (0.0, 0.0), (0.0, 0.0), (0.0, f64::INFINITY));
     assert!(plant.locked(&h).unwrap_err().to_string().contains("T"));
 }
+
+/// The book's damped-limit figure shows what the book says of it: at small
+/// damping the damped solve lies on the first-order law (within a
+/// hundredth of a decade), and at the largest damping it has left it.
+#[test]
+fn the_damped_limit_figure_meets_its_law_at_small_damping() {
+    let figures = cpva::proofs::figures::all().expect("the figures compute");
+    let figure = figures
+        .iter()
+        .find(|f| f.name == "damped-limit")
+        .expect("the figure is drawn");
+    let solved = &figure.layers[0].points;
+    let law = &figure.layers[1].points;
+    let at = |x: f64| {
+        solved
+            .iter()
+            .find(|p| (p.0 - x).abs() < 1e-12)
+            .expect("a solved point at each law point")
+            .1
+    };
+    let (first, last) = (law[0], law[law.len() - 1]);
+    assert!((at(first.0) - first.1).abs() < 0.01, "{first:?}");
+    assert!((at(last.0) - last.1).abs() > 0.1, "{last:?}");
+}

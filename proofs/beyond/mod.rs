@@ -17,11 +17,22 @@
 //! - [`order_one`]: the order-1 force the printed Eqs. (4)-(5) omit is the
 //!   static deflection of the bearing, which no absorber tuning cancels
 //!   (claim x-order-one).
+//! - [`damped_limit`]: with damping, a tuned group of three or more leaves
+//!   a rotor residual proportional to the damping ratio, with slopes in
+//!   closed form (claim x-damped-limit).
+//! - [`circular_detuning`]: a circular-path absorber's order falls with its
+//!   amplitude as `1 - theta_0^2 / 16` (claim x-circular-detuning).
+//! - [`time_domain`]: the damped nonlinear model driven by the
+//!   substructure loads settles on the linear steady state at small
+//!   amplitude (claim x-time-domain).
 
+pub mod circular_detuning;
 pub mod conservation;
+pub mod damped_limit;
 pub mod damping;
 pub mod mistuning;
 pub mod mode_counts;
 pub mod mode_purity;
 pub mod order_one;
 pub mod rotational_orders;
+pub mod time_domain;

@@ -43,9 +43,10 @@ impl Row {
     }
 }
 
-/// The orders of the substructure loads that force the rotor (positive
-/// orders whose force or torque is above round-off), cleaned.
-pub fn forcing(system: &System) -> Result<Vec<Harmonic>, String> {
+/// Every positive order of the substructure loads' spectra, `1..=I+1`
+/// (element `n - 1` is order `n`), cleaned: a whirl or torque below the
+/// round-off of the direct sums is zero.
+pub fn harmonics(system: &System) -> Result<Vec<Harmonic>, String> {
     let s = system.substructures.as_ref().ok_or(
         "the file has no [substructures]: nothing forces the rotor (the response is driven by the substructure loads of §2)",
     )?;
@@ -53,6 +54,14 @@ pub fn forcing(system: &System) -> Result<Vec<Harmonic>, String> {
     let floor = s.roundoff(&loads);
     Ok((1..=loads.fx.max_order())
         .map(|n| Harmonic::of_loads(&loads, n).cleaned(floor))
+        .collect())
+}
+
+/// The orders of the substructure loads that force the rotor (positive
+/// orders whose force or torque is above round-off), cleaned.
+pub fn forcing(system: &System) -> Result<Vec<Harmonic>, String> {
+    Ok(harmonics(system)?
+        .into_iter()
         .filter(|h| h.fx.norm() + h.fy.norm() + h.torque.norm() > 0.0)
         .collect())
 }

@@ -1,0 +1,282 @@
+//! The forced time domain (`cpva::simulate`): the loads summed blade by
+//! blade against their Fourier route, the start that holds the mean speed,
+//! the harmonic fit, the residual against the linear steady state shrinking
+//! with the amplitude, and the errors.
+
+use cpva::response::Plant;
+use cpva::response::table::harmonics;
+use cpva::simulate::strategy::{ForcedCase, four_bladed, weights};
+use cpva::simulate::*;
+use cpva::system::{Substructures, SystemBuilder};
+use num_complex::Complex64 as C64;
+use std::f64::consts::TAU;
+
+fn loads() -> Substructures {
+    Substructures {
+        n: 5,
+        radius: 0.4,
+        p: vec![1.5, 0.7, -0.3, 0.2, 0.1, 0.4, -0.2],
+        q: vec![0.0, 0.2, 0.5, -0.1, 0.3, 0.2, 0.1],
+        s: vec![0.8, -0.4, 0.6, 0.3, -0.2, 0.5, 0.3],
+        t: vec![0.0, 0.3, -0.2, 0.4, 0.1, -0.3, 0.2],
+    }
+}
+
+/// The blade-by-blade sum at any instant equals the series of the net
+/// loads (projected by `Substructures::net_loads`) at that instant: two
+/// routes to one force, one through Fourier coefficients, one not.
+#[test]
+fn blade_by_blade_loads_match_the_net_spectra() {
+    let subs = loads();
+    let omega = 7.0;
+    let net = subs.net_loads(0.0).expect("valid loads");
+    for k in 0..13 {
+        let t = 0.037 * k as f64;
+        let direct = load_forces(&subs, omega, t, 0.0, 0.0);
+        let series = |s: &cpva::numeric::Spectrum| {
+            (0..=s.max_order())
+                .map(|n| {
+                    let a = n as f64 * omega * t;
+                    s.cos[n] * a.cos() + s.sin[n] * a.sin()
+                })
+                .sum::<f64>()
+        };
+        let expected = [series(&net.fx), series(&net.fy), series(&net.torque)];
+        for (d, e) in direct.iter().zip(expected) {
+            assert!(
+                (d - e).abs() <= 1e-12 * net.force_scale,
+                "{d} vs {e} at t = {t}"
+            );
+        }
+    }
+    // turned by mu, the force turns with the body; the torque does not
+    let mu = 0.3;
+    let [fx, fy, tq] = load_forces(&subs, omega, 0.11, 0.0, 0.0);
+    let [gx, gy, gq] = load_forces(&subs, omega, 0.11, mu, 0.0);
+    assert!((gx - (mu.cos() * fx - mu.sin() * fy)).abs() < 1e-13);
+    assert!((gy - (mu.sin() * fx + mu.cos() * fy)).abs() < 1e-13);
+    assert!((gq - tq).abs() < 1e-13);
+}
+
+/// The drive torque is the mean load torque turned, `N L S_0` (the
+/// constant of Eq. (7) with its sign), and `P(0)` is the zero-mean
+/// antiderivative at 0: its derivative is the torque's oscillating part.
+#[test]
+fn the_torque_parts_hold_the_mean_speed() {
+    let subs = loads();
+    let omega = 7.0;
+    let (mean, p0) = torque_parts(&subs, omega);
+    let expected = -f64::from(subs.n) * subs.radius * subs.s[0];
+    assert!((mean - expected).abs() < 1e-12, "{mean} vs {expected}");
+    // P(t) = P(0) + integral of (T - mean) from 0 to t, and P has zero mean
+    // over a revolution: integrate numerically (Simpson, fine grid)
+    let period = TAU / omega;
+    let steps = 4000;
+    let h = period / steps as f64;
+    let torque = |t: f64| load_forces(&subs, omega, t, 0.0, 0.0)[2] - mean;
+    let mut p = p0;
+    let mut mean_p = 0.0;
+    for k in 0..steps {
+        let t = k as f64 * h;
+        mean_p += p * h / period;
+        p += h / 6.0 * (torque(t) + 4.0 * torque(t + h / 2.0) + torque(t + h));
+    }
+    assert!((p - p0).abs() < 1e-9, "P is periodic: {p} vs {p0}");
+    assert!(
+        mean_p.abs() < 1e-6 * (1.0 + p0.abs()),
+        "zero mean: {mean_p}"
+    );
+    // a wrong sign of P(0) would give a mean of 2 P(0)
+    assert!(p0.abs() > 1e-3, "the test needs a torque with a sine part");
+}
+
+/// The fit recovers a mean, a drift, a curvature and harmonics written into
+/// a history by hand, to round-off, and rejects a window the history does
+/// not hold.
+#[test]
+fn the_fit_recovers_what_was_written() {
+    let omega = 3.0;
+    let per = 32;
+    let revolutions = 5;
+    let amplitudes = [
+        C64::new(0.3, -0.2),
+        C64::new(0.0, 0.0),
+        C64::new(-0.1, 0.05),
+    ];
+    let mut history = History {
+        omega,
+        t: Vec::new(),
+        q: Vec::new(),
+        qd: Vec::new(),
+        per_revolution: per,
+        drive: 0.0,
+        steps: 0,
+    };
+    for m in 0..=revolutions * per {
+        let t = TAU * m as f64 / (omega * per as f64);
+        let mut v = 0.7 + 0.01 * t + 0.002 * t * t;
+        for (k, a) in amplitudes.iter().enumerate() {
+            v += (a * C64::from_polar(1.0, (k + 1) as f64 * omega * t)).re;
+        }
+        history.t.push(t);
+        history.q.push(vec![v]);
+        history.qd.push(vec![0.0]);
+    }
+    let fitted = fit(&history, 4, 6).expect("a window of whole revolutions");
+    for (k, a) in amplitudes.iter().enumerate() {
+        assert!(
+            (fitted.amplitudes[0][k] - a).norm() < 1e-12,
+            "order {}",
+            k + 1
+        );
+    }
+    let start = history.t[history.t.len() - 4 * per];
+    // at the window's start t_0: value, slope, half the second derivative
+    assert!((fitted.mean[0] - (0.7 + 0.01 * start + 0.002 * start * start)).abs() < 1e-12);
+    assert!((fitted.drift[0] - (0.01 + 0.004 * start)).abs() < 1e-12);
+    assert!((fitted.curvature[0] - 0.002).abs() < 1e-12);
+    assert!(fitted.residual[0] < 1e-12);
+    assert!(fit(&history, 6, 6).is_err(), "more revolutions than held");
+    assert!(fit(&history, 4, 16).is_err(), "an order the samples alias");
+}
+
+/// The largest difference between the simulated and the linear harmonics,
+/// over the largest amplitude, in the claim's dimensionless coordinates.
+fn departure(case: &ForcedCase) -> f64 {
+    let system = &case.system;
+    let run = steady_run(system, &mut |_| {}).expect("the example settles");
+    let plant = Plant::of(system).expect("balanced");
+    let w = weights(system);
+    let (mut worst, mut size) = (0.0f64, 0.0f64);
+    for (k, h) in harmonics(system).expect("loads").iter().enumerate() {
+        let s = plant.steady(h).expect("damped");
+        for (c, (lin, wi)) in s.rotor.iter().chain(&s.absorbers).zip(&w).enumerate() {
+            let sim = run.fitted.amplitudes[c][k];
+            worst = worst.max((sim - lin).norm() * wi);
+            size = size.max(lin.norm() * wi);
+        }
+    }
+    worst / size
+}
+
+/// On the four-bladed example the departure from the linear steady state
+/// is first order in the amplitude, relative to the response (second order
+/// in absolute terms): tenfold smaller loads, a tenfold smaller share (the
+/// quadratic terms of the equations give an error of relative size `a`);
+/// measured 2.1e-4 at `a = 1e-2` and 2.1e-5 at `1e-3`, about `0.02 a`. At
+/// the bottom of the claim's amplitudes, `1e-5`, the share stays below
+/// `0.05 a` (the integration's tolerance is not what limits it), far inside
+/// the claim's bound `a / (2 zeta)`.
+#[test]
+fn the_departure_shrinks_with_the_amplitude() {
+    let large = departure(&four_bladed(1e-2));
+    let small = departure(&four_bladed(1e-3));
+    let least = departure(&four_bladed(1e-5));
+    println!("relative departure: {large:e} at 1e-2, {small:e} at 1e-3, {least:e} at 1e-5");
+    assert!(large > 1e-5, "the nonlinear terms show at 1e-2: {large:e}");
+    assert!(
+        (8.0..12.5).contains(&(large / small)),
+        "first order in the amplitude: {large:e} then {small:e}"
+    );
+    for (a, d) in [(1e-2, large), (1e-3, small), (1e-5, least)] {
+        assert!(d < 0.05 * a, "about 0.02 a at a = {a:e}: {d:e}");
+    }
+    let zeta = least_damping_ratio(&four_bladed(1e-5).system).expect("damped");
+    assert!(
+        least < 0.01 * 1e-5 / (2.0 * zeta),
+        "a hundredth of the bound"
+    );
+}
+
+/// The start holds the mean speed: after settling, the rotor's rotation
+/// neither drifts at first order nor keeps the rate of a start from rest.
+#[test]
+fn the_rotation_does_not_drift() {
+    let case = four_bladed(1e-3);
+    let run = steady_run(&case.system, &mut |_| {}).expect("settles");
+    let omega = case.system.rotor.speed;
+    let drift = run.fitted.drift[2].abs() / omega;
+    // from rest it would drift at P(0) / J_tot
+    let subs = case.system.substructures.as_ref().expect("loads");
+    let (_, p0) = torque_parts(subs, omega);
+    let from_rest = p0.abs() / case.system.total_inertia() / omega;
+    println!("drift {drift:e}, from rest {from_rest:e}");
+    assert!(from_rest > 0.0);
+    assert!(drift < 1e-3 * from_rest, "{drift:e} against {from_rest:e}");
+}
+
+/// A system without damping has no steady state to read (its transients
+/// never die), and one without substructures nothing to simulate: both are
+/// refused by name.
+#[test]
+fn undamped_or_unforced_systems_are_refused() {
+    let bare = SystemBuilder::new(50.0, 2.0, 1.0e6, 30.0)
+        .group(4, 0.5, 0.3, 4.0, 0.0)
+        .substructures(loads())
+        .build()
+        .expect("valid");
+    match steady_run(&bare, &mut |_| {}) {
+        Err(e @ SimulateError::Undamped { .. }) => {
+            let text = e.to_string();
+            assert!(text.contains("bearing_damping"), "{text}");
+        }
+        other => panic!("expected Undamped, got {other:?}"),
+    }
+    let unforced = SystemBuilder::new(50.0, 2.0, 1.0e6, 30.0)
+        .group(4, 0.5, 0.3, 4.0, 0.0)
+        .damping(300.0, 2.0)
+        .build()
+        .expect("valid");
+    assert!(matches!(
+        simulate(&unforced, &Settings::default(), &mut |_| {}),
+        Err(SimulateError::NoLoads)
+    ));
+}
+
+/// The least damped mode of the example is an absorber mode at the blade
+/// order, its rate `zeta n Omega` for the absorbers' damping ratio.
+#[test]
+fn the_settling_rate_is_the_least_damped_mode() {
+    let case = four_bladed(1e-3);
+    let (rate, frequency) = settling_rate(&case.system).expect("damped");
+    let omega = case.system.rotor.speed;
+    assert!(
+        (frequency / omega - 4.0).abs() < 0.05,
+        "{}",
+        frequency / omega
+    );
+    let zeta = rate / frequency;
+    assert!(zeta > 0.01 && zeta <= 0.03, "{zeta}");
+}
+
+/// The book's time-history figure shows what the book says of it: tuned to
+/// the blade order (damping ratio 0.01) the rotor's rotation swings at
+/// about a fifth of the locked rotor's (the linear ratio is 0.2 there:
+/// with this small an absorber inertia the damping leaves a fair part),
+/// and the linear steady state lies on the simulated curve.
+#[test]
+fn the_time_history_figure_shows_the_tuning() {
+    let figures = cpva::proofs::figures::all().expect("the figures compute");
+    let figure = figures
+        .iter()
+        .find(|f| f.name == "time-history")
+        .expect("the figure is drawn");
+    let swing = |k: usize| {
+        figure.layers[k]
+            .points
+            .iter()
+            .fold(0.0f64, |a, p| a.max(p.1.abs()))
+    };
+    let (locked, tuned) = (swing(0), swing(1));
+    println!("rotation swing: locked {locked:e}, tuned {tuned:e}");
+    assert!(tuned > 0.1 * locked && tuned < 0.3 * locked);
+    // every cross sits on a sample of the simulated curve
+    for &(x, y) in &figure.layers[2].points {
+        let on = figure.layers[1]
+            .points
+            .iter()
+            .find(|p| (p.0 - x).abs() < 1e-9)
+            .expect("a cross at a sample time");
+        assert!((on.1 - y).abs() < 0.01 * tuned, "{x}: {} vs {y}", on.1);
+    }
+}
