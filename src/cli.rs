@@ -225,6 +225,52 @@ pub enum Command {
         #[arg(long, short)]
         quiet: bool,
     },
+    /// Simulate the nonlinear model in time, driven by the substructure
+    /// loads of §2, and write its time history (CSV by default: a column
+    /// t in seconds, then x, y, mu, s1, ... in metres, radians and metres
+    /// of arc).
+    ///
+    /// The equations of motion come from the Lagrangian (not from Eq. (8)),
+    /// with the file's damping; each substructure's reaction pushes at its
+    /// attachment, in the directions of the turned rotor body, as a
+    /// function of time at the mean speed. A constant drive torque balances
+    /// the loads' mean torque (-N L S_0), so the rotor does not spin up. The
+    /// rotor starts at rest in the turning frame, absorbers at the bottom
+    /// of their paths, with the rotation rate that keeps the rigid-body
+    /// rotation from drifting. Integrated by Dormand-Prince 8(5,3) at the
+    /// given tolerance, one sample interval at a time.
+    ///
+    /// Exit status: 0 written; 1 the file cannot be read, is invalid or has
+    /// no substructures, the integration fails, or the plot cannot be
+    /// written; 2 usage error.
+    Simulate {
+        /// The system file (TOML), with a `[substructures]` table.
+        #[arg(value_name = "FILE")]
+        file: PathBuf,
+        /// Revolutions to integrate (at most 100000).
+        #[arg(long, value_name = "R", value_parser = parse_revolutions)]
+        revolutions: f64,
+        /// Samples written per revolution (4 to 4096).
+        #[arg(long, default_value_t = 64, value_name = "K", value_parser = clap::value_parser!(u32).range(4..=4096))]
+        samples: u32,
+        /// Local relative tolerance of the integrator (1e-14 to 1e-3).
+        #[arg(long, default_value_t = 1e-10, value_name = "TOL", value_parser = parse_rtol)]
+        rtol: f64,
+        /// Print JSON (schema `cpva-simulate`, with a version field)
+        /// instead of CSV: the settings, the drive torque, the coordinate
+        /// names and the samples t, q and the velocities qd.
+        #[arg(long)]
+        json: bool,
+        /// Also draw the rotor's translation (over the largest absorber arm)
+        /// and rotation against revolutions as an SVG figure into this
+        /// file. An existing file is replaced only if an earlier cpva plot
+        /// wrote it.
+        #[arg(long, value_name = "FILE.svg")]
+        plot: Option<PathBuf>,
+        /// No progress bar on standard error.
+        #[arg(long, short)]
+        quiet: bool,
+    },
     /// Print the exact derivation of a claim step by step: the inputs, each
     /// rule applied, the result, and its comparison with the printed form.
     ///
@@ -395,6 +441,28 @@ pub fn run(
                 progress: terminal.stderr && !quiet,
             };
             modes(&file, &args, out, err)
+        }
+        Command::Simulate {
+            file,
+            revolutions,
+            samples,
+            rtol,
+            json,
+            plot,
+            quiet,
+        } => {
+            let args = SimulateArgs {
+                settings: crate::simulate::Settings {
+                    revolutions,
+                    samples_per_revolution: samples as usize,
+                    rtol,
+                    ..crate::simulate::Settings::default()
+                },
+                json,
+                plot,
+                progress: terminal.stderr && !quiet,
+            };
+            simulate(&file, &args, out, err)
         }
         Command::Book {
             book,
@@ -669,6 +737,37 @@ fn parse_range(text: &str) -> Result<(f64, f64), String> {
     Ok((number(a)?, number(b)?))
 }
 
+/// The most revolutions `cpva simulate` integrates in one run.
+pub const MAX_REVOLUTIONS: f64 = 100_000.0;
+
+fn parse_revolutions(text: &str) -> Result<f64, String> {
+    let r: f64 = text
+        .trim()
+        .parse()
+        .map_err(|e| format!("{text:?} is not a number ({e})"))?;
+    if r.is_finite() && r > 0.0 && r <= MAX_REVOLUTIONS {
+        Ok(r)
+    } else {
+        Err(format!(
+            "the number of revolutions must be positive and at most {MAX_REVOLUTIONS}, got {text}"
+        ))
+    }
+}
+
+fn parse_rtol(text: &str) -> Result<f64, String> {
+    let r: f64 = text
+        .trim()
+        .parse()
+        .map_err(|e| format!("{text:?} is not a number ({e})"))?;
+    if (1e-14..=1e-3).contains(&r) {
+        Ok(r)
+    } else {
+        Err(format!(
+            "the tolerance must lie between 1e-14 and 1e-3, got {text}"
+        ))
+    }
+}
+
 /// A system file, read and validated, or the message (already written).
 fn system_file(file: &Path, err: &mut dyn Write) -> Option<crate::system::System> {
     let text = match read_bounded(file) {
@@ -864,8 +963,62 @@ fn modes(file: &Path, args: &ModesArgs, out: &mut dyn Write, err: &mut dyn Write
     }
 }
 
+/// The options of `cpva simulate`.
+struct SimulateArgs {
+    settings: crate::simulate::Settings,
+    json: bool,
+    plot: Option<PathBuf>,
+    progress: bool,
+}
+
+/// The first line of a figure `cpva simulate` writes.
+const SIMULATE_MARK: &str = "<!-- written by cpva simulate -->";
+
+fn simulate(file: &Path, args: &SimulateArgs, out: &mut dyn Write, err: &mut dyn Write) -> u8 {
+    let Some(system) = system_file(file, err) else {
+        return FAILED;
+    };
+    if let Some(plot) = &args.plot
+        && let Err(e) = check_plot_target(plot)
+    {
+        let _ = writeln!(err, "error: --plot {}: {e}", plot.display());
+        return FAILED;
+    }
+    let total = args.settings.revolutions.ceil() as usize;
+    let mut bar = progress_bar(total, "revolutions", args.progress);
+    let mut progress = |fraction: f64| bar((fraction * total as f64).round() as usize);
+    let history = match crate::simulate::simulate(&system, &args.settings, &mut progress) {
+        Ok(h) => h,
+        Err(e) => {
+            let _ = writeln!(err, "error: {}: {e}", file.display());
+            return FAILED;
+        }
+    };
+    if let Some(plot) = &args.plot {
+        let figure = report::simulate::history_figure(&system, &history);
+        let written = report::plots::render(&figure)
+            .and_then(|svg| write_plot(plot, &format!("{SIMULATE_MARK}\n{svg}")));
+        if let Err(e) = written {
+            let _ = writeln!(err, "error: --plot {}: {e}", plot.display());
+            return FAILED;
+        }
+    }
+    let text = if args.json {
+        match report::simulate::json(&system, &history, &args.settings) {
+            Ok(t) => t,
+            Err(e) => {
+                let _ = writeln!(err, "error: {e}");
+                return FAILED;
+            }
+        }
+    } else {
+        report::simulate::csv(&system, &history)
+    };
+    put(out, err, &text, OK)
+}
+
 /// A plot may go where nothing is, or over a figure an earlier `cpva
-/// sweep` or `cpva modes` wrote.
+/// sweep`, `cpva modes` or `cpva simulate` wrote.
 fn check_plot_target(path: &Path) -> Result<(), String> {
     match std::fs::symlink_metadata(path) {
         Err(e) if e.kind() == ErrorKind::NotFound => {
@@ -886,7 +1039,7 @@ fn check_plot_target(path: &Path) -> Result<(), String> {
             if head.starts_with(PLOT_MARK) {
                 Ok(())
             } else {
-                Err("exists and was not written by cpva sweep or cpva modes; not replaced (remove it or choose another name)".into())
+                Err("exists and was not written by cpva sweep, cpva modes or cpva simulate; not replaced (remove it or choose another name)".into())
             }
         }
     }

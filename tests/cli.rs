@@ -979,3 +979,98 @@ fn modes_names_the_bad_argument() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn simulate_writes_a_time_history_as_csv_json_and_a_plot() {
+    let args = [
+        "simulate",
+        "examples/four-bladed-damped.toml",
+        "--revolutions",
+        "2",
+        "--samples",
+        "16",
+    ];
+    let out = cpva(&args);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let csv = text(&out.stdout);
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines[0], "t,x,y,mu,s1,s2,s3,s4");
+    assert_eq!(
+        lines.len(),
+        1 + 2 * 16 + 1,
+        "a header, the start and 32 samples"
+    );
+    let last: Vec<f64> = lines[33].split(',').map(|v| v.parse().unwrap()).collect();
+    let period = std::f64::consts::TAU / 30.0;
+    assert!((last[0] - 2.0 * period).abs() < 1e-9, "{}", last[0]);
+    assert!(
+        last[1..].iter().any(|v| *v != 0.0),
+        "the loads move the rotor"
+    );
+    let mut json = args.to_vec();
+    json.push("--json");
+    let out = cpva(&json);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["schema"], "cpva-simulate");
+    assert_eq!(v["version"], 1);
+    assert_eq!(v["coordinates"].as_array().unwrap().len(), 7);
+    assert_eq!(v["t"].as_array().unwrap().len(), 33);
+    assert_eq!(v["qd"].as_array().unwrap().len(), 33);
+    // the drive torque balances the loads' mean, N L S_0 = 4 * 0.5 * 1
+    assert!((v["drive_torque"].as_f64().unwrap() - 2.0).abs() < 1e-12);
+
+    let dir = scratch("simulate-plot");
+    let plot = dir.join("history.svg");
+    let mut with_plot = args.to_vec();
+    with_plot.extend(["--plot", plot.to_str().unwrap(), "-q"]);
+    let out = cpva(&with_plot);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let svg = std::fs::read_to_string(&plot).unwrap();
+    assert!(svg.starts_with("<!-- written by cpva simulate -->") && svg.contains("rotation mu"));
+    std::fs::write(&plot, "my notes").unwrap();
+    let out = cpva(&with_plot);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(text(&out.stderr).contains("not replaced"));
+    assert_eq!(std::fs::read_to_string(&plot).unwrap(), "my notes");
+    assert!(out.stdout.is_empty());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn simulate_names_the_bad_argument() {
+    for (extra, needle) in [
+        (vec!["--revolutions", "0"], "positive"),
+        (vec!["--revolutions", "NaN"], "positive"),
+        (vec!["--revolutions", "1e9"], "at most"),
+        (vec!["--revolutions", "2", "--samples", "2"], "4..=4096"),
+        (
+            vec!["--revolutions", "2", "--rtol", "0.1"],
+            "between 1e-14 and 1e-3",
+        ),
+    ] {
+        let mut full = vec!["simulate", "examples/four-bladed-damped.toml"];
+        full.extend(extra);
+        let out = cpva(&full);
+        assert_eq!(out.status.code(), Some(2), "{full:?}");
+        assert!(
+            text(&out.stderr).contains(needle),
+            "{full:?}: {}",
+            text(&out.stderr)
+        );
+    }
+    // a file without loads has nothing to drive it
+    let out = cpva(&[
+        "simulate",
+        "examples/four-bladed-4.toml",
+        "--revolutions",
+        "1",
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        text(&out.stderr).contains("no [substructures]"),
+        "{}",
+        text(&out.stderr)
+    );
+    assert!(out.stdout.is_empty());
+}

@@ -2,7 +2,7 @@
 //! reports and writes them. One file per output: `cpva verify`'s table and
 //! JSON ([`verify`]), `cpva derive` ([`mod@derive`]), `cpva model` ([`model`]),
 //! `cpva coverage` ([`coverage`]), `cpva response` and `cpva sweep`
-//! ([`response`]), the book ([`book`]), with the shared
+//! ([`response`]), `cpva modes` ([`modes`]), `cpva simulate` ([`simulate`]), the book ([`book`]), with the shared
 //! formatting in [`mod@format`], LaTeX to MathML in [`math`] and SVG figures in
 //! [`plots`].
 //!
@@ -19,6 +19,7 @@ pub mod model;
 pub mod modes;
 pub mod plots;
 pub mod response;
+pub mod simulate;
 pub mod verify;
 
 pub use derive::derivation_text;

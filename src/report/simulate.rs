@@ -1,0 +1,113 @@
+//! `cpva simulate`: the time history of a forced simulation as CSV, JSON
+//! (schema `cpva-simulate`) or an SVG figure. Computed by
+//! [`crate::simulate`]; written here.
+
+use super::SCHEMA_VERSION;
+use crate::claim::figure::{Figure, Frame, Layer, Mark};
+use crate::simulate::{History, Settings};
+use crate::system::System;
+use serde::Serialize;
+use std::f64::consts::TAU;
+use std::fmt::Write as _;
+
+/// The CSV of `cpva simulate`: a header `t,x,y,mu,s1,...`, then one row
+/// per sample (seconds, metres, radians, metres of arc).
+pub fn csv(system: &System, history: &History) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "t,{}", system.coordinates().join(","));
+    for (t, q) in history.t.iter().zip(&history.q) {
+        let _ = write!(out, "{t:.10e}");
+        for v in q {
+            let _ = write!(out, ",{v:.10e}");
+        }
+        out.push('\n');
+    }
+    out
+}
+
+#[derive(Serialize)]
+struct Doc<'a> {
+    schema: &'static str,
+    version: u32,
+    speed: f64,
+    revolutions: f64,
+    samples_per_revolution: usize,
+    rtol: f64,
+    drive_torque: f64,
+    coordinates: Vec<String>,
+    accepted_steps: usize,
+    t: &'a [f64],
+    q: &'a [Vec<f64>],
+    qd: &'a [Vec<f64>],
+}
+
+/// The JSON of `cpva simulate` (schema `cpva-simulate`): the speed, the
+/// run's settings, the drive torque that balances the loads' mean torque,
+/// the coordinate names, the number of accepted steps, and the samples:
+/// times `t`, coordinates `q` and velocities `qd`, one row per sample.
+pub fn json(
+    system: &System,
+    history: &History,
+    settings: &Settings,
+) -> Result<String, serde_json::Error> {
+    let doc = Doc {
+        schema: "cpva-simulate",
+        version: SCHEMA_VERSION,
+        speed: history.omega,
+        revolutions: settings.revolutions,
+        samples_per_revolution: history.per_revolution,
+        rtol: settings.rtol,
+        drive_torque: history.drive,
+        coordinates: system.coordinates(),
+        accepted_steps: history.steps,
+        t: &history.t,
+        q: &history.q,
+        qd: &history.qd,
+    };
+    serde_json::to_string_pretty(&doc).map(|s| s + "\n")
+}
+
+/// The rotor's translation over the largest absorber arm (the arm is 1
+/// without absorbers), `sqrt(x^2 + y^2) / rho`, and its rotation `mu`,
+/// against revolutions: the figure of `cpva simulate --plot`.
+pub fn history_figure(system: &System, history: &History) -> Figure {
+    let arm = system
+        .absorbers
+        .iter()
+        .map(|a| a.arm())
+        .fold(0.0f64, f64::max);
+    let arm = if arm > 0.0 { arm } else { 1.0 };
+    let revs = |t: f64| t * history.omega / TAU;
+    let translation = history
+        .t
+        .iter()
+        .zip(&history.q)
+        .map(|(&t, q)| (revs(t), q[0].hypot(q[1]) / arm))
+        .collect();
+    let rotation = history
+        .t
+        .iter()
+        .zip(&history.q)
+        .map(|(&t, q)| (revs(t), q[2]))
+        .collect();
+    Figure {
+        name: "simulate",
+        caption: "rotor translation and rotation against time".into(),
+        x_desc: "revolutions".into(),
+        y_desc: format!("translation / {arm:.3} m, rotation (rad)"),
+        size: (760, 440),
+        frame: Frame::Lines,
+        layers: vec![
+            Layer {
+                label: "translation sqrt(x^2 + y^2) / arm".into(),
+                mark: Mark::Line,
+                points: translation,
+            },
+            Layer {
+                label: "rotation mu".into(),
+                mark: Mark::Line,
+                points: rotation,
+            },
+        ],
+    }
+}
