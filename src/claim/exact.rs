@@ -359,6 +359,9 @@ impl super::Claim for ExactOnly {
     fn has_exact(&self) -> bool {
         true
     }
+    fn expensive(&self) -> bool {
+        false
+    }
 }
 
 /// An encoded equation for a dimension check: a label and its terms

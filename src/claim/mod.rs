@@ -394,6 +394,9 @@ pub trait Claim: Sync {
     fn exact_report(&self) -> Option<exact::ExactReport>;
     /// Whether the claim has an exact check (without running it).
     fn has_exact(&self) -> bool;
+    /// Whether its cases are expensive (it sets a case budget: a time
+    /// integration per case), so that a parallel run starts it first.
+    fn expensive(&self) -> bool;
 }
 
 impl<C: Check> Claim for C {
@@ -405,6 +408,9 @@ impl<C: Check> Claim for C {
     }
     fn property(&self, config: &RunConfig) -> Result<(), String> {
         runner::property(self, config)
+    }
+    fn expensive(&self) -> bool {
+        Check::case_budget(self).is_some()
     }
     fn exact_report(&self) -> Option<exact::ExactReport> {
         Check::exact(self)

@@ -584,8 +584,10 @@ pub fn property<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> Result<(), 
 
 /// Run claims in parallel, one worker per core (they are independent), and
 /// return their reports in the order given; `done(id)` is called as each
-/// claim finishes (from the worker that ran it). The reports do not depend
-/// on the number of workers.
+/// claim finishes (from the worker that ran it). The expensive claims (those
+/// that integrate in time) are started first, so that no worker is left
+/// with a long one at the end while the others idle. The reports do not
+/// depend on the number of workers nor on the order they are run in.
 pub fn run_all(
     claims: &[&'static dyn super::Claim],
     config: &RunConfig,
@@ -595,6 +597,8 @@ pub fn run_all(
         .map_or(1, std::num::NonZeroUsize::get)
         .min(claims.len())
         .max(1);
+    let mut order: Vec<usize> = (0..claims.len()).collect();
+    order.sort_by_key(|&i| !claims[i].expensive());
     let next = std::sync::atomic::AtomicUsize::new(0);
     let slots: Vec<std::sync::Mutex<Option<ClaimReport>>> =
         claims.iter().map(|_| std::sync::Mutex::new(None)).collect();
@@ -602,8 +606,9 @@ pub fn run_all(
         for _ in 0..workers {
             scope.spawn(|| {
                 loop {
-                    let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                    let Some(claim) = claims.get(i) else { break };
+                    let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                    let Some(&i) = order.get(k) else { break };
+                    let claim = claims[i];
                     let report = claim.run(config);
                     done(claim.meta().id);
                     *slots[i].lock().expect("report slot") = Some(report);
