@@ -51,7 +51,7 @@ use crate::response::{Harmonic, Plant};
 use crate::simulate::strategy::{ForcedCase, arb_forced_case, weights};
 use crate::simulate::{RTOL, SETTLE, least_damping_ratio, steady_run};
 use crate::system::Linear;
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DVector;
 use num_complex::Complex64 as C64;
 use proptest::prelude::*;
 
@@ -209,15 +209,11 @@ fn dense_variant(
     g: f64,
     h_factor: f64,
 ) -> Result<Vec<C64>, Undecided> {
-    let lin = Linear::of(system);
-    let omega = system.rotor.speed;
-    let w = h.order * omega;
+    let mut lin = Linear::of(system);
+    lin.G *= g;
+    lin.H *= h_factor;
+    let z = lin.dynamic_stiffness(system.rotor.speed, h.order * system.rotor.speed);
     let n = system.dof();
-    let k = lin.stiffness(omega) + &lin.H * (omega * h_factor);
-    let c = &lin.G * (omega * g) + &lin.D;
-    let z = DMatrix::from_fn(n, n, |i, j| {
-        C64::new(-w * w * lin.M[(i, j)] + k[(i, j)], w * c[(i, j)])
-    });
     let mut f = DVector::from_element(n, C64::new(0.0, 0.0));
     f[0] = h.fx;
     f[1] = h.fy;

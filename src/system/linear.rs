@@ -168,4 +168,16 @@ impl Linear {
     pub fn stiffness(&self, omega: f64) -> DMatrix<f64> {
         &self.K_b - &self.K_Omega * (omega * omega)
     }
+
+    /// The dynamic stiffness of the damped Eq. (8) at speed `omega` and
+    /// frequency `w`: `Z = K_b - Omega^2 K_Omega + Omega H - w^2 M + i w
+    /// (Omega G + D)`, so that `Z q = F` for `q(t) = Re(q e^{i w t})` (a
+    /// dense matrix; [`crate::response`] solves the same system by blocks).
+    pub fn dynamic_stiffness(&self, omega: f64, w: f64) -> DMatrix<num_complex::Complex64> {
+        let k = self.stiffness(omega) + &self.H * omega;
+        let c = &self.G * omega + &self.D;
+        DMatrix::from_fn(self.M.nrows(), self.M.ncols(), |i, j| {
+            num_complex::Complex64::new(k[(i, j)] - w * w * self.M[(i, j)], w * c[(i, j)])
+        })
+    }
 }
