@@ -9,18 +9,69 @@ use crate::system::{NetLoads, Substructures};
 use std::f64::consts::TAU;
 
 /// Every figure, by name.
+///
+/// The figures are computed once per process, in parallel (one worker per
+/// core: three of them integrate the nonlinear model in time), and kept:
+/// they depend on nothing but the code, so a second call (a second book
+/// build in the same process) returns the same figures at once.
 pub fn all() -> Result<Vec<Figure>, String> {
-    Ok(vec![
-        force_spectrum()?,
-        force_orbits()?,
-        tuning_sweep()?,
-        campbell()?,
-        mode_purity()?,
-        mode_phases()?,
-        time_history()?,
-        damped_limit()?,
-    ])
+    static ONCE: std::sync::OnceLock<Result<Vec<Figure>, String>> = std::sync::OnceLock::new();
+    ONCE.get_or_init(compute_all).clone()
 }
+
+fn compute_all() -> Result<Vec<Figure>, String> {
+    let workers = std::thread::available_parallelism()
+        .map_or(1, std::num::NonZeroUsize::get)
+        .min(FIGURES.len());
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let slots: Vec<std::sync::Mutex<Option<Result<Figure, String>>>> =
+        FIGURES.iter().map(|_| std::sync::Mutex::new(None)).collect();
+    std::thread::scope(|scope| {
+        for _ in 0..workers {
+            scope.spawn(|| {
+                loop {
+                    let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                    let Some((_, figure)) = FIGURES.get(i) else { break };
+                    *slots[i].lock().expect("figure slot") = Some(figure());
+                }
+            });
+        }
+    });
+    slots
+        .into_iter()
+        .map(|s| s.into_inner().expect("figure slot").expect("every figure was computed"))
+        .collect()
+}
+
+/// The figure a chapter names, computed alone (`None` for a name no
+/// figure has).
+pub fn named(name: &str) -> Option<Result<Figure, String>> {
+    FIGURES
+        .iter()
+        .find(|(n, _)| *n == name)
+        .map(|(_, figure)| figure())
+}
+
+/// The names of the figures, in the order [`all`] gives them.
+pub fn names() -> Vec<&'static str> {
+    FIGURES.iter().map(|(n, _)| *n).collect()
+}
+
+type Compute = fn() -> Result<Figure, String>;
+
+/// Every figure by the name a chapter asks for (`{{#plot NAME}}`), in the
+/// order of the chapters.
+const FIGURES: &[(&str, Compute)] = &[
+    ("force-spectrum", force_spectrum),
+    ("force-orbits", force_orbits),
+    ("tuning-sweep", tuning_sweep),
+    ("campbell", campbell),
+    ("mode-purity", mode_purity),
+    ("mode-phases", mode_phases),
+    ("time-history", time_history),
+    ("damped-limit", damped_limit),
+    ("large-amplitude", large_amplitude),
+];
 
 /// Loads of a four-bladed rotor with every harmonic up to 14 present:
 /// `P_i = 1/i`, `T_i = 1/(2i)`, `Q_i = S_i = 0`.
@@ -415,7 +466,10 @@ fn time_history() -> Result<Figure, String> {
 /// group of four tuned to order 4, a unit torque at order 4, the rotation
 /// over the locked rotor's against the group's damping ratio (log-log),
 /// from the damped steady solve and from the first-order law of claim
-/// x-damped-limit, `2 zeta J_tot / (N_g m rho^2)`.
+/// x-damped-limit, `2 zeta J_tot / (N_g m rho^2)`, and simulated on the
+/// nonlinear model at four damping ratios (loads of the fourth blade
+/// harmonic only, scaled to a swing of `10^-3`, the bearing damped so that
+/// the translational modes settle: the torque does not move it).
 fn damped_limit() -> Result<Figure, String> {
     let build = |zeta: f64| {
         let (m, order, speed) = (0.5, 4.0, 30.0);
@@ -448,6 +502,23 @@ fn damped_limit() -> Result<Figure, String> {
             law.push((log_zeta, (slope * zeta).log10()));
         }
     }
+    let mut simulated = Vec::new();
+    for log_zeta in [-2.0, -1.7, -1.4, -1.1] {
+        let zeta = 10f64.powf(log_zeta);
+        let case = crate::simulate::strategy::swing_case(1e-3, zeta, [0.3, -0.2, 0.7, 0.4])
+            .ok_or("the example's loads turn the rotor")?;
+        let order = crate::simulate::strategy::SWING_ORDER;
+        let h = crate::response::table::harmonics(&case.system)?
+            .into_iter()
+            .nth(order - 1)
+            .ok_or("no harmonic at the order")?;
+        let plant = crate::response::Plant::of(&case.system).map_err(|e| e.to_string())?;
+        let locked = plant.locked(&h).map_err(|e| e.to_string())?[2].norm();
+        let run =
+            crate::simulate::steady_run(&case.system, &mut |_| {}).map_err(|e| e.to_string())?;
+        let e = run.fitted.amplitudes[2][order - 1].norm();
+        simulated.push((log_zeta, (e / locked).log10()));
+    }
     Ok(Figure {
         name: "damped-limit",
         caption: "four blades, one group tuned to 4: the rotation left at order 4 against the absorbers' damping ratio".into(),
@@ -465,6 +536,108 @@ fn damped_limit() -> Result<Figure, String> {
                 label: "first-order law 2 zeta J_tot / (N_g m rho^2)".into(),
                 mark: Mark::Crosses,
                 points: law,
+            },
+            Layer {
+                label: "nonlinear model, simulated (swing 1e-3, blade loads)".into(),
+                mark: Mark::Crosses,
+                points: simulated,
+            },
+        ],
+    })
+}
+
+/// The departure at large swings (claim x-large-amplitude): one group of
+/// four tuned to the blade order of the four-bladed rotor, damping ratio
+/// 0.025, loads of the fourth blade harmonic only scaled to each linear
+/// swing; the share of the locked rotor's vibration by which the rotation
+/// departs from the linear steady state, simulated on the nonlinear model
+/// (at a constant drive torque), against the first-order detuning at the
+/// swing and mean speed it gives (a fixed point) and its leading order
+/// ([`crate::simulate::detuning::leading_departure`]), with the swing at
+/// which that reaches 5 % in the caption.
+fn large_amplitude() -> Result<Figure, String> {
+    use crate::simulate::detuning::{
+        Drive, circular_order_ratio, detuned_steady, leading_departure,
+    };
+    use crate::simulate::strategy::{SWING_ORDER, swing_case};
+    const ZETA: f64 = 0.025;
+    const SHARE: f64 = 0.05;
+    let loads = [0.3, -0.2, 0.7, 0.4];
+    let case =
+        |swing: f64| swing_case(swing, ZETA, loads).ok_or("the example's loads turn the rotor");
+    // what the linear model gives at a swing: the harmonic, the locked and
+    // the free rotation
+    let linear = |swing: f64| -> Result<_, String> {
+        let c = case(swing)?;
+        let h = crate::response::table::harmonics(&c.system)?
+            .into_iter()
+            .nth(SWING_ORDER - 1)
+            .ok_or("no harmonic at the order")?;
+        let plant = crate::response::Plant::of(&c.system).map_err(|e| e.to_string())?;
+        let locked = plant.locked(&h).map_err(|e| e.to_string())?[2];
+        let free = plant.steady(&h).map_err(|e| e.to_string())?.rotor[2];
+        Ok((c, h, locked, free))
+    };
+    // the leading order's share at a unit swing; it grows as the swing
+    // squared (|E_locked / Phi| does not depend on the swing)
+    let (c, _, locked, _) = linear(1.0)?;
+    let unit = leading_departure(
+        &c.system,
+        num_complex::Complex64::new(1.0, 0.0),
+        Drive::Torque,
+    )
+    .norm()
+        / locked.norm();
+    let at_share = (SHARE / unit).sqrt();
+    let (mut law, mut detuned, mut simulated) = (Vec::new(), Vec::new(), Vec::new());
+    for k in 0..=40 {
+        let log_swing = -1.5 + f64::from(k) / 40.0;
+        let swing = 10f64.powf(log_swing);
+        law.push((log_swing, (unit * swing * swing).log10()));
+        let (c, h, locked, free) = linear(swing)?;
+        if let Ok(d) = detuned_steady(&c.system, &h, &circular_order_ratio, Drive::Torque) {
+            detuned.push((log_swing, ((d.q[2] - free).norm() / locked.norm()).log10()));
+        }
+    }
+    for swing in [0.03, 0.05, 0.08, 0.12, 0.18, 0.25, 0.3] {
+        let (c, _, locked, free) = linear(swing)?;
+        let run = crate::simulate::steady_run(&c.system, &mut |_| {}).map_err(|e| e.to_string())?;
+        let e = run.fitted.amplitudes[2][SWING_ORDER - 1];
+        simulated.push((swing.log10(), ((e - free).norm() / locked.norm()).log10()));
+    }
+    Ok(Figure {
+        name: "large-amplitude",
+        caption: format!(
+            "four blades, one group of four tuned to 4 on circular paths (damping ratio {ZETA}, constant drive torque): how far the rotation at order 4 departs from the linear steady state as the swing grows (the claim covers swings up to 0.2 rad); the leading order reaches {:.0} % of the rotation with absorbers locked at a swing of {at_share:.3} rad",
+            SHARE * 100.0
+        ),
+        x_desc: "log10 swing of the group in the linear steady state (rad)".into(),
+        y_desc: "log10 (departure / rotation with absorbers locked)".into(),
+        size: (720, 420),
+        frame: Frame::Lines,
+        layers: vec![
+            Layer {
+                label: "nonlinear model (simulated)".into(),
+                mark: Mark::Crosses,
+                points: simulated,
+            },
+            Layer {
+                label: "first-order detuning at the swing and speed it gives".into(),
+                mark: Mark::Line,
+                points: detuned,
+            },
+            Layer {
+                label: "leading order".into(),
+                mark: Mark::Line,
+                points: law,
+            },
+            Layer {
+                label: format!(
+                    "{:.0} % of the rotation with absorbers locked",
+                    SHARE * 100.0
+                ),
+                mark: Mark::Line,
+                points: vec![(-1.5, SHARE.log10()), (-0.5, SHARE.log10())],
             },
         ],
     })

@@ -153,6 +153,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &beyond::damped_limit::CLAIM,
         &beyond::time_domain::CLAIM,
         &beyond::circular_detuning::CLAIM,
+        &beyond::large_amplitude::CLAIM,
     ]
 }
 

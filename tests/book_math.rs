@@ -28,6 +28,9 @@ fn every_stored_formula_renders() {
 fn every_figure_draws_as_svg_with_its_legend() {
     let figures = cpva::proofs::figures::all().expect("figures");
     assert!(!figures.is_empty());
+    // each figure is listed under its own name (what `figures::named` finds)
+    let names: Vec<&str> = figures.iter().map(|f| f.name).collect();
+    assert_eq!(names, cpva::proofs::figures::names());
     for f in &figures {
         let svg = cpva::report::plots::render(f).expect("drawn");
         assert!(svg.starts_with("<svg"), "{}", f.name);

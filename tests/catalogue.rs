@@ -128,6 +128,7 @@ claim_tests! {
     x_damped_limit => "x-damped-limit",
     x_time_domain => "x-time-domain",
     x_circular_detuning => "x-circular-detuning",
+    x_large_amplitude => "x-large-amplitude",
 }
 
 #[test]

@@ -248,14 +248,13 @@ fn a_force_that_is_not_finite_is_refused_by_name() {
 
 /// The book's damped-limit figure shows what the book says of it: at small
 /// damping the damped solve lies on the first-order law (within a
-/// hundredth of a decade), and at the largest damping it has left it.
+/// hundredth of a decade), and at the largest damping it has left it; the
+/// simulated residuals lie on the damped solve and fall with the damping.
 #[test]
 fn the_damped_limit_figure_meets_its_law_at_small_damping() {
-    let figures = cpva::proofs::figures::all().expect("the figures compute");
-    let figure = figures
-        .iter()
-        .find(|f| f.name == "damped-limit")
-        .expect("the figure is drawn");
+    let figure = cpva::proofs::figures::named("damped-limit")
+        .expect("the figure is drawn")
+        .expect("the figure computes");
     let solved = &figure.layers[0].points;
     let law = &figure.layers[1].points;
     let at = |x: f64| {
@@ -268,4 +267,19 @@ fn the_damped_limit_figure_meets_its_law_at_small_damping() {
     let (first, last) = (law[0], law[law.len() - 1]);
     assert!((at(first.0) - first.1).abs() < 0.01, "{first:?}");
     assert!((at(last.0) - last.1).abs() > 0.1, "{last:?}");
+    // the simulated residuals lie on the damped solve (interpolated in
+    // log zeta) and fall with the damping
+    let simulated = &figure.layers[2].points;
+    for &(x, y) in simulated {
+        let k = solved.iter().position(|p| p.0 >= x).expect("covered");
+        let (a, b) = (solved[k.saturating_sub(1)], solved[k]);
+        let t = if b.0 > a.0 {
+            (x - a.0) / (b.0 - a.0)
+        } else {
+            0.0
+        };
+        let curve = a.1 + t * (b.1 - a.1);
+        assert!((y - curve).abs() < 0.01, "at {x}: {y} vs {curve}");
+    }
+    assert!(simulated.windows(2).all(|w| w[1].1 > w[0].1));
 }

@@ -256,11 +256,9 @@ fn the_settling_rate_is_the_least_damped_mode() {
 /// and the linear steady state lies on the simulated curve.
 #[test]
 fn the_time_history_figure_shows_the_tuning() {
-    let figures = cpva::proofs::figures::all().expect("the figures compute");
-    let figure = figures
-        .iter()
-        .find(|f| f.name == "time-history")
-        .expect("the figure is drawn");
+    let figure = cpva::proofs::figures::named("time-history")
+        .expect("the figure is drawn")
+        .expect("the figure computes");
     let swing = |k: usize| {
         figure.layers[k]
             .points
@@ -279,4 +277,101 @@ fn the_time_history_figure_shows_the_tuning() {
             .expect("a cross at a sample time");
         assert!((on.1 - y).abs() < 0.01 * tuned, "{x}: {} vs {y}", on.1);
     }
+}
+
+/// The detuned steady state: with no detuning it is the linear steady
+/// state (a dense solve against the block solver); with the circular law
+/// at a small swing its departure is the closed form the claim
+/// x-large-amplitude states (`leading_departure`), sign, phase and the
+/// damping's factor included, at held speed and at constant drive torque
+/// (where the speed's rise takes `8 N_g m l r / J_tot` of it back); a
+/// hardening law turns it round; near the jump it refuses rather than
+/// report a number.
+#[test]
+fn the_detuned_steady_state_departs_as_the_closed_form_says() {
+    use cpva::simulate::detuning::{
+        Drive, circular_order_ratio, detuned_steady, leading_departure,
+    };
+    use cpva::simulate::strategy::swing_case;
+    let case = swing_case(0.01, 0.025, [0.3, -0.2, 0.7, 0.4]).expect("a case");
+    let s = &case.system;
+    let h = harmonics(s).unwrap()[3];
+    let plant = Plant::of(s).unwrap();
+    let linear = plant.steady(&h).unwrap();
+    let same = detuned_steady(s, &h, &|_| 1.0, Drive::Speed).unwrap();
+    assert!((same.q[2] - linear.rotor[2]).norm() < 1e-10 * linear.rotor[2].norm());
+    assert!((same.swings[0] - 0.01).abs() < 1e-12);
+    let a = &s.absorbers[0];
+    for drive in [Drive::Speed, Drive::Torque] {
+        let d = detuned_steady(s, &h, &circular_order_ratio, drive).unwrap();
+        let phi = d.q[3] / a.path_radius;
+        let ratio = (d.q[2] - linear.rotor[2]) / leading_departure(s, phi, drive);
+        assert!((ratio - 1.0).norm() < 0.01, "{drive:?}: {ratio}");
+        if drive == Drive::Torque {
+            let rise =
+                4.0 * a.mass * a.pivot_radius * a.path_radius * 1e-4 / (2.0 * s.total_inertia());
+            assert!((d.speed_rise / rise - 1.0).abs() < 0.01, "{}", d.speed_rise);
+        }
+    }
+    let held = leading_departure(s, C64::new(0.01, 0.0), Drive::Speed);
+    let torque = leading_departure(s, C64::new(0.01, 0.0), Drive::Torque);
+    let share = 8.0 * 4.0 * a.mass * a.pivot_radius * a.path_radius / s.total_inertia();
+    assert!(((held - torque) / held - share).norm() < 1e-12);
+    // a hardening law turns the departure round
+    let d = detuned_steady(s, &h, &circular_order_ratio, Drive::Speed).unwrap();
+    let hard = detuned_steady(s, &h, &|t| 1.0 + t * t / 16.0, Drive::Speed).unwrap();
+    let turned = (hard.q[2] - linear.rotor[2]) / (d.q[2] - linear.rotor[2]);
+    assert!((turned + 1.0).norm() < 0.01, "{turned}");
+    // past the jump of the softening path there is no steady state near
+    // the linear one
+    let far = swing_case(0.6, 0.01, [0.3, -0.2, 0.7, 0.4]).unwrap();
+    let h = harmonics(&far.system).unwrap()[3];
+    let err = detuned_steady(&far.system, &h, &circular_order_ratio, Drive::Torque).unwrap_err();
+    assert!(err.contains("jump"), "{err}");
+}
+
+/// The book's large-amplitude figure shows what the book says of it: the
+/// simulated departure grows as the swing squared at small swings, lies on
+/// the first-order detuning within the claim's bound (a fifth at this
+/// damping) over the claim's swings, and crosses 5 % of the locked rotor's
+/// vibration near the swing the caption names.
+#[test]
+fn the_large_amplitude_figure_grows_as_the_swing_squared() {
+    let figure = cpva::proofs::figures::named("large-amplitude")
+        .expect("the figure is drawn")
+        .expect("the figure computes");
+    let simulated = &figure.layers[0].points;
+    let detuned = &figure.layers[1].points;
+    // slope in log-log between the two smallest swings
+    let slope = (simulated[1].1 - simulated[0].1) / (simulated[1].0 - simulated[0].0);
+    assert!((slope - 2.0).abs() < 0.1, "slope {slope}");
+    // each simulated point in the claim's range of swings against the
+    // detuned curve, interpolated
+    for &(x, y) in simulated.iter().filter(|p| p.0 <= 0.2f64.log10()) {
+        let k = detuned.iter().position(|p| p.0 >= x).expect("covered");
+        let (a, b) = (detuned[k.saturating_sub(1)], detuned[k]);
+        let t = if b.0 > a.0 {
+            (x - a.0) / (b.0 - a.0)
+        } else {
+            0.0
+        };
+        let curve = a.1 + t * (b.1 - a.1);
+        let share = 10f64.powf(y - curve);
+        assert!((share - 1.0).abs() < 0.2, "at {x}: {share}");
+    }
+    // the 5 % crossing of the simulated points against the caption
+    let named: f64 = figure
+        .caption
+        .rsplit("swing of ")
+        .next()
+        .and_then(|t| t.split(' ').next())
+        .and_then(|t| t.parse().ok())
+        .expect("the caption names a swing");
+    let five = 0.05f64.log10();
+    let above = simulated.iter().position(|p| p.1 > five).expect("crosses");
+    let (lo, hi) = (
+        10f64.powf(simulated[above - 1].0),
+        10f64.powf(simulated[above].0),
+    );
+    assert!(lo < named && named < hi * 1.1, "{lo} {named} {hi}");
 }

@@ -25,11 +25,15 @@
 //! - [`time_domain`]: the damped nonlinear model driven by the
 //!   substructure loads settles on the linear steady state at small
 //!   amplitude (claim x-time-domain).
+//! - [`large_amplitude`]: at large swings a group tuned to the order on a
+//!   circular path lets the rotor's vibration back as the path's
+//!   first-order detuning predicts (claim x-large-amplitude).
 
 pub mod circular_detuning;
 pub mod conservation;
 pub mod damped_limit;
 pub mod damping;
+pub mod large_amplitude;
 pub mod mistuning;
 pub mod mode_counts;
 pub mod mode_purity;

@@ -42,6 +42,7 @@ use num_complex::Complex64 as C64;
 use ode_solvers::dop853::Dop853;
 use std::f64::consts::TAU;
 
+pub mod detuning;
 pub mod strategy;
 
 /// Why a simulation or its reading failed.

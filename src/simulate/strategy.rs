@@ -1,7 +1,9 @@
 //! Cases for the time-domain claims: the four-bladed example rotor of the
 //! book (50 kg, 2 kg m^2, a 10^6 N/m bearing, 30 rad/s, four blades at
 //! 0.5 m) with light damping and substructure loads scaled to a small
-//! amplitude.
+//! amplitude ([`arb_forced_case`]), or with loads that only turn it,
+//! scaled to a large swing of a group tuned to the blade order
+//! ([`arb_swing_case`]).
 
 use crate::response::Plant;
 use crate::response::table::harmonics;
@@ -180,4 +182,76 @@ pub fn four_bladed_with(amplitude: f64, zeta_a: f64, zeta_b: f64) -> ForcedCase 
         system: build(layout, zeta_a, zeta_b, scaled),
         amplitude,
     }
+}
+
+/// A group of four tuned to the blade order 4 on the four-bladed rotor,
+/// driven by blade loads of the fourth harmonic only (`p_4, q_4, s_4,
+/// t_4`, every other coefficient zero: for four blades the net force,
+/// which comes from the harmonics `jN -+ 1`, vanishes, and the torque has
+/// order 4 alone), scaled so that the group's swing in the linear steady
+/// state is `swing` radians on its path.
+#[derive(Clone, Debug, Serialize)]
+pub struct SwingCase {
+    /// The rotor, the group, its damping and the loads.
+    pub system: System,
+    /// The group's swing amplitude on its path in the linear steady state.
+    pub swing: f64,
+    /// The absorbers' damping ratio at their order.
+    pub zeta: f64,
+}
+
+/// The bearing's damping ratio in [`SwingCase`] (the loads do not move the
+/// bearing; its damping lets the translational modes settle).
+pub const SWING_BEARING_DAMPING: f64 = 0.03;
+
+/// The order the loads of [`SwingCase`] reach, and the group's tuning.
+pub const SWING_ORDER: usize = 4;
+
+/// The [`SwingCase`] with absorber damping ratio `zeta` and fourth-harmonic
+/// blade coefficients `c = (p_4, q_4, s_4, t_4)` scaled to `swing`; `None`
+/// if those loads do not turn the rotor.
+pub fn swing_case(swing: f64, zeta: f64, c: [f64; 4]) -> Option<SwingCase> {
+    let k = SWING_ORDER;
+    let subs = |factor: f64| {
+        let mut s = Substructures {
+            n: 4,
+            radius: 0.5,
+            p: vec![0.0; k + 1],
+            q: vec![0.0; k + 1],
+            s: vec![0.0; k + 1],
+            t: vec![0.0; k + 1],
+        };
+        s.p[k] = c[0] * factor;
+        s.q[k] = c[1] * factor;
+        s.s[k] = c[2] * factor;
+        s.t[k] = c[3] * factor;
+        s
+    };
+    let layout = &layouts()[0];
+    let unit = build(layout, zeta, SWING_BEARING_DAMPING, subs(1.0));
+    let plant = Plant::of(&unit).ok()?;
+    let h = harmonics(&unit).ok()?.into_iter().nth(k - 1)?;
+    let steady = plant.steady(&h).ok()?;
+    let linear = steady.absorbers.first()?.norm() / unit.absorbers[0].path_radius;
+    if linear <= 0.0 || !linear.is_finite() {
+        return None;
+    }
+    Some(SwingCase {
+        system: build(layout, zeta, SWING_BEARING_DAMPING, subs(swing / linear)),
+        swing,
+        zeta,
+    })
+}
+
+/// Cases: the group's damping ratio in `zeta`, its linear swing in
+/// `swing` (radians), fourth-harmonic blade coefficients uniform in `[-1,
+/// 1]`.
+pub fn arb_swing_case(
+    swing: std::ops::Range<f64>,
+    zeta: std::ops::Range<f64>,
+) -> impl Strategy<Value = SwingCase> {
+    (swing, zeta, prop::array::uniform4(-1.0f64..1.0))
+        .prop_filter_map("loads that turn the rotor", |(swing, zeta, c)| {
+            swing_case(swing, zeta, c)
+        })
 }
