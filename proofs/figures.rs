@@ -24,14 +24,18 @@ fn compute_all() -> Result<Vec<Figure>, String> {
         .map_or(1, std::num::NonZeroUsize::get)
         .min(FIGURES.len());
     let next = std::sync::atomic::AtomicUsize::new(0);
-    let slots: Vec<std::sync::Mutex<Option<Result<Figure, String>>>> =
-        FIGURES.iter().map(|_| std::sync::Mutex::new(None)).collect();
+    let slots: Vec<std::sync::Mutex<Option<Result<Figure, String>>>> = FIGURES
+        .iter()
+        .map(|_| std::sync::Mutex::new(None))
+        .collect();
     std::thread::scope(|scope| {
         for _ in 0..workers {
             scope.spawn(|| {
                 loop {
                     let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                    let Some((_, figure)) = FIGURES.get(i) else { break };
+                    let Some((_, figure)) = FIGURES.get(i) else {
+                        break;
+                    };
                     *slots[i].lock().expect("figure slot") = Some(figure());
                 }
             });
@@ -39,7 +43,11 @@ fn compute_all() -> Result<Vec<Figure>, String> {
     });
     slots
         .into_iter()
-        .map(|s| s.into_inner().expect("figure slot").expect("every figure was computed"))
+        .map(|s| {
+            s.into_inner()
+                .expect("figure slot")
+                .expect("every figure was computed")
+        })
         .collect()
 }
 

@@ -34,7 +34,8 @@
 //!   `s3_matrix_structure`), Eq. (10) (`s3_eq10_force_vector`), Eqs.
 //!   (16)-(18) (`s3_eq16_...`, `s3_eq17_...`, `s3_projection_phase`,
 //!   `s3_eq18_translation_amplitudes`, `s3_eq18_shared_orders`), Eqs.
-//!   (21)-(23) (`s3_eq21_secular`, `s3_eq22_23_rotation`), dimensions
+//!   (19)-(23) (`s3_eq20_rotational`, `s3_eq21_secular`,
+//!   `s3_secular_in_time`, `s3_eq22_23_rotation`), dimensions
 //!   (`s3_dimensions`); the modes, Eqs. (11)-(13) (`s3_eq11_...`,
 //!   `s3_eq12_...`, `s3_orthogonality`, `s3_eq13_modal_equations`,
 //!   `s3_mode_types`, `s3_mode_shapes`), which loads reach which modes
@@ -44,7 +45,8 @@
 //!   `s3_amplitudes_on_model`).
 //! - §4: one slip of the text (`s4_torque_coefficients`), unity tuning
 //!   (`s4_unity_tuning`), forces not from substructures
-//!   (`s4_general_forces`); the other tuning
+//!   (`s4_general_forces`), the amplitudes off tuning
+//!   (`s4_detuning_amplitude`); the other tuning
 //!   conclusions are not yet checked.
 //! - Beyond the paper: the free nonlinear model conserves energy and angular
 //!   momentum, and its dampers are what they say (`beyond`).
@@ -84,6 +86,7 @@ pub mod s3_eq16_absorber_equation;
 pub mod s3_eq17_harmonic_substitution;
 pub mod s3_eq18_shared_orders;
 pub mod s3_eq18_translation_amplitudes;
+pub mod s3_eq20_rotational;
 pub mod s3_eq21_secular;
 pub mod s3_eq22_23_rotation;
 pub mod s3_matrix_structure;
@@ -93,8 +96,10 @@ pub mod s3_mode_types;
 pub mod s3_orthogonality;
 pub mod s3_projection_phase;
 pub mod s3_rotation_tuning;
+pub mod s3_secular_in_time;
 pub mod s3_translation_tuning;
 pub mod s3_whirl_excitation;
+pub mod s4_detuning_amplitude;
 pub mod s4_general_forces;
 pub mod s4_torque_coefficients;
 pub mod s4_unity_tuning;
@@ -135,7 +140,9 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s3_eq18_shared_orders::CLAIM,
         &s3_amplitudes_on_model::CLAIM,
         &s3_translation_tuning::CLAIM,
+        &s3_eq20_rotational::CLAIM,
         &s3_eq21_secular::CLAIM,
+        &s3_secular_in_time::CLAIM,
         &s3_eq22_23_rotation::CLAIM_22,
         &s3_eq22_23_rotation::CLAIM_23,
         &s3_rotation_tuning::CLAIM,
@@ -143,6 +150,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s4_torque_coefficients::CLAIM,
         &s4_unity_tuning::CLAIM,
         &s4_general_forces::CLAIM,
+        &s4_detuning_amplitude::CLAIM,
         &beyond::conservation::CLAIM,
         &beyond::damping::CLAIM,
         &beyond::mode_counts::CLAIM,

@@ -439,7 +439,7 @@ pub fn simulate_from(
 /// size can integrate below (the floor is a few times that: `8 eps rho (1 +
 /// Omega)`). One tolerance serves positions and velocities, so the
 /// velocities' scale `(1 + n_max Omega)` loosens the positions' by as much.
-fn absolute_tolerance(system: &System, start: &Start<'_>, rtol: f64) -> f64 {
+pub fn absolute_tolerance(system: &System, start: &Start<'_>, rtol: f64) -> f64 {
     let r = &system.rotor;
     let (radius, force, orders) = start.loads.map_or((0.0, 0.0, 1), |s| {
         (s.radius, s.force_scale(), s.truncation() + 1)
@@ -594,6 +594,18 @@ pub fn settled(
     extra: usize,
     progress: &mut dyn FnMut(f64),
 ) -> Result<(History, (f64, f64), usize), SimulateError> {
+    let (settings, rate, revolutions) = settling_settings(system, extra)?;
+    Ok((simulate(system, &settings, progress)?, rate, revolutions))
+}
+
+/// The settings of [`settled`]: [`SETTLE`] e-folds of the least damped
+/// mode and `extra` revolutions more, at [`SAMPLES`] per revolution and
+/// [`RTOL`]; with that mode's rate and frequency and the revolutions (for
+/// a run from a start of one's own, [`simulate_from`]).
+pub fn settling_settings(
+    system: &System,
+    extra: usize,
+) -> Result<(Settings, (f64, f64), usize), SimulateError> {
     let rate = settling_rate(system)?;
     let period = TAU / system.rotor.speed;
     let settle = (SETTLE / (rate.0 * period)).ceil() as usize;
@@ -604,7 +616,7 @@ pub fn settled(
         rtol: RTOL,
         ..Settings::default()
     };
-    Ok((simulate(system, &settings, progress)?, rate, revolutions))
+    Ok((settings, rate, revolutions))
 }
 
 /// Simulate until the transients have died out ([`SETTLE`] e-folds of the

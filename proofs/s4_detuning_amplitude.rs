@@ -1,0 +1,307 @@
+//! §4: off tuning, the rotor's amplitudes follow the difference of the
+//! squared orders.
+//!
+//! The paper reads off Eqs. (18a)-(18c) and (23) that "the rotor
+//! translational and rotational amplitudes of each harmonic are
+//! proportional to the differences between the squares of the absorber
+//! tuning order and the desired excitation orders" when the absorbers are
+//! not tuned properly. Those equations relate the rotor's amplitude to the
+//! absorbers' at a fixed absorber amplitude. Eliminating the absorbers from
+//! the model's rows at order `k` (undamped, groups of three or more evenly
+//! spaced absorbers, so that `sum e^{2 i beta} = 0` within each group)
+//! gives the response itself, one law per whirl and one for the rotation,
+//! each against the same rotor with the absorbers locked:
+//!
+//! `W_f / W_f^lock = 1 / (1 - sum_g (N_g m_g / 2) (k + 1)^4 Omega^2 / ((n_g^2 - k^2) Z_f))`,
+//! `Z_f = k_r - m_tot (k + 1)^2 Omega^2`, the forward whirl `x + i y`;
+//!
+//! the backward whirl `x - i y` the same with `k - 1`; and
+//!
+//! `E / E^lock = 1 / (1 + sum_g N_g m_g rho_g^2 k^2 / ((n_g^2 - k^2) J_tot))`.
+//!
+//! One group near the order (`n_g^2 - k^2` small against the coupling)
+//! leaves `W / W^lock = -(n_g^2 - k^2) 2 Z_f / (N_g m_g (k + 1)^4 Omega^2)`
+//! to first order, and `E / E^lock = -(n_g^2 - k^2) J_tot / (N_g m_g
+//! rho_g^2 k^2)`: proportional to the difference of the squares,
+//! as the paper says, to first order. Far from the order the group's
+//! effect fades (the ratio tends to 1, the locked rotor's vibration);
+//! between, where `n_g^2 - k^2` equals the coupling term, the rotor meets
+//! a resonance of the coupled system.
+//!
+//! Reference: the forced steady state of the model ([`crate::response`],
+//! the absorbers eliminated numerically from the rows of Eq. (8)) over the
+//! same solve with the absorbers locked, for random forces at an integer
+//! order. Candidate: the three laws from the layout's parameters. Cases:
+//! random rotors with one to three groups of three to six absorbers,
+//! orders 1.5 to 8 kept a twentieth of `k^2` away from the forced order,
+//! speeds from a tenth to five times the bearing critical speed, and cases
+//! within a thousandth of a coupled resonance left out (the ratio's
+//! conditioning).
+
+use crate::claim::*;
+use crate::response::{Harmonic, Plant};
+use crate::system::strategy::{arb_angle, arb_magnitude};
+use crate::system::{Group, Rotor, System, SystemSpec};
+use num_complex::Complex64 as C64;
+use proptest::prelude::*;
+use serde::Serialize;
+
+static META: Meta = Meta {
+    id: "s4-detuning-amplitude",
+    title: "off tuning, the rotor's amplitudes follow the difference of the squared orders",
+    source: Source {
+        equation: "Eqs. (18), (23)",
+        section: "§4",
+    },
+    statement: r"\frac{W_{f,b}}{W_{f,b}^{lock}} = \Big(1 - \sum_g \frac{N_g m_g (k \pm 1)^4 \Omega^2}{2 (n_g^2 - k^2)(k_r - m_{tot}(k \pm 1)^2\Omega^2)}\Big)^{-1},\ \frac{E}{E^{lock}} = \Big(1 + \sum_g \frac{N_g m_g \rho_g^2 k^2}{(n_g^2 - k^2) J_{tot}}\Big)^{-1} \text{: proportional to } n_g^2 - k^2 \text{ near tuning}",
+    printed: r"\text{``the rotor translational and rotational amplitudes of each harmonic are proportional to the differences between the squares of the absorber tuning order and the desired excitation orders } jN \pm 1 \text{ and } jN \text{, if the absorbers are not tuned properly''}",
+    correction: None,
+    reference: "the model's forced steady state at order k (absorbers eliminated numerically from Eq. (8)) over the same rotor with its absorbers locked: the forward whirl x + iy, the backward whirl x - iy, the rotation",
+    candidate: "the three laws in closed form from the layout's parameters",
+    mutations: &[
+        Mutation {
+            id: "orders-not-squares",
+            description: "the difference of the orders, (n_g - k) 2k, for the difference of their squares",
+        },
+        Mutation {
+            id: "same-whirl-factor",
+            description: "the forward whirl's factor (k + 1)^4 for the backward whirl too",
+        },
+        Mutation {
+            id: "without-half",
+            description: "the whirl's coupling N_g m_g (k +- 1)^4 Omega^2 without its 1/2",
+        },
+        Mutation {
+            id: "rotor-inertia",
+            description: "the rotation law over the rotor's own inertia J_r instead of J_tot",
+        },
+    ],
+};
+
+/// The claim.
+pub struct DetuningAmplitude;
+
+/// The catalogue entry.
+pub static CLAIM: DetuningAmplitude = DetuningAmplitude;
+
+/// A layout of groups forced at one integer order.
+#[derive(Clone, Debug, Serialize)]
+pub struct DetunedCase {
+    /// The layout (groups of three or more, undamped).
+    pub system: System,
+    /// The forced order `k` and the forces.
+    pub order: f64,
+    /// `F_x, F_y, T` as `(re, im)`.
+    pub forces: [(f64, f64); 3],
+}
+
+impl DetunedCase {
+    fn harmonic(&self) -> Harmonic {
+        let c = |(re, im): (f64, f64)| C64::new(re, im);
+        Harmonic {
+            order: self.order,
+            fx: c(self.forces[0]),
+            fy: c(self.forces[1]),
+            torque: c(self.forces[2]),
+        }
+    }
+}
+
+/// The groups' `(N_g, m_g, rho_g, n_g)`.
+fn groups(system: &System) -> Vec<(f64, f64, f64, f64)> {
+    system
+        .groups()
+        .iter()
+        .map(|members| {
+            let a = &system.absorbers[members[0]];
+            (members.len() as f64, a.mass, a.arm(), a.order())
+        })
+        .collect()
+}
+
+/// The terms of the three laws' denominators, per group, under a form:
+/// forward whirl, backward whirl, rotation (each law is `1 / (1 - sum)`).
+fn terms(system: &System, k: f64, form: Form) -> [Vec<f64>; 3] {
+    let r = &system.rotor;
+    let o2 = r.speed * r.speed;
+    let m_tot = system.total_mass();
+    let inertia = match form {
+        Form::Mutant("rotor-inertia") => r.inertia,
+        _ => system.total_inertia(),
+    };
+    let half = match form {
+        Form::Mutant("without-half") => 1.0,
+        _ => 0.5,
+    };
+    let mut out = [Vec::new(), Vec::new(), Vec::new()];
+    for (count, m, rho, n) in groups(system) {
+        let gap = match form {
+            Form::Mutant("orders-not-squares") => (n - k) * 2.0 * k,
+            _ => n * n - k * k,
+        };
+        for (slot, sigma) in [(0usize, 1.0), (1, -1.0)] {
+            let sigma = if form == Form::Mutant("same-whirl-factor") {
+                1.0
+            } else {
+                sigma
+            };
+            let whirl = k + sigma;
+            let z = r.bearing_stiffness - m_tot * whirl * whirl * o2;
+            out[slot].push(half * count * m * whirl.powi(4) * o2 / (gap * z));
+        }
+        out[2].push(-count * m * rho * rho * k * k / (gap * inertia));
+    }
+    out
+}
+
+fn arb_case() -> impl Strategy<Value = DetunedCase> {
+    let group = (
+        3u32..=6,
+        arb_magnitude(-3.0, -1.0),
+        0.1f64..1.0,
+        1.5f64..8.0,
+        arb_angle(),
+    );
+    (
+        (
+            arb_magnitude(0.0, 3.0),
+            arb_magnitude(-1.0, 2.0),
+            arb_magnitude(3.0, 7.0),
+            arb_magnitude(-1.0, 0.7),
+        ),
+        prop::collection::vec(group, 1..=3),
+        2u32..=8,
+        prop::array::uniform6(-1.0f64..1.0),
+    )
+        .prop_filter_map(
+            "orders away from the forced one and from a coupled resonance",
+            |((mass, inertia, stiffness, ratio), groups, k, f)| {
+                let k = f64::from(k);
+                let groups: Vec<Group> = groups
+                    .into_iter()
+                    .map(|(count, m, pivot, order, offset)| Group {
+                        count,
+                        mass: m * mass,
+                        pivot_radius: pivot,
+                        path_radius: None,
+                        tuning_order: Some(order),
+                        offset_deg: offset.to_degrees(),
+                        damping: 0.0,
+                    })
+                    .collect();
+                if groups
+                    .iter()
+                    .any(|g| (g.tuning_order.unwrap_or(0.0).powi(2) - k * k).abs() < 0.05 * k * k)
+                {
+                    return None;
+                }
+                let m_tot = mass
+                    + groups
+                        .iter()
+                        .map(|g| g.mass * f64::from(g.count))
+                        .sum::<f64>();
+                let system = System::from_spec(SystemSpec {
+                    rotor: Rotor {
+                        mass,
+                        inertia,
+                        bearing_stiffness: stiffness,
+                        speed: ratio * (stiffness / m_tot).sqrt(),
+                        bearing_damping: 0.0,
+                    },
+                    groups,
+                    absorbers: Vec::new(),
+                    substructures: None,
+                })
+                .ok()?;
+                // away from a coupled resonance (and from a locked whirl's)
+                let t = terms(&system, k, Form::Printed);
+                if t.iter().any(|g| (1.0 - g.iter().sum::<f64>()).abs() < 1e-3) {
+                    return None;
+                }
+                Some(DetunedCase {
+                    system,
+                    order: k,
+                    forces: [(f[0], f[1]), (f[2], f[3]), (f[4], f[5])],
+                })
+            },
+        )
+}
+
+/// `(x + i y, x - i y, mu)` of a response.
+fn whirls(q: &[C64; 3]) -> [C64; 3] {
+    let i = C64::new(0.0, 1.0);
+    [q[0] + i * q[1], q[0] - i * q[1], q[2]]
+}
+
+fn flatten(ratios: &[C64; 3]) -> Vec<f64> {
+    ratios.iter().flat_map(|r| [r.re, r.im]).collect()
+}
+
+impl Check for DetuningAmplitude {
+    type Case = DetunedCase;
+
+    fn meta(&self) -> &Meta {
+        &META
+    }
+
+    fn cases(&self) -> BoxedStrategy<DetunedCase> {
+        arb_case().boxed()
+    }
+
+    fn reference(&self, case: &DetunedCase) -> Result<Reference, Undecided> {
+        let plant = Plant::of(&case.system).map_err(|e| Undecided(e.to_string()))?;
+        let h = case.harmonic();
+        let free = plant.steady(&h).map_err(|e| Undecided(e.to_string()))?;
+        let locked = plant.locked(&h).map_err(|e| Undecided(e.to_string()))?;
+        let (f, l) = (whirls(&free.rotor), whirls(&locked));
+        let ratios = [f[0] / l[0], f[1] / l[1], f[2] / l[2]];
+        let values = flatten(&ratios);
+        let scale = values.iter().fold(1.0f64, |a, v| a.max(v.abs()));
+        Ok(Reference { values, scale })
+    }
+
+    fn candidate(&self, case: &DetunedCase, form: Form) -> Result<Candidate, Undecided> {
+        let t = terms(&case.system, case.order, form);
+        let law = |g: &Vec<f64>| C64::new(1.0 / (1.0 - g.iter().sum::<f64>()), 0.0);
+        let values = flatten(&[law(&t[0]), law(&t[1]), law(&t[2])]);
+        let scale = values.iter().fold(1.0f64, |a, v| a.max(v.abs()));
+        Ok(Candidate::all(values, scale))
+    }
+
+    fn tolerance(&self, case: &DetunedCase) -> Tolerance {
+        // round-off of the solves and of the law, amplified by the
+        // cancellations they carry: each law's denominator (its terms over
+        // its value), the locked whirl's row k_r - m_tot (k +- 1)^2 Omega^2
+        // (its terms over its value), and each group's n_g^2 - k^2
+        let t = terms(&case.system, case.order, Form::Printed);
+        let laws = t
+            .iter()
+            .map(|g| {
+                (1.0 + g.iter().map(|v| v.abs()).sum::<f64>()) / (1.0 - g.iter().sum::<f64>()).abs()
+            })
+            .fold(1.0f64, f64::max);
+        let r = &case.system.rotor;
+        let k = case.order;
+        let m_tot = case.system.total_mass();
+        let rows = [k + 1.0, k - 1.0]
+            .iter()
+            .map(|w| {
+                let inertial = m_tot * w * w * r.speed * r.speed;
+                (r.bearing_stiffness + inertial) / (r.bearing_stiffness - inertial).abs()
+            })
+            .fold(1.0f64, f64::max);
+        let gaps = groups(&case.system)
+            .iter()
+            .map(|g| (g.3 * g.3 + k * k) / (g.3 * g.3 - k * k).abs())
+            .fold(1.0f64, f64::max);
+        Tolerance::roundoff(64 * case.system.dof()).scaled(laws * rows * gaps)
+    }
+
+    fn component(&self, _case: &DetunedCase, index: usize) -> String {
+        let what = ["forward whirl x + iy", "backward whirl x - iy", "rotation"][index / 2];
+        format!(
+            "{} of the {what} over the locked rotor's",
+            ["Re", "Im"][index % 2]
+        )
+    }
+}
