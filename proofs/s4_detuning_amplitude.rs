@@ -40,8 +40,8 @@
 
 use crate::claim::*;
 use crate::response::{Harmonic, Plant};
-use crate::system::strategy::{arb_angle, arb_magnitude};
-use crate::system::{Group, Rotor, System, SystemSpec};
+use crate::system::System;
+use crate::system::strategy::arb_group_layout;
 use num_complex::Complex64 as C64;
 use proptest::prelude::*;
 use serde::Serialize;
@@ -155,64 +155,21 @@ fn terms(system: &System, k: f64, form: Form) -> [Vec<f64>; 3] {
 }
 
 fn arb_case() -> impl Strategy<Value = DetunedCase> {
-    let group = (
-        3u32..=6,
-        arb_magnitude(-3.0, -1.0),
-        0.1f64..1.0,
-        1.5f64..8.0,
-        arb_angle(),
-    );
     (
-        (
-            arb_magnitude(0.0, 3.0),
-            arb_magnitude(-1.0, 2.0),
-            arb_magnitude(3.0, 7.0),
-            arb_magnitude(-1.0, 0.7),
-        ),
-        prop::collection::vec(group, 1..=3),
+        arb_group_layout(3..=6, 1.5..8.0),
         2u32..=8,
         prop::array::uniform6(-1.0f64..1.0),
     )
         .prop_filter_map(
             "orders away from the forced one and from a coupled resonance",
-            |((mass, inertia, stiffness, ratio), groups, k, f)| {
+            |(system, k, f)| {
                 let k = f64::from(k);
-                let groups: Vec<Group> = groups
-                    .into_iter()
-                    .map(|(count, m, pivot, order, offset)| Group {
-                        count,
-                        mass: m * mass,
-                        pivot_radius: pivot,
-                        path_radius: None,
-                        tuning_order: Some(order),
-                        offset_deg: offset.to_degrees(),
-                        damping: 0.0,
-                    })
-                    .collect();
-                if groups
+                if groups(&system)
                     .iter()
-                    .any(|g| (g.tuning_order.unwrap_or(0.0).powi(2) - k * k).abs() < 0.05 * k * k)
+                    .any(|g| (g.3 * g.3 - k * k).abs() < 0.05 * k * k)
                 {
                     return None;
                 }
-                let m_tot = mass
-                    + groups
-                        .iter()
-                        .map(|g| g.mass * f64::from(g.count))
-                        .sum::<f64>();
-                let system = System::from_spec(SystemSpec {
-                    rotor: Rotor {
-                        mass,
-                        inertia,
-                        bearing_stiffness: stiffness,
-                        speed: ratio * (stiffness / m_tot).sqrt(),
-                        bearing_damping: 0.0,
-                    },
-                    groups,
-                    absorbers: Vec::new(),
-                    substructures: None,
-                })
-                .ok()?;
                 // away from a coupled resonance (and from a locked whirl's)
                 let t = terms(&system, k, Form::Printed);
                 if t.iter().any(|g| (1.0 - g.iter().sum::<f64>()).abs() < 1e-3) {

@@ -231,12 +231,21 @@ pub fn arb_system() -> impl Strategy<Value = crate::system::System> {
 /// from a tenth to five times the bearing critical speed `sqrt(k_r /
 /// m_tot)`, so that both sides of it are drawn.
 pub fn arb_balanced_system() -> impl Strategy<Value = crate::system::System> {
+    arb_group_layout(2..=6, 0.5..6.0)
+}
+
+/// The layouts of [`arb_balanced_system`] with groups of `counts`
+/// absorbers tuned to `orders`.
+pub fn arb_group_layout(
+    counts: std::ops::RangeInclusive<u32>,
+    orders: std::ops::Range<f64>,
+) -> impl Strategy<Value = crate::system::System> {
     use crate::system::{Group, Rotor, SystemSpec};
     let group = (
-        2u32..=6,
+        counts,
         arb_magnitude(-3.0, -1.0),
         0.1f64..1.0,
-        0.5f64..6.0,
+        orders,
         0.0f64..360.0,
     )
         .prop_map(|(count, mass, pivot_radius, order, offset_deg)| Group {
