@@ -24,8 +24,8 @@
 
 use crate::claim::*;
 use crate::response::{Harmonic, Plant};
-use crate::system::strategy::arb_magnitude;
-use crate::system::{Group, Rotor, System, SystemSpec};
+use crate::system::strategy::{arb_magnitude, rotor_at_ratio};
+use crate::system::{Group, System};
 use num_complex::Complex64 as C64;
 use proptest::prelude::*;
 
@@ -166,24 +166,7 @@ impl Check for GeneralForces {
                             damping: 0.0,
                         });
                     }
-                    let m_tot = mass
-                        + groups
-                            .iter()
-                            .map(|g| g.mass * f64::from(g.count))
-                            .sum::<f64>();
-                    let system = System::from_spec(SystemSpec {
-                        rotor: Rotor {
-                            mass,
-                            inertia,
-                            bearing_stiffness: k,
-                            speed: ratio * (k / m_tot).sqrt(),
-                            bearing_damping: 0.0,
-                        },
-                        groups,
-                        absorbers: Vec::new(),
-                        substructures: None,
-                    })
-                    .ok()?;
+                    let system = rotor_at_ratio(mass, inertia, k, ratio, groups, None)?;
                     Some(ForcedOrder {
                         system,
                         order,

@@ -2,7 +2,7 @@
 //! `j`, and groups of absorbers each tuned to one order with a role.
 
 use super::{Harmonic, Plant, ResponseError, Steady};
-use crate::system::strategy::arb_magnitude;
+use crate::system::strategy::{arb_magnitude, rotor_at_ratio};
 use crate::system::{Group, NetLoads, Rotor, Substructures, System, SystemSpec};
 use num_complex::Complex64 as C64;
 use proptest::prelude::*;
@@ -308,11 +308,6 @@ fn arb_case(
                         damping: 0.0,
                     })
                     .collect();
-                let m_tot = mass
-                    + groups
-                        .iter()
-                        .map(|g| g.mass * f64::from(g.count))
-                        .sum::<f64>();
                 let order = ((j + 1) * n + 1) as usize;
                 let mut c = coefficients
                     .iter()
@@ -325,27 +320,16 @@ fn arb_case(
                 let (p, mut q, s, mut t) = (list(), list(), list(), list());
                 q[0] = 0.0;
                 t[0] = 0.0;
-                System::from_spec(SystemSpec {
-                    rotor: Rotor {
-                        mass,
-                        inertia,
-                        bearing_stiffness,
-                        speed: ratio * (bearing_stiffness / m_tot).sqrt(),
-                        bearing_damping: 0.0,
-                    },
-                    groups,
-                    absorbers: Vec::new(),
-                    substructures: Some(Substructures {
-                        n,
-                        radius,
-                        p,
-                        q,
-                        s,
-                        t,
-                    }),
-                })
-                .ok()
-                .map(|system| TuningCase { system, j, roles })
+                let subs = Substructures {
+                    n,
+                    radius,
+                    p,
+                    q,
+                    s,
+                    t,
+                };
+                rotor_at_ratio(mass, inertia, bearing_stiffness, ratio, groups, Some(subs))
+                    .map(|system| TuningCase { system, j, roles })
             },
         )
 }

@@ -240,7 +240,7 @@ pub fn arb_group_layout(
     counts: std::ops::RangeInclusive<u32>,
     orders: std::ops::Range<f64>,
 ) -> impl Strategy<Value = crate::system::System> {
-    use crate::system::{Group, Rotor, SystemSpec};
+    use crate::system::Group;
     let group = (
         counts,
         arb_magnitude(-3.0, -1.0),
@@ -271,27 +271,42 @@ pub fn arb_group_layout(
                 for g in &mut groups {
                     g.mass *= mass;
                 }
-                let m_tot = mass
-                    + groups
-                        .iter()
-                        .map(|g| g.mass * f64::from(g.count))
-                        .sum::<f64>();
-                let rotor = Rotor {
-                    mass,
-                    inertia,
-                    bearing_stiffness,
-                    speed: ratio * (bearing_stiffness / m_tot).sqrt(),
-                    bearing_damping: 0.0,
-                };
-                crate::system::System::from_spec(SystemSpec {
-                    rotor,
-                    groups,
-                    absorbers: Vec::new(),
-                    substructures: None,
-                })
-                .ok()
+                rotor_at_ratio(mass, inertia, bearing_stiffness, ratio, groups, None)
             },
         )
+}
+
+/// An undamped rotor of `mass`, `inertia` and `bearing_stiffness` turning
+/// at `ratio` times its bearing critical speed `sqrt(k_r / m_tot)` (the
+/// absorbers' mass counted in `m_tot`), carrying `groups` and the
+/// substructures if any; `None` for a layout the file's rules refuse.
+pub fn rotor_at_ratio(
+    mass: f64,
+    inertia: f64,
+    bearing_stiffness: f64,
+    ratio: f64,
+    groups: Vec<crate::system::Group>,
+    substructures: Option<Substructures>,
+) -> Option<crate::system::System> {
+    use crate::system::{Rotor, SystemSpec};
+    let m_tot = mass
+        + groups
+            .iter()
+            .map(|g| g.mass * f64::from(g.count))
+            .sum::<f64>();
+    crate::system::System::from_spec(SystemSpec {
+        rotor: Rotor {
+            mass,
+            inertia,
+            bearing_stiffness,
+            speed: ratio * (bearing_stiffness / m_tot).sqrt(),
+            bearing_damping: 0.0,
+        },
+        groups,
+        absorbers: Vec::new(),
+        substructures,
+    })
+    .ok()
 }
 
 /// A layout of [`arb_system`] with viscous damping: on the bearing and on
