@@ -21,7 +21,7 @@
 //!
 //! One group near the order (`n_g^2 - k^2` small against the coupling)
 //! leaves `W / W^lock = -(n_g^2 - k^2) 2 Z_f / (N_g m_g (k + 1)^4 Omega^2)`
-//! to first order, and `E / E^lock = -(n_g^2 - k^2) J_tot / (N_g m_g
+//! to first order, and `E / E^lock = +(n_g^2 - k^2) J_tot / (N_g m_g
 //! rho_g^2 k^2)`: proportional to the difference of the squares,
 //! as the paper says, to first order. Far from the order the group's
 //! effect fades (the ratio tends to 1, the locked rotor's vibration);

@@ -249,7 +249,7 @@ fn a_force_that_is_not_finite_is_refused_by_name() {
 /// The book's damped-limit figure shows what the book says of it: at small
 /// damping the damped solve lies on the first-order law (within a
 /// hundredth of a decade), and at the largest damping it has left it; the
-/// simulated residuals lie on the damped solve and fall with the damping.
+/// simulated residuals lie on the damped solve and grow with the damping.
 #[test]
 fn the_damped_limit_figure_meets_its_law_at_small_damping() {
     let figure = cpva::proofs::figures::named("damped-limit")
@@ -268,7 +268,7 @@ fn the_damped_limit_figure_meets_its_law_at_small_damping() {
     assert!((at(first.0) - first.1).abs() < 0.01, "{first:?}");
     assert!((at(last.0) - last.1).abs() > 0.1, "{last:?}");
     // the simulated residuals lie on the damped solve (interpolated in
-    // log zeta) and fall with the damping
+    // log zeta) and grow with the damping
     let simulated = &figure.layers[2].points;
     for &(x, y) in simulated {
         let k = solved.iter().position(|p| p.0 >= x).expect("covered");
