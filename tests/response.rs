@@ -271,14 +271,7 @@ fn the_damped_limit_figure_meets_its_law_at_small_damping() {
     // log zeta) and grow with the damping
     let simulated = &figure.layers[2].points;
     for &(x, y) in simulated {
-        let k = solved.iter().position(|p| p.0 >= x).expect("covered");
-        let (a, b) = (solved[k.saturating_sub(1)], solved[k]);
-        let t = if b.0 > a.0 {
-            (x - a.0) / (b.0 - a.0)
-        } else {
-            0.0
-        };
-        let curve = a.1 + t * (b.1 - a.1);
+        let curve = figure.layers[0].interpolate(x).expect("covered");
         assert!((y - curve).abs() < 0.01, "at {x}: {y} vs {curve}");
     }
     assert!(simulated.windows(2).all(|w| w[1].1 > w[0].1));

@@ -341,21 +341,14 @@ fn the_large_amplitude_figure_grows_as_the_swing_squared() {
         .expect("the figure is drawn")
         .expect("the figure computes");
     let simulated = &figure.layers[0].points;
-    let detuned = &figure.layers[1].points;
     // slope in log-log between the two smallest swings
     let slope = (simulated[1].1 - simulated[0].1) / (simulated[1].0 - simulated[0].0);
     assert!((slope - 2.0).abs() < 0.1, "slope {slope}");
     // each simulated point in the claim's range of swings against the
     // detuned curve, interpolated
-    for &(x, y) in simulated.iter().filter(|p| p.0 <= 0.2f64.log10()) {
-        let k = detuned.iter().position(|p| p.0 >= x).expect("covered");
-        let (a, b) = (detuned[k.saturating_sub(1)], detuned[k]);
-        let t = if b.0 > a.0 {
-            (x - a.0) / (b.0 - a.0)
-        } else {
-            0.0
-        };
-        let curve = a.1 + t * (b.1 - a.1);
+    let claimed = 0.05f64.log10()..=0.2f64.log10();
+    for &(x, y) in simulated.iter().filter(|p| claimed.contains(&p.0)) {
+        let curve = figure.layers[1].interpolate(x).expect("covered");
         let share = 10f64.powf(y - curve);
         assert!((share - 1.0).abs() < 0.2, "at {x}: {share}");
     }

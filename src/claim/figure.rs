@@ -39,6 +39,24 @@ pub struct Layer {
     pub points: Vec<(f64, f64)>,
 }
 
+impl Layer {
+    /// The layer read at `x` by linear interpolation between its points
+    /// (taken in increasing `x`); `None` outside them.
+    pub fn interpolate(&self, x: f64) -> Option<f64> {
+        let k = self.points.iter().position(|p| p.0 >= x)?;
+        let (a, b) = (self.points[k.saturating_sub(1)], self.points[k]);
+        if k == 0 && x < a.0 {
+            return None;
+        }
+        let t = if b.0 > a.0 {
+            (x - a.0) / (b.0 - a.0)
+        } else {
+            0.0
+        };
+        Some(a.1 + t * (b.1 - a.1))
+    }
+}
+
 /// A figure for the book.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Figure {
