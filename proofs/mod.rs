@@ -46,8 +46,9 @@
 //! - §4: one slip of the text (`s4_torque_coefficients`), unity tuning
 //!   (`s4_unity_tuning`), forces not from substructures
 //!   (`s4_general_forces`), the amplitudes off tuning
-//!   (`s4_detuning_amplitude`); the other tuning
-//!   conclusions are not yet checked.
+//!   (`s4_detuning_amplitude`), three groups per harmonic
+//!   (`s4_three_groups`); the other tuning conclusions are not yet
+//!   checked.
 //! - Beyond the paper: the free nonlinear model conserves energy and angular
 //!   momentum, and its dampers are what they say (`beyond`).
 //! - The coverage map of the whole paper (`coverage`, data in
@@ -101,6 +102,7 @@ pub mod s3_translation_tuning;
 pub mod s3_whirl_excitation;
 pub mod s4_detuning_amplitude;
 pub mod s4_general_forces;
+pub mod s4_three_groups;
 pub mod s4_torque_coefficients;
 pub mod s4_unity_tuning;
 
@@ -151,6 +153,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s4_unity_tuning::CLAIM,
         &s4_general_forces::CLAIM,
         &s4_detuning_amplitude::CLAIM,
+        &s4_three_groups::CLAIM,
         &beyond::conservation::CLAIM,
         &beyond::damping::CLAIM,
         &beyond::mode_counts::CLAIM,

@@ -121,6 +121,7 @@ claim_tests! {
     s4_unity_tuning => "s4-unity-tuning",
     s4_general_forces => "s4-general-forces",
     s4_detuning_amplitude => "s4-detuning-amplitude",
+    s4_three_groups => "s4-three-groups",
     x_conservation => "x-conservation",
     x_damping => "x-damping",
     x_mode_counts => "x-mode-counts",

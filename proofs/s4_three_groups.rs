@@ -1,0 +1,187 @@
+//! §4: "Three groups of absorbers that are tuned to orders jN ± 1 and jN
+//! are needed to eliminate the rotor translational and rotational
+//! vibrations at harmonic j as derived previously." §5 says the same in
+//! parts: "two groups of absorbers are required" for the translation, "one
+//! group suffices" for the rotation.
+//!
+//! "Needed" is the half the tuning claims leave open: they show that a
+//! tuned group removes its amplitude and say nothing where no group is
+//! tuned. Here every one of the three amplitudes of harmonic `j` (the
+//! translation at `jN - 1` and at `jN + 1`, the rotation at `jN`) is
+//! decided, removed or not, on every case, so that a group at another
+//! order that removed one of them would be caught: removing all three
+//! takes a group at each of the three orders.
+//!
+//! Reference: the full linear model's steady response ([`crate::response`],
+//! exact at exact tuning) to the substructure loads of §2, at the three
+//! orders, relative to the same rotor with its absorbers locked; an
+//! amplitude is removed where this ratio is at most the round-off the
+//! tuning claims allow (the solver's zero at exact tuning is exact up to
+//! round-off; off tuning the ratio is `1 / (1 - sum of coupling terms)`,
+//! which reaches round-off only for a group within round-off of the
+//! order). Candidate: removed exactly where a group is tuned to the order.
+//! Cases: those of the tuning claims
+//! ([`crate::response::strategy::arb_tuning_case`]): each of the three
+//! groups present one time in two, up to two more at order 1, `N -+ 1` or
+//! a random order, pairs one time in five.
+//!
+//! A tuned pair removes the rotation but not the translation
+//! (s3-translation-tuning): with a pair at `jN - 1` or `jN + 1`, three
+//! groups are not enough. The printed count holds for groups of three or
+//! more at the two translation orders: a limit of validity, its failure set
+//! declared.
+
+use crate::claim::*;
+use crate::response::strategy::{Role, TuningCase, arb_tuning_case};
+use proptest::prelude::*;
+
+static META: Meta = Meta {
+    id: "s4-three-groups",
+    title: "three groups, at jN - 1, jN and jN + 1, are needed to remove harmonic j",
+    source: Source {
+        equation: "",
+        section: "§4",
+    },
+    statement: r"\text{on the full model, of the translation at } jN \mp 1 \text{ and the rotation at } jN \text{, each is removed exactly when a group is tuned to its order, and by no group at another order: removing all three takes three groups}",
+    printed: r"\text{Three groups of absorbers that are tuned to orders } jN \pm 1 \text{ and } jN \text{ are needed to eliminate the rotor translational and rotational vibrations at harmonic } j \text{ as derived previously.}",
+    correction: Some(Correction {
+        latex: r"\text{the same, with the groups at } jN \pm 1 \text{ of } N_g \ge 3 \text{ absorbers (a tuned pair removes the rotation at } jN \text{ but not the translation at } jN \pm 1\text{)}",
+        why: "A tuned group's rows are constraints on the rotor at its order; a group of three or more evenly spaced absorbers gives three independent ones (x = y = mu = 0), a pair two: the rotation and one line of the two whirls (s3-translation-tuning). A pair at jN - 1 or jN + 1 leaves translation there whatever the other groups, so three groups remove harmonic j only when the two at jN -+ 1 have three absorbers or more. Off its order a group does not remove any amplitude: its coupling term is finite and the rotor keeps 1 / (1 - sum) of the locked rotor's vibration (s4-detuning-amplitude).",
+        kind: ErratumKind::LimitOfValidity,
+        difference: r"\text{the printed count fails exactly where the group tuned to } jN - 1 \text{ or } jN + 1 \text{ is a pair}",
+    }),
+    reference: "the full model's steady response to the substructure loads of §2 at orders jN - 1, jN, jN + 1 (exact at exact tuning), each amplitude (translation at jN -+ 1, rotation at jN) relative to the same rotor with its absorbers locked: 1 where it is removed (at most the round-off the tuning claims allow), 0 where not",
+    candidate: "removed exactly where a group is tuned to the order (corrected: for the translation, a group of three or more)",
+    mutations: &[
+        Mutation {
+            id: "one-group-both",
+            description: "one group at jN - 1 or jN + 1 removes the translation at both orders (two groups for harmonic j)",
+        },
+        Mutation {
+            id: "translation-removes-rotation",
+            description: "a group at jN - 1 or jN + 1 removes the rotation at jN too",
+        },
+        Mutation {
+            id: "rotation-removes-translation",
+            description: "a group at jN removes the translation at jN -+ 1 too",
+        },
+    ],
+};
+
+/// The claim.
+pub struct ThreeGroups;
+
+/// The catalogue entry.
+pub static CLAIM: ThreeGroups = ThreeGroups;
+
+/// The three orders of harmonic `j`: `jN - 1`, `jN`, `jN + 1`.
+fn orders(case: &TuningCase) -> [f64; 3] {
+    let jn = f64::from(case.j * case.n());
+    [jn - 1.0, jn, jn + 1.0]
+}
+
+/// Below this ratio to the locked rotor an amplitude is removed: the
+/// round-off the tuning claims allow.
+fn removed(case: &TuningCase) -> f64 {
+    Tolerance::roundoff(16 * case.system.dof()).bound(1.0)
+}
+
+impl Check for ThreeGroups {
+    type Case = TuningCase;
+
+    fn meta(&self) -> &Meta {
+        &META
+    }
+
+    fn cases(&self) -> BoxedStrategy<TuningCase> {
+        arb_tuning_case().boxed()
+    }
+
+    fn counterexample(&self) -> Option<TuningCase> {
+        // the three groups, the one at jN - 1 a pair
+        TuningCase::example(
+            4,
+            1,
+            &[(Role::Minus, 2), (Role::Rotation, 3), (Role::Plus, 4)],
+        )
+    }
+
+    fn reference(&self, case: &TuningCase) -> Result<Reference, Undecided> {
+        let [minus, jn, plus] = orders(case);
+        let loads = case.loads().map_err(Undecided)?;
+        let floor = removed(case);
+        let mut flags = Vec::new();
+        for (order, rotation) in [(minus, false), (jn, true), (plus, false)] {
+            let against = case
+                .at(&loads, order as usize)
+                .map_err(|e| Undecided(e.to_string()))?;
+            let ratio = if rotation {
+                against.rotation()
+            } else {
+                against.translation()
+            };
+            if !ratio.is_finite() {
+                return Err(Undecided(format!(
+                    "no locked-rotor amplitude at order {order} to compare with"
+                )));
+            }
+            flags.push(usize::from(ratio <= floor));
+        }
+        Ok(Reference::counts(&flags))
+    }
+
+    fn candidate(&self, case: &TuningCase, form: Form) -> Result<Candidate, Undecided> {
+        let [minus, jn, plus] = orders(case);
+        let translation = |o: f64| {
+            if form == Form::Corrected {
+                case.isotropic_at(o)
+            } else {
+                case.tuned_to(o)
+            }
+        };
+        let (t_minus, t_plus) = match form {
+            Form::Mutant("one-group-both") => {
+                let either = translation(minus) || translation(plus);
+                (either, either)
+            }
+            Form::Mutant("rotation-removes-translation") => (
+                translation(minus) || case.tuned_to(jn),
+                translation(plus) || case.tuned_to(jn),
+            ),
+            _ => (translation(minus), translation(plus)),
+        };
+        let rotation = match form {
+            Form::Mutant("translation-removes-rotation") => {
+                case.tuned_to(jn) || case.tuned_to(minus) || case.tuned_to(plus)
+            }
+            _ => case.tuned_to(jn),
+        };
+        Ok(Candidate::counts(&[
+            Some(usize::from(t_minus)),
+            Some(usize::from(rotation)),
+            Some(usize::from(t_plus)),
+        ]))
+    }
+
+    fn declared(&self, case: &TuningCase) -> Result<Declared<f64>, Undecided> {
+        let [minus, _, plus] = orders(case);
+        Ok(Declared::Fails(
+            [minus, plus]
+                .iter()
+                .any(|&o| case.tuned_to(o) && !case.isotropic_at(o)),
+        ))
+    }
+
+    fn tolerance(&self, _case: &TuningCase) -> Tolerance {
+        Tolerance::exact()
+    }
+
+    fn component(&self, case: &TuningCase, index: usize) -> String {
+        let [minus, jn, plus] = orders(case);
+        match index {
+            0 => format!("translation at order jN - 1 = {minus} removed (1) or not (0)"),
+            1 => format!("rotation at order jN = {jn} removed (1) or not (0)"),
+            _ => format!("translation at order jN + 1 = {plus} removed (1) or not (0)"),
+        }
+    }
+}
