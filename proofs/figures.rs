@@ -73,6 +73,7 @@ const FIGURES: &[(&str, Compute)] = &[
     ("force-spectrum", force_spectrum),
     ("force-orbits", force_orbits),
     ("tuning-sweep", tuning_sweep),
+    ("compromise", compromise),
     ("campbell", campbell),
     ("mode-purity", mode_purity),
     ("mode-phases", mode_phases),
@@ -235,6 +236,60 @@ fn tuning_sweep() -> Result<Figure, String> {
         size: (720, 400),
         frame: Frame::Lines,
         layers,
+    })
+}
+
+/// One group of four tuned to `jN + 0.3` on a rotor at twice its bearing
+/// critical speed, absorbers of 2 % of the rotor's mass each: `|A_j|`,
+/// `|E_j|`, `|B_j|` over the locked rotor's against `jN` (`j = 1`), with
+/// the large-`jN` law of `B_j`, `4 (1 - delta) / (eps jN)`, and the
+/// threshold `eps jN = 8 (1 - delta)` past which `B_j` falls below the
+/// locked level (s4-compromise-tuning).
+fn compromise() -> Result<Figure, String> {
+    use crate::proofs::s4_compromise_tuning::CompromiseCase;
+    let delta = 0.3;
+    let mut curves: [Vec<(f64, f64)>; 3] = Default::default();
+    let mut asymptote = Vec::new();
+    let mut eps = 0.0;
+    let mut jn = 8u32;
+    while jn <= 500 {
+        let case =
+            CompromiseCase::example(jn, 1, delta, 0.02).ok_or(format!("no layout at jN = {jn}"))?;
+        eps = case.mass_fraction();
+        let x = f64::from(jn).log10();
+        for (curve, r) in curves.iter_mut().zip(case.ratios()?) {
+            if r > 0.0 {
+                curve.push((x, r.log10()));
+            }
+        }
+        asymptote.push((x, (4.0 * (1.0 - delta) / (eps * f64::from(jn))).log10()));
+        jn += if jn < 100 { 1 } else { 10 };
+    }
+    let threshold = (8.0 * (1.0 - delta) / eps).log10();
+    let [a, e, b] = curves;
+    let line = |label: &str, points| Layer {
+        label: label.into(),
+        mark: Mark::Line,
+        points,
+    };
+    Ok(Figure {
+        name: "compromise",
+        caption: "one group of four at jN + 0.3, absorbers of 2 % of the rotor mass each: harmonic j against jN".into(),
+        x_desc: "log10 jN".into(),
+        y_desc: "log10 (amplitude / absorbers locked)".into(),
+        size: (720, 400),
+        frame: Frame::Lines,
+        layers: vec![
+            line("|A_j|: forward whirl at jN - 1", a),
+            line("|E_j|: rotation at jN", e),
+            line("|B_j|: backward whirl at jN + 1", b),
+            line("large jN law of |B_j|: 4 (1 - delta) / (eps jN)", asymptote),
+            Layer {
+                label: "eps jN = 8 (1 - delta): |B_j| at the locked level".into(),
+                mark: Mark::Crosses,
+                points: vec![(threshold, 0.0)],
+            },
+        ],
     })
 }
 

@@ -42,13 +42,15 @@
 //!   (`s3_whirl_excitation`, `s3_mode_excitation`); the tuning on the
 //!   forced model
 //!   (`s3_translation_tuning`, `s3_rotation_tuning`,
-//!   `s3_amplitudes_on_model`).
+//!   `s3_amplitudes_on_model`), and the rotation against the purely
+//!   rotational model (`s3_classical_agreement`).
 //! - §4: one slip of the text (`s4_torque_coefficients`), unity tuning
 //!   (`s4_unity_tuning`), forces not from substructures
 //!   (`s4_general_forces`), the amplitudes off tuning
 //!   (`s4_detuning_amplitude`), three groups per harmonic
-//!   (`s4_three_groups`); the other tuning conclusions are not yet
-//!   checked.
+//!   (`s4_three_groups`), one group between `jN -+ 1`
+//!   (`s4_compromise_tuning`); the other tuning conclusions are not yet
+//!   checked. What they share: `s4_common`.
 //! - Beyond the paper: the free nonlinear model conserves energy and angular
 //!   momentum, and its dampers are what they say (`beyond`).
 //! - The coverage map of the whole paper (`coverage`, data in
@@ -77,6 +79,7 @@ pub mod s2_r2_sign;
 pub mod s2_spacing_sentence;
 pub mod s2_torque_orders;
 pub mod s3_amplitudes_on_model;
+pub mod s3_classical_agreement;
 pub mod s3_dimensions;
 pub mod s3_eq08_linear_model;
 pub mod s3_eq10_force_vector;
@@ -100,6 +103,8 @@ pub mod s3_rotation_tuning;
 pub mod s3_secular_in_time;
 pub mod s3_translation_tuning;
 pub mod s3_whirl_excitation;
+pub mod s4_common;
+pub mod s4_compromise_tuning;
 pub mod s4_detuning_amplitude;
 pub mod s4_general_forces;
 pub mod s4_three_groups;
@@ -148,12 +153,15 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s3_eq22_23_rotation::CLAIM_22,
         &s3_eq22_23_rotation::CLAIM_23,
         &s3_rotation_tuning::CLAIM,
+        &s3_classical_agreement::CLAIM,
+        &s3_classical_agreement::MODES,
         &s3_dimensions::CLAIM,
         &s4_torque_coefficients::CLAIM,
         &s4_unity_tuning::CLAIM,
         &s4_general_forces::CLAIM,
         &s4_detuning_amplitude::CLAIM,
         &s4_three_groups::CLAIM,
+        &s4_compromise_tuning::CLAIM,
         &beyond::conservation::CLAIM,
         &beyond::damping::CLAIM,
         &beyond::mode_counts::CLAIM,

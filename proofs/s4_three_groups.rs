@@ -132,11 +132,13 @@ impl Check for ThreeGroups {
 
     fn candidate(&self, case: &TuningCase, form: Form) -> Result<Candidate, Undecided> {
         let [minus, jn, plus] = orders(case);
+        // the controls vary the corrected statement, so that a case with a
+        // pair does not reject them for the erratum's sake
         let translation = |o: f64| {
-            if form == Form::Corrected {
-                case.isotropic_at(o)
-            } else {
+            if form == Form::Printed {
                 case.tuned_to(o)
+            } else {
+                case.isotropic_at(o)
             }
         };
         let (t_minus, t_plus) = match form {

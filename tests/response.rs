@@ -276,3 +276,104 @@ fn the_damped_limit_figure_meets_its_law_at_small_damping() {
     }
     assert!(simulated.windows(2).all(|w| w[1].1 > w[0].1));
 }
+
+#[test]
+fn the_rotation_is_the_same_with_the_translation_neglected() {
+    // the literal reading of §3.2's "admitted or neglected": Z with the
+    // rows and columns of x and y struck out, solved densely, turns the
+    // rotor as the full solve does (balanced identical groups)
+    use proptest::strategy::ValueTree;
+    let mut runner = proptest::test_runner::TestRunner::deterministic();
+    let mut compared = 0;
+    for _ in 0..64 {
+        let system = arb_balanced_system()
+            .new_tree(&mut runner)
+            .unwrap()
+            .current();
+        let order = 2.37;
+        let h = forcing(order, (0.4, -0.2), (0.1, 0.7), (0.9, 0.3));
+        let Ok(full) = Plant::of(&system).unwrap().steady(&h) else {
+            continue;
+        };
+        let z = dense(&system, order);
+        let n = z.nrows();
+        let reduced = DMatrix::from_fn(n - 2, n - 2, |i, j| z[(i + 2, j + 2)]);
+        let mut f = DVector::zeros(n - 2);
+        f[0] = h.torque;
+        let q = reduced.lu().solve(&f).expect("regular off tuning");
+        let scale = full.rotor[2].norm().max(1e-300);
+        assert!(
+            (q[0] - full.rotor[2]).norm() <= 1e-9 * scale,
+            "{system:?}: {} against {}",
+            q[0],
+            full.rotor[2]
+        );
+        compared += 1;
+    }
+    assert!(compared >= 60, "only {compared} layouts compared");
+}
+
+#[test]
+fn the_classical_modes_claim_decides_most_layouts() {
+    // the claim leaves a layout undecided when a rotational mode shares a
+    // cluster; that must stay the exception
+    use cpva::claim::Check;
+    use cpva::proofs::s3_classical_agreement::MODES;
+    use proptest::strategy::ValueTree;
+    let mut runner = proptest::test_runner::TestRunner::deterministic();
+    let mut decided = 0;
+    for _ in 0..64 {
+        let system = MODES.cases().new_tree(&mut runner).unwrap().current();
+        if let Ok(r) = MODES.reference(&system) {
+            decided += 1;
+            assert_eq!(r.values[0], system.groups().len() as f64);
+        }
+    }
+    assert!(decided >= 58, "only {decided} of 64 layouts decided");
+}
+
+#[test]
+fn the_compromise_coupling_terms_follow_their_large_order_law() {
+    // s4-compromise-tuning states t_A ~ -eps jN / (4 (1 + delta)) and
+    // t_B ~ +eps jN / (4 (1 - delta)) for large jN above the bearing
+    // critical speed: the relative gap to the law is O(1 / jN) and halves
+    // as jN doubles; and the solver's |B_j| crosses the locked level at
+    // eps jN = 8 (1 - delta) as the law 1 / (1 - t) says
+    for delta in [-0.8, -0.3, 0.0, 0.3, 0.8] {
+        compromise_at(delta);
+    }
+}
+
+fn compromise_at(delta: f64) {
+    use cpva::claim::Form;
+    use cpva::proofs::s4_compromise_tuning::CompromiseCase;
+    let gap = |jn: u32| {
+        let case = CompromiseCase::example(jn, 1, delta, 0.02).unwrap();
+        let eps = case.mass_fraction() * f64::from(jn);
+        let [a, _, b] = case.coupling(Form::Printed);
+        let law = [-eps / (4.0 * (1.0 + delta)), eps / (4.0 * (1.0 - delta))];
+        ((a / law[0] - 1.0).abs(), (b / law[1] - 1.0).abs())
+    };
+    let (g1, g2, g4) = (gap(100), gap(200), gap(400));
+    for (x, y, z) in [(g1.0, g2.0, g4.0), (g1.1, g2.1, g4.1)] {
+        assert!(
+            x < 0.05 && (y / x - 0.5).abs() < 0.05 && (z / y - 0.5).abs() < 0.05,
+            "delta {delta}: {x} {y} {z}"
+        );
+    }
+    // |B_j| on either side of the threshold
+    let eps = CompromiseCase::example(100, 1, delta, 0.02)
+        .unwrap()
+        .mass_fraction();
+    let threshold = 8.0 * (1.0 - delta) / eps;
+    let below = (threshold * 0.9) as u32;
+    let above = (threshold * 1.1) as u32 + 1;
+    let b = |jn: u32| {
+        CompromiseCase::example(jn, 1, delta, 0.02)
+            .unwrap()
+            .ratios()
+            .unwrap()[2]
+    };
+    assert!(b(below) > 1.0, "{}", b(below));
+    assert!(b(above) < 1.0, "{}", b(above));
+}
