@@ -74,6 +74,7 @@ const FIGURES: &[(&str, Compute)] = &[
     ("force-orbits", force_orbits),
     ("tuning-sweep", tuning_sweep),
     ("compromise", compromise),
+    ("single-group", single_group),
     ("campbell", campbell),
     ("mode-purity", mode_purity),
     ("mode-phases", mode_phases),
@@ -233,6 +234,74 @@ fn tuning_sweep() -> Result<Figure, String> {
         caption: "N = 4, one group of four absorbers: the rotor against its tuning order".into(),
         x_desc: "tuning order n_g of the group".into(),
         y_desc: "log10 (amplitude / absorbers locked)".into(),
+        size: (720, 400),
+        frame: Frame::Lines,
+        layers,
+    })
+}
+
+/// The four-bladed loads on a rotor of mass 50 with one group of four
+/// absorbers of mass 0.5 at `N - 1 = 3` (then at `N + 1 = 5`), against the
+/// speed over the bearing critical speed: the translation left at
+/// harmonic 1 over the locked rotor's (s3-single-group), from the model;
+/// two groups leave none (off the logarithmic scale).
+fn single_group() -> Result<Figure, String> {
+    use crate::response::strategy::{Role, TuningCase};
+    use crate::system::Group;
+    use crate::system::strategy::rotor_at_ratio;
+    let mut layers = Vec::new();
+    for (label, order, role) in [
+        (
+            "one group at N - 1 = 3: share of the translation left",
+            3.0,
+            Role::Minus,
+        ),
+        (
+            "one group at N + 1 = 5: share of the translation left",
+            5.0,
+            Role::Plus,
+        ),
+    ] {
+        let mut points = Vec::new();
+        for i in 0..=240 {
+            let ratio = 10f64.powf(-1.0 + 1.5 * f64::from(i) / 240.0);
+            let group = Group {
+                count: 4,
+                mass: 0.5,
+                pivot_radius: 0.3,
+                path_radius: None,
+                tuning_order: Some(order),
+                offset_deg: 0.0,
+                damping: 0.0,
+            };
+            let Some(system) =
+                rotor_at_ratio(50.0, 2.0, 1.0e6, ratio, vec![group], Some(four_bladed()))
+            else {
+                return Err(format!("no layout at speed ratio {ratio}"));
+            };
+            let case = TuningCase {
+                system,
+                j: 1,
+                roles: vec![role],
+            };
+            // a coupled resonance of the other whirl has no steady state
+            if let Ok(share) = crate::proofs::s3_single_group::measured(&case)
+                && share > 0.0
+            {
+                points.push((ratio.log10(), share.log10()));
+            }
+        }
+        layers.push(Layer {
+            label: label.into(),
+            mark: Mark::Line,
+            points,
+        });
+    }
+    Ok(Figure {
+        name: "single-group",
+        caption: "N = 4, one group of four at N - 1 or N + 1: the translation left at harmonic 1 against the speed".into(),
+        x_desc: "log10 (speed / bearing critical speed)".into(),
+        y_desc: "log10 (translation at harmonic 1 / absorbers locked)".into(),
         size: (720, 400),
         frame: Frame::Lines,
         layers,

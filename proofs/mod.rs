@@ -49,15 +49,16 @@
 //!   (`s4_general_forces`), the amplitudes off tuning
 //!   (`s4_detuning_amplitude`), three groups per harmonic
 //!   (`s4_three_groups`), one group between `jN -+ 1`
-//!   (`s4_compromise_tuning`); the other tuning conclusions are not yet
-//!   checked. What they share: `s4_common`.
+//!   (`s4_compromise_tuning`), spillover and other groups
+//!   (`s4_spillover`); what they share: `s4_common`.
 //! - Beyond the paper: the free nonlinear model conserves energy and angular
 //!   momentum, and its dampers are what they say (`beyond`).
 //! - The coverage map of the whole paper (`coverage`, data in
 //!   `coverage.toml`) and the book's figures (`figures`).
 //!
-//! Not yet checked: most of §4's tuning conclusions (unity tuning is), and
-//! §5 (see the coverage map).
+//! Not yet checked as claims of their own: the speed independence of §4
+//! (seen in the tuning claims' cases), the spillover remedy, and a few
+//! readings of §3 (see the coverage map).
 
 use crate::claim::Claim;
 
@@ -101,12 +102,14 @@ pub mod s3_orthogonality;
 pub mod s3_projection_phase;
 pub mod s3_rotation_tuning;
 pub mod s3_secular_in_time;
+pub mod s3_single_group;
 pub mod s3_translation_tuning;
 pub mod s3_whirl_excitation;
 pub mod s4_common;
 pub mod s4_compromise_tuning;
 pub mod s4_detuning_amplitude;
 pub mod s4_general_forces;
+pub mod s4_spillover;
 pub mod s4_three_groups;
 pub mod s4_torque_coefficients;
 pub mod s4_unity_tuning;
@@ -147,6 +150,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s3_eq18_shared_orders::CLAIM,
         &s3_amplitudes_on_model::CLAIM,
         &s3_translation_tuning::CLAIM,
+        &s3_single_group::CLAIM,
         &s3_eq20_rotational::CLAIM,
         &s3_eq21_secular::CLAIM,
         &s3_secular_in_time::CLAIM,
@@ -162,6 +166,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s4_detuning_amplitude::CLAIM,
         &s4_three_groups::CLAIM,
         &s4_compromise_tuning::CLAIM,
+        &s4_spillover::CLAIM,
         &beyond::conservation::CLAIM,
         &beyond::damping::CLAIM,
         &beyond::mode_counts::CLAIM,

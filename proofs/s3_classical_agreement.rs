@@ -29,9 +29,9 @@
 //! from a rotational resonance. `s3-classical-modes`: the number and orders
 //! of the full model's rotational modes ([`crate::modal`], classified from
 //! the modes of Eq. (11)) against the classical frequency equation's roots
-//! (bisection between the poles), on the same layouts; a layout with a
-//! rotational mode in a cluster with another mode is undecided (its order
-//! is not its own there). Both share the controls: the effective inertias
+//! (bisection between the poles), on the same layouts but those with a
+//! rotational mode in a cluster with another mode (its order is not its
+//! own there), which are not drawn. Both share the controls: the effective inertias
 //! added to `J_tot`, orders for their squares, the pivot radius for the
 //! arm.
 
@@ -337,7 +337,11 @@ impl Check for ClassicalModes {
     }
 
     fn cases(&self) -> BoxedStrategy<System> {
-        arb_resolved_system().boxed()
+        arb_resolved_system()
+            .prop_filter("a rotational mode shares a cluster", |s| {
+                model_orders(s).is_ok_and(|o| o.is_some())
+            })
+            .boxed()
     }
 
     fn reference(&self, system: &System) -> Result<Reference, Undecided> {

@@ -314,9 +314,9 @@ fn the_rotation_is_the_same_with_the_translation_neglected() {
 }
 
 #[test]
-fn the_classical_modes_claim_decides_most_layouts() {
-    // the claim leaves a layout undecided when a rotational mode shares a
-    // cluster; that must stay the exception
+fn the_classical_modes_claim_decides_every_layout_it_draws() {
+    // layouts with a rotational mode in a cluster are not drawn; every
+    // drawn one is decided, with as many rotational modes as groups
     use cpva::claim::Check;
     use cpva::proofs::s3_classical_agreement::MODES;
     use proptest::strategy::ValueTree;
@@ -329,7 +329,7 @@ fn the_classical_modes_claim_decides_most_layouts() {
             assert_eq!(r.values[0], system.groups().len() as f64);
         }
     }
-    assert!(decided >= 58, "only {decided} of 64 layouts decided");
+    assert_eq!(decided, 64);
 }
 
 #[test]
