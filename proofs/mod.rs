@@ -167,6 +167,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s4_three_groups::CLAIM,
         &s4_compromise_tuning::CLAIM,
         &s4_spillover::CLAIM,
+        &s4_spillover::NO_INTERFERENCE,
         &beyond::conservation::CLAIM,
         &beyond::damping::CLAIM,
         &beyond::mode_counts::CLAIM,

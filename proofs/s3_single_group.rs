@@ -10,19 +10,23 @@
 //! three or more at `N - 1` removes the first (s3-translation-tuning) and,
 //! off its order, changes the second by the law of s4-detuning-amplitude:
 //! `B_1 = B_1^lock / (1 - t_B)`, `t_B = -N_g m_g N^3 Omega^2 / (8 Z_N)`,
-//! `Z_N = k_r - m_tot N^2 Omega^2` (the whirl at `N Omega` in the fixed
-//! frame; for a group at `N + 1` the same with `A_1`, `+ N^3` over the same
-//! `Z_N`). So the share of the harmonic's translation that remains is
+//! `Z_N = k_r - m_tot N^2 Omega^2` (both whirls turn at `N Omega` in the
+//! fixed frame); a group at `N + 1` removes `B_1` and leaves
+//! `A_1 = A_1^lock / (1 - t_A)`, `t_A = +N_g m_g N^3 Omega^2 / (8 Z_N)`.
+//! So the share of the harmonic's translation that remains is
 //!
 //! `R_1 = |B_1^lock| / |1 - t_B| / sqrt(|A_1^lock|^2 + |B_1^lock|^2)`,
 //!
-//! with the locked whirls `Phi / Z_N` of the load's whirls `Phi`. Below the
-//! critical speed of that whirl (`Z_N > 0`) the single group also reduces
-//! the other whirl; above it (`Z_N < 0`, `t_B > 0` for a group at `N - 1`)
-//! it raises it, and where the loads put most of the harmonic in the other
-//! whirl a single group can leave more translation than the locked rotor
-//! has (`R_1 > 1`). Two groups, at `N - 1` and `N + 1`, leave none: the
-//! printed "better" holds whenever the other whirl is forced.
+//! (or the same with `A_1` and `B_1` exchanged), with the locked whirls
+//! `Phi / Z_N` of the load's whirls `Phi`. The other whirl is raised where
+//! `0 < t < 2`, lowered elsewhere: a group at `N - 1` lowers `B_1` below
+//! the whirl's critical speed (`Z_N > 0`, `t_B < 0`) and raises it above
+//! (until `t_B > 2`); a group at `N + 1` does the reverse to `A_1`. Where
+//! the loads put most of the harmonic in the other whirl and the group
+//! raises it, one group leaves more translation than the locked rotor has
+//! (`R_1 > 1`; a test counts such cases among those drawn). Two groups, at
+//! `N - 1` and `N + 1`, leave none: the printed "better" holds whenever
+//! the other whirl is forced.
 //!
 //! Reference: the full model's steady response ([`crate::response`]) to the
 //! substructure loads of §2 at orders `N - 1` and `N + 1`: the translation
@@ -32,7 +36,7 @@
 //! whirls and the layout, and 0 for two groups (the paper gives no share
 //! for one group: `R_1` is the reading checked). Cases: `N` from 3 to 12,
 //! one group of three to six absorbers at `N - 1` or `N + 1`, a second at
-//! the other order, random rotors at a tenth to five times the bearing
+//! the other order (the same rotor at the same speed), random rotors at a tenth to five times the bearing
 //! critical speed, substructure coefficients over six decades; cases
 //! within `1e-3` of a coupled resonance left out.
 
@@ -53,7 +57,7 @@ static META: Meta = Meta {
         equation: "",
         section: "§3.1",
     },
-    statement: r"\text{one group at } N - 1 \text{ leaves } R_1 = \frac{|B_1^{lock}| / |1 - t_B|}{\sqrt{|A_1^{lock}|^2 + |B_1^{lock}|^2}},\ t_B = -\frac{N_g m_g N^3 \Omega^2}{8 (k_r - m_{tot} N^2 \Omega^2)} \text{, of the translation at harmonic 1 (at } N + 1 \text{: the same with } A_1\text{); two groups at } N \pm 1 \text{ leave none}",
+    statement: r"\text{one group at } N - 1 \text{ leaves } R_1 = \frac{|B_1^{lock}| / |1 - t_B|}{\sqrt{|A_1^{lock}|^2 + |B_1^{lock}|^2}},\ t_B = -\frac{N_g m_g N^3 \Omega^2}{8 (k_r - m_{tot} N^2 \Omega^2)} \text{, of the translation at harmonic 1 (a group at } N + 1 \text{: } A_1 \text{ and } B_1 \text{ exchanged, } t_A = -t_B\text{); two groups at } N \pm 1 \text{ leave none}",
     printed: r"\text{In a numerical study of absorbers on a Sikorsky UH-60 helicopter rotor [5], the translational rotor hub displacement is reduced by using absorbers whose orders are tuned to } N-1 \text{ (or } N+1\text{) only. This choice of } j=1 \text{ is because that is typically the dominant excitation order of vibration in most applications. The helicopter rotor translational vibration was reduced significantly. Only one group of absorbers was used in [5]. Better vibration reduction is possible with two groups of absorbers tuned to the orders } N \pm 1\text{.}",
     correction: None,
     reference: "the full model's steady response to the substructure loads of §2 at orders N - 1 and N + 1: the rotor's translation at harmonic 1 over both orders, with one group and with the second group added, each over the same rotor's with its absorbers locked",
@@ -211,7 +215,7 @@ fn arb_case() -> impl Strategy<Value = SingleGroupCase> {
                     vec![first.clone()],
                     Some(subs.clone()),
                 )?;
-                let both = rotor_at_ratio(
+                let mut both = rotor_at_ratio(
                     mass,
                     inertia,
                     bearing_stiffness,
@@ -219,6 +223,8 @@ fn arb_case() -> impl Strategy<Value = SingleGroupCase> {
                     vec![first, second],
                     Some(subs),
                 )?;
+                // the same rotor at the same speed, with the group added
+                both.rotor.speed = single.rotor.speed;
                 let case = SingleGroupCase {
                     single: TuningCase {
                         system: single,

@@ -1,42 +1,55 @@
 //! §4: "any large differences between the absorber tuning order and another
 //! excitation order with non-trivial forcing excitation result in large
-//! rotor vibration amplitude in the other excitation order. This behavior
-//! is comparable to 'spillover' in modal control \[18\]. In addressing one
-//! problem, the absorbers potentially create another problem. ... Thus,
-//! two groups of absorbers that are tuned to these two excitation orders
-//! are needed in such systems to eliminate the vibrations of both orders.
-//! ... Once any specific rotor vibration amplitude in Eqs. (18a), (18b),
-//! (18c) or (23) is eliminated by one group, however, it will not be
-//! adversely affected by the other attached groups."
+//! rotor vibration amplitude in the other excitation order. ... In
+//! addressing one problem, the absorbers potentially create another
+//! problem. ... tuning an absorber group to eliminate the vibration of
+//! either one of these two excitation orders causes a large vibration
+//! amplitude in the other order. Thus, two groups of absorbers that are
+//! tuned to these two excitation orders are needed ... Once any specific
+//! rotor vibration amplitude ... is eliminated by one group, however, it
+//! will not be adversely affected by the other attached groups."
 //!
 //! Read on the model. A group of three or more tuned to an order `k_1`
 //! holds the rotor still there. At another forced order `k_2` each of the
 //! rotor's components (the forward whirl, the backward whirl, the
 //! rotation) is `1 / (1 - t)` of the locked rotor's, `t` the law's sum of
-//! coupling terms over the groups (s4-detuning-amplitude), each term
-//! `O(1 / |n_g^2 - k_2^2|)`. So the vibration at `k_2` is not removed and
-//! tends to the locked rotor's as the orders part (`|ratio - 1| <= |t| /
-//! (1 - |t|)`); the absorbers raise it above the locked level, the problem
-//! they create, exactly where `0 < t < 2`, which is largest near a coupled
-//! resonance (`t = 1`), at moderate differences of the orders rather than
-//! large ones. The rotor amplitude does not grow with the difference of the
-//! squares, as a literal reading of "proportional to the differences"
-//! would have it: that proportionality is the first-order law near tuning
-//! (s4-detuning-amplitude). A second group tuned to `k_2` removes the
-//! vibration there, and the first group's zero at `k_1` stays exactly zero
-//! with it and with any other groups.
+//! coupling terms over the groups (s4-detuning-amplitude). The vibration at
+//! `k_2` is not removed. The absorbers raise it above the locked level
+//! (the problem they create) exactly where `0 < t < 2`, most near a coupled
+//! resonance (`t = 1`), which lies at moderate differences of the orders;
+//! elsewhere they lower it. Its size does not grow with the difference of
+//! the squares: far above `k_2` (`n_g >> k_2`) a group acts as if locked
+//! (`t -> 0`), far below (`n_g << k_2`) as if its absorbers were shed, half
+//! their mass for a whirl (`t -> N_g m_g / (2 m_tot)` above the critical
+//! speed) and all their inertia for the rotation (`t -> N_g m_g rho_g^2 /
+//! J_tot`, the ratio `J_tot / J_r` with one group). A second group tuned to
+//! `k_2` removes the vibration there, and the first group's zero at `k_1`
+//! stays zero beside it and beside the other groups.
 //!
-//! Reference: the full model's steady response ([`crate::response`]) to
-//! random forces and torques at `k_1` and `k_2`: the three components at
-//! `k_2` over the locked rotor's (as complex ratios), whether each is above
-//! the locked level, and, with a group at `k_2` added, the rotor at `k_1`
-//! and at `k_2` over the locked rotor's. Candidate: the law, the band
-//! `0 < t < 2`, and zeros. Cases: a group at an integer order `k_1` from 2
-//! to 12, `k_2` from 2 to 16 at least 3 away, up to two more groups at
-//! random orders (kept a twentieth of the squared order from both), all of
-//! three to six absorbers, random rotors at a tenth to five times the
-//! bearing critical speed; cases within `1e-3` of a coupled resonance or
-//! `1e-6` of the locked level left out.
+//! The printed sentence, read in its weakest sense (large: above the
+//! locked rotor's level), says the rotor is raised at every order well
+//! away from the tuning; it fails where `t < 0` or `t > 2`, a limit of
+//! validity with its failure set declared. The limits above are held by a
+//! test (`tests/response.rs`), not by the claim.
+//!
+//! Two claims. `s4-spillover` (the rise): reference, the full model's
+//! steady response ([`crate::response`]) to random forces and torques at
+//! `k_2` with the group at `k_1`: the three components over the locked
+//! rotor's (as complex ratios) and whether each is above the locked level;
+//! candidate, the law and the band `0 < t < 2` (printed: raised, no
+//! value). `s4-no-interference` (the remedy and the last sentence): the
+//! rotor at `k_2` with the first group alone (the law, so that one group
+//! serving both orders is rejected) and at `k_1` and `k_2` with a group at
+//! `k_2` added (zero). The zeros are the solver's exact treatment at tuning
+//! (the rank of a tuned group's rows, as in the tuning claims), checked
+//! here with other groups beside. Cases: a group at an integer order `k_1`
+//! from 2 to 12, `k_2` from 2 to 16 at least 3 away, up to two more groups
+//! at random orders (kept a twentieth of the squared order from both), all
+//! of three to six absorbers, random rotors at a tenth to five times the
+//! bearing critical speed (the layout with the second group at the same
+//! speed);
+//! cases within `1e-3` of a coupled resonance or `1e-6` of the locked
+//! level left out.
 
 use super::s4_common::{law, terms};
 use crate::claim::*;
@@ -49,16 +62,21 @@ use serde::Serialize;
 
 static META: Meta = Meta {
     id: "s4-spillover",
-    title: "away from its order a group leaves the locked rotor's vibration, raised where 0 < t < 2",
+    title: "away from its order a group raises the rotor only where 0 < t < 2, not for large differences",
     source: Source {
         equation: "Eqs. (18), (23)",
         section: "§4",
     },
-    statement: r"\text{at an order } k_2 \text{ away from the tuned } k_1\text{: each rotor component is } 1/(1 - t) \text{ of the locked rotor's, above it exactly where } 0 < t < 2\text{, and tends to it as the orders part; a second group at } k_2 \text{ removes it and leaves the zero at } k_1",
-    printed: r"\text{Therefore, any large differences between the absorber tuning order and another excitation order with non-trivial forcing excitation result in large rotor vibration amplitude in the other excitation order. This behavior is comparable to ``spillover'' in modal control [18]. In addressing one problem, the absorbers potentially create another problem. ... Thus, two groups of absorbers that are tuned to these two excitation orders are needed in such systems to eliminate the vibrations of both orders. ... Once any specific rotor vibration amplitude in Eqs. (18a), (18b), (18c) or (23) is eliminated by one group, however, it will not be adversely affected by the other attached groups.}",
-    correction: None,
-    reference: "the full model's steady response to random forces and torques at k_1 and k_2: the forward whirl, backward whirl and rotation at k_2 over the locked rotor's (complex ratios), whether each is above the locked level, and, with a group at k_2 added, the rotor at k_1 and k_2 over the locked rotor's",
-    candidate: "the law 1 / (1 - t) per component, above the locked level exactly where 0 < t < 2, and zero at both orders with the second group",
+    statement: r"\text{at an order } k_2 \text{ away from the tuned } k_1\text{: each rotor component is } 1/(1 - t) \text{ of the locked rotor's, above it exactly where } 0 < t < 2 \text{, bounded at any difference of the orders}",
+    printed: r"\text{Therefore, any large differences between the absorber tuning order and another excitation order with non-trivial forcing excitation result in large rotor vibration amplitude in the other excitation order. This behavior is comparable to ``spillover'' in modal control [18]. In addressing one problem, the absorbers potentially create another problem. This is an inherent risk for systems with excitation at multiple orders, especially if the excitation orders differ widely in frequency. For example, in a system where two excitation orders defined by } j_1 \text{ and } j_2 \text{ are important yet these excitation orders have a large difference, tuning an absorber group to eliminate the vibration of either one of these two excitation orders causes a large vibration amplitude in the other order. Thus, two groups of absorbers that are tuned to these two excitation orders are needed in such systems to eliminate the vibrations of both orders. This spillover effect is similar to the result shown by Vidmar et al. [19] that different harmonics can ``crosstalk''. Therefore, some absorber groups are tuned to eliminate the vibration of the most troublesome excitation order, while the other groups could be tuned to other orders to avoid the spillover effect. Once any specific rotor vibration amplitude in Eqs. (18a), (18b), (18c) or (23) is eliminated by one group, however, it will not be adversely affected by the other attached groups.}",
+    correction: Some(Correction {
+        latex: r"\text{at } k_2 \text{ the rotor is raised above the locked rotor's only where } 0 < t < 2 \text{ (around a coupled resonance), lowered elsewhere, and bounded at any difference of the orders: } t \to 0 \text{ for } n_g \gg k_2\text{, } t \to N_g m_g / (2 m_{tot}) \text{ (whirls) and } N_g m_g \rho_g^2 / J_{tot} \text{ (rotation) for } n_g \ll k_2",
+        why: "Off its order a group leaves each rotor component at 1 / (1 - t) of the locked rotor's (s4-detuning-amplitude). The proportionality to n_g^2 - k^2 the paper reasons from is the first-order law near tuning; at large differences t tends to 0 (the group acts as if locked, for n_g >> k_2) or to the shed absorbers' share (for n_g << k_2), so the vibration is bounded and a large difference as such does not raise it. It is raised above the locked level exactly where 0 < t < 2, around the coupled resonance t = 1; where t < 0 (for example the rotation at any k_2 below the group's order) the group lowers it.",
+        kind: ErratumKind::LimitOfValidity,
+        difference: r"\text{the printed rise fails exactly where a component's } t \text{ is below 0 or above 2}",
+    }),
+    reference: "the full model's steady response to random forces and torques at k_2 with a group tuned to k_1: the forward whirl, backward whirl and rotation over the locked rotor's (complex ratios), and whether each is above the locked level",
+    candidate: "the law 1 / (1 - t) per component, above the locked level exactly where 0 < t < 2 (printed: above the locked level, no value)",
     mutations: &[
         Mutation {
             id: "grows-with-difference",
@@ -67,10 +85,6 @@ static META: Meta = Meta {
         Mutation {
             id: "never-raised",
             description: "a group never raises the vibration at another order above the locked rotor's",
-        },
-        Mutation {
-            id: "second-group-spoils",
-            description: "the second group's coupling term at k_1 adds to the rotor there (1 / (1 - t) of its own, not zero)",
         },
     ],
 };
@@ -95,7 +109,8 @@ pub struct SpilloverCase {
 }
 
 impl SpilloverCase {
-    fn harmonic(&self, slot: usize) -> Harmonic {
+    /// The forcing at `k_1` (slot 0) or `k_2` (slot 1).
+    pub fn harmonic(&self, slot: usize) -> Harmonic {
         let c = |(re, im): (f64, f64)| C64::new(re, im);
         let [fx, fy, t] = self.forces[slot];
         Harmonic {
@@ -108,8 +123,45 @@ impl SpilloverCase {
 
     /// The law's sums `t` at `k_2` for the first layout: forward, backward,
     /// rotation.
-    fn coupling(&self) -> [f64; 3] {
+    pub fn coupling(&self) -> [f64; 3] {
         terms(&self.first, self.orders[1], Form::Printed).map(|g| g.iter().sum())
+    }
+}
+
+impl SpilloverCase {
+    /// A fixed case: a rotor of mass 2 at half its bearing critical speed
+    /// with a group of four at `k_1 = 6` and one at `k_2 = 2` for the
+    /// second layout. At `k_2`, below the group's order, the rotation is
+    /// lowered (its `t < 0`): the printed rise fails there.
+    pub fn example() -> Option<SpilloverCase> {
+        let group = |order: f64, offset_deg: f64| Group {
+            count: 4,
+            mass: 0.02,
+            pivot_radius: 0.3,
+            path_radius: None,
+            tuning_order: Some(order),
+            offset_deg,
+            damping: 0.0,
+        };
+        let first = rotor_at_ratio(2.0, 0.7, 900.0, 0.5, vec![group(6.0, 0.0)], None)?;
+        let mut both = rotor_at_ratio(
+            2.0,
+            0.7,
+            900.0,
+            0.5,
+            vec![group(6.0, 0.0), group(2.0, 20.0)],
+            None,
+        )?;
+        both.rotor.speed = first.rotor.speed;
+        Some(SpilloverCase {
+            first,
+            both,
+            orders: [6.0, 2.0],
+            forces: [
+                [(1.0, 0.2), (-0.3, 0.8), (0.5, -0.4)],
+                [(0.6, -0.1), (0.2, 0.4), (0.9, 0.3)],
+            ],
+        })
     }
 }
 
@@ -182,7 +234,10 @@ fn arb_case() -> impl Strategy<Value = SpilloverCase> {
                     None,
                 )?;
                 groups.push(make((g2.0, g2.1, g2.2, k2, g2.4)));
-                let both = rotor_at_ratio(mass, inertia, bearing_stiffness, ratio, groups, None)?;
+                let mut both =
+                    rotor_at_ratio(mass, inertia, bearing_stiffness, ratio, groups, None)?;
+                // the same rotor at the same speed, with the group added
+                both.rotor.speed = first.rotor.speed;
                 let case = SpilloverCase {
                     first,
                     both,
@@ -199,7 +254,7 @@ fn arb_case() -> impl Strategy<Value = SpilloverCase> {
 }
 
 /// The rotor's three components over the locked rotor's at one forcing.
-fn ratios(system: &System, h: &Harmonic) -> Result<[C64; 3], Undecided> {
+pub fn ratios(system: &System, h: &Harmonic) -> Result<[C64; 3], Undecided> {
     let plant = Plant::of(system).map_err(|e| Undecided(e.to_string()))?;
     let free = plant.steady(h).map_err(|e| Undecided(e.to_string()))?;
     let locked = plant.locked(h).map_err(|e| Undecided(e.to_string()))?;
@@ -218,13 +273,14 @@ impl Check for Spillover {
         arb_case().boxed()
     }
 
+    fn counterexample(&self) -> Option<SpilloverCase> {
+        SpilloverCase::example()
+    }
+
     fn reference(&self, case: &SpilloverCase) -> Result<Reference, Undecided> {
         let at_k2 = ratios(&case.first, &case.harmonic(1))?;
-        let both_k1 = ratios(&case.both, &case.harmonic(0))?;
-        let both_k2 = ratios(&case.both, &case.harmonic(1))?;
         let mut values: Vec<f64> = at_k2.iter().flat_map(|r| [r.re, r.im]).collect();
         values.extend(at_k2.iter().map(|r| f64::from(u8::from(r.norm() > 1.0))));
-        values.extend(both_k1.iter().chain(&both_k2).map(|r| r.norm()));
         let scale = values.iter().fold(1.0f64, |a, v| a.max(v.abs()));
         Ok(Reference { values, scale })
     }
@@ -236,18 +292,148 @@ impl Check for Spillover {
             _ => law(&[t]),
         };
         let raised = |t: f64| match form {
+            Form::Printed => true,
             Form::Mutant("never-raised") => false,
             Form::Mutant("grows-with-difference") => (1.0 / t).abs() > 1.0,
             _ => t > 0.0 && t < 2.0,
         };
-        let mut values: Vec<Option<f64>> = t
-            .iter()
-            .flat_map(|&t| [Some(value(t)), Some(0.0)])
-            .collect();
+        let mut values: Vec<Option<f64>> = if form == Form::Printed {
+            vec![None; 6]
+        } else {
+            t.iter()
+                .flat_map(|&t| [Some(value(t)), Some(0.0)])
+                .collect()
+        };
         values.extend(t.iter().map(|&t| Some(f64::from(u8::from(raised(t))))));
+        let scale = values.iter().flatten().fold(1.0f64, |a, v| a.max(v.abs()));
+        Ok(Candidate { values, scale })
+    }
+
+    fn declared(&self, case: &SpilloverCase) -> Result<Declared<f64>, Undecided> {
+        Ok(Declared::Fails(
+            case.coupling().iter().any(|&t| !(t > 0.0 && t < 2.0)),
+        ))
+    }
+
+    fn tolerance(&self, case: &SpilloverCase) -> Tolerance {
+        law_tolerance(case)
+    }
+
+    fn component(&self, case: &SpilloverCase, index: usize) -> String {
+        let [k1, k2] = case.orders;
+        match index {
+            0..=5 => format!(
+                "{} of the {} at k_2 = {k2} over the locked rotor's (group at k_1 = {k1})",
+                ["Re", "Im"][index % 2],
+                WHAT[index / 2]
+            ),
+            _ => format!(
+                "{} at k_2 = {k2} above the locked rotor's (1) or not (0)",
+                WHAT[index - 6]
+            ),
+        }
+    }
+}
+
+/// The three rotor components, in the order compared.
+const WHAT: [&str; 3] = ["forward whirl x + iy", "backward whirl x - iy", "rotation"];
+
+/// Round-off of the solves and the law at `k_2`, amplified by each law's
+/// denominator (terms over value), the locked whirl rows and the gaps
+/// `n_g^2 - k_2^2`, as in s4-detuning-amplitude.
+fn law_tolerance(case: &SpilloverCase) -> Tolerance {
+    let k = case.orders[1];
+    let t = terms(&case.first, k, Form::Printed);
+    let laws = t
+        .iter()
+        .map(|g| {
+            (1.0 + g.iter().map(|v| v.abs()).sum::<f64>()) / (1.0 - g.iter().sum::<f64>()).abs()
+        })
+        .fold(1.0f64, f64::max);
+    let r = &case.first.rotor;
+    let m_tot = case.first.total_mass();
+    let rows = [k + 1.0, k - 1.0]
+        .iter()
+        .map(|w| {
+            let inertial = m_tot * w * w * r.speed * r.speed;
+            (r.bearing_stiffness + inertial) / (r.bearing_stiffness - inertial).abs()
+        })
+        .fold(1.0f64, f64::max);
+    let gaps = super::s4_common::groups(&case.first)
+        .iter()
+        .filter(|g| g.3 != k)
+        .map(|g| (g.3 * g.3 + k * k) / (g.3 * g.3 - k * k).abs())
+        .fold(1.0f64, f64::max);
+    Tolerance::roundoff(64 * case.both.dof()).scaled(laws * rows * gaps)
+}
+
+static NO_INTERFERENCE_META: Meta = Meta {
+    id: "s4-no-interference",
+    title: "a second group at the other order removes it and leaves the first group's zero",
+    source: Source {
+        equation: "Eqs. (18), (23)",
+        section: "§4",
+    },
+    statement: r"\text{with groups at } k_1 \text{ and } k_2 \text{ (and others beside), the rotor is still at both orders; with the first alone, it moves at } k_2 \text{ by } 1/(1 - t) \text{ of the locked rotor's}",
+    printed: r"\text{Thus, two groups of absorbers that are tuned to these two excitation orders are needed in such systems to eliminate the vibrations of both orders. ... Therefore, some absorber groups are tuned to eliminate the vibration of the most troublesome excitation order, while the other groups could be tuned to other orders to avoid the spillover effect. Once any specific rotor vibration amplitude in Eqs. (18a), (18b), (18c) or (23) is eliminated by one group, however, it will not be adversely affected by the other attached groups.}",
+    correction: None,
+    reference: "the full model's steady response to random forces and torques: the rotor at k_2 with the group at k_1 alone, and at k_1 and k_2 with a group at k_2 added, each component over the locked rotor's",
+    candidate: "|1 / (1 - t)| at k_2 with the first group alone (the law), zero at both orders with both groups",
+    mutations: &[
+        Mutation {
+            id: "second-group-spoils",
+            description: "the rotor at k_1 with the second group as 1 / (1 - t_2) of the locked rotor's, the second group's own law there, instead of zero",
+        },
+        Mutation {
+            id: "one-group-serves-both",
+            description: "the group at k_1 alone removes the vibration at k_2 too (one group for two orders)",
+        },
+    ],
+};
+
+/// The claim on other groups.
+pub struct NoInterference;
+
+/// The catalogue entry on other groups.
+pub static NO_INTERFERENCE: NoInterference = NoInterference;
+
+impl Check for NoInterference {
+    type Case = SpilloverCase;
+
+    fn meta(&self) -> &Meta {
+        &NO_INTERFERENCE_META
+    }
+
+    fn cases(&self) -> BoxedStrategy<SpilloverCase> {
+        arb_case().boxed()
+    }
+
+    fn reference(&self, case: &SpilloverCase) -> Result<Reference, Undecided> {
+        let first_k2 = ratios(&case.first, &case.harmonic(1))?;
+        let both_k1 = ratios(&case.both, &case.harmonic(0))?;
+        let both_k2 = ratios(&case.both, &case.harmonic(1))?;
+        let values: Vec<f64> = first_k2
+            .iter()
+            .chain(&both_k1)
+            .chain(&both_k2)
+            .map(|r| r.norm())
+            .collect();
+        let scale = values.iter().fold(1.0f64, |a, v| a.max(v.abs()));
+        Ok(Reference { values, scale })
+    }
+
+    fn candidate(&self, case: &SpilloverCase, form: Form) -> Result<Candidate, Undecided> {
+        let mut values: Vec<Option<f64>> = match form {
+            Form::Mutant("one-group-serves-both") => vec![Some(0.0); 3],
+            _ => case
+                .coupling()
+                .iter()
+                .map(|&t| Some(law(&[t]).abs()))
+                .collect(),
+        };
         let at_k1: Vec<Option<f64>> = match form {
             Form::Mutant("second-group-spoils") => {
-                // the second group's own term at k_1, as if it added there
+                // the second group's own law at k_1, as if it acted there
                 let g = terms(&case.both, case.orders[0], Form::Printed);
                 g.iter()
                     .map(|v| Some(law(&[*v.last().unwrap_or(&0.0)]).abs()))
@@ -262,55 +448,22 @@ impl Check for Spillover {
     }
 
     fn tolerance(&self, case: &SpilloverCase) -> Tolerance {
-        // round-off of the solves and the law, amplified by each law's
-        // denominator (terms over value), the locked whirl rows and the
-        // gaps n_g^2 - k_2^2, as in s4-detuning-amplitude
-        let k = case.orders[1];
-        let t = terms(&case.first, k, Form::Printed);
-        let laws = t
-            .iter()
-            .map(|g| {
-                (1.0 + g.iter().map(|v| v.abs()).sum::<f64>()) / (1.0 - g.iter().sum::<f64>()).abs()
-            })
-            .fold(1.0f64, f64::max);
-        let r = &case.first.rotor;
-        let m_tot = case.both.total_mass();
-        let rows = [k + 1.0, k - 1.0]
-            .iter()
-            .map(|w| {
-                let inertial = m_tot * w * w * r.speed * r.speed;
-                (r.bearing_stiffness + inertial) / (r.bearing_stiffness - inertial).abs()
-            })
-            .fold(1.0f64, f64::max);
-        let gaps = super::s4_common::groups(&case.first)
-            .iter()
-            .filter(|g| g.3 != k)
-            .map(|g| (g.3 * g.3 + k * k) / (g.3 * g.3 - k * k).abs())
-            .fold(1.0f64, f64::max);
-        Tolerance::roundoff(64 * case.both.dof()).scaled(laws * rows * gaps)
+        law_tolerance(case)
     }
 
     fn component(&self, case: &SpilloverCase, index: usize) -> String {
         let [k1, k2] = case.orders;
-        let what = ["forward whirl x + iy", "backward whirl x - iy", "rotation"];
-        match index {
-            0..=5 => format!(
-                "{} of the {} at k_2 = {k2} over the locked rotor's (group at k_1 = {k1})",
-                ["Re", "Im"][index % 2],
-                what[index / 2]
+        let what = WHAT[index % 3];
+        match index / 3 {
+            0 => format!(
+                "|{what}| at k_2 = {k2} with the group at k_1 = {k1} alone, over the locked rotor's"
             ),
-            6..=8 => format!(
-                "{} at k_2 = {k2} above the locked rotor's (1) or not (0)",
-                what[index - 6]
-            ),
-            9..=11 => format!(
-                "|{}| at k_1 = {k1} with a group at k_2 added, over the locked rotor's",
-                what[index - 9]
-            ),
-            _ => format!(
-                "|{}| at k_2 = {k2} with a group at k_2 added, over the locked rotor's",
-                what[index - 12]
-            ),
+            1 => {
+                format!("|{what}| at k_1 = {k1} with a group at k_2 added, over the locked rotor's")
+            }
+            _ => {
+                format!("|{what}| at k_2 = {k2} with a group at k_2 added, over the locked rotor's")
+            }
         }
     }
 }

@@ -127,6 +127,7 @@ claim_tests! {
     s4_three_groups => "s4-three-groups",
     s4_compromise_tuning => "s4-compromise-tuning",
     s4_spillover => "s4-spillover",
+    s4_no_interference => "s4-no-interference",
     x_conservation => "x-conservation",
     x_damping => "x-damping",
     x_mode_counts => "x-mode-counts",

@@ -377,3 +377,67 @@ fn compromise_at(delta: f64) {
     assert!(b(below) > 1.0, "{}", b(below));
     assert!(b(above) < 1.0, "{}", b(above));
 }
+
+#[test]
+fn far_from_its_order_a_group_acts_locked_above_and_shed_below() {
+    // s4-spillover's limits on the solver: a group far above the forced
+    // order k acts as if locked (ratio -> 1), far below as if its absorbers
+    // were shed: t -> N_g m / (2 m_tot) for a whirl above the critical
+    // speed, t -> N_g m rho^2 / J_tot for the rotation (ratio J_tot / J_r);
+    // a whirl approaches its limit as 1 / k (its factor (k +- 1)^2 / k^2),
+    // the rest as (n / k)^2 or (k / n)^2
+    let ratios = |n: f64, k: f64| -> [f64; 3] {
+        let system = SystemBuilder::new(2.0, 0.7, 900.0, 30.0)
+            .group(4, 0.05, 0.3, n, 0.0)
+            .build()
+            .unwrap();
+        let h = forcing(k, (0.4, -0.2), (0.1, 0.7), (0.9, 0.3));
+        let plant = Plant::of(&system).unwrap();
+        let (free, locked) = (plant.steady(&h).unwrap(), plant.locked(&h).unwrap());
+        let i = C64::i();
+        let w = |q: &[C64; 3]| [q[0] + i * q[1], q[0] - i * q[1], q[2]];
+        let (f, l) = (w(&free.rotor), w(&locked));
+        [0, 1, 2].map(|c| (f[c] / l[c]).norm())
+    };
+    let system = SystemBuilder::new(2.0, 0.7, 900.0, 30.0)
+        .group(4, 0.05, 0.3, 2.0, 0.0)
+        .build()
+        .unwrap();
+    let eps = 4.0 * 0.05 / system.total_mass();
+    let shed = [
+        1.0 / (1.0 - eps / 2.0),
+        1.0 / (1.0 - eps / 2.0),
+        system.total_inertia() / 0.7,
+    ];
+    for (k, bound) in [(40.0, 5e-3), (80.0, 2.5e-3)] {
+        for (c, (r, limit)) in ratios(2.0, k).iter().zip(shed).enumerate() {
+            assert!(
+                (r / limit - 1.0).abs() < bound,
+                "{c} at {k}: {r} vs {limit}"
+            );
+        }
+    }
+    for (n, bound) in [(40.0, 4e-3), (80.0, 1e-3)] {
+        for (c, r) in ratios(n, 2.0).iter().enumerate() {
+            assert!((r - 1.0).abs() < bound, "{c} at n = {n}: {r}");
+        }
+    }
+}
+
+#[test]
+fn a_single_group_sometimes_leaves_more_than_the_locked_rotor() {
+    // s3-single-group's prose: where the loads drive mostly the other whirl
+    // and the group raises it, R_1 > 1; such cases are among those drawn
+    use cpva::claim::Check;
+    use cpva::proofs::s3_single_group::CLAIM;
+    use proptest::strategy::ValueTree;
+    let mut runner = proptest::test_runner::TestRunner::deterministic();
+    let mut above = 0;
+    for _ in 0..128 {
+        let case = CLAIM.cases().new_tree(&mut runner).unwrap().current();
+        if CLAIM.reference(&case).is_ok_and(|r| r.values[0] > 1.0) {
+            above += 1;
+        }
+    }
+    assert!(above >= 5, "R_1 > 1 on only {above} of 128 cases");
+}
