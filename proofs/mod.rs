@@ -94,6 +94,7 @@ pub mod s3_eq18_translation_amplitudes;
 pub mod s3_eq20_rotational;
 pub mod s3_eq21_secular;
 pub mod s3_eq22_23_rotation;
+pub mod s3_higher_harmonic;
 pub mod s3_matrix_structure;
 pub mod s3_mode_excitation;
 pub mod s3_mode_shapes;
@@ -103,6 +104,7 @@ pub mod s3_projection_phase;
 pub mod s3_rotation_tuning;
 pub mod s3_secular_in_time;
 pub mod s3_single_group;
+pub mod s3_translation_orders;
 pub mod s3_translation_tuning;
 pub mod s3_whirl_excitation;
 pub mod s4_common;
@@ -143,6 +145,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s3_mode_shapes::CLAIM,
         &s3_whirl_excitation::CLAIM,
         &s3_mode_excitation::CLAIM,
+        &s3_translation_orders::CLAIM,
         &s3_eq16_absorber_equation::CLAIM,
         &s3_eq17_harmonic_substitution::CLAIM,
         &s3_projection_phase::CLAIM,
@@ -151,6 +154,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s3_amplitudes_on_model::CLAIM,
         &s3_translation_tuning::CLAIM,
         &s3_single_group::CLAIM,
+        &s3_higher_harmonic::CLAIM,
         &s3_eq20_rotational::CLAIM,
         &s3_eq21_secular::CLAIM,
         &s3_secular_in_time::CLAIM,

@@ -1,0 +1,220 @@
+//! §3.1: "In systems whose dominant vibration excitation order is for
+//! j ≠ 1, absorbers tuned to the orders N ± 1 are ineffective because A_j
+//! and B_j in Eqs. (18a), (18b) and (18c) do not vanish. Instead the tuning
+//! would be to orders jN ± 1."
+//!
+//! On the model, groups tuned to `N - 1` and `N + 1` are off tuning at the
+//! orders `jN -+ 1` of a harmonic `j >= 2`, and leave the forward whirl at
+//! `jN - 1` (`A_j`) and the backward whirl at `jN + 1` (`B_j`) at
+//! `1 / (1 - t)` of the locked rotor's, `t` the sum of the two groups'
+//! coupling terms (s4-detuning-amplitude): not zero, and how much is left is
+//! the law's. Reference: the full model's steady response
+//! ([`crate::response`]) to a random forcing of the measured whirl at each
+//! order (as the substructure loads drive them), over the locked rotor's.
+//! Candidate: `|1 / (1 - t)|`. Cases: `N` from 3 to 8, `j` 2 or 3, groups
+//! of three to six absorbers at `N - 1` and `N + 1`, random rotors at a
+//! tenth to five times the bearing critical speed; cases within `1e-3` of
+//! a coupled resonance left out.
+
+use super::s4_common::{law, terms};
+use crate::claim::*;
+use crate::response::{Harmonic, Plant};
+use crate::system::strategy::{arb_magnitude, rotor_at_ratio};
+use crate::system::{Group, System};
+use num_complex::Complex64 as C64;
+use proptest::prelude::*;
+use serde::Serialize;
+
+static META: Meta = Meta {
+    id: "s3-higher-harmonic",
+    title: "groups at N -+ 1 leave A_j and B_j of a higher harmonic, by the law off tuning",
+    source: Source {
+        equation: "",
+        section: "§3.1",
+    },
+    statement: r"\text{for } j \ge 2 \text{, groups at } N \pm 1 \text{ leave } |A_j|, |B_j| \text{ at } |1/(1 - t)| \text{ of the locked rotor's, } t \text{ the two groups' coupling terms at } jN \mp 1",
+    printed: PRINTED,
+    correction: None,
+    reference: "the full model's steady response with groups at N - 1 and N + 1 to a random forward forcing at jN - 1 and backward forcing at jN + 1: |A_j| and |B_j| over the locked rotor's",
+    candidate: "|1 / (1 - t)| from the two groups' coupling terms (the law of s4-detuning-amplitude)",
+    mutations: &[
+        Mutation {
+            id: "removed",
+            description: "groups at N -+ 1 remove A_j and B_j for every j",
+        },
+        Mutation {
+            id: "untouched",
+            description: "groups off tuning leave the locked rotor's A_j and B_j (t = 0)",
+        },
+    ],
+};
+
+/// The printed sentences (§3.1, after the UH-60 paragraph).
+const PRINTED: &str = r"\text{In systems whose dominant vibration excitation order is for } j \neq 1\text{, absorbers tuned to the orders } N \pm 1 \text{ are ineffective because } A_j \text{ and } B_j \text{ in Eqs. (18a), (18b) and (18c) do not vanish. Instead the tuning would be to orders } jN \pm 1\text{. The dominant excitation order of vibration in the system should be known to optimally choose the tuning orders.}";
+
+/// The claim.
+pub struct HigherHarmonic;
+
+/// The catalogue entry.
+pub static CLAIM: HigherHarmonic = HigherHarmonic;
+
+/// Groups at `N -+ 1` forced at `jN -+ 1`.
+#[derive(Clone, Debug, Serialize)]
+pub struct HigherCase {
+    /// The rotor with its two groups.
+    pub system: System,
+    /// `jN`.
+    pub jn: u32,
+    /// The forcing of the forward whirl at `jN - 1` and of the backward
+    /// whirl at `jN + 1` (`F_x` of each), as `(re, im)`.
+    pub forces: [(f64, f64); 2],
+}
+
+impl HigherCase {
+    /// The law's `t` for `A_j` (forward at `jN - 1`) and `B_j` (backward at
+    /// `jN + 1`).
+    fn coupling(&self) -> [f64; 2] {
+        let jn = f64::from(self.jn);
+        let sum = |v: &Vec<f64>| v.iter().sum::<f64>();
+        [
+            sum(&terms(&self.system, jn - 1.0, Form::Printed)[0]),
+            sum(&terms(&self.system, jn + 1.0, Form::Printed)[1]),
+        ]
+    }
+}
+
+fn arb_case() -> impl Strategy<Value = HigherCase> {
+    let group = || {
+        (
+            3u32..=6,
+            arb_magnitude(-3.0, -1.0),
+            0.1f64..1.0,
+            0.0f64..360.0,
+        )
+    };
+    (
+        (3u32..=8, 2u32..=3),
+        (group(), group()),
+        (
+            arb_magnitude(0.0, 3.0),
+            arb_magnitude(-1.0, 2.0),
+            arb_magnitude(3.0, 7.0),
+            arb_magnitude(-1.0, 0.7),
+        ),
+        prop::array::uniform2((-1.0f64..1.0, -1.0f64..1.0))
+            .prop_filter("a forcing", |f| f.iter().all(|(a, b)| a.hypot(*b) > 0.1)),
+    )
+        .prop_filter_map(
+            "pivots apart, away from a coupled resonance",
+            |((n, j), (g1, g2), rotor, forces)| {
+                let (mass, inertia, bearing_stiffness, ratio) = rotor;
+                let make = |(count, m, pivot_radius, offset_deg): (u32, f64, f64, f64),
+                            order: f64| Group {
+                    count,
+                    mass: m * mass,
+                    pivot_radius,
+                    path_radius: None,
+                    tuning_order: Some(order),
+                    offset_deg,
+                    damping: 0.0,
+                };
+                let nf = f64::from(n);
+                let groups = vec![make(g1, nf - 1.0), make(g2, nf + 1.0)];
+                let system = rotor_at_ratio(mass, inertia, bearing_stiffness, ratio, groups, None)?;
+                let case = HigherCase {
+                    system,
+                    jn: j * n,
+                    forces,
+                };
+                case.coupling()
+                    .iter()
+                    .all(|t| (1.0 - t).abs() > 1e-3)
+                    .then_some(case)
+            },
+        )
+}
+
+impl Check for HigherHarmonic {
+    type Case = HigherCase;
+
+    fn meta(&self) -> &Meta {
+        &META
+    }
+
+    fn cases(&self) -> BoxedStrategy<HigherCase> {
+        arb_case().boxed()
+    }
+
+    fn reference(&self, case: &HigherCase) -> Result<Reference, Undecided> {
+        let plant = Plant::of(&case.system).map_err(|e| Undecided(e.to_string()))?;
+        let i = C64::i();
+        let jn = f64::from(case.jn);
+        let mut values = Vec::new();
+        for (slot, (order, sigma)) in [(jn - 1.0, 1.0), (jn + 1.0, -1.0)].into_iter().enumerate() {
+            let (re, im) = case.forces[slot];
+            let f = C64::new(re, im);
+            // a forward force has F_x = i F_y, a backward one F_x = -i F_y
+            let h = Harmonic {
+                order,
+                fx: f,
+                fy: -sigma * i * f,
+                torque: C64::new(0.0, 0.0),
+            };
+            let free = plant.steady(&h).map_err(|e| Undecided(e.to_string()))?;
+            let locked = plant.locked(&h).map_err(|e| Undecided(e.to_string()))?;
+            let whirl = |q: &[C64; 3]| q[0] + sigma * i * q[1];
+            values.push((whirl(&free.rotor) / whirl(&locked)).norm());
+        }
+        let scale = values.iter().fold(1.0f64, |a, v| a.max(*v));
+        Ok(Reference { values, scale })
+    }
+
+    fn candidate(&self, case: &HigherCase, form: Form) -> Result<Candidate, Undecided> {
+        let values: Vec<f64> = case
+            .coupling()
+            .iter()
+            .map(|&t| match form {
+                Form::Mutant("removed") => 0.0,
+                Form::Mutant("untouched") => 1.0,
+                _ => law(&[t]).abs(),
+            })
+            .collect();
+        let scale = values.iter().fold(1.0f64, |a, v| a.max(*v));
+        Ok(Candidate::all(values, scale))
+    }
+
+    fn tolerance(&self, case: &HigherCase) -> Tolerance {
+        // round-off of the solves and the law, amplified by the law's
+        // denominator (terms over value), the locked whirl row at jN Omega
+        // and the gaps n_g^2 - k^2
+        let jn = f64::from(case.jn);
+        let mut factor: f64 = 1.0;
+        for (slot, k) in [(0usize, jn - 1.0), (1, jn + 1.0)] {
+            let t = &terms(&case.system, k, Form::Printed)[slot];
+            let sum: f64 = t.iter().sum();
+            let size: f64 = t.iter().map(|v| v.abs()).sum();
+            factor = factor.max((1.0 + size) / (1.0 - sum).abs());
+            for g in super::s4_common::groups(&case.system) {
+                factor = factor.max((g.3 * g.3 + k * k) / (g.3 * g.3 - k * k).abs());
+            }
+        }
+        let r = &case.system.rotor;
+        let inertial = case.system.total_mass() * jn * jn * r.speed * r.speed;
+        let row = (r.bearing_stiffness + inertial) / (r.bearing_stiffness - inertial).abs();
+        Tolerance::roundoff(64 * case.system.dof()).scaled(factor * row)
+    }
+
+    fn component(&self, case: &HigherCase, index: usize) -> String {
+        let jn = case.jn;
+        match index {
+            0 => format!(
+                "|A_j|: forward whirl at jN - 1 = {} over the locked rotor's",
+                jn - 1
+            ),
+            _ => format!(
+                "|B_j|: backward whirl at jN + 1 = {} over the locked rotor's",
+                jn + 1
+            ),
+        }
+    }
+}

@@ -1,0 +1,162 @@
+//! §3.1: "From Eq. (13) and the known frequency content of F_x and F_y in
+//! Eqs. (4) and (5), the steady state oscillation frequencies of every
+//! a_i(t) associated with a translational mode are (jN ± 1)Ω for j = 1, 2,
+//! …, ∞. Thus, the rotor steady state translational vibrations x(t) and
+//! y(t) have the same frequencies."
+//!
+//! The forcing of Eq. (13) is the net force of §2, whose orders the paper
+//! takes from its Eqs. (4)-(5): `jN -+ 1` for `j >= 1`. Those equations
+//! leave out the `j = 0` member of the `jN + 1` family (erratum of eq04,
+//! eq05): the loads also reach the hub at order 1, and no absorber removes
+//! that (x-order-one). So the rotor translates in steady state at the orders
+//! `jN -+ 1` with `j >= 0`, order 1 included.
+//!
+//! Reference: the full model's steady response ([`crate::response`]) to the
+//! substructure loads of §2 (summed directly over the substructures, each
+//! order cleaned of round-off whirls), at every integer order from 1 to
+//! `(j + 1) N + 1` (the loads' truncation): the translation
+//! `sqrt(|x|^2 + |y|^2)` at each order over the largest (the round-off
+//! allowed is relative to the largest response at any order, rotation and
+//! absorbers included, over that). Candidate: zero at
+//! every order outside the family, nothing at the family's orders. Printed:
+//! the family `jN -+ 1`, `j >= 1`; corrected: `j >= 0`. The printed form
+//! fails exactly where the loads have a backward whirl at order 1 (the
+//! declared failure set, from the loads alone). Cases: those of the tuning
+//! claims ([`crate::response::strategy::arb_tuning_case`]).
+
+use crate::claim::*;
+use crate::response::strategy::{Role, TuningCase, arb_tuning_case};
+use proptest::prelude::*;
+
+static META: Meta = Meta {
+    id: "s3-translation-orders",
+    title: "in steady state the rotor translates only at orders jN -+ 1, order 1 included",
+    source: Source {
+        equation: "",
+        section: "§3.1",
+    },
+    statement: r"\text{the steady translation } (x, y) \text{ vanishes at every order but } jN \pm 1,\ j \ge 0 \text{ (order 1 included)}",
+    printed: r"\text{From Eq. (13) and the known frequency content of } F_x \text{ and } F_y \text{ in Eqs. (4) and (5), the steady state oscillation frequencies of every } a_i(t) \text{ associated with a translational mode are } (jN \pm 1)\Omega \text{ for } j = 1, 2, \dots, \infty\text{. Thus, the rotor steady state translational vibrations } x(t) \text{ and } y(t) \text{ have the same frequencies.}",
+    correction: Some(Correction {
+        latex: r"\text{the same with } j \ge 0 \text{: the rotor also translates at order 1, the } j = 0 \text{ member of the } jN + 1 \text{ family}",
+        why: "The paper takes the force's orders from its Eqs. (4)-(5), which leave out the j = 0 term of the jN + 1 family (eq04, eq05). The first harmonic of the loads reaches the hub as a backward whirl at order 1, a force fixed in space, and the rotor keeps the bearing's static deflection there whatever the absorbers (x-order-one).",
+        kind: ErratumKind::Error,
+        difference: r"\text{the printed orders fail exactly where the loads have a backward whirl at order 1}",
+    }),
+    reference: "the full model's steady translation sqrt(|x|^2 + |y|^2) at every integer order from 1 to (j + 1) N + 1 under the substructure loads of §2, over the largest of them",
+    candidate: "zero at every order outside jN -+ 1 (printed: j >= 1; corrected: j >= 0), nothing at the family's orders",
+    mutations: &[
+        Mutation {
+            id: "torque-orders",
+            description: "the translation at the torque's orders jN, not at jN -+ 1",
+        },
+        Mutation {
+            id: "one-family",
+            description: "the translation only at jN - 1 (the family of A_j)",
+        },
+    ],
+};
+
+/// The claim.
+pub struct TranslationOrders;
+
+/// The catalogue entry.
+pub static CLAIM: TranslationOrders = TranslationOrders;
+
+/// The orders compared: 1 to `(j + 1) N + 1`.
+fn orders(case: &TuningCase) -> Vec<usize> {
+    (1..=((case.j + 1) * case.n() + 1) as usize).collect()
+}
+
+/// Whether `order` is in the family `jN -+ 1` with `j >= j_min` under a
+/// form.
+fn in_family(order: usize, n: usize, form: Form) -> bool {
+    let j_min = if form == Form::Printed { 1 } else { 0 };
+    let minus = (order + 1).is_multiple_of(n) && (order + 1) / n >= j_min.max(1);
+    let plus = order >= 1 && (order - 1).is_multiple_of(n) && (order - 1) / n >= j_min;
+    match form {
+        Form::Mutant("torque-orders") => order.is_multiple_of(n),
+        Form::Mutant("one-family") => minus,
+        _ => minus || plus,
+    }
+}
+
+impl Check for TranslationOrders {
+    type Case = TuningCase;
+
+    fn meta(&self) -> &Meta {
+        &META
+    }
+
+    fn cases(&self) -> BoxedStrategy<TuningCase> {
+        arb_tuning_case().boxed()
+    }
+
+    fn counterexample(&self) -> Option<TuningCase> {
+        // every coefficient nonzero: the loads whirl backward at order 1
+        TuningCase::example(4, 1, &[(Role::Minus, 4), (Role::Plus, 4)])
+    }
+
+    fn reference(&self, case: &TuningCase) -> Result<Reference, Undecided> {
+        let loads = case.loads().map_err(Undecided)?;
+        // the response's size at each order, in lengths: the translation,
+        // the rotation times the longest arm and the absorbers' arcs; the
+        // solve's round-off at an order is relative to it (a large rotation
+        // at a torque order leaks its round-off into the translation)
+        let arm = case
+            .system
+            .absorbers
+            .iter()
+            .map(|a| a.arm())
+            .fold(0.0f64, f64::max);
+        let mut values = Vec::new();
+        let mut size: f64 = 0.0;
+        for order in orders(case) {
+            let a = case
+                .at(&loads, order)
+                .map_err(|e| Undecided(e.to_string()))?;
+            let s = &a.steady;
+            let arcs = s.absorbers.iter().map(|z| z.norm()).fold(0.0f64, f64::max);
+            size = size.max(s.translation() + arm * s.rotation() + arcs);
+            values.push(s.translation());
+        }
+        let largest = values.iter().copied().fold(0.0f64, f64::max);
+        if largest == 0.0 {
+            return Err(Undecided(
+                "the rotor does not translate at any order".into(),
+            ));
+        }
+        Ok(Reference {
+            values: values.iter().map(|v| v / largest).collect(),
+            scale: size / largest,
+        })
+    }
+
+    fn candidate(&self, case: &TuningCase, form: Form) -> Result<Candidate, Undecided> {
+        let n = case.n() as usize;
+        Ok(Candidate {
+            values: orders(case)
+                .into_iter()
+                .map(|o| (!in_family(o, n, form)).then_some(0.0))
+                .collect(),
+            scale: 1.0,
+        })
+    }
+
+    fn declared(&self, case: &TuningCase) -> Result<Declared<f64>, Undecided> {
+        let loads = case.loads().map_err(Undecided)?;
+        let (_, backward) = case.harmonic(&loads, 1).whirls();
+        Ok(Declared::Fails(backward.norm() > 0.0))
+    }
+
+    fn tolerance(&self, case: &TuningCase) -> Tolerance {
+        Tolerance::roundoff(16 * case.system.dof())
+    }
+
+    fn component(&self, _case: &TuningCase, index: usize) -> String {
+        format!(
+            "translation at order {} over the largest order's",
+            index + 1
+        )
+    }
+}
