@@ -8,7 +8,9 @@
 //! `jN - 1` (`A_j`) and the backward whirl at `jN + 1` (`B_j`) at
 //! `1 / (1 - t)` of the locked rotor's, `t` the sum of the two groups'
 //! coupling terms (s4-detuning-amplitude): not zero, and how much is left is
-//! the law's. Reference: the full model's steady response
+//! the law's. "Ineffective" is more than that: near the critical speed of
+//! the whirls at `jN Omega` the terms grow and the groups can reduce
+//! `A_j`, `B_j` strongly; the check shows "do not vanish", with the size. Reference: the full model's steady response
 //! ([`crate::response`]) to a random forcing of the measured whirl at each
 //! order (as the substructure loads drive them), over the locked rotor's.
 //! Candidate: `|1 / (1 - t)|`. Cases: `N` from 3 to 8, `j` 2 or 3, groups
@@ -32,7 +34,7 @@ static META: Meta = Meta {
         equation: "",
         section: "§3.1",
     },
-    statement: r"\text{for } j \ge 2 \text{, groups at } N \pm 1 \text{ leave } |A_j|, |B_j| \text{ at } |1/(1 - t)| \text{ of the locked rotor's, } t \text{ the two groups' coupling terms at } jN \mp 1",
+    statement: r"\text{for } j \ge 2 \text{, groups of } N_g \ge 3 \text{ at } N \pm 1 \text{ leave } |A_j|, |B_j| \text{ at } |1/(1 - t)| \text{ of the locked rotor's, } t \text{ the two groups' coupling terms at } jN \mp 1",
     printed: PRINTED,
     correction: None,
     reference: "the full model's steady response with groups at N - 1 and N + 1 to a random forward forcing at jN - 1 and backward forcing at jN + 1: |A_j| and |B_j| over the locked rotor's",
@@ -188,16 +190,17 @@ impl Check for HigherHarmonic {
         // denominator (terms over value), the locked whirl row at jN Omega
         // and the gaps n_g^2 - k^2
         let jn = f64::from(case.jn);
-        let mut factor: f64 = 1.0;
+        let (mut laws, mut gaps): (f64, f64) = (1.0, 1.0);
         for (slot, k) in [(0usize, jn - 1.0), (1, jn + 1.0)] {
             let t = &terms(&case.system, k, Form::Printed)[slot];
             let sum: f64 = t.iter().sum();
             let size: f64 = t.iter().map(|v| v.abs()).sum();
-            factor = factor.max((1.0 + size) / (1.0 - sum).abs());
+            laws = laws.max((1.0 + size) / (1.0 - sum).abs());
             for g in super::s4_common::groups(&case.system) {
-                factor = factor.max((g.3 * g.3 + k * k) / (g.3 * g.3 - k * k).abs());
+                gaps = gaps.max((g.3 * g.3 + k * k) / (g.3 * g.3 - k * k).abs());
             }
         }
+        let factor = laws * gaps;
         let r = &case.system.rotor;
         let inertial = case.system.total_mass() * jn * jn * r.speed * r.speed;
         let row = (r.bearing_stiffness + inertial) / (r.bearing_stiffness - inertial).abs();

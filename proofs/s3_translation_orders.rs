@@ -15,16 +15,25 @@
 //! substructure loads of §2 (summed directly over the substructures, each
 //! order cleaned of round-off whirls), at every integer order from 1 to
 //! `(j + 1) N + 1` (the loads' truncation): the translation
-//! `sqrt(|x|^2 + |y|^2)` at each order over the largest (the round-off
-//! allowed is relative to the largest response at any order, rotation and
-//! absorbers included, over that). Candidate: zero at
+//! `sqrt(|x|^2 + |y|^2)` at each order over that order's response size
+//! (translation, rotation times the longest arm, largest absorber arc: the
+//! solve's round-off at the order is relative to it; the bound carries the
+//! translational rows' conditioning at the whirls of the orders compared).
+//! Candidate: zero at
 //! every order outside the family, nothing at the family's orders. Printed:
 //! the family `jN -+ 1`, `j >= 1`; corrected: `j >= 0`. The printed form
 //! fails exactly where the loads have a backward whirl at order 1 (the
-//! declared failure set, from the loads alone). Cases: those of the tuning
-//! claims ([`crate::response::strategy::arb_tuning_case`]).
+//! declared failure set, from the loads alone; its other half, a load
+//! without order 1 on which the printed family holds, is a test in
+//! `tests/response.rs`, since drawn loads always reach order 1). Cases:
+//! those of the tuning claims
+//! ([`crate::response::strategy::arb_tuning_case`]). What the check can
+//! catch: translation at orders the loads do not force (above the cleaning
+//! floor), the torque's reaching the translation at `jN`, and the
+//! translation at order 1.
 
 use crate::claim::*;
+use crate::response::Plant;
 use crate::response::strategy::{Role, TuningCase, arb_tuning_case};
 use proptest::prelude::*;
 
@@ -43,7 +52,7 @@ static META: Meta = Meta {
         kind: ErratumKind::Error,
         difference: r"\text{the printed orders fail exactly where the loads have a backward whirl at order 1}",
     }),
-    reference: "the full model's steady translation sqrt(|x|^2 + |y|^2) at every integer order from 1 to (j + 1) N + 1 under the substructure loads of §2, over the largest of them",
+    reference: "the full model's steady translation sqrt(|x|^2 + |y|^2) at every integer order from 1 to (j + 1) N + 1 under the substructure loads of §2, each over that order's response size (translation, rotation times the longest arm, largest absorber arc)",
     candidate: "zero at every order outside jN -+ 1 (printed: j >= 1; corrected: j >= 0), nothing at the family's orders",
     mutations: &[
         Mutation {
@@ -99,10 +108,12 @@ impl Check for TranslationOrders {
 
     fn reference(&self, case: &TuningCase) -> Result<Reference, Undecided> {
         let loads = case.loads().map_err(Undecided)?;
-        // the response's size at each order, in lengths: the translation,
-        // the rotation times the longest arm and the absorbers' arcs; the
-        // solve's round-off at an order is relative to it (a large rotation
-        // at a torque order leaks its round-off into the translation)
+        let plant = Plant::of(&case.system).map_err(|e| Undecided(e.to_string()))?;
+        // each order's translation over that order's response size, in
+        // lengths: the translation, the rotation times the longest arm and
+        // the largest absorber arc (the solve's round-off at an order is
+        // relative to it: a torque order's rotation leaks its round-off
+        // into the translation)
         let arm = case
             .system
             .absorbers
@@ -110,26 +121,19 @@ impl Check for TranslationOrders {
             .map(|a| a.arm())
             .fold(0.0f64, f64::max);
         let mut values = Vec::new();
-        let mut size: f64 = 0.0;
         for order in orders(case) {
-            let a = case
-                .at(&loads, order)
+            let s = plant
+                .steady(&case.harmonic(&loads, order))
                 .map_err(|e| Undecided(e.to_string()))?;
-            let s = &a.steady;
             let arcs = s.absorbers.iter().map(|z| z.norm()).fold(0.0f64, f64::max);
-            size = size.max(s.translation() + arm * s.rotation() + arcs);
-            values.push(s.translation());
+            let size = s.translation() + arm * s.rotation() + arcs;
+            values.push(if size > 0.0 {
+                s.translation() / size
+            } else {
+                0.0
+            });
         }
-        let largest = values.iter().copied().fold(0.0f64, f64::max);
-        if largest == 0.0 {
-            return Err(Undecided(
-                "the rotor does not translate at any order".into(),
-            ));
-        }
-        Ok(Reference {
-            values: values.iter().map(|v| v / largest).collect(),
-            scale: size / largest,
-        })
+        Ok(Reference { values, scale: 1.0 })
     }
 
     fn candidate(&self, case: &TuningCase, form: Form) -> Result<Candidate, Undecided> {
@@ -150,12 +154,27 @@ impl Check for TranslationOrders {
     }
 
     fn tolerance(&self, case: &TuningCase) -> Tolerance {
-        Tolerance::roundoff(16 * case.system.dof())
+        // round-off relative to each order's response, amplified by the
+        // translational rows' conditioning at the whirls (o -+ 1) Omega of
+        // the orders compared (terms over value of k_r - m_tot w^2 Omega^2)
+        let r = &case.system.rotor;
+        let m_tot = case.system.total_mass();
+        let n = case.n() as usize;
+        let rows = orders(case)
+            .into_iter()
+            .filter(|&o| !in_family(o, n, Form::Corrected))
+            .flat_map(|o| [o as f64 - 1.0, o as f64 + 1.0])
+            .map(|w| {
+                let inertial = m_tot * w * w * r.speed * r.speed;
+                (r.bearing_stiffness + inertial) / (r.bearing_stiffness - inertial).abs()
+            })
+            .fold(1.0f64, f64::max);
+        Tolerance::roundoff(16 * case.system.dof()).scaled(rows)
     }
 
     fn component(&self, _case: &TuningCase, index: usize) -> String {
         format!(
-            "translation at order {} over the largest order's",
+            "translation at order {} over the response's size there",
             index + 1
         )
     }

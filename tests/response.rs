@@ -441,3 +441,31 @@ fn a_single_group_sometimes_leaves_more_than_the_locked_rotor() {
     }
     assert!(above >= 5, "R_1 > 1 on only {above} of 128 cases");
 }
+
+#[test]
+fn without_an_order_one_load_the_printed_translation_orders_hold() {
+    // the other half of s3-translation-orders' failure set: loads with no
+    // order-1 coefficients leave the rotor still at order 1, and the
+    // printed family (j >= 1) then holds and is declared to
+    use cpva::claim::{Check, Declared, Form};
+    use cpva::proofs::s3_translation_orders::CLAIM;
+    use cpva::response::strategy::{Role, TuningCase};
+    let mut case = TuningCase::example(4, 1, &[(Role::Minus, 4), (Role::Plus, 4)]).unwrap();
+    let subs = case.system.substructures.as_mut().unwrap();
+    for list in [&mut subs.p, &mut subs.q, &mut subs.s, &mut subs.t] {
+        list[1] = 0.0;
+    }
+    assert_eq!(CLAIM.declared(&case).unwrap(), Declared::Fails(false));
+    let reference = CLAIM.reference(&case).unwrap();
+    let printed = CLAIM.candidate(&case, Form::Printed).unwrap();
+    let bound = CLAIM.tolerance(&case).bound(1.0);
+    for (r, p) in reference.values.iter().zip(&printed.values) {
+        if let Some(p) = p {
+            assert!((r - p).abs() <= bound, "{r} against {p}");
+        }
+    }
+    // and with the order-1 load back, the printed family fails at order 1
+    let full = TuningCase::example(4, 1, &[(Role::Minus, 4), (Role::Plus, 4)]).unwrap();
+    assert_eq!(CLAIM.declared(&full).unwrap(), Declared::Fails(true));
+    assert!(CLAIM.reference(&full).unwrap().values[0] > 0.1);
+}
