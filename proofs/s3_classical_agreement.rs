@@ -45,6 +45,22 @@ use num_complex::Complex64 as C64;
 use proptest::prelude::*;
 use serde::Serialize;
 
+/// The controls both claims share: slips of the classical model.
+const MUTATIONS: &[Mutation] = &[
+    Mutation {
+        id: "locked-inertia-twice",
+        description: "the absorbers' effective inertias added to J_tot (their locked inertia counted twice) instead of to J_r",
+    },
+    Mutation {
+        id: "orders-not-squares",
+        description: "the effective inertia with n_g / (n_g - k) for n_g^2 / (n_g^2 - k^2)",
+    },
+    Mutation {
+        id: "pivot-arm",
+        description: "the effective inertia with the pivot radius l_g for the arm l_g + r_g",
+    },
+];
+
 static META: Meta = Meta {
     id: "s3-classical-agreement",
     title: "the rotation is the purely rotational model's, with the rotor free to translate",
@@ -57,20 +73,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "the full model with the rotor free to translate: its steady rotation under a random force and torque at order k, as mu (-k^2 Omega^2 J_tot) / T",
     candidate: "the purely rotational model with Den Hartog's effective inertias: J_tot / (J_r + sum_g N_g I_g(k))",
-    mutations: &[
-        Mutation {
-            id: "locked-inertia-twice",
-            description: "the absorbers' effective inertias added to J_tot (their locked inertia counted twice) instead of to J_r",
-        },
-        Mutation {
-            id: "orders-not-squares",
-            description: "the effective inertia with n_g / (n_g - k) for n_g^2 / (n_g^2 - k^2)",
-        },
-        Mutation {
-            id: "pivot-arm",
-            description: "the effective inertia with the pivot radius l_g for the arm l_g + r_g",
-        },
-    ],
+    mutations: MUTATIONS,
 };
 
 static MODES_META: Meta = Meta {
@@ -85,20 +88,7 @@ static MODES_META: Meta = Meta {
     correction: None,
     reference: "the full model with the rotor free to translate: the number of its rotational modes (Im lambda > 0) and their orders |lambda| / Omega, from the modes of Eq. (11), classified",
     candidate: "the purely rotational model with Den Hartog's effective inertias: p modes for p groups of distinct orders, at the roots of J_r + sum_g N_g I_g(nu) = 0",
-    mutations: &[
-        Mutation {
-            id: "locked-inertia-twice",
-            description: "the absorbers' effective inertias added to J_tot (their locked inertia counted twice) instead of to J_r",
-        },
-        Mutation {
-            id: "orders-not-squares",
-            description: "the effective inertia with n_g / (n_g - k) for n_g^2 / (n_g^2 - k^2)",
-        },
-        Mutation {
-            id: "pivot-arm",
-            description: "the effective inertia with the pivot radius l_g for the arm l_g + r_g",
-        },
-    ],
+    mutations: MUTATIONS,
 };
 
 /// The claim.

@@ -18,7 +18,7 @@
 //! tenth to five times the bearing critical speed; cases within `1e-3` of
 //! a coupled resonance left out.
 
-use super::s4_common::{law, terms};
+use super::s4_common::{gap_conditioning, law, law_conditioning, terms, whirl_row};
 use crate::claim::*;
 use crate::response::{Harmonic, Plant};
 use crate::system::strategy::{arb_magnitude, rotor_at_ratio};
@@ -192,18 +192,13 @@ impl Check for HigherHarmonic {
         let jn = f64::from(case.jn);
         let (mut laws, mut gaps): (f64, f64) = (1.0, 1.0);
         for (slot, k) in [(0usize, jn - 1.0), (1, jn + 1.0)] {
-            let t = &terms(&case.system, k, Form::Printed)[slot];
-            let sum: f64 = t.iter().sum();
-            let size: f64 = t.iter().map(|v| v.abs()).sum();
-            laws = laws.max((1.0 + size) / (1.0 - sum).abs());
-            for g in super::s4_common::groups(&case.system) {
-                gaps = gaps.max((g.3 * g.3 + k * k) / (g.3 * g.3 - k * k).abs());
-            }
+            laws = laws.max(law_conditioning(
+                &terms(&case.system, k, Form::Printed)[slot],
+            ));
+            gaps = gaps.max(gap_conditioning(&case.system, k));
         }
         let factor = laws * gaps;
-        let r = &case.system.rotor;
-        let inertial = case.system.total_mass() * jn * jn * r.speed * r.speed;
-        let row = (r.bearing_stiffness + inertial) / (r.bearing_stiffness - inertial).abs();
+        let row = whirl_row(&case.system, jn);
         Tolerance::roundoff(64 * case.system.dof()).scaled(factor * row)
     }
 

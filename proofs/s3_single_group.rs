@@ -40,7 +40,7 @@
 //! critical speed, substructure coefficients over six decades; cases
 //! within `1e-3` of a coupled resonance left out.
 
-use super::s4_common::terms;
+use super::s4_common::{law_conditioning, terms, whirl_row};
 use crate::claim::*;
 use crate::response::ResponseError;
 use crate::response::strategy::{Role, TuningCase};
@@ -286,12 +286,8 @@ impl Check for SingleGroup {
         // round-off of the solves and the loads' sums, amplified by the
         // law's denominator 1 - t and by the locked whirl's Z_N (terms over
         // value)
-        let t = case.coupling(Form::Printed);
-        let r = &case.single.system.rotor;
-        let n = case.n();
-        let inertial = case.single.system.total_mass() * n * n * r.speed * r.speed;
-        let row = (r.bearing_stiffness + inertial) / (r.bearing_stiffness - inertial).abs();
-        let law = (1.0 + t.abs()) / (1.0 - t).abs();
+        let row = whirl_row(&case.single.system, case.n());
+        let law = law_conditioning(&[case.coupling(Form::Printed)]);
         Tolerance::roundoff(64 * case.both.system.dof()).scaled(row * law)
     }
 

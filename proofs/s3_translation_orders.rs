@@ -32,6 +32,7 @@
 //! floor), the torque's reaching the translation at `jN`, and the
 //! translation at order 1.
 
+use super::s4_common::whirl_row;
 use crate::claim::*;
 use crate::response::Plant;
 use crate::response::strategy::{Role, TuningCase, arb_tuning_case};
@@ -157,17 +158,12 @@ impl Check for TranslationOrders {
         // round-off relative to each order's response, amplified by the
         // translational rows' conditioning at the whirls (o -+ 1) Omega of
         // the orders compared (terms over value of k_r - m_tot w^2 Omega^2)
-        let r = &case.system.rotor;
-        let m_tot = case.system.total_mass();
         let n = case.n() as usize;
         let rows = orders(case)
             .into_iter()
             .filter(|&o| !in_family(o, n, Form::Corrected))
             .flat_map(|o| [o as f64 - 1.0, o as f64 + 1.0])
-            .map(|w| {
-                let inertial = m_tot * w * w * r.speed * r.speed;
-                (r.bearing_stiffness + inertial) / (r.bearing_stiffness - inertial).abs()
-            })
+            .map(|w| whirl_row(&case.system, w))
             .fold(1.0f64, f64::max);
         Tolerance::roundoff(16 * case.system.dof()).scaled(rows)
     }

@@ -1,7 +1,9 @@
-//! What the §4 claims share: the law of the rotor's amplitudes off tuning
-//! (s4-detuning-amplitude), each whirl and the rotation over the locked
-//! rotor's as `1 / (1 - sum_g t_g)`, with its coupling terms `t_g` in
-//! closed form from the layout's parameters.
+//! What the §4 claims share (and the §3.1 claims that read the same law):
+//! the law of the rotor's amplitudes off tuning (s4-detuning-amplitude),
+//! each whirl and the rotation over the locked rotor's as
+//! `1 / (1 - sum_g t_g)`, with its coupling terms `t_g` in closed form from
+//! the layout's parameters, and the round-off amplifications a check of it
+//! carries.
 
 use crate::claim::Form;
 use crate::system::System;
@@ -56,4 +58,42 @@ pub fn terms(system: &System, k: f64, form: Form) -> [Vec<f64>; 3] {
 /// The law `1 / (1 - sum)` of one set of terms.
 pub fn law(terms: &[f64]) -> f64 {
     1.0 / (1.0 - terms.iter().sum::<f64>())
+}
+
+/// A law's denominator `1 - sum t`: its terms over its value, the
+/// round-off amplification of the law.
+pub fn law_conditioning(terms: &[f64]) -> f64 {
+    (1.0 + terms.iter().map(|v| v.abs()).sum::<f64>()) / (1.0 - terms.iter().sum::<f64>()).abs()
+}
+
+/// The locked rotor's whirl row at `w Omega` in the fixed frame,
+/// `k_r - m_tot w^2 Omega^2`: its terms over its value.
+pub fn whirl_row(system: &System, w: f64) -> f64 {
+    let r = &system.rotor;
+    let inertial = system.total_mass() * w * w * r.speed * r.speed;
+    (r.bearing_stiffness + inertial) / (r.bearing_stiffness - inertial).abs()
+}
+
+/// The largest of the groups' `n_g^2 - k^2` (terms over value), groups
+/// tuned to `k` left out.
+pub fn gap_conditioning(system: &System, k: f64) -> f64 {
+    groups(system)
+        .iter()
+        .filter(|g| g.3 != k)
+        .map(|g| (g.3 * g.3 + k * k) / (g.3 * g.3 - k * k).abs())
+        .fold(1.0f64, f64::max)
+}
+
+/// The round-off amplification of a check of the three laws at order `k`:
+/// the largest law's denominator, the locked whirl rows at `(k +- 1)
+/// Omega` and the gaps.
+pub fn law_check_conditioning(system: &System, k: f64) -> f64 {
+    let laws = terms(system, k, Form::Printed)
+        .iter()
+        .map(|g| law_conditioning(g))
+        .fold(1.0f64, f64::max);
+    let rows = whirl_row(system, k + 1.0)
+        .max(whirl_row(system, k - 1.0))
+        .max(1.0);
+    laws * rows * gap_conditioning(system, k)
 }

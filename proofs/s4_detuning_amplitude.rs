@@ -38,7 +38,7 @@
 //! within a thousandth of a coupled resonance left out (the ratio's
 //! conditioning).
 
-use super::s4_common::{groups, terms};
+use super::s4_common::{groups, law_check_conditioning, terms};
 use crate::claim::*;
 use crate::response::{Harmonic, Plant};
 use crate::system::System;
@@ -184,28 +184,8 @@ impl Check for DetuningAmplitude {
         // cancellations they carry: each law's denominator (its terms over
         // its value), the locked whirl's row k_r - m_tot (k +- 1)^2 Omega^2
         // (its terms over its value), and each group's n_g^2 - k^2
-        let t = terms(&case.system, case.order, Form::Printed);
-        let laws = t
-            .iter()
-            .map(|g| {
-                (1.0 + g.iter().map(|v| v.abs()).sum::<f64>()) / (1.0 - g.iter().sum::<f64>()).abs()
-            })
-            .fold(1.0f64, f64::max);
-        let r = &case.system.rotor;
-        let k = case.order;
-        let m_tot = case.system.total_mass();
-        let rows = [k + 1.0, k - 1.0]
-            .iter()
-            .map(|w| {
-                let inertial = m_tot * w * w * r.speed * r.speed;
-                (r.bearing_stiffness + inertial) / (r.bearing_stiffness - inertial).abs()
-            })
-            .fold(1.0f64, f64::max);
-        let gaps = groups(&case.system)
-            .iter()
-            .map(|g| (g.3 * g.3 + k * k) / (g.3 * g.3 - k * k).abs())
-            .fold(1.0f64, f64::max);
-        Tolerance::roundoff(64 * case.system.dof()).scaled(laws * rows * gaps)
+        let factor = law_check_conditioning(&case.system, case.order);
+        Tolerance::roundoff(64 * case.system.dof()).scaled(factor)
     }
 
     fn component(&self, _case: &DetunedCase, index: usize) -> String {

@@ -51,7 +51,7 @@
 //! cases within `1e-3` of a coupled resonance or `1e-6` of the locked
 //! level left out.
 
-use super::s4_common::{law, terms};
+use super::s4_common::{law, law_check_conditioning, terms};
 use crate::claim::*;
 use crate::response::{Harmonic, Plant};
 use crate::system::strategy::{arb_magnitude, rotor_at_ratio};
@@ -342,29 +342,8 @@ const WHAT: [&str; 3] = ["forward whirl x + iy", "backward whirl x - iy", "rotat
 /// denominator (terms over value), the locked whirl rows and the gaps
 /// `n_g^2 - k_2^2`, as in s4-detuning-amplitude.
 fn law_tolerance(case: &SpilloverCase) -> Tolerance {
-    let k = case.orders[1];
-    let t = terms(&case.first, k, Form::Printed);
-    let laws = t
-        .iter()
-        .map(|g| {
-            (1.0 + g.iter().map(|v| v.abs()).sum::<f64>()) / (1.0 - g.iter().sum::<f64>()).abs()
-        })
-        .fold(1.0f64, f64::max);
-    let r = &case.first.rotor;
-    let m_tot = case.first.total_mass();
-    let rows = [k + 1.0, k - 1.0]
-        .iter()
-        .map(|w| {
-            let inertial = m_tot * w * w * r.speed * r.speed;
-            (r.bearing_stiffness + inertial) / (r.bearing_stiffness - inertial).abs()
-        })
-        .fold(1.0f64, f64::max);
-    let gaps = super::s4_common::groups(&case.first)
-        .iter()
-        .filter(|g| g.3 != k)
-        .map(|g| (g.3 * g.3 + k * k) / (g.3 * g.3 - k * k).abs())
-        .fold(1.0f64, f64::max);
-    Tolerance::roundoff(64 * case.both.dof()).scaled(laws * rows * gaps)
+    let factor = law_check_conditioning(&case.first, case.orders[1]);
+    Tolerance::roundoff(64 * case.both.dof()).scaled(factor)
 }
 
 static NO_INTERFERENCE_META: Meta = Meta {
