@@ -50,15 +50,14 @@
 //!   (`s4_detuning_amplitude`), three groups per harmonic
 //!   (`s4_three_groups`), one group between `jN -+ 1`
 //!   (`s4_compromise_tuning`), spillover and other groups
-//!   (`s4_spillover`); what they share: `s4_common`.
+//!   (`s4_spillover`), the speed (`s4_speed_independence`); what they
+//!   share: `s4_common`.
 //! - Beyond the paper: the free nonlinear model conserves energy and angular
 //!   momentum, and its dampers are what they say (`beyond`).
 //! - The coverage map of the whole paper (`coverage`, data in
 //!   `coverage.toml`) and the book's figures (`figures`).
 //!
-//! Not yet checked as claims of their own: the speed independence of §4
-//! (seen in the tuning claims' cases), the spillover remedy, and a few
-//! readings of §3 (see the coverage map).
+//! Not yet checked: a few readings of §3 (see the coverage map).
 
 use crate::claim::Claim;
 
@@ -111,6 +110,7 @@ pub mod s4_common;
 pub mod s4_compromise_tuning;
 pub mod s4_detuning_amplitude;
 pub mod s4_general_forces;
+pub mod s4_speed_independence;
 pub mod s4_spillover;
 pub mod s4_three_groups;
 pub mod s4_torque_coefficients;
@@ -172,6 +172,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s4_compromise_tuning::CLAIM,
         &s4_spillover::CLAIM,
         &s4_spillover::NO_INTERFERENCE,
+        &s4_speed_independence::CLAIM,
         &beyond::conservation::CLAIM,
         &beyond::damping::CLAIM,
         &beyond::mode_counts::CLAIM,

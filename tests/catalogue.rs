@@ -130,6 +130,7 @@ claim_tests! {
     s4_compromise_tuning => "s4-compromise-tuning",
     s4_spillover => "s4-spillover",
     s4_no_interference => "s4-no-interference",
+    s4_speed_independence => "s4-speed-independence",
     x_conservation => "x-conservation",
     x_damping => "x-damping",
     x_mode_counts => "x-mode-counts",

@@ -1,0 +1,156 @@
+//! §4: "With zero damping in the system and perfect tuning of the
+//! absorbers, the rotor vibrations in Eqs. (18a), (18b), (18c) and (23) at
+//! the chosen order are zero at any speed. Thus, the optimal tuning orders
+//! of the absorbers for rotor translational and rotational vibration
+//! reductions are independent on the system rotor speed."
+//!
+//! A pendulum absorber's natural frequency is `n Omega` with `n^2 = l / r`
+//! fixed by its geometry, so a group tuned to an order stays tuned at every
+//! speed, and so does its cancellation. Reference: the full model's steady
+//! response ([`crate::response`]) to the substructure loads of §2 on the
+//! same layout at five speeds, `0.05`, `0.3`, `1`, `3` and `20` times the
+//! case's, at each of `jN - 1`, `jN`, `jN + 1` where a group is tuned (for
+//! the translation a group of three or more): the tuned amplitude over the
+//! locked rotor's at that speed. Candidate: zero at every speed. Cases:
+//! those of the tuning claims
+//! ([`crate::response::strategy::arb_tuning_case`]), whose speeds already
+//! span a tenth to five times the bearing critical speed, so the five
+//! speeds reach from 0.005 to 100 times it.
+
+use super::s4_common::{law, terms};
+use crate::claim::*;
+use crate::response::strategy::{TuningCase, arb_tuning_case};
+use proptest::prelude::*;
+
+static META: Meta = Meta {
+    id: "s4-speed-independence",
+    title: "a tuned group's cancellation holds at every speed",
+    source: Source {
+        equation: "",
+        section: "§4",
+    },
+    statement: r"\text{a group tuned to an order of harmonic } j \text{ removes its amplitude at every speed } \Omega \text{ (the pendulum's frequency is } n \Omega\text{)}",
+    printed: r"\text{According to Eqs. (18a), (18b), (18c) and (23), the rotor vibration amplitudes can be reduced at any rotor speed by tuning the absorber properly to the orders specified above. With zero damping in the system and perfect tuning of the absorbers, the rotor vibrations in Eqs. (18a), (18b), (18c) and (23) at the chosen order are zero at any speed. Thus, the optimal tuning orders of the absorbers for rotor translational and rotational vibration reductions are independent on the system rotor speed.}",
+    correction: None,
+    reference: "the full model's steady response to the substructure loads at five speeds (0.05 to 20 times the case's) on the same layout: at each tuned order of harmonic j, the tuned amplitude over the locked rotor's at that speed",
+    candidate: "zero at every speed",
+    mutations: &[Mutation {
+        id: "fixed-frequency",
+        description: "the absorbers tuned in rad/s at the case's speed (a spring-mass absorber): at speed f Omega a group's order is n / f, and the amplitude follows the law off tuning",
+    }],
+};
+
+/// The claim.
+pub struct SpeedIndependence;
+
+/// The catalogue entry.
+pub static CLAIM: SpeedIndependence = SpeedIndependence;
+
+/// The speeds, as multiples of the case's.
+const FACTORS: [f64; 5] = [0.05, 0.3, 1.0, 3.0, 20.0];
+
+/// The tuned orders of harmonic `j` compared, with whether each is the
+/// rotation's: `jN -+ 1` where a group of three or more is tuned, `jN`
+/// where any group is.
+fn tuned(case: &TuningCase) -> Vec<(f64, bool)> {
+    let jn = f64::from(case.j * case.n());
+    [(jn - 1.0, false), (jn, true), (jn + 1.0, false)]
+        .into_iter()
+        .filter(|&(o, rotation)| {
+            if rotation {
+                case.tuned_to(o)
+            } else {
+                case.isotropic_at(o)
+            }
+        })
+        .collect()
+}
+
+/// The same case at `factor` times its speed.
+fn at_speed(case: &TuningCase, factor: f64) -> TuningCase {
+    let mut c = case.clone();
+    c.system.rotor.speed *= factor;
+    c
+}
+
+impl Check for SpeedIndependence {
+    type Case = TuningCase;
+
+    fn meta(&self) -> &Meta {
+        &META
+    }
+
+    fn cases(&self) -> BoxedStrategy<TuningCase> {
+        arb_tuning_case()
+            .prop_filter("a tuned group at an order of harmonic j", |c| {
+                !tuned(c).is_empty()
+            })
+            .boxed()
+    }
+
+    fn reference(&self, case: &TuningCase) -> Result<Reference, Undecided> {
+        let mut values = Vec::new();
+        for f in FACTORS {
+            let c = at_speed(case, f);
+            let loads = c.loads().map_err(Undecided)?;
+            for (order, rotation) in tuned(case) {
+                let a = c
+                    .at(&loads, order as usize)
+                    .map_err(|e| Undecided(e.to_string()))?;
+                let r = if rotation {
+                    a.rotation()
+                } else {
+                    a.translation()
+                };
+                if !r.is_finite() {
+                    return Err(Undecided(format!("no locked amplitude at order {order}")));
+                }
+                values.push(r);
+            }
+        }
+        Ok(Reference { values, scale: 1.0 })
+    }
+
+    fn candidate(&self, case: &TuningCase, form: Form) -> Result<Candidate, Undecided> {
+        let mut values = Vec::new();
+        for f in FACTORS {
+            for (order, rotation) in tuned(case) {
+                values.push(Some(match form {
+                    Form::Mutant("fixed-frequency") if f != 1.0 => {
+                        // every absorber's frequency fixed in rad/s: order n / f
+                        let mut c = at_speed(case, f);
+                        for a in &mut c.system.absorbers {
+                            let n = a.order();
+                            a.retune_keeping_arm(n / f);
+                        }
+                        let t = terms(&c.system, order, Form::Printed);
+                        let slot = if rotation {
+                            2
+                        } else if order < f64::from(case.j * case.n()) {
+                            0
+                        } else {
+                            1
+                        };
+                        law(&t[slot]).abs()
+                    }
+                    _ => 0.0,
+                }));
+            }
+        }
+        Ok(Candidate { values, scale: 1.0 })
+    }
+
+    fn tolerance(&self, case: &TuningCase) -> Tolerance {
+        Tolerance::roundoff(16 * case.system.dof())
+    }
+
+    fn component(&self, case: &TuningCase, index: usize) -> String {
+        let t = tuned(case);
+        let (order, rotation) = t[index % t.len()];
+        format!(
+            "{} at the tuned order {order}, at {} times the speed, over the locked rotor's",
+            if rotation { "rotation" } else { "translation" },
+            FACTORS[index / t.len()]
+        )
+    }
+}
