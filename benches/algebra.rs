@@ -1,7 +1,9 @@
 //! Speed of the exact derivations (run with `cargo bench --bench algebra`).
 //!
 //! Targets (release build): Eq. (4) derived for N = 64, I = 194 well under
-//! a second; every N from 1 to 64 in under a few seconds.
+//! a second; every N from 1 to 64 in under a few seconds; Eqs. (3)-(7) for
+//! every N (symbolic indices, every regime, nothing truncated) well under a
+//! second (0.1 s).
 
 use std::time::Instant;
 
@@ -36,10 +38,33 @@ fn main() {
         report.verdict
     );
 
+    // Eqs. (3)-(7) for every N: one substructure's load, the rewrite in
+    // every regime, and the canonical form of each result
+    use cpva::algebra::series::Regime;
+    use cpva::system::exact::general::{General, RangeRule};
+    let start = Instant::now();
+    let mut segments = 0;
+    for which in [Net::Fx, Net::Fy, Net::Torque] {
+        let g = General::new(which);
+        for r in Regime::split(g.threshold.max(3)) {
+            let s = g.net(r, RangeRule::Ceiling).expect("derived");
+            segments += s.canonical().expect("decided").len();
+        }
+    }
+    let general = start.elapsed();
+    println!(
+        "Eqs. (4), (5), (7) for every N (regimes N = 1, N = 2, N >= 3): {:.6} s ({segments} canonical segments)",
+        general.as_secs_f64()
+    );
+
     let target_one = 1.0;
     let target_all = 5.0;
-    if one.as_secs_f64() > target_one || all.as_secs_f64() > target_all {
-        eprintln!("slower than the targets ({target_one} s, {target_all} s)");
+    let target_general = 0.1;
+    if one.as_secs_f64() > target_one
+        || all.as_secs_f64() > target_all
+        || general.as_secs_f64() > target_general
+    {
+        eprintln!("slower than the targets ({target_one} s, {target_all} s, {target_general} s)");
         std::process::exit(1);
     }
 }

@@ -75,6 +75,8 @@ pub type Coefficients = (f64, f64, f64, f64);
 pub struct ForceForm {
     /// The factor in front of the sum (`N / 2` as printed).
     pub factor: f64,
+    /// First `j` of the `jN - 1` branch (1 as printed and corrected).
+    pub j_min_minus: u64,
     /// First `j` of the `jN + 1` branch (1 as printed, 0 corrected).
     pub j_min_plus: u64,
     /// Leave out the `jN - 1` term that lands on order 0 (`N = 1`,
@@ -89,6 +91,7 @@ impl ForceForm {
     pub fn printed(n: u32) -> Self {
         ForceForm {
             factor: f64::from(n) / 2.0,
+            j_min_minus: 1,
             j_min_plus: 1,
             skip_order_zero: false,
             minus_shift: -1,
@@ -118,7 +121,7 @@ pub fn closed_form_spectrum(
     let n = i64::from(loads.n);
     let mut j: i64 = 0;
     while j * n - 1 <= max as i64 {
-        if j >= 1 {
+        if j >= form.j_min_minus as i64 {
             let order = j * n + form.minus_shift;
             if !(form.skip_order_zero && j * n - 1 == 0) && (0..=max as i64).contains(&order) {
                 let (a, b) = minus(loads.coefficients(j * n - 1));
@@ -142,7 +145,9 @@ pub fn closed_form_spectrum(
 /// `minus-branch-*-sign` and `plus-branch-*-sign` flip on one coefficient
 /// of the `jN - 1` and `jN + 1` branches (eq04 and eq05 name the
 /// coefficient each flips). `order-jN` places the `jN - 1` branch at order
-/// `jN`, `factor-N` uses the factor `N` in place of `N / 2`.
+/// `jN`, `factor-N` uses the factor `N` in place of `N / 2`,
+/// `minus-from-two` starts the `jN - 1` branch at `j = 2` (an off-by-one
+/// in an index range).
 pub fn force_settings(n: u32, form: crate::claim::Form) -> (ForceForm, f64, f64) {
     use crate::claim::Form;
     let mut settings = match form {
@@ -152,6 +157,7 @@ pub fn force_settings(n: u32, form: crate::claim::Form) -> (ForceForm, f64, f64)
     match form {
         Form::Mutant("order-jN") => settings.minus_shift = 0,
         Form::Mutant("factor-N") => settings.factor = f64::from(n),
+        Form::Mutant("minus-from-two") => settings.j_min_minus = 2,
         _ => {}
     }
     let minus = match form {
@@ -183,7 +189,7 @@ pub fn closed_form(
     let mut out = Trig::zero();
     let mut j: i64 = 0;
     while j * n - 1 <= max {
-        if j >= 1 {
+        if j >= form.j_min_minus as i64 {
             let order = j * n + form.minus_shift;
             if !(form.skip_order_zero && j * n - 1 == 0) && (0..=max).contains(&order) {
                 let (a, b) = minus(coefficients(j * n - 1, truncation));
@@ -233,4 +239,200 @@ pub fn exact_closed_form(
             None => crate::claim::exact::undeclared(&n),
         },
     )
+}
+
+/// The letters of Eq. (2) and the placeholder symbols the coefficient maps
+/// of the closed forms are read through.
+const LETTERS: [&str; 4] = ["P", "Q", "S", "T"];
+
+fn placeholders() -> SymbolicCoefficients {
+    (
+        Poly::sym("P"),
+        Poly::sym("Q"),
+        Poly::sym("S"),
+        Poly::sym("T"),
+    )
+}
+
+/// `factor sum_{j in range} [a cos(x theta) + b sin(x theta)]` with `a`,
+/// `b` linear in the letters of `u = N j + offset` and `x = u + shift`, as
+/// families in exponential form (`cos x = (e^{ix} + e^{-ix}) / 2`,
+/// `sin x = (e^{ix} - e^{-ix}) / 2i`).
+pub fn real_families(
+    (a, b): (Poly, Poly),
+    factor: &Poly,
+    offset: i64,
+    from: i64,
+    to: Option<i64>,
+    shift: i64,
+) -> Vec<crate::algebra::series::Family> {
+    use crate::algebra::number::{Cq, q};
+    let mut out = Vec::new();
+    for letter in LETTERS {
+        let s = crate::algebra::Sym::new(letter);
+        let (al, bl) = (a.derivative(s), b.derivative(s));
+        if al.is_zero() && bl.is_zero() {
+            continue;
+        }
+        for sign in [1i64, -1] {
+            // (a -+ i b) / 2 on e^{+-ix}
+            let w = &al.scale(&Cq::real(q(1, 2))) - &bl.scale(&Cq::new(q(0, 1), q(sign, 2)));
+            out.push(crate::algebra::series::Family {
+                weight: factor * &w,
+                letter,
+                offset,
+                from,
+                to,
+                alpha: sign,
+                beta: sign * shift,
+            });
+        }
+    }
+    out
+}
+
+/// A constant `w X_u` (the steady term, `u = 0`).
+pub fn steady_family(letter: &'static str, weight: Poly) -> crate::algebra::series::Family {
+    crate::algebra::series::Family {
+        weight,
+        letter,
+        offset: 0,
+        from: 0,
+        to: Some(0),
+        alpha: 0,
+        beta: 0,
+    }
+}
+
+/// The closed forms of Eqs. (4)-(5) for every `N` of a regime, assembled
+/// as the formula reads (the same settings and coefficient maps as
+/// [`closed_form`]), nothing truncated: `factor sum_{j >= j_min} {minus at
+/// jN - 1 + plus at jN + 1}`, where `factor` is `N / 2` (or `N`). The
+/// corrected form's side condition `jN - 1 >= 1` starts the `jN - 1`
+/// branch at `j = 2` for `N = 1`.
+pub fn general_closed_form(
+    regime: crate::algebra::series::Regime,
+    form: ForceForm,
+    minus: impl Fn(SymbolicCoefficients) -> (Poly, Poly),
+    plus: impl Fn(SymbolicCoefficients) -> (Poly, Poly),
+) -> Result<crate::algebra::series::Series, String> {
+    use crate::algebra::series::{Regime, Series, big_n};
+    // the factor is N/2 or N: its multiple of N, read at N = 1
+    let factor = &Poly::var(big_n())
+        * &Poly::rational(crate::algebra::q((form.factor * 2.0).round() as i64, 2));
+    let mut from_minus = form.j_min_minus as i64;
+    if form.skip_order_zero {
+        // the first j >= j_min with jN - 1 >= 1
+        match regime {
+            Regime::Exactly(n) => {
+                while from_minus * n as i64 - 1 < 1 {
+                    from_minus += 1;
+                }
+            }
+            Regime::AtLeast(t) if t >= 2 || from_minus >= 2 => {}
+            Regime::AtLeast(t) => {
+                return Err(format!(
+                    "N >= {t} does not decide whether jN - 1 >= 1 at j = {from_minus}"
+                ));
+            }
+        }
+    }
+    let mut families = real_families(
+        minus(placeholders()),
+        &factor,
+        -1,
+        from_minus,
+        None,
+        form.minus_shift + 1,
+    );
+    families.extend(real_families(
+        plus(placeholders()),
+        &factor,
+        1,
+        form.j_min_plus as i64,
+        None,
+        0,
+    ));
+    Ok(Series::new(regime, families))
+}
+
+/// The check of a closed form of §2 (Eqs. (4), (5), (7)) for every `N`
+/// and `j`: the net load derived from Eqs. (1)-(2) with the cyclic-sum
+/// rule as a rewrite on index sets, in each regime of `N` (`N = 1`, ...,
+/// `N >= t`, the bound `t` raised until every form compared is decided),
+/// against `closed(regime, form)`; each regime's derived series is
+/// cross-checked against the concrete derivation at every `N <= 64` in it.
+pub fn general_check(
+    meta: &crate::claim::Meta,
+    which: Net,
+    closed: fn(
+        crate::algebra::series::Regime,
+        crate::claim::Form,
+    ) -> Result<crate::algebra::series::Series, String>,
+    declared: Option<
+        fn(crate::algebra::series::Regime) -> Result<crate::algebra::series::Series, String>,
+    >,
+) -> crate::claim::exact::ExactReport {
+    use crate::algebra::series::Regime;
+    use crate::claim::Form;
+    use crate::system::exact::general::{General, RangeRule, cross_check};
+    let general = General::new(which);
+    // the bound from which the rewrite and every form compared are decided
+    let mut forms = vec![Form::Printed];
+    if meta.correction.is_some() {
+        forms.push(Form::Corrected);
+    }
+    forms.extend(meta.mutations.iter().map(|m| Form::Mutant(m.id)));
+    let mut t = general.threshold;
+    loop {
+        let r = Regime::AtLeast(t);
+        let mut need = general
+            .net(r, RangeRule::Ceiling)
+            .map_or(t, |s| s.threshold());
+        for f in &forms {
+            if let Ok(s) = closed(r, *f) {
+                need = need.max(s.threshold());
+            }
+        }
+        if let Some(Ok(s)) = declared.map(|d| d(r)) {
+            need = need.max(s.threshold());
+        }
+        if need <= t {
+            break;
+        }
+        t = need;
+    }
+    let regimes = Regime::split(t);
+    let mut report = crate::claim::exact::judge(
+        meta,
+        &format!(
+            "Eqs. (1)-(2) as infinite series, summed over k by the cyclic-sum rule as a rewrite on index sets, against the closed form for every N and j, in the regimes {} (each cross-checked against the concrete derivation at every N <= 64 in it)",
+            regimes
+                .iter()
+                .map(Regime::label)
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+        &regimes,
+        Regime::label,
+        |&r, record| {
+            let s = general.net(r, RangeRule::Ceiling)?;
+            cross_check(which, &s, 64)?;
+            Ok(crate::claim::exact::Derived {
+                parts: vec![s],
+                derivation: if record {
+                    general.derivation(which, &regimes)
+                } else {
+                    crate::algebra::derivation::Derivation::new(meta.id)
+                },
+            })
+        },
+        |&r, form| Ok(vec![Some(closed(r, form)?)]),
+        |&r| match declared {
+            Some(d) => Ok(crate::claim::Declared::Difference(vec![d(r)?])),
+            None => crate::claim::exact::undeclared(&r),
+        },
+    );
+    report.derivation_instance = Some("every N".into());
+    report
 }

@@ -12,10 +12,12 @@
 //! steady `-S_0` survives too (the `jN - 1 = 0` term of the printed form
 //! gives only half of it).
 
+use super::s2_common::{closed_form, closed_form_spectrum, exact_closed_form, force_settings};
 use super::s2_common::{
-    closed_form, closed_form_spectrum, exact_closed_form, force_settings, load_tolerance,
-    net_loads, spectrum_component,
+    general_check, general_closed_form, load_tolerance, net_loads, real_families,
+    spectrum_component, steady_family,
 };
+use crate::algebra::series::{Regime, Series, big_n};
 use crate::algebra::{Poly, Trig};
 use crate::claim::exact::ExactReport;
 use crate::claim::*;
@@ -62,6 +64,10 @@ static META: Meta = Meta {
         Mutation {
             id: "plus-branch-sin-sign",
             description: "+ (P + T) sin in place of - (P + T) sin at order jN + 1",
+        },
+        Mutation {
+            id: "minus-from-two",
+            description: "the jN - 1 branch summed from j = 2 (an off-by-one in an index range)",
         },
     ],
 };
@@ -123,11 +129,24 @@ impl Check for Eq05 {
         true
     }
 
+    fn has_general(&self) -> bool {
+        true
+    }
+
     fn exact(&self) -> Option<ExactReport> {
         // computed once: it depends on neither seed nor case count
         static CELL: std::sync::OnceLock<Option<ExactReport>> = std::sync::OnceLock::new();
-        CELL.get_or_init(|| Some(exact_closed_form(&META, Net::Fy, symbolic, Some(declared))))
-            .clone()
+        CELL.get_or_init(|| {
+            let mut r = exact_closed_form(&META, Net::Fy, symbolic, Some(declared));
+            r.general = Some(Box::new(general_check(
+                &META,
+                Net::Fy,
+                general,
+                Some(general_declared),
+            )));
+            Some(r)
+        })
+        .clone()
     }
 
     fn tolerance(&self, case: &LoadCase) -> Tolerance {
@@ -173,4 +192,47 @@ pub fn declared(n: u64) -> Trig {
             - &Trig::constant(&coefficient("S", 0, t) * &Poly::rational(crate::algebra::q(1, 2)));
     }
     d
+}
+
+/// The closed form for every `N` of a regime (see
+/// [`general_closed_form`]): the same settings as [`symbolic`], nothing
+/// truncated; the corrected form's `-delta_{N1} S_0` in the regime `N = 1`.
+pub fn general(regime: Regime, form: Form) -> Result<Series, String> {
+    // the factor's multiple of N is read from the settings at N = 1
+    let (settings, minus, plus) = force_settings(1, form);
+    let (minus_cos, plus_sin) = (-minus, -plus);
+    let (mc, ps) = (Poly::int(minus_cos as i64), Poly::int(plus_sin as i64));
+    let mut s = general_closed_form(
+        regime,
+        settings,
+        |(p, q, s, t)| (&mc * &(&q + &s), &p - &t),
+        |(p, q, s, t)| (&q - &s, &ps * &(&p + &t)),
+    )?;
+    if form != Form::Printed {
+        match regime {
+            Regime::Exactly(1) => s.families.push(steady_family("S", Poly::int(-1))),
+            Regime::AtLeast(1) => return Err("N >= 1 does not decide delta_{N1}".into()),
+            _ => {}
+        }
+    }
+    Ok(s)
+}
+
+/// What the correction declares for every `N` of a regime: the `j = 0`
+/// term of the `jN + 1` branch, and at `N = 1` minus half of `S_0`.
+pub fn general_declared(regime: Regime) -> Result<Series, String> {
+    let half_n = &Poly::var(big_n()) * &Poly::rational(crate::algebra::q(1, 2));
+    let (p, q, s, t) = (
+        Poly::sym("P"),
+        Poly::sym("Q"),
+        Poly::sym("S"),
+        Poly::sym("T"),
+    );
+    let mut f = real_families((&q - &s, -&(&p + &t)), &half_n, 1, 0, Some(0), 0);
+    match regime {
+        Regime::Exactly(1) => f.push(steady_family("S", Poly::rational(crate::algebra::q(-1, 2)))),
+        Regime::AtLeast(1) => return Err("N >= 1 does not decide delta_{N1}".into()),
+        _ => {}
+    }
+    Ok(Series::new(regime, f))
 }

@@ -6,8 +6,9 @@
 //! onto each order. Candidate: the printed closed form: a constant
 //! `-N L S_0` and the orders `jN` only.
 
-use super::s2_common::exact_closed_form;
+use super::s2_common::{exact_closed_form, general_check, real_families, steady_family};
 use super::s2_common::{load_tolerance, net_loads, spectrum_component};
+use crate::algebra::series::{Regime, Series, big_n};
 use crate::algebra::{Poly, Trig};
 use crate::claim::exact::ExactReport;
 use crate::claim::*;
@@ -46,6 +47,14 @@ static META: Meta = Meta {
         Mutation {
             id: "steady-without-N",
             description: "steady torque -L S_0 in place of -N L S_0",
+        },
+        Mutation {
+            id: "from-j-zero",
+            description: "the sum over j from j = 0 (an off-by-one in an index range: S_0 counted twice)",
+        },
+        Mutation {
+            id: "from-j-two",
+            description: "the sum over j from j = 2 (an off-by-one in an index range: order N left out)",
         },
     ],
 };
@@ -86,7 +95,7 @@ impl Check for Eq07 {
         };
         spectrum.add(0, sign * steady * l.s[0], 0.0);
         let n = l.n as usize;
-        for order in (n..=max).step_by(n) {
+        for order in (n * first_j(form) as usize..=max).step_by(n) {
             let (_, _, s, t) = l.coefficients(order as i64);
             let (a, b) = if form == Form::Mutant("cos-sin-swapped") {
                 (t, s)
@@ -105,11 +114,19 @@ impl Check for Eq07 {
         true
     }
 
+    fn has_general(&self) -> bool {
+        true
+    }
+
     fn exact(&self) -> Option<ExactReport> {
         // computed once: it depends on neither seed nor case count
         static CELL: std::sync::OnceLock<Option<ExactReport>> = std::sync::OnceLock::new();
-        CELL.get_or_init(|| Some(exact_closed_form(&META, Net::Torque, symbolic, None)))
-            .clone()
+        CELL.get_or_init(|| {
+            let mut r = exact_closed_form(&META, Net::Torque, symbolic, None);
+            r.general = Some(Box::new(general_check(&META, Net::Torque, general, None)));
+            Some(r)
+        })
+        .clone()
     }
 
     fn tolerance(&self, case: &LoadCase) -> Tolerance {
@@ -138,7 +155,7 @@ pub fn symbolic(n: u64, form: Form) -> Trig {
     };
     let mut t = Trig::constant(&steady * &coefficient("S", 0, truncation));
     let n = n as i64;
-    let mut order = n;
+    let mut order = n * first_j(form);
     while order <= truncation + 1 {
         let (s, tt) = (
             coefficient("S", order, truncation),
@@ -153,4 +170,38 @@ pub fn symbolic(n: u64, form: Form) -> Trig {
         order += n;
     }
     t
+}
+
+/// The first `j` of the sum (1 as printed).
+fn first_j(form: Form) -> i64 {
+    match form {
+        Form::Mutant("from-j-zero") => 0,
+        Form::Mutant("from-j-two") => 2,
+        _ => 1,
+    }
+}
+
+/// Eq. (7) for every `N` of a regime, nothing truncated.
+pub fn general(regime: Regime, form: Form) -> Result<Series, String> {
+    let l = Poly::sym("L");
+    let sign = if form == Form::Mutant("no-minus") {
+        1
+    } else {
+        -1
+    };
+    let nl = &(&Poly::int(sign) * &Poly::var(big_n())) * &l;
+    let steady = if form == Form::Mutant("steady-without-N") {
+        &Poly::int(sign) * &l
+    } else {
+        nl.clone()
+    };
+    let (s, t) = (Poly::sym("S"), Poly::sym("T"));
+    let (a, b) = if form == Form::Mutant("cos-sin-swapped") {
+        (t, s)
+    } else {
+        (s, t)
+    };
+    let mut families = vec![steady_family("S", steady)];
+    families.extend(real_families((a, b), &nl, 0, first_j(form), None, 0));
+    Ok(Series::new(regime, families))
 }

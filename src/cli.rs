@@ -290,6 +290,11 @@ pub enum Command {
         /// Print JSON (the steps, and the comparison).
         #[arg(long)]
         json: bool,
+        /// Print the derivation for every N and j (symbolic indices,
+        /// nothing truncated), with its regimes of N and, for an erratum,
+        /// the exact difference in each (eq04, eq05, eq07 have one).
+        #[arg(long)]
+        symbolic: bool,
     },
     /// Build the book: the paper's argument with the evidence beside every
     /// step, computed now from the catalogue at the default seed.
@@ -402,7 +407,12 @@ pub fn run(
                 catalogue, &only, config, json, style, quiet, progress, out, err,
             )
         }
-        Command::Derive { id, latex, json } => derive(catalogue, &id, latex, json, out, err),
+        Command::Derive {
+            id,
+            latex,
+            json,
+            symbolic,
+        } => derive(catalogue, &id, (latex, json, symbolic), out, err),
         Command::Model { file, json } => model(&file, json, out, err),
         Command::Response { file, json } => response(&file, json, out, err),
         Command::Sweep {
@@ -663,8 +673,7 @@ fn verify(
 fn derive(
     catalogue: &[&'static dyn Claim],
     id: &str,
-    latex: bool,
-    json: bool,
+    (latex, json, symbolic): (bool, bool, bool),
     out: &mut dyn Write,
     err: &mut dyn Write,
 ) -> u8 {
@@ -686,7 +695,20 @@ fn derive(
         );
         return USAGE;
     }
-    let Some(exact) = claim.exact_report() else {
+    if symbolic && !claim.has_general() {
+        let with: Vec<&str> = catalogue
+            .iter()
+            .filter(|c| c.has_general())
+            .map(|c| c.meta().id)
+            .collect();
+        let _ = writeln!(
+            err,
+            "error: claim '{id}' has no derivation for every N yet (its exact check takes N = 1..=64: drop --symbolic)\n\nclaims with one:\n  {}",
+            with.join("\n  ")
+        );
+        return USAGE;
+    }
+    let Some(mut exact) = claim.exact_report() else {
         let _ = writeln!(
             err,
             "error: claim '{id}' declares an exact check but produced no report"
@@ -694,7 +716,20 @@ fn derive(
         return FAILED;
     };
     let meta = claim.meta();
+    // the verdict of the whole exact check (both parts must agree)
     let verdict = crate::claim::exact_verdict(&exact, meta.correction.is_some());
+    if symbolic {
+        match exact.general.take() {
+            Some(g) => exact = *g,
+            None => {
+                let _ = writeln!(
+                    err,
+                    "error: claim '{id}' produced no derivation for every N"
+                );
+                return FAILED;
+            }
+        }
+    }
     let status = if verdict.acceptable() { OK } else { FAILED };
     put(
         out,

@@ -1074,3 +1074,28 @@ fn simulate_names_the_bad_argument() {
     );
     assert!(out.stdout.is_empty());
 }
+
+#[test]
+fn derive_symbolic_prints_the_derivation_for_every_n() {
+    let out = cpva(&["derive", "eq04", "--symbolic"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let t = text(&out.stdout);
+    assert!(t.contains("rewrite on index sets"), "{t}");
+    assert!(t.contains("N >= 3: the net load"), "{t}");
+    assert!(
+        t.contains("derived minus printed, for every j, N = 2"),
+        "{t}"
+    );
+    let v: serde_json::Value =
+        serde_json::from_slice(&cpva(&["derive", "eq07", "--symbolic", "--json"]).stdout)
+            .expect("JSON");
+    assert_eq!(v["instances"], 1);
+    assert_eq!(v["printed_failures"], 0);
+    // a claim with an exact check for N = 1..=64 only
+    let out = cpva(&["derive", "eq17", "--symbolic"]);
+    assert_eq!(out.status.code(), Some(2));
+    let stderr = text(&out.stderr);
+    assert!(stderr.contains("no derivation for every N"), "{stderr}");
+    assert!(stderr.contains("eq04"), "{stderr}");
+    assert!(out.stdout.is_empty());
+}

@@ -406,11 +406,7 @@ fn exact_report(printed_failures: usize, corrected_failures: usize) -> exact::Ex
         declared_failures: 0,
         declared_counterexample: None,
         controls: vec![ControlReport::from_counts(&MUTATIONS[0], 4, 4)],
-        derivation: None,
-        error: None,
-        distinct: Vec::new(),
-        derivation_instance: None,
-        outcomes: Vec::new(),
+        ..exact::ExactReport::empty("toy")
     }
 }
 
@@ -603,6 +599,22 @@ fn the_verdict_of_each_check_follows_its_counts() {
     let mut empty = exact_report(0, 0);
     empty.instances = 0;
     assert_eq!(exact_verdict(&empty, false), Undecided);
+    // a check for every N must agree with the instances
+    let with_general =
+        |sampled: exact::ExactReport, general: exact::ExactReport| exact::ExactReport {
+            general: Some(Box::new(general)),
+            ..sampled
+        };
+    let both = with_general(exact_report(1, 0), exact_report(1, 0));
+    assert_eq!(exact_verdict(&both, true), Erratum);
+    let disagree = with_general(exact_report(1, 0), exact_report(0, 0));
+    assert_eq!(exact_verdict(&disagree, true), Fails);
+    let general_fails = with_general(exact_report(0, 0), exact_report(1, 0));
+    assert_eq!(exact_verdict(&general_fails, false), Fails);
+    let mut erred = exact_report(0, 0);
+    erred.error = Some("regime too wide".into());
+    let general_erred = with_general(exact_report(0, 0), erred);
+    assert_eq!(exact_verdict(&general_erred, false), Undecided);
 }
 
 #[test]

@@ -8,6 +8,9 @@
 //!   polynomials, in the complex-exponential basis, with exact time
 //!   derivatives and a real (cos/sin) form for LaTeX.
 //! - [`cyclic`]: the cyclic-sum rule (the root-of-unity lemma) on them.
+//! - [`series`]: infinite Fourier series with symbolic indices (`u = jN +
+//!   c` over a range of `j`, weights polynomial in `N`) and their
+//!   canonical form, for the proofs for every `N`.
 //! - [`dimension`]: physical dimensions of symbols, and homogeneity.
 //! - [`derivation`]: a derivation as a replayable list of steps.
 
@@ -17,6 +20,7 @@ pub mod dimension;
 pub mod freq;
 pub mod number;
 pub mod poly;
+pub mod series;
 pub mod symbol;
 pub mod trig;
 

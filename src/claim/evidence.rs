@@ -227,9 +227,11 @@ pub struct ClaimReport {
 impl ClaimReport {
     /// Every negative control, numeric and exact.
     pub fn all_controls(&self) -> impl Iterator<Item = &ControlReport> {
-        self.controls
-            .iter()
-            .chain(self.exact.iter().flat_map(|e| e.controls.iter()))
+        self.controls.iter().chain(self.exact.iter().flat_map(|e| {
+            e.controls
+                .iter()
+                .chain(e.general.iter().flat_map(|g| g.controls.iter()))
+        }))
     }
 
     /// Each negative control's outcome over all the claim's checks: a

@@ -20,6 +20,10 @@ pub struct ExactReport {
     pub printed_failures: usize,
     /// The first such instance, and the difference (LaTeX).
     pub printed_counterexample: Option<String>,
+    /// Every instance on which the printed form differs, with the
+    /// difference (LaTeX), in order.
+    #[serde(skip)]
+    pub printed_differences: Vec<(String, String)>,
     /// Instances on which the corrected form differs (zero when it holds).
     pub corrected_failures: usize,
     /// The first such instance.
@@ -45,6 +49,12 @@ pub struct ExactReport {
     pub outcomes: Vec<(String, bool)>,
     /// Why an instance could not be derived.
     pub error: Option<String>,
+    /// The same check for every `N` (and every `j`): its instances are the
+    /// regimes of `N` (`N = 1`, ..., `N >= t`), its parts series with
+    /// symbolic indices, nothing truncated. Where present the claim's exact
+    /// verdict needs both to agree.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub general: Option<Box<ExactReport>>,
     /// The pairs of declared mutations that differ on some instance (a
     /// mutation that no check tells from another is no control of its own;
     /// see [`crate::claim::ClaimReport::indistinct_controls`]).
@@ -78,6 +88,7 @@ impl ExactReport {
             instances: 0,
             printed_failures: 0,
             printed_counterexample: None,
+            printed_differences: Vec::new(),
             corrected_failures: 0,
             corrected_counterexample: None,
             declared_failures: 0,
@@ -87,16 +98,81 @@ impl ExactReport {
             derivation_instance: None,
             outcomes: Vec::new(),
             error: None,
+            general: None,
             distinct: Vec::new(),
         }
     }
 }
 
+/// What an exact check compares: a canonical expression (a trigonometric
+/// polynomial, or a series with symbolic indices whose comparison may be
+/// undecidable in a regime too wide, an error).
+pub trait Expression: Clone {
+    /// `self - other`.
+    fn minus(&self, other: &Self) -> Result<Self, String>;
+    /// `self + other`.
+    fn plus(&self, other: &Self) -> Result<Self, String>;
+    /// Whether identically zero.
+    fn vanishes(&self) -> Result<bool, String>;
+    /// LaTeX.
+    fn to_latex(&self) -> String;
+}
+
+impl Expression for Trig {
+    fn minus(&self, other: &Self) -> Result<Self, String> {
+        Ok(self - other)
+    }
+    fn plus(&self, other: &Self) -> Result<Self, String> {
+        Ok(self + other)
+    }
+    fn vanishes(&self) -> Result<bool, String> {
+        Ok(self.is_zero())
+    }
+    fn to_latex(&self) -> String {
+        self.latex()
+    }
+}
+
+impl Expression for crate::algebra::series::Series {
+    fn minus(&self, other: &Self) -> Result<Self, String> {
+        crate::algebra::series::Series::minus(self, other)
+    }
+    fn plus(&self, other: &Self) -> Result<Self, String> {
+        crate::algebra::series::Series::plus(self, other)
+    }
+    fn vanishes(&self) -> Result<bool, String> {
+        self.is_zero()
+    }
+    fn to_latex(&self) -> String {
+        self.latex().unwrap_or_else(|e| format!(r"	ext{{{e}}}"))
+    }
+}
+
+/// Whether two lists of parts are the same (a part absent in both, or
+/// present in both with a zero difference).
+fn same_parts<E: Expression>(a: &[Option<E>], b: &[Option<E>]) -> Result<bool, String> {
+    if a.len() != b.len() {
+        return Ok(false);
+    }
+    for (x, y) in a.iter().zip(b) {
+        match (x, y) {
+            (None, None) => {}
+            (Some(x), Some(y)) => {
+                if !x.minus(y)?.vanishes()? {
+                    return Ok(false);
+                }
+            }
+            _ => return Ok(false),
+        }
+    }
+    Ok(true)
+}
+
 /// The reference of one instance: the derived expression and its steps.
-pub struct Derived {
+pub struct Derived<E = Trig> {
     /// The result, as a list of expressions compared one by one (for
     /// example one per harmonic, or one per equation).
-    pub parts: Vec<Trig>,
+    pub parts: Vec<E>,
     /// How it was obtained.
     pub derivation: Derivation,
 }
@@ -104,10 +180,10 @@ pub struct Derived {
 /// What an exact check's correction declares on one instance (see
 /// [`crate::claim::Declared`]): the parts of derived minus printed, or
 /// whether the printed form differs there at all.
-pub type ExactDeclared = crate::claim::Declared<Trig>;
+pub type ExactDeclared<E = Trig> = crate::claim::Declared<E>;
 
 /// The declaration of a claim without a correction (never called).
-pub fn undeclared<I>(_: &I) -> Result<ExactDeclared, String> {
+pub fn undeclared<I, E>(_: &I) -> Result<ExactDeclared<E>, String> {
     Err("the claim has no correction".into())
 }
 
@@ -118,14 +194,14 @@ pub fn undeclared<I>(_: &I) -> Result<ExactDeclared, String> {
 /// `candidate` returns `None` for a part about which the form says nothing
 /// on that instance. `declared` is what the correction declares the printed
 /// form gets wrong there (for a claim without a correction, [`undeclared`]).
-pub fn judge<I>(
+pub fn judge<I, E: Expression>(
     meta: &Meta,
     description: &str,
     instances: &[I],
     label: impl Fn(&I) -> String,
-    reference: impl Fn(&I, bool) -> Result<Derived, String>,
-    candidate: impl Fn(&I, Form) -> Result<Vec<Option<Trig>>, String>,
-    declared: impl Fn(&I) -> Result<ExactDeclared, String>,
+    reference: impl Fn(&I, bool) -> Result<Derived<E>, String>,
+    candidate: impl Fn(&I, Form) -> Result<Vec<Option<E>>, String>,
+    declared: impl Fn(&I) -> Result<ExactDeclared<E>, String>,
 ) -> ExactReport {
     let has_correction = meta.correction.is_some();
     let base_form = if has_correction {
@@ -137,7 +213,7 @@ pub fn judge<I>(
     let mut seen_distinct: Vec<(&'static str, &'static str)> = Vec::new();
     let mut affected = vec![0usize; meta.mutations.len()];
     let mut rejected = vec![0usize; meta.mutations.len()];
-    let differs = |derived: &Derived, cand: &[Option<Trig>]| -> Result<Option<String>, String> {
+    let differs = |derived: &Derived<E>, cand: &[Option<E>]| -> Result<Option<String>, String> {
         if cand.len() != derived.parts.len() {
             return Err(format!(
                 "{} parts derived, {} claimed",
@@ -147,12 +223,12 @@ pub fn judge<I>(
         }
         for (k, (d, c)) in derived.parts.iter().zip(cand).enumerate() {
             if let Some(c) = c {
-                let diff = d - c;
-                if !diff.is_zero() {
+                let diff = d.minus(c)?;
+                if !diff.vanishes()? {
                     return Ok(Some(format!(
                         "part {}: derived minus claimed = {}",
                         k + 1,
-                        diff.latex()
+                        diff.to_latex()
                     )));
                 }
             }
@@ -189,20 +265,22 @@ pub fn judge<I>(
                         }
                         // as in the numeric check: a difference declared
                         // where the printed form says nothing is not shown
-                        let unshown = printed
+                        let mut unshown = None;
+                        for (k, (p, d)) in printed.iter().zip(&d).enumerate() {
+                            if p.is_none() && !d.vanishes()? {
+                                unshown.get_or_insert(k);
+                            }
+                        }
+                        let amended: Vec<Option<E>> = printed
                             .iter()
                             .zip(&d)
-                            .position(|(p, d)| p.is_none() && !d.is_zero());
-                        let amended: Vec<Option<Trig>> = printed
-                            .iter()
-                            .zip(&d)
-                            .map(|(p, d)| p.as_ref().map(|p| p + d))
-                            .collect();
+                            .map(|(p, d)| p.as_ref().map(|p| p.plus(d)).transpose())
+                            .collect::<Result<_, _>>()?;
                         match unshown {
                             Some(k) => Some(format!(
                                 "part {}: the printed form says nothing where the correction declares {}",
                                 k + 1,
-                                d[k].latex()
+                                d[k].to_latex()
                             )),
                             None => differs(&derived, &amended)?.map(|left| {
                                 format!("printed plus the declared difference leaves {left}")
@@ -225,12 +303,20 @@ pub fn judge<I>(
             let mut candidates = Vec::new();
             for m in 0..meta.mutations.len() {
                 let cand = candidate(inst, Form::Mutant(meta.mutations[m].id))?;
-                let changed = cand != base;
+                let changed = !same_parts(&cand, &base)?;
                 let fails = differs(&derived, &cand)?.is_some();
                 mutants.push((changed, fails));
                 candidates.push(cand);
             }
-            for (i, j) in distinct_pairs(meta, |i, j| candidates[i] != candidates[j]) {
+            let mut told = Vec::new();
+            for i in 0..candidates.len() {
+                for j in i + 1..candidates.len() {
+                    if !same_parts(&candidates[i], &candidates[j])? {
+                        told.push((meta.mutations[i].id, meta.mutations[j].id));
+                    }
+                }
+            }
+            for (i, j) in told {
                 if !seen_distinct.contains(&(i, j)) {
                     seen_distinct.push((i, j));
                 }
@@ -255,6 +341,13 @@ pub fn judge<I>(
                     report.derivation_instance = Some(label(inst));
                 }
                 if let Some(d) = printed_diff {
+                    // the difference alone, without the message around it
+                    let latex = d
+                        .split_once("derived minus claimed = ")
+                        .map_or(d.as_str(), |(_, l)| l);
+                    report
+                        .printed_differences
+                        .push((label(inst), latex.to_string()));
                     report.printed_failures += 1;
                     report
                         .printed_counterexample

@@ -264,6 +264,12 @@ pub trait Check: Sync {
         false
     }
 
+    /// Whether the exact check carries a check for every `N` and `j`
+    /// ([`exact::ExactReport::general`]), known without computing it.
+    fn has_general(&self) -> bool {
+        false
+    }
+
     /// A name for component `index` of this case's quantities, for reports.
     fn component(&self, case: &Self::Case, index: usize) -> String {
         let _ = case;
@@ -394,6 +400,11 @@ pub trait Claim: Sync {
     fn exact_report(&self) -> Option<exact::ExactReport>;
     /// Whether the claim has an exact check (without running it).
     fn has_exact(&self) -> bool;
+    /// Whether its exact check carries one for every `N` and `j` (without
+    /// running it).
+    fn has_general(&self) -> bool {
+        false
+    }
     /// Whether its cases are expensive (it sets a case budget: a time
     /// integration per case), so that a parallel run starts it first.
     fn expensive(&self) -> bool;
@@ -417,5 +428,8 @@ impl<C: Check> Claim for C {
     }
     fn has_exact(&self) -> bool {
         Check::has_exact(self)
+    }
+    fn has_general(&self) -> bool {
+        Check::has_general(self)
     }
 }

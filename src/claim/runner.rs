@@ -465,6 +465,13 @@ fn finish(
     if let Some(e) = exact.as_ref().and_then(|e| e.error.clone()) {
         undecided.get_or_insert(e);
     }
+    if let Some(e) = exact
+        .as_ref()
+        .and_then(|e| e.general.as_ref())
+        .and_then(|g| g.error.clone())
+    {
+        undecided.get_or_insert(format!("for every N: {e}"));
+    }
     let (verdict, disagreement) = combine(numeric.as_ref().map(|n| n.verdict), exact_of);
     if let Some(d) = disagreement {
         undecided.get_or_insert(d);
@@ -481,7 +488,11 @@ fn finish(
         .map(|n| n.distinct.clone())
         .unwrap_or_default();
     if let Some(e) = &exact {
-        for pair in &e.distinct {
+        for pair in e
+            .distinct
+            .iter()
+            .chain(e.general.iter().flat_map(|g| g.distinct.iter()))
+        {
             if !distinct.contains(pair) {
                 distinct.push(*pair);
             }

@@ -36,6 +36,21 @@ pub fn numeric_verdict(
 /// otherwise than its correction declares; `erratum` when only the printed
 /// form does, as declared.
 pub fn exact_verdict(e: &ExactReport, has_correction: bool) -> Verdict {
+    let own = sampled_verdict(e, has_correction);
+    match &e.general {
+        None => own,
+        Some(g) => match (own, sampled_verdict(g, has_correction)) {
+            (a, b) if a == b => a,
+            (Verdict::Fails, _) | (_, Verdict::Fails) => Verdict::Fails,
+            (Verdict::Undecided, _) | (_, Verdict::Undecided) => Verdict::Undecided,
+            // the instances and the proof for every N disagree
+            _ => Verdict::Fails,
+        },
+    }
+}
+
+/// The verdict of one exact check, without its general part.
+fn sampled_verdict(e: &ExactReport, has_correction: bool) -> Verdict {
     if e.error.is_some() || e.instances == 0 {
         Verdict::Undecided
     } else if has_correction && (e.corrected_failures > 0 || e.declared_failures > 0) {

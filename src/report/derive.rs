@@ -29,6 +29,11 @@ pub fn derivation_text(
             "printed_counterexample": exact.printed_counterexample,
             "corrected_failures": exact.corrected_failures,
             "corrected_counterexample": exact.corrected_counterexample,
+            "printed_differences": exact
+                .printed_differences
+                .iter()
+                .map(|(instance, d)| json!({"instance": instance, "difference": d}))
+                .collect::<Vec<_>>(),
         });
         return serde_json::to_string_pretty(&v).expect("plain data") + "\n";
     }
@@ -57,6 +62,11 @@ pub fn derivation_text(
         }
         out.push_str(&derivation.text());
         out.push('\n');
+        for (regime, d) in &exact.printed_differences {
+            if exact.general.is_none() && exact.derivation_instance.as_deref() == Some("every N") {
+                let _ = writeln!(out, "derived minus printed, for every j, {regime}: {d}");
+            }
+        }
         if exact.outcomes.len() > 1 {
             let by = |identical: bool| {
                 exact

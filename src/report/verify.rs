@@ -56,18 +56,7 @@ pub fn to_json(reports: &[ClaimReport], config: &RunConfig, rounding: Rounding) 
                     "counterexample": e.counterexample.as_ref().map(counterexample),
                 })),
                 "counterexample": r.counterexample.as_ref().map(counterexample),
-                "exact": r.exact.as_ref().map(|e| json!({
-                    "description": e.description,
-                    "instances": e.instances,
-                    "printed_failures": e.printed_failures,
-                    "printed_counterexample": e.printed_counterexample,
-                    "corrected_failures": e.corrected_failures,
-                    "corrected_counterexample": e.corrected_counterexample,
-                    "declared_failures": e.declared_failures,
-                    "declared_counterexample": e.declared_counterexample,
-                    "derivation_steps": e.derivation.as_ref().map_or(0, |d| d.steps.len()),
-                    "negative_controls": e.controls.iter().map(control_json).collect::<Vec<_>>(),
-                })),
+                "exact": r.exact.as_ref().map(exact_json),
                 "undecided": r.undecided,
                 "undecided_case": r.undecided_case.as_ref().map(|c| json!({
                     "index": c.index,
@@ -90,6 +79,34 @@ pub fn to_json(reports: &[ClaimReport], config: &RunConfig, rounding: Rounding) 
         "ok": all_ok(reports),
         "claims": claims,
     })
+}
+
+/// An exact check's JSON (with its check for every `N`, where it has one).
+fn exact_json(e: &crate::claim::exact::ExactReport) -> Value {
+    let mut v = json!({
+        "description": e.description,
+        "instances": e.instances,
+        "printed_failures": e.printed_failures,
+        "printed_counterexample": e.printed_counterexample,
+        "corrected_failures": e.corrected_failures,
+        "corrected_counterexample": e.corrected_counterexample,
+        "declared_failures": e.declared_failures,
+        "declared_counterexample": e.declared_counterexample,
+        "derivation_steps": e.derivation.as_ref().map_or(0, |d| d.steps.len()),
+        "negative_controls": e.controls.iter().map(control_json).collect::<Vec<_>>(),
+    });
+    if let Some(g) = &e.general {
+        let mut general = exact_json(g);
+        general["regimes"] = json!(g.outcomes.iter().map(|(l, _)| l).collect::<Vec<_>>());
+        general["printed_differences"] = json!(
+            g.printed_differences
+                .iter()
+                .map(|(regime, d)| json!({"regime": regime, "difference": d}))
+                .collect::<Vec<_>>()
+        );
+        v["general"] = general;
+    }
+    v
 }
 
 fn control_json(c: &crate::claim::ControlReport) -> Value {
@@ -208,6 +225,23 @@ fn table(
             }
             let details: Vec<String> = e.controls.iter().map(control_text).collect();
             let _ = writeln!(out, "    exact controls: {}", details.join(", "));
+            if let Some(g) = &e.general {
+                let regimes: Vec<&str> = g.outcomes.iter().map(|(l, _)| l.as_str()).collect();
+                let _ = writeln!(
+                    out,
+                    "    for every N and j: {} regime{} ({}); printed form {}",
+                    g.instances,
+                    if g.instances == 1 { "" } else { "s" },
+                    regimes.join(", "),
+                    if g.printed_failures == 0 {
+                        "holds in all".to_string()
+                    } else {
+                        format!("differs in {} of {}", g.printed_failures, g.instances)
+                    }
+                );
+                let details: Vec<String> = g.controls.iter().map(control_text).collect();
+                let _ = writeln!(out, "    controls for every N: {}", details.join(", "));
+            }
         }
         if let Some(u) = &r.undecided {
             let _ = writeln!(out, "    undecided: {u}");
@@ -278,6 +312,15 @@ fn table(
                     "    exactly: {}",
                     crate::algebra::derivation::abbreviate(c)
                 );
+            }
+            if let Some(g) = r.exact.as_ref().and_then(|x| x.general.as_ref()) {
+                for (regime, d) in &g.printed_differences {
+                    let _ = writeln!(
+                        out,
+                        "    for every j, {regime}: {}",
+                        crate::algebra::derivation::abbreviate(d)
+                    );
+                }
             }
             let _ = writeln!(out, "    {}", e.why);
             let _ = writeln!(

@@ -22,6 +22,8 @@ pub enum Directive<'a> {
     CliHelp(&'a str),
     /// `{{#derivation ID}}`: an exact derivation's steps.
     Derivation(&'a str),
+    /// `{{#derivation-general ID}}`: the derivation for every `N` and `j`.
+    GeneralDerivation(&'a str),
     /// One of mdBook's own directives (`include`, ...), passed on whole.
     Mdbook(&'a str),
 }
@@ -47,10 +49,11 @@ impl<'a> Directive<'a> {
             "plot" => Directive::Plot(needs("a plot name")?),
             "cli-help" => Directive::CliHelp(args),
             "derivation" => Directive::Derivation(needs("a claim id")?),
+            "derivation-general" => Directive::GeneralDerivation(needs("a claim id")?),
             n if MDBOOK_DIRECTIVES.contains(&n) => Directive::Mdbook(inner),
             other => {
                 return Err(format!(
-                    "unknown directive '{{{{#{other}}}}}' (known: claim, claims-table, coverage, errata, plot, cli-help, derivation, and mdbook's {})",
+                    "unknown directive '{{{{#{other}}}}}' (known: claim, claims-table, coverage, errata, plot, cli-help, derivation, derivation-general, and mdbook's {})",
                     MDBOOK_DIRECTIVES.join(", ")
                 ));
             }

@@ -239,6 +239,27 @@ impl Evidence {
                         d.markdown()
                     )
                 }
+                Directive::GeneralDerivation(id) => {
+                    let report = self.report(id)?;
+                    let general = report
+                        .exact
+                        .as_ref()
+                        .and_then(|x| x.general.as_ref())
+                        .ok_or_else(|| {
+                            format!("derivation-general: claim '{id}' has no check for every N")
+                        })?;
+                    let d = general.derivation.clone().unwrap_or_default();
+                    format!(
+                        "\n<details class=\"cpva-derivation\"><summary>Derivation of <code>{id}</code> for every N and j ({}; <code>cpva derive {id} --symbolic</code> prints it)</summary>\n\n{}\n</details>\n\n",
+                        general
+                            .outcomes
+                            .iter()
+                            .map(|(l, _)| l.as_str())
+                            .collect::<Vec<_>>()
+                            .join(", "),
+                        d.markdown()
+                    )
+                }
                 Directive::Mdbook(inner) => format!("{{{{#{inner}}}}}"),
             };
             out.push_str(&expansion);
@@ -342,6 +363,33 @@ fn claim_block(r: &ClaimReport, config: &RunConfig) -> Result<String, String> {
                 ""
             }
         ));
+        if let Some(g) = &x.general {
+            let regimes: Vec<String> = g
+                .outcomes
+                .iter()
+                .map(|(l, _)| format!("${}$", l.replace(">=", r"\ge")))
+                .collect();
+            s.push_str(&format!(
+                "| for every $N$ and $j$ | no truncation; the regimes {}: printed form {}{}; each regime cross-checked against the instances $N \\le 64$ in it |\n",
+                regimes.join(", "),
+                if g.printed_failures == 0 {
+                    "identical in all".to_string()
+                } else {
+                    format!("differs in {} of {}", g.printed_failures, g.instances)
+                },
+                if r.erratum.is_some() {
+                    ", corrected form identical in all"
+                } else {
+                    ""
+                }
+            ));
+            for (regime, d) in &g.printed_differences {
+                s.push_str(&format!(
+                    "| derived minus printed, ${}$ | ${d}$ |\n",
+                    regime.replace(">=", r"\ge")
+                ));
+            }
+        }
     }
     if let Some(e) = r.erratum.as_ref().filter(|e| e.printed_cases > 0) {
         let example = e

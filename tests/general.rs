@@ -1,0 +1,133 @@
+//! The proofs for every `N` and `j` (Eqs. (4), (5), (7)): series with
+//! symbolic indices, nothing truncated, the cyclic-sum rule as a rewrite on
+//! index sets. What the claims' checks rest on, shown to be able to fail.
+
+use cpva::algebra::series::Regime;
+use cpva::claim::exact::ExactReport;
+use cpva::claim::{Check, ControlVerdict, Form, Verdict, exact_verdict};
+use cpva::proofs::{
+    s2_eq04_net_force_x as eq04, s2_eq05_net_force_y as eq05, s2_eq07_net_torque as eq07,
+};
+use cpva::system::exact::general::{General, RangeRule, cross_check};
+use cpva::system::exact::loads::Net;
+
+fn general(exact: Option<ExactReport>) -> ExactReport {
+    *exact
+        .expect("exact check")
+        .general
+        .expect("a check for every N")
+}
+
+fn regimes(g: &ExactReport) -> Vec<&str> {
+    g.outcomes.iter().map(|(l, _)| l.as_str()).collect()
+}
+
+#[test]
+fn the_force_formulas_fail_in_every_regime_as_declared_and_the_torque_holds_for_every_n() {
+    for (g, has_correction) in [
+        (general(eq04::CLAIM.exact()), true),
+        (general(eq05::CLAIM.exact()), true),
+    ] {
+        assert_eq!(g.error, None);
+        // N = 2 is a regime of its own: there jN - 1 and (j - 1)N + 1 coincide
+        assert_eq!(regimes(&g), ["N = 1", "N = 2", "N >= 3"]);
+        assert_eq!(g.printed_failures, 3);
+        assert_eq!(g.corrected_failures, 0);
+        assert_eq!(g.declared_failures, 0);
+        assert_eq!(exact_verdict(&g, has_correction), Verdict::Erratum);
+        // the difference is the j = 0 term of the jN + 1 branch (order 1),
+        // at N = 1 with half the steady term
+        let (_, d) = &g.printed_differences[2];
+        assert!(d.contains("P_{1}") && d.contains("N"), "{d}");
+        let (_, d1) = &g.printed_differences[0];
+        assert!(d1.contains("_{0}"), "{d1}");
+    }
+    let g = general(eq07::CLAIM.exact());
+    assert_eq!(g.error, None);
+    assert_eq!(regimes(&g), ["N >= 1"]);
+    assert_eq!(g.printed_failures, 0);
+    assert_eq!(exact_verdict(&g, false), Verdict::HoldsExactly);
+}
+
+#[test]
+fn the_printed_range_is_the_rewrite_with_its_first_j_assumed_rather_than_derived() {
+    // the paper's Eqs. (4)-(5) are what the rewrite gives when every kept
+    // progression is taken to start at j = 1
+    for (which, printed) in [
+        (Net::Fx, eq04::general as fn(Regime, Form) -> Result<_, _>),
+        (Net::Fy, eq05::general),
+    ] {
+        let g = General::new(which);
+        let r = Regime::AtLeast(3);
+        let assumed = g.net(r, RangeRule::AssumedFromOne).unwrap();
+        let derived = g.net(r, RangeRule::Ceiling).unwrap();
+        let printed = printed(r, Form::Printed).unwrap();
+        assert!(assumed.minus(&printed).unwrap().is_zero().unwrap());
+        assert!(!derived.minus(&printed).unwrap().is_zero().unwrap());
+    }
+}
+
+#[test]
+fn every_off_by_one_in_an_index_range_is_rejected_for_every_n() {
+    for (g, ids) in [
+        (general(eq04::CLAIM.exact()), &["minus-from-two"][..]),
+        (general(eq05::CLAIM.exact()), &["minus-from-two"][..]),
+        (
+            general(eq07::CLAIM.exact()),
+            &["from-j-zero", "from-j-two"][..],
+        ),
+    ] {
+        for id in ids {
+            let c = g.controls.iter().find(|c| c.id == *id).expect("declared");
+            assert_eq!(c.verdict, ControlVerdict::Rejected, "{id}");
+        }
+        assert!(
+            g.controls
+                .iter()
+                .all(|c| c.verdict == ControlVerdict::Rejected),
+            "{:?}",
+            g.controls
+        );
+    }
+}
+
+#[test]
+fn every_regime_taken_at_each_n_up_to_64_is_the_concrete_derivation() {
+    for which in [Net::Fx, Net::Fy, Net::Torque] {
+        let g = General::new(which);
+        let checked: usize = Regime::split(g.threshold.max(3))
+            .into_iter()
+            .map(|r| cross_check(which, &g.net(r, RangeRule::Ceiling).unwrap(), 64).unwrap())
+            .sum();
+        assert_eq!(checked, 64, "{which:?}");
+    }
+}
+
+#[test]
+fn a_rewrite_with_an_off_by_one_in_its_first_j_fails_the_cross_check() {
+    for rule in [RangeRule::PlantedFloor, RangeRule::AssumedFromOne] {
+        for which in [Net::Fx, Net::Fy] {
+            let g = General::new(which);
+            let errors: Vec<String> = Regime::split(g.threshold.max(3))
+                .into_iter()
+                .filter_map(|r| cross_check(which, &g.net(r, rule).unwrap(), 64).err())
+                .collect();
+            assert!(!errors.is_empty(), "{rule:?} {which:?}");
+            assert!(
+                errors.iter().all(|e| e.contains("N = ")),
+                "names the N: {errors:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_regime_too_wide_to_decide_is_an_error_not_a_verdict() {
+    // N >= 2 cannot tell jN - 1 from jN + 1 (they coincide at N = 2)
+    let g = General::new(Net::Fx);
+    let s = g.net(Regime::AtLeast(2), RangeRule::Ceiling).unwrap();
+    assert!(s.canonical().is_err());
+    assert_eq!(s.threshold(), 3);
+    // the rewrite itself cannot decide N | 1 for N >= 1
+    assert!(g.net(Regime::AtLeast(1), RangeRule::Ceiling).is_err());
+}
