@@ -356,57 +356,112 @@ pub fn general_closed_form(
     Ok(Series::new(regime, families))
 }
 
+/// A closed form for every `N` of a regime, in a form.
+pub type GeneralForm = fn(
+    crate::algebra::series::Regime,
+    crate::claim::Form,
+) -> Result<crate::algebra::series::Series, String>;
+
+/// What a correction declares for every `N` of a regime.
+pub type GeneralDeclared =
+    fn(crate::algebra::series::Regime) -> Result<crate::algebra::series::Series, String>;
+
 /// The check of a closed form of §2 (Eqs. (4), (5), (7)) for every `N`
 /// and `j`: the net load derived from Eqs. (1)-(2) with the cyclic-sum
 /// rule as a rewrite on index sets, in each regime of `N` (`N = 1`, ...,
-/// `N >= t`, the bound `t` raised until every form compared is decided),
-/// against `closed(regime, form)`; each regime's derived series is
-/// cross-checked against the concrete derivation at every `N <= 64` in it.
+/// `N >= t`, the bound `t` that decides every comparison made), against
+/// `closed(regime, form)`. Cross-checked at every `N <= 64` of each regime
+/// against the concrete algebra: the derived series against the concrete
+/// derivation, each form's series against the same form in the concrete
+/// algebra (`concrete`), and each zero the canonical form decides against
+/// the concrete difference; a disagreement is an error (undecided).
 pub fn general_check(
     meta: &crate::claim::Meta,
     which: Net,
-    closed: fn(
-        crate::algebra::series::Regime,
-        crate::claim::Form,
-    ) -> Result<crate::algebra::series::Series, String>,
-    declared: Option<
-        fn(crate::algebra::series::Regime) -> Result<crate::algebra::series::Series, String>,
-    >,
+    closed: GeneralForm,
+    concrete: fn(u64, crate::claim::Form) -> Trig,
+    declared: Option<GeneralDeclared>,
 ) -> crate::claim::exact::ExactReport {
     use crate::algebra::series::Regime;
     use crate::claim::Form;
-    use crate::system::exact::general::{General, RangeRule, cross_check};
+    use crate::system::exact::general::{General, RangeRule, theta};
+    use crate::system::exact::loads::{coefficient, net};
     let general = General::new(which);
-    // the bound from which the rewrite and every form compared are decided
     let mut forms = vec![Form::Printed];
     if meta.correction.is_some() {
         forms.push(Form::Corrected);
     }
     forms.extend(meta.mutations.iter().map(|m| Form::Mutant(m.id)));
+    // the bound from which the rewrite and every comparison are decided:
+    // the threshold of all the series compared, taken together
     let mut t = general.threshold;
     loop {
         let r = Regime::AtLeast(t);
-        let mut need = general
+        let mut all = general
             .net(r, RangeRule::Ceiling)
-            .map_or(t, |s| s.threshold());
+            .unwrap_or_else(|_| crate::algebra::series::Series::zero(r));
         for f in &forms {
             if let Ok(s) = closed(r, *f) {
-                need = need.max(s.threshold());
+                all.families.extend(s.families);
             }
         }
         if let Some(Ok(s)) = declared.map(|d| d(r)) {
-            need = need.max(s.threshold());
+            all.families.extend(s.families);
         }
+        let need = all.threshold().max(t);
         if need <= t {
             break;
         }
         t = need;
     }
     let regimes = Regime::split(t);
+    // the cross-checks against the concrete algebra, N = 1..=64
+    const UP_TO: u64 = 64;
+    let nets: Vec<Trig> = (1..=UP_TO)
+        .map(|n| net(which, n, 3 * n as i64 + 2, false).0)
+        .collect();
+    let cross = || -> Result<usize, String> {
+        let mut checked = 0;
+        for &r in &regimes {
+            let derived = general.net(r, RangeRule::Ceiling)?;
+            for n in (1..=UP_TO).filter(|n| r.contains(*n)) {
+                let i = 3 * n as i64 + 2;
+                let at = |s: &crate::algebra::series::Series| {
+                    s.instantiate(n, i, theta(), |l, u| coefficient(l, u, i))
+                };
+                if !(&at(&derived)? - &nets[n as usize - 1]).is_zero() {
+                    return Err(format!(
+                        "{}: the series taken at N = {n} differs from the concrete derivation",
+                        r.label()
+                    ));
+                }
+                for f in &forms {
+                    let Ok(cand) = closed(r, *f) else { continue };
+                    let concrete_form = concrete(n, *f);
+                    if !(&at(&cand)? - &concrete_form).is_zero() {
+                        return Err(format!(
+                            "{}: the {f:?} form taken at N = {n} differs from the concrete one",
+                            r.label()
+                        ));
+                    }
+                    let zero = derived.minus(&cand).and_then(|d| d.is_zero());
+                    if zero == Ok(true) && !(&nets[n as usize - 1] - &concrete_form).is_zero() {
+                        return Err(format!(
+                            "{}: the canonical form finds the {f:?} form equal to the derivation, the concrete algebra not at N = {n}",
+                            r.label()
+                        ));
+                    }
+                }
+                checked += 1;
+            }
+        }
+        Ok(checked)
+    };
+    let crossed = cross();
     let mut report = crate::claim::exact::judge(
         meta,
         &format!(
-            "Eqs. (1)-(2) as infinite series, summed over k by the cyclic-sum rule as a rewrite on index sets, against the closed form for every N and j, in the regimes {} (each cross-checked against the concrete derivation at every N <= 64 in it)",
+            "Eqs. (1)-(2) as infinite series, summed over k by the cyclic-sum rule as a rewrite on index sets, against the closed form for every N and j, in the regimes {} (each regime cross-checked at every N <= {UP_TO} in it: the derivation, each form and each zero found against the concrete algebra)",
             regimes
                 .iter()
                 .map(Regime::label)
@@ -416,10 +471,8 @@ pub fn general_check(
         &regimes,
         Regime::label,
         |&r, record| {
-            let s = general.net(r, RangeRule::Ceiling)?;
-            cross_check(which, &s, 64)?;
             Ok(crate::claim::exact::Derived {
-                parts: vec![s],
+                parts: vec![general.net(r, RangeRule::Ceiling)?],
                 derivation: if record {
                     general.derivation(which, &regimes)
                 } else {
@@ -433,6 +486,17 @@ pub fn general_check(
             None => crate::claim::exact::undeclared(&r),
         },
     );
+    match crossed {
+        Ok(n) if n as u64 == UP_TO => {}
+        Ok(n) => {
+            report
+                .error
+                .get_or_insert(format!("the regimes cover {n} of N = 1..={UP_TO}"));
+        }
+        Err(e) => {
+            report.error.get_or_insert(format!("cross-check: {e}"));
+        }
+    }
     report.derivation_instance = Some("every N".into());
     report
 }

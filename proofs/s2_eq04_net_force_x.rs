@@ -132,6 +132,7 @@ impl Check for Eq04 {
                 &META,
                 Net::Fx,
                 general,
+                symbolic,
                 Some(general_declared),
             )));
             Some(r)

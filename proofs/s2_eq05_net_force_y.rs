@@ -38,7 +38,7 @@ static META: Meta = Meta {
         equation: "Eq. (5)",
         section: "§2",
     },
-    statement: r"F_y = \sum_k F_{x_k} \text{ has only the orders } jN \pm 1 \text{ with the coefficients of Eq. (5)}",
+    statement: r"F_y = \sum_k F_{y_k} \text{ has only the orders } jN \pm 1 \text{ with the coefficients of Eq. (5)}",
     printed: r"F_y = \frac{N}{2} \sum_{j=1}^{\infty} \left\{ (P_{jN-1} - T_{jN-1}) \sin[(jN - 1)\Omega t] - (Q_{jN-1} + S_{jN-1}) \cos[(jN - 1)\Omega t] + (Q_{jN+1} - S_{jN+1}) \cos[(jN + 1)\Omega t] - (P_{jN+1} + T_{jN+1}) \sin[(jN + 1)\Omega t] \right\} \quad (5)",
     correction: Some(Correction {
         latex: r"F_y = -\delta_{N1}S_0 + \frac{N}{2}\Big\{\sum_{j\ge1,\ jN-1\ge1}\big[(P_{jN-1}-T_{jN-1})\sin[(jN-1)\Omega t] - (Q_{jN-1}+S_{jN-1})\cos[(jN-1)\Omega t]\big] + \sum_{j\ge0}\big[(Q_{jN+1}-S_{jN+1})\cos[(jN+1)\Omega t] - (P_{jN+1}+T_{jN+1})\sin[(jN+1)\Omega t]\big]\Big\}",
@@ -142,6 +142,7 @@ impl Check for Eq05 {
                 &META,
                 Net::Fy,
                 general,
+                symbolic,
                 Some(general_declared),
             )));
             Some(r)

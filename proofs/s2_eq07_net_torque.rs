@@ -123,7 +123,13 @@ impl Check for Eq07 {
         static CELL: std::sync::OnceLock<Option<ExactReport>> = std::sync::OnceLock::new();
         CELL.get_or_init(|| {
             let mut r = exact_closed_form(&META, Net::Torque, symbolic, None);
-            r.general = Some(Box::new(general_check(&META, Net::Torque, general, None)));
+            r.general = Some(Box::new(general_check(
+                &META,
+                Net::Torque,
+                general,
+                symbolic,
+                None,
+            )));
             Some(r)
         })
         .clone()

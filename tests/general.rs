@@ -58,17 +58,56 @@ fn the_printed_range_is_the_rewrite_with_its_first_j_assumed_rather_than_derived
         (Net::Fy, eq05::general),
     ] {
         let g = General::new(which);
-        let r = Regime::AtLeast(3);
+        for r in [Regime::Exactly(2), Regime::AtLeast(3)] {
+            let assumed = g.net(r, RangeRule::AssumedFromOne).unwrap();
+            let derived = g.net(r, RangeRule::Ceiling).unwrap();
+            let printed = printed(r, Form::Printed).unwrap();
+            assert!(assumed.minus(&printed).unwrap().is_zero().unwrap(), "{r:?}");
+            assert!(!derived.minus(&printed).unwrap().is_zero().unwrap());
+        }
+        // at N = 1 the printed forms also drop the steady term, which the
+        // rewrite keeps whatever its first j
+        let r = Regime::Exactly(1);
         let assumed = g.net(r, RangeRule::AssumedFromOne).unwrap();
-        let derived = g.net(r, RangeRule::Ceiling).unwrap();
-        let printed = printed(r, Form::Printed).unwrap();
-        assert!(assumed.minus(&printed).unwrap().is_zero().unwrap());
-        assert!(!derived.minus(&printed).unwrap().is_zero().unwrap());
+        assert!(
+            !assumed
+                .minus(&printed(r, Form::Printed).unwrap())
+                .unwrap()
+                .is_zero()
+                .unwrap()
+        );
     }
 }
 
 #[test]
-fn every_off_by_one_in_an_index_range_is_rejected_for_every_n() {
+fn a_declared_difference_that_leaves_out_the_steady_half_at_n_1_fails_the_claim() {
+    use cpva::algebra::series::Series;
+    fn without_steady(r: Regime) -> Result<Series, String> {
+        let mut d = eq04::general_declared(r)?;
+        d.families.retain(|f| f.alpha != 0);
+        Ok(d)
+    }
+    let meta = eq04::CLAIM.meta();
+    let g = cpva::proofs::s2_common::general_check(
+        meta,
+        Net::Fx,
+        eq04::general,
+        eq04::symbolic,
+        Some(without_steady),
+    );
+    assert_eq!(g.error, None);
+    assert_eq!(g.declared_failures, 1, "{:?}", g.declared_counterexample);
+    assert!(
+        g.declared_counterexample
+            .as_deref()
+            .unwrap_or("")
+            .starts_with("N = 1")
+    );
+    assert_eq!(exact_verdict(&g, true), Verdict::Fails);
+}
+
+#[test]
+fn every_off_by_one_in_an_index_range_is_rejected_in_every_regime_it_changes() {
     for (g, ids) in [
         (general(eq04::CLAIM.exact()), &["minus-from-two"][..]),
         (general(eq05::CLAIM.exact()), &["minus-from-two"][..]),

@@ -11,9 +11,12 @@
 //! - [`series`]: infinite Fourier series with symbolic indices (`u = jN +
 //!   c` over a range of `j`, weights polynomial in `N`) and their
 //!   canonical form, for the proofs for every `N`.
+//! - [`balance`]: harmonic balance over a symbolic harmonic index `j`
+//!   (waves at the orders `N j + c`), for the proofs of §3 for every `N`.
 //! - [`dimension`]: physical dimensions of symbols, and homogeneity.
 //! - [`derivation`]: a derivation as a replayable list of steps.
 
+pub mod balance;
 pub mod cyclic;
 pub mod derivation;
 pub mod dimension;

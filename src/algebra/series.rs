@@ -10,7 +10,10 @@
 //! [`Regime`] of `N`: one value (`N = 2`) or every value from a bound on
 //! (`N >= 3`), where `N` stays a symbol.
 //!
-//! Two series are compared by a canonical form ([`Series::canonical`]):
+//! Two series are compared by the canonical form of their difference
+//! ([`Series::canonical`]; a series is zero exactly when its canonical form
+//! is empty, while two equal series may have different canonical forms,
+//! a single term being a point in one and a run in the other):
 //! per coefficient letter, residue class of the subscript and exponent map,
 //! a step function of `j` (its breakpoints and the weight between them),
 //! plus the single terms where two exponent maps meet (such as `u = 0`,
@@ -283,12 +286,32 @@ impl Series {
             .collect()
     }
 
-    /// The canonical form: sorted segments with non-zero weights. Two
-    /// series for the same regime are equal (as functions of `theta`, for
-    /// every value of the coefficients and of `N` in the regime) exactly
-    /// when their canonical forms are. An error when the regime is too wide
-    /// to decide (see [`Series::threshold`]).
+    /// The canonical form: sorted segments with non-zero weights. A series
+    /// is zero (as a function of `theta`, for every value of the
+    /// coefficients and of `N` in the regime) exactly when its canonical
+    /// form is empty; compare two series by their difference. An error when
+    /// the regime is too wide to decide (see [`Series::threshold`]) or a
+    /// subscript can be negative (no coefficient of Eq. (2) has one).
     pub fn canonical(&self) -> Result<Vec<Segment>, String> {
+        for f in &self.families {
+            if f.to.is_some_and(|t| t < f.from) {
+                continue;
+            }
+            let negative = match self.regime {
+                Regime::Exactly(n) => n as i64 * f.from + f.offset < 0,
+                // N from + c for every N >= t
+                Regime::AtLeast(t) => f.from < 0 || (t as i64) * f.from + f.offset < 0,
+            };
+            if negative {
+                return Err(format!(
+                    "a subscript of {} (jN + {}, j >= {}) is negative for {}",
+                    f.letter,
+                    f.offset,
+                    f.from,
+                    self.regime.label()
+                ));
+            }
+        }
         if let Regime::AtLeast(t) = self.regime {
             let need = self.threshold();
             if t < need {
@@ -499,7 +522,7 @@ fn meeting_points(fams: &[&Family], letter: &str) -> Vec<i64> {
 }
 
 /// A weight on a range of `j`: `(from, to, weight)`.
-type Piece = (i64, Option<i64>, Poly);
+pub(crate) type Piece = (i64, Option<i64>, Poly);
 
 fn push_run(runs: &mut BTreeMap<Key, Vec<Piece>>, r: &Resolved, from: i64, to: Option<i64>) {
     runs.entry(Key::Run {
@@ -515,6 +538,21 @@ fn push_run(runs: &mut BTreeMap<Key, Vec<Piece>>, r: &Resolved, from: i64, to: O
 /// The step function of `j` that pieces on one key sum to, as segments
 /// with non-zero weight, neighbours of equal weight merged.
 fn sweep(key: &Key, pieces: &[Piece]) -> Vec<Segment> {
+    sweep_pieces(pieces)
+        .into_iter()
+        .map(|(from, to, weight)| Segment {
+            key: key.clone(),
+            from,
+            to,
+            weight,
+        })
+        .collect()
+}
+
+/// The step function of `j` that weighted ranges `(from, to, weight)` sum
+/// to: the ranges between breakpoints with a non-zero sum, neighbours of
+/// equal weight merged.
+pub(crate) fn sweep_pieces(pieces: &[Piece]) -> Vec<Piece> {
     // weight changes at each breakpoint
     let mut events: BTreeMap<i64, Poly> = BTreeMap::new();
     for (from, to, w) in pieces {
@@ -526,7 +564,7 @@ fn sweep(key: &Key, pieces: &[Piece]) -> Vec<Segment> {
         }
     }
     let points: Vec<(i64, Poly)> = events.into_iter().collect();
-    let mut out: Vec<Segment> = Vec::new();
+    let mut out: Vec<Piece> = Vec::new();
     let mut level = Poly::zero();
     for (k, (at, change)) in points.iter().enumerate() {
         level = &level + change;
@@ -535,13 +573,8 @@ fn sweep(key: &Key, pieces: &[Piece]) -> Vec<Segment> {
             continue;
         }
         match out.last_mut() {
-            Some(last) if last.weight == level && last.to == Some(at - 1) => last.to = to,
-            _ => out.push(Segment {
-                key: key.clone(),
-                from: *at,
-                to,
-                weight: level.clone(),
-            }),
+            Some(last) if last.2 == level && last.1 == Some(at - 1) => last.1 = to,
+            _ => out.push((*at, to, level.clone())),
         }
     }
     out

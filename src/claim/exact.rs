@@ -144,7 +144,22 @@ impl Expression for crate::algebra::series::Series {
         self.is_zero()
     }
     fn to_latex(&self) -> String {
-        self.latex().unwrap_or_else(|e| format!(r"	ext{{{e}}}"))
+        self.latex().unwrap_or_else(|e| format!(r"\text{{{e}}}"))
+    }
+}
+
+impl Expression for crate::algebra::balance::Balance {
+    fn minus(&self, other: &Self) -> Result<Self, String> {
+        crate::algebra::balance::Balance::minus(self, other)
+    }
+    fn plus(&self, other: &Self) -> Result<Self, String> {
+        crate::algebra::balance::Balance::plus(self, other)
+    }
+    fn vanishes(&self) -> Result<bool, String> {
+        self.is_zero()
+    }
+    fn to_latex(&self) -> String {
+        self.latex().unwrap_or_else(|e| format!(r"\text{{{e}}}"))
     }
 }
 

@@ -241,7 +241,8 @@ pub fn cyclic_sum(terms: &[Term], regime: Regime, rule: RangeRule) -> Result<Ser
                         let j0 = match rule {
                             RangeRule::Ceiling => (d + n - 1).div_euclid(n),
                             RangeRule::PlantedFloor => d.div_euclid(n),
-                            RangeRule::AssumedFromOne => 1,
+                            // j >= 1 in the numbering i = jN + c, before reduction
+                            RangeRule::AssumedFromOne => 1 + c.div_euclid(n),
                         };
                         (r, j0)
                     }
@@ -339,10 +340,12 @@ impl General {
             rewrite_latex(&self.one),
         );
         for &r in regimes {
-            if let Ok(s) = self.net(r, RangeRule::Ceiling)
-                && let Ok(l) = s.latex()
-            {
-                d.step(format!("{}: the net load", r.label()), l);
+            match self.net(r, RangeRule::Ceiling).and_then(|s| s.latex()) {
+                Ok(l) => d.step(format!("{}: the net load", r.label()), l),
+                Err(e) => d.step(
+                    format!("{}: not derived", r.label()),
+                    format!(r"\text{{{e}}}"),
+                ),
             }
         }
         d
@@ -462,6 +465,65 @@ pub fn cross_check(which: Net, series: &Series, up_to: u64) -> Result<usize, Str
         checked += 1;
     }
     Ok(checked)
+}
+
+/// §3 for every `N` and `j`: the responses of Eqs. (14)-(15) (`rotation`
+/// false) or the oscillating parts of Eq. (21) (`rotation` true) as waves
+/// over `j >= 1` at the orders `N j -+ 1` (or `N j`), substituted into the
+/// absorber equation (16) (corrected; [`super::absorber::absorber_equation`])
+/// term by term: each coordinate's jet replaced by the response's time
+/// derivatives, each `cos beta`, `sin beta` factor multiplied out.
+pub fn absorber_substituted(
+    regime: Regime,
+    rotation: bool,
+) -> Result<crate::algebra::balance::Balance, String> {
+    use super::absorber::{absorber_equation, jet};
+    use crate::algebra::balance::{Balance, Wave};
+    let wave = |letter, sign: i64, c, b, sine| Wave::real(letter, &Poly::int(sign), c, b, sine);
+    let responses: Vec<(&str, Vec<Wave>)> = if rotation {
+        vec![
+            (r"\mu", wave("E", 1, 0, 0, true)),
+            ("s", wave("H", 1, 0, 0, true)),
+        ]
+    } else {
+        vec![
+            (
+                "x",
+                [wave("A", 1, -1, 0, false), wave("B", 1, 1, 0, false)].concat(),
+            ),
+            (
+                "y",
+                [wave("A", 1, -1, 0, true), wave("B", -1, 1, 0, true)].concat(),
+            ),
+            (
+                "s",
+                [wave("C", 1, -1, -1, true), wave("D", 1, 1, 1, true)].concat(),
+            ),
+        ]
+    };
+    let equation = absorber_equation();
+    let mut out = Balance::new(regime, Vec::new());
+    for (name, waves) in &responses {
+        let value = Balance::new(regime, waves.clone());
+        let first = value.derivative();
+        let second = first.derivative();
+        for (sym, response) in jet(name).into_iter().zip([value, first, second]) {
+            for (freq, coefficient) in equation.terms() {
+                let c = coefficient.derivative(sym);
+                if c.is_zero() {
+                    continue;
+                }
+                // the equation's terms are e^{i m beta} times the jets
+                let m = freq.get(super::absorber::beta());
+                if !freq.without(super::absorber::beta()).is_zero() {
+                    return Err("a term of Eq. (16) in an angle other than beta".into());
+                }
+                out = out.plus(&response.times(&c, m))?;
+            }
+        }
+    }
+    // a jet the responses leave out (x, y for the rotation) is zero
+    Ok(out)
 }
 
 #[cfg(test)]
