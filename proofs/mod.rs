@@ -93,6 +93,7 @@ pub mod s3_eq18_translation_amplitudes;
 pub mod s3_eq20_rotational;
 pub mod s3_eq21_secular;
 pub mod s3_eq22_23_rotation;
+pub mod s3_general;
 pub mod s3_higher_harmonic;
 pub mod s3_matrix_structure;
 pub mod s3_mode_excitation;

@@ -10,9 +10,13 @@
 //! `N = 1` every order from 2 up is shared. Where Eq. (18) still follows at
 //! a shared order (for `sin 2 beta != 0`) is claim eq18-shared-orders.
 
+use super::s3_general::{BalanceCheck, general_balance_check};
+use crate::algebra::Poly;
 use crate::algebra::Trig;
+use crate::algebra::balance::{Balance, Wave, j_symbol};
 use crate::algebra::derivation::Certificate;
 use crate::algebra::derivation::Derivation;
+use crate::algebra::series::{Regime, big_n};
 use crate::claim::exact::{self, Derived, ExactOnly, ExactReport};
 use crate::claim::*;
 use crate::system::exact::absorber::{
@@ -49,6 +53,10 @@ static META: Meta = Meta {
         Mutation {
             id: "18a-denominator",
             description: "denominator (jN - 1)^2 in place of (jN)^2 in (18a)",
+        },
+        Mutation {
+            id: "from-j-two",
+            description: "the relations stated from j = 2 (an off-by-one in the range of Eq. (18c))",
         },
     ],
 };
@@ -96,6 +104,12 @@ fn relations(n: i64, form: Form) -> Vec<Option<Trig>> {
         };
         let rel_b = &(&int(jn * jn) * &amp("B", j))
             + &(&int(sign_b) * &(&(&n2() - &int((jn + 1) * (jn + 1))) * &amp("D", j)));
+        if j == 1 && form == Form::Mutant("from-j-two") {
+            // no relation stated at j = 1: the part there must vanish
+            out.push(Some(Trig::zero()));
+            out.push(Some(Trig::zero()));
+            continue;
+        }
         out.push(Some(sin_tb(jn - 1, -1).scale(&(&-&omega2() * &rel_a))));
         out.push(Some(sin_tb(jn + 1, 1).scale(&(&omega2() * &rel_b))));
     }
@@ -136,5 +150,97 @@ fn check() -> ExactReport {
     )
 }
 
+/// Eq. (18) cross-multiplied for every `N` of a regime, as the two parts
+/// (at the orders `jN - 1` and `jN + 1`) that [`relations`] sums over `j`.
+fn general_forms(r: Regime, form: Form) -> Result<Vec<Option<Balance>>, String> {
+    if form == Form::Corrected {
+        match r {
+            Regime::Exactly(n) if n <= 2 => return Ok(vec![None, None]),
+            Regime::AtLeast(t) if t <= 2 => {
+                return Err(format!("N >= {t} does not decide N >= 3"));
+            }
+            _ => {}
+        }
+    }
+    let jn = &Poly::var(j_symbol()) * &Poly::var(big_n());
+    let sq = |p: &Poly| p * p;
+    let (minus, plus) = (&jn - &int(1), &jn + &int(1));
+    let denominator = if form == Form::Mutant("18a-denominator") {
+        sq(&minus)
+    } else {
+        sq(&jn)
+    };
+    let order_a = if form == Form::Mutant("18a-order") {
+        plus.clone()
+    } else {
+        minus.clone()
+    };
+    let sign_b = if form == Form::Mutant("18b-sign") {
+        -1
+    } else {
+        1
+    };
+    let w2 = omega2();
+    // -Omega^2 [denominator A - (n^2 - order^2) C] sin((jN - 1) theta - beta)
+    let part_a = [
+        Wave::real("A", &-&(&w2 * &denominator), -1, -1, true),
+        Wave::real("C", &(&w2 * &(&n2() - &sq(&order_a))), -1, -1, true),
+    ]
+    .concat();
+    // Omega^2 [(jN)^2 B + sign (n^2 - (jN + 1)^2) D] sin((jN + 1) theta + beta)
+    let part_b = [
+        Wave::real("B", &(&w2 * &sq(&jn)), 1, 1, true),
+        Wave::real(
+            "D",
+            &(&(&w2 * &int(sign_b)) * &(&n2() - &sq(&plus))),
+            1,
+            1,
+            true,
+        ),
+    ]
+    .concat();
+    let from = if form == Form::Mutant("from-j-two") {
+        2
+    } else {
+        1
+    };
+    let starting = |waves: Vec<Wave>| {
+        let waves = waves.into_iter().map(|w| Wave { from, ..w }).collect();
+        Some(Balance::new(r, waves))
+    };
+    Ok(vec![starting(part_a), starting(part_b)])
+}
+
+/// [`relations`] gathered as the general parts: the `jN - 1` terms, then
+/// the `jN + 1` terms, summed over `j`.
+fn concrete_forms(n: i64, form: Form) -> Vec<Option<Trig>> {
+    let rel = relations(n, form);
+    (0..2)
+        .map(|k| {
+            rel.iter()
+                .skip(k)
+                .step_by(2)
+                .try_fold(Trig::zero(), |acc, p| p.as_ref().map(|p| &acc + p))
+        })
+        .collect()
+}
+
+fn check_all() -> ExactReport {
+    let mut report = check();
+    report.general = Some(Box::new(general_balance_check(
+        &META,
+        "Eq. (16) with Eqs. (14)-(15) substituted, its parts at the orders jN - 1 and jN + 1, against Eq. (18) cross-multiplied",
+        &BalanceCheck {
+            rotation: false,
+            slices: Some(&[-1, 1]),
+            harmonics: HARMONICS,
+            closed: general_forms,
+            concrete: concrete_forms,
+            declared: Some(|r| Ok(Declared::Fails(matches!(r, Regime::Exactly(n) if n <= 2)))),
+        },
+    )));
+    report
+}
+
 /// The catalogue entry.
-pub static CLAIM: ExactOnly = ExactOnly::new(&META, check);
+pub static CLAIM: ExactOnly = ExactOnly::with_general(&META, check_all);

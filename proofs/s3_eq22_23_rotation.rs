@@ -5,8 +5,12 @@
 //! (the oscillating parts of Eqs. (21a)-(21b), `j = 1, 2`), `x = y = 0`,
 //! substituted into Eq. (16) (corrected), for `N = 1..=6`.
 
+use super::s3_general::{BalanceCheck, general_balance_check};
+use crate::algebra::Poly;
 use crate::algebra::Trig;
+use crate::algebra::balance::{Balance, Wave, j_symbol};
 use crate::algebra::derivation::{Certificate, Derivation};
+use crate::algebra::series::{Regime, big_n};
 use crate::claim::exact::{self, Derived, ExactOnly, ExactReport};
 use crate::claim::*;
 use crate::system::exact::absorber::{
@@ -91,8 +95,55 @@ fn check_22() -> ExactReport {
     )
 }
 
+/// The arm `l_g + r_g` (or 1, the `no-arm` mutation) and `(jN)^2` for
+/// every `N`.
+fn arm_and_square(form: Form) -> (Poly, Poly) {
+    let jn = &Poly::var(j_symbol()) * &Poly::var(big_n());
+    let arm = if form == Form::Mutant("no-arm") {
+        int(1)
+    } else {
+        l_plus_r()
+    };
+    (arm, &jn * &jn)
+}
+
+/// Eq. (22) times `-Omega^2` for every `N`, as [`eq22`] writes it for each.
+fn general_22(r: Regime, form: Form) -> Result<Vec<Option<Balance>>, String> {
+    let (arm, jn2) = arm_and_square(form);
+    let jn = &Poly::var(j_symbol()) * &Poly::var(big_n());
+    let h_order = if form == Form::Mutant("h-brace-order") {
+        &jn - &int(1)
+    } else {
+        jn
+    };
+    let w2 = -&omega2();
+    let waves = [
+        Wave::real("E", &(&(&w2 * &arm) * &jn2), 0, 0, true),
+        Wave::real("H", &(&w2 * &(&(&h_order * &h_order) - &n2())), 0, 0, true),
+    ]
+    .concat();
+    Ok(vec![Some(Balance::new(r, waves))])
+}
+
+fn check_22_all() -> ExactReport {
+    let mut report = check_22();
+    report.general = Some(Box::new(general_balance_check(
+        &META_22,
+        "mu, s of Eq. (21) in Eq. (16), against Eq. (22) times -Omega^2",
+        &BalanceCheck {
+            rotation: true,
+            slices: None,
+            harmonics: HARMONICS,
+            closed: general_22,
+            concrete: |n, form| vec![Some(eq22(n, form))],
+            declared: None,
+        },
+    )));
+    report
+}
+
 /// Catalogue entry for Eq. (22).
-pub static CLAIM_22: ExactOnly = ExactOnly::new(&META_22, check_22);
+pub static CLAIM_22: ExactOnly = ExactOnly::with_general(&META_22, check_22_all);
 
 static META_23: Meta = Meta {
     id: "eq23",
@@ -115,6 +166,10 @@ static META_23: Meta = Meta {
             id: "force-order",
             description: "n_g^2 - (jN - 1)^2 in place of n_g^2 - (jN)^2",
         },
+        Mutation {
+            id: "from-j-two",
+            description: "the relation stated from j = 2 (an off-by-one in an index range)",
+        },
     ],
 };
 
@@ -132,6 +187,10 @@ fn eq23(n: i64, form: Form) -> Vec<Option<Trig>> {
             } else {
                 jn
             };
+            if j == 1 && form == Form::Mutant("from-j-two") {
+                // no relation stated at j = 1: the part there must vanish
+                return Some(Trig::zero());
+            }
             // arm (jN)^2 E - (n^2 - order^2) H = 0
             let rel = &(&(&arm * &int(jn * jn)) * &amp("E", j))
                 - &(&(&n2() - &int(order * order)) * &amp("H", j));
@@ -179,5 +238,57 @@ fn check_23() -> ExactReport {
     )
 }
 
+/// Eq. (23) cross-multiplied, times `-Omega^2 sin(jN theta)`, for every
+/// `N`, as [`eq23`] writes it for each `j`.
+fn general_23(r: Regime, form: Form) -> Result<Vec<Option<Balance>>, String> {
+    let (arm, jn2) = arm_and_square(form);
+    let jn = &Poly::var(j_symbol()) * &Poly::var(big_n());
+    let order = if form == Form::Mutant("force-order") {
+        &jn - &int(1)
+    } else {
+        jn
+    };
+    let w2 = -&omega2();
+    // arm (jN)^2 E - (n^2 - order^2) H
+    let from = if form == Form::Mutant("from-j-two") {
+        2
+    } else {
+        1
+    };
+    let waves = [
+        Wave::real("E", &(&(&w2 * &arm) * &jn2), 0, 0, true),
+        Wave::real("H", &-&(&w2 * &(&n2() - &(&order * &order))), 0, 0, true),
+    ]
+    .concat()
+    .into_iter()
+    .map(|w| Wave { from, ..w })
+    .collect();
+    Ok(vec![Some(Balance::new(r, waves))])
+}
+
+fn check_23_all() -> ExactReport {
+    let mut report = check_23();
+    report.general = Some(Box::new(general_balance_check(
+        &META_23,
+        "Eq. (16) with the rotational response substituted, its part at the orders jN, against Eq. (23) cross-multiplied",
+        &BalanceCheck {
+            rotation: true,
+            slices: Some(&[0]),
+            harmonics: HARMONICS,
+            closed: general_23,
+            concrete: |n, form| {
+                let parts = eq23(n, form);
+                vec![
+                    parts
+                        .into_iter()
+                        .try_fold(Trig::zero(), |acc, p| p.map(|p| &acc + &p)),
+                ]
+            },
+            declared: None,
+        },
+    )));
+    report
+}
+
 /// Catalogue entry for Eq. (23).
-pub static CLAIM_23: ExactOnly = ExactOnly::new(&META_23, check_23);
+pub static CLAIM_23: ExactOnly = ExactOnly::with_general(&META_23, check_23_all);

@@ -87,7 +87,7 @@ fn a_declared_difference_that_leaves_out_the_steady_half_at_n_1_fails_the_claim(
         d.families.retain(|f| f.alpha != 0);
         Ok(d)
     }
-    let meta = eq04::CLAIM.meta();
+    let meta = Check::meta(&eq04::CLAIM);
     let g = cpva::proofs::s2_common::general_check(
         meta,
         Net::Fx,
@@ -169,4 +169,80 @@ fn a_regime_too_wide_to_decide_is_an_error_not_a_verdict() {
     assert_eq!(s.threshold(), 3);
     // the rewrite itself cannot decide N | 1 for N >= 1
     assert!(g.net(Regime::AtLeast(1), RangeRule::Ceiling).is_err());
+}
+
+// ---- §3: the harmonic balance for every N and j ----
+
+use cpva::algebra::balance::Balance;
+use cpva::claim::Claim;
+use cpva::proofs::{s3_eq18_translation_amplitudes as eq18, s3_eq22_23_rotation as eq22_23};
+use cpva::system::exact::general::absorber_substituted;
+
+fn general_of(claim: &dyn Claim) -> ExactReport {
+    general(claim.exact_report())
+}
+
+#[test]
+fn eq18_holds_for_every_n_from_3_and_fails_at_1_and_2_as_declared() {
+    let g = general_of(&eq18::CLAIM);
+    assert_eq!(g.error, None);
+    assert_eq!(regimes(&g), ["N = 1", "N = 2", "N >= 3"]);
+    let failing: Vec<&str> = g
+        .outcomes
+        .iter()
+        .filter(|(_, same)| !same)
+        .map(|(l, _)| l.as_str())
+        .collect();
+    assert_eq!(failing, ["N = 1", "N = 2"]);
+    assert_eq!((g.corrected_failures, g.declared_failures), (0, 0));
+    assert!(
+        g.controls
+            .iter()
+            .all(|c| c.verdict == ControlVerdict::Rejected)
+    );
+    assert!(g.controls.iter().any(|c| c.id == "from-j-two"));
+}
+
+#[test]
+fn eq22_and_eq23_hold_for_every_n_and_j() {
+    for claim in [&eq22_23::CLAIM_22 as &dyn Claim, &eq22_23::CLAIM_23] {
+        let g = general_of(claim);
+        assert_eq!(g.error, None);
+        assert_eq!(regimes(&g), ["N >= 1"]);
+        assert_eq!(g.printed_failures, 0);
+        assert_eq!(exact_verdict(&g, false), Verdict::HoldsExactly);
+        assert!(
+            g.controls
+                .iter()
+                .all(|c| c.verdict == ControlVerdict::Rejected)
+        );
+    }
+}
+
+#[test]
+fn the_part_at_jn_minus_1_holds_the_other_family_exactly_where_orders_coincide() {
+    let letters = |b: &Balance| -> Vec<&str> {
+        let mut v: Vec<&str> = b.waves.iter().map(|w| w.letter).collect();
+        v.sort_unstable();
+        v.dedup();
+        v
+    };
+    for (r, with_b) in [
+        (Regime::Exactly(1), true),
+        (Regime::Exactly(2), true),
+        (Regime::Exactly(3), false),
+        (Regime::AtLeast(3), false),
+    ] {
+        let part = absorber_substituted(r, false).unwrap().slice(-1).unwrap();
+        let l = letters(&part);
+        assert_eq!(l.contains(&"B") || l.contains(&"D"), with_b, "{r:?}: {l:?}");
+        assert!(l.contains(&"A") && l.contains(&"C"), "{r:?}: {l:?}");
+    }
+    // N >= 2 cannot decide it
+    assert!(
+        absorber_substituted(Regime::AtLeast(2), false)
+            .unwrap()
+            .canonical()
+            .is_err()
+    );
 }

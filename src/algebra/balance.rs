@@ -410,6 +410,45 @@ impl Balance {
         Ok(Balance::from_segments(self.regime, &kept))
     }
 
+    /// The terms whose amplitudes have subscripts `1..=harmonics`, at
+    /// `N = n`, as a trigonometric polynomial in `theta` and `beta`, with
+    /// `amplitude(letter, subscript)` for the amplitude symbols (the
+    /// concrete algebra's, so that the two can be compared).
+    pub fn instantiate(
+        &self,
+        n: u64,
+        harmonics: i64,
+        (theta, beta): (Sym, Sym),
+        amplitude: impl Fn(&str, i64) -> Poly,
+    ) -> Result<super::Trig, String> {
+        if !self.regime.contains(n) {
+            return Err(format!(
+                "a balance for {} taken at N = {n}",
+                self.regime.label()
+            ));
+        }
+        let nn = n as i64;
+        let j = j_symbol();
+        let mut out = super::Trig::zero();
+        for w in &self.waves {
+            let weight = w.weight.substitute(big_n(), &Poly::int(nn));
+            let mut k = w.from;
+            while w.to.is_none_or(|t| k <= t) && k + w.shift <= harmonics {
+                let sub = k + w.shift;
+                if sub >= 1 {
+                    let e = w.alpha * (nn * k + w.c);
+                    let at = weight.substitute(j, &Poly::int(k));
+                    out += &super::Trig::exp(
+                        super::Freq::from_pairs(&[(theta, e), (beta, w.b)]),
+                        &at * &amplitude(w.letter, sub),
+                    );
+                }
+                k += 1;
+            }
+        }
+        Ok(out)
+    }
+
     /// LaTeX of the canonical form, in exponential form.
     pub fn latex(&self) -> Result<String, String> {
         let segments = self.canonical()?;
@@ -445,14 +484,24 @@ impl Balance {
                         Some(t) if t == s.from => format!("[j = {t}]"),
                         Some(t) => format!(r"\sum_{{j={}}}^{{{t}}}", s.from),
                     };
+                    let lead = if n == "1" {
+                        "j".to_string()
+                    } else {
+                        format!("{n}j")
+                    };
+                    let beta = match b {
+                        0 => String::new(),
+                        1 => r" + i\beta".to_string(),
+                        -1 => r" - i\beta".to_string(),
+                        b if *b > 0 => format!(r" + {b}i\beta"),
+                        b => format!(r" - {}i\beta", -b),
+                    };
                     format!(
-                        r"{range} \left({}\right) {letter}_{{{}}} e^{{{}i({})\theta {} {}i\beta}}",
+                        r"{range} \left({}\right) {letter}_{{{}}} e^{{{}i({})\theta{beta}}}",
                         s.weight.latex(),
                         affine("j", *shift),
                         if *alpha < 0 { "-" } else { "" },
-                        affine(&format!("{n}j"), *r),
-                        if *b < 0 { "-" } else { "+" },
-                        b.abs()
+                        affine(&lead, *r),
                     )
                 }
             })

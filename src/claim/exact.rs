@@ -420,6 +420,8 @@ pub struct ExactOnly {
     pub check: fn() -> ExactReport,
     /// Its result, once computed.
     pub cache: std::sync::OnceLock<ExactReport>,
+    /// Whether the check carries one for every `N` and `j`.
+    pub general: bool,
 }
 
 impl ExactOnly {
@@ -429,6 +431,18 @@ impl ExactOnly {
             meta,
             check,
             cache: std::sync::OnceLock::new(),
+            general: false,
+        }
+    }
+
+    /// A catalogue entry whose check carries one for every `N` and `j`
+    /// ([`ExactReport::general`]).
+    pub const fn with_general(meta: &'static Meta, check: fn() -> ExactReport) -> Self {
+        ExactOnly {
+            meta,
+            check,
+            cache: std::sync::OnceLock::new(),
+            general: true,
         }
     }
 }
@@ -466,6 +480,9 @@ impl super::Claim for ExactOnly {
     }
     fn has_exact(&self) -> bool {
         true
+    }
+    fn has_general(&self) -> bool {
+        self.general
     }
     fn expensive(&self) -> bool {
         false

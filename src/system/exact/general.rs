@@ -531,6 +531,24 @@ mod tests {
     use super::*;
 
     #[test]
+    fn the_absorber_equation_for_every_n_is_the_concrete_substitution() {
+        use crate::system::exact::absorber::{
+            absorber_equation, amp, beta, rotational_response, substitute, substituted_with,
+        };
+        for n in 1..=7u64 {
+            let r = Regime::Exactly(n);
+            let t = absorber_substituted(r, false).unwrap();
+            let got = t.instantiate(n, 3, (theta(), beta()), amp).unwrap();
+            assert!((&got - &substituted_with(n as i64, 3)).is_zero(), "N = {n}");
+            let rot = absorber_substituted(r, true).unwrap();
+            let got = rot.instantiate(n, 2, (theta(), beta()), amp).unwrap();
+            let (mu, s) = rotational_response(n as i64, 2);
+            let want = substitute(&absorber_equation(), &[(r"\mu", mu), ("s", s)]);
+            assert!((&got - &want).is_zero(), "rotation, N = {n}");
+        }
+    }
+
+    #[test]
     fn every_regime_agrees_with_the_concrete_derivation() {
         for which in [Net::Fx, Net::Fy, Net::Torque] {
             let g = General::new(which);

@@ -1,0 +1,252 @@
+//! What the §3 checks for every `N` and `j` share (Eqs. (18), (22), (23)):
+//! Eq. (16) with the responses of Eqs. (14)-(15) or (21) substituted as
+//! waves over a symbolic `j` ([`crate::algebra::balance`],
+//! [`crate::system::exact::general::absorber_substituted`]), the part of it
+//! a claim compares (the whole, or its part at the orders `N j + c`), the
+//! regimes of `N`, and the cross-checks against the concrete algebra at
+//! every `N` up to 16.
+
+use crate::algebra::Trig;
+use crate::algebra::balance::Balance;
+use crate::algebra::derivation::Derivation;
+use crate::algebra::series::Regime;
+use crate::claim::exact::{Derived, ExactReport, judge};
+use crate::claim::{Declared, Form, Meta};
+use crate::system::exact::absorber::{
+    absorber_equation, amp, beta, rotational_response, substitute, substituted_with,
+};
+use crate::system::exact::general::{absorber_substituted, theta};
+
+/// How far the cross-checks go.
+pub const UP_TO: u64 = 16;
+
+/// A claim's forms for every `N`: its parts in a regime (`None` where the
+/// form says nothing).
+pub type BalanceForm = fn(Regime, Form) -> Result<Vec<Option<Balance>>, String>;
+
+/// The same forms in the concrete algebra at `N = n` with `harmonics`
+/// amplitudes, gathered as the general parts are.
+pub type ConcreteForm = fn(i64, Form) -> Vec<Option<Trig>>;
+
+/// What a correction declares in a regime.
+pub type BalanceDeclared = fn(Regime) -> Result<Declared<Balance>, String>;
+
+/// What a §3 check for every `N` compares.
+pub struct BalanceCheck {
+    /// The rotational response (Eq. (21)) or the translational one (Eqs.
+    /// (14)-(15)).
+    pub rotation: bool,
+    /// The parts: `None` the whole substituted equation; else its part at
+    /// the orders `N j + c` for each `c` listed.
+    pub slices: Option<&'static [i64]>,
+    /// The amplitudes of the concrete algebra's responses, `j = 1..=harmonics`.
+    pub harmonics: i64,
+    /// The forms.
+    pub closed: BalanceForm,
+    /// The same in the concrete algebra.
+    pub concrete: ConcreteForm,
+    /// What a correction declares in a regime.
+    pub declared: Option<BalanceDeclared>,
+}
+
+fn parts_of(whole: &Balance, slices: Option<&[i64]>) -> Result<Vec<Balance>, String> {
+    match slices {
+        None => Ok(vec![whole.clone()]),
+        Some(cs) => cs.iter().map(|&c| whole.slice(c)).collect(),
+    }
+}
+
+/// The concrete substituted equation's part at the orders `n j + c`,
+/// `j >= 1` (every order it reaches).
+fn concrete_slice(whole: &Trig, n: i64, c: i64, top: i64) -> Trig {
+    let mut out = Trig::zero();
+    let mut j = 1;
+    while j * n + c <= top {
+        if j * n + c >= 0 {
+            out += &whole.slice(theta(), j * n + c);
+        }
+        j += 1;
+    }
+    out
+}
+
+/// Run the check for every `N` and `j` of a §3 claim.
+pub fn general_balance_check(meta: &Meta, what: &str, check: &BalanceCheck) -> ExactReport {
+    let mut forms = vec![Form::Printed];
+    if meta.correction.is_some() {
+        forms.push(Form::Corrected);
+    }
+    forms.extend(meta.mutations.iter().map(|m| Form::Mutant(m.id)));
+    // the bound from which every comparison is decided: the threshold of
+    // everything compared, taken together
+    let probe = Regime::AtLeast(1);
+    let mut all =
+        absorber_substituted(probe, check.rotation).unwrap_or(Balance::new(probe, vec![]));
+    for f in &forms {
+        if let Ok(parts) = (check.closed)(probe, *f) {
+            for p in parts.into_iter().flatten() {
+                all.waves.extend(p.waves);
+            }
+        }
+    }
+    let regimes = Regime::split(all.threshold());
+    let cross = || -> Result<usize, String> {
+        let mut checked = 0;
+        for &r in &regimes {
+            let whole = absorber_substituted(r, check.rotation)?;
+            let parts = parts_of(&whole, check.slices)?;
+            for n in (1..=UP_TO).filter(|n| r.contains(*n)) {
+                let ni = n as i64;
+                let h = check.harmonics;
+                let at = |b: &Balance| b.instantiate(n, h, (theta(), beta()), amp);
+                let concrete_whole = if check.rotation {
+                    let (mu, s) = rotational_response(ni, h);
+                    substitute(&absorber_equation(), &[(r"\mu", mu), ("s", s)])
+                } else {
+                    substituted_with(ni, h)
+                };
+                let concrete_parts: Vec<Trig> = match check.slices {
+                    None => vec![concrete_whole.clone()],
+                    Some(cs) => cs
+                        .iter()
+                        .map(|&c| concrete_slice(&concrete_whole, ni, c, h * ni + 2))
+                        .collect(),
+                };
+                for (p, want) in parts.iter().zip(&concrete_parts) {
+                    if !(&at(p)? - want).is_zero() {
+                        return Err(format!(
+                            "{}: the derivation taken at N = {n} differs from the concrete one",
+                            r.label()
+                        ));
+                    }
+                }
+                for f in &forms {
+                    let Ok(cand) = (check.closed)(r, *f) else {
+                        continue;
+                    };
+                    let concrete = (check.concrete)(ni, *f);
+                    for (k, (c, want)) in cand.iter().zip(&concrete).enumerate() {
+                        let (Some(c), Some(want)) = (c, want) else {
+                            continue;
+                        };
+                        let got = at(c)?;
+                        if !(&got - want).is_zero() {
+                            return Err(format!(
+                                "{}: part {} of the {f:?} form taken at N = {n} differs from the concrete one",
+                                r.label(),
+                                k + 1
+                            ));
+                        }
+                        let zero = parts[k].minus(c).and_then(|d| d.is_zero());
+                        if zero == Ok(true) && !(&at(&parts[k])? - &got).is_zero() {
+                            return Err(format!(
+                                "{}: the canonical form finds part {} of the {f:?} form equal to the derivation, the concrete algebra not at N = {n}",
+                                r.label(),
+                                k + 1
+                            ));
+                        }
+                    }
+                }
+                checked += 1;
+            }
+        }
+        Ok(checked)
+    };
+    let crossed = cross();
+    let mut report = judge(
+        meta,
+        &format!(
+            "{what}, for every N and j (waves over a symbolic j, nothing truncated), in the regimes {} (each regime cross-checked at every N <= {UP_TO} in it against the concrete algebra: the derivation, each form and each zero found)",
+            regimes
+                .iter()
+                .map(Regime::label)
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+        &regimes,
+        Regime::label,
+        |&r, record| {
+            let whole = absorber_substituted(r, check.rotation)?;
+            let parts = parts_of(&whole, check.slices)?;
+            let mut derivation = Derivation::new(meta.id);
+            if record {
+                record_steps(&mut derivation, check, &regimes);
+            }
+            Ok(Derived { parts, derivation })
+        },
+        |&r, form| (check.closed)(r, form),
+        |&r| match check.declared {
+            Some(d) => d(r),
+            None => crate::claim::exact::undeclared(&r),
+        },
+    );
+    match crossed {
+        Ok(n) if n as u64 == UP_TO => {}
+        Ok(n) => {
+            report
+                .error
+                .get_or_insert(format!("the regimes cover {n} of N = 1..={UP_TO}"));
+        }
+        Err(e) => {
+            report.error.get_or_insert(format!("cross-check: {e}"));
+        }
+    }
+    report.derivation_instance = Some("every N".into());
+    report
+}
+
+fn record_steps(d: &mut Derivation, check: &BalanceCheck, regimes: &[Regime]) {
+    d.step(
+        if check.rotation {
+            "the oscillating parts of Eq. (21): mu = sum_{j >= 1} E_j sin(jN theta), s = sum_{j >= 1} H_j sin(jN theta), x = y = 0, as waves over a symbolic j"
+        } else {
+            "Eqs. (14a), (14b), (15): x, y, s as waves over a symbolic j >= 1 at the orders jN -+ 1, with the pivot angle beta"
+        },
+        if check.rotation {
+            r"\mu = \sum_{j \ge 1} E_j \sin(jN\theta), \quad s = \sum_{j \ge 1} H_j \sin(jN\theta)"
+        } else {
+            r"x = \sum_{j \ge 1} [A_j \cos(jN-1)\theta + B_j \cos(jN+1)\theta], \quad y = \sum_{j \ge 1} [A_j \sin(jN-1)\theta - B_j \sin(jN+1)\theta], \quad s = \sum_{j \ge 1} [C_j \sin((jN-1)\theta - \beta) + D_j \sin((jN+1)\theta + \beta)]"
+        },
+    );
+    d.step(
+        "Eq. (16) (corrected, claim eq16); each jet replaced by the response's time derivatives (each wave times i alpha Omega (N j + c)), each cos beta, sin beta multiplied out",
+        absorber_equation().latex(),
+    );
+    for &r in regimes {
+        let text = absorber_substituted(r, check.rotation)
+            .and_then(|w| parts_of(&w, check.slices))
+            .and_then(|parts| {
+                parts
+                    .iter()
+                    .map(|p| p.latex())
+                    .collect::<Result<Vec<_>, _>>()
+            });
+        match text {
+            Ok(parts) => d.step(
+                format!(
+                    "{}: {} (canonical, gathered by order)",
+                    r.label(),
+                    match check.slices {
+                        None => "the substituted equation".to_string(),
+                        Some(cs) => format!(
+                            "its parts at the orders {}",
+                            cs.iter()
+                                .map(|c| match c {
+                                    0 => "jN".to_string(),
+                                    c if *c > 0 => format!("jN + {c}"),
+                                    c => format!("jN - {}", -c),
+                                })
+                                .collect::<Vec<_>>()
+                                .join(" and ")
+                        ),
+                    }
+                ),
+                parts.join(r" \quad ; \quad "),
+            ),
+            Err(e) => d.step(
+                format!("{}: not derived", r.label()),
+                format!(r"\text{{{e}}}"),
+            ),
+        }
+    }
+}
