@@ -15,8 +15,12 @@
 //! another equation. The corrected form, the identity with both factors,
 //! is checked in full.
 
+use super::s3_general::{BalanceCheck, Part, general_balance_check};
+use crate::algebra::Poly;
 use crate::algebra::Trig;
+use crate::algebra::balance::{Balance, Wave, j_symbol};
 use crate::algebra::derivation::Derivation;
+use crate::algebra::series::{Regime, big_n};
 use crate::claim::exact::{self, Derived, ExactOnly, ExactReport};
 use crate::claim::*;
 use crate::system::exact::absorber::{
@@ -128,5 +132,79 @@ fn check() -> ExactReport {
     )
 }
 
+/// Eq. (17)'s left side for every `N`, as [`family_sum`] writes it for
+/// each: the whole (about which the printed equation says nothing) and the
+/// same compared as an equation at each order.
+fn general_forms(r: Regime, form: Form) -> Result<Vec<Option<Part>>, String> {
+    let (first, second) = match form {
+        Form::Printed => (int(1), int(1)),
+        _ => (-&omega2(), omega2()),
+    };
+    let jn = &Poly::var(j_symbol()) * &Poly::var(big_n());
+    let sq = |p: &Poly| p * p;
+    let first_order = if form == Form::Mutant("first-brace-order") {
+        &jn + &int(1)
+    } else {
+        &jn - &int(1)
+    };
+    let d_sign = if form == Form::Mutant("second-brace-sign") {
+        1
+    } else {
+        -1
+    };
+    let beta_sign = if form == Form::Mutant("phase-sign") {
+        1
+    } else {
+        -1
+    };
+    let waves = [
+        // first {(jN)^2 A + [order^2 - n^2] C} sin((jN - 1) theta -+ beta)
+        Wave::real("A", &(&first * &sq(&jn)), -1, beta_sign, true),
+        Wave::real(
+            "C",
+            &(&first * &(&sq(&first_order) - &n2())),
+            -1,
+            beta_sign,
+            true,
+        ),
+        // second {(jN)^2 B -+ [(jN + 1)^2 - n^2] D} sin((jN + 1) theta + beta)
+        Wave::real("B", &(&second * &sq(&jn)), 1, 1, true),
+        Wave::real(
+            "D",
+            &(&(&second * &int(d_sign)) * &(&sq(&(&jn + &int(1))) - &n2())),
+            1,
+            1,
+            true,
+        ),
+    ]
+    .concat();
+    let whole = Balance::new(r, waves);
+    Ok(vec![
+        (form != Form::Printed).then(|| Part::Identity(whole.clone())),
+        Some(Part::Equation(whole)),
+    ])
+}
+
+fn check_all() -> ExactReport {
+    let mut report = check();
+    report.general = Some(Box::new(general_balance_check(
+        &META,
+        "Eqs. (14a), (14b), (15) substituted into Eq. (16), against Eq. (17) as an equation at each order and, corrected, as an identity",
+        &BalanceCheck {
+            rotation: false,
+            slices: None,
+            as_equation: true,
+            harmonics: HARMONICS,
+            closed: general_forms,
+            concrete: |n, form| {
+                let whole = family_sum(n, form);
+                vec![(form != Form::Printed).then(|| whole.clone()), Some(whole)]
+            },
+            declared: Some(|r| Ok(Declared::Fails(matches!(r, Regime::Exactly(n) if n <= 2)))),
+        },
+    )));
+    report
+}
+
 /// The catalogue entry.
-pub static CLAIM: ExactOnly = ExactOnly::new(&META, check);
+pub static CLAIM: ExactOnly = ExactOnly::with_general(&META, check_all);

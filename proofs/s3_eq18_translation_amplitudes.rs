@@ -10,7 +10,7 @@
 //! `N = 1` every order from 2 up is shared. Where Eq. (18) still follows at
 //! a shared order (for `sin 2 beta != 0`) is claim eq18-shared-orders.
 
-use super::s3_general::{BalanceCheck, general_balance_check};
+use super::s3_general::{BalanceCheck, Part, general_balance_check};
 use crate::algebra::Poly;
 use crate::algebra::Trig;
 use crate::algebra::balance::{Balance, Wave, j_symbol};
@@ -152,7 +152,7 @@ fn check() -> ExactReport {
 
 /// Eq. (18) cross-multiplied for every `N` of a regime, as the two parts
 /// (at the orders `jN - 1` and `jN + 1`) that [`relations`] sums over `j`.
-fn general_forms(r: Regime, form: Form) -> Result<Vec<Option<Balance>>, String> {
+fn general_forms(r: Regime, form: Form) -> Result<Vec<Option<Part>>, String> {
     if form == Form::Corrected {
         match r {
             Regime::Exactly(n) if n <= 2 => return Ok(vec![None, None]),
@@ -206,7 +206,7 @@ fn general_forms(r: Regime, form: Form) -> Result<Vec<Option<Balance>>, String> 
     };
     let starting = |waves: Vec<Wave>| {
         let waves = waves.into_iter().map(|w| Wave { from, ..w }).collect();
-        Some(Balance::new(r, waves))
+        Some(Part::Identity(Balance::new(r, waves)))
     };
     Ok(vec![starting(part_a), starting(part_b)])
 }
@@ -233,6 +233,7 @@ fn check_all() -> ExactReport {
         &BalanceCheck {
             rotation: false,
             slices: Some(&[-1, 1]),
+            as_equation: false,
             harmonics: HARMONICS,
             closed: general_forms,
             concrete: concrete_forms,

@@ -5,7 +5,7 @@
 //! (the oscillating parts of Eqs. (21a)-(21b), `j = 1, 2`), `x = y = 0`,
 //! substituted into Eq. (16) (corrected), for `N = 1..=6`.
 
-use super::s3_general::{BalanceCheck, general_balance_check};
+use super::s3_general::{BalanceCheck, Part, general_balance_check};
 use crate::algebra::Poly;
 use crate::algebra::Trig;
 use crate::algebra::balance::{Balance, Wave, j_symbol};
@@ -108,7 +108,7 @@ fn arm_and_square(form: Form) -> (Poly, Poly) {
 }
 
 /// Eq. (22) times `-Omega^2` for every `N`, as [`eq22`] writes it for each.
-fn general_22(r: Regime, form: Form) -> Result<Vec<Option<Balance>>, String> {
+fn general_22(r: Regime, form: Form) -> Result<Vec<Option<Part>>, String> {
     let (arm, jn2) = arm_and_square(form);
     let jn = &Poly::var(j_symbol()) * &Poly::var(big_n());
     let h_order = if form == Form::Mutant("h-brace-order") {
@@ -122,7 +122,7 @@ fn general_22(r: Regime, form: Form) -> Result<Vec<Option<Balance>>, String> {
         Wave::real("H", &(&w2 * &(&(&h_order * &h_order) - &n2())), 0, 0, true),
     ]
     .concat();
-    Ok(vec![Some(Balance::new(r, waves))])
+    Ok(vec![Some(Part::Identity(Balance::new(r, waves)))])
 }
 
 fn check_22_all() -> ExactReport {
@@ -133,6 +133,7 @@ fn check_22_all() -> ExactReport {
         &BalanceCheck {
             rotation: true,
             slices: None,
+            as_equation: false,
             harmonics: HARMONICS,
             closed: general_22,
             concrete: |n, form| vec![Some(eq22(n, form))],
@@ -240,7 +241,7 @@ fn check_23() -> ExactReport {
 
 /// Eq. (23) cross-multiplied, times `-Omega^2 sin(jN theta)`, for every
 /// `N`, as [`eq23`] writes it for each `j`.
-fn general_23(r: Regime, form: Form) -> Result<Vec<Option<Balance>>, String> {
+fn general_23(r: Regime, form: Form) -> Result<Vec<Option<Part>>, String> {
     let (arm, jn2) = arm_and_square(form);
     let jn = &Poly::var(j_symbol()) * &Poly::var(big_n());
     let order = if form == Form::Mutant("force-order") {
@@ -263,7 +264,7 @@ fn general_23(r: Regime, form: Form) -> Result<Vec<Option<Balance>>, String> {
     .into_iter()
     .map(|w| Wave { from, ..w })
     .collect();
-    Ok(vec![Some(Balance::new(r, waves))])
+    Ok(vec![Some(Part::Identity(Balance::new(r, waves)))])
 }
 
 fn check_23_all() -> ExactReport {
@@ -274,6 +275,7 @@ fn check_23_all() -> ExactReport {
         &BalanceCheck {
             rotation: true,
             slices: Some(&[0]),
+            as_equation: false,
             harmonics: HARMONICS,
             closed: general_23,
             concrete: |n, form| {

@@ -17,19 +17,73 @@ use crate::system::exact::absorber::{
 };
 use crate::system::exact::general::{absorber_substituted, theta};
 
+/// A part a §3 check compares: a balance compared as an identity (the
+/// difference must vanish), or as an equation `= 0` at each order (each
+/// side may carry its own non-zero factor there,
+/// [`Balance::equation_mismatches`]); a comparison's outcome.
+#[derive(Clone, Debug)]
+pub enum Part {
+    /// Compared as an identity.
+    Identity(Balance),
+    /// Compared as an equation at each order.
+    Equation(Balance),
+    /// Where two equations differ (empty: the same equations).
+    Mismatch(Vec<String>),
+}
+
+impl Part {
+    /// The balance inside (none for a comparison's outcome).
+    pub fn balance(&self) -> Option<&Balance> {
+        match self {
+            Part::Identity(b) | Part::Equation(b) => Some(b),
+            Part::Mismatch(_) => None,
+        }
+    }
+}
+
+impl crate::claim::exact::Expression for Part {
+    fn minus(&self, other: &Self) -> Result<Self, String> {
+        match (self, other) {
+            (Part::Identity(a), Part::Identity(b)) => Ok(Part::Identity(a.minus(b)?)),
+            (Part::Equation(a), Part::Equation(b)) => Ok(Part::Mismatch(a.equation_mismatches(b)?)),
+            _ => Err("an identity compared with an equation".into()),
+        }
+    }
+    fn plus(&self, other: &Self) -> Result<Self, String> {
+        match (self, other) {
+            (Part::Identity(a), Part::Identity(b)) => Ok(Part::Identity(a.plus(b)?)),
+            _ => Err("equations are not added".into()),
+        }
+    }
+    fn vanishes(&self) -> Result<bool, String> {
+        match self {
+            Part::Identity(b) | Part::Equation(b) => b.is_zero(),
+            Part::Mismatch(m) => Ok(m.is_empty()),
+        }
+    }
+    fn to_latex(&self) -> String {
+        match self {
+            Part::Identity(b) | Part::Equation(b) => {
+                b.latex().unwrap_or_else(|e| format!(r"\text{{{e}}}"))
+            }
+            Part::Mismatch(m) => format!(r"\text{{different equations: {}}}", m.join("; ")),
+        }
+    }
+}
+
 /// How far the cross-checks go.
 pub const UP_TO: u64 = 16;
 
 /// A claim's forms for every `N`: its parts in a regime (`None` where the
 /// form says nothing).
-pub type BalanceForm = fn(Regime, Form) -> Result<Vec<Option<Balance>>, String>;
+pub type BalanceForm = fn(Regime, Form) -> Result<Vec<Option<Part>>, String>;
 
 /// The same forms in the concrete algebra at `N = n` with `harmonics`
 /// amplitudes, gathered as the general parts are.
 pub type ConcreteForm = fn(i64, Form) -> Vec<Option<Trig>>;
 
 /// What a correction declares in a regime.
-pub type BalanceDeclared = fn(Regime) -> Result<Declared<Balance>, String>;
+pub type BalanceDeclared = fn(Regime) -> Result<Declared<Part>, String>;
 
 /// What a §3 check for every `N` compares.
 pub struct BalanceCheck {
@@ -37,8 +91,10 @@ pub struct BalanceCheck {
     /// (14)-(15)).
     pub rotation: bool,
     /// The parts: `None` the whole substituted equation; else its part at
-    /// the orders `N j + c` for each `c` listed.
+    /// the orders `N j + c` for each `c` listed. Each an identity.
     pub slices: Option<&'static [i64]>,
+    /// Compare the whole also as an equation at each order (a second part).
+    pub as_equation: bool,
     /// The amplitudes of the concrete algebra's responses, `j = 1..=harmonics`.
     pub harmonics: i64,
     /// The forms.
@@ -49,11 +105,18 @@ pub struct BalanceCheck {
     pub declared: Option<BalanceDeclared>,
 }
 
-fn parts_of(whole: &Balance, slices: Option<&[i64]>) -> Result<Vec<Balance>, String> {
-    match slices {
-        None => Ok(vec![whole.clone()]),
-        Some(cs) => cs.iter().map(|&c| whole.slice(c)).collect(),
+fn parts_of(whole: &Balance, check: &BalanceCheck) -> Result<Vec<Part>, String> {
+    let mut parts: Vec<Part> = match check.slices {
+        None => vec![Part::Identity(whole.clone())],
+        Some(cs) => cs
+            .iter()
+            .map(|&c| whole.slice(c).map(Part::Identity))
+            .collect::<Result<_, _>>()?,
+    };
+    if check.as_equation {
+        parts.push(Part::Equation(whole.clone()));
     }
+    Ok(parts)
 }
 
 /// The concrete substituted equation's part at the orders `n j + c`,
@@ -84,8 +147,8 @@ pub fn general_balance_check(meta: &Meta, what: &str, check: &BalanceCheck) -> E
         absorber_substituted(probe, check.rotation).unwrap_or(Balance::new(probe, vec![]));
     for f in &forms {
         if let Ok(parts) = (check.closed)(probe, *f) {
-            for p in parts.into_iter().flatten() {
-                all.waves.extend(p.waves);
+            for p in parts.iter().flatten().filter_map(Part::balance) {
+                all.waves.extend(p.waves.iter().cloned());
             }
         }
     }
@@ -94,7 +157,7 @@ pub fn general_balance_check(meta: &Meta, what: &str, check: &BalanceCheck) -> E
         let mut checked = 0;
         for &r in &regimes {
             let whole = absorber_substituted(r, check.rotation)?;
-            let parts = parts_of(&whole, check.slices)?;
+            let parts = parts_of(&whole, check)?;
             for n in (1..=UP_TO).filter(|n| r.contains(*n)) {
                 let ni = n as i64;
                 let h = check.harmonics;
@@ -105,14 +168,25 @@ pub fn general_balance_check(meta: &Meta, what: &str, check: &BalanceCheck) -> E
                 } else {
                     substituted_with(ni, h)
                 };
-                let concrete_parts: Vec<Trig> = match check.slices {
+                let mut concrete_parts: Vec<Trig> = match check.slices {
                     None => vec![concrete_whole.clone()],
                     Some(cs) => cs
                         .iter()
                         .map(|&c| concrete_slice(&concrete_whole, ni, c, h * ni + 2))
                         .collect(),
                 };
+                if check.as_equation {
+                    concrete_parts.push(concrete_whole.clone());
+                }
+                if parts.len() != concrete_parts.len() {
+                    return Err(format!(
+                        "{} parts derived, {} in the concrete algebra",
+                        parts.len(),
+                        concrete_parts.len()
+                    ));
+                }
                 for (p, want) in parts.iter().zip(&concrete_parts) {
+                    let p = p.balance().expect("a derived part");
                     if !(&at(p)? - want).is_zero() {
                         return Err(format!(
                             "{}: the derivation taken at N = {n} differs from the concrete one",
@@ -125,9 +199,26 @@ pub fn general_balance_check(meta: &Meta, what: &str, check: &BalanceCheck) -> E
                         continue;
                     };
                     let concrete = (check.concrete)(ni, *f);
+                    if cand.len() != parts.len() || concrete.len() != parts.len() {
+                        return Err(format!(
+                            "{}: the {f:?} form has {} parts, the concrete one {}, the derivation {}",
+                            r.label(),
+                            cand.len(),
+                            concrete.len(),
+                            parts.len()
+                        ));
+                    }
                     for (k, (c, want)) in cand.iter().zip(&concrete).enumerate() {
-                        let (Some(c), Some(want)) = (c, want) else {
-                            continue;
+                        let (c, want) = match (c, want) {
+                            (None, None) => continue,
+                            (Some(Part::Identity(c) | Part::Equation(c)), Some(want)) => (c, want),
+                            _ => {
+                                return Err(format!(
+                                    "{}: part {} of the {f:?} form is stated in one algebra only at N = {n}",
+                                    r.label(),
+                                    k + 1
+                                ));
+                            }
                         };
                         let got = at(c)?;
                         if !(&got - want).is_zero() {
@@ -137,10 +228,23 @@ pub fn general_balance_check(meta: &Meta, what: &str, check: &BalanceCheck) -> E
                                 k + 1
                             ));
                         }
-                        let zero = parts[k].minus(c).and_then(|d| d.is_zero());
-                        if zero == Ok(true) && !(&at(&parts[k])? - &got).is_zero() {
+                        let Part::Identity(derived) = &parts[k] else {
+                            continue;
+                        };
+                        let zero = derived.minus(c).and_then(|d| d.is_zero());
+                        let concrete_zero = (&at(derived)? - &got).is_zero();
+                        if zero == Ok(true) && !concrete_zero {
                             return Err(format!(
                                 "{}: the canonical form finds part {} of the {f:?} form equal to the derivation, the concrete algebra not at N = {n}",
+                                r.label(),
+                                k + 1
+                            ));
+                        }
+                        // for one N the other way too (a difference that the
+                        // concrete truncation hides is reported, not assumed)
+                        if matches!(r, Regime::Exactly(_)) && zero == Ok(false) && concrete_zero {
+                            return Err(format!(
+                                "{}: the canonical form finds part {} of the {f:?} form different from the derivation, the concrete algebra not",
                                 r.label(),
                                 k + 1
                             ));
@@ -167,7 +271,7 @@ pub fn general_balance_check(meta: &Meta, what: &str, check: &BalanceCheck) -> E
         Regime::label,
         |&r, record| {
             let whole = absorber_substituted(r, check.rotation)?;
-            let parts = parts_of(&whole, check.slices)?;
+            let parts = parts_of(&whole, check)?;
             let mut derivation = Derivation::new(meta.id);
             if record {
                 record_steps(&mut derivation, check, &regimes);
@@ -214,11 +318,13 @@ fn record_steps(d: &mut Derivation, check: &BalanceCheck, regimes: &[Regime]) {
     );
     for &r in regimes {
         let text = absorber_substituted(r, check.rotation)
-            .and_then(|w| parts_of(&w, check.slices))
+            .and_then(|w| parts_of(&w, check))
             .and_then(|parts| {
                 parts
                     .iter()
-                    .map(|p| p.latex())
+                    .filter_map(Part::balance)
+                    .take(check.slices.map_or(1, <[i64]>::len))
+                    .map(Balance::latex)
                     .collect::<Result<Vec<_>, _>>()
             });
         match text {

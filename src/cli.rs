@@ -292,7 +292,7 @@ pub enum Command {
         json: bool,
         /// Print the derivation for every N and j (symbolic indices,
         /// nothing truncated), with its regimes of N and, for an erratum,
-        /// the exact difference in each (eq04, eq05, eq07 have one).
+        /// the exact difference in each (eq04, eq05, eq07, eq17, eq18, eq22, eq23 have one).
         #[arg(long)]
         symbolic: bool,
     },

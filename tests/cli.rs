@@ -1092,10 +1092,12 @@ fn derive_symbolic_prints_the_derivation_for_every_n() {
     assert_eq!(v["instances"], 1);
     assert_eq!(v["printed_failures"], 0);
     // a claim with an exact check for N = 1..=64 only
-    let out = cpva(&["derive", "eq17", "--symbolic"]);
+    let out = cpva(&["derive", "eq03", "--symbolic"]);
     assert_eq!(out.status.code(), Some(2));
     let stderr = text(&out.stderr);
     assert!(stderr.contains("no derivation for every N"), "{stderr}");
-    assert!(stderr.contains("eq04"), "{stderr}");
+    for id in ["eq04", "eq05", "eq07", "eq17", "eq18", "eq22", "eq23"] {
+        assert!(stderr.contains(id), "lists {id}: {stderr}");
+    }
     assert!(out.stdout.is_empty());
 }

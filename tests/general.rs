@@ -175,7 +175,10 @@ fn a_regime_too_wide_to_decide_is_an_error_not_a_verdict() {
 
 use cpva::algebra::balance::Balance;
 use cpva::claim::Claim;
-use cpva::proofs::{s3_eq18_translation_amplitudes as eq18, s3_eq22_23_rotation as eq22_23};
+use cpva::proofs::{
+    s3_eq17_harmonic_substitution as eq17, s3_eq18_translation_amplitudes as eq18,
+    s3_eq22_23_rotation as eq22_23,
+};
 use cpva::system::exact::general::absorber_substituted;
 
 fn general_of(claim: &dyn Claim) -> ExactReport {
@@ -245,4 +248,79 @@ fn the_part_at_jn_minus_1_holds_the_other_family_exactly_where_orders_coincide()
             .canonical()
             .is_err()
     );
+}
+
+#[test]
+fn eq17_is_the_same_equation_at_every_order_for_n_from_3_and_not_at_1_and_2() {
+    let g = general_of(&eq17::CLAIM);
+    assert_eq!(g.error, None);
+    assert_eq!(regimes(&g), ["N = 1", "N = 2", "N >= 3"]);
+    let failing: Vec<&str> = g
+        .outcomes
+        .iter()
+        .filter(|(_, same)| !same)
+        .map(|(l, _)| l.as_str())
+        .collect();
+    assert_eq!(failing, ["N = 1", "N = 2"]);
+    // the corrected identity holds everywhere, and the controls are
+    // rejected where the base form says something
+    assert_eq!((g.corrected_failures, g.declared_failures), (0, 0));
+    assert!(
+        g.controls
+            .iter()
+            .all(|c| c.verdict == ControlVerdict::Rejected)
+    );
+    let (_, d) = &g.printed_differences[1];
+    assert!(
+        d.contains("not proportional") && d.contains("2j + 1"),
+        "{d}"
+    );
+}
+
+#[test]
+fn the_section_3_cross_check_rejects_a_form_that_differs_from_its_concrete_twin() {
+    use cpva::algebra::Poly;
+    use cpva::algebra::balance::{Wave, j_symbol};
+    use cpva::algebra::series::big_n;
+    use cpva::proofs::s3_general::{BalanceCheck, Part, general_balance_check};
+    use cpva::system::exact::absorber::{amp, int, l_plus_r, n2, omega2, sin_tb};
+    // Eq. (23) cross-multiplied, with its order off by one in the general
+    // form only (jN + 1 in place of jN)
+    fn shifted(r: Regime, _: Form) -> Result<Vec<Option<Part>>, String> {
+        let jn = &Poly::var(j_symbol()) * &Poly::var(big_n());
+        let w2 = -&omega2();
+        let waves = [
+            Wave::real("E", &(&(&w2 * &l_plus_r()) * &(&jn * &jn)), 1, 0, true),
+            Wave::real("H", &-&(&w2 * &(&n2() - &(&jn * &jn))), 1, 0, true),
+        ]
+        .concat();
+        Ok(vec![Some(Part::Identity(Balance::new(r, waves)))])
+    }
+    fn concrete(n: i64, _: Form) -> Vec<Option<cpva::algebra::Trig>> {
+        let mut out = cpva::algebra::Trig::zero();
+        for j in 1..=2 {
+            let jn = j * n;
+            let rel = &(&(&l_plus_r() * &int(jn * jn)) * &amp("E", j))
+                - &(&(&n2() - &int(jn * jn)) * &amp("H", j));
+            out += &sin_tb(jn, 0).scale(&(&-&omega2() * &rel));
+        }
+        vec![Some(out)]
+    }
+    let meta = eq22_23::CLAIM_23.meta;
+    let g = general_balance_check(
+        meta,
+        "planted",
+        &BalanceCheck {
+            rotation: true,
+            slices: Some(&[0]),
+            as_equation: false,
+            harmonics: 2,
+            closed: shifted,
+            concrete,
+            declared: None,
+        },
+    );
+    let e = g.error.clone().expect("the cross-check fails");
+    assert!(e.contains("differs from the concrete one"), "{e}");
+    assert_eq!(exact_verdict(&g, false), Verdict::Undecided);
 }

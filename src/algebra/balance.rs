@@ -435,15 +435,153 @@ impl Balance {
             let mut k = w.from;
             while w.to.is_none_or(|t| k <= t) && k + w.shift <= harmonics {
                 let sub = k + w.shift;
-                if sub >= 1 {
+                let at = weight.substitute(j, &Poly::int(k));
+                if sub < 1 {
+                    if !at.is_zero() {
+                        return Err(format!(
+                            "the amplitude {}_{sub} (j = {k}) is none of the responses' (they start at 1)",
+                            w.letter
+                        ));
+                    }
+                } else {
                     let e = w.alpha * (nn * k + w.c);
-                    let at = weight.substitute(j, &Poly::int(k));
                     out += &super::Trig::exp(
                         super::Freq::from_pairs(&[(theta, e), (beta, w.b)]),
                         &at * &amplitude(w.letter, sub),
                     );
                 }
                 k += 1;
+            }
+        }
+        Ok(out)
+    }
+
+    /// Where `self = 0` and `other = 0` are different equations: at each
+    /// order (a key of the canonical form without its letter, shift and
+    /// power of `beta`) and each range of the running index, the two
+    /// vectors of coefficients must be proportional by a non-zero
+    /// single-term factor (each side may carry its own factor, such as
+    /// `-Omega^2`). The orders where they are not, in words; an error where
+    /// the two are proportional only by a factor of more than one term
+    /// (which could vanish at some `j`: not decided).
+    pub fn equation_mismatches(&self, other: &Balance) -> Result<Vec<String>, String> {
+        type Component = (&'static str, i64, i64);
+        type Sided = (usize, Component, Segment);
+        // order key -> (side, component, piece)
+        let mut groups: BTreeMap<(i64, i64), Vec<Sided>> = BTreeMap::new();
+        for (side, b) in [self, other].into_iter().enumerate() {
+            for seg in b.canonical()? {
+                let (order, component) = match seg.key {
+                    Key::Point { letter, sub, b, .. } => ((0, i64::MIN), (letter, sub, b)),
+                    Key::Run {
+                        alpha,
+                        r,
+                        letter,
+                        shift,
+                        b,
+                    } => ((alpha, r), (letter, shift, b)),
+                };
+                groups
+                    .entry(order)
+                    .or_default()
+                    .push((side, component, seg));
+            }
+        }
+        let j = j_symbol();
+        let mut out = Vec::new();
+        for ((alpha, r), pieces) in groups {
+            // the common refinement of the ranges
+            let mut cuts: Vec<i64> = pieces
+                .iter()
+                .flat_map(|(_, _, s)| [Some(s.from), s.to.map(|t| t + 1)])
+                .flatten()
+                .collect();
+            cuts.sort_unstable();
+            cuts.dedup();
+            for (k, &from) in cuts.iter().enumerate() {
+                let to = cuts.get(k + 1).map(|next| next - 1);
+                let covers =
+                    |s: &Segment| s.from <= from && s.to.is_none_or(|t| to.is_some_and(|u| u <= t));
+                // one index at a time on a finite range, the polynomial on the last
+                let points: Vec<Option<i64>> = match to {
+                    Some(t) => (from..=t).map(Some).collect(),
+                    None => vec![None],
+                };
+                for at in points {
+                    let mut vectors: [BTreeMap<Component, Poly>; 2] = Default::default();
+                    for (side, component, s) in &pieces {
+                        if covers(s) {
+                            let w = match at {
+                                Some(v) => s.weight.substitute(j, &Poly::int(v)),
+                                None => s.weight.clone(),
+                            };
+                            if !w.is_zero() {
+                                vectors[*side].insert(*component, w);
+                            }
+                        }
+                    }
+                    let [u, v] = &vectors;
+                    let order = if r == i64::MIN {
+                        "the order 0".to_string()
+                    } else {
+                        let n = match self.regime {
+                            Regime::Exactly(n) => n.to_string(),
+                            Regime::AtLeast(_) => "N".into(),
+                        };
+                        let c = match r {
+                            0 => String::new(),
+                            r if r > 0 => format!(" + {r}"),
+                            r => format!(" - {}", -r),
+                        };
+                        format!("the order {}({n}j{c})", if alpha < 0 { "-" } else { "" })
+                    };
+                    let here = || match at {
+                        Some(v) => format!("{order} at j = {v}"),
+                        None => format!("{order} for j >= {from}"),
+                    };
+                    match (u.is_empty(), v.is_empty()) {
+                        (true, true) => continue,
+                        (true, false) | (false, true) => {
+                            out.push(format!("{}: one side is 0 = 0", here()));
+                            continue;
+                        }
+                        _ => {}
+                    }
+                    if u.keys().ne(v.keys()) {
+                        out.push(format!("{}: different amplitudes", here()));
+                        continue;
+                    }
+                    // a single-term factor maps the terms of one component
+                    // onto the other's one to one: try the first term of one
+                    // against each term of the other
+                    let (pivot, up) = u.iter().next().expect("non-empty");
+                    let (mu, cu) = up.terms().next().expect("non-zero");
+                    let proportional = v[pivot].terms().any(|(mv, cv)| {
+                        let factor = mu
+                            .divide(mv)
+                            .zip(cv.inv())
+                            .map(|(m, inv)| Poly::term(m, cu * &inv));
+                        factor
+                            .is_some_and(|f| u.iter().all(|(c, uc)| (uc - &(&f * &v[c])).is_zero()))
+                    });
+                    if proportional {
+                        continue;
+                    }
+                    // proportional at all (every 2x2 minor zero)?
+                    let comps: Vec<&Component> = u.keys().collect();
+                    let minors_vanish = comps.iter().all(|a| {
+                        comps
+                            .iter()
+                            .all(|b| (&(&u[*a] * &v[*b]) - &(&u[*b] * &v[*a])).is_zero())
+                    });
+                    if minors_vanish {
+                        return Err(format!(
+                            "{}: the two equations are proportional by a factor of more than one term",
+                            here()
+                        ));
+                    }
+                    out.push(format!("{}: not proportional", here()));
+                }
             }
         }
         Ok(out)
@@ -555,6 +693,37 @@ mod tests {
             wave.to = Some(1);
         }
         assert!(Balance::new(Regime::AtLeast(1), waves).is_zero().unwrap());
+    }
+
+    #[test]
+    fn equations_are_compared_up_to_a_factor_at_each_order() {
+        let r = Regime::AtLeast(3);
+        let pair = |wa: i64, wc: i64| {
+            Balance::new(
+                r,
+                [
+                    Wave::real("A", &Poly::int(wa), -1, 0, true),
+                    Wave::real("C", &Poly::int(wc), -1, 0, true),
+                ]
+                .concat(),
+            )
+        };
+        // 2 A + 6 C = 0 is A + 3 C = 0; A - 3 C = 0 is not
+        assert!(
+            pair(2, 6)
+                .equation_mismatches(&pair(1, 3))
+                .unwrap()
+                .is_empty()
+        );
+        assert!(
+            !pair(1, -3)
+                .equation_mismatches(&pair(1, 3))
+                .unwrap()
+                .is_empty()
+        );
+        // a factor of two terms is not decided
+        let scaled = pair(1, 3).times(&(&Poly::var(j_symbol()) + &Poly::int(1)), 0);
+        assert!(scaled.equation_mismatches(&pair(1, 3)).is_err());
     }
 
     #[test]

@@ -183,6 +183,30 @@ fn same_parts<E: Expression>(a: &[Option<E>], b: &[Option<E>]) -> Result<bool, S
     Ok(true)
 }
 
+/// Whether a mutation changes the base form where the base says
+/// something: a part about which the base form says nothing (a corrected
+/// form silent outside its range) tells nothing about the mutation.
+fn changes_where_stated<E: Expression>(
+    mutant: &[Option<E>],
+    base: &[Option<E>],
+) -> Result<bool, String> {
+    if mutant.len() != base.len() {
+        return Ok(true);
+    }
+    for (m, b) in mutant.iter().zip(base) {
+        match (m, b) {
+            (_, None) => {}
+            (None, Some(_)) => return Ok(true),
+            (Some(m), Some(b)) => {
+                if !m.minus(b)?.vanishes()? {
+                    return Ok(true);
+                }
+            }
+        }
+    }
+    Ok(false)
+}
+
 /// The reference of one instance: the derived expression and its steps.
 pub struct Derived<E = Trig> {
     /// The result, as a list of expressions compared one by one (for
@@ -318,7 +342,7 @@ pub fn judge<I, E: Expression>(
             let mut candidates = Vec::new();
             for m in 0..meta.mutations.len() {
                 let cand = candidate(inst, Form::Mutant(meta.mutations[m].id))?;
-                let changed = !same_parts(&cand, &base)?;
+                let changed = changes_where_stated(&cand, &base)?;
                 let fails = differs(&derived, &cand)?.is_some();
                 mutants.push((changed, fails));
                 candidates.push(cand);
