@@ -57,6 +57,10 @@ static META: Meta = Meta {
             id: "phase-sign",
             description: "sin[(jN - 1) Omega t + beta] in the first family",
         },
+        Mutation {
+            id: "from-j-two",
+            description: "the sum over j from j = 2 (an off-by-one in an index range)",
+        },
     ],
 };
 
@@ -70,7 +74,12 @@ fn family_sum(n: i64, form: Form) -> Trig {
         _ => (-&omega2(), omega2()),
     };
     let mut out = Trig::zero();
-    for j in 1..=HARMONICS {
+    let first_j = if form == Form::Mutant("from-j-two") {
+        2
+    } else {
+        1
+    };
+    for j in first_j..=HARMONICS {
         let jn2 = int((j * n) * (j * n));
         let first_order = if form == Form::Mutant("first-brace-order") {
             j * n + 1
@@ -178,6 +187,12 @@ fn general_forms(r: Regime, form: Form) -> Result<Vec<Option<Part>>, String> {
         ),
     ]
     .concat();
+    let from = if form == Form::Mutant("from-j-two") {
+        2
+    } else {
+        1
+    };
+    let waves = waves.into_iter().map(|w| Wave { from, ..w }).collect();
     let whole = Balance::new(r, waves);
     Ok(vec![
         (form != Form::Printed).then(|| Part::Identity(whole.clone())),

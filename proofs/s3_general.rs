@@ -4,7 +4,7 @@
 //! [`crate::system::exact::general::absorber_substituted`]), the part of it
 //! a claim compares (the whole, or its part at the orders `N j + c`), the
 //! regimes of `N`, and the cross-checks against the concrete algebra at
-//! every `N` up to 16.
+//! every `N` up to 64.
 
 use crate::algebra::Trig;
 use crate::algebra::balance::Balance;
@@ -72,7 +72,7 @@ impl crate::claim::exact::Expression for Part {
 }
 
 /// How far the cross-checks go.
-pub const UP_TO: u64 = 16;
+pub const UP_TO: u64 = 64;
 
 /// A claim's forms for every `N`: its parts in a regime (`None` where the
 /// form says nothing).

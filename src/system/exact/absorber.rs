@@ -293,6 +293,16 @@ pub fn equation_ratios(expr: &Trig, n: i64, harmonics: i64) -> Result<Vec<Trig>,
     for f in response_orders(n, harmonics) {
         let amplitudes = amplitudes_at(n, harmonics, f);
         let pivot = balance_coefficient(expr, f, amplitudes[0]);
+        if pivot.is_zero() {
+            // no ratio to a vanishing coefficient: the order's coefficients
+            // are recorded times a marker that no equation with a non-zero
+            // first coefficient carries (0 = 0 gives zeros)
+            let marker = Poly::sym(r"\text{[first coefficient 0]}");
+            for z in &amplitudes[1..] {
+                out.push(balance_coefficient(expr, f, *z).scale(&marker));
+            }
+            continue;
+        }
         for z in &amplitudes[1..] {
             let ratio = balance_coefficient(expr, f, *z)
                 .divide_by_term(&pivot)
