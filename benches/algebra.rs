@@ -3,7 +3,8 @@
 //! Targets (release build): Eq. (4) derived for N = 64, I = 194 well under
 //! a second; every N from 1 to 64 in under a few seconds; Eqs. (3)-(7) for
 //! every N (symbolic indices, every regime, nothing truncated) well under a
-//! second (0.1 s).
+//! second (0.1 s), and so Eq. (16) with the responses of §3 substituted for
+//! every N.
 
 use std::time::Instant;
 
@@ -57,12 +58,30 @@ fn main() {
         general.as_secs_f64()
     );
 
+    // Eqs. (17)-(23) for every N: Eq. (16) with the responses as waves over
+    // a symbolic j, in every regime, and its canonical form
+    use cpva::system::exact::general::absorber_substituted;
+    let start = Instant::now();
+    let mut waves = 0;
+    for rotation in [false, true] {
+        for r in Regime::split(3) {
+            let b = absorber_substituted(r, rotation).expect("substituted");
+            waves += b.canonical().expect("decided").len();
+        }
+    }
+    let balance = start.elapsed();
+    println!(
+        "Eq. (16) with Eqs. (14)-(15) and (21) for every N (regimes N = 1, N = 2, N >= 3): {:.6} s ({waves} canonical segments)",
+        balance.as_secs_f64()
+    );
+
     let target_one = 1.0;
     let target_all = 5.0;
     let target_general = 0.1;
     if one.as_secs_f64() > target_one
         || all.as_secs_f64() > target_all
         || general.as_secs_f64() > target_general
+        || balance.as_secs_f64() > target_general
     {
         eprintln!("slower than the targets ({target_one} s, {target_all} s, {target_general} s)");
         std::process::exit(1);
