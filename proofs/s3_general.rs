@@ -13,7 +13,8 @@ use crate::algebra::series::Regime;
 use crate::claim::exact::{Derived, ExactReport, judge};
 use crate::claim::{Declared, Form, Meta};
 use crate::system::exact::absorber::{
-    absorber_equation, amp, beta, rotational_response, substitute, substituted_with,
+    absorber_equation, amp, beta, equation_ratios, rotational_response, substitute,
+    substituted_with,
 };
 use crate::system::exact::general::{absorber_substituted, theta};
 
@@ -228,8 +229,35 @@ pub fn general_balance_check(meta: &Meta, what: &str, check: &BalanceCheck) -> E
                                 k + 1
                             ));
                         }
-                        let Part::Identity(derived) = &parts[k] else {
-                            continue;
+                        let derived = match &parts[k] {
+                            Part::Identity(d) => d,
+                            Part::Equation(d) => {
+                                // the verdict as equations against the concrete
+                                // algebra's equation ratios at this N
+                                let same = d.equation_mismatches(c).map(|m| m.is_empty());
+                                let ratios = |t: &Trig| equation_ratios(t, ni, h);
+                                let concrete_same = match (ratios(&at(d)?), ratios(&got)) {
+                                    (Ok(a), Ok(b)) => Some(
+                                        a.len() == b.len()
+                                            && a.iter().zip(&b).all(|(x, y)| (x - y).is_zero()),
+                                    ),
+                                    _ => None,
+                                };
+                                let disagree = match (same, concrete_same) {
+                                    (Ok(true), Some(false)) => true,
+                                    (Ok(false), Some(true)) => matches!(r, Regime::Exactly(_)),
+                                    _ => false,
+                                };
+                                if disagree {
+                                    return Err(format!(
+                                        "{}: part {} of the {f:?} form compared as equations: the canonical form and the concrete ratios at N = {n} disagree",
+                                        r.label(),
+                                        k + 1
+                                    ));
+                                }
+                                continue;
+                            }
+                            Part::Mismatch(_) => continue,
                         };
                         let zero = derived.minus(c).and_then(|d| d.is_zero());
                         let concrete_zero = (&at(derived)? - &got).is_zero();

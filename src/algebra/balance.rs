@@ -465,35 +465,56 @@ impl Balance {
     /// the two are proportional only by a factor of more than one term
     /// (which could vanish at some `j`: not decided).
     pub fn equation_mismatches(&self, other: &Balance) -> Result<Vec<String>, String> {
-        type Component = (&'static str, i64, i64);
-        type Sided = (usize, Component, Segment);
-        // order key -> (side, component, piece)
+        if self.regime != other.regime {
+            return Err(format!(
+                "equations of {} and {} compared",
+                self.regime.label(),
+                other.regime.label()
+            ));
+        }
+        if let Regime::AtLeast(t) = self.regime {
+            let both = self.plus(other)?;
+            if both.threshold() > t {
+                return Err(format!(
+                    "N >= {t} does not decide the two together: they need N >= {}",
+                    both.threshold()
+                ));
+            }
+        }
+        // an amplitude's coefficient at an order is a polynomial in
+        // z = e^{i beta} (beta is a fixed angle): the powers b of the waves
+        // are folded into it, shifted to start at 0
+        type Component = (&'static str, i64);
+        type Sided = (usize, Component, i64, Segment);
+        let z = Sym::new(r"e^{i\beta}");
+        // order key -> (side, component, power of z, piece)
         let mut groups: BTreeMap<(i64, i64), Vec<Sided>> = BTreeMap::new();
         for (side, b) in [self, other].into_iter().enumerate() {
             for seg in b.canonical()? {
-                let (order, component) = match seg.key {
-                    Key::Point { letter, sub, b, .. } => ((0, i64::MIN), (letter, sub, b)),
+                let (order, component, power) = match seg.key {
+                    Key::Point { letter, sub, b, .. } => ((0, i64::MIN), (letter, sub), b),
                     Key::Run {
                         alpha,
                         r,
                         letter,
                         shift,
                         b,
-                    } => ((alpha, r), (letter, shift, b)),
+                    } => ((alpha, r), (letter, shift), b),
                 };
                 groups
                     .entry(order)
                     .or_default()
-                    .push((side, component, seg));
+                    .push((side, component, power, seg));
             }
         }
         let j = j_symbol();
         let mut out = Vec::new();
         for ((alpha, r), pieces) in groups {
+            let lowest = pieces.iter().map(|p| p.2).min().unwrap_or(0);
             // the common refinement of the ranges
             let mut cuts: Vec<i64> = pieces
                 .iter()
-                .flat_map(|(_, _, s)| [Some(s.from), s.to.map(|t| t + 1)])
+                .flat_map(|(_, _, _, s)| [Some(s.from), s.to.map(|t| t + 1)])
                 .flatten()
                 .collect();
             cuts.sort_unstable();
@@ -509,16 +530,22 @@ impl Balance {
                 };
                 for at in points {
                     let mut vectors: [BTreeMap<Component, Poly>; 2] = Default::default();
-                    for (side, component, s) in &pieces {
+                    for (side, component, power, s) in &pieces {
                         if covers(s) {
                             let w = match at {
                                 Some(v) => s.weight.substitute(j, &Poly::int(v)),
                                 None => s.weight.clone(),
                             };
-                            if !w.is_zero() {
-                                vectors[*side].insert(*component, w);
+                            let mut zp = Poly::int(1);
+                            for _ in 0..(power - lowest) {
+                                zp = &zp * &Poly::var(z);
                             }
+                            let slot = vectors[*side].entry(*component).or_insert_with(Poly::zero);
+                            *slot = &*slot + &(&w * &zp);
                         }
+                    }
+                    for v in &mut vectors {
+                        v.retain(|_, w| !w.is_zero());
                     }
                     let [u, v] = &vectors;
                     let order = if r == i64::MIN {
@@ -553,19 +580,59 @@ impl Balance {
                     }
                     // a single-term factor maps the terms of one component
                     // onto the other's one to one: try the first term of one
-                    // against each term of the other
+                    // against each term of the other, either way round; the
+                    // factor must be non-zero wherever it is taken (a power
+                    // of Omega, N, e^{i beta}, and of j where j >= 1)
                     let (pivot, up) = u.iter().next().expect("non-empty");
                     let (mu, cu) = up.terms().next().expect("non-zero");
-                    let proportional = v[pivot].terms().any(|(mv, cv)| {
-                        let factor = mu
-                            .divide(mv)
-                            .zip(cv.inv())
-                            .map(|(m, inv)| Poly::term(m, cu * &inv));
-                        factor
-                            .is_some_and(|f| u.iter().all(|(c, uc)| (uc - &(&f * &v[c])).is_zero()))
-                    });
+                    let nonvanishing = |m: &super::poly::Monomial| {
+                        m.0.iter().all(|(sym, _)| {
+                            *sym == omega()
+                                || *sym == big_n()
+                                || *sym == z
+                                || (*sym == j && from >= 1)
+                        })
+                    };
+                    let mut vanishing_factor = false;
+                    let mut proportional = false;
+                    for (mv, cv) in v[pivot].terms() {
+                        // u = f v, or v = f u
+                        for (num, den, cn, cd, u_over_v) in
+                            [(mu, mv, cu, cv, true), (mv, mu, cv, cu, false)]
+                        {
+                            let Some(f) = num
+                                .divide(den)
+                                .zip(cd.inv())
+                                .map(|(m, inv)| Poly::term(m, cn * &inv))
+                            else {
+                                continue;
+                            };
+                            let holds = u.iter().all(|(c, uc)| {
+                                let d = if u_over_v {
+                                    uc - &(&f * &v[c])
+                                } else {
+                                    &v[c] - &(&f * uc)
+                                };
+                                d.is_zero()
+                            });
+                            if holds {
+                                let (m, _) = f.single_term().expect("one term");
+                                if nonvanishing(m) {
+                                    proportional = true;
+                                } else {
+                                    vanishing_factor = true;
+                                }
+                            }
+                        }
+                    }
                     if proportional {
                         continue;
+                    }
+                    if vanishing_factor {
+                        return Err(format!(
+                            "{}: the two equations are proportional by a factor that may vanish",
+                            here()
+                        ));
                     }
                     // proportional at all (every 2x2 minor zero)?
                     let comps: Vec<&Component> = u.keys().collect();
@@ -724,6 +791,14 @@ mod tests {
         // a factor of two terms is not decided
         let scaled = pair(1, 3).times(&(&Poly::var(j_symbol()) + &Poly::int(1)), 0);
         assert!(scaled.equation_mismatches(&pair(1, 3)).is_err());
+        // nor one that may vanish (n_g)
+        let by_n = pair(1, 3).times(&Poly::sym("n_g"), 0);
+        assert!(by_n.equation_mismatches(&pair(1, 3)).is_err());
+        // a power of e^{i beta} is a non-zero factor (beta is a fixed
+        // angle), and a factor is found either way round
+        let turned = pair(1, 3).times(&Poly::var(omega()), 2);
+        assert!(pair(1, 3).equation_mismatches(&turned).unwrap().is_empty());
+        assert!(turned.equation_mismatches(&pair(1, 3)).unwrap().is_empty());
     }
 
     #[test]

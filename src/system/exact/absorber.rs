@@ -294,12 +294,28 @@ pub fn equation_ratios(expr: &Trig, n: i64, harmonics: i64) -> Result<Vec<Trig>,
         let amplitudes = amplitudes_at(n, harmonics, f);
         let pivot = balance_coefficient(expr, f, amplitudes[0]);
         if pivot.is_zero() {
-            // no ratio to a vanishing coefficient: the order's coefficients
-            // are recorded times a marker that no equation with a non-zero
-            // first coefficient carries (0 = 0 gives zeros)
-            let marker = Poly::sym(r"\text{[first coefficient 0]}");
-            for z in &amplitudes[1..] {
-                out.push(balance_coefficient(expr, f, *z).scale(&marker));
+            // no ratio to a vanishing first coefficient: the ratios to the
+            // first non-zero one, each times a marker naming it (and 0 = 0
+            // a marker of its own), which no equation with a non-zero first
+            // coefficient carries
+            let coefficients: Vec<Trig> = amplitudes
+                .iter()
+                .map(|z| balance_coefficient(expr, f, *z))
+                .collect();
+            let Some(p) = coefficients.iter().position(|c| !c.is_zero()) else {
+                let marker = Poly::sym(r"\text{[0 = 0]}");
+                out.extend((1..amplitudes.len()).map(|_| Trig::constant(marker.clone())));
+                continue;
+            };
+            let marker = Poly::sym(&format!(r"\text{{[ratios to {}]}}", amplitudes[p].name()));
+            for c in &coefficients[1..] {
+                let ratio = c.divide_by_term(&coefficients[p]).ok_or_else(|| {
+                    format!(
+                        "order {f}: the coefficient of {} is not a single term",
+                        amplitudes[p].name()
+                    )
+                })?;
+                out.push(ratio.scale(&marker));
             }
             continue;
         }
