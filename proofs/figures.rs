@@ -81,6 +81,7 @@ const FIGURES: &[(&str, Compute)] = &[
     ("time-history", time_history),
     ("damped-limit", damped_limit),
     ("large-amplitude", large_amplitude),
+    ("mistuning", mistuning),
 ];
 
 /// Loads of a four-bladed rotor with every harmonic up to 14 present:
@@ -772,5 +773,75 @@ fn large_amplitude() -> Result<Figure, String> {
                 points: vec![(-1.5, SHARE.log10()), (-0.5, SHARE.log10())],
             },
         ],
+    })
+}
+
+/// The mistuning sensitivity (x-mistuning): the four-bladed example of the
+/// tuning claims (`TuningCase::example`: groups of four at `N - 1`,
+/// `N + 1` and `N`), one group's orders spread to `n (1 + s delta_i)`, the
+/// rotor's residual at that group's order over the locked rotor's against
+/// the spread `s`: one-sided patterns for each group (first order: slope
+/// 1), and a two-sided one for the `N - 1` group.
+fn mistuning() -> Result<Figure, String> {
+    use crate::proofs::beyond::mistuning::{MistuningCase, residual_at_spread};
+    use crate::response::strategy::{Role, TuningCase};
+    let case = TuningCase::example(
+        4,
+        1,
+        &[(Role::Minus, 4), (Role::Plus, 4), (Role::Rotation, 4)],
+    )
+    .ok_or("no example layout")?;
+    let one_sided = vec![0.2, 0.5, 0.8, 1.0];
+    let mut layers = Vec::new();
+    for (label, group, pattern) in [
+        (
+            "translation, group at N - 1 spread to one side",
+            0,
+            one_sided.clone(),
+        ),
+        (
+            "translation, group at N + 1 spread to one side",
+            1,
+            one_sided.clone(),
+        ),
+        (
+            "rotation, group at N spread to one side",
+            2,
+            one_sided.clone(),
+        ),
+        (
+            "translation, group at N - 1 spread to both sides",
+            0,
+            vec![1.0, -0.6, 0.3, -0.9],
+        ),
+    ] {
+        let m = MistuningCase {
+            case: case.clone(),
+            group,
+            pattern,
+        };
+        let mut points = Vec::new();
+        for i in 0..=50 {
+            let spread = 10f64.powf(-6.0 + 5.0 * f64::from(i) / 50.0);
+            if let Ok(r) = residual_at_spread(&m, spread)
+                && r > 0.0
+            {
+                points.push((spread.log10(), r.log10()));
+            }
+        }
+        layers.push(Layer {
+            label: label.into(),
+            mark: Mark::Line,
+            points,
+        });
+    }
+    Ok(Figure {
+        name: "mistuning",
+        caption: "N = 4, j = 1, groups of four at N - 1, N + 1, N: one group's orders spread to n (1 + s delta_i), the residual at its order against s".into(),
+        x_desc: "log10 (spread s)".into(),
+        y_desc: "log10 (residual / absorbers locked)".into(),
+        size: (720, 400),
+        frame: Frame::Lines,
+        layers,
     })
 }

@@ -469,3 +469,21 @@ fn without_an_order_one_load_the_printed_translation_orders_hold() {
     assert_eq!(CLAIM.declared(&full).unwrap(), Declared::Fails(true));
     assert!(CLAIM.reference(&full).unwrap().values[0] > 0.1);
 }
+
+#[test]
+fn the_mistuning_figure_is_first_order_at_small_spreads_and_shows_the_two_sided_resonance() {
+    let f = cpva::proofs::figures::named("mistuning")
+        .expect("declared")
+        .expect("computed");
+    assert_eq!(f.layers.len(), 4);
+    for layer in &f.layers[..3] {
+        // slope 1 in log-log over the first decade (spreads 1e-6 to 1e-5)
+        let (x0, y0) = layer.points[0];
+        let (x1, y1) = layer.points[10];
+        let slope = (y1 - y0) / (x1 - x0);
+        assert!((slope - 1.0).abs() < 0.01, "{}: slope {slope}", layer.label);
+    }
+    // the two-sided spread passes a coupled mode: above the locked level
+    let two_sided = &f.layers[3];
+    assert!(two_sided.points.iter().any(|(_, y)| *y > 0.0), "{:?}", two_sided.points);
+}

@@ -111,17 +111,27 @@ fn first_order_scale(m: &MistuningCase, order: f64) -> f64 {
 fn residual(m: &MistuningCase, eps: f64) -> Result<f64, Undecided> {
     let c = &m.case;
     let order = role_order(c.roles[m.group], c.n(), c.j).ok_or(Undecided("no order".into()))?;
+    let scale = first_order_scale(m, order);
+    if !(scale.is_finite() && scale > 0.0) {
+        return Err(Undecided(format!(
+            "no first-order scale (another absorber at the order): {scale}"
+        )));
+    }
+    residual_at_spread(m, eps * scale)
+}
+
+/// The rotor's residual at the group's order (translation, or rotation at
+/// `jN`) over the locked rotor's, with the group's orders at
+/// `n (1 + spread delta_i)` (arms kept): the data of the book's
+/// mistuning figure.
+pub fn residual_at_spread(m: &MistuningCase, spread_by: f64) -> Result<f64, Undecided> {
+    let c = &m.case;
+    let order = role_order(c.roles[m.group], c.n(), c.j).ok_or(Undecided("no order".into()))?;
     let mut spread = c.clone();
     let members = c.system.groups()[m.group].clone();
     for (k, &i) in members.iter().enumerate() {
         let a = &mut spread.system.absorbers[i];
-        let scale = first_order_scale(m, order);
-        if !(scale.is_finite() && scale > 0.0) {
-            return Err(Undecided(format!(
-                "no first-order scale (another absorber at the order): {scale}"
-            )));
-        }
-        a.retune_keeping_arm(order * (1.0 + eps * scale * m.pattern[k]));
+        a.retune_keeping_arm(order * (1.0 + spread_by * m.pattern[k]));
     }
     let loads = spread.loads().map_err(Undecided)?;
     let at = spread
