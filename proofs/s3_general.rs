@@ -312,18 +312,7 @@ pub fn general_balance_check(meta: &Meta, what: &str, check: &BalanceCheck) -> E
             None => crate::claim::exact::undeclared(&r),
         },
     );
-    match crossed {
-        Ok(n) if n as u64 == UP_TO => {}
-        Ok(n) => {
-            report
-                .error
-                .get_or_insert(format!("the regimes cover {n} of N = 1..={UP_TO}"));
-        }
-        Err(e) => {
-            report.error.get_or_insert(format!("cross-check: {e}"));
-        }
-    }
-    report.derivation_instance = Some("every N".into());
+    report.close_general(crossed, UP_TO);
     report
 }
 

@@ -22,6 +22,15 @@ fn regimes(g: &ExactReport) -> Vec<&str> {
     g.outcomes.iter().map(|(l, _)| l.as_str()).collect()
 }
 
+/// The regimes where the printed form differs.
+fn failing(g: &ExactReport) -> Vec<&str> {
+    g.outcomes
+        .iter()
+        .filter(|(_, same)| !same)
+        .map(|(l, _)| l.as_str())
+        .collect()
+}
+
 #[test]
 fn the_force_formulas_fail_in_every_regime_as_declared_and_the_torque_holds_for_every_n() {
     for (g, has_correction) in [
@@ -190,13 +199,7 @@ fn eq18_holds_for_every_n_from_3_and_fails_at_1_and_2_as_declared() {
     let g = general_of(&eq18::CLAIM);
     assert_eq!(g.error, None);
     assert_eq!(regimes(&g), ["N = 1", "N = 2", "N >= 3"]);
-    let failing: Vec<&str> = g
-        .outcomes
-        .iter()
-        .filter(|(_, same)| !same)
-        .map(|(l, _)| l.as_str())
-        .collect();
-    assert_eq!(failing, ["N = 1", "N = 2"]);
+    assert_eq!(failing(&g), ["N = 1", "N = 2"]);
     assert_eq!((g.corrected_failures, g.declared_failures), (0, 0));
     assert!(
         g.controls
@@ -255,13 +258,7 @@ fn eq17_is_the_same_equation_at_every_order_for_n_from_3_and_not_at_1_and_2() {
     let g = general_of(&eq17::CLAIM);
     assert_eq!(g.error, None);
     assert_eq!(regimes(&g), ["N = 1", "N = 2", "N >= 3"]);
-    let failing: Vec<&str> = g
-        .outcomes
-        .iter()
-        .filter(|(_, same)| !same)
-        .map(|(l, _)| l.as_str())
-        .collect();
-    assert_eq!(failing, ["N = 1", "N = 2"]);
+    assert_eq!(failing(&g), ["N = 1", "N = 2"]);
     // the corrected identity holds everywhere, and the controls are
     // rejected where the base form says something
     assert_eq!((g.corrected_failures, g.declared_failures), (0, 0));

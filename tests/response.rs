@@ -485,5 +485,9 @@ fn the_mistuning_figure_is_first_order_at_small_spreads_and_shows_the_two_sided_
     }
     // the two-sided spread passes a coupled mode: above the locked level
     let two_sided = &f.layers[3];
-    assert!(two_sided.points.iter().any(|(_, y)| *y > 0.0), "{:?}", two_sided.points);
+    assert!(
+        two_sided.points.iter().any(|(_, y)| *y > 0.0),
+        "{:?}",
+        two_sided.points
+    );
 }

@@ -207,6 +207,26 @@ fn changes_where_stated<E: Expression>(
     Ok(false)
 }
 
+impl ExactReport {
+    /// Close a check for every `N`: its cross-check against the concrete
+    /// algebra (`crossed`: how many values of `N = 1..=up_to` agreed, or
+    /// the first disagreement) becomes an error unless every one agreed,
+    /// and the derivation shown is the one for every `N`.
+    pub fn close_general(&mut self, crossed: Result<usize, String>, up_to: u64) {
+        match crossed {
+            Ok(n) if n as u64 == up_to => {}
+            Ok(n) => {
+                self.error
+                    .get_or_insert(format!("the regimes cover {n} of N = 1..={up_to}"));
+            }
+            Err(e) => {
+                self.error.get_or_insert(format!("cross-check: {e}"));
+            }
+        }
+        self.derivation_instance = Some("every N".into());
+    }
+}
+
 /// The reference of one instance: the derived expression and its steps.
 pub struct Derived<E = Trig> {
     /// The result, as a list of expressions compared one by one (for
