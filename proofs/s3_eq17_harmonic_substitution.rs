@@ -61,16 +61,26 @@ static META: Meta = Meta {
             id: "from-j-two",
             description: "the sum over j from j = 2 (an off-by-one in an index range)",
         },
+        Mutation {
+            id: "printed-C-order",
+            description: "the printed form (both families with the factor 1) with (jN)^2 in place of (jN - 1)^2 in the C term: judged as an equation only",
+        },
     ],
 };
 
 const HARMONICS: i64 = 3;
 
+/// Whether a form is the printed equation or a mutation of it: it says
+/// nothing about the whole expression, only about the equation.
+fn printed_style(form: Form) -> bool {
+    matches!(form, Form::Printed | Form::Mutant("printed-C-order"))
+}
+
 /// Eq. (17)'s left side: as printed each family with the factor 1, as
 /// corrected the first times `-Omega^2` and the second times `+Omega^2`.
 fn family_sum(n: i64, form: Form) -> Trig {
     let (first, second) = match form {
-        Form::Printed => (int(1), int(1)),
+        Form::Printed | Form::Mutant("printed-C-order") => (int(1), int(1)),
         _ => (-&omega2(), omega2()),
     };
     let mut out = Trig::zero();
@@ -81,10 +91,10 @@ fn family_sum(n: i64, form: Form) -> Trig {
     };
     for j in first_j..=HARMONICS {
         let jn2 = int((j * n) * (j * n));
-        let first_order = if form == Form::Mutant("first-brace-order") {
-            j * n + 1
-        } else {
-            j * n - 1
+        let first_order = match form {
+            Form::Mutant("first-brace-order") => j * n + 1,
+            Form::Mutant("printed-C-order") => j * n,
+            _ => j * n - 1,
         };
         let a_brace =
             &(&jn2 * &amp("A", j)) + &(&(&int(first_order * first_order) - &n2()) * &amp("C", j));
@@ -136,7 +146,7 @@ fn check() -> ExactReport {
             let parts = parts(result, n, true)?.into_iter().flatten().collect();
             Ok(Derived { parts, derivation })
         },
-        |&n, form| parts(family_sum(n, form), n, form != Form::Printed),
+        |&n, form| parts(family_sum(n, form), n, !printed_style(form)),
         |&n| Ok(Declared::Fails(n <= 2)),
     )
 }
@@ -146,15 +156,15 @@ fn check() -> ExactReport {
 /// same compared as an equation at each order.
 fn general_forms(r: Regime, form: Form) -> Result<Vec<Option<Part>>, String> {
     let (first, second) = match form {
-        Form::Printed => (int(1), int(1)),
+        Form::Printed | Form::Mutant("printed-C-order") => (int(1), int(1)),
         _ => (-&omega2(), omega2()),
     };
     let jn = &Poly::var(j_symbol()) * &Poly::var(big_n());
     let sq = |p: &Poly| p * p;
-    let first_order = if form == Form::Mutant("first-brace-order") {
-        &jn + &int(1)
-    } else {
-        &jn - &int(1)
+    let first_order = match form {
+        Form::Mutant("first-brace-order") => &jn + &int(1),
+        Form::Mutant("printed-C-order") => jn.clone(),
+        _ => &jn - &int(1),
     };
     let d_sign = if form == Form::Mutant("second-brace-sign") {
         1
@@ -195,7 +205,7 @@ fn general_forms(r: Regime, form: Form) -> Result<Vec<Option<Part>>, String> {
     let waves = waves.into_iter().map(|w| Wave { from, ..w }).collect();
     let whole = Balance::new(r, waves);
     Ok(vec![
-        (form != Form::Printed).then(|| Part::Identity(whole.clone())),
+        (!printed_style(form)).then(|| Part::Identity(whole.clone())),
         Some(Part::Equation(whole)),
     ])
 }
@@ -213,7 +223,7 @@ fn check_all() -> ExactReport {
             closed: general_forms,
             concrete: |n, form| {
                 let whole = family_sum(n, form);
-                vec![(form != Form::Printed).then(|| whole.clone()), Some(whole)]
+                vec![(!printed_style(form)).then(|| whole.clone()), Some(whole)]
             },
             declared: Some(|r| Ok(Declared::Fails(matches!(r, Regime::Exactly(n) if n <= 2)))),
         },

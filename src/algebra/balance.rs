@@ -654,7 +654,10 @@ impl Balance {
         Ok(out)
     }
 
-    /// LaTeX of the canonical form, in exponential form.
+    /// LaTeX of the canonical form: each wave with its conjugate partner
+    /// (the opposite sign of the order and of the power of `beta`, the
+    /// conjugate weight) in real form, `2 Re w cos(x) - 2 Im w sin(x)`; a
+    /// wave without one in exponential form.
     pub fn latex(&self) -> Result<String, String> {
         let segments = self.canonical()?;
         if segments.is_empty() {
@@ -669,14 +672,36 @@ impl Balance {
             c if c > 0 => format!("{a}+{c}"),
             c => format!("{a}-{}", -c),
         };
-        let parts: Vec<String> = segments
-            .iter()
-            .map(|s| match &s.key {
-                Key::Point { letter, sub, b, .. } => format!(
-                    r"\left({}\right) {letter}_{{{sub}}} e^{{{}i\beta}}",
-                    s.weight.latex(),
-                    b
-                ),
+        let lead = if n == "1" {
+            "j".to_string()
+        } else {
+            format!("{n}j")
+        };
+        let beta = |b: i64| match b {
+            0 => String::new(),
+            1 => r" + \beta".to_string(),
+            -1 => r" - \beta".to_string(),
+            b if b > 0 => format!(r" + {b}\beta"),
+            b => format!(r" - {}\beta", -b),
+        };
+        let range = |s: &Segment| match s.to {
+            None => format!(r"\sum_{{j \ge {}}} ", s.from),
+            Some(t) if t == s.from => format!("[j = {t}]\\, "),
+            Some(t) => format!(r"\sum_{{j={}}}^{{{t}}} ", s.from),
+        };
+        let half = Cq::real(q(1, 2));
+        let mut used = vec![false; segments.len()];
+        let mut parts = Vec::new();
+        for (k, s) in segments.iter().enumerate() {
+            if used[k] {
+                continue;
+            }
+            used[k] = true;
+            match &s.key {
+                Key::Point { letter, sub, b, .. } => parts.push(format!(
+                    r"\left({}\right) {letter}_{{{sub}}} e^{{i({b})\beta}}",
+                    s.weight.latex()
+                )),
                 Key::Run {
                     alpha,
                     r,
@@ -684,33 +709,58 @@ impl Balance {
                     shift,
                     b,
                 } => {
-                    let range = match s.to {
-                        None => format!(r"\sum_{{j \ge {}}}", s.from),
-                        Some(t) if t == s.from => format!("[j = {t}]"),
-                        Some(t) => format!(r"\sum_{{j={}}}^{{{t}}}", s.from),
-                    };
-                    let lead = if n == "1" {
-                        "j".to_string()
-                    } else {
-                        format!("{n}j")
-                    };
-                    let beta = match b {
-                        0 => String::new(),
-                        1 => r" + i\beta".to_string(),
-                        -1 => r" - i\beta".to_string(),
-                        b if *b > 0 => format!(r" + {b}i\beta"),
-                        b => format!(r" - {}i\beta", -b),
-                    };
-                    format!(
-                        r"{range} \left({}\right) {letter}_{{{}}} e^{{{}i({})\theta{beta}}}",
-                        s.weight.latex(),
-                        affine("j", *shift),
-                        if *alpha < 0 { "-" } else { "" },
+                    let x = format!(
+                        r"({})\theta{}",
                         affine(&lead, *r),
-                    )
+                        beta(if *alpha > 0 { *b } else { -b })
+                    );
+                    let partner = segments.iter().enumerate().position(|(m, o)| {
+                        !used[m]
+                            && o.from == s.from
+                            && o.to == s.to
+                            && o.key
+                                == Key::Run {
+                                    alpha: -alpha,
+                                    r: *r,
+                                    letter,
+                                    shift: *shift,
+                                    b: -b,
+                                }
+                            && o.weight == s.weight.conj()
+                    });
+                    let amplitude = format!("{letter}_{{{}}}", affine("j", *shift));
+                    match partner {
+                        Some(m) => {
+                            used[m] = true;
+                            // w e^{i a x} + conj: 2 Re w cos x - 2 a Im w sin x
+                            let w = &s.weight;
+                            let re = (w + &w.conj()).scale(&half).scale(&Cq::int(2));
+                            let im = (w - &w.conj())
+                                .scale(&Cq::new(q(0, 1), q(-1, 2)))
+                                .scale(&Cq::int(2 * alpha));
+                            let mut terms = Vec::new();
+                            if !re.is_zero() {
+                                terms.push(format!(r"\left({}\right) \cos[{x}]", re.latex()));
+                            }
+                            if !im.is_zero() {
+                                terms.push(format!(r"-\left({}\right) \sin[{x}]", im.latex()));
+                            }
+                            parts.push(format!(
+                                r"{}{amplitude} \left\{{ {} \right\}}",
+                                range(s),
+                                terms.join(" ")
+                            ));
+                        }
+                        None => parts.push(format!(
+                            r"{}\left({}\right) {amplitude} e^{{{}i[{x}]}}",
+                            range(s),
+                            s.weight.latex(),
+                            if *alpha < 0 { "-" } else { "" },
+                        )),
+                    }
                 }
-            })
-            .collect();
+            }
+        }
         Ok(parts.join(" + "))
     }
 }
