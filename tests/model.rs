@@ -778,3 +778,105 @@ fn an_unbalanced_layout_has_an_offset_relative_equilibrium() {
         "a balanced layout rests at q = 0: {q0:?}"
     );
 }
+
+/// The largest entry-wise difference of `(M, Omega G, K)` between the
+/// closed form about `q0` and the automatic linearization there, over the
+/// size of the automatic one.
+fn offset_mismatch(system: &System, q0: &[f64]) -> f64 {
+    use cpva::system::lagrangian::linearize_at;
+    let lin = Linear::at(system, q0);
+    let omega = system.rotor.speed;
+    let (m, g, k) = linearize_at(system, q0);
+    let scale = max_abs(&m) + max_abs(&g) + max_abs(&k);
+    [
+        max_abs(&(&m - &lin.M)),
+        max_abs(&(&g - &lin.G * omega)),
+        max_abs(&(&k - lin.stiffness(omega))),
+    ]
+    .into_iter()
+    .fold(0.0, f64::max)
+        / scale
+}
+
+#[test]
+fn closed_form_about_an_offset_rest_matches_the_linearized_lagrangian() {
+    use cpva::system::lagrangian::{relative_equilibrium, rest_forces};
+    let uneven = System::from_toml(UNEVEN).unwrap();
+    let n = uneven.dof();
+    let (q0, _) = relative_equilibrium(&uneven).unwrap();
+    assert!(q0[0].abs() > 1e-6, "the uneven layout is offset: {q0:?}");
+    // at the equilibrium, and at rest configurations far from it (arcs
+    // swung by up to half a radian, the centre moved by a tenth of the arm)
+    let far: Vec<f64> = (0..n)
+        .map(|k| match k {
+            0 => 0.03,
+            1 => -0.02,
+            2 => 0.0,
+            _ => 0.01 * (k as f64 * 1.7).sin() * 4.0,
+        })
+        .collect();
+    for q in [q0.clone(), far.clone()] {
+        let mismatch = offset_mismatch(&uneven, &q);
+        assert!(mismatch <= 1e-12, "{mismatch:e} at {q:?}");
+        // and the closed-form forces are the automatic ones
+        let closed = cpva::system::linear::rest_forces(&uneven, &q);
+        let auto = rest_forces(&uneven, &q);
+        let scale = auto.iter().fold(1.0f64, |a, v| a.max(v.abs()));
+        for (a, b) in closed.iter().zip(&auto) {
+            assert!((a - b).abs() <= 1e-12 * scale, "{a} vs {b}");
+        }
+    }
+    // the offset terms are not small: the expansion about q = 0 is wrong
+    // about the far configuration by far more than round-off
+    let about_zero = Linear::of(&uneven);
+    let about_far = Linear::at(&uneven, &far);
+    let omega = uneven.rotor.speed;
+    let moved = max_abs(&(about_zero.stiffness(omega) - about_far.stiffness(omega)))
+        / max_abs(&about_far.stiffness(omega));
+    assert!(moved > 1e-4, "{moved:e}");
+    // at q = 0 the closed form about q0 is the expansion of Eq. (8)
+    assert_eq!(Linear::at(&uneven, &vec![0.0; n]), about_zero);
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig { cases: 24, ..Default::default() })]
+    /// On random layouts (balanced or not), about their relative
+    /// equilibrium: the closed form is the automatic linearization, and
+    /// the rigid-body rotation turns the offset centre with the rotor,
+    /// `K (z x c0, 1, 0) = 0`.
+    #[test]
+    fn the_closed_form_holds_about_any_relative_equilibrium(
+        system in cpva::system::strategy::arb_system(),
+    ) {
+        use cpva::system::lagrangian::relative_equilibrium;
+        if let Ok((q0, _)) = relative_equilibrium(&system) {
+            let mismatch = offset_mismatch(&system, &q0);
+            proptest::prop_assert!(mismatch <= 1e-11, "{mismatch:e}");
+            let lin = Linear::at(&system, &q0);
+            let k = lin.stiffness(system.rotor.speed);
+            let mut v = nalgebra::DVector::zeros(system.dof());
+            v[0] = -q0[1];
+            v[1] = q0[0];
+            v[2] = 1.0;
+            let kv = (&k * &v).amax();
+            proptest::prop_assert!(kv <= 1e-9 * max_abs(&k), "{kv:e}");
+        }
+    }
+}
+
+#[test]
+fn the_relative_equilibrium_costs_linear_time_per_step() {
+    // not a timing: the Newton matrix is assembled from the closed-form
+    // arrow, so a thousand absorbers converge as a handful do
+    use cpva::system::lagrangian::relative_equilibrium;
+    let mut b = SystemBuilder::new(50.0, 2.0, 1.0e6, 30.0);
+    for k in 0..1000 {
+        let angle = 0.36 * k as f64 + 0.05 * ((k * 7919) % 13) as f64;
+        let order = 2.0 + 4.0 * ((k * 104_729) % 97) as f64 / 97.0;
+        b = b.absorber(0.01, 0.3, 0.3 / (order * order), angle);
+    }
+    let system = b.build().unwrap();
+    let (q0, residual) = relative_equilibrium(&system).unwrap();
+    let forces = cpva::system::linear::rest_forces(&system, &q0);
+    assert!(forces.iter().all(|f| f.abs() <= 1e-6), "{residual:e}");
+}

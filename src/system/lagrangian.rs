@@ -197,8 +197,10 @@ pub fn linearize(system: &System) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) 
     linearize_at(system, &vec![0.0; system.dof()])
 }
 
-/// The generalized forces `L_q` at `(q, 0)` (rest in the turning frame).
-fn rest_forces(system: &System, q: &[f64]) -> Vec<f64> {
+/// The generalized forces `L_q` at `(q, 0)` (rest in the turning frame),
+/// by automatic differentiation: the reference for the closed form
+/// [`super::linear::rest_forces`].
+pub fn rest_forces(system: &System, q: &[f64]) -> Vec<f64> {
     let n = system.dof();
     (0..n)
         .map(|a| {
@@ -274,9 +276,19 @@ const SHORTEST_ARM: f64 = 1e-3;
 /// `q = 0`; otherwise the centrifugal pull of the absorbers offsets the
 /// rotor centre and the absorbers. Returns the equilibrium and the largest
 /// remaining generalized force.
+///
+/// The forces and the Newton matrix are the closed forms of
+/// [`super::linear::rest_forces`] and [`super::linear::entries_at`] (the
+/// stiffness `K_b - Omega^2 K_Omega` about the current configuration, an
+/// arrow: the rotor's rows and columns and the arcs' diagonal), so each
+/// step is solved by eliminating the arcs, in time linear in the number
+/// of absorbers. At the equilibrium the force on `mu` vanishes by itself
+/// (the centre's balance makes it zero); it is not held.
 pub fn relative_equilibrium(system: &System) -> Result<(Vec<f64>, f64), String> {
+    use super::linear::{Part, S1, X, Y, entries_at, rest_forces};
     let n = system.dof();
-    let free: Vec<usize> = (0..n).filter(|&k| k != 2).collect();
+    let na = system.absorbers.len();
+    let omega2 = system.rotor.speed * system.rotor.speed;
     let mut q = vec![0.0; n];
     let force_scale = system.rotor.bearing_stiffness
         * system
@@ -288,7 +300,7 @@ pub fn relative_equilibrium(system: &System) -> Result<(Vec<f64>, f64), String> 
     let mut first = None;
     for _ in 0..NEWTON_STEPS {
         let f = rest_forces(system, &q);
-        let residual = free.iter().map(|&k| f[k].abs()).fold(0.0, f64::max);
+        let residual = f.iter().map(|v| v.abs()).fold(0.0, f64::max);
         if residual <= NEWTON_RESIDUAL.bound(force_scale) {
             return Ok((q, residual));
         }
@@ -299,14 +311,42 @@ pub fn relative_equilibrium(system: &System) -> Result<(Vec<f64>, f64), String> 
                 "no relative equilibrium: Newton's method diverges from q = 0 (the generalized force grew from {start:.3e} to {residual:.3e}; is the speed above a critical speed?)"
             ));
         }
-        let h = rest_hessian(system, &q);
-        let j = DMatrix::from_fn(free.len(), free.len(), |r, c| h[(free[r], free[c])]);
-        let rhs = nalgebra::DVector::from_iterator(free.len(), free.iter().map(|&k| -f[k]));
-        let step = j.lu().solve(&rhs).ok_or_else(|| {
-            "no relative equilibrium: the stiffness about it is singular".to_string()
-        })?;
-        for (r, &k) in free.iter().enumerate() {
-            q[k] += step[r];
+        // K over (x, y, s_i): the 2 x 2 centre block, its coupling to each
+        // arc, and the arcs' diagonal
+        let mut centre = nalgebra::Matrix2::<f64>::zeros();
+        let mut coupling = vec![[0.0; 2]; na];
+        let mut diagonal = vec![0.0; na];
+        entries_at(system, &q, |part, row, col, v| {
+            let v = match part {
+                Part::K_b => v,
+                Part::K_Omega => -omega2 * v,
+                _ => return,
+            };
+            match (row, col) {
+                (r @ (X | Y), c @ (X | Y)) => centre[(r, c)] += v,
+                (r @ (X | Y), c) if c >= S1 => coupling[c - S1][r] += v,
+                (r, c) if r >= S1 && r == c => diagonal[r - S1] += v,
+                _ => {}
+            }
+        });
+        // K step = f, the arcs eliminated
+        let singular = || "no relative equilibrium: the stiffness about it is singular".to_string();
+        let mut reduced = centre;
+        let mut rhs = nalgebra::Vector2::new(f[X], f[Y]);
+        for k in 0..na {
+            if diagonal[k] == 0.0 || !diagonal[k].is_finite() {
+                return Err(singular());
+            }
+            let b = nalgebra::Vector2::new(coupling[k][0], coupling[k][1]);
+            reduced -= b * b.transpose() / diagonal[k];
+            rhs -= b * (f[S1 + k] / diagonal[k]);
+        }
+        let dc = reduced.lu().solve(&rhs).ok_or_else(singular)?;
+        q[X] += dc[0];
+        q[Y] += dc[1];
+        for k in 0..na {
+            let b = nalgebra::Vector2::new(coupling[k][0], coupling[k][1]);
+            q[S1 + k] += (f[S1 + k] - b.dot(&dc)) / diagonal[k];
         }
     }
     Err(format!(

@@ -135,12 +135,173 @@ pub fn entries(system: &System, mut add: impl FnMut(Part, usize, usize, f64)) {
     }
 }
 
+/// One absorber's geometry at a rest configuration `(c, s)` of the turning
+/// frame (`mu = 0`): with `phi = beta + s / r`, the mass sits at `u = l
+/// e_beta + r e_phi` from the rotor centre, moves along the unit tangent
+/// `t = e_phi^perp`, and `e = e_phi` points from the pivot to the mass.
+/// Each is written as its value at `s = 0` plus what `s` adds, so that at
+/// `s = 0` the additions vanish exactly.
+struct AtRest {
+    /// `u - rho e_beta = r (e_phi - e_beta)`.
+    du: [f64; 2],
+    /// `t - e_beta^perp`.
+    dt: [f64; 2],
+    /// `t` itself.
+    t: [f64; 2],
+    /// `u` itself.
+    u: [f64; 2],
+    /// `e_phi`.
+    e: [f64; 2],
+    /// `1 - cos(s / r)`.
+    one_minus_cos: f64,
+    /// `sin(s / r)`.
+    sin: f64,
+}
+
+impl AtRest {
+    fn of(a: &super::layout::Absorber, s: f64) -> AtRest {
+        let (sb, cb) = a.angle.sin_cos();
+        let (sp, cp) = (a.angle + s / a.path_radius).sin_cos();
+        let r = a.path_radius;
+        let rho = a.arm();
+        let du = [r * (cp - cb), r * (sp - sb)];
+        AtRest {
+            du,
+            dt: [-(sp - sb), cp - cb],
+            t: [-sp, cp],
+            u: [rho * cb + du[0], rho * sb + du[1]],
+            e: [cp, sp],
+            // 2 sin^2(s / 2r), without the cancellation of 1 - cos
+            one_minus_cos: 2.0 * (s / (2.0 * r)).sin().powi(2),
+            sin: (s / r).sin(),
+        }
+    }
+}
+
+/// The matrices of the linearization about a configuration `q0` at rest in
+/// the turning frame, with `mu0 = 0` (the relative equilibrium of an
+/// unbalanced layout, from [`super::lagrangian::relative_equilibrium`]):
+/// the entries of [`entries`] (the expansion about `q = 0`) and, where
+/// `q0` is not zero, what the offset adds, each given once to `add`.
+///
+/// With `c = (x0, y0)` and, per absorber, `u`, `t`, `e` as in the geometry
+/// at rest (the mass at `w = c + u`), the quadratic part of the Lagrangian
+/// about `q0` gives, besides the entries of [`entries`] with `rho e_beta`
+/// replaced by `u` and `e_beta^perp` by `t`:
+///
+/// - `M[mu, mu] = m |u|^2`, `M[mu, s] = m u x t = m (l cos(s/r) + r)`;
+/// - `G[mu, s] = -G[s, mu] = 2 m u . t = -2 m l sin(s/r)`;
+/// - `K_Omega[mu, mu] = -m c . u`, `K_Omega[mu, s] = m c . (z x t)`,
+///   `K_Omega[s, s] = -m (l cos(s/r) + c . e) / r`.
+///
+/// The structure stays an arrow (absorbers couple only through the
+/// rotor), so the cost stays linear in the number of absorbers. Damping
+/// is unchanged (its forces are linear in `q` and `q'`). Checked against
+/// the automatic linearization [`super::lagrangian::linearize_at`].
+///
+/// # Panics
+/// If `q0` has the wrong length or `mu0 != 0` (a caller's mistake: the
+/// equilibrium is found with `mu` held at zero).
+pub fn entries_at(system: &System, q0: &[f64], mut add: impl FnMut(Part, usize, usize, f64)) {
+    assert_eq!(
+        q0.len(),
+        system.dof(),
+        "one coordinate per degree of freedom"
+    );
+    assert_eq!(q0[MU], 0.0, "the rest configuration is taken with mu = 0");
+    entries(system, &mut add);
+    if q0.iter().all(|v| *v == 0.0) {
+        return;
+    }
+    let c = [q0[X], q0[Y]];
+    for (k, a) in system.absorbers.iter().enumerate() {
+        let i = S1 + k;
+        let g = AtRest::of(a, q0[i]);
+        let (m, l, r) = (a.mass, a.pivot_radius, a.path_radius);
+        // |u|^2 = rho^2 - 2 l r (1 - cos(s/r)); u x t = rho - l (1 - cos)
+        add(Part::M, MU, MU, -2.0 * m * l * r * g.one_minus_cos);
+        for (row, col, v) in [
+            (X, MU, -m * g.du[1]),
+            (Y, MU, m * g.du[0]),
+            (X, i, m * g.dt[0]),
+            (Y, i, m * g.dt[1]),
+            (MU, i, -m * l * g.one_minus_cos),
+        ] {
+            add(Part::M, row, col, v);
+            add(Part::M, col, row, v);
+        }
+        // G: the (mu, c) and (s, c) columns follow u and t
+        for (row, col, v) in [
+            (MU, X, 2.0 * m * g.du[0]),
+            (MU, Y, 2.0 * m * g.du[1]),
+            (i, X, 2.0 * m * g.dt[1]),
+            (i, Y, -2.0 * m * g.dt[0]),
+            (i, MU, 2.0 * m * l * g.sin),
+        ] {
+            add(Part::G, row, col, v);
+            add(Part::G, col, row, -v);
+        }
+        for (row, col, v) in [
+            (X, MU, -m * g.du[1]),
+            (Y, MU, m * g.du[0]),
+            (X, i, m * g.dt[0]),
+            (Y, i, m * g.dt[1]),
+            (MU, i, m * (-c[0] * g.t[1] + c[1] * g.t[0])),
+        ] {
+            add(Part::K_Omega, row, col, v);
+            add(Part::K_Omega, col, row, v);
+        }
+        add(Part::K_Omega, MU, MU, -m * (c[0] * g.u[0] + c[1] * g.u[1]));
+        add(
+            Part::K_Omega,
+            i,
+            i,
+            m * (l * g.one_minus_cos - (c[0] * g.e[0] + c[1] * g.e[1])) / r,
+        );
+    }
+}
+
+/// The generalized forces `L_q` at a configuration `q` at rest in the
+/// turning frame (`q' = 0`), in closed form: on the centre `c = (x, y)`,
+/// `Omega^2 (m_tot c + sum m u) - k_r c`; on `mu`, `Omega^2 sum m c . (z x
+/// u)` (zero wherever the centre's forces vanish); on each arc, `m Omega^2
+/// (c + u) . t`; with `u`, `t` as in [`entries_at`] (`mu` taken as zero).
+/// Checked against the automatic derivative of the Lagrangian.
+pub fn rest_forces(system: &System, q: &[f64]) -> Vec<f64> {
+    let omega2 = system.rotor.speed * system.rotor.speed;
+    let c = [q[X], q[Y]];
+    let mut f = vec![0.0; system.dof()];
+    let m_tot = system.total_mass();
+    let k_r = system.rotor.bearing_stiffness;
+    f[X] = (omega2 * m_tot - k_r) * c[0];
+    f[Y] = (omega2 * m_tot - k_r) * c[1];
+    for (k, a) in system.absorbers.iter().enumerate() {
+        let g = AtRest::of(a, q[S1 + k]);
+        let m = a.mass;
+        f[X] += omega2 * m * g.u[0];
+        f[Y] += omega2 * m * g.u[1];
+        f[MU] += omega2 * m * (c[0] * -g.u[1] + c[1] * g.u[0]);
+        // u . t = -l sin(s/r) exactly
+        f[S1 + k] = omega2 * m * (c[0] * g.t[0] + c[1] * g.t[1] - a.pivot_radius * g.sin);
+    }
+    f
+}
+
 impl Linear {
     /// The closed form for a system ([`entries`] collected into dense
     /// matrices).
-    #[allow(non_snake_case)]
     pub fn of(system: &System) -> Linear {
-        let n = system.dof();
+        Linear::collect(system.dof(), |add| entries(system, add))
+    }
+
+    /// The closed form of the linearization about a rest configuration
+    /// `q0` with `mu0 = 0` ([`entries_at`] collected).
+    pub fn at(system: &System, q0: &[f64]) -> Linear {
+        Linear::collect(system.dof(), |add| entries_at(system, q0, add))
+    }
+
+    #[allow(non_snake_case)]
+    fn collect(n: usize, emit: impl FnOnce(&mut dyn FnMut(Part, usize, usize, f64))) -> Linear {
         let zeros = || DMatrix::zeros(n, n);
         let mut l = Linear {
             M: zeros(),
@@ -150,7 +311,7 @@ impl Linear {
             D: zeros(),
             H: zeros(),
         };
-        entries(system, |part, row, col, v| {
+        emit(&mut |part, row, col, v| {
             let m = match part {
                 Part::M => &mut l.M,
                 Part::G => &mut l.G,
