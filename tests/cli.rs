@@ -760,12 +760,28 @@ fn response_refuses_what_it_cannot_solve_with_the_reason() {
          [substructures]\nn = 3\nradius = 1.0\np = [0.0, 1.0]\nq = [0.0, 0.0]\ns = [0.0, 0.0]\nt = [0.0, 0.0]\n",
     )
     .unwrap();
+    // an unbalanced layout responds about its relative equilibrium
     let out = cpva(&["response", file.to_str().unwrap()]);
-    assert_eq!(out.status.code(), Some(1), "{}", text(&out.stderr));
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     assert!(
-        text(&out.stderr).contains("not balanced"),
+        text(&out.stdout).contains("not balanced: the response is about the relative equilibrium"),
         "{}",
-        text(&out.stderr)
+        text(&out.stdout)
+    );
+    // but not with a damped bearing, which drags on the offset rotor
+    let damped = dir.join("damped.toml");
+    let body = std::fs::read_to_string(&file).unwrap();
+    std::fs::write(
+        &damped,
+        body.replace("speed = 3.0\n", "speed = 3.0\nbearing_damping = 0.5\n"),
+    )
+    .unwrap();
+    let out = cpva(&["response", damped.to_str().unwrap()]);
+    let stderr = text(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("not balanced") && stderr.contains("rotor.bearing_damping = 0.5"),
+        "{stderr}"
     );
     let _ = std::fs::remove_dir_all(&dir);
 }

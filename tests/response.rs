@@ -153,6 +153,69 @@ fn detuning_and_damping_approach_the_exact_solution() {
     }
 }
 
+/// The rotor response of [`tuned_system`] with its first group (`count`
+/// absorbers) detuned to `3 (1 + eps delta_i)`, the arms kept (balanced).
+fn detuned_rotor(count: u32, eps: f64, pattern: &[f64]) -> [C64; 3] {
+    let h = forcing(3.0, (1.0, 0.2), (-0.3, 0.8), (0.5, -0.1));
+    let mut system = tuned_system(count, 3.0, 0.0);
+    for (i, delta) in pattern.iter().enumerate() {
+        system.absorbers[i].retune_keeping_arm(3.0 * (1.0 + eps * delta));
+    }
+    Plant::of(&system).unwrap().steady(&h).unwrap().rotor
+}
+
+#[test]
+fn near_tuning_keeps_the_digits_of_what_the_near_tuned_absorbers_do_not_constrain() {
+    // Where near-tuned absorbers leave a direction of the rotor free, the
+    // response there is of order one while their updates to the rotor
+    // block are of order 1 / eps: eliminating them would lose about
+    // log10(1 / eps) digits of it (at eps = 1e-12, all but four). The
+    // detuning itself is known to round-off of the orders, about 1e-16 /
+    // eps of itself, which bounds how well any solver can do.
+    let distance =
+        |a: &[C64; 3], b: &[C64; 3]| (0..3).map(|k| (a[k] - b[k]).norm()).fold(0.0, f64::max);
+    // a tuned pair constrains two directions: near tuning it tends to the
+    // exact pair's response linearly (not to a spurious singularity)
+    let exact = {
+        let h = forcing(3.0, (1.0, 0.2), (-0.3, 0.8), (0.5, -0.1));
+        Plant::of(&tuned_system(2, 3.0, 0.0))
+            .unwrap()
+            .steady(&h)
+            .unwrap()
+            .rotor
+    };
+    let size = distance(&exact, &[C64::new(0.0, 0.0); 3]);
+    assert!(size > 0.0);
+    let mut slopes = Vec::new();
+    for eps in [1e-7, 1e-9, 1e-11, 1e-12] {
+        let r = detuned_rotor(2, eps, &[1.0, 0.7]);
+        slopes.push(distance(&r, &exact) / eps);
+    }
+    for (s, eps) in slopes[1..].iter().zip([1e-9, 1e-11, 1e-12]) {
+        assert!(
+            (s / slopes[0] - 1.0).abs() < 1e-3 + 1e-14 / eps,
+            "linear approach to the exact pair: {slopes:?}"
+        );
+    }
+    // a group of three, one absorber exactly tuned, one near tuning, one a
+    // tenth off: the near-tuned one tends to its exact-tuning limit (two
+    // constraints) linearly, with the exactly tuned one kept as a
+    // constraint throughout
+    let exact = detuned_rotor(3, 1.0, &[0.0, 0.0, 0.1]);
+    let mut slopes = Vec::new();
+    for eps in [1e-7, 1e-9, 1e-11, 1e-12] {
+        let r = detuned_rotor(3, 1.0, &[0.0, eps, 0.1]);
+        slopes.push(distance(&r, &exact) / eps);
+    }
+    assert!(slopes[0] > 0.0);
+    for (s, eps) in slopes[1..].iter().zip([1e-9, 1e-11, 1e-12]) {
+        assert!(
+            (s / slopes[0] - 1.0).abs() < 1e-3 + 1e-14 / eps,
+            "linear approach with one absorber exact: {slopes:?}"
+        );
+    }
+}
+
 /// A rotor with no absorbers, `m = 1`, `k_r = 4`, `Omega = 1`: its
 /// forward whirl has frequency `(n + 1) Omega = 2 Omega` at order 1, its
 /// backward whirl at order 1 is the static deflection in the fixed frame.
@@ -192,13 +255,81 @@ fn order_zero_and_unbalanced_layouts_are_refused() {
         assert!(matches!(error, ResponseError::Order(_)), "{error}");
         assert!(error.to_string().contains("positive orders"));
     }
-    let unbalanced = SystemBuilder::new(1.0, 1.0, 4.0, 1.0)
+    // an unbalanced layout with a damped bearing: no steady state without
+    // a drive torque
+    let damped = SystemBuilder::new(1.0, 1.0, 4.0, 1.0)
         .absorber(0.1, 0.3, 0.1, 0.0)
+        .damping(0.2, 0.0)
         .build()
         .unwrap();
-    let error = Plant::of(&unbalanced).unwrap_err();
-    assert_eq!(error, ResponseError::Unbalanced);
-    assert!(error.to_string().contains("not balanced"));
+    let error = Plant::of(&damped).unwrap_err();
+    assert_eq!(error, ResponseError::DampedImbalance(0.2));
+    let message = error.to_string();
+    assert!(message.contains("not balanced") && message.contains("rotor.bearing_damping"));
+    // at the bearing's critical speed, k_r = Omega^2 m_tot (exact in
+    // binary): nothing holds the imbalance's pull, no relative equilibrium
+    let offset = SystemBuilder::new(1.0, 1.0, 1.5, 1.0)
+        .absorber(0.5, 0.3, 0.1, 0.0)
+        .build()
+        .unwrap();
+    let error = Plant::of(&offset).unwrap_err();
+    assert!(matches!(error, ResponseError::NoEquilibrium(_)), "{error}");
+    assert!(error.to_string().contains("relative equilibrium"));
+}
+
+#[test]
+fn an_unbalanced_layout_responds_about_its_relative_equilibrium() {
+    use cpva::system::lagrangian::{linearize_at, relative_equilibrium};
+    let system = System::from_toml(include_str!("../examples/four-bladed-uneven.toml")).unwrap();
+    assert!(!system.is_balanced());
+    let (q0, _) = relative_equilibrium(&system).unwrap();
+    // the reference: the automatic linearization of the Lagrangian there,
+    // solved densely
+    let (m, g, k) = linearize_at(&system, &q0);
+    let plant = Plant::of(&system).unwrap();
+    let origin = Plant::about_origin(&system);
+    let omega = system.rotor.speed;
+    for (order, f) in [
+        (1.0, [1.0, 0.2, -0.3, 0.8, 0.1, 0.0]),
+        (2.5, [0.0, 0.0, 0.0, 0.0, 1.0, 0.5]),
+        (3.0, [1.0, 0.0, 0.0, -1.0, 0.3, 0.0]),
+        (4.0, [0.4, -0.1, 0.2, 0.3, 0.0, 0.7]),
+    ] {
+        let h = forcing(order, (f[0], f[1]), (f[2], f[3]), (f[4], f[5]));
+        let w = order * omega;
+        let z = DMatrix::from_fn(m.nrows(), m.ncols(), |i, j| {
+            C64::new(k[(i, j)] - w * w * m[(i, j)], w * g[(i, j)])
+        });
+        let mut rhs = DVector::zeros(z.nrows());
+        rhs[0] = h.fx;
+        rhs[1] = h.fy;
+        rhs[2] = h.torque;
+        let reference = z.lu().solve(&rhs).unwrap();
+        let steady = plant.steady(&h).unwrap();
+        let scale = reference.norm();
+        for (i, r) in steady.rotor.iter().enumerate() {
+            assert!(
+                (r - reference[i]).norm() <= 1e-9 * scale,
+                "order {order}, coordinate {i}: {r} vs {}",
+                reference[i]
+            );
+        }
+        for (i, a) in steady.absorbers.iter().enumerate() {
+            assert!((a - reference[3 + i]).norm() <= 1e-9 * scale);
+        }
+        // about q = 0 the answer is another one: at order 3 the absorbers
+        // count as exactly tuned there and hold the rotor still, about the
+        // offset equilibrium they are detuned by the offset
+        let wrong = origin.steady(&h).unwrap();
+        let moved = (0..3)
+            .map(|i| (wrong.rotor[i] - steady.rotor[i]).norm())
+            .fold(0.0, f64::max);
+        assert!(moved > 1e-6 * scale, "order {order}: {moved:e}");
+        if order == 3.0 {
+            assert_eq!(wrong.rotor, [C64::new(0.0, 0.0); 3]);
+            assert!(steady.tuned.is_empty() && steady.translation() > 0.0);
+        }
+    }
 }
 
 #[test]

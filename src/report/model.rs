@@ -129,7 +129,7 @@ pub fn write_text(system: &System, summary: &Summary, w: &mut dyn Write) -> io::
     match &summary.equilibrium {
         Ok((q, _)) if q.iter().any(|v| v.abs() > 0.0) => writeln!(
             w,
-            "relative equilibrium (undamped, mu = 0): q0 = ({}); the matrices below are the expansion about q = 0",
+            "relative equilibrium (undamped, mu = 0): q0 = ({}); the matrices below are the expansion about q = 0 (Eq. (8)); cpva response and cpva sweep linearize about q0",
             q.iter().map(|v| value(*v)).collect::<Vec<_>>().join(", ")
         )?,
         Ok(_) => writeln!(w, "relative equilibrium: q = 0")?,

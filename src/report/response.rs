@@ -44,6 +44,16 @@ pub fn text(system: &System, rows: &[Row]) -> String {
         system.absorbers.len(),
         system.groups().len()
     );
+    if let Some(q0) = equilibrium(system) {
+        let _ = writeln!(
+            s,
+            "not balanced: the response is about the relative equilibrium q0 = ({}) (undamped, mu = 0), and x, y, mu, s are deviations from it",
+            q0.iter()
+                .map(|v| format!("{v:.5e}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+    }
     let _ = writeln!(
         s,
         "translation sqrt(|x|^2 + |y|^2) in m, rotation |mu| in rad (0: zero to round-off); forward/backward: the force's whirls |Phi_f|, |Phi_b| in N, torque |T| in N m\n"
@@ -109,12 +119,25 @@ pub fn text(system: &System, rows: &[Row]) -> String {
     s
 }
 
+/// The relative equilibrium an unbalanced layout responds about (`None`
+/// for a balanced one, or where there is none: the rows then carry the
+/// error).
+fn equilibrium(system: &System) -> Option<Vec<f64>> {
+    if system.is_balanced() {
+        return None;
+    }
+    crate::system::lagrangian::relative_equilibrium(system)
+        .ok()
+        .map(|(q0, _)| q0)
+}
+
 #[derive(Serialize)]
 struct Document<'a> {
     schema: &'static str,
     version: u32,
     speed: f64,
     coordinates: Vec<String>,
+    equilibrium: Option<Vec<f64>>,
     orders: Vec<OrderDoc<'a>>,
 }
 
@@ -173,6 +196,7 @@ pub fn json(system: &System, rows: &[Row]) -> Result<String, serde_json::Error> 
         version: SCHEMA_VERSION,
         speed: system.rotor.speed,
         coordinates: system.coordinates(),
+        equilibrium: equilibrium(system),
         orders: rows
             .iter()
             .map(|row| {

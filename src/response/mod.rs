@@ -32,21 +32,38 @@
 //! never as large numbers. A rotor response the equations leave
 //! undetermined is [`ResponseError::RotorUndetermined`].
 //!
-//! Known limit: an undamped absorber tuned within about `1e-8` of the
-//! order but not to round-off is eliminated like any other, with an update
-//! of size `1 / d` to the rotor block; the rotor's answer then loses digits
-//! in proportion (for a tuned pair, whose update has rank two, it can be
-//! wrongly declared singular). Keeping such absorbers in the bordered
-//! system with their small diagonal is the fix, not yet made.
+//! # Near tuning
 //!
-//! The linear model is about `q = 0`, which is the relative equilibrium of
-//! a balanced layout only; an unbalanced layout is refused
-//! ([`ResponseError::Unbalanced`]). Order 0 (the steady torque drives the
-//! rigid rotation, Eq. (21)) is refused too.
+//! An absorber tuned close to the order but not to round-off (a mistuned
+//! group, or one detuned by an imbalance) has a small `d_i` and an update
+//! `z_i z_i^* / d_i` far larger than the rotor block. Subtracted from it,
+//! the update would swamp the rotor block in the directions the absorber
+//! does not constrain and lose digits in proportion. Such absorbers
+//! ([`NEAR`]) are kept apart: in the basis of the singular vectors of their
+//! couplings `C_T` (taken within what the exactly tuned ones leave free),
+//! their update is exactly zero outside the row space of `C_T`, and large
+//! and well resolved inside it; the rotor rows are solved by eliminating
+//! that part first. As `d_i -> 0` the answer tends continuously to the
+//! exact-tuning one. The update of a rotor block row `Z[r, s_i]` is the
+//! conjugate of its column `Z[s_i, r]` (the model's `M`, `K` are symmetric
+//! and `G` skew, its damping on the diagonal), which the solve uses.
+//!
+//! The linear model of Eq. (8) is about `q = 0`, the relative equilibrium
+//! of a balanced layout. An unbalanced layout (beyond the paper: uneven
+//! spacing, unequal masses or arms) responds about its own relative
+//! equilibrium `q0` (the rotor centre offset by the absorbers' centrifugal
+//! pull, each arc swung a little), with the matrices of the linearization
+//! there ([`crate::system::linear::entries_at`]): `x, y, mu, s` are then
+//! the deviations from `q0`. Where it has no equilibrium (Newton's method
+//! fails) the response is refused ([`ResponseError::NoEquilibrium`]), and so
+//! it is with a bearing damper ([`ResponseError::DampedImbalance`]): the
+//! offset rotor then whirls in the fixed frame, the damper drags on it, and
+//! a steady state needs a drive torque the model does not have. Order 0
+//! (the steady torque drives the rigid rotation, Eq. (21)) is refused too.
 
 use crate::numeric::Tolerance;
 use crate::system::System;
-use crate::system::linear::{Part, S1, entries};
+use crate::system::linear::{Part, S1, entries_at};
 use nalgebra::{DMatrix, Matrix3, SVD, Vector3};
 use num_complex::Complex64 as C64;
 use serde::Serialize;
@@ -58,6 +75,11 @@ pub mod table;
 /// of a matrix whose entries each come from a few operations on the
 /// model's parameters).
 pub const RANK: Tolerance = Tolerance::roundoff(64);
+
+/// An absorber whose update to the rotor block is this many times the
+/// block's size is near tuning (see the module's documentation): about as
+/// many digits as its logarithm would be lost by eliminating it.
+pub const NEAR: f64 = 1e4;
 
 /// One harmonic of the force vector of Eq. (10).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -147,11 +169,16 @@ pub enum ResponseError {
         "order {0}: the steady response is solved at positive orders (order 0, the steady torque, drives the rigid rotation: Eq. (21))"
     )]
     Order(f64),
-    /// The layout is not balanced.
+    /// The layout is not balanced and has no relative equilibrium.
     #[error(
-        "the layout is not balanced (sum m (l + r) e^{{i beta}} != 0): q = 0 is not its relative equilibrium, and the response about that equilibrium is not yet built"
+        "the layout is not balanced (sum m (l + r) e^{{i beta}} != 0), so it responds about its relative equilibrium, and there is none: {0}"
     )]
-    Unbalanced,
+    NoEquilibrium(String),
+    /// The layout is not balanced and the bearing is damped.
+    #[error(
+        "the layout is not balanced (sum m (l + r) e^{{i beta}} != 0) and the bearing is damped (rotor.bearing_damping = {0}): the offset rotor centre whirls in the fixed frame and the damper drags on it, so there is no steady state without a drive torque, which the model does not have; set rotor.bearing_damping = 0 or balance the layout"
+    )]
+    DampedImbalance(f64),
     /// The forcing drives a free undamped mode at its own frequency.
     #[error(
         "resonance at order {order}: a free mode of the undamped model has frequency {order} Omega and the forcing drives it, so no steady state exists (the response grows without bound)"
@@ -232,11 +259,28 @@ pub struct Plant {
 }
 
 impl Plant {
-    /// The blocks of a balanced system at its speed.
+    /// The blocks of a system at its speed, about its relative equilibrium
+    /// (`q = 0` for a balanced layout).
     pub fn of(system: &System) -> Result<Plant, ResponseError> {
-        if !system.is_balanced() {
-            return Err(ResponseError::Unbalanced);
+        if system.is_balanced() {
+            return Ok(Plant::about(system, None));
         }
+        if system.rotor.bearing_damping != 0.0 {
+            return Err(ResponseError::DampedImbalance(system.rotor.bearing_damping));
+        }
+        let (q0, _) = crate::system::lagrangian::relative_equilibrium(system)
+            .map_err(ResponseError::NoEquilibrium)?;
+        Ok(Plant::about(system, Some(&q0)))
+    }
+
+    /// The blocks about `q = 0`, whether or not it is the relative
+    /// equilibrium: for a claim's control that linearizes an unbalanced
+    /// layout in the wrong place.
+    pub fn about_origin(system: &System) -> Plant {
+        Plant::about(system, None)
+    }
+
+    fn about(system: &System, q0: Option<&[f64]>) -> Plant {
         let omega = system.rotor.speed;
         let na = system.absorbers.len();
         let mut plant = Plant {
@@ -247,7 +291,15 @@ impl Plant {
             diagonal: vec![[0.0; 3]; na],
         };
         let mut coupled = false;
-        entries(system, |part, row, col, v| {
+        let zero;
+        let q0 = match q0 {
+            Some(q) => q,
+            None => {
+                zero = vec![0.0; system.dof()];
+                &zero
+            }
+        };
+        entries_at(system, q0, |part, row, col, v| {
             // the part of Z and its factor
             let (k, v) = match part {
                 Part::M => (0, v),
@@ -267,7 +319,7 @@ impl Plant {
         });
         // Eq. (8) couples absorbers only through the rotor
         assert!(!coupled, "an absorber-absorber entry off the diagonal");
-        Ok(plant)
+        plant
     }
 
     /// Number of absorbers.
@@ -347,36 +399,51 @@ impl Plant {
     pub fn steady(&self, h: &Harmonic) -> Result<Steady, ResponseError> {
         let w = self.frequency(h)?;
         let na = self.absorbers();
-        let (mut z, mut size) = self.rotor_block(w);
+        let (mut z, block) = self.rotor_block(w);
+        let mut size = block;
         let mut tuned = Vec::new();
+        let mut near = Vec::new();
         let mut diagonals = Vec::with_capacity(na);
         for i in 0..na {
             let (d, is_tuned) = self.diagonal(w, i);
             diagonals.push(d);
             if is_tuned {
                 tuned.push(i);
-            } else {
-                let (row, col) = (self.row(w, i), self.col(w, i));
-                let update = row * col.transpose() / d;
-                z -= update;
-                size = size.max(update.iter().map(|e| e.norm()).fold(0.0, f64::max));
+                continue;
             }
+            let (row, col) = (self.row(w, i), self.col(w, i));
+            if row.norm() * col.norm() > NEAR * block * d.norm() {
+                near.push(i);
+                continue;
+            }
+            let update = row * col.transpose() / d;
+            z -= update;
+            size = size.max(update.iter().map(|e| e.norm()).fold(0.0, f64::max));
         }
         let f = h.vector();
-        let (rotor, tuned_amplitudes, free) = if tuned.is_empty() {
+        let mut absorbers = vec![C64::new(0.0, 0.0); na];
+        let mut solved = vec![false; na];
+        let (rotor, tuned_amplitudes, free) = if !near.is_empty() {
+            let near_tuned: Vec<(usize, C64)> = near.iter().map(|&i| (i, diagonals[i])).collect();
+            let (rotor, near_amplitudes, tuned_amplitudes, free) =
+                self.near_tuned(w, &z, size, &tuned, &near_tuned, &f, h)?;
+            for (k, &i) in near.iter().enumerate() {
+                absorbers[i] = near_amplitudes[k];
+                solved[i] = true;
+            }
+            (rotor, tuned_amplitudes, free)
+        } else if tuned.is_empty() {
             let zd = DMatrix::from_iterator(3, 3, z.iter().copied());
             (solve_small(&zd, &f, size, h)?, Vec::new(), 0)
         } else {
             self.bordered(w, &z, size, &tuned, &f, h)?
         };
-        let mut absorbers = vec![C64::new(0.0, 0.0); na];
-        let mut is_tuned = vec![false; na];
         for (k, &i) in tuned.iter().enumerate() {
             absorbers[i] = tuned_amplitudes[k];
-            is_tuned[i] = true;
+            solved[i] = true;
         }
         for (i, a) in absorbers.iter_mut().enumerate() {
-            if !is_tuned[i] {
+            if !solved[i] {
                 *a = -self.col(w, i).dot(&rotor) / diagonals[i];
             }
         }
@@ -387,6 +454,158 @@ impl Plant {
             tuned,
             free,
         })
+    }
+
+    /// The rotor rows with near-tuned absorbers `T` (index, `d_i`) kept
+    /// apart, and exactly tuned ones as constraints. With `N` an
+    /// orthonormal basis of what the exactly tuned rows leave free (all of
+    /// `C^3` when there are none), the rotor is `r = N y` and its rows are
+    /// taken along `N` (the complement of the tuned columns' range, by the
+    /// conjugate symmetry of rows and columns). There the near-tuned
+    /// update is `C'^H D^-1 C'` with `C' = C_T N`; in the basis `V = (V_1,
+    /// V_0)` of the right singular vectors of `C'` it is exactly zero but
+    /// for its `V_1` block `W = S_1 U_1^H D^-1 U_1 S_1`. With `A = V^H N^H
+    /// Z N V` and `g = V^H N^H F`, the block `A_11 - W` is eliminated
+    /// first (its inverse is of the size of `d`), and what is left on
+    /// `V_0` is solved with the rank decided at round-off. Returns the
+    /// rotor, the near-tuned amplitudes `-D^-1 U_1 S_1 a`, the tuned ones
+    /// (as in [`Plant::bordered`]) and the free dimension.
+    #[allow(clippy::too_many_arguments)]
+    fn near_tuned(
+        &self,
+        w: f64,
+        z: &Matrix3<C64>,
+        size: f64,
+        tuned: &[usize],
+        near: &[(usize, C64)],
+        f: &Vector3<C64>,
+        h: &Harmonic,
+    ) -> Result<NearSolution, ResponseError> {
+        let zd = DMatrix::from_iterator(3, 3, z.iter().copied());
+        let fd = DMatrix::from_iterator(3, 1, f.iter().copied());
+        // what the exactly tuned rows leave free
+        let basis = if tuned.is_empty() {
+            DMatrix::<C64>::identity(3, 3)
+        } else {
+            let mut c = DMatrix::<C64>::zeros(tuned.len().max(3), 3);
+            for (k, &i) in tuned.iter().enumerate() {
+                c.set_row(k, &self.col(w, i).transpose());
+            }
+            null_vectors(&SVD::new(c, false, true), true)
+        };
+        let m = basis.ncols();
+        let t = near.len();
+        let mut rotor = DMatrix::<C64>::zeros(3, 1);
+        let mut near_amplitudes = vec![C64::new(0.0, 0.0); t];
+        if m > 0 {
+            // C' = C_T N, padded so that all m right singular vectors come
+            let mut c = DMatrix::<C64>::zeros(t.max(m), 3);
+            for (k, &(i, _)) in near.iter().enumerate() {
+                c.set_row(k, &self.col(w, i).transpose());
+            }
+            let c = c * &basis;
+            let svd = SVD::new(c, true, true);
+            let top = svd.singular_values.max();
+            let rank = svd
+                .singular_values
+                .iter()
+                .filter(|&&s| s > RANK.bound(top))
+                .count();
+            // nalgebra orders the singular values decreasingly
+            let v = svd.v_t.as_ref().expect("asked for V").adjoint();
+            let u = svd.u.as_ref().expect("asked for U");
+            let frame = &basis * &v;
+            let a = frame.adjoint() * &zd * &frame;
+            let g = frame.adjoint() * &fd;
+            // W = S_1 U_1^H D^-1 U_1 S_1 on the first `rank` coordinates
+            let mut big = DMatrix::<C64>::zeros(rank, rank);
+            for p in 0..rank {
+                for q in 0..rank {
+                    let mut sum = C64::new(0.0, 0.0);
+                    for (k, &(_, d)) in near.iter().enumerate() {
+                        sum += u[(k, p)].conj() * u[(k, q)] / d;
+                    }
+                    big[(p, q)] = sum * svd.singular_values[p] * svd.singular_values[q];
+                }
+            }
+            let a11 = a.view((0, 0), (rank, rank)) - &big;
+            let lu = a11.clone().full_piv_lu();
+            let inverse = lu
+                .try_inverse()
+                .ok_or(ResponseError::Resonance { order: h.order })?;
+            let rest = m - rank;
+            let a10 = a.view((0, rank), (rank, rest)).into_owned();
+            let a01 = a.view((rank, 0), (rest, rank)).into_owned();
+            let a00 = a.view((rank, rank), (rest, rest)).into_owned();
+            let g1 = g.rows(0, rank).into_owned();
+            let g0 = g.rows(rank, rest).into_owned();
+            let b = if rest == 0 {
+                DMatrix::zeros(0, 1)
+            } else {
+                let s = &a00 - &a01 * &inverse * &a10;
+                let rhs = &g0 - &a01 * &inverse * &g1;
+                solve_reduced(&s, &rhs, size, h)?
+            };
+            let first = &inverse * (&g1 - &a10 * &b);
+            let mut y = DMatrix::<C64>::zeros(m, 1);
+            y.rows_mut(0, rank).copy_from(&first);
+            y.rows_mut(rank, rest).copy_from(&b);
+            rotor = &frame * &y;
+            // C' V = U_1 S_1 exactly on the first `rank` columns, zero beyond
+            for (k, &(_, d)) in near.iter().enumerate() {
+                let mut along = C64::new(0.0, 0.0);
+                for p in 0..rank {
+                    along += u[(k, p)] * svd.singular_values[p] * first[p];
+                }
+                near_amplitudes[k] = -along / d;
+            }
+        }
+        let r = Vector3::new(rotor[0], rotor[1], rotor[2]);
+        if tuned.is_empty() {
+            return Ok((r, near_amplitudes, Vec::new(), 0));
+        }
+        // the tuned absorbers balance what is left: F - Z r - B_T s_T
+        let mut rest = &fd - &zd * &rotor;
+        let mut scale = f.norm() + size * rotor.norm();
+        for (k, &(i, _)) in near.iter().enumerate() {
+            let row = self.row(w, i);
+            for e in 0..3 {
+                rest[e] -= row[e] * near_amplitudes[k];
+            }
+            scale += row.norm() * near_amplitudes[k].norm();
+        }
+        let (amplitudes, free) = self.tuned_amplitudes(w, tuned, &rest, scale, h)?;
+        Ok((r, near_amplitudes, amplitudes, free))
+    }
+
+    /// The amplitudes of the exactly tuned absorbers from what their columns
+    /// must balance, `B s = rest` (minimum norm), and the dimension left
+    /// free; `rest` outside the range of `B` (beyond round-off of `scale`)
+    /// is a resonance.
+    fn tuned_amplitudes(
+        &self,
+        w: f64,
+        tuned: &[usize],
+        rest: &DMatrix<C64>,
+        scale: f64,
+        h: &Harmonic,
+    ) -> Result<(Vec<C64>, usize), ResponseError> {
+        let t = tuned.len();
+        let mut b = DMatrix::<C64>::zeros(3, t.max(3));
+        for (k, &i) in tuned.iter().enumerate() {
+            b.set_column(k, &self.row(w, i));
+        }
+        let b_svd = SVD::new(b, true, true);
+        let complement = null_vectors(&b_svd, false);
+        if (complement.adjoint() * rest).norm() > RANK.bound(scale) {
+            return Err(ResponseError::Resonance { order: h.order });
+        }
+        let top = b_svd.singular_values.max();
+        let s = b_svd
+            .solve(rest, RANK.bound(top))
+            .map_err(|_| ResponseError::Resonance { order: h.order })?;
+        let rank_b = 3 - complement.ncols();
+        Ok(((0..t).map(|k| s[k]).collect(), t - rank_b.min(t)))
     }
 
     /// The rotor rows with the tuned absorbers as unknowns and their rows as
@@ -502,6 +721,43 @@ fn null_vectors(svd: &SVD<C64, nalgebra::Dyn, nalgebra::Dyn>, right: bool) -> DM
     } else {
         DMatrix::from_columns(&out)
     }
+}
+
+/// The rotor, near-tuned amplitudes, tuned amplitudes and the free
+/// dimension of a solve with near-tuned absorbers.
+type NearSolution = (Vector3<C64>, Vec<C64>, Vec<C64>, usize);
+
+/// `S b = g` for the small square system left on what the near-tuned
+/// absorbers do not constrain: the solution, or a resonance (`g` outside
+/// the range) or an undetermined rotor, with the rank decided at round-off
+/// of `size`.
+fn solve_reduced(
+    s: &DMatrix<C64>,
+    g: &DMatrix<C64>,
+    size: f64,
+    h: &Harmonic,
+) -> Result<DMatrix<C64>, ResponseError> {
+    let svd = SVD::new(s.clone(), true, true);
+    let bound = RANK.bound(size.max(svd.singular_values.max()));
+    if svd.singular_values.iter().all(|&v| v > bound) {
+        return svd
+            .solve(g, bound)
+            .map_err(|_| ResponseError::Resonance { order: h.order });
+    }
+    let u = svd.u.as_ref().expect("asked for U");
+    let mut outside = g.clone();
+    for (k, &v) in svd.singular_values.iter().enumerate() {
+        if v > bound {
+            let c = u.column(k);
+            let along = (c.adjoint() * g)[(0, 0)];
+            outside -= c * along;
+        }
+    }
+    Err(if outside.norm() > RANK.bound(h.norm()) {
+        ResponseError::Resonance { order: h.order }
+    } else {
+        ResponseError::RotorUndetermined { order: h.order }
+    })
 }
 
 /// `Z r = F` for a 3 x 3 `Z` with rank decided at round-off: the solution,
