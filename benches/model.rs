@@ -2,12 +2,14 @@
 //! with `cargo bench --bench model`).
 //!
 //! An unbalanced layout (every absorber at its own angle and tuning) needs
-//! its relative equilibrium: Newton steps on the arrow-shaped Hessian at
-//! rest, `O(n^2)` per step, and a dense solve, `O(n^3)` with a small
-//! constant. Targets (the one build profile): the largest system a file may
+//! its relative equilibrium: Newton steps on the closed-form stiffness
+//! about the current configuration, an arrow solved by eliminating the
+//! arcs, `O(n)` per step; the dense matrices `cpva model` prints are
+//! `O(n^2)`. Targets (the one build profile): the largest system a file may
 //! hold (1000 absorbers) in under 10 s, and the time growing by no more
-//! than a factor 12 per doubling of the absorbers (cubic would be 8, the
-//! earlier full Hessian made it 8 with a constant a hundred times larger).
+//! than a factor 12 per doubling of the absorbers (cubic would be 8; the
+//! automatic Hessians before the closed form made it 8 with a constant a
+//! hundred times larger).
 
 use cpva::system::{Summary, System, SystemBuilder};
 use std::time::Instant;
