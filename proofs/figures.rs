@@ -82,6 +82,7 @@ const FIGURES: &[(&str, Compute)] = &[
     ("damped-limit", damped_limit),
     ("large-amplitude", large_amplitude),
     ("mistuning", mistuning),
+    ("imbalance", imbalance),
 ];
 
 /// Loads of a four-bladed rotor with every harmonic up to 14 present:
@@ -843,5 +844,113 @@ fn mistuning() -> Result<Figure, String> {
         size: (720, 400),
         frame: Frame::Lines,
         layers,
+    })
+}
+
+/// What an imbalance costs (x-imbalance) beside a spread of orders
+/// (x-mistuning): the four-bladed example of the tuning claims
+/// (`TuningCase::example`, `N = 4`, `j = 1`), the residual at a group's order
+/// over the locked rotor's against the size `eps` of the error, for one
+/// absorber's mass times `1 + eps` in a group of four at `N - 1` (an even
+/// group: a limit), of three at `N - 1` (odd: slope 1), of four at `N`
+/// (the rotation: slope 2), and the groups of four and of three at `N - 1`
+/// with their orders spread to one side by `eps` (slope 1), the layout
+/// balanced.
+pub fn imbalance_curves() -> Result<Vec<Layer>, String> {
+    use crate::proofs::beyond::imbalance::{Error, ImbalanceCase, residual_with_error};
+    use crate::proofs::beyond::mistuning::{MistuningCase, residual_at_spread};
+    use crate::response::strategy::{Role, TuningCase};
+    let layout = |size| {
+        TuningCase::example(
+            4,
+            1,
+            &[
+                (Role::Minus, size),
+                (Role::Plus, size),
+                (Role::Rotation, size),
+            ],
+        )
+        .ok_or("no example layout")
+    };
+    let (four, three) = (layout(4)?, layout(3)?);
+    let errors: Vec<f64> = (0..=45)
+        .map(|i| 10f64.powf(-4.5 + 3.5 * f64::from(i) / 45.0))
+        .collect();
+    let mut layers = Vec::new();
+    for (label, case, group) in [
+        (
+            "one mass off, group of four at N - 1 (translation)",
+            &four,
+            0,
+        ),
+        (
+            "one mass off, group of three at N - 1 (translation)",
+            &three,
+            0,
+        ),
+        ("one mass off, group of four at N (rotation)", &four, 2),
+    ] {
+        let m = ImbalanceCase {
+            case: case.clone(),
+            group,
+            member: 1,
+            error: Error::Mass,
+            eps: 0.0,
+        };
+        let points = errors
+            .iter()
+            .filter_map(|&eps| {
+                let r = residual_with_error(&m, eps).ok()?;
+                (r > 0.0).then(|| (eps.log10(), r.log10()))
+            })
+            .collect();
+        layers.push(Layer {
+            label: label.into(),
+            mark: Mark::Line,
+            points,
+        });
+    }
+    for (label, case, pattern) in [
+        (
+            "orders spread to one side by eps, group of four at N - 1 (balanced)",
+            four,
+            vec![0.2, 0.5, 0.8, 1.0],
+        ),
+        (
+            "orders spread to one side by eps, group of three at N - 1 (balanced)",
+            three,
+            vec![0.2, 0.6, 1.0],
+        ),
+    ] {
+        let spread = MistuningCase {
+            case,
+            group: 0,
+            pattern,
+        };
+        let points = errors
+            .iter()
+            .filter_map(|&eps| {
+                let r = residual_at_spread(&spread, eps).ok()?;
+                (r > 0.0).then(|| (eps.log10(), r.log10()))
+            })
+            .collect();
+        layers.push(Layer {
+            label: label.into(),
+            mark: Mark::Line,
+            points,
+        });
+    }
+    Ok(layers)
+}
+
+fn imbalance() -> Result<Figure, String> {
+    Ok(Figure {
+        name: "imbalance",
+        caption: "N = 4, j = 1: one absorber's mass times (1 + eps), the residual at the group's order (about the offset equilibrium) against eps, beside a spread of orders".into(),
+        x_desc: "log10 (error eps)".into(),
+        y_desc: "log10 (residual / absorbers locked)".into(),
+        size: (720, 400),
+        frame: Frame::Lines,
+        layers: imbalance_curves()?,
     })
 }

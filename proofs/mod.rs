@@ -181,6 +181,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &beyond::rotational_orders::CLAIM,
         &beyond::order_one::CLAIM,
         &beyond::mistuning::CLAIM,
+        &beyond::imbalance::CLAIM,
         &beyond::damped_limit::CLAIM,
         &beyond::time_domain::CLAIM,
         &beyond::circular_detuning::CLAIM,

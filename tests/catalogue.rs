@@ -138,6 +138,7 @@ claim_tests! {
     x_rotational_orders => "x-rotational-orders",
     x_order_one => "x-order-one",
     x_mistuning => "x-mistuning",
+    x_imbalance => "x-imbalance",
     x_damped_limit => "x-damped-limit",
     x_time_domain => "x-time-domain",
     x_circular_detuning => "x-circular-detuning",

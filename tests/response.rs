@@ -622,3 +622,92 @@ fn the_mistuning_figure_is_first_order_at_small_spreads_and_shows_the_two_sided_
         two_sided.points
     );
 }
+
+/// The mechanism of x-imbalance, from the model's couplings alone: a group
+/// of `N_g` identical, evenly spaced absorbers tuned to the order has
+/// `N_g - 3` absorber modes there that exert nothing on the rotor (the
+/// null space of the tuned rows); the first-harmonic detuning an offset
+/// causes, `cos(beta_i - phi)`, moves them at first order by the matrix
+/// `V^H diag(cos(beta_i - phi)) V`, singular exactly for even `N_g`.
+#[test]
+fn an_offset_leaves_an_even_groups_absorber_mode_at_the_order_to_first_order() {
+    use nalgebra::SVD;
+    for count in 3..=10u32 {
+        let system = SystemBuilder::new(2.0, 0.7, 900.0, 11.0)
+            .group(count, 0.04, 0.3, 3.0, 15.0)
+            .build()
+            .unwrap();
+        let z = dense(&system, 3.0);
+        let na = count as usize;
+        // the tuned rows: the absorbers' couplings to x, y, mu
+        let c = DMatrix::from_fn(na.max(3), 3, |i, j| {
+            if i < na {
+                z[(3 + i, j)]
+            } else {
+                C64::new(0.0, 0.0)
+            }
+        });
+        // free absorber patterns s with C^T s = 0: the eigenvectors of the
+        // Hermitian C-bar C^T (N_g x N_g) of eigenvalue zero
+        let ct = c.rows(0, na).transpose();
+        let gram = ct.adjoint() * &ct;
+        let eigen = nalgebra::SymmetricEigen::new(gram);
+        let top = eigen.eigenvalues.amax();
+        let free: Vec<_> = (0..na)
+            .filter(|&k| eigen.eigenvalues[k].abs() <= 1e-12 * top)
+            .map(|k| eigen.eigenvectors.column(k).into_owned())
+            .collect();
+        assert_eq!(free.len(), na - 3, "N_g = {count}");
+        if free.is_empty() {
+            continue;
+        }
+        for phi in [0.3f64, 1.1, 2.0] {
+            let shift = DMatrix::from_fn(free.len(), free.len(), |a, b| {
+                (0..na)
+                    .map(|i| {
+                        let beta = system.absorbers[i].angle;
+                        free[a][i].conj() * free[b][i] * (beta - phi).cos()
+                    })
+                    .sum::<C64>()
+            });
+            let s = SVD::new(shift, false, false).singular_values;
+            // the vectors are orthonormal and the pattern at most 1
+            let smallest = s.min();
+            if count % 2 == 0 {
+                assert!(smallest < 1e-12, "N_g = {count}: {smallest:e}");
+            } else {
+                assert!(smallest > 1e-2, "N_g = {count}: {smallest:e}");
+            }
+        }
+    }
+}
+
+#[test]
+fn the_imbalance_figure_shows_the_limit_the_slopes_and_the_cost_of_an_order_spread() {
+    let layers = cpva::proofs::figures::imbalance_curves().unwrap();
+    assert_eq!(layers.len(), 5);
+    let first = |k: usize| layers[k].points[0];
+    let last = |k: usize| *layers[k].points.last().unwrap();
+    let slope = |k: usize| {
+        let (a, b) = (layers[k].points[0], layers[k].points[5]);
+        (b.1 - a.1) / (b.0 - a.0)
+    };
+    for layer in &layers {
+        assert_eq!(layer.points.len(), 46, "{}", layer.label);
+    }
+    // the group of four: the same residual (log10 within 0.005) over three
+    // and a half decades of the error, and not small
+    assert!(
+        (first(0).1 - last(0).1).abs() < 5e-3,
+        "{:?}",
+        layers[0].points
+    );
+    assert!(first(0).1 > -1.0);
+    // the group of three: first order; the rotation: second order
+    assert!((slope(1) - 1.0).abs() < 0.01, "{}", slope(1));
+    assert!((slope(2) - 2.0).abs() < 0.01, "{}", slope(2));
+    // the spreads: first order at small errors, and an odd group's order
+    // spread costs over a hundred times its mass error of the same size
+    assert!((slope(3) - 1.0).abs() < 0.01 && (slope(4) - 1.0).abs() < 0.01);
+    assert!(first(4).1 - first(1).1 > 2.0);
+}

@@ -87,10 +87,10 @@ const SPREADS: [f64; 2] = [1e-5, 2e-5];
 /// Omega^2 / |n_i^2 - n^2|` each (large for a group tuned near the order).
 /// Returns `N_g m_g n^2` over the sum of those divided by `Omega^2`: a
 /// spread `eps` times this has its second order `eps` times smaller than
-/// its first.
-fn first_order_scale(m: &MistuningCase, order: f64) -> f64 {
-    let s = &m.case.system;
-    let members = &s.groups()[m.group];
+/// its first. Shared with x-imbalance, whose detuning comes from an offset
+/// instead of a spread.
+pub fn first_order_scale(s: &crate::system::System, group: usize, order: f64) -> f64 {
+    let members = &s.groups()[group];
     let a = &s.absorbers[members[0]];
     let rho = a.arm();
     let n2 = order * order;
@@ -111,7 +111,7 @@ fn first_order_scale(m: &MistuningCase, order: f64) -> f64 {
 fn residual(m: &MistuningCase, eps: f64) -> Result<f64, Undecided> {
     let c = &m.case;
     let order = role_order(c.roles[m.group], c.n(), c.j).ok_or(Undecided("no order".into()))?;
-    let scale = first_order_scale(m, order);
+    let scale = first_order_scale(&c.system, m.group, order);
     if !(scale.is_finite() && scale > 0.0) {
         return Err(Undecided(format!(
             "no first-order scale (another absorber at the order): {scale}"

@@ -33,6 +33,7 @@ pub mod circular_detuning;
 pub mod conservation;
 pub mod damped_limit;
 pub mod damping;
+pub mod imbalance;
 pub mod large_amplitude;
 pub mod mistuning;
 pub mod mode_counts;
