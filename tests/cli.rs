@@ -747,6 +747,25 @@ fn response_shows_exact_cancellation_and_its_json_has_a_schema() {
 }
 
 #[test]
+fn the_imperfect_example_responds_about_its_offset_and_keeps_a_residual() {
+    // one absorber 2 % heavier, one a degree off: both groups of four lose
+    // their exact cancellation (x-imbalance), to about 2 % of the locked
+    // rotor's translation, as the example's header says
+    let out = cpva(&["response", "examples/four-bladed-imperfect.toml", "--json"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
+    let q0 = v["equilibrium"].as_array().expect("an offset equilibrium");
+    assert!(q0[0].as_f64().unwrap().hypot(q0[1].as_f64().unwrap()) > 1e-7);
+    let orders = v["orders"].as_array().unwrap();
+    for n in [3.0, 5.0] {
+        let at = orders.iter().find(|o| o["order"] == n).unwrap();
+        let ratio = at["response"]["rotor"]["translation"].as_f64().unwrap()
+            / at["locked"]["translation"].as_f64().unwrap();
+        assert!((0.01..0.04).contains(&ratio), "order {n}: {ratio}");
+    }
+}
+
+#[test]
 fn response_refuses_what_it_cannot_solve_with_the_reason() {
     let out = cpva(&["response", "examples/four-bladed-4.toml"]);
     assert_eq!(out.status.code(), Some(1));

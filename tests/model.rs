@@ -779,23 +779,22 @@ fn an_unbalanced_layout_has_an_offset_relative_equilibrium() {
     );
 }
 
-/// The largest entry-wise difference of `(M, Omega G, K)` between the
-/// closed form about `q0` and the automatic linearization there, over the
-/// size of the automatic one.
+/// The largest entry-wise difference of each of `M`, `Omega G`, `K`
+/// between the closed form about `q0` and the automatic linearization
+/// there, over that matrix's own largest entry (so that the bearing's
+/// stiffness does not hide the mass matrix's offset terms).
 fn offset_mismatch(system: &System, q0: &[f64]) -> f64 {
     use cpva::system::lagrangian::linearize_at;
     let lin = Linear::at(system, q0);
     let omega = system.rotor.speed;
     let (m, g, k) = linearize_at(system, q0);
-    let scale = max_abs(&m) + max_abs(&g) + max_abs(&k);
     [
-        max_abs(&(&m - &lin.M)),
-        max_abs(&(&g - &lin.G * omega)),
-        max_abs(&(&k - lin.stiffness(omega))),
+        max_abs(&(&m - &lin.M)) / max_abs(&m),
+        max_abs(&(&g - &lin.G * omega)) / max_abs(&g).max(f64::MIN_POSITIVE),
+        max_abs(&(&k - lin.stiffness(omega))) / max_abs(&k),
     ]
     .into_iter()
     .fold(0.0, f64::max)
-        / scale
 }
 
 #[test]
@@ -805,8 +804,9 @@ fn closed_form_about_an_offset_rest_matches_the_linearized_lagrangian() {
     let n = uneven.dof();
     let (q0, _) = relative_equilibrium(&uneven).unwrap();
     assert!(q0[0].abs() > 1e-6, "the uneven layout is offset: {q0:?}");
-    // at the equilibrium, and at rest configurations far from it (arcs
-    // swung by up to half a radian, the centre moved by a tenth of the arm)
+    // at the equilibrium, and at a rest configuration far from it (arcs
+    // swung by up to about a radian of their paths, the centre moved by a
+    // tenth of the arm), where every offset term is far above round-off
     let far: Vec<f64> = (0..n)
         .map(|k| match k {
             0 => 0.03,
@@ -849,6 +849,17 @@ proptest::proptest! {
         system in cpva::system::strategy::arb_system(),
     ) {
         use cpva::system::lagrangian::relative_equilibrium;
+        // far from any equilibrium too: the centre moved by a tenth of the
+        // largest arm, each arc swung by a fifth of its path radius
+        let arm = system.absorbers.iter().map(|a| a.arm()).fold(0.0, f64::max);
+        let mut far = vec![0.0; system.dof()];
+        far[0] = 0.1 * arm;
+        far[1] = -0.05 * arm;
+        for (k, a) in system.absorbers.iter().enumerate() {
+            far[3 + k] = 0.2 * a.path_radius * if k % 2 == 0 { 1.0 } else { -1.0 };
+        }
+        let mismatch = offset_mismatch(&system, &far);
+        proptest::prop_assert!(mismatch <= 1e-11, "far: {mismatch:e}");
         if let Ok((q0, _)) = relative_equilibrium(&system) {
             let mismatch = offset_mismatch(&system, &q0);
             proptest::prop_assert!(mismatch <= 1e-11, "{mismatch:e}");

@@ -161,7 +161,14 @@ fn detuned_rotor(count: u32, eps: f64, pattern: &[f64]) -> [C64; 3] {
     for (i, delta) in pattern.iter().enumerate() {
         system.absorbers[i].retune_keeping_arm(3.0 * (1.0 + eps * delta));
     }
-    Plant::of(&system).unwrap().steady(&h).unwrap().rotor
+    let steady = Plant::of(&system).unwrap().steady(&h).unwrap();
+    // the whole solution, absorbers too, solves Z q = F to round-off
+    let r = residual(&system, &h, &steady.rotor, &steady.absorbers);
+    assert!(r < 1e-13, "eps = {eps:e}: residual {r:e}");
+    if eps * pattern.iter().fold(0.0f64, |m, d| m.max(d.abs())) < 1e-7 {
+        assert!(!steady.near.is_empty(), "eps = {eps:e}: solved apart");
+    }
+    steady.rotor
 }
 
 #[test]
@@ -186,12 +193,14 @@ fn near_tuning_keeps_the_digits_of_what_the_near_tuned_absorbers_do_not_constrai
     };
     let size = distance(&exact, &[C64::new(0.0, 0.0); 3]);
     assert!(size > 0.0);
+    // from 3e-6 (eliminated, to about ten digits there; the second order is
+    // 4e-4 of the slope) down through the near-tuned path
     let mut slopes = Vec::new();
-    for eps in [1e-7, 1e-9, 1e-11, 1e-12] {
+    for eps in [3e-6, 1e-7, 1e-9, 1e-11, 1e-12] {
         let r = detuned_rotor(2, eps, &[1.0, 0.7]);
         slopes.push(distance(&r, &exact) / eps);
     }
-    for (s, eps) in slopes[1..].iter().zip([1e-9, 1e-11, 1e-12]) {
+    for (s, eps) in slopes[1..].iter().zip([1e-7, 1e-9, 1e-11, 1e-12]) {
         assert!(
             (s / slopes[0] - 1.0).abs() < 1e-3 + 1e-14 / eps,
             "linear approach to the exact pair: {slopes:?}"
@@ -203,12 +212,12 @@ fn near_tuning_keeps_the_digits_of_what_the_near_tuned_absorbers_do_not_constrai
     // constraint throughout
     let exact = detuned_rotor(3, 1.0, &[0.0, 0.0, 0.1]);
     let mut slopes = Vec::new();
-    for eps in [1e-7, 1e-9, 1e-11, 1e-12] {
+    for eps in [3e-6, 1e-7, 1e-9, 1e-11, 1e-12] {
         let r = detuned_rotor(3, 1.0, &[0.0, eps, 0.1]);
         slopes.push(distance(&r, &exact) / eps);
     }
     assert!(slopes[0] > 0.0);
-    for (s, eps) in slopes[1..].iter().zip([1e-9, 1e-11, 1e-12]) {
+    for (s, eps) in slopes[1..].iter().zip([1e-7, 1e-9, 1e-11, 1e-12]) {
         assert!(
             (s / slopes[0] - 1.0).abs() < 1e-3 + 1e-14 / eps,
             "linear approach with one absorber exact: {slopes:?}"
@@ -275,6 +284,40 @@ fn order_zero_and_unbalanced_layouts_are_refused() {
     let error = Plant::of(&offset).unwrap_err();
     assert!(matches!(error, ResponseError::NoEquilibrium(_)), "{error}");
     assert!(error.to_string().contains("relative equilibrium"));
+}
+
+#[test]
+fn near_tuning_about_an_offset_equilibrium_agrees_with_the_automatic_linearization() {
+    // one absorber's mass off by 1e-4 in a group tuned to N - 1: about the
+    // offset the group is detuned by about 1e-7 of its order, solved apart;
+    // the reference is the automatic linearization of the Lagrangian there
+    // solved densely (its own error grows as the detuning shrinks)
+    use cpva::response::strategy::{Role, TuningCase};
+    use cpva::system::lagrangian::{linearize_at, relative_equilibrium};
+    for size in [3u32, 4] {
+        let mut c = TuningCase::example(4, 1, &[(Role::Minus, size)]).unwrap();
+        c.system.absorbers[1].mass *= 1.0 + 1e-4;
+        let loads = c.loads().unwrap();
+        let h = c.harmonic(&loads, 3);
+        let steady = Plant::of(&c.system).unwrap().steady(&h).unwrap();
+        assert!(!steady.near.is_empty(), "N_g = {size}: near tuning");
+        let (q0, _) = relative_equilibrium(&c.system).unwrap();
+        let (m, g, k) = linearize_at(&c.system, &q0);
+        let w = 3.0 * c.system.rotor.speed;
+        let z = DMatrix::from_fn(m.nrows(), m.ncols(), |i, j| {
+            C64::new(k[(i, j)] - w * w * m[(i, j)], w * g[(i, j)])
+        });
+        let mut rhs = DVector::zeros(z.nrows());
+        rhs[0] = h.fx;
+        rhs[1] = h.fy;
+        rhs[2] = h.torque;
+        let reference = z.lu().solve(&rhs).unwrap();
+        let size_r = (0..3).map(|i| reference[i].norm()).fold(0.0, f64::max);
+        let gap = (0..3)
+            .map(|i| (steady.rotor[i] - reference[i]).norm())
+            .fold(0.0, f64::max);
+        assert!(gap <= 1e-6 * size_r, "N_g = {size}: {gap:e} of {size_r:e}");
+    }
 }
 
 #[test]
@@ -661,7 +704,10 @@ fn an_offset_leaves_an_even_groups_absorber_mode_at_the_order_to_first_order() {
         if free.is_empty() {
             continue;
         }
-        for phi in [0.3f64, 1.1, 2.0] {
+        // the offset in generic directions, and along and across the
+        // second absorber's pivot (where a mass or an angle error puts it)
+        let beta = system.absorbers[1].angle;
+        for phi in [0.3f64, 1.1, 2.0, beta, beta + std::f64::consts::FRAC_PI_2] {
             let shift = DMatrix::from_fn(free.len(), free.len(), |a, b| {
                 (0..na)
                     .map(|i| {
@@ -695,19 +741,45 @@ fn the_imbalance_figure_shows_the_limit_the_slopes_and_the_cost_of_an_order_spre
     for layer in &layers {
         assert_eq!(layer.points.len(), 46, "{}", layer.label);
     }
-    // the group of four: the same residual (log10 within 0.005) over three
-    // and a half decades of the error, and not small
+    // the group of four: the same residual (log10 within 0.005) at every
+    // error over three and a half decades, about 40 % (the book's number)
+    let (lo, hi) = layers[0]
+        .points
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+            (a.min(p.1), b.max(p.1))
+        });
+    assert!(hi - lo < 5e-3, "{:?}", layers[0].points);
     assert!(
-        (first(0).1 - last(0).1).abs() < 5e-3,
+        (10f64.powf(first(0).1) - 0.4).abs() < 0.03,
         "{:?}",
-        layers[0].points
+        first(0)
     );
-    assert!(first(0).1 > -1.0);
+    assert!(last(0).0 > -1.01);
     // the group of three: first order; the rotation: second order
     assert!((slope(1) - 1.0).abs() < 0.01, "{}", slope(1));
     assert!((slope(2) - 2.0).abs() < 0.01, "{}", slope(2));
-    // the spreads: first order at small errors, and an odd group's order
-    // spread costs over a hundred times its mass error of the same size
+    // the spreads: first order up to about 1e-3 (point 19 is 10^-3)
     assert!((slope(3) - 1.0).abs() < 0.01 && (slope(4) - 1.0).abs() < 0.01);
-    assert!(first(4).1 - first(1).1 > 2.0);
+    for k in [3, 4] {
+        let (a, b) = (layers[k].points[0], layers[k].points[19]);
+        assert!(((b.1 - a.1) / (b.0 - a.0) - 1.0).abs() < 0.05, "{k}");
+    }
+    // the coefficients the book gives: 0.3 eps, 5e-3 eps^2, 30 eps, 50 eps
+    // (each within a fifth), so an odd group's order spread costs over a
+    // hundred times its mass error of the same size
+    let coefficient = |k: usize, power: f64| 10f64.powf(first(k).1 - power * first(k).0);
+    for (k, power, book) in [
+        (1, 1.0, 0.3),
+        (2, 2.0, 5e-3),
+        (3, 1.0, 30.0),
+        (4, 1.0, 50.0),
+    ] {
+        let c = coefficient(k, power);
+        assert!(
+            (c / book - 1.0).abs() < 0.2,
+            "layer {k}: {c:e} against {book:e}"
+        );
+    }
+    assert!(coefficient(4, 1.0) / coefficient(1, 1.0) > 100.0);
 }

@@ -5,16 +5,21 @@
 //! depends on the parity of the group.
 //!
 //! The offset `c0` is proportional to the error `eps`. About it an
-//! absorber's stiffness along its path gains `-m (c0 . e_i) / r_i`
-//! ([`crate::system::linear::entries_at`]): to first order the group is
-//! detuned by `delta(n_i^2) = (c0 . e_i) / r_i`, a pattern of the first
-//! harmonic around the group, `cos(beta_i - arg c0)`. At exact tuning a
-//! group of `N_g` absorbers has `N_g - 3` absorber modes at the order that
-//! exert nothing on the rotor (the patterns of harmonics 2 to `N_g - 2`
-//! around the group). The detuning moves them, at first order, by the
-//! first-harmonic pattern taken between them: it joins harmonic `h` to `h
-//! -+ 1` only, a chain of `N_g - 3` links with nothing on its diagonal,
-//! singular exactly when `N_g - 3` is odd. For an even group one of these
+//! absorber's stiffness along its path, `K_b - Omega^2 K_Omega`, gains `m
+//! Omega^2 (c0 . e_i) / r_i` ([`crate::system::linear::entries_at`]): to
+//! first order the group is detuned by `delta(n_i^2) = (c0 . e_i) / r_i`,
+//! a pattern of the first harmonic around the group, `cos(beta_i - arg
+//! c0)`. At exact tuning a group of `N_g` absorbers has `N_g - 3` absorber
+//! modes at the order that exert nothing on the rotor (the patterns of
+//! harmonics 2 to `N_g - 2` around the group). The detuning moves them, at
+//! first order, by the first-harmonic pattern taken between them: it joins
+//! harmonic `h` to `h -+ 1` only, a chain of `N_g - 3` harmonics (`N_g -
+//! 4` links) with nothing on its diagonal, singular exactly when `N_g - 3`
+//! is odd, whatever `arg c0`. The phase the error gives `c0` leaves some
+//! absorbers with no first-order detuning at all (an angle error moves
+//! `c0` across the absorber that is off; a mass error, when four divides
+//! `N_g`, leaves two absorbers across it), which the argument does not
+//! need and the check does not exclude. For an even group one of these
 //! modes stays at the order to first order while the imbalance couples it
 //! to the rotor: it is driven at resonance, its amplitude grows as `1 /
 //! eps`, and the force it exerts on the rotor stays finite. So the rotor's
@@ -22,7 +27,12 @@
 //! vanishes. For an odd group every such mode moves away and the residual
 //! is first order in `eps`. A group tuned to `jN` cancels the rotation,
 //! which the first-harmonic pattern reaches only through the translation:
-//! its residual is second order, for either parity.
+//! an odd group's residual there is second order. For an even group at
+//! `jN` the mode left at the order couples to the rotation at second order
+//! and is detuned from it at second order too, so the rotation's residual
+//! rests on a ratio of second-order quantities: on drawn cases (seeds 9
+//! and 19 at 128 cases) it fell by factors from 2 to 2000 per half decade
+//! of the error, with no law found. Those cases are not drawn.
 //!
 //! Reference: the full model's steady response to the substructure loads
 //! at the group's order, about the relative equilibrium of the layout with
@@ -34,10 +44,10 @@
 //! detuned stiffness against the rotor's dynamic stiffness), small enough
 //! for the first order to dominate; cases where that detuning would be
 //! below `1e-6` (its square, on which the even groups' limit depends, not
-//! well above round-off) or the error above `1e-2` are not drawn.
+//! well above round-off) or the error above `3e-3` are not drawn.
 //! Candidate: 2 for an odd group at `jN -+ 1`, 1 for an even one, 4 at
-//! `jN`. Tolerance: the neglected orders, a stated twentieth (the three
-//! values are a factor 2 apart).
+//! `jN`. Tolerance: the neglected orders, a stated twentieth of the larger
+//! of the two ratios (the three values are a factor 2 apart).
 
 use super::mistuning::first_order_scale;
 use crate::claim::*;
@@ -51,11 +61,11 @@ static META: Meta = Meta {
         equation: "",
         section: "beyond",
     },
-    statement: r"\text{a group of } N_g \ge 3 \text{ tuned to } n, \text{ one absorber's mass times } (1 + \varepsilon) \text{ or its angle } + \varepsilon\text{: about the offset equilibrium the residual at } n = jN \mp 1 \text{ is } O(\varepsilon) \text{ for odd } N_g \text{ and tends to a non-zero limit for even } N_g; \text{ at } n = jN \text{ it is } O(\varepsilon^2)",
+    statement: r"\text{a group of } N_g \ge 3 \text{ tuned to } n, \text{ one absorber's mass times } (1 + \varepsilon) \text{ or its angle } + \varepsilon\text{: about the offset equilibrium the residual at } n = jN \mp 1 \text{ is } O(\varepsilon) \text{ for odd } N_g \text{ and tends to a non-zero limit for even } N_g; \text{ at } n = jN \text{ it is } O(\varepsilon^2) \text{ for odd } N_g",
     printed: r"\text{(not in the paper: its groups are balanced)}",
     correction: None,
     reference: "the full model's steady response at the group's order about the relative equilibrium of the layout with one absorber's mass times (1 + eps) or its angle + eps rad, at eps and 2 eps, eps sized so that the detuning the offset causes, |c0| / (r n^2), is 1e-3 of the case's first-order scale: the ratio of the residuals (translation at jN -+ 1, rotation at jN, over the locked rotor's)",
-    candidate: "2 for an odd group at jN -+ 1 (first order), 1 for an even one (a non-zero limit), 4 at jN (second order)",
+    candidate: "2 for an odd group at jN -+ 1 (first order), 1 for an even one (a non-zero limit), 4 for an odd group at jN (second order)",
     mutations: &[
         Mutation {
             id: "first-order",
@@ -92,8 +102,8 @@ pub enum Error {
 pub struct ImbalanceCase {
     /// The case (balanced, undamped).
     pub case: TuningCase,
-    /// The group (index into the file's groups) tuned to `jN - 1`, `jN + 1`
-    /// or `jN`, with three absorbers or more.
+    /// The group (index into the file's groups) tuned to `jN - 1` or `jN +
+    /// 1` with three absorbers or more, or to `jN` with an odd number.
     pub group: usize,
     /// The absorber of the group that is off (index within the group).
     pub member: usize,
@@ -114,7 +124,7 @@ const FRACTION: f64 = 1e-3;
 const SMALLEST_DETUNING: f64 = 1e-6;
 
 /// The largest error (of the mass, or radians) a case may need.
-const LARGEST_ERROR: f64 = 1e-2;
+const LARGEST_ERROR: f64 = 3e-3;
 
 /// The trial error the size is found from.
 const TRIAL: f64 = 1e-3;
@@ -150,7 +160,7 @@ impl ImbalanceCase {
 
     /// The error whose first-order detuning is a thousandth of the case's
     /// first-order scale; `None` where that detuning would be below `1e-6`
-    /// or the error above `1e-2` (the case has no window where the first
+    /// or the error above `3e-3` (the case has no window where the first
     /// order dominates and the second is resolved).
     pub fn sized(&self) -> Option<f64> {
         let order = self.order()?;
@@ -185,8 +195,8 @@ pub fn residual_with_error(m: &ImbalanceCase, eps: f64) -> Result<f64, Undecided
     }
 }
 
-/// Tuning cases with a group of three or more at `jN - 1`, `jN + 1` or
-/// `jN`, one of its absorbers, and the error.
+/// Tuning cases with a group of three or more at `jN - 1` or `jN + 1`, or
+/// of an odd number at `jN`, one of its absorbers, and the error.
 pub fn arb_imbalance_case() -> impl Strategy<Value = ImbalanceCase> {
     (
         arb_tuning_case(),
@@ -203,8 +213,13 @@ pub fn arb_imbalance_case() -> impl Strategy<Value = ImbalanceCase> {
                     .iter()
                     .enumerate()
                     .filter(|(g, r)| {
-                        matches!(r, Role::Minus | Role::Plus | Role::Rotation)
-                            && groups[*g].len() >= 3
+                        let size = groups[*g].len();
+                        size >= 3
+                            && match r {
+                                Role::Minus | Role::Plus => true,
+                                Role::Rotation => size % 2 == 1,
+                                _ => false,
+                            }
                     })
                     .map(|(g, _)| g)
                     .collect();
@@ -244,7 +259,7 @@ impl Check for Imbalance {
         }
         Ok(Reference {
             values: vec![large / small],
-            scale: 2.0,
+            scale: large / small,
         })
     }
 
@@ -274,10 +289,11 @@ impl Check for Imbalance {
     }
 
     fn tolerance(&self, _m: &ImbalanceCase) -> Tolerance {
-        // the neglected orders are of the error (at most 1e-2) and of the
-        // detuning over the first-order scale (1e-3), relative (seeds 1-20
-        // at 128 cases: within 2.2e-2 of the candidate); the three
-        // candidates are a factor 2 apart
+        // the neglected orders are of the error (at most 3e-3) times the
+        // case's own constants (an even group approaches its limit as 1 + a
+        // eps / L) and of the detuning over the first-order scale (1e-3);
+        // seeds 1-20 at 128 cases: within 3.1e-2 of the larger ratio. The
+        // three candidates are a factor 2 apart
         Tolerance::truncation(5e-2)
     }
 

@@ -176,6 +176,7 @@ struct ResponseDoc<'a> {
     backward: [f64; 2],
     absorbers: Vec<[f64; 2]>,
     tuned: &'a [usize],
+    near: &'a [usize],
     free: usize,
 }
 
@@ -217,6 +218,7 @@ pub fn json(system: &System, rows: &[Row]) -> Result<String, serde_json::Error> 
                         backward: pair(s.backward()),
                         absorbers: s.absorbers.iter().copied().map(pair).collect(),
                         tuned: &s.tuned,
+                        near: &s.near,
                         free: s.free,
                     }),
                     locked: row.locked.as_ref().ok().map(rotor),

@@ -209,6 +209,9 @@ pub struct Steady {
     pub absorbers: Vec<C64>,
     /// The absorbers at exact tuning (a zero on the diagonal of `Z`).
     pub tuned: Vec<usize>,
+    /// The absorbers near tuning, solved apart (see the module's
+    /// documentation on near tuning).
+    pub near: Vec<usize>,
     /// Dimension of the absorber motions the forcing leaves free: the
     /// absorber modes at this frequency, which exert nothing on the rotor.
     pub free: usize,
@@ -274,8 +277,9 @@ impl Plant {
     }
 
     /// The blocks about `q = 0`, whether or not it is the relative
-    /// equilibrium: for a claim's control that linearizes an unbalanced
-    /// layout in the wrong place.
+    /// equilibrium (the expansion of Eq. (8) as printed): for comparing an
+    /// unbalanced layout's response about its equilibrium with the one
+    /// about the wrong place.
     pub fn about_origin(system: &System) -> Plant {
         Plant::about(system, None)
     }
@@ -319,6 +323,12 @@ impl Plant {
         });
         // Eq. (8) couples absorbers only through the rotor
         assert!(!coupled, "an absorber-absorber entry off the diagonal");
+        // and each absorber's row over the rotor is the conjugate of its
+        // column at every frequency (M, K symmetric, G skew, the damping on
+        // the diagonal): the near-tuned solve relies on it
+        debug_assert!(plant.rows.iter().zip(&plant.cols).all(|(r, c)| {
+            r[0] == c[0] && r[2] == c[2] && r[1].iter().zip(&c[1]).all(|(a, b)| *a == -*b)
+        }));
         plant
     }
 
@@ -452,6 +462,7 @@ impl Plant {
             rotor: [rotor[0], rotor[1], rotor[2]],
             absorbers,
             tuned,
+            near,
             free,
         })
     }
@@ -503,9 +514,15 @@ impl Plant {
             for (k, &(i, _)) in near.iter().enumerate() {
                 c.set_row(k, &self.col(w, i).transpose());
             }
+            // the rank is decided against the couplings themselves: a near-
+            // tuned row lying in the span of the tuned ones leaves C' at
+            // round-off of its own size, which is no direction at all
+            let top = near
+                .iter()
+                .map(|&(i, _)| self.col(w, i).norm())
+                .fold(0.0, f64::max);
             let c = c * &basis;
             let svd = SVD::new(c, true, true);
-            let top = svd.singular_values.max();
             let rank = svd
                 .singular_values
                 .iter()
@@ -529,10 +546,13 @@ impl Plant {
                 }
             }
             let a11 = a.view((0, 0), (rank, rank)) - &big;
-            let lu = a11.clone().full_piv_lu();
-            let inverse = lu
-                .try_inverse()
-                .ok_or(ResponseError::Resonance { order: h.order })?;
+            let inverse = if rank == 0 {
+                DMatrix::zeros(0, 0)
+            } else {
+                a11.full_piv_lu()
+                    .try_inverse()
+                    .ok_or(ResponseError::Resonance { order: h.order })?
+            };
             let rest = m - rank;
             let a10 = a.view((0, rank), (rank, rest)).into_owned();
             let a01 = a.view((rank, 0), (rest, rank)).into_owned();

@@ -283,7 +283,10 @@ const SHORTEST_ARM: f64 = 1e-3;
 /// arrow: the rotor's rows and columns and the arcs' diagonal), so each
 /// step is solved by eliminating the arcs, in time linear in the number
 /// of absorbers. At the equilibrium the force on `mu` vanishes by itself
-/// (the centre's balance makes it zero); it is not held.
+/// (the centre's balance makes it zero); it is not held. A configuration
+/// where an arc has no positive stiffness along its path (the absorber
+/// swung to the side of its path or past it) is refused: it is not a rest
+/// the absorber returns to.
 pub fn relative_equilibrium(system: &System) -> Result<(Vec<f64>, f64), String> {
     use super::linear::{Part, S1, X, Y, entries_at, rest_forces};
     let n = system.dof();
@@ -334,8 +337,16 @@ pub fn relative_equilibrium(system: &System) -> Result<(Vec<f64>, f64), String> 
         let mut reduced = centre;
         let mut rhs = nalgebra::Vector2::new(f[X], f[Y]);
         for k in 0..na {
-            if diagonal[k] == 0.0 || !diagonal[k].is_finite() {
-                return Err(singular());
+            // an arc's own stiffness, m Omega^2 (l cos(s/r) + c . e) / r,
+            // is positive about a stable rest on the path; zero or negative,
+            // the absorber has swung to or past the side of its path
+            if !(diagonal[k] > 0.0 && diagonal[k].is_finite()) {
+                return Err(format!(
+                    "no relative equilibrium: absorber {} (s{}) has no stiffness along its path at the configuration Newton's method reached ({:.3e}); the imbalance swings it too far",
+                    system.absorbers[k].origin,
+                    k + 1,
+                    diagonal[k]
+                ));
             }
             let b = nalgebra::Vector2::new(coupling[k][0], coupling[k][1]);
             reduced -= b * b.transpose() / diagonal[k];
