@@ -83,6 +83,7 @@ const FIGURES: &[(&str, Compute)] = &[
     ("large-amplitude", large_amplitude),
     ("mistuning", mistuning),
     ("imbalance", imbalance),
+    ("imperfections", imperfections),
 ];
 
 /// Loads of a four-bladed rotor with every harmonic up to 14 present:
@@ -952,5 +953,96 @@ fn imbalance() -> Result<Figure, String> {
         size: (720, 400),
         frame: Frame::Lines,
         layers: imbalance_curves()?,
+    })
+}
+
+/// The spreads of the sampled imperfections figure.
+const SAMPLED_SPREADS: usize = 17;
+
+/// Draws per spread in the sampled imperfections figure.
+const SAMPLES: usize = 48;
+
+/// Sampled imperfections (x-mistuning and x-imbalance by sampling): on the
+/// four-bladed example, every absorber of the group at `N - 1` given a
+/// random error of size up to `s` (uniform in `[-s, s]`, the same draws at
+/// every `s` from a fixed seed): its
+/// order (arm kept, balanced), its mass (relative), or its angle (radians),
+/// one kind at a time; the median residual at that order over the locked
+/// rotor's, against `s`, for groups of three and of four. Layers in the
+/// order (orders, masses, angles) for three, then for four.
+pub fn imperfection_medians() -> Result<Vec<Layer>, String> {
+    use crate::proofs::beyond::imbalance::residual_at_order;
+    use crate::response::strategy::{Role, TuningCase};
+    use proptest::prelude::Rng;
+    use proptest::test_runner::{RngAlgorithm, TestRng};
+    let mut layers = Vec::new();
+    for (size, name) in [(3u32, "three"), (4, "four")] {
+        let case = TuningCase::example(
+            4,
+            1,
+            &[
+                (Role::Minus, size),
+                (Role::Plus, size),
+                (Role::Rotation, size),
+            ],
+        )
+        .ok_or("no example layout")?;
+        let members = case.system.groups()[0].clone();
+        for kind in ["orders", "masses", "angles"] {
+            let mut points = Vec::new();
+            for i in 0..SAMPLED_SPREADS {
+                // the same draws at every spread, scaled: the curve's shape
+                // is the law's, not the sampling's noise
+                let mut rng = TestRng::from_seed(RngAlgorithm::ChaCha, &[7u8; 32]);
+                let mut uniform = move || {
+                    // in [-1, 1), from the top 53 bits
+                    2.0 * (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64 - 1.0
+                };
+                let spread = 10f64.powf(-4.0 + 2.0 * i as f64 / (SAMPLED_SPREADS - 1) as f64);
+                let mut values = Vec::with_capacity(SAMPLES);
+                for _ in 0..SAMPLES {
+                    let mut c = case.clone();
+                    for &k in &members {
+                        let a = &mut c.system.absorbers[k];
+                        let e = spread * uniform();
+                        match kind {
+                            "orders" => a.retune_keeping_arm(a.order() * (1.0 + e)),
+                            "masses" => a.mass *= 1.0 + e,
+                            _ => a.angle += e,
+                        }
+                    }
+                    if let Ok(r) = residual_at_order(&c, 0) {
+                        values.push(r);
+                    }
+                }
+                if values.len() * 2 > SAMPLES {
+                    values.sort_by(f64::total_cmp);
+                    let median = values[values.len() / 2];
+                    if median > 0.0 {
+                        points.push((spread.log10(), median.log10()));
+                    }
+                }
+            }
+            layers.push(Layer {
+                label: format!("{kind} scattered, group of {name} at N - 1"),
+                mark: Mark::Line,
+                points,
+            });
+        }
+    }
+    Ok(layers)
+}
+
+fn imperfections() -> Result<Figure, String> {
+    Ok(Figure {
+        name: "imperfections",
+        caption: format!(
+            "N = 4, j = 1: every absorber of the group at N - 1 with a random error up to s in its order, its mass or its angle; the median residual at that order over {SAMPLES} draws, against s"
+        ),
+        x_desc: "log10 (largest error s)".into(),
+        y_desc: "log10 (median residual / absorbers locked)".into(),
+        size: (720, 400),
+        frame: Frame::Lines,
+        layers: imperfection_medians()?,
     })
 }

@@ -783,3 +783,37 @@ fn the_imbalance_figure_shows_the_limit_the_slopes_and_the_cost_of_an_order_spre
     }
     assert!(coefficient(4, 1.0) / coefficient(1, 1.0) > 100.0);
 }
+
+#[test]
+fn the_sampled_imperfections_figure_shows_parity_and_cost() {
+    let layers = cpva::proofs::figures::imperfection_medians().unwrap();
+    assert_eq!(layers.len(), 6);
+    let slope = |k: usize| {
+        let (a, b) = (layers[k].points[0], layers[k].points[4]);
+        (b.1 - a.1) / (b.0 - a.0)
+    };
+    for layer in &layers {
+        assert_eq!(layer.points.len(), 17, "{}", layer.label);
+    }
+    // group of three: orders, masses, angles all first order, the orders
+    // about two hundred times dearer
+    for k in 0..3 {
+        assert!(
+            (slope(k) - 1.0).abs() < 0.05,
+            "{}: {}",
+            layers[k].label,
+            slope(k)
+        );
+    }
+    let dearer = 10f64.powf(layers[0].points[0].1 - layers[1].points[0].1);
+    assert!((100.0..400.0).contains(&dearer), "{dearer}");
+    // group of four: orders first order; masses and angles a limit, about
+    // 40 % and 20 % of the locked rotor's translation at every spread
+    assert!((slope(3) - 1.0).abs() < 0.05, "{}", slope(3));
+    for (k, level) in [(4, 0.4), (5, 0.2)] {
+        for p in &layers[k].points {
+            let r = 10f64.powf(p.1);
+            assert!((r / level - 1.0).abs() < 0.1, "{}: {r}", layers[k].label);
+        }
+    }
+}

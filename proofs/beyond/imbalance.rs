@@ -177,13 +177,19 @@ impl ImbalanceCase {
 /// `jN`) over the locked rotor's, with the error `eps`, about the
 /// relative equilibrium: the data of the book's imbalance figure.
 pub fn residual_with_error(m: &ImbalanceCase, eps: f64) -> Result<f64, Undecided> {
-    let order = m.order().ok_or(Undecided("no order".into()))?;
-    let c = m.with_error(eps);
+    residual_at_order(&m.with_error(eps), m.group)
+}
+
+/// The rotor's residual at the order of group `group` of a tuning case
+/// (translation, or rotation at `jN`) over the locked rotor's, about the
+/// case's relative equilibrium.
+pub fn residual_at_order(c: &TuningCase, group: usize) -> Result<f64, Undecided> {
+    let order = role_order(c.roles[group], c.n(), c.j).ok_or(Undecided("no order".into()))?;
     let loads = c.loads().map_err(Undecided)?;
     let at = c
         .at(&loads, order as usize)
         .map_err(|e| Undecided(e.to_string()))?;
-    let value = if c.roles[m.group] == Role::Rotation {
+    let value = if c.roles[group] == Role::Rotation {
         at.rotation()
     } else {
         at.translation()
