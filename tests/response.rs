@@ -797,11 +797,11 @@ fn the_sampled_imperfections_figure_shows_parity_and_cost() {
     }
     // group of three: orders, masses, angles all first order, the orders
     // about two hundred times dearer
-    for k in 0..3 {
+    for (k, layer) in layers.iter().enumerate().take(3) {
         assert!(
             (slope(k) - 1.0).abs() < 0.05,
             "{}: {}",
-            layers[k].label,
+            layer.label,
             slope(k)
         );
     }
