@@ -183,6 +183,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &beyond::mistuning::CLAIM,
         &beyond::imbalance::CLAIM,
         &beyond::damped_limit::CLAIM,
+        &beyond::damped_modes::CLAIM,
         &beyond::time_domain::CLAIM,
         &beyond::circular_detuning::CLAIM,
         &beyond::large_amplitude::CLAIM,

@@ -181,7 +181,8 @@ pub enum Command {
     /// the groups' order lines).
     ///
     /// The modes are those of the undamped linear model about steady
-    /// rotation (the layout must be balanced); the rigid-body rotation (a
+    /// rotation (the layout must be balanced), or with --damped those of
+    /// the damped model (beyond the paper); the rigid-body rotation (a
     /// double zero eigenvalue) is not listed. Each row stands for a mode and
     /// its conjugate. A type is decided against the round-off of the
     /// eigenvector; modes of a cluster of equal eigenvalues are vectors of
@@ -224,6 +225,14 @@ pub enum Command {
         /// No progress bar on standard error.
         #[arg(long, short)]
         quiet: bool,
+        /// The modes of the damped model instead (beyond the paper): with
+        /// the file's bearing and absorber dampers the eigenvalues leave the
+        /// imaginary axis, and each row notes its decay rate -Re lambda and
+        /// damping ratio -Re lambda / |lambda| (claim x-damped-modes checks
+        /// the first-order decay rates). Solved densely; not with
+        /// --speeds.
+        #[arg(long, conflicts_with = "speeds")]
+        damped: bool,
     },
     /// Simulate the nonlinear model in time, driven by the substructure
     /// loads of §2, and write its time history (CSV by default: a column
@@ -442,6 +451,7 @@ pub fn run(
             points,
             plot,
             quiet,
+            damped,
         } => {
             let args = ModesArgs {
                 json,
@@ -449,6 +459,7 @@ pub fn run(
                 points,
                 plot,
                 progress: terminal.stderr && !quiet,
+                damped,
             };
             modes(&file, &args, out, err)
         }
@@ -936,6 +947,7 @@ struct ModesArgs {
     points: usize,
     plot: Option<PathBuf>,
     progress: bool,
+    damped: bool,
 }
 
 fn modes(file: &Path, args: &ModesArgs, out: &mut dyn Write, err: &mut dyn Write) -> u8 {
@@ -955,7 +967,12 @@ fn modes(file: &Path, args: &ModesArgs, out: &mut dyn Write, err: &mut dyn Write
         let _ = writeln!(err, "error: --plot {}: {e}", plot.display());
         return FAILED;
     }
-    let table = match crate::modal::table::table(&system) {
+    let listed = if args.damped {
+        crate::modal::table::damped(&system)
+    } else {
+        crate::modal::table::table(&system)
+    };
+    let table = match listed {
         Ok(t) => t,
         Err(e) => {
             let _ = writeln!(err, "error: {}: {e}", file.display());

@@ -140,6 +140,7 @@ claim_tests! {
     x_mistuning => "x-mistuning",
     x_imbalance => "x-imbalance",
     x_damped_limit => "x-damped-limit",
+    x_damped_modes => "x-damped-modes",
     x_time_domain => "x-time-domain",
     x_circular_detuning => "x-circular-detuning",
     x_large_amplitude => "x-large-amplitude",

@@ -935,6 +935,44 @@ fn modes_lists_types_and_counts_and_its_json_has_a_schema() {
 }
 
 #[test]
+fn modes_lists_the_damped_model_with_decay_rates() {
+    let out = cpva(&["modes", "examples/four-bladed-damped.toml", "--damped"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let table = text(&out.stdout);
+    assert!(table.starts_with("modes of the damped model"), "{table}");
+    assert!(table.contains("decays: -Re lambda"), "{table}");
+    let out = cpva(&[
+        "modes",
+        "examples/four-bladed-damped.toml",
+        "--damped",
+        "--json",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
+    assert_eq!(v["damped"], true);
+    for m in v["modes"].as_array().unwrap() {
+        assert!(
+            m["growth"].as_f64().unwrap() < 0.0,
+            "every mode decays: {m}"
+        );
+    }
+    // the undamped listing of the same file has no decay
+    let out = cpva(&["modes", "examples/four-bladed-damped.toml", "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
+    assert_eq!(v["damped"], false);
+    // the Campbell diagram is of the undamped model
+    let out = cpva(&[
+        "modes",
+        "examples/four-bladed-damped.toml",
+        "--damped",
+        "--speeds",
+        "1..2",
+        "--json",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(text(&out.stderr).contains("cannot be used with"));
+}
+
+#[test]
 fn modes_draws_a_campbell_diagram_it_may_replace() {
     let dir = scratch("modes-plot");
     let plot = dir.join("campbell.svg");

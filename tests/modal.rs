@@ -243,3 +243,29 @@ proptest::proptest! {
         }
     }
 }
+
+#[test]
+fn the_damped_solve_without_dampers_is_the_undamped_one() {
+    // the damped path (its own symmetrization of D and H) on a layout with
+    // no dampers gives the undamped eigenvalues
+    let system = cpva::system::SystemBuilder::new(10.0, 1.0, 1.0e4, 20.0)
+        .group(4, 0.05, 0.3, 2.0, 0.0)
+        .group(3, 0.04, 0.25, 4.0, 7.0)
+        .build()
+        .unwrap();
+    let a = cpva::modal::of(&system).unwrap();
+    let b = cpva::modal::damped(&system).unwrap();
+    assert_eq!(a.modes.len(), b.modes.len());
+    let largest = a.modes.iter().map(|m| m.lambda.norm()).fold(0.0, f64::max);
+    for (x, y) in a.modes.iter().zip(&b.modes) {
+        assert!((x.lambda - y.lambda).norm() <= 1e-12 * largest);
+    }
+    // with dampers every mode decays
+    let mut damped = system.clone();
+    damped.rotor.bearing_damping = 50.0;
+    for absorber in damped.absorbers.iter_mut() {
+        absorber.damping = 0.05;
+    }
+    let c = cpva::modal::damped(&damped).unwrap();
+    assert!(c.modes.iter().all(|m| m.lambda.re < 0.0));
+}

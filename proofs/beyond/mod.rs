@@ -20,6 +20,9 @@
 //! - [`damped_limit`]: with damping, a tuned group of three or more leaves
 //!   a rotor residual proportional to the damping ratio, with slopes in
 //!   closed form (claim x-damped-limit).
+//! - [`damped_modes`]: light damping sets each well-separated mode's decay
+//!   rate from the undamped mode, the gyroscopic and circulatory terms
+//!   included (claim x-damped-modes).
 //! - [`circular_detuning`]: a circular-path absorber's order falls with its
 //!   amplitude as `1 - theta_0^2 / 16` (claim x-circular-detuning).
 //! - [`time_domain`]: the damped nonlinear model driven by the
@@ -32,6 +35,7 @@
 pub mod circular_detuning;
 pub mod conservation;
 pub mod damped_limit;
+pub mod damped_modes;
 pub mod damping;
 pub mod imbalance;
 pub mod large_amplitude;

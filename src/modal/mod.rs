@@ -164,9 +164,31 @@ pub fn solve(system: &crate::system::System) -> Result<Modes, ModalError> {
 /// coordinate, and `K~ e_1 = G~ e_1 = 0` for a balanced layout. Time is
 /// scaled by `s = sqrt(|K~| + |G~|^2)`.
 pub fn modes(lin: &Linear, omega: f64) -> Result<Modes, ModalError> {
+    modes_of(lin, omega, false)
+}
+
+/// The modes of the damped system of `lin` at speed `omega` (beyond the
+/// paper): the eigen-solutions of `(lambda^2 M + lambda (Omega G + D) + K +
+/// Omega H) phi = 0`, with the model's viscous damping `D` and the bearing
+/// damper's circulatory `H`. Solved as [`modes`] does, the damping's parts
+/// kept with their own symmetry (`D` symmetric, `H` skew) in the
+/// mass-normalized form; the rigid-body rotation stays a double zero (no
+/// damper acts on `mu`). The eigenvalues leave the imaginary axis: `Re
+/// lambda < 0` is the decay rate of a stable mode.
+pub fn damped(system: &crate::system::System) -> Result<Modes, ModalError> {
+    modes_of(&Linear::of(system), system.rotor.speed, true)
+}
+
+fn modes_of(lin: &Linear, omega: f64, damped: bool) -> Result<Modes, ModalError> {
     let n = lin.M.nrows();
-    let k = lin.stiffness(omega);
-    let g = &lin.G * omega;
+    let (k, g) = if damped {
+        (
+            lin.stiffness(omega) + &lin.H * omega,
+            &lin.G * omega + &lin.D,
+        )
+    } else {
+        (lin.stiffness(omega), &lin.G * omega)
+    };
     // the rigid-body rotation must be a mode
     let ke = k.column(MU).iter().map(|v| v.abs()).sum::<f64>() / norm1(&k).max(f64::MIN_POSITIVE);
     let ge = g.column(MU).iter().map(|v| v.abs()).sum::<f64>() / norm1(&g).max(f64::MIN_POSITIVE);
@@ -192,11 +214,21 @@ pub fn modes(lin: &Linear, omega: f64) -> Result<Modes, ModalError> {
             .expect("L is regular");
         both.transpose()
     };
-    let mut kt = congruent(&permute(&k));
-    let mut gt = congruent(&permute(&g));
-    // exact symmetries, up to the round-off the solves left
-    kt = (&kt + kt.transpose()) * 0.5;
-    gt = (&gt - gt.transpose()) * 0.5;
+    let sym = |m: DMatrix<f64>| (&m + m.transpose()) * 0.5;
+    let skew = |m: DMatrix<f64>| (&m - m.transpose()) * 0.5;
+    // exact symmetries, up to the round-off the solves left: K~ symmetric,
+    // G~ skew; with damping, D~ symmetric and H~ skew beside them
+    let (kt, gt) = if damped {
+        let stiffness = lin.stiffness(omega);
+        let circulatory = &lin.H * omega;
+        let gyroscopic = &lin.G * omega;
+        (
+            sym(congruent(&permute(&stiffness))) + skew(congruent(&permute(&circulatory))),
+            skew(congruent(&permute(&gyroscopic))) + sym(congruent(&permute(&lin.D))),
+        )
+    } else {
+        (sym(congruent(&permute(&k))), skew(congruent(&permute(&g))))
+    };
     let inf = |m: &DMatrix<f64>| {
         m.row_iter()
             .map(|r| r.iter().map(|v| v.abs()).sum::<f64>())

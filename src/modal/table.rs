@@ -26,6 +26,8 @@ pub struct Table {
     pub counts: [usize; 4],
     /// Whether the census is resolved ([`super::classify::resolved`]).
     pub resolved: bool,
+    /// Whether these are the damped model's modes ([`damped`]).
+    pub damped: bool,
 }
 
 /// One listed mode.
@@ -63,6 +65,17 @@ pub fn table(system: &System) -> Result<Table, ModalError> {
     Ok(list(system, &modes))
 }
 
+/// The listed modes of the damped model at the layout's own speed (beyond
+/// the paper, [`super::damped`]): `growth` is then the (negative) decay
+/// rate of each stable mode.
+pub fn damped(system: &System) -> Result<Table, ModalError> {
+    let modes = super::damped(system)?;
+    Ok(Table {
+        damped: true,
+        ..list(system, &modes)
+    })
+}
+
 fn list(system: &System, modes: &Modes) -> Table {
     let largest = modes
         .modes
@@ -94,6 +107,7 @@ fn list(system: &System, modes: &Modes) -> Table {
         modes: listed,
         counts: census(system, modes),
         resolved: super::classify::resolved(system, modes),
+        damped: false,
     }
 }
 

@@ -50,7 +50,12 @@ pub fn text(system: &System, table: &Table) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "modes of Eq. (11) at Omega = {} rad/s: {} absorbers in {} group(s), {} coordinates; the rigid-body rotation (a double zero eigenvalue) is not listed",
+        "{} at Omega = {} rad/s: {} absorbers in {} group(s), {} coordinates; the rigid-body rotation (a double zero eigenvalue) is not listed",
+        if table.damped {
+            "modes of the damped model (beyond the paper: Eq. (11) with the file's dampers, lambda^2 M + lambda (Omega G + D) + K + Omega H)"
+        } else {
+            "modes of Eq. (11)"
+        },
         table.omega,
         system.absorbers.len(),
         system.groups().len(),
@@ -77,8 +82,14 @@ pub fn text(system: &System, table: &Table) -> String {
     for (k, m) in table.modes.iter().enumerate() {
         let c = m.mode.content;
         let a = m.mode.absent;
-        let note = if m.growth != 0.0 {
+        let note = if m.growth > 0.0 {
             format!("flutter: Re lambda = {:.3e} 1/s", m.growth)
+        } else if m.growth < 0.0 {
+            format!(
+                "decays: -Re lambda = {:.3e} 1/s, damping ratio {:.3e}",
+                -m.growth,
+                -m.growth / m.mode.lambda.norm()
+            )
         } else {
             String::new()
         };
@@ -117,6 +128,7 @@ struct Document<'a> {
     version: u32,
     speed: f64,
     coordinates: Vec<String>,
+    damped: bool,
     modes: Vec<ModeDoc>,
     counts: Counts,
     resolved: bool,
@@ -173,6 +185,7 @@ pub fn json(
         version: SCHEMA_VERSION,
         speed: table.omega,
         coordinates: system.coordinates(),
+        damped: table.damped,
         modes: table
             .modes
             .iter()

@@ -1,0 +1,238 @@
+//! Damped modes, for engineers: the decay rate light damping gives each
+//! mode, to first order, from the undamped mode alone.
+//!
+//! With the model's viscous damping `D` (bearing and absorbers) and the
+//! bearing damper's circulatory `H` (it acts in the fixed frame), Eq. (11)
+//! becomes `(lambda^2 M + lambda (Omega G + D) + K + Omega H) phi = 0`
+//! (beyond the paper, [`crate::modal::damped`]). For an undamped mode
+//! `(lambda_0, phi)` of the gyroscopic system the left eigenvector is
+//! `phi^H` (at `lambda_0 = i omega` the matrix `lambda_0^2 M + lambda_0
+//! Omega G + K` is Hermitian), so the first-order shift is
+//!
+//! `delta lambda = -phi^H (lambda_0 D + Omega H) phi / phi^H (2 lambda_0 M
+//! + Omega G) phi`,
+//!
+//! real: the damping sets the decay rate at first order and moves the
+//! frequency only at second. The gyroscopic term in the denominator is
+//! what a non-rotating system lacks (there the classical modal damping
+//! `phi^H D phi / (2 phi^H M phi)` results); the circulatory term in the
+//! numerator is the bearing damper's drag on a whirl, which depends on its
+//! direction.
+//!
+//! Reference: the modes of the damped model (the dense solve of
+//! [`crate::modal::damped`]) of a drawn balanced layout with damping
+//! `c_b = kappa w_b 2 m_tot omega_max` on the bearing and `c_i = kappa w_i
+//! 2 m_i omega_max` on each absorber (`w` drawn in `[0.2, 1]`, `omega_max`
+//! the largest undamped frequency, `kappa = 1e-6`): `Re lambda` of the
+//! damped eigenvalue nearest each undamped mode that stands apart (a
+//! single eigenvalue, well separated and away from every absorber's own
+//! frequency, as x-mode-purity selects). Candidate: `Re (lambda_0 + delta
+//! lambda)` from the undamped mode ([`crate::modal::of`]). Tolerance: the
+//! second order, the shift over the gap to the next mode (at most `1e-3`
+//! of the shift for the modes chosen), a stated thousandth of the largest
+//! shift.
+
+use crate::claim::*;
+use crate::modal::strategy::arb_resolved_system;
+use crate::modal::{self, C64};
+use crate::system::System;
+use nalgebra::DVector;
+use proptest::prelude::*;
+
+static META: Meta = Meta {
+    id: "x-damped-modes",
+    title: "damped modes: light damping sets the decay rate from the undamped mode",
+    source: Source {
+        equation: "",
+        section: "beyond",
+    },
+    statement: r"\operatorname{Re}\lambda = \operatorname{Re}\left(-\frac{\phi^H(\lambda_0 D + \Omega H)\phi}{\phi^H(2\lambda_0 M + \Omega G)\phi}\right) + O(c^2) \text{ for each well-separated undamped mode } (\lambda_0, \phi)",
+    printed: r"\text{(not in the paper: its model is undamped)}",
+    correction: None,
+    reference: "the modes of the damped model of a drawn balanced layout (bearing and absorber dampers, kappa = 1e-6 of critical at the largest frequency): Re lambda of the damped eigenvalue nearest each well-separated undamped mode",
+    candidate: "Re (lambda_0 + delta lambda) with delta lambda = -phi^H (lambda_0 D + Omega H) phi / phi^H (2 lambda_0 M + Omega G) phi, from the undamped mode",
+    mutations: &[
+        Mutation {
+            id: "non-gyroscopic",
+            description: "the classical modal damping, phi^H (lambda_0 D + Omega H) phi / (2 lambda_0 phi^H M phi), as if the rotor did not spin",
+        },
+        Mutation {
+            id: "no-circulatory",
+            description: "the bearing damper taken as a plain viscous damper in the rotating frame (no Omega H term)",
+        },
+    ],
+};
+
+/// The claim.
+pub struct DampedModes;
+
+/// The catalogue entry.
+pub static CLAIM: DampedModes = DampedModes;
+
+/// A balanced, undamped layout and the weights of its dampers.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct DampedCase {
+    /// The layout (undamped).
+    pub system: System,
+    /// The bearing damper's weight `w_b`.
+    pub bearing: f64,
+    /// Each absorber's damper's weight `w_i`.
+    pub absorbers: Vec<f64>,
+}
+
+/// The damping's size relative to critical at the largest frequency.
+const KAPPA: f64 = 1e-6;
+
+/// A mode stands apart when its separation (see
+/// [`crate::modal::Modes::separation`]) is at most this and no absorber's
+/// own frequency is within the largest eigenvalue over this.
+const SEPARATED: f64 = 1e3;
+
+impl DampedCase {
+    /// The layout with its dampers, for the largest undamped frequency
+    /// `omega_max`.
+    pub fn damped(&self, omega_max: f64) -> System {
+        let mut s = self.system.clone();
+        s.rotor.bearing_damping = KAPPA * self.bearing * 2.0 * s.total_mass() * omega_max;
+        for (a, w) in s.absorbers.iter_mut().zip(&self.absorbers) {
+            a.damping = KAPPA * w * 2.0 * a.mass * omega_max;
+        }
+        s
+    }
+}
+
+/// Undamped modes `(lambda_0, phi)`, and the largest frequency.
+type Separated = (Vec<(C64, DVector<C64>)>, f64);
+
+/// The well-separated undamped modes `(lambda_0, phi)` of a layout with
+/// `Im lambda_0 > 0`, and the largest frequency.
+fn separated(system: &System) -> Result<Separated, Undecided> {
+    let modes = modal::of(system).map_err(|e| Undecided(e.to_string()))?;
+    let largest = modes
+        .modes
+        .iter()
+        .map(|m| m.lambda.norm())
+        .fold(0.0, f64::max);
+    let speed = system.rotor.speed;
+    let near_an_order = |w: f64| {
+        system
+            .absorbers
+            .iter()
+            .any(|a| (w - a.order() * speed).abs() * SEPARATED < largest)
+    };
+    let chosen = modes
+        .modes
+        .iter()
+        .filter(|m| {
+            m.lambda.im > 0.0
+                && modes.clusters[m.cluster].len() == 1
+                && modes.separation(m.cluster) <= SEPARATED
+                && !near_an_order(m.lambda.im)
+        })
+        .map(|m| (m.lambda, m.shape.clone()))
+        .collect();
+    Ok((chosen, largest))
+}
+
+/// The first-order shift of an undamped mode by the dampers of `damped`,
+/// the candidate's form: with or without the gyroscopic term and the
+/// circulatory term.
+fn shift(damped: &System, lambda: C64, phi: &DVector<C64>, form: Form) -> C64 {
+    let lin = crate::system::Linear::of(damped);
+    let omega = damped.rotor.speed;
+    let c = |m: &nalgebra::DMatrix<f64>| m.map(|v| C64::new(v, 0.0));
+    let quad = |m: &nalgebra::DMatrix<C64>| (phi.adjoint() * m * phi)[(0, 0)];
+    let circulatory = if form == Form::Mutant("no-circulatory") {
+        C64::new(0.0, 0.0)
+    } else {
+        quad(&c(&(&lin.H * omega)))
+    };
+    let numerator = lambda * quad(&c(&lin.D)) + circulatory;
+    let gyroscopic = if form == Form::Mutant("non-gyroscopic") {
+        C64::new(0.0, 0.0)
+    } else {
+        quad(&c(&(&lin.G * omega)))
+    };
+    let denominator = lambda * 2.0 * quad(&c(&lin.M)) + gyroscopic;
+    -numerator / denominator
+}
+
+/// Balanced layouts whose modes the solve resolves and that have a
+/// well-separated mode, with damper weights.
+pub fn arb_damped_case() -> impl Strategy<Value = DampedCase> {
+    (
+        arb_resolved_system(),
+        0.2f64..1.0,
+        prop::collection::vec(0.2f64..1.0, 40),
+    )
+        .prop_filter_map(
+            "weights for every absorber, and a well-separated mode",
+            |(system, bearing, weights)| {
+                let absorbers = weights.get(..system.absorbers.len())?.to_vec();
+                if !separated(&system).is_ok_and(|(chosen, _)| !chosen.is_empty()) {
+                    return None;
+                }
+                Some(DampedCase {
+                    system,
+                    bearing,
+                    absorbers,
+                })
+            },
+        )
+}
+
+impl Check for DampedModes {
+    type Case = DampedCase;
+
+    fn meta(&self) -> &Meta {
+        &META
+    }
+
+    fn cases(&self) -> BoxedStrategy<DampedCase> {
+        arb_damped_case().boxed()
+    }
+
+    fn reference(&self, case: &DampedCase) -> Result<Reference, Undecided> {
+        let (chosen, largest) = separated(&case.system)?;
+        if chosen.is_empty() {
+            return Err(Undecided("no well-separated mode".into()));
+        }
+        let damped = case.damped(largest);
+        let modes = modal::damped(&damped).map_err(|e| Undecided(e.to_string()))?;
+        let mut values = Vec::with_capacity(chosen.len());
+        let mut scale: f64 = 0.0;
+        for (lambda, phi) in &chosen {
+            let nearest = modes
+                .modes
+                .iter()
+                .map(|m| m.lambda)
+                .min_by(|a, b| (a - lambda).norm().total_cmp(&(b - lambda).norm()))
+                .ok_or(Undecided("no damped mode".into()))?;
+            values.push(nearest.re);
+            scale = scale.max(shift(&damped, *lambda, phi, Form::Printed).norm());
+        }
+        Ok(Reference { values, scale })
+    }
+
+    fn candidate(&self, case: &DampedCase, form: Form) -> Result<Candidate, Undecided> {
+        let (chosen, largest) = separated(&case.system)?;
+        let damped = case.damped(largest);
+        let values: Vec<f64> = chosen
+            .iter()
+            .map(|(lambda, phi)| (lambda + shift(&damped, *lambda, phi, form)).re)
+            .collect();
+        let scale = values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        Ok(Candidate::all(values, scale))
+    }
+
+    fn tolerance(&self, _case: &DampedCase) -> Tolerance {
+        // the second order is the shift over the gap to the next mode, at
+        // most 1e-3 of the shift for the modes chosen (seeds 1-20 at 128
+        // cases: within 7.3e-5 of the largest shift)
+        Tolerance::truncation(1e-3)
+    }
+
+    fn component(&self, _case: &DampedCase, index: usize) -> String {
+        format!("Re lambda of well-separated mode {index} (Im > 0, by frequency)")
+    }
+}
