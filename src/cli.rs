@@ -229,8 +229,9 @@ pub enum Command {
         /// the file's bearing and absorber dampers the eigenvalues leave the
         /// imaginary axis, and each row notes its decay rate -Re lambda and
         /// damping ratio -Re lambda / |lambda| (claim x-damped-modes checks
-        /// the first-order decay rates). Solved densely; not with
-        /// --speeds.
+        /// the damped solve against the first-order rates at light
+        /// damping; the forcing column is the undamped modal forcing of the
+        /// damped shape). Solved densely; not with --speeds.
         #[arg(long, conflicts_with = "speeds")]
         damped: bool,
     },

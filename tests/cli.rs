@@ -959,6 +959,9 @@ fn modes_lists_the_damped_model_with_decay_rates() {
     let out = cpva(&["modes", "examples/four-bladed-damped.toml", "--json"]);
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
     assert_eq!(v["damped"], false);
+    for m in v["modes"].as_array().unwrap() {
+        assert_eq!(m["growth"], 0.0, "{m}");
+    }
     // the Campbell diagram is of the undamped model
     let out = cpva(&[
         "modes",

@@ -245,27 +245,56 @@ proptest::proptest! {
 }
 
 #[test]
-fn the_damped_solve_without_dampers_is_the_undamped_one() {
-    // the damped path (its own symmetrization of D and H) on a layout with
-    // no dampers gives the undamped eigenvalues
-    let system = cpva::system::SystemBuilder::new(10.0, 1.0, 1.0e4, 20.0)
+fn damped_modes_solve_the_damped_equation_and_a_fixed_frame_damper_stabilizes() {
+    use cpva::system::Linear;
+    use nalgebra::DMatrix;
+    use num_complex::Complex64 as C64;
+    // each damped mode's shape solves (lambda^2 M + lambda (Omega G + D) + K
+    // + Omega H) phi = 0 to round-off: the example at its own damping (a
+    // few percent), and a layout above the bearing's critical speed with
+    // only the bearing damper, which acting in the fixed frame must damp
+    // every mode (a damper turning with the rotor would drive the forward
+    // whirls there)
+    let example = std::fs::read_to_string(format!(
+        "{}/examples/four-bladed-damped.toml",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap();
+    let mut fast = cpva::system::SystemBuilder::new(10.0, 1.0, 1.0e4, 45.0)
         .group(4, 0.05, 0.3, 2.0, 0.0)
         .group(3, 0.04, 0.25, 4.0, 7.0)
         .build()
         .unwrap();
-    let a = cpva::modal::of(&system).unwrap();
-    let b = cpva::modal::damped(&system).unwrap();
-    assert_eq!(a.modes.len(), b.modes.len());
-    let largest = a.modes.iter().map(|m| m.lambda.norm()).fold(0.0, f64::max);
-    for (x, y) in a.modes.iter().zip(&b.modes) {
-        assert!((x.lambda - y.lambda).norm() <= 1e-12 * largest);
+    fast.rotor.bearing_damping = 20.0;
+    let critical = (fast.rotor.bearing_stiffness / fast.total_mass()).sqrt();
+    assert!(fast.rotor.speed > critical);
+    for system in [cpva::system::System::from_toml(&example).unwrap(), fast] {
+        let lin = Linear::of(&system);
+        let omega = system.rotor.speed;
+        let k = lin.stiffness(omega) + &lin.H * omega;
+        let g = &lin.G * omega + &lin.D;
+        let c = |m: &DMatrix<f64>| m.map(|v| C64::new(v, 0.0));
+        let (m, g, k) = (c(&lin.M), c(&g), c(&k));
+        let modes = cpva::modal::damped(&system).unwrap();
+        let largest = modes
+            .modes
+            .iter()
+            .map(|m| m.lambda.norm())
+            .fold(0.0, f64::max);
+        let size = k.norm() + largest * g.norm() + largest * largest * m.norm();
+        for mode in &modes.modes {
+            let l = mode.lambda;
+            let p = &m * (l * l) + &g * l + &k;
+            let r = (&p * &mode.shape).norm();
+            assert!(r <= 1e-10 * size, "lambda {l}: residual {r:e} of {size:e}");
+            // nothing grows; a mode that moves the rotor centre decays (a
+            // group's pure absorber modes stay undamped without dampers of
+            // their own)
+            assert!(l.re <= 1e-12 * largest, "lambda {l} grows");
+            let translation = mode.shape[0].norm().hypot(mode.shape[1].norm());
+            if translation > 1e-6 {
+                assert!(l.re < -1e-9 * largest, "lambda {l} decays");
+            }
+        }
     }
-    // with dampers every mode decays
-    let mut damped = system.clone();
-    damped.rotor.bearing_damping = 50.0;
-    for absorber in damped.absorbers.iter_mut() {
-        absorber.damping = 0.05;
-    }
-    let c = cpva::modal::damped(&damped).unwrap();
-    assert!(c.modes.iter().all(|m| m.lambda.re < 0.0));
 }

@@ -27,10 +27,16 @@
 //! damped eigenvalue nearest each undamped mode that stands apart (a
 //! single eigenvalue, well separated and away from every absorber's own
 //! frequency, as x-mode-purity selects). Candidate: `Re (lambda_0 + delta
-//! lambda)` from the undamped mode ([`crate::modal::of`]). Tolerance: the
-//! second order, the shift over the gap to the next mode (at most `1e-3`
-//! of the shift for the modes chosen), a stated thousandth of the largest
-//! shift.
+//! lambda)` from the undamped mode ([`crate::modal::of`]), for modes on
+//! the imaginary axis to round-off (a fluttering layout's modes are left
+//! out: the formula needs `lambda_0 = i omega`). Tolerance: the second
+//! order, the shift over the gap to the next mode (at most `1e-3` of the
+//! shift for the modes chosen), a stated thousandth of the largest shift;
+//! a mode whose own shift is much smaller than the largest is checked the
+//! more loosely. Repeated modes (clusters) are not covered: damping splits
+//! them by degenerate perturbation, which the formula is not. The dense
+//! damped solve is the same solver as the undamped one with the dampers
+//! added (`tests/modal.rs` holds its shapes to the damped equation).
 
 use crate::claim::*;
 use crate::modal::strategy::arb_resolved_system;
@@ -59,6 +65,14 @@ static META: Meta = Meta {
         Mutation {
             id: "no-circulatory",
             description: "the bearing damper taken as a plain viscous damper in the rotating frame (no Omega H term)",
+        },
+        Mutation {
+            id: "opposite-circulatory",
+            description: "the circulatory term with the opposite sign (a damper turning with the rotor)",
+        },
+        Mutation {
+            id: "phi-transpose",
+            description: "the left eigenvector taken as phi^T instead of phi^H",
         },
     ],
 };
@@ -120,6 +134,13 @@ fn separated(system: &System) -> Result<Separated, Undecided> {
             .iter()
             .any(|a| (w - a.order() * speed).abs() * SEPARATED < largest)
     };
+    // on the imaginary axis to round-off (the rule of `cpva modes`'s
+    // growth): the formula needs lambda_0 = i omega
+    let n = system.dof();
+    let on_axis = |m: &modal::Mode| {
+        m.lambda.re.abs()
+            <= crate::numeric::Tolerance::roundoff(n).bound(modes.separation(m.cluster) * largest)
+    };
     let chosen = modes
         .modes
         .iter()
@@ -128,6 +149,7 @@ fn separated(system: &System) -> Result<Separated, Undecided> {
                 && modes.clusters[m.cluster].len() == 1
                 && modes.separation(m.cluster) <= SEPARATED
                 && !near_an_order(m.lambda.im)
+                && on_axis(m)
         })
         .map(|m| (m.lambda, m.shape.clone()))
         .collect();
@@ -141,11 +163,16 @@ fn shift(damped: &System, lambda: C64, phi: &DVector<C64>, form: Form) -> C64 {
     let lin = crate::system::Linear::of(damped);
     let omega = damped.rotor.speed;
     let c = |m: &nalgebra::DMatrix<f64>| m.map(|v| C64::new(v, 0.0));
-    let quad = |m: &nalgebra::DMatrix<C64>| (phi.adjoint() * m * phi)[(0, 0)];
-    let circulatory = if form == Form::Mutant("no-circulatory") {
-        C64::new(0.0, 0.0)
+    let left = if form == Form::Mutant("phi-transpose") {
+        phi.transpose()
     } else {
-        quad(&c(&(&lin.H * omega)))
+        phi.adjoint()
+    };
+    let quad = |m: &nalgebra::DMatrix<C64>| (&left * m * phi)[(0, 0)];
+    let circulatory = match form {
+        Form::Mutant("no-circulatory") => C64::new(0.0, 0.0),
+        Form::Mutant("opposite-circulatory") => -quad(&c(&(&lin.H * omega))),
+        _ => quad(&c(&(&lin.H * omega))),
     };
     let numerator = lambda * quad(&c(&lin.D)) + circulatory;
     let gyroscopic = if form == Form::Mutant("non-gyroscopic") {
@@ -200,8 +227,7 @@ impl Check for DampedModes {
         let damped = case.damped(largest);
         let modes = modal::damped(&damped).map_err(|e| Undecided(e.to_string()))?;
         let mut values = Vec::with_capacity(chosen.len());
-        let mut scale: f64 = 0.0;
-        for (lambda, phi) in &chosen {
+        for (lambda, _) in &chosen {
             let nearest = modes
                 .modes
                 .iter()
@@ -209,26 +235,34 @@ impl Check for DampedModes {
                 .min_by(|a, b| (a - lambda).norm().total_cmp(&(b - lambda).norm()))
                 .ok_or(Undecided("no damped mode".into()))?;
             values.push(nearest.re);
-            scale = scale.max(shift(&damped, *lambda, phi, Form::Printed).norm());
         }
+        // the size of the computed decay rates
+        let scale = values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         Ok(Reference { values, scale })
     }
 
     fn candidate(&self, case: &DampedCase, form: Form) -> Result<Candidate, Undecided> {
         let (chosen, largest) = separated(&case.system)?;
         let damped = case.damped(largest);
-        let values: Vec<f64> = chosen
+        let shifts: Vec<C64> = chosen
             .iter()
-            .map(|(lambda, phi)| (lambda + shift(&damped, *lambda, phi, form)).re)
+            .map(|(lambda, phi)| shift(&damped, *lambda, phi, form))
             .collect();
-        let scale = values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let values = chosen
+            .iter()
+            .zip(&shifts)
+            .map(|((lambda, _), d)| (lambda + d).re)
+            .collect();
+        // the size of the shifts (not of lambda_0's round-off real part)
+        let scale = shifts.iter().fold(0.0f64, |m, d| m.max(d.norm()));
         Ok(Candidate::all(values, scale))
     }
 
     fn tolerance(&self, _case: &DampedCase) -> Tolerance {
         // the second order is the shift over the gap to the next mode, at
         // most 1e-3 of the shift for the modes chosen (seeds 1-20 at 128
-        // cases: within 7.3e-5 of the largest shift)
+        // cases: within 2.8e-8 of the largest decay rate; before fluttering
+        // modes were left out, where the formula does not apply, 7.3e-5)
         Tolerance::truncation(1e-3)
     }
 

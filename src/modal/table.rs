@@ -40,7 +40,10 @@ pub struct Listed {
     /// How many eigenvalues share its cluster.
     pub cluster_size: usize,
     /// `Re lambda` where it exceeds the round-off of the eigenvalue, else
-    /// zero: nonzero means the undamped layout flutters (or diverges).
+    /// zero: for the undamped model nonzero means the layout flutters (or
+    /// diverges; both members of the quartet are listed with their real
+    /// parts), for the damped model ([`damped`]) it is negative for a mode
+    /// that decays.
     pub growth: f64,
 }
 

@@ -82,7 +82,10 @@ pub fn text(system: &System, table: &Table) -> String {
     for (k, m) in table.modes.iter().enumerate() {
         let c = m.mode.content;
         let a = m.mode.absent;
-        let note = if m.growth > 0.0 {
+        // undamped, a quartet that left the imaginary axis lists both its
+        // growing and its decaying member as flutter; damped, a negative
+        // real part is the mode's decay
+        let note = if m.growth > 0.0 || (m.growth != 0.0 && !table.damped) {
             format!("flutter: Re lambda = {:.3e} 1/s", m.growth)
         } else if m.growth < 0.0 {
             format!(
