@@ -898,18 +898,9 @@ pub fn imbalance_curves() -> Result<Vec<Layer>, String> {
             error: Error::Mass,
             eps: 0.0,
         };
-        let points = errors
-            .iter()
-            .filter_map(|&eps| {
-                let r = residual_with_error(&m, eps).ok()?;
-                (r > 0.0).then(|| (eps.log10(), r.log10()))
-            })
-            .collect();
-        layers.push(Layer {
-            label: label.into(),
-            mark: Mark::Line,
-            points,
-        });
+        layers.push(log_curve(label, &errors, |eps| {
+            residual_with_error(&m, eps).ok()
+        }));
     }
     for (label, case, pattern) in [
         (
@@ -928,20 +919,27 @@ pub fn imbalance_curves() -> Result<Vec<Layer>, String> {
             group: 0,
             pattern,
         };
-        let points = errors
-            .iter()
-            .filter_map(|&eps| {
-                let r = residual_at_spread(&spread, eps).ok()?;
-                (r > 0.0).then(|| (eps.log10(), r.log10()))
-            })
-            .collect();
-        layers.push(Layer {
-            label: label.into(),
-            mark: Mark::Line,
-            points,
-        });
+        layers.push(log_curve(label, &errors, |eps| {
+            residual_at_spread(&spread, eps).ok()
+        }));
     }
     Ok(layers)
+}
+
+/// A line of `log10 value(x)` against `log10 x`, leaving out the points
+/// with no value or a value that is not positive.
+fn log_curve(label: &str, xs: &[f64], value: impl Fn(f64) -> Option<f64>) -> Layer {
+    Layer {
+        label: label.into(),
+        mark: Mark::Line,
+        points: xs
+            .iter()
+            .filter_map(|&x| {
+                let v = value(x)?;
+                (v > 0.0).then(|| (x.log10(), v.log10()))
+            })
+            .collect(),
+    }
 }
 
 fn imbalance() -> Result<Figure, String> {

@@ -286,6 +286,24 @@ fn order_zero_and_unbalanced_layouts_are_refused() {
     assert!(error.to_string().contains("relative equilibrium"));
 }
 
+/// The rotor's steady response at `order` about the relative equilibrium,
+/// from the automatic linearization of the Lagrangian there solved densely
+/// (the reference of the unbalanced-layout tests), all coordinates.
+fn dense_about_equilibrium(system: &System, h: &Harmonic) -> DVector<C64> {
+    use cpva::system::lagrangian::{linearize_at, relative_equilibrium};
+    let (q0, _) = relative_equilibrium(system).unwrap();
+    let (m, g, k) = linearize_at(system, &q0);
+    let w = h.order * system.rotor.speed;
+    let z = DMatrix::from_fn(m.nrows(), m.ncols(), |i, j| {
+        C64::new(k[(i, j)] - w * w * m[(i, j)], w * g[(i, j)])
+    });
+    let mut rhs = DVector::zeros(z.nrows());
+    rhs[0] = h.fx;
+    rhs[1] = h.fy;
+    rhs[2] = h.torque;
+    z.lu().solve(&rhs).unwrap()
+}
+
 #[test]
 fn near_tuning_about_an_offset_equilibrium_agrees_with_the_automatic_linearization() {
     // one absorber's mass off by 1e-4 in a group tuned to N - 1: about the
@@ -293,7 +311,6 @@ fn near_tuning_about_an_offset_equilibrium_agrees_with_the_automatic_linearizati
     // the reference is the automatic linearization of the Lagrangian there
     // solved densely (its own error grows as the detuning shrinks)
     use cpva::response::strategy::{Role, TuningCase};
-    use cpva::system::lagrangian::{linearize_at, relative_equilibrium};
     for size in [3u32, 4] {
         let mut c = TuningCase::example(4, 1, &[(Role::Minus, size)]).unwrap();
         c.system.absorbers[1].mass *= 1.0 + 1e-4;
@@ -301,17 +318,7 @@ fn near_tuning_about_an_offset_equilibrium_agrees_with_the_automatic_linearizati
         let h = c.harmonic(&loads, 3);
         let steady = Plant::of(&c.system).unwrap().steady(&h).unwrap();
         assert!(!steady.near.is_empty(), "N_g = {size}: near tuning");
-        let (q0, _) = relative_equilibrium(&c.system).unwrap();
-        let (m, g, k) = linearize_at(&c.system, &q0);
-        let w = 3.0 * c.system.rotor.speed;
-        let z = DMatrix::from_fn(m.nrows(), m.ncols(), |i, j| {
-            C64::new(k[(i, j)] - w * w * m[(i, j)], w * g[(i, j)])
-        });
-        let mut rhs = DVector::zeros(z.nrows());
-        rhs[0] = h.fx;
-        rhs[1] = h.fy;
-        rhs[2] = h.torque;
-        let reference = z.lu().solve(&rhs).unwrap();
+        let reference = dense_about_equilibrium(&c.system, &h);
         let size_r = (0..3).map(|i| reference[i].norm()).fold(0.0, f64::max);
         let gap = (0..3)
             .map(|i| (steady.rotor[i] - reference[i]).norm())
@@ -322,16 +329,10 @@ fn near_tuning_about_an_offset_equilibrium_agrees_with_the_automatic_linearizati
 
 #[test]
 fn an_unbalanced_layout_responds_about_its_relative_equilibrium() {
-    use cpva::system::lagrangian::{linearize_at, relative_equilibrium};
     let system = System::from_toml(include_str!("../examples/four-bladed-uneven.toml")).unwrap();
     assert!(!system.is_balanced());
-    let (q0, _) = relative_equilibrium(&system).unwrap();
-    // the reference: the automatic linearization of the Lagrangian there,
-    // solved densely
-    let (m, g, k) = linearize_at(&system, &q0);
     let plant = Plant::of(&system).unwrap();
     let origin = Plant::about_origin(&system);
-    let omega = system.rotor.speed;
     for (order, f) in [
         (1.0, [1.0, 0.2, -0.3, 0.8, 0.1, 0.0]),
         (2.5, [0.0, 0.0, 0.0, 0.0, 1.0, 0.5]),
@@ -339,15 +340,9 @@ fn an_unbalanced_layout_responds_about_its_relative_equilibrium() {
         (4.0, [0.4, -0.1, 0.2, 0.3, 0.0, 0.7]),
     ] {
         let h = forcing(order, (f[0], f[1]), (f[2], f[3]), (f[4], f[5]));
-        let w = order * omega;
-        let z = DMatrix::from_fn(m.nrows(), m.ncols(), |i, j| {
-            C64::new(k[(i, j)] - w * w * m[(i, j)], w * g[(i, j)])
-        });
-        let mut rhs = DVector::zeros(z.nrows());
-        rhs[0] = h.fx;
-        rhs[1] = h.fy;
-        rhs[2] = h.torque;
-        let reference = z.lu().solve(&rhs).unwrap();
+        // the reference: the automatic linearization of the Lagrangian
+        // about the equilibrium, solved densely
+        let reference = dense_about_equilibrium(&system, &h);
         let steady = plant.steady(&h).unwrap();
         let scale = reference.norm();
         for (i, r) in steady.rotor.iter().enumerate() {

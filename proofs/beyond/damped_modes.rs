@@ -38,6 +38,7 @@
 //! damped solve is the same solver as the undamped one with the dampers
 //! added (`tests/modal.rs` holds its shapes to the damped equation).
 
+use super::mode_purity::standing_apart;
 use crate::claim::*;
 use crate::modal::strategy::arb_resolved_system;
 use crate::modal::{self, C64};
@@ -97,11 +98,6 @@ pub struct DampedCase {
 /// The damping's size relative to critical at the largest frequency.
 const KAPPA: f64 = 1e-6;
 
-/// A mode stands apart when its separation (see
-/// [`crate::modal::Modes::separation`]) is at most this and no absorber's
-/// own frequency is within the largest eigenvalue over this.
-const SEPARATED: f64 = 1e3;
-
 impl DampedCase {
     /// The layout with its dampers, for the largest undamped frequency
     /// `omega_max`.
@@ -127,13 +123,6 @@ fn separated(system: &System) -> Result<Separated, Undecided> {
         .iter()
         .map(|m| m.lambda.norm())
         .fold(0.0, f64::max);
-    let speed = system.rotor.speed;
-    let near_an_order = |w: f64| {
-        system
-            .absorbers
-            .iter()
-            .any(|a| (w - a.order() * speed).abs() * SEPARATED < largest)
-    };
     // on the imaginary axis to round-off (the rule of `cpva modes`'s
     // growth): the formula needs lambda_0 = i omega
     let n = system.dof();
@@ -141,16 +130,8 @@ fn separated(system: &System) -> Result<Separated, Undecided> {
         m.lambda.re.abs()
             <= crate::numeric::Tolerance::roundoff(n).bound(modes.separation(m.cluster) * largest)
     };
-    let chosen = modes
-        .modes
-        .iter()
-        .filter(|m| {
-            m.lambda.im > 0.0
-                && modes.clusters[m.cluster].len() == 1
-                && modes.separation(m.cluster) <= SEPARATED
-                && !near_an_order(m.lambda.im)
-                && on_axis(m)
-        })
+    let chosen = standing_apart(system, &modes)
+        .filter(|m| m.lambda.im > 0.0 && on_axis(m))
         .map(|m| (m.lambda, m.shape.clone()))
         .collect();
     Ok((chosen, largest))

@@ -98,7 +98,7 @@ const SPREADS: [f64; 2] = [1e-6, 2e-6];
 /// the mistuning splits by about `eps`, and the modes weakly coupled next
 /// to an absorber's frequency (which the mistuning rearranges) are left
 /// out.
-const SEPARATED: f64 = 1e3;
+pub const SEPARATED: f64 = 1e3;
 
 /// The largest impurity of the measured modes (see the module header) with the
 /// group's orders spread by `eps`, their number, and the largest round-off
@@ -116,30 +116,39 @@ pub fn impurity_at(case: &PurityCase, eps: f64) -> Result<(f64, usize, f64), Und
     let mut worst: f64 = 0.0;
     let mut count = 0;
     let mut roundoff: f64 = 0.0;
+    for m in standing_apart(&system, &modes) {
+        count += 1;
+        worst = worst.max(impurity(content(&system, &m.shape)));
+        roundoff = roundoff.max(absent_amplitude(n, modes.separation(m.cluster)));
+    }
+    Ok((worst, count, roundoff))
+}
+
+/// The modes that stand apart (shared with x-damped-modes): a single
+/// eigenvalue, well separated ([`modal::Modes::separation`] at most
+/// [`SEPARATED`]), and away from every absorber's own frequency by the
+/// largest eigenvalue over [`SEPARATED`].
+pub fn standing_apart<'a>(
+    system: &'a System,
+    modes: &'a modal::Modes,
+) -> impl Iterator<Item = &'a modal::Mode> + 'a {
     let largest = modes
         .modes
         .iter()
         .map(|m| m.lambda.norm())
         .fold(0.0, f64::max);
     let speed = system.rotor.speed;
-    let near_an_order = |w: f64| {
+    let near_an_order = move |w: f64| {
         system
             .absorbers
             .iter()
             .any(|a| (w - a.order() * speed).abs() * SEPARATED < largest)
     };
-    for m in &modes.modes {
-        if modes.clusters[m.cluster].len() != 1
-            || modes.separation(m.cluster) > SEPARATED
-            || near_an_order(m.lambda.im.abs())
-        {
-            continue;
-        }
-        count += 1;
-        worst = worst.max(impurity(content(&system, &m.shape)));
-        roundoff = roundoff.max(absent_amplitude(n, modes.separation(m.cluster)));
-    }
-    Ok((worst, count, roundoff))
+    modes.modes.iter().filter(move |m| {
+        modes.clusters[m.cluster].len() == 1
+            && modes.separation(m.cluster) <= SEPARATED
+            && !near_an_order(m.lambda.im.abs())
+    })
 }
 
 /// Resolved layouts, one group (of two or more) and a pattern whose first

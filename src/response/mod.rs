@@ -781,41 +781,17 @@ fn solve_reduced(
 }
 
 /// `Z r = F` for a 3 x 3 `Z` with rank decided at round-off: the solution,
-/// or a resonance (F outside the range), or an undetermined rotor.
+/// or a resonance (F outside the range), or an undetermined rotor
+/// ([`solve_reduced`] on the rotor's three rows).
 fn solve_small(
     z: &DMatrix<C64>,
     f: &Vector3<C64>,
     size: f64,
     h: &Harmonic,
 ) -> Result<Vector3<C64>, ResponseError> {
-    let svd = SVD::new(z.clone(), true, true);
-    let bound = RANK.bound(size.max(svd.singular_values.max()));
-    if svd.singular_values.iter().all(|&s| s > bound) {
-        let fd = DMatrix::from_iterator(3, 1, f.iter().copied());
-        let r = svd
-            .solve(&fd, bound)
-            .map_err(|_| ResponseError::Resonance { order: h.order })?;
-        return Ok(Vector3::new(r[0], r[1], r[2]));
-    }
-    let complement = null_vectors_square(&svd, bound);
     let fd = DMatrix::from_iterator(3, 1, f.iter().copied());
-    if (complement.adjoint() * fd).norm() > RANK.bound(h.norm()) {
-        Err(ResponseError::Resonance { order: h.order })
-    } else {
-        Err(ResponseError::RotorUndetermined { order: h.order })
-    }
-}
-
-fn null_vectors_square(svd: &SVD<C64, nalgebra::Dyn, nalgebra::Dyn>, bound: f64) -> DMatrix<C64> {
-    let u = svd.u.as_ref().expect("asked for U");
-    let cols: Vec<_> = svd
-        .singular_values
-        .iter()
-        .enumerate()
-        .filter(|(_, s)| **s <= bound)
-        .map(|(k, _)| u.column(k).into_owned())
-        .collect();
-    DMatrix::from_columns(&cols)
+    let r = solve_reduced(z, &fd, size, h)?;
+    Ok(Vector3::new(r[0], r[1], r[2]))
 }
 
 /// `sqrt(|x|^2 + |y|^2)` of rotor amplitudes `(x, y, mu)`.
