@@ -119,21 +119,25 @@ pub enum Command {
     /// tuned to the order is a constraint on the rotor, and a group of three
     /// or more so tuned holds the rotor still (translation 0, not a small
     /// number). A forcing that drives a free undamped mode at its own
-    /// frequency is reported as a resonance in its row. The layout must be
-    /// balanced (the model is about q = 0).
+    /// frequency is reported as a resonance in its row. An unbalanced
+    /// layout (beyond the paper) responds about its relative equilibrium,
+    /// printed above the table; with a damped bearing it has no steady
+    /// state and is refused.
     ///
     /// Exit status: 0 printed (resonances included); 1 the file cannot be
-    /// read, is invalid, has no substructures or is not balanced; 2 usage
-    /// error.
+    /// read, is invalid, has no substructures, or is unbalanced with a
+    /// damped bearing or without a relative equilibrium; 2 usage error.
     Response {
         /// The system file (TOML; see examples/ and the book's reference).
         #[arg(value_name = "FILE")]
         file: PathBuf,
-        /// Print JSON (schema `cpva-response`, with a version field): per
-        /// order the force (complex amplitudes [re, im] of F_x, F_y, T with
-        /// a cos + b sin written a - i b, and its whirls), the response (x,
-        /// y, mu, every absorber, the absorbers at exact tuning, how many
-        /// absorber modes are left free), the locked rotor, or the error.
+        /// Print JSON (schema `cpva-response`, with a version field): the
+        /// relative equilibrium an unbalanced layout is solved about (null
+        /// when balanced); per order the force (complex amplitudes [re, im]
+        /// of F_x, F_y, T with a cos + b sin written a - i b, and its
+        /// whirls), the response (x, y, mu, every absorber, the absorbers at
+        /// exact tuning and those near it, how many absorber modes are left
+        /// free), the locked rotor, or the error.
         #[arg(long)]
         json: bool,
     },

@@ -10,7 +10,9 @@
 //! [`modal`], [`response`] <- [`simulate`] <- [`proofs`]; [`claim`] <- [`proofs`] <- [`report`] <- [`cli`].
 //!
 //! - [`algebra`]: the exact algebra (rationals, polynomials, trigonometric
-//!   polynomials, dimensions, derivations); no floating point.
+//!   polynomials, dimensions, derivations, and Fourier series and harmonic
+//!   balances with symbolic `N` and `j`: [`algebra::series`],
+//!   [`algebra::balance`]); no floating point.
 //! - [`numeric`]: reduced angles, direct cyclic sums, harmonic projection,
 //!   and the one tolerance type (the claims and the model both use it).
 //! - [`system`]: the physics: the rotor, its absorbers and substructures,
@@ -30,17 +32,15 @@
 //!
 //! - [`modal`]: the eigen-solutions of Eq. (11) with the rigid-body
 //!   rotation treated explicitly, repeated frequencies as subspaces, and
-//!   the mode types of §3.1 measured.
+//!   the mode types of §3.1 measured; the damped model's modes beside
+//!   them.
 //!
 //! - [`response`]: the forced steady state of Eq. (8), one harmonic at a
-//!   time, exact at exact tuning, a true resonance reported as one.
+//!   time, exact at exact tuning and accurate near it, a true resonance
+//!   reported as one; an unbalanced layout about its relative equilibrium.
 //!
 //! - [`simulate`]: the forced time domain: the nonlinear equations driven
 //!   by the substructure loads, settled, and their harmonics read off.
-//!
-//! Rooms for what comes next (not yet built): in `algebra` frequencies
-//! ([`algebra::freq`]) and the cyclic-sum rule ([`algebra::cyclic`]) with
-//! symbolic `N` and `j`.
 //!
 //! ```
 //! use cpva::claim::RunConfig;
