@@ -214,21 +214,14 @@ pub fn arb_imbalance_case() -> impl Strategy<Value = ImbalanceCase> {
             "a tuned group of three or more, with a window for the first order",
             |(case, pick, member, mass)| {
                 let groups = case.system.groups();
-                let candidates: Vec<usize> = case
-                    .roles
-                    .iter()
-                    .enumerate()
-                    .filter(|(g, r)| {
-                        let size = groups[*g].len();
-                        size >= 3
-                            && match r {
-                                Role::Minus | Role::Plus => true,
-                                Role::Rotation => size % 2 == 1,
-                                _ => false,
-                            }
-                    })
-                    .map(|(g, _)| g)
-                    .collect();
+                let candidates = case.groups_where(|role, size| {
+                    size >= 3
+                        && match role {
+                            Role::Minus | Role::Plus => true,
+                            Role::Rotation => size % 2 == 1,
+                            _ => false,
+                        }
+                });
                 if candidates.is_empty() {
                     return None;
                 }

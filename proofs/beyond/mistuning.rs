@@ -162,16 +162,9 @@ pub fn arb_mistuning_case() -> impl Strategy<Value = MistuningCase> {
             "a tuned group of three or more",
             |(case, pattern, below, pick)| {
                 let groups = case.system.groups();
-                let candidates: Vec<usize> = case
-                    .roles
-                    .iter()
-                    .enumerate()
-                    .filter(|(g, r)| {
-                        matches!(r, Role::Minus | Role::Plus | Role::Rotation)
-                            && groups[*g].len() >= 3
-                    })
-                    .map(|(g, _)| g)
-                    .collect();
+                let candidates = case.groups_where(|role, size| {
+                    matches!(role, Role::Minus | Role::Plus | Role::Rotation) && size >= 3
+                });
                 if candidates.is_empty() {
                     return None;
                 }

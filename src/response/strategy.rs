@@ -77,6 +77,18 @@ impl TuningCase {
             .collect()
     }
 
+    /// The groups (indices into the file's groups, in order) whose role and
+    /// size `admit` takes: the groups a claim may pick from.
+    pub fn groups_where(&self, admit: impl Fn(Role, usize) -> bool) -> Vec<usize> {
+        let groups = self.system.groups();
+        self.roles
+            .iter()
+            .enumerate()
+            .filter(|(g, r)| admit(**r, groups[*g].len()))
+            .map(|(g, _)| g)
+            .collect()
+    }
+
     /// Whether a group is tuned to `order`.
     pub fn tuned_to(&self, order: f64) -> bool {
         !self.sizes_at(order).is_empty()
