@@ -1,14 +1,13 @@
 //! Cost of the modal solve as the number of absorbers grows (run with
 //! `cargo bench --bench modal`).
 //!
-//! The solve is one real Schur decomposition of order `2n - 2` and one
-//! complex SVD of that order per distinct eigenvalue, `O(n^4)` in the
-//! number of coordinates `n = 3 + N_a`, less where repeated eigenvalues
-//! share a cluster (a group's absorber modes: one SVD for all). Target
-//! (release build): under a tenth of a second at 16 absorbers and under a
-//! second at 64; measured (2 cores) 0.008 s and 0.34 s, a factor of 6 to 7
-//! per doubling, between the cube and the fourth power. Then the cyclic
-//! solver against it (see `cyclic` below).
+//! The dense solve is one eigen-decomposition of the real first-order
+//! matrix of order `2n - 2` (multishift QR), `O(n^3)` in the number of
+//! coordinates `n = 3 + N_a`, and per cluster of repeated eigenvalues (a
+//! group's absorber modes) one LU of order `n - 1` and a block inverse
+//! iteration. First the growth on two groups of 2 to 32 absorbers each,
+//! then the cyclic solver against the dense one at 10, 100 and 1000
+//! absorbers (see `cyclic` below).
 
 use std::time::Instant;
 
@@ -46,16 +45,17 @@ fn main() {
 }
 
 /// The cyclic solver ([`cpva::modal::cyclic`]) against the dense one on
-/// two groups of `N_a / 2` absorbers each, `N_a = 10, 100, 1000`. Target:
+/// two groups of `N_a / 2` absorbers each, `N_a = 10, 100, 1000`. Targets:
 /// the reduced solve well under a millisecond at 1000 absorbers (its cost
 /// is the linear-time assembly plus solves of order independent of the
-/// group sizes); the bench exits non-zero past one millisecond. The dense
-/// solver is timed at 10 and 100 only: it grows as `n^4` here (0.34 s at
-/// 64 absorbers), so 1000 absorbers would take hours; a LAPACK-grade dense
-/// eigen-solver (about 3 s at 1000 on one core) is not what it is.
+/// group sizes), and the dense one a matter of seconds there (LAPACK's
+/// general eigen-solver takes about 3 s at that order on one core); the
+/// bench exits non-zero past one millisecond for the cyclic solve or 30 s
+/// for the dense one, and checks that the two agree.
 fn cyclic() {
     use cpva::system::SystemBuilder;
     let mut worst = 0.0f64;
+    let mut dense_worst = 0.0f64;
     for total in [10u32, 100, 1000] {
         let system = SystemBuilder::new(10.0, 1.0, 1.0e4, 20.0)
             .group(total / 2, 0.05 * 10.0 / total as f64, 0.3, 2.0, 0.0)
@@ -75,21 +75,49 @@ fn cyclic() {
         if total == 1000 {
             worst = reduced;
         }
-        let dense = if total <= 100 {
-            let start = Instant::now();
-            let modes = cpva::modal::of(&system).expect("balanced");
-            assert_eq!(modes.modes.len(), count, "the two solvers count alike");
-            format!("{:.4} s", start.elapsed().as_secs_f64())
-        } else {
-            "not run (n^4)".into()
-        };
+        let start = Instant::now();
+        let modes = cpva::modal::of(&system).expect("balanced");
+        let dense = start.elapsed().as_secs_f64();
+        assert_eq!(modes.modes.len(), count, "the two solvers count alike");
+        let largest = modes
+            .modes
+            .iter()
+            .map(|m| m.lambda.norm())
+            .fold(0.0, f64::max);
+        let mut reduced_values = cpva::modal::cyclic::modes(&system)
+            .expect("cyclic")
+            .eigenvalues();
+        let mut apart: f64 = 0.0;
+        for m in &modes.modes {
+            let k = (0..reduced_values.len())
+                .min_by(|&i, &j| {
+                    (m.lambda - reduced_values[i])
+                        .norm()
+                        .total_cmp(&(m.lambda - reduced_values[j]).norm())
+                })
+                .expect("as many");
+            apart = apart.max((m.lambda - reduced_values.swap_remove(k)).norm() / largest);
+        }
+        if apart > 1e-11 {
+            eprintln!(
+                "the solvers disagree at {total} absorbers: {apart:e} of the largest eigenvalue"
+            );
+            std::process::exit(1);
+        }
+        if total == 1000 {
+            dense_worst = dense;
+        }
         println!(
-            "{total} absorbers ({count} modes): cyclic {:.2e} s, dense {dense}",
+            "{total} absorbers ({count} modes): cyclic {:.2e} s, dense {dense:.3} s, agreeing to {apart:.1e}",
             reduced
         );
     }
     if worst > 1e-3 {
         eprintln!("the cyclic solve took {worst:.2e} s at 1000 absorbers (target: under 1e-3 s)");
+        std::process::exit(1);
+    }
+    if dense_worst > 30.0 {
+        eprintln!("the dense solve took {dense_worst:.1} s at 1000 absorbers (target: under 30 s)");
         std::process::exit(1);
     }
 }

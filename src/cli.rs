@@ -195,8 +195,8 @@ pub enum Command {
     /// flutters) is marked with its growth rate. A layout made only of
     /// groups is solved block by block from its cyclic symmetry (a
     /// thousand absorbers in under a second), any other densely (its cost
-    /// grows as the fourth power of the absorber count: about a second at
-    /// 100 absorbers).
+    /// grows as the cube of the absorber count: 0.04 s at 100 absorbers,
+    /// about 11 s at 1000).
     ///
     /// Exit status: 0 printed; 1 the file cannot be read, is invalid or is
     /// not balanced, or the plot cannot be written; 2 usage error.

@@ -162,7 +162,13 @@ proptest::proptest! {
         proptest::prop_assume!(modal::of(&system).is_ok());
         let (d, dense, reduced) = spectra_distance(&system);
         proptest::prop_assert_eq!(dense, reduced);
-        proptest::prop_assert!(d < 1e-12, "relative distance {:e}", d);
+        // both solvers are backward stable, so their eigenvalues differ by
+        // round-off times each eigenvalue's condition: on the stored case
+        // (a 769 kg rotor of inertia 0.16 kg m^2, |lambda| from 2 to 161)
+        // the highest pair differs by 1.2e-12 of the largest, and the
+        // stationary Rayleigh functional of the dense shape lies halfway
+        // between the two (neither solver is the exact one)
+        proptest::prop_assert!(d < 1e-11, "relative distance {:e}", d);
         // the reduced solver's shapes solve Eq. (11) on the full matrices
         let lin = Linear::of(&system);
         let omega = system.rotor.speed;

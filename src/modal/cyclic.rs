@@ -130,7 +130,7 @@ impl CyclicModes {
     /// absorber modes' shapes are the Fourier patterns `e^{i k beta_i} /
     /// sqrt(N_g)`, `k = 2, ..., N_g - 2`, of their group), sorted by
     /// imaginary part, clustered as the dense solver clusters
-    /// ([`super::CLUSTER`]). What the dense solver gives costs `O(n^4)`;
+    /// ([`super::CLUSTER`]). What the dense solver gives costs `O(n^3)`;
     /// this costs the reduced solves plus the shapes, `O(n)` each.
     pub fn to_modes(&self, system: &System) -> Modes {
         let n = system.dof();

@@ -22,16 +22,20 @@
 //! **Repeated frequencies as subspaces.** Eigenvalues closer than
 //! [`CLUSTER`] (relative to the largest) form one cluster: the absorber
 //! modes of a group of `N_g >= 4` absorbers share one frequency exactly.
-//! A cluster of `k` eigenvalues gets `k` orthonormal vectors spanning the
-//! null space of the shifted reduced matrix (the right singular vectors of
-//! its `k` smallest singular values), never `k` separately computed and
-//! nearly parallel vectors. The `mu` entry of each shape follows from the
-//! first row of Eq. (11) divided by `lambda`.
+//! A cluster of `k` eigenvalues gets `k` orthonormal vectors spanning its
+//! invariant subspace, found by block inverse iteration and accepted only
+//! if its residual is of round-off size, never `k` separately computed and
+//! nearly parallel vectors (the eigenvectors a dense solve returns for a
+//! repeated eigenvalue need not span its eigenspace). The cluster at the
+//! conjugate eigenvalue takes the conjugate vectors. The `mu` entry of
+//! each shape follows from the first row of Eq. (11) divided by `lambda`.
 //!
-//! Cost: one real Schur decomposition of order `2n - 2` and one complex
-//! singular value decomposition of that order per distinct eigenvalue:
-//! `O(n^4)` in the number of coordinates `n = 3 + N_a` (the `modes`
-//! benchmark measures it).
+//! Cost: one dense eigen-decomposition of the real first-order matrix of
+//! order `2n - 2` (Hessenberg reduction, multishift QR with aggressive
+//! early deflation, back-substitution on the Schur form), `O(n^3)` in the
+//! number of coordinates `n = 3 + N_a`, and per cluster of `k > 1`
+//! eigenvalues one LU of order `n - 1` and `O(n^2 k)` besides. The `modal`
+//! benchmark measures it up to 1000 absorbers.
 
 use crate::numeric::Tolerance;
 use crate::system::linear::{Linear, MU};
@@ -39,6 +43,7 @@ use nalgebra::{Complex, DMatrix, DVector};
 
 pub mod classify;
 pub mod cyclic;
+mod dense;
 pub mod excite;
 pub mod state;
 pub mod strategy;
@@ -54,9 +59,10 @@ pub type C64 = Complex<f64>;
 /// drawn layouts lie far above it.
 pub const CLUSTER: Tolerance = Tolerance::iterative(1e-7);
 
-/// A null space is accepted when its largest singular value is below this
-/// bound on the scale of the reduced matrix (backward round-off of the
-/// decomposition, with a margin for the cluster's spread).
+/// A cluster's invariant subspace is accepted when its residual `|A W - W
+/// H|` (orthonormal `W`, `H = W^H A W`) is below this bound on the scale of
+/// the reduced matrix (backward round-off of the decomposition, with a
+/// margin for the cluster's spread).
 pub const NULL_SPACE: Tolerance = Tolerance::iterative(1e-7);
 
 /// One eigen-solution of Eq. (11).
@@ -107,21 +113,21 @@ pub enum ModalError {
     /// The mass matrix is not positive definite.
     #[error("the mass matrix is not positive definite")]
     Mass,
-    /// The Schur decomposition did not converge.
-    #[error("the Schur decomposition of the state matrix did not converge")]
+    /// The dense eigen-decomposition did not converge.
+    #[error("the eigen-decomposition of the first-order form did not converge")]
     Schur,
-    /// A cluster's null space is smaller than its number of eigenvalues:
+    /// A cluster has no invariant subspace of eigenvectors of its size:
     /// the eigenvalue is defective (or the cluster ill-separated).
     #[error(
-        "the eigenvalue {lambda} (repeated {count} times) has a null space of dimension below {count} (singular value {sigma:e} against bound {bound:e})"
+        "the eigenvalue {lambda} (repeated {count} times) has no invariant subspace of {count} eigenvectors (residual {residual:e} against bound {bound:e})"
     )]
     Defective {
         /// The eigenvalue.
         lambda: C64,
         /// How often it is repeated.
         count: usize,
-        /// The singular value that should have been zero.
-        sigma: f64,
+        /// The residual of the subspace that should have been invariant.
+        residual: f64,
         /// The bound it exceeds.
         bound: f64,
     },
@@ -246,10 +252,16 @@ fn modes_of(lin: &Linear, omega: f64, damped: bool) -> Result<Modes, ModalError>
         }
     }
     let scale = inf(&reduced).max(1.0);
-    let schur = nalgebra::linalg::Schur::try_new(reduced.clone(), f64::EPSILON, 10_000)
-        .ok_or(ModalError::Schur)?;
-    let mut lambdas: Vec<C64> = schur.complex_eigenvalues().iter().copied().collect();
-    lambdas.sort_by(|a, b| a.im.total_cmp(&b.im).then(a.re.total_cmp(&b.re)));
+    let (values, vectors) = eigen(&reduced)?;
+    // sorted by the imaginary part, then the real part
+    let mut by_im: Vec<usize> = (0..r).collect();
+    by_im.sort_by(|&a, &b| {
+        values[a]
+            .im
+            .total_cmp(&values[b].im)
+            .then(values[a].re.total_cmp(&values[b].re))
+    });
+    let lambdas: Vec<C64> = by_im.iter().map(|&i| values[i]).collect();
     let largest = lambdas.iter().map(|l| l.norm()).fold(0.0, f64::max);
     if let Some(z) = lambdas
         .iter()
@@ -266,66 +278,79 @@ fn modes_of(lin: &Linear, omega: f64, damped: bool) -> Result<Modes, ModalError>
             _ => clusters.push(vec![i]),
         }
     }
-    let complex = reduced.map(|v| C64::new(v, 0.0));
-    let lt = l.transpose();
-    let mut modes = vec![None; lambdas.len()];
+    let mut found: Vec<Option<(Pair, usize)>> = vec![None; lambdas.len()];
+    // a cluster's subspace, kept for its mirror: the matrix is real, so the
+    // cluster at the conjugate eigenvalue has the conjugate vectors
+    let mut solved: Vec<(C64, Vec<Pair>)> = Vec::new();
     for (ci, members) in clusters.iter().enumerate() {
         let count = members.len();
         let mean = members.iter().map(|&i| lambdas[i]).sum::<C64>() / count as f64;
-        let shifted = &complex - DMatrix::from_diagonal_element(r, r, mean);
-        let svd = shifted.clone().svd(false, true);
-        let v_t = svd.v_t.expect("requested");
-        // the null space: the right singular vectors of the `count`
-        // smallest singular values
-        let mut by_size: Vec<usize> = (0..r).collect();
-        by_size.sort_by(|&a, &b| svd.singular_values[b].total_cmp(&svd.singular_values[a]));
-        let sigma = svd.singular_values[by_size[r - count]];
-        let bound = NULL_SPACE.bound(scale);
-        if sigma > bound {
-            return Err(ModalError::Defective {
-                lambda: mean * s,
-                count,
-                sigma,
-                bound,
-            });
-        }
-        let start: Vec<DVector<C64>> = by_size[r - count..]
-            .iter()
-            .map(|&row| v_t.row(row).adjoint())
-            .collect();
         let pairs = if count == 1 {
-            vec![(lambdas[members[0]], start[0].clone())]
+            let v = vectors.column(by_im[members[0]]).into_owned();
+            let norm = v.norm();
+            vec![(lambdas[members[0]], v / C64::new(norm, 0.0))]
+        } else if let Some((_, mirror)) = solved.iter().find(|(first, pairs)| {
+            // the mirror's members are exactly this cluster's conjugates (the
+            // real solve returns exact conjugate pairs): its last member,
+            // conjugated, is this cluster's first, and the sizes agree
+            pairs.len() == count
+                && (first.conj() - lambdas[members[0]]).norm() <= REPEAT.bound(largest)
+        }) {
+            mirror
+                .iter()
+                .map(|(t, z)| (t.conj(), z.map(|v| v.conj())))
+                .collect()
         } else {
-            invariant_subspace(&complex, &shifted, start)
+            let bound = NULL_SPACE.bound(scale);
+            let pairs = invariant_subspace(&reduced, mean, count, bound).map_err(|residual| {
+                ModalError::Defective {
+                    lambda: mean * s,
+                    count,
+                    residual,
+                    bound,
+                }
+            })?;
+            solved.push((lambdas[*members.last().expect("non-empty")], pairs.clone()));
+            pairs
         };
-        for (&slot, (scaled, z)) in members.iter().zip(pairs) {
-            // x: the rotation from the first row of the scaled Eq. (11),
-            // lambda x_0 + (G~ x)_0 / s = 0 (its stiffness row vanishes)
-            let mut x = DVector::from_element(n, C64::new(0.0, 0.0));
-            let mut g_row = C64::new(0.0, 0.0);
-            for i in 1..n {
-                x[i] = z[i - 1];
-                g_row += gt[(0, i)] / s * x[i];
-            }
-            x[0] = -g_row / scaled;
-            // q = P^T L^-T x
-            let lt_c = lt.map(|v| C64::new(v, 0.0));
-            let y = lt_c.solve_upper_triangular(&x).expect("L is regular");
-            let mut phi = DVector::from_element(n, C64::new(0.0, 0.0));
-            for (i, &o) in order.iter().enumerate() {
-                phi[o] = y[i];
-            }
-            let norm = phi.norm();
-            modes[slot] = Some(Mode {
-                lambda: scaled * s,
-                shape: phi / C64::new(norm, 0.0),
-                cluster: ci,
-            });
+        for (&slot, pair) in members.iter().zip(pairs) {
+            found[slot] = Some((pair, ci));
         }
     }
+    let found: Found = found.into_iter().map(|f| f.expect("filled")).collect();
+    let found = neighbourhoods(&reduced, &clusters, found, largest, NULL_SPACE.bound(scale));
+    let mut x = DMatrix::from_element(n, lambdas.len(), C64::new(0.0, 0.0));
+    for (slot, ((scaled, z), _)) in found.iter().enumerate() {
+        // x: the rotation from the first row of the scaled Eq. (11),
+        // lambda x_0 + (G~ x)_0 / s = 0 (its stiffness row vanishes)
+        let mut g_row = C64::new(0.0, 0.0);
+        for i in 1..n {
+            x[(i, slot)] = z[i - 1];
+            g_row += gt[(0, i)] / s * z[i - 1];
+        }
+        x[(0, slot)] = -g_row / scaled;
+    }
+    // q = P^T L^-T x, for every mode at once
+    let y = dense::upper_solve(&l.transpose(), &x);
+    let modes: Vec<Mode> = found
+        .into_iter()
+        .enumerate()
+        .map(|(slot, ((scaled, _), cluster))| {
+            let mut phi = DVector::from_element(n, C64::new(0.0, 0.0));
+            for (i, &o) in order.iter().enumerate() {
+                phi[o] = y[(i, slot)];
+            }
+            let norm = phi.norm();
+            Mode {
+                lambda: scaled * s,
+                shape: phi / C64::new(norm, 0.0),
+                cluster,
+            }
+        })
+        .collect();
     let mut rigid = DVector::zeros(n);
     rigid[MU] = 1.0;
-    let mut modes: Vec<Mode> = modes.into_iter().map(|m| m.expect("filled")).collect();
+    let mut modes = modes;
     // the Ritz values inside a cluster refine its eigenvalues: keep the
     // order by imaginary part within each cluster
     for members in &clusters {
@@ -426,35 +451,75 @@ impl Modes {
     }
 }
 
-/// The invariant subspace of a cluster of `k` close eigenvalues, from the
-/// null space of the shifted matrix refined by two steps of block inverse
-/// iteration, and inside it the eigenpairs of the `k x k` Rayleigh quotient
-/// (Rayleigh-Ritz): close but distinct eigenvalues get their own vectors,
-/// exactly repeated ones (by symmetry) an orthonormal basis of their common
-/// null space.
+/// The invariant subspace of a cluster of `k` close eigenvalues of the
+/// companion matrix `matrix` around their mean `mu`, by block inverse
+/// iteration from a fixed pseudo-random start (two steps; each shrinks
+/// the parts outside the cluster by the ratio of the cluster's spread to
+/// its distance from the rest, and the residual check below decides
+/// whether that sufficed), and inside it the eigenpairs of the `k x k`
+/// Rayleigh quotient (Rayleigh-Ritz): close but distinct eigenvalues get their own
+/// vectors, exactly repeated ones (by symmetry) an orthonormal basis of
+/// their common null space. The eigenvectors a dense solve computes for a
+/// repeated eigenvalue need not span its eigenspace; this does not use
+/// them. The subspace is accepted when it is invariant and the cluster
+/// semisimple: the residual `|A W - W H|` of its orthonormal basis `W` and
+/// the spread `|H - mu I|` must both lie within `bound`, or the larger is
+/// returned (a defective eigenvalue has no invariant subspace of
+/// eigenvectors of that dimension).
 fn invariant_subspace(
-    matrix: &DMatrix<C64>,
-    shifted: &DMatrix<C64>,
-    start: Vec<DVector<C64>>,
-) -> Vec<(C64, DVector<C64>)> {
-    let k = start.len();
-    let mut w = DMatrix::from_columns(&start);
-    let lu = shifted.clone().lu();
+    matrix: &DMatrix<f64>,
+    mu: C64,
+    k: usize,
+    bound: f64,
+) -> Result<Vec<(C64, DVector<C64>)>, f64> {
+    let r = matrix.nrows();
+    // the shift a little off the mean, so that an exactly repeated
+    // eigenvalue does not leave a zero pivot
+    let scale = matrix.iter().map(|v| v.abs()).fold(0.0, f64::max);
+    let shift = mu + C64::new(1.0, 1.0) * (1e-10 * scale);
+    let shifted = dense::ShiftedCompanion::new(matrix, shift);
+    let mut state = 0x9e37_79b9_7f4a_7c15u64;
+    let mut next = || {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    let mut w = DMatrix::from_fn(r, k, |_, _| C64::new(next(), next()));
     for _ in 0..2 {
-        match lu.solve(&w) {
-            Some(next) if next.iter().all(|v| v.re.is_finite() && v.im.is_finite()) => {
-                w = next.qr().q();
-            }
-            _ => break,
+        w = dense::orthonormal(&w);
+        let z = shifted.solve(&w);
+        if z.iter().all(|v| v.re.is_finite() && v.im.is_finite()) {
+            w = z;
         }
     }
-    let h = w.adjoint() * matrix * &w;
-    // the Ritz values: a Schur decomposition of the small matrix (bounded
-    // iterations; the diagonal of the quotient if it does not converge)
-    let thetas: Vec<C64> = nalgebra::linalg::Schur::try_new(h.clone(), f64::EPSILON, 1000)
-        .and_then(|schur| schur.eigenvalues())
-        .map(|e| e.iter().copied().collect())
-        .unwrap_or_else(|| (0..k).map(|i| h[(i, i)]).collect());
+    let w = dense::orthonormal(&w);
+    let aw = dense::real_times(matrix, &w);
+    let h = dense::adjoint_times(&w, &aw);
+    let residual = dense::worst_column(&(&aw - dense::times(&w, &h)));
+    // and on it the matrix is the eigenvalue times the identity, up to the
+    // cluster's spread: a Jordan block is not (its eigenvectors are fewer
+    // than its multiplicity, and its Ritz vectors all but parallel)
+    let spread = dense::norm2(&(&h - DMatrix::from_diagonal_element(k, k, mu)));
+    let worst = if spread.is_nan() {
+        spread
+    } else {
+        residual.max(spread)
+    };
+    if worst.is_nan() || worst > bound {
+        return Err(worst);
+    }
+    ritz(&w, &h).ok_or(f64::NAN)
+}
+
+/// The Ritz pairs of the subspace with orthonormal basis `w` and Rayleigh
+/// quotient `h = w^H A w`: close but distinct Ritz values get their own
+/// vectors, exactly repeated ones (within [`REPEAT`]) an orthonormal basis
+/// of their common null space; `None` if a decomposition of the quotient
+/// does not converge.
+fn ritz(w: &DMatrix<C64>, h: &DMatrix<C64>) -> Option<Vec<Pair>> {
+    let k = h.nrows();
+    let thetas: Vec<C64> = dense::eigenvalues(h)?;
     let largest = thetas.iter().map(|t| t.norm()).fold(0.0, f64::max);
     // group the Ritz values into repeated ones
     let mut sorted = thetas;
@@ -470,16 +535,171 @@ fn invariant_subspace(
     for g in groups {
         let m = g.len();
         let mean = g.iter().sum::<C64>() / m as f64;
-        let svd = (&h - DMatrix::from_diagonal_element(k, k, mean)).svd(false, true);
-        let v_t = svd.v_t.expect("requested");
-        let mut by_size: Vec<usize> = (0..k).collect();
-        by_size.sort_by(|&a, &b| svd.singular_values[b].total_cmp(&svd.singular_values[a]));
-        for (t, &row) in g.iter().zip(&by_size[k - m..]) {
-            let y: DVector<C64> = v_t.row(row).adjoint();
-            let z = &w * y;
+        // the right singular vectors of the m smallest singular values
+        let null = dense::null_space(&(h - DMatrix::from_diagonal_element(k, k, mean)), m)?;
+        let vectors = dense::times(w, &null);
+        for (t, z) in g.iter().zip(vectors.column_iter()) {
             let norm = z.norm();
             out.push((*t, z / C64::new(norm, 0.0)));
         }
     }
-    out
+    Some(out)
+}
+
+/// An eigenvalue of the scaled first-order form with its vector.
+type Pair = (C64, DVector<C64>);
+
+/// The modes found, each with its cluster: `((lambda, z), cluster)`.
+type Found = Vec<(Pair, usize)>;
+
+/// The most clusters a chain of close eigenvalues may hold for its vectors
+/// to be refined on their joint span (beyond it, its Ritz pairs would cost
+/// a singular value decomposition per cluster).
+pub const CHAIN: usize = 16;
+
+/// Eigenvalues nearer than this to another cluster's (relative to the
+/// largest modulus) have their vectors refined together with it.
+pub const NEIGHBOUR: Tolerance = Tolerance::iterative(1e-3);
+
+/// Close eigenvalues' vectors, refined together. A dense solve returns each
+/// eigenvector with an error of round-off over the distance to the nearest
+/// other eigenvalue, mostly along that eigenvalue's vector; two close
+/// modes then fail to be orthogonal in the energy form by that much. Their
+/// span is accurate to round-off over the distance to the rest of the
+/// spectrum, so within each chain of clusters closer than [`NEIGHBOUR`]
+/// the vectors are replaced by the Ritz vectors of their span (each to the
+/// slot whose eigenvalue is nearest its Ritz value; the eigenvalues are
+/// kept), if that span is invariant to within
+/// `bound`; otherwise they are left as they are. A chain of more than
+/// [`CHAIN`] clusters (a spectrum dense everywhere) is left too: its Ritz
+/// pairs would cost a singular value decomposition per cluster.
+fn neighbourhoods(
+    matrix: &DMatrix<f64>,
+    clusters: &[Vec<usize>],
+    mut found: Found,
+    largest: f64,
+    bound: f64,
+) -> Found {
+    let scale = matrix.iter().map(|v| v.abs()).fold(0.0, f64::max);
+    let near = |a: &[usize], b: &[usize]| {
+        a.iter().any(|&i| {
+            b.iter()
+                .any(|&j| (found[i].0.0 - found[j].0.0).norm() <= NEIGHBOUR.bound(largest))
+        })
+    };
+    let mut chains: Vec<Vec<usize>> = Vec::new();
+    for c in 0..clusters.len() {
+        match chains.last_mut() {
+            Some(chain) if near(&clusters[*chain.last().expect("non-empty")], &clusters[c]) => {
+                chain.push(c)
+            }
+            _ => chains.push(vec![c]),
+        }
+    }
+    for chain in chains
+        .into_iter()
+        .filter(|c| c.len() > 1 && c.len() <= CHAIN)
+    {
+        let slots: Vec<usize> = chain.iter().flat_map(|&c| clusters[c].clone()).collect();
+        let start = DMatrix::from_columns(
+            &slots
+                .iter()
+                .map(|&i| found[i].0.1.clone())
+                .collect::<Vec<_>>(),
+        );
+        let w = dense::orthonormal(&start);
+        let aw = dense::real_times(matrix, &w);
+        let h = dense::adjoint_times(&w, &aw);
+        let residual = dense::worst_column(&(&aw - dense::times(&w, &h)));
+        if residual.is_nan() || residual > bound {
+            continue;
+        }
+        let Some(pairs) = ritz(&w, &h) else {
+            continue;
+        };
+        let mut free = slots.clone();
+        let mut refined = found.clone();
+        for (t, z) in pairs {
+            let k = (0..free.len())
+                .min_by(|&a, &b| {
+                    (found[free[a]].0.0 - t)
+                        .norm()
+                        .total_cmp(&(found[free[b]].0.0 - t).norm())
+                })
+                .expect("as many Ritz pairs as slots");
+            // the vector only: the dense solve's eigenvalue is backward
+            // stable, the Ritz value only as good as the span's residual
+            refined[free.swap_remove(k)].0.1 = z;
+        }
+        // kept only if no vector got worse for its own eigenvalue (a Ritz
+        // vector matched to the wrong slot would be off by the gap)
+        let own = |f: &Found| {
+            let z =
+                DMatrix::from_columns(&slots.iter().map(|&i| f[i].0.1.clone()).collect::<Vec<_>>());
+            let az = dense::real_times(matrix, &z);
+            slots
+                .iter()
+                .enumerate()
+                .map(|(c, &i)| (az.column(c) - z.column(c) * f[i].0.0).norm())
+                .collect::<Vec<f64>>()
+        };
+        let floor = f64::EPSILON * scale;
+        if own(&refined)
+            .iter()
+            .zip(own(&found))
+            .all(|(new, old)| *new <= 10.0 * old.max(floor))
+        {
+            found = refined;
+        }
+    }
+    found
+}
+
+/// The eigenvalues and eigenvectors of a real matrix (columns, in the
+/// order of the values), by a dense eigen-decomposition: Hessenberg
+/// reduction, multishift QR with aggressive early deflation and
+/// back-substitution on the real Schur form, `O(r^3)` for order `r`.
+fn eigen(matrix: &DMatrix<f64>) -> Result<(Vec<C64>, DMatrix<C64>), ModalError> {
+    dense::eigen(matrix).ok_or(ModalError::Schur)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn companion(k: &[f64], g: &[f64], m: usize) -> DMatrix<f64> {
+        DMatrix::from_fn(2 * m, 2 * m, |i, j| match (i < m, j < m) {
+            (true, false) => f64::from(u8::from(j - m == i)),
+            (false, true) => -k[(i - m) * m + j],
+            (false, false) => -g[(i - m) * m + j - m],
+            _ => 0.0,
+        })
+    }
+
+    /// A semisimple repeated eigenvalue (two uncoupled unit oscillators:
+    /// `+-i`, each twice) gets two orthonormal eigenvectors.
+    #[test]
+    fn a_semisimple_repeat_gets_its_eigenspace() {
+        let a = companion(&[1.0, 0.0, 0.0, 1.0], &[0.0; 4], 2);
+        let pairs = invariant_subspace(&a, C64::new(0.0, 1.0), 2, 1e-12).expect("semisimple");
+        assert_eq!(pairs.len(), 2);
+        for (t, z) in &pairs {
+            assert!((t - C64::new(0.0, 1.0)).norm() < 1e-12, "{t}");
+            let a_c = a.map(|v| C64::new(v, 0.0));
+            assert!((&a_c * z - z * *t).norm() < 1e-12);
+        }
+        let overlap = pairs[0].1.dotc(&pairs[1].1).norm();
+        assert!(overlap < 1e-12, "not orthogonal: {overlap}");
+    }
+
+    /// A defective double eigenvalue (the critically damped oscillator
+    /// `lambda^2 + 2 lambda + 1`: `-1` twice, one eigenvector) is refused
+    /// with its residual, not given two vectors.
+    #[test]
+    fn a_defective_repeat_is_refused() {
+        let a = companion(&[1.0], &[2.0], 1);
+        let residual = invariant_subspace(&a, C64::new(-1.0, 0.0), 2, 1e-7)
+            .expect_err("a Jordan block has one eigenvector");
+        assert!(residual > 0.1, "{residual}");
+    }
 }
