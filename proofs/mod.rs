@@ -177,6 +177,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &beyond::conservation::CLAIM,
         &beyond::damping::CLAIM,
         &beyond::mode_counts::CLAIM,
+        &beyond::uneven_spacing::CLAIM,
         &beyond::mode_purity::CLAIM,
         &beyond::rotational_orders::CLAIM,
         &beyond::order_one::CLAIM,

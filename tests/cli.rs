@@ -934,6 +934,46 @@ fn modes_lists_types_and_counts_and_its_json_has_a_schema() {
     }
 }
 
+/// An unevenly spaced but balanced group (two opposite pairs 80 degrees
+/// apart): the types and counts of an evenly spaced group of four, and its
+/// translational modes whirl on ellipses, so both whirls of a force reach
+/// each of them (claim x-uneven-types; the book quotes this).
+#[test]
+fn modes_of_an_uneven_balanced_group_keep_their_types() {
+    let out = cpva(&["modes", "examples/four-bladed-uneven-balanced.toml"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let table = text(&out.stdout);
+    assert!(
+        table.contains("2 rotational, 8 translational, 2 absorber, 0 mixed"),
+        "{table}"
+    );
+    let out = cpva(&[
+        "modes",
+        "examples/four-bladed-uneven-balanced.toml",
+        "--json",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
+    let mut translational = 0;
+    for m in v["modes"].as_array().unwrap() {
+        let f = &m["forcing"];
+        let roundoff = m["roundoff"].as_f64().unwrap();
+        let reached = |load: &str| f[load].as_f64().unwrap() > roundoff;
+        match m["kind"].as_str().unwrap() {
+            "translational" => {
+                translational += 1;
+                assert!(
+                    reached("plus") && reached("minus") && !reached("torque"),
+                    "{m}"
+                );
+            }
+            "rotational" => assert!(reached("torque") && !reached("plus") && !reached("minus")),
+            "absorber" => assert!(!reached("torque") && !reached("plus") && !reached("minus")),
+            other => panic!("a {other} mode"),
+        }
+    }
+    assert_eq!(translational, 4);
+}
+
 #[test]
 fn modes_lists_the_damped_model_with_decay_rates() {
     let out = cpva(&["modes", "examples/four-bladed-damped.toml", "--damped"]);

@@ -65,6 +65,9 @@ fn every_example_loads() {
         "four-bladed-4",
         "four-bladed-mistuned",
         "four-bladed-uneven",
+        "four-bladed-uneven-balanced",
+        "four-bladed-imperfect",
+        "four-bladed-damped",
     ] {
         let path = format!("{}/examples/{f}.toml", env!("CARGO_MANIFEST_DIR"));
         let text = std::fs::read_to_string(&path).unwrap();

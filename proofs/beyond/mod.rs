@@ -10,6 +10,9 @@
 //!   a layout of balanced groups has (claim x-mode-counts).
 //! - [`mode_purity`]: the modes of a layout with one group mistuned depart
 //!   from the three types linearly in the mistuning (claim x-mode-purity).
+//! - [`uneven_spacing`]: a balanced group spaced unevenly keeps the three
+//!   types and their counts exactly, at any spacing error (claim
+//!   x-uneven-types).
 //! - [`rotational_orders`]: the rotational modes sit at orders of the
 //!   speed that do not depend on it (claim x-rotational-orders).
 //! - [`mistuning`]: a tuned group whose orders spread leaves a rotor
@@ -31,6 +34,9 @@
 //! - [`large_amplitude`]: at large swings a group tuned to the order on a
 //!   circular path lets the rotor's vibration back as the path's
 //!   first-order detuning predicts (claim x-large-amplitude).
+//! - [`imbalance`]: one absorber of a tuned group heavier or off its place
+//!   leaves a residual at the group's order, of first order, of second
+//!   order or not vanishing, by the group's parity (claim x-imbalance).
 
 pub mod circular_detuning;
 pub mod conservation;
@@ -45,3 +51,4 @@ pub mod mode_purity;
 pub mod order_one;
 pub mod rotational_orders;
 pub mod time_domain;
+pub mod uneven_spacing;

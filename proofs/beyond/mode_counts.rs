@@ -48,6 +48,35 @@ static META: Meta = Meta {
     ],
 };
 
+/// The counts of rotational, translational, absorber and mixed modes
+/// (eigenvectors, conjugates counted) that the rule gives for groups of
+/// these sizes, under this claim's form (shared with x-uneven-types, which
+/// passes [`Form::Printed`]).
+pub fn counted(sizes: &[usize], form: Form) -> [usize; 4] {
+    let p = sizes.len();
+    let translational: usize = sizes
+        .iter()
+        .map(|&n| {
+            if n >= 3 || form == Form::Mutant("pairs-like-triples") {
+                2
+            } else {
+                1
+            }
+        })
+        .sum();
+    let absorber: usize = sizes
+        .iter()
+        .map(|&n| {
+            if form == Form::Mutant("n-minus-two") {
+                n.saturating_sub(2)
+            } else {
+                n.saturating_sub(3)
+            }
+        })
+        .sum();
+    [2 * p, 2 * (2 + translational), 2 * absorber, 0]
+}
+
 /// The claim.
 pub struct ModeCounts;
 
@@ -72,33 +101,7 @@ impl Check for ModeCounts {
 
     fn candidate(&self, system: &System, form: Form) -> Result<Candidate, Undecided> {
         let sizes: Vec<usize> = system.groups().iter().map(Vec::len).collect();
-        let p = sizes.len();
-        let translational: usize = sizes
-            .iter()
-            .map(|&n| {
-                if n >= 3 || form == Form::Mutant("pairs-like-triples") {
-                    2
-                } else {
-                    1
-                }
-            })
-            .sum();
-        let absorber: usize = sizes
-            .iter()
-            .map(|&n| {
-                if form == Form::Mutant("n-minus-two") {
-                    n.saturating_sub(2)
-                } else {
-                    n.saturating_sub(3)
-                }
-            })
-            .sum();
-        Ok(Candidate::counts(&[
-            Some(2 * p),
-            Some(2 * (2 + translational)),
-            Some(2 * absorber),
-            Some(0),
-        ]))
+        Ok(Candidate::counts(&counted(&sizes, form).map(Some)))
     }
 
     fn tolerance(&self, _system: &System) -> Tolerance {
