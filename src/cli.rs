@@ -185,8 +185,10 @@ pub enum Command {
     /// the groups' order lines).
     ///
     /// The modes are those of the undamped linear model about steady
-    /// rotation (the layout must be balanced), or with --damped those of
-    /// the damped model (beyond the paper); the rigid-body rotation (a
+    /// rotation, or with --damped those of the damped model (beyond the
+    /// paper). An unbalanced layout is linearized about its relative
+    /// equilibrium q0 (printed, and in the JSON as `equilibrium`; refused
+    /// with a bearing damper, which leaves it none); the rigid-body rotation (a
     /// double zero eigenvalue) is not listed. Each row stands for a mode and
     /// its conjugate. A type is decided against the round-off of the
     /// eigenvector; modes of a cluster of equal eigenvalues are vectors of
@@ -198,8 +200,9 @@ pub enum Command {
     /// grows as the cube of the absorber count: 0.04 s at 100 absorbers,
     /// about 11 s at 1000).
     ///
-    /// Exit status: 0 printed; 1 the file cannot be read, is invalid or is
-    /// not balanced, or the plot cannot be written; 2 usage error.
+    /// Exit status: 0 printed; 1 the file cannot be read or is invalid, an
+    /// unbalanced layout has no relative equilibrium, or the plot cannot be
+    /// written; 2 usage error.
     Modes {
         /// The system file (TOML; see examples/ and the book's reference).
         #[arg(value_name = "FILE")]
@@ -211,7 +214,8 @@ pub enum Command {
         /// F_x = -i F_y, F_x = F_y and the torque), reaction (the
         /// absorbers' net force and torque on the rotor, over the inertia
         /// force of the unit-kinetic mode at its frequency),
-        /// roundoff, cluster_size, growth, shape; the counts; with
+        /// roundoff, cluster_size, growth, shape; the counts; `damped`;
+        /// `equilibrium` (q0 for an unbalanced layout, else null); with
         /// `--speeds`, the Campbell diagram's points.
         #[arg(long)]
         json: bool,

@@ -972,6 +972,13 @@ fn modes_of_an_uneven_balanced_group_keep_their_types() {
         }
     }
     assert_eq!(translational, 4);
+    // unbalanced (the third absorber at 185 degrees): its modes about the
+    // relative equilibrium, every one mixed
+    let out = cpva(&["modes", "examples/four-bladed-uneven.toml", "--json"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
+    assert!(v["equilibrium"].as_array().is_some_and(|q| q[0] != 0.0));
+    assert_eq!(v["counts"]["mixed"], 12);
 }
 
 #[test]
@@ -1077,19 +1084,30 @@ fn modes_names_the_bad_argument() {
             text(&out.stderr)
         );
     }
-    // an unbalanced layout is refused with the reason
+    // an unbalanced layout is listed about its relative equilibrium, and
+    // refused with the reason once a bearing damper leaves it none
     let dir = scratch("modes-unbalanced");
     let file = dir.join("one.toml");
+    let layout = "[rotor]\nmass = 1.0\ninertia = 1.0\nbearing_stiffness = 100.0\nspeed = 3.0\n\n\
+         [[absorbers]]\nmass = 0.1\npivot_radius = 0.3\npath_radius = 0.1\nangle_deg = 0.0\n";
+    std::fs::write(&file, layout).unwrap();
+    let out = cpva(&["modes", file.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    assert!(
+        text(&out.stdout).contains("linearized about its relative equilibrium q0"),
+        "{}",
+        text(&out.stdout)
+    );
     std::fs::write(
         &file,
-        "[rotor]\nmass = 1.0\ninertia = 1.0\nbearing_stiffness = 100.0\nspeed = 3.0\n\n\
-         [[absorbers]]\nmass = 0.1\npivot_radius = 0.3\npath_radius = 0.1\nangle_deg = 0.0\n",
+        layout.replace("speed = 3.0\n", "speed = 3.0\nbearing_damping = 0.5\n"),
     )
     .unwrap();
     let out = cpva(&["modes", file.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(1));
     assert!(
-        text(&out.stderr).contains("unbalanced"),
+        text(&out.stderr).contains("rotor.bearing_damping = 0.5")
+            && text(&out.stderr).contains("no relative equilibrium"),
         "{}",
         text(&out.stderr)
     );

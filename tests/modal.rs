@@ -304,3 +304,72 @@ fn damped_modes_solve_the_damped_equation_and_a_fixed_frame_damper_stabilizes() 
         }
     }
 }
+
+/// An unbalanced layout's modes about its relative equilibrium: every mode
+/// solves Eq. (11) with the matrices linearized there, the rigid rotation
+/// (z x c0, 1, 0) is in the kernel of K with G applied to it not zero
+/// (what the deflation about q = 0 cannot take), and the eigenvalues agree
+/// with a dense Schur decomposition of the whole first-order form
+/// (nalgebra's, without the deflation: its double zero keeps only about
+/// half the digits, the rest agree to round-off).
+#[test]
+fn an_unbalanced_layout_has_its_modes_about_its_equilibrium() {
+    let text = include_str!("../examples/four-bladed-uneven.toml");
+    let system = cpva::system::System::from_toml(text).unwrap();
+    assert!(!system.is_balanced());
+    let modes = modal::about_equilibrium(&system, false).expect("an equilibrium");
+    let q0 = modes.equilibrium.clone().expect("about q0");
+    let lin = Linear::at(&system, &q0);
+    let omega = system.rotor.speed;
+    let n = system.dof();
+    assert_eq!(modes.modes.len(), 2 * n - 2);
+    for m in &modes.modes {
+        let r = residual(&lin, omega, m.lambda, &m.shape);
+        assert!(r < 1e-13, "residual {r:e} at {}", m.lambda);
+    }
+    // the rigid rotation: K v = 0, G v != 0
+    let v = &modes.rigid;
+    let k = lin.stiffness(omega);
+    let kv = (&k * v).norm() / (k.norm() * v.norm());
+    let gv = (&lin.G * v).norm() / (lin.G.norm() * v.norm());
+    assert!(kv < 1e-13, "K v = {kv:e}");
+    assert!(
+        gv > 1e-6,
+        "G v = {gv:e}: the offset rotation is gyroscopically coupled"
+    );
+    // against the whole first-order form, undeflated
+    let m_inv = lin.M.clone().try_inverse().unwrap();
+    let mut a = nalgebra::DMatrix::zeros(2 * n, 2 * n);
+    for i in 0..n {
+        a[(i, n + i)] = 1.0;
+    }
+    let mk = -(&m_inv * &k);
+    let mg = -(&m_inv * &lin.G) * omega;
+    for i in 0..n {
+        for j in 0..n {
+            a[(n + i, j)] = mk[(i, j)];
+            a[(n + i, n + j)] = mg[(i, j)];
+        }
+    }
+    let schur = nalgebra::linalg::Schur::new(a);
+    let mut full: Vec<C64> = schur.complex_eigenvalues().iter().copied().collect();
+    full.sort_by(|x, y| x.norm().total_cmp(&y.norm()));
+    let largest = full.last().unwrap().norm();
+    // the double zero, to about half the digits
+    assert!(full[1].norm() < 1e-6 * largest, "{}", full[1]);
+    let mut rest: Vec<C64> = full[2..].to_vec();
+    for m in &modes.modes {
+        let k = (0..rest.len())
+            .min_by(|&i, &j| {
+                (rest[i] - m.lambda)
+                    .norm()
+                    .total_cmp(&(rest[j] - m.lambda).norm())
+            })
+            .unwrap();
+        let d = (rest.swap_remove(k) - m.lambda).norm() / largest;
+        assert!(d < 1e-10, "eigenvalue {} off by {d:e}", m.lambda);
+    }
+    // the imbalance couples rotation and translation: some mode is mixed
+    let kinds = modes.kinds(&system);
+    assert!(kinds.contains(&modal::classify::Kind::Mixed), "{kinds:?}");
+}

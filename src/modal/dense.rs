@@ -91,33 +91,58 @@ pub(crate) fn worst_column(m: &DMatrix<C64>) -> f64 {
         .fold(0.0, |a, b| if b.is_nan() || b > a { b } else { a })
 }
 
-/// Solves with `A - mu I` for the companion matrix `A = [[0, I], [-K,
-/// -G]]` of order `2m` through the quadratic matrix of half the order:
-/// `(A - mu I)(a; b) = (c; d)` gives `b = c + mu a` and `(K + mu G + mu^2
-/// I) a = -(d + (G + mu I) c)`. One LU of order `m` (an eighth of the cost
-/// of the companion matrix's), then `O(m^2)` per right-hand side.
+/// Solves with `A - mu I` for the first-order matrix `A = [[0, P], [-K,
+/// -G]]` of order `2m` through a matrix of half the order. With `P = I`
+/// (the companion form), `(A - mu I)(a; b) = (c; d)` gives `(K + mu G +
+/// mu^2 I) a = -(d + (G + mu I) c)` and `b = c + mu a`; with any `P` (the
+/// form of an offset rotation, `P = I - w g^T`), `(K P + mu G + mu^2 I) b =
+/// K c - mu d` and `a = (P b - c) / mu`. One LU of order `m` (an eighth of
+/// the cost of the first-order matrix's), then `O(m^2)` per right-hand
+/// side.
 pub(crate) struct ShiftedCompanion {
     lu: faer::linalg::solvers::PartialPivLu<C64>,
     g_mu: Mat<C64>,
+    /// `K` and `P`, where `P` is not the identity.
+    general: Option<(Mat<C64>, Mat<C64>)>,
     mu: C64,
     m: usize,
 }
 
 impl ShiftedCompanion {
-    /// The shift `mu` of the companion matrix `companion` (of order `2m`,
-    /// its blocks read off it).
+    /// The shift `mu` of the first-order matrix `companion` (of order
+    /// `2m`, its blocks read off it; its upper left block is zero).
     pub(crate) fn new(companion: &DMatrix<f64>, mu: C64) -> ShiftedCompanion {
         let m = companion.nrows() / 2;
+        debug_assert_eq!(companion.nrows(), 2 * m);
+        debug_assert!((0..m).all(|i| (0..m).all(|j| companion[(i, j)] == 0.0)));
         let k = |i: usize, j: usize| -companion[(m + i, j)];
         let g = |i: usize, j: usize| -companion[(m + i, m + j)];
+        let p = |i: usize, j: usize| companion[(i, m + j)];
         let diag = |i: usize, j: usize| if i == j { 1.0 } else { 0.0 };
-        let q = Mat::from_fn(m, m, |i, j| {
-            C64::new(k(i, j), 0.0) + mu * g(i, j) + mu * mu * diag(i, j)
-        });
+        let identity = (0..m).all(|i| (0..m).all(|j| p(i, j) == diag(i, j)));
         let g_mu = Mat::from_fn(m, m, |i, j| C64::new(g(i, j), 0.0) + mu * diag(i, j));
+        if identity {
+            let q = Mat::from_fn(m, m, |i, j| {
+                C64::new(k(i, j), 0.0) + mu * g(i, j) + mu * mu * diag(i, j)
+            });
+            return ShiftedCompanion {
+                lu: q.partial_piv_lu(),
+                g_mu,
+                general: None,
+                mu,
+                m,
+            };
+        }
+        let kc = Mat::from_fn(m, m, |i, j| C64::new(k(i, j), 0.0));
+        let pc = Mat::from_fn(m, m, |i, j| C64::new(p(i, j), 0.0));
+        let kp = &kc * &pc;
+        let q = Mat::from_fn(m, m, |i, j| {
+            kp[(i, j)] + mu * g(i, j) + mu * mu * diag(i, j)
+        });
         ShiftedCompanion {
             lu: q.partial_piv_lu(),
             g_mu,
+            general: Some((kc, pc)),
             mu,
             m,
         }
@@ -129,6 +154,18 @@ impl ShiftedCompanion {
         let (m, k) = (self.m, w.ncols());
         let c = Mat::from_fn(m, k, |i, j| w[(i, j)]);
         let d = Mat::from_fn(m, k, |i, j| w[(m + i, j)]);
+        if let Some((kc, pc)) = &self.general {
+            let rhs = kc * &c - &d * faer::Scale(self.mu);
+            let b = self.lu.solve(&rhs);
+            let pb = pc * &b;
+            return DMatrix::from_fn(2 * m, k, |i, j| {
+                if i < m {
+                    (pb[(i, j)] - c[(i, j)]) / self.mu
+                } else {
+                    b[(i - m, j)]
+                }
+            });
+        }
         let rhs = &d + &self.g_mu * &c;
         let a = self.lu.solve(&rhs);
         DMatrix::from_fn(2 * m, k, |i, j| {
@@ -139,6 +176,16 @@ impl ShiftedCompanion {
             }
         })
     }
+}
+
+/// The largest singular value of a matrix (its spectral norm); infinite if
+/// the SVD does not converge.
+pub(crate) fn norm2(m: &DMatrix<C64>) -> f64 {
+    complex(m)
+        .singular_values()
+        .ok()
+        .and_then(|s| s.first().copied())
+        .unwrap_or(if m.is_empty() { 0.0 } else { f64::INFINITY })
 }
 
 /// `u^-1 b` for a real upper triangular `u` and a complex `b` (blocked
@@ -157,14 +204,4 @@ pub(crate) fn upper_solve(u: &DMatrix<f64>, b: &DMatrix<C64>) -> DMatrix<C64> {
     DMatrix::from_fn(b.nrows(), b.ncols(), |i, j| {
         C64::new(re[(i, j)], im[(i, j)])
     })
-}
-
-/// The largest singular value of a matrix (its spectral norm); infinite if
-/// the SVD does not converge.
-pub(crate) fn norm2(m: &DMatrix<C64>) -> f64 {
-    complex(m)
-        .singular_values()
-        .ok()
-        .and_then(|s| s.first().copied())
-        .unwrap_or(if m.is_empty() { 0.0 } else { f64::INFINITY })
 }

@@ -38,7 +38,7 @@
 //! benchmark measures it up to 1000 absorbers.
 
 use crate::numeric::Tolerance;
-use crate::system::linear::{Linear, MU};
+use crate::system::linear::{Linear, MU, X, Y};
 use nalgebra::{Complex, DMatrix, DVector};
 
 pub mod classify;
@@ -90,6 +90,9 @@ pub struct Modes {
     /// The rigid-body rotation: the unit vector along `mu` (its eigenvalue
     /// zero is double, with this one eigenvector).
     pub rigid: DVector<f64>,
+    /// The relative equilibrium the modes are about, for an unbalanced
+    /// layout ([`about_equilibrium`]); `None` for `q = 0`.
+    pub equilibrium: Option<Vec<f64>>,
     /// Per cluster, [`Modes::separation`] (computed once: a cluster of
     /// many repeated absorber modes would otherwise cost its size times
     /// the spectrum per mode).
@@ -131,6 +134,15 @@ pub enum ModalError {
         /// The bound it exceeds.
         bound: f64,
     },
+    /// An unbalanced layout with a bearing damper has no relative
+    /// equilibrium (its offset rotor whirls in the fixed frame).
+    #[error(
+        "rotor.bearing_damping = {0}: an unbalanced layout with a bearing damper has no relative equilibrium (the offset rotor whirls in the fixed frame); its modes are not computed"
+    )]
+    DampedImbalance(f64),
+    /// The relative equilibrium of an unbalanced layout was not found.
+    #[error("no relative equilibrium: {0}")]
+    NoEquilibrium(String),
     /// The reduced matrix has a zero eigenvalue: a second rigid-body motion.
     #[error("a zero eigenvalue besides the rigid-body rotation (|lambda| = {0:e})")]
     ExtraZero(f64),
@@ -148,9 +160,13 @@ pub fn of(system: &crate::system::System) -> Result<Modes, ModalError> {
 
 /// The modes of a system at its own speed, by the cheaper solver: block by
 /// block ([`cyclic`]) for a cyclically symmetric layout, densely
-/// ([`of`]) for any other. The two agree to round-off (`tests/modal.rs`);
+/// ([`of`]) for any other balanced one, and about the relative equilibrium
+/// ([`about_equilibrium`]) for an unbalanced one. The two agree to round-off (`tests/modal.rs`);
 /// the claims use [`of`], `cpva modes` this.
 pub fn solve(system: &crate::system::System) -> Result<Modes, ModalError> {
+    if !system.is_balanced() {
+        return about_equilibrium(system, false);
+    }
     match cyclic::modes(system) {
         Ok(c) => Ok(c.to_modes(system)),
         // not symmetric, or a block the reduced solve could not take: the
@@ -170,7 +186,7 @@ pub fn solve(system: &crate::system::System) -> Result<Modes, ModalError> {
 /// coordinate, and `K~ e_1 = G~ e_1 = 0` for a balanced layout. Time is
 /// scaled by `s = sqrt(|K~| + |G~|^2)`.
 pub fn modes(lin: &Linear, omega: f64) -> Result<Modes, ModalError> {
-    modes_of(lin, omega, false)
+    modes_of(lin, omega, false, None)
 }
 
 /// The modes of the damped system of `lin` at speed `omega` (beyond the
@@ -182,11 +198,77 @@ pub fn modes(lin: &Linear, omega: f64) -> Result<Modes, ModalError> {
 /// damper acts on `mu`). The eigenvalues leave the imaginary axis: `Re
 /// lambda < 0` is the decay rate of a stable mode.
 pub fn damped(system: &crate::system::System) -> Result<Modes, ModalError> {
-    modes_of(&Linear::of(system), system.rotor.speed, true)
+    if !system.is_balanced() {
+        return about_equilibrium(system, true);
+    }
+    modes_of(&Linear::of(system), system.rotor.speed, true, None)
 }
 
-fn modes_of(lin: &Linear, omega: f64, damped: bool) -> Result<Modes, ModalError> {
+/// The modes of an unbalanced layout about its relative equilibrium `q0`
+/// (beyond the paper, whose layouts are balanced): the eigen-solutions of
+/// Eq. (11) with the matrices of the linearization at `q0`
+/// ([`Linear::at`]), damped or not. There the rigid-body rotation turns
+/// the whole offset configuration: `v = (z x c0, 1, 0)`, with `c0` the
+/// rotor's centre at rest, and `K v = 0` but `G v != 0`, so `lambda = 0`
+/// is still double with the one eigenvector `v` and a Jordan chain `(w,
+/// v)` with `K w = -Omega G v`. It is removed exactly as for a balanced
+/// layout, in coordinates whose rotation is `v` (see [`modes`]): the
+/// invariant plane of the chain is split off by a change of basis of the
+/// first-order form, which leaves its other `2n - 2` eigenvalues. A
+/// bearing damper is refused (the offset rotor then whirls in the fixed
+/// frame and has no relative equilibrium). [`Modes::equilibrium`] holds
+/// `q0`.
+pub fn about_equilibrium(
+    system: &crate::system::System,
+    damped: bool,
+) -> Result<Modes, ModalError> {
+    if system.rotor.bearing_damping != 0.0 {
+        return Err(ModalError::DampedImbalance(system.rotor.bearing_damping));
+    }
+    let (q0, _) = crate::system::lagrangian::relative_equilibrium(system)
+        .map_err(ModalError::NoEquilibrium)?;
+    let lin = Linear::at(system, &q0);
+    let n = system.dof();
+    let mut v = DVector::zeros(n);
+    v[X] = -q0[Y];
+    v[Y] = q0[X];
+    v[MU] = 1.0;
+    let mut modes = modes_of(&lin, system.rotor.speed, damped, Some(&v))?;
+    modes.equilibrium = Some(q0);
+    Ok(modes)
+}
+
+fn modes_of(
+    lin: &Linear,
+    omega: f64,
+    damped: bool,
+    rigid: Option<&DVector<f64>>,
+) -> Result<Modes, ModalError> {
     let n = lin.M.nrows();
+    // an offset rigid rotation v: the coordinates q = T q' with T = I + (v
+    // - e_mu) e_mu^T make it the rotation of q', and every matrix X becomes
+    // T^T X T
+    let transform = rigid.map(|v| {
+        let mut t = DMatrix::identity(n, n);
+        t.set_column(MU, v);
+        t
+    });
+    let moved;
+    let lin = match &transform {
+        Some(t) => {
+            let c = |m: &DMatrix<f64>| t.transpose() * m * t;
+            moved = Linear {
+                M: c(&lin.M),
+                G: c(&lin.G),
+                K_b: c(&lin.K_b),
+                K_Omega: c(&lin.K_Omega),
+                D: c(&lin.D),
+                H: c(&lin.H),
+            };
+            &moved
+        }
+        None => lin,
+    };
     let (k, g) = if damped {
         (
             lin.stiffness(omega) + &lin.H * omega,
@@ -199,7 +281,8 @@ fn modes_of(lin: &Linear, omega: f64, damped: bool) -> Result<Modes, ModalError>
     let ke = k.column(MU).iter().map(|v| v.abs()).sum::<f64>() / norm1(&k).max(f64::MIN_POSITIVE);
     let ge = g.column(MU).iter().map(|v| v.abs()).sum::<f64>() / norm1(&g).max(f64::MIN_POSITIVE);
     let rigid_tolerance = Tolerance::roundoff(8 * n);
-    if ke > rigid_tolerance.bound(1.0) || ge > rigid_tolerance.bound(1.0) {
+    let offset = rigid.is_some();
+    if ke > rigid_tolerance.bound(1.0) || (!offset && ge > rigid_tolerance.bound(1.0)) {
         return Err(ModalError::Unbalanced {
             stiffness: ke,
             gyroscopic: ge,
@@ -235,6 +318,14 @@ fn modes_of(lin: &Linear, omega: f64, damped: bool) -> Result<Modes, ModalError>
     } else {
         (sym(congruent(&permute(&k))), skew(congruent(&permute(&g))))
     };
+    let mut kt = kt;
+    if offset {
+        // K v = 0 to round-off (checked above): exactly
+        for i in 0..n {
+            kt[(0, i)] = 0.0;
+            kt[(i, 0)] = 0.0;
+        }
+    }
     let inf = |m: &DMatrix<f64>| {
         m.row_iter()
             .map(|r| r.iter().map(|v| v.abs()).sum::<f64>())
@@ -251,6 +342,24 @@ fn modes_of(lin: &Linear, omega: f64, damped: bool) -> Result<Modes, ModalError>
             reduced[(n - 1 + i, n - 1 + j)] = -gt[(i + 1, j + 1)] / s;
         }
     }
+    // with G~ e_1 = g != 0 (an offset rotation), the Jordan chain of the
+    // double zero is (e_1, 0), (w, e_1) with K~ w = -g: in the basis with
+    // (w, e_1) for the rate, the plane is invariant again, and the
+    // remaining matrix differs from the deleted one only in its upper
+    // right block, I - w g^T
+    let chain = if offset {
+        let g_r = DVector::from_fn(n - 1, |i, _| gt[(i + 1, 0)] / s);
+        let k_r = DMatrix::from_fn(n - 1, n - 1, |i, j| kt[(i + 1, j + 1)] / (s * s));
+        let w = -k_r.lu().solve(&g_r).ok_or(ModalError::ExtraZero(0.0))?;
+        for i in 0..n - 1 {
+            for j in 0..n - 1 {
+                reduced[(i, n - 1 + j)] -= w[i] * g_r[j];
+            }
+        }
+        Some((w, g_r))
+    } else {
+        None
+    };
     let scale = inf(&reduced).max(1.0);
     let (values, vectors) = eigen(&reduced)?;
     // sorted by the imaginary part, then the real part
@@ -324,6 +433,16 @@ fn modes_of(lin: &Linear, omega: f64, damped: bool) -> Result<Modes, ModalError>
         // x: the rotation from the first row of the scaled Eq. (11),
         // lambda x_0 + (G~ x)_0 / s = 0 (its stiffness row vanishes)
         let mut g_row = C64::new(0.0, 0.0);
+        if let Some((w, g_r)) = &chain {
+            // the rate along the chain, v_1 = g^T y_v / lambda, then x_r =
+            // y_x + w v_1 and x_0 = v_1 / lambda
+            let v1 = (0..n - 1).map(|i| g_r[i] * z[n - 1 + i]).sum::<C64>() / scaled;
+            for i in 1..n {
+                x[(i, slot)] = z[i - 1] + w[i - 1] * v1;
+            }
+            x[(0, slot)] = v1 / scaled;
+            continue;
+        }
         for i in 1..n {
             x[(i, slot)] = z[i - 1];
             g_row += gt[(0, i)] / s * z[i - 1];
@@ -340,6 +459,9 @@ fn modes_of(lin: &Linear, omega: f64, damped: bool) -> Result<Modes, ModalError>
             for (i, &o) in order.iter().enumerate() {
                 phi[o] = y[(i, slot)];
             }
+            if let Some(t) = &transform {
+                phi = t.map(|v| C64::new(v, 0.0)) * phi;
+            }
             let norm = phi.norm();
             Mode {
                 lambda: scaled * s,
@@ -348,8 +470,14 @@ fn modes_of(lin: &Linear, omega: f64, damped: bool) -> Result<Modes, ModalError>
             }
         })
         .collect();
-    let mut rigid = DVector::zeros(n);
-    rigid[MU] = 1.0;
+    let rigid = match rigid {
+        Some(v) => v / v.norm(),
+        None => {
+            let mut e = DVector::zeros(n);
+            e[MU] = 1.0;
+            e
+        }
+    };
     let mut modes = modes;
     // the Ritz values inside a cluster refine its eigenvalues: keep the
     // order by imaginary part within each cluster
@@ -397,6 +525,7 @@ impl Modes {
             modes,
             clusters,
             rigid,
+            equilibrium: None,
             separations,
         }
     }

@@ -28,6 +28,9 @@ pub struct Table {
     pub resolved: bool,
     /// Whether these are the damped model's modes ([`damped`]).
     pub damped: bool,
+    /// The relative equilibrium the modes are about (an unbalanced
+    /// layout, [`super::about_equilibrium`]); `None` for `q = 0`.
+    pub equilibrium: Option<Vec<f64>>,
 }
 
 /// One listed mode.
@@ -111,6 +114,7 @@ fn list(system: &System, modes: &Modes) -> Table {
         counts: census(system, modes),
         resolved: super::classify::resolved(system, modes),
         damped: false,
+        equilibrium: modes.equilibrium.clone(),
     }
 }
 

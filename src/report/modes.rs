@@ -61,6 +61,20 @@ pub fn text(system: &System, table: &Table) -> String {
         system.groups().len(),
         system.dof()
     );
+    if let Some(q0) = &table.equilibrium {
+        let names = system.coordinates();
+        let at: Vec<String> = names
+            .iter()
+            .zip(q0)
+            .filter(|(_, v)| **v != 0.0)
+            .map(|(n, v)| format!("{n} = {v:.6e}"))
+            .collect();
+        let _ = writeln!(
+            s,
+            "the layout is unbalanced: linearized about its relative equilibrium q0 ({}), where the rigid-body rotation turns the offset configuration, (z x c0, 1, 0) (beyond the paper)",
+            at.join(", ")
+        );
+    }
     let _ = writeln!(
         s,
         "each row stands for a mode and its conjugate; order = frequency / Omega; x/y of a translational mode: x = +i y or x = -i y (the nearer); shares of the kinetic norm (0: round-off); reached by: the unit loads with modal forcing above round-off (F+: F_x = i F_y, F-: F_x = -i F_y, T: torque)\n"
@@ -132,6 +146,7 @@ struct Document<'a> {
     speed: f64,
     coordinates: Vec<String>,
     damped: bool,
+    equilibrium: Option<&'a [f64]>,
     modes: Vec<ModeDoc>,
     counts: Counts,
     resolved: bool,
@@ -189,6 +204,7 @@ pub fn json(
         speed: table.omega,
         coordinates: system.coordinates(),
         damped: table.damped,
+        equilibrium: table.equilibrium.as_deref(),
         modes: table
             .modes
             .iter()
