@@ -178,6 +178,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &beyond::damping::CLAIM,
         &beyond::mode_counts::CLAIM,
         &beyond::uneven_spacing::CLAIM,
+        &beyond::offset_modes::CLAIM,
         &beyond::mode_purity::CLAIM,
         &beyond::rotational_orders::CLAIM,
         &beyond::order_one::CLAIM,

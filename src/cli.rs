@@ -187,8 +187,9 @@ pub enum Command {
     /// The modes are those of the undamped linear model about steady
     /// rotation, or with --damped those of the damped model (beyond the
     /// paper). An unbalanced layout is linearized about its relative
-    /// equilibrium q0 (printed, and in the JSON as `equilibrium`; refused
-    /// with a bearing damper, which leaves it none); the rigid-body rotation (a
+    /// equilibrium q0 (printed, and in the JSON as `equilibrium`; with
+    /// --damped refused if it has a bearing damper, which leaves it none);
+    /// the rigid-body rotation (a
     /// double zero eigenvalue) is not listed. Each row stands for a mode and
     /// its conjugate. A type is decided against the round-off of the
     /// eigenvector; modes of a cluster of equal eigenvalues are vectors of

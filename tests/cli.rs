@@ -1085,7 +1085,8 @@ fn modes_names_the_bad_argument() {
         );
     }
     // an unbalanced layout is listed about its relative equilibrium, and
-    // refused with the reason once a bearing damper leaves it none
+    // its damped model refused with the reason once a bearing damper
+    // leaves it none
     let dir = scratch("modes-unbalanced");
     let file = dir.join("one.toml");
     let layout = "[rotor]\nmass = 1.0\ninertia = 1.0\nbearing_stiffness = 100.0\nspeed = 3.0\n\n\
@@ -1103,7 +1104,10 @@ fn modes_names_the_bad_argument() {
         layout.replace("speed = 3.0\n", "speed = 3.0\nbearing_damping = 0.5\n"),
     )
     .unwrap();
+    // the undamped model leaves the damper out, as for a balanced layout
     let out = cpva(&["modes", file.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let out = cpva(&["modes", file.to_str().unwrap(), "--damped"]);
     assert_eq!(out.status.code(), Some(1));
     assert!(
         text(&out.stderr).contains("rotor.bearing_damping = 0.5")

@@ -13,6 +13,9 @@
 //! - [`uneven_spacing`]: a balanced group spaced unevenly keeps the three
 //!   types and their counts exactly, at any spacing error (claim
 //!   x-uneven-types).
+//! - [`offset_modes`]: one absorber off its place unbalances the layout;
+//!   its modes about the relative equilibrium depart from the three types
+//!   linearly in the displacement (claim x-offset-modes).
 //! - [`rotational_orders`]: the rotational modes sit at orders of the
 //!   speed that do not depend on it (claim x-rotational-orders).
 //! - [`mistuning`]: a tuned group whose orders spread leaves a rotor
@@ -48,6 +51,7 @@ pub mod large_amplitude;
 pub mod mistuning;
 pub mod mode_counts;
 pub mod mode_purity;
+pub mod offset_modes;
 pub mod order_one;
 pub mod rotational_orders;
 pub mod time_domain;

@@ -20,13 +20,17 @@
 //! This is unlike a spread of orders (claim x-mode-purity), which mixes the
 //! types to first order in the spread. An unbalanced layout (uneven
 //! spacing in general is unbalanced) has its modes about its relative
-//! equilibrium, which the modal solve does not yet cover: the claim speaks
-//! of balanced uneven groups only.
+//! equilibrium ([`crate::modal::about_equilibrium`]), where the imbalance
+//! couples rotation and translation directly: the claim speaks of
+//! balanced uneven groups only. (At a group order of exactly one the
+//! in-plane conditions on a pattern coincide and the count of rotor-free
+//! patterns may differ; the drawn orders avoid it.)
 //!
 //! Reference: the modes of Eq. (11) ([`crate::modal`]) of a resolved
 //! layout with one group of four to six absorbers moved to uneven angles
 //! `beta_i + eps d_i` (`d` a drawn pattern without its mean and its first
-//! Fourier component, `eps` from 0.02 to 0.25 rad, and a correction of
+//! Fourier component, `eps` from 0.02 to 0.25 rad, so that the pivots move
+//! by up to about 0.3 rad, and a correction of
 //! second order making the group balanced to round-off), classified by
 //! their kinetic shares (as in s3-mode-types) and counted by kind as
 //! subspaces; only layouts whose classification is resolved (every rotor
@@ -51,7 +55,7 @@ static META: Meta = Meta {
     statement: r"\textstyle\sum_i e^{i\beta_i} = 0 \text{ over a group of identical absorbers at any angles } \beta_i \Rightarrow \text{rotational } 2p,\ \text{translational } 2\big(2 + \sum_g t_g\big),\ \text{absorber } 2\sum_g \max(N_g - 3, 0),\ \text{mixed } 0",
     printed: r"\text{(not in the paper: its groups are evenly spaced)}",
     correction: None,
-    reference: "the modes of Eq. (11) of a layout with one group of four to six absorbers moved to uneven but balanced angles (spacing errors of 0.02 to 0.25 rad), classified by their kinetic shares (as in s3-mode-types) and counted by kind; resolved layouts only",
+    reference: "the modes of Eq. (11) of a layout with one group of four to six absorbers moved to uneven but balanced angles (beta_i + eps d_i, eps from 0.02 to 0.25 rad, pivots moved by up to about 0.3 rad), classified by their kinetic shares (as in s3-mode-types) and counted by kind; resolved layouts only",
     candidate: "the counts of x-mode-counts' rule from the group sizes, as for evenly spaced groups",
     mutations: &[
         Mutation {
@@ -87,8 +91,9 @@ pub struct UnevenCase {
 /// Fourier component (which would unbalance it to first order), and then
 /// rebalanced exactly by a correction of second order in `eps`: Newton
 /// steps on `sum_i e^{i beta_i} = 0` along `a_i = Re(conj(w) i e^{i
-/// beta_i})`. `None` if the group is not one of identical absorbers
-/// evenly spaced to start with, or the correction does not converge.
+/// beta_i})`. The group must be one of identical absorbers evenly spaced to
+/// start with (the projection assumes it); `None` if it has fewer than
+/// three or the correction does not converge.
 pub fn respaced(system: &System, group: usize, pattern: &[f64], eps: f64) -> Option<System> {
     let members = system.groups().get(group)?.clone();
     let n = members.len();

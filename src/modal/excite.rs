@@ -29,7 +29,7 @@
 use super::C64;
 use super::classify::kinetic_norm;
 use crate::system::System;
-use crate::system::linear::{MU, Part, X, Y, entries};
+use crate::system::linear::{MU, Part, X, Y, entries, entries_at};
 use nalgebra::{DMatrix, DVector};
 
 /// The modal forcing of a unit-kinetic shape by four unit loads:
@@ -88,12 +88,13 @@ pub struct Reaction {
 }
 
 /// The rotor rows of `lambda^2 M + lambda Omega G + K_b - Omega^2 K_Omega`
-/// as `entries` gives them (undamped: `D` and `H` left out).
-fn rotor_rows(system: &System, lambda: C64) -> DMatrix<C64> {
+/// as `entries` gives them about `q = 0`, or `entries_at` about `q0`
+/// (undamped: `D` and `H` left out).
+fn rotor_rows(system: &System, q0: Option<&[f64]>, lambda: C64) -> DMatrix<C64> {
     let n = system.dof();
     let omega = system.rotor.speed;
     let mut z = DMatrix::zeros(3, n);
-    entries(system, |part, row, col, v| {
+    let mut add = |part: Part, row: usize, col: usize, v: f64| {
         if row > MU {
             return;
         }
@@ -105,20 +106,36 @@ fn rotor_rows(system: &System, lambda: C64) -> DMatrix<C64> {
             Part::D | Part::H => return,
         };
         z[(row, col)] += factor * v;
-    });
+    };
+    match q0 {
+        Some(q) => entries_at(system, q, &mut add),
+        None => entries(system, &mut add),
+    }
     z
 }
 
 /// The absorbers' net force and torque on the rotor in the mode `(lambda,
 /// phi)`: minus the absorbers' terms of the rotor rows applied to `phi`.
 pub fn reaction(system: &System, lambda: C64, phi: &DVector<C64>) -> Reaction {
-    let mut absorbers = rotor_rows(system, lambda);
+    reaction_at(system, None, lambda, phi)
+}
+
+/// [`reaction`] for a mode about the relative equilibrium `q0` of an
+/// unbalanced layout (`None`: about `q = 0`), from the rows linearized
+/// there.
+pub fn reaction_at(
+    system: &System,
+    q0: Option<&[f64]>,
+    lambda: C64,
+    phi: &DVector<C64>,
+) -> Reaction {
+    let mut absorbers = rotor_rows(system, q0, lambda);
     let alone = System {
         absorbers: Vec::new(),
         substructures: None,
         ..system.clone()
     };
-    let body = rotor_rows(&alone, lambda);
+    let body = rotor_rows(&alone, q0.map(|q| &q[..3]), lambda);
     for r in 0..3 {
         for c in 0..3 {
             absorbers[(r, c)] -= body[(r, c)];
@@ -189,7 +206,7 @@ pub fn survey(system: &System, modes: &super::Modes) -> Vec<Surveyed> {
             isolated: modes.clusters[m.cluster].len() == 1,
             cluster: m.cluster,
             forcing: forcing(system, &m.shape),
-            reaction: reaction(system, m.lambda, &m.shape),
+            reaction: reaction_at(system, modes.equilibrium.as_deref(), m.lambda, &m.shape),
             absent: super::classify::absent_amplitude(system.dof(), modes.separation(m.cluster)),
         })
         .collect()

@@ -1,6 +1,8 @@
 //! The modes of the undamped rotor-absorber system: the eigen-solutions of
 //! Eq. (11), `(lambda^2 M + lambda Omega G + K) phi = 0` with
-//! `K = K_b - Omega^2 K_Omega`, for a balanced layout.
+//! `K = K_b - Omega^2 K_Omega`, for a balanced layout about `q = 0`, and
+//! (beyond the paper) for an unbalanced one about its relative equilibrium
+//! ([`about_equilibrium`]).
 //!
 //! **The rigid-body rotation, treated explicitly.** For a balanced layout
 //! `K e_mu = 0` and `G e_mu = 0`: a constant rotation and a constant
@@ -59,6 +61,11 @@ pub type C64 = Complex<f64>;
 /// drawn layouts lie far above it.
 pub const CLUSTER: Tolerance = Tolerance::iterative(1e-7);
 
+/// About a relative equilibrium the rigid rotation `v` must leave `|K v|`
+/// below this bound relative to `|K|`: it vanishes with the equilibrium's
+/// residual force, which Newton's steps leave at `1e-12` of its scale.
+pub const EQUILIBRIUM: Tolerance = Tolerance::iterative(1e-10);
+
 /// A cluster's invariant subspace is accepted when its residual `|A W - W
 /// H|` (orthonormal `W`, `H = W^H A W`) is below this bound on the scale of
 /// the reduced matrix (backward round-off of the decomposition, with a
@@ -87,8 +94,10 @@ pub struct Modes {
     pub modes: Vec<Mode>,
     /// The clusters: for each, the indices of its modes in [`Modes::modes`].
     pub clusters: Vec<Vec<usize>>,
-    /// The rigid-body rotation: the unit vector along `mu` (its eigenvalue
-    /// zero is double, with this one eigenvector).
+    /// The rigid-body rotation: the unit vector along `mu`, or about the
+    /// relative equilibrium of an unbalanced layout `(z x c0, 1, 0)`
+    /// normalized (its eigenvalue zero is double, with this one
+    /// eigenvector).
     pub rigid: DVector<f64>,
     /// The relative equilibrium the modes are about, for an unbalanced
     /// layout ([`about_equilibrium`]); `None` for `q = 0`.
@@ -161,7 +170,7 @@ pub fn of(system: &crate::system::System) -> Result<Modes, ModalError> {
 /// The modes of a system at its own speed, by the cheaper solver: block by
 /// block ([`cyclic`]) for a cyclically symmetric layout, densely
 /// ([`of`]) for any other balanced one, and about the relative equilibrium
-/// ([`about_equilibrium`]) for an unbalanced one. The two agree to round-off (`tests/modal.rs`);
+/// ([`about_equilibrium`]) for an unbalanced one. The first two agree to round-off (`tests/modal.rs`);
 /// the claims use [`of`], `cpva modes` this.
 pub fn solve(system: &crate::system::System) -> Result<Modes, ModalError> {
     if !system.is_balanced() {
@@ -214,15 +223,18 @@ pub fn damped(system: &crate::system::System) -> Result<Modes, ModalError> {
 /// v)` with `K w = -Omega G v`. It is removed exactly as for a balanced
 /// layout, in coordinates whose rotation is `v` (see [`modes`]): the
 /// invariant plane of the chain is split off by a change of basis of the
-/// first-order form, which leaves its other `2n - 2` eigenvalues. A
-/// bearing damper is refused (the offset rotor then whirls in the fixed
-/// frame and has no relative equilibrium). [`Modes::equilibrium`] holds
-/// `q0`.
+/// first-order form, which leaves its other `2n - 2` eigenvalues. With
+/// `damped`, a bearing damper is refused (the offset rotor then whirls in
+/// the fixed frame and has no relative equilibrium); the undamped model
+/// leaves the dampers out, as for a balanced layout. [`Modes::equilibrium`]
+/// holds `q0`. The kinetic shares of [`classify::content`] weigh the
+/// rotation by the inertia at `q = 0`, which differs from the one at `q0`
+/// at the order of the offset.
 pub fn about_equilibrium(
     system: &crate::system::System,
     damped: bool,
 ) -> Result<Modes, ModalError> {
-    if system.rotor.bearing_damping != 0.0 {
+    if damped && system.rotor.bearing_damping != 0.0 {
         return Err(ModalError::DampedImbalance(system.rotor.bearing_damping));
     }
     let (q0, _) = crate::system::lagrangian::relative_equilibrium(system)
@@ -282,7 +294,15 @@ fn modes_of(
     let ge = g.column(MU).iter().map(|v| v.abs()).sum::<f64>() / norm1(&g).max(f64::MIN_POSITIVE);
     let rigid_tolerance = Tolerance::roundoff(8 * n);
     let offset = rigid.is_some();
-    if ke > rigid_tolerance.bound(1.0) || (!offset && ge > rigid_tolerance.bound(1.0)) {
+    // about an equilibrium K v vanishes only as well as the equilibrium's
+    // residual force (Newton stops at 1e-12 of its scale)
+    if offset && ke > EQUILIBRIUM.bound(1.0) {
+        return Err(ModalError::NoEquilibrium(format!(
+            "the rigid rotation (z x c0, 1, 0) leaves K v = {ke:e} (relative) at the computed equilibrium, above {:e}",
+            EQUILIBRIUM.bound(1.0)
+        )));
+    }
+    if !offset && (ke > rigid_tolerance.bound(1.0) || ge > rigid_tolerance.bound(1.0)) {
         return Err(ModalError::Unbalanced {
             stiffness: ke,
             gyroscopic: ge,
@@ -350,7 +370,12 @@ fn modes_of(
     let chain = if offset {
         let g_r = DVector::from_fn(n - 1, |i, _| gt[(i + 1, 0)] / s);
         let k_r = DMatrix::from_fn(n - 1, n - 1, |i, j| kt[(i + 1, j + 1)] / (s * s));
-        let w = -k_r.lu().solve(&g_r).ok_or(ModalError::ExtraZero(0.0))?;
+        let w = -k_r.lu().solve(&g_r).ok_or_else(|| {
+            ModalError::NoEquilibrium(
+                "the stiffness without the rigid rotation is singular: a second zero eigenvalue"
+                    .into(),
+            )
+        })?;
         for i in 0..n - 1 {
             for j in 0..n - 1 {
                 reduced[(i, n - 1 + j)] -= w[i] * g_r[j];

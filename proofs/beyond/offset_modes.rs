@@ -1,0 +1,200 @@
+//! Unbalanced layouts' modes, for engineers: move one absorber of a
+//! balanced layout off its place and the layout is unbalanced; its modes,
+//! about the relative equilibrium, depart from the three types of §3.1 to
+//! first order in the displacement.
+//!
+//! A balanced but unevenly spaced group keeps the types exactly (claim
+//! x-uneven-types): the rotation-translation coupling carries the factor
+//! `sum_i e^{i beta_i}`. Move one pivot by `eps` and that sum is `i eps
+//! e^{i beta_k}`: the rotor's own rows couple rotation and translation
+//! through `m rho` times it, and the rotor's centre settles off the bearing
+//! centre by an amount of the same order, where the rigid rotation turns
+//! the whole offset configuration. Every mode then gains, to first order
+//! in `eps`, the part its type lacks: the impurity
+//! ([`crate::modal::classify::impurity`]) grows linearly.
+//!
+//! Reference: the modes of Eq. (11) about the relative equilibrium
+//! ([`crate::modal::about_equilibrium`]) of a resolved layout with one
+//! absorber of a group of three or more turned by `eps` and by `2 eps` about
+//! the rotor's axis (`eps = 1e-6` rad, or less where that leaves an impurity
+//! above `1e-4`, so that the second order stays small; two close modes of
+//! the two types mix by their coupling over their gap), the largest
+//! impurity over the modes
+//! that stand apart (as in x-mode-purity: a single eigenvalue, apart from
+//! every other and from every absorber's own frequency by a thousandth of
+//! the largest), and their ratio. Candidate: 2, the first-order law.
+//! Tolerance: a hundredth, for the neglected second order. Layouts whose
+//! impurity at both displacements does not stand ten thousand times above
+//! the eigenvectors' round-off, or with no such mode, are not drawn.
+
+use super::mode_purity::standing_apart;
+use crate::claim::*;
+use crate::modal::classify::{absent_amplitude, content, impurity};
+use crate::modal::strategy::arb_resolved_system;
+use crate::modal::{self};
+use crate::system::System;
+use proptest::prelude::*;
+
+static META: Meta = Meta {
+    id: "x-offset-modes",
+    title: "an absorber off its place: the modes about the equilibrium depart from the three types linearly",
+    source: Source {
+        equation: "",
+        section: "beyond",
+    },
+    statement: r"\max_{i \text{ well separated}} \min\left(\sqrt{t_i}, \sqrt{r_i}\right) = c\,\varepsilon + O(\varepsilon^2) \text{ about the relative equilibrium, one pivot at } \beta_k + \varepsilon",
+    printed: r"\text{(not in the paper: its layouts are balanced, claim s3-mode-types)}",
+    correction: None,
+    reference: "the modes of Eq. (11) about the relative equilibrium of a layout with one absorber of a group of three or more turned by eps and 2 eps (eps = 1e-6 rad, less where the impurity would pass 1e-4): the largest impurity over the modes apart from every other mode and from every absorber's frequency by a thousandth of the largest eigenvalue, at each displacement, and their ratio",
+    candidate: "2: the impurity is first order in the displacement",
+    mutations: &[
+        Mutation {
+            id: "share-linear",
+            description: "the missing kinetic share (not its amplitude) first order in the displacement: ratio sqrt 2",
+        },
+        Mutation {
+            id: "second-order",
+            description: "the modes stay pure to first order, as for a balanced uneven group (x-uneven-types): ratio 4",
+        },
+    ],
+};
+
+/// The claim.
+pub struct OffsetModes;
+
+/// The catalogue entry.
+pub static CLAIM: OffsetModes = OffsetModes;
+
+/// A balanced layout and the absorber that is moved.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct OffsetCase {
+    /// The layout (balanced, modes resolved).
+    pub system: System,
+    /// The absorber turned off its place (index into the absorbers).
+    pub absorber: usize,
+}
+
+/// The largest displacement, rad, and the largest impurity it may cause:
+/// a mode close to another of the other type mixes with it by its
+/// coupling over their gap, so the displacement is sized per layout, from
+/// a pilot at [`PILOT`], for the impurity to stay below this (its second
+/// order then moves the ratio by about a thousandth).
+pub const PILOT: f64 = 1e-6;
+
+/// See [`PILOT`].
+pub const LARGEST_IMPURITY: f64 = 1e-4;
+
+/// The displacement `eps` of a layout (the check compares `eps` with `2
+/// eps`): [`PILOT`], or less where the pilot's impurity exceeds
+/// [`LARGEST_IMPURITY`].
+pub fn displacement(case: &OffsetCase) -> Result<f64, Undecided> {
+    let (pilot, _, _) = impurity_at(case, PILOT)?;
+    Ok(if pilot > LARGEST_IMPURITY {
+        PILOT * LARGEST_IMPURITY / pilot
+    } else {
+        PILOT
+    })
+}
+
+/// The largest impurity of the modes that stand apart, about the
+/// equilibrium of the layout with the absorber turned by `eps`, their
+/// number, and the largest round-off of their parts.
+pub fn impurity_at(case: &OffsetCase, eps: f64) -> Result<(f64, usize, f64), Undecided> {
+    let mut system = case.system.clone();
+    system.absorbers[case.absorber].angle += eps;
+    let modes = modal::about_equilibrium(&system, false).map_err(|e| Undecided(e.to_string()))?;
+    let n = system.dof();
+    let mut worst: f64 = 0.0;
+    let mut count = 0;
+    let mut roundoff: f64 = 0.0;
+    for m in standing_apart(&system, &modes) {
+        count += 1;
+        worst = worst.max(impurity(content(&system, &m.shape)));
+        roundoff = roundoff.max(absent_amplitude(n, modes.separation(m.cluster)));
+    }
+    Ok((worst, count, roundoff))
+}
+
+/// The ratio of the largest impurities at the two displacements, or why it
+/// is not measured.
+fn ratio(case: &OffsetCase) -> Result<f64, Undecided> {
+    let eps = displacement(case)?;
+    let (small, n_small, roundoff_small) = impurity_at(case, eps)?;
+    let (large, n_large, roundoff_large) = impurity_at(case, 2.0 * eps)?;
+    let roundoff = roundoff_small.max(roundoff_large);
+    if n_small != n_large || n_small == 0 {
+        return Err(Undecided(format!(
+            "{n_small} measured modes at the smaller displacement, {n_large} at the larger"
+        )));
+    }
+    if small <= 1e4 * roundoff {
+        return Err(Undecided(format!(
+            "impurity {small:e} within ten thousand times the round-off {roundoff:e}"
+        )));
+    }
+    Ok(large / small)
+}
+
+/// Resolved layouts, one absorber of a group of three or more.
+pub fn arb_offset_case() -> impl Strategy<Value = OffsetCase> {
+    (arb_resolved_system(), any::<prop::sample::Index>())
+        .prop_filter_map("a group of three or more", |(system, pick)| {
+            let candidates: Vec<usize> = system
+                .groups()
+                .iter()
+                .filter(|g| g.len() >= 3)
+                .flatten()
+                .copied()
+                .collect();
+            if candidates.is_empty() {
+                return None;
+            }
+            Some(OffsetCase {
+                absorber: candidates[pick.index(candidates.len())],
+                system,
+            })
+        })
+        .prop_filter("the impurity stands above round-off", |case| {
+            ratio(case).is_ok()
+        })
+}
+
+impl Check for OffsetModes {
+    type Case = OffsetCase;
+
+    fn meta(&self) -> &Meta {
+        &META
+    }
+
+    fn cases(&self) -> BoxedStrategy<OffsetCase> {
+        arb_offset_case().boxed()
+    }
+
+    fn reference(&self, case: &OffsetCase) -> Result<Reference, Undecided> {
+        Ok(Reference {
+            values: vec![ratio(case)?],
+            scale: 2.0,
+        })
+    }
+
+    fn candidate(&self, _case: &OffsetCase, form: Form) -> Result<Candidate, Undecided> {
+        let ratio: f64 = 2.0;
+        let value = match form {
+            Form::Mutant("share-linear") => ratio.sqrt(),
+            Form::Mutant("second-order") => ratio * ratio,
+            _ => ratio,
+        };
+        Ok(Candidate::all(vec![value], value))
+    }
+
+    fn tolerance(&self, _case: &OffsetCase) -> Tolerance {
+        // the second order is the impurity (at most 1e-4) over the gaps:
+        // within 1.2e-3 of 2 for seeds 1-20 at 128 cases each; a hundredth
+        // of the value leaves a margin
+        Tolerance::truncation(1e-2)
+    }
+
+    fn component(&self, _case: &OffsetCase, _index: usize) -> String {
+        "largest impurity at displacement 2 eps over that at eps".into()
+    }
+}
