@@ -253,7 +253,8 @@ mod tests {
 
     /// The census can tell: the same group respaced keeps every mode pure,
     /// while its orders spread by a few per cent (claim x-mode-purity's
-    /// perturbation) leave mixed modes.
+    /// perturbation), or its pivots moved without the rebalancing, leave
+    /// mixed modes.
     #[test]
     fn the_census_separates_spacing_from_order_spread() {
         let system = crate::system::SystemBuilder::new(2.0, 0.5, 400.0, 3.0)
@@ -274,5 +275,17 @@ mod tests {
         let modes = modal::of(&spread).expect("balanced");
         let mixed = census(&spread, &modes)[3];
         assert!(mixed > 0, "an order spread mixes the types");
+        // and the same move without the rebalancing: unbalanced, its modes
+        // about the relative equilibrium mixed
+        let mut unbalanced = system.clone();
+        for (k, &i) in system.groups()[0].iter().enumerate() {
+            unbalanced.absorbers[i].angle += 0.2 * pattern[k];
+        }
+        assert!(!unbalanced.is_balanced());
+        let modes = modal::about_equilibrium(&unbalanced, false).expect("an equilibrium");
+        assert!(
+            census(&unbalanced, &modes)[3] > 0,
+            "the imbalance mixes the types"
+        );
     }
 }

@@ -607,10 +607,10 @@ impl Modes {
 
 /// The invariant subspace of a cluster of `k` close eigenvalues of the
 /// companion matrix `matrix` around their mean `mu`, by block inverse
-/// iteration from a fixed pseudo-random start (two steps; each shrinks
-/// the parts outside the cluster by the ratio of the cluster's spread to
-/// its distance from the rest, and the residual check below decides
-/// whether that sufficed), and inside it the eigenpairs of the `k x k`
+/// iteration from a fixed pseudo-random start (two steps, and up to
+/// [`STEPS`] while the subspace is not yet invariant; each shrinks the
+/// parts outside the cluster by the ratio of the cluster's spread to its
+/// distance from the rest), and inside it the eigenpairs of the `k x k`
 /// Rayleigh quotient (Rayleigh-Ritz): close but distinct eigenvalues get their own
 /// vectors, exactly repeated ones (by symmetry) an orthonormal basis of
 /// their common null space. The eigenvectors a dense solve computes for a
@@ -640,31 +640,49 @@ fn invariant_subspace(
         (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
     };
     let mut w = DMatrix::from_fn(r, k, |_, _| C64::new(next(), next()));
-    for _ in 0..2 {
-        w = dense::orthonormal(&w);
-        let z = shifted.solve(&w);
+    let step = |w: &DMatrix<C64>| {
+        let z = shifted.solve(&dense::orthonormal(w));
         if z.iter().all(|v| v.re.is_finite() && v.im.is_finite()) {
-            w = z;
+            z
+        } else {
+            w.clone()
         }
-    }
-    let w = dense::orthonormal(&w);
-    let aw = dense::real_times(matrix, &w);
-    let h = dense::adjoint_times(&w, &aw);
-    let residual = dense::worst_column(&(&aw - dense::times(&w, &h)));
-    // and on it the matrix is the eigenvalue times the identity, up to the
-    // cluster's spread: a Jordan block is not (its eigenvectors are fewer
-    // than its multiplicity, and its Ritz vectors all but parallel)
-    let spread = dense::norm2(&(&h - DMatrix::from_diagonal_element(k, k, mu)));
-    let worst = if spread.is_nan() {
-        spread
-    } else {
-        residual.max(spread)
     };
-    if worst.is_nan() || worst > bound {
-        return Err(worst);
+    w = step(&step(&w));
+    // two steps, then more (up to STEPS in all) while the subspace is not
+    // yet invariant: a cluster with a near neighbour converges slowly
+    let mut steps = 2;
+    loop {
+        let basis = dense::orthonormal(&w);
+        let aw = dense::real_times(matrix, &basis);
+        let h = dense::adjoint_times(&basis, &aw);
+        let residual = dense::worst_column(&(&aw - dense::times(&basis, &h)));
+        if (residual.is_nan() || residual > bound) && steps < STEPS {
+            w = step(&w);
+            steps += 1;
+            continue;
+        }
+        // and on it the matrix is the eigenvalue times the identity, up to
+        // the cluster's spread: a Jordan block is not (its eigenvectors are
+        // fewer than its multiplicity, and its Ritz vectors all but
+        // parallel)
+        let spread = dense::norm2(&(&h - DMatrix::from_diagonal_element(k, k, mu)));
+        let worst = if spread.is_nan() {
+            spread
+        } else {
+            residual.max(spread)
+        };
+        if worst.is_nan() || worst > bound {
+            return Err(worst);
+        }
+        return ritz(&basis, &h).ok_or(f64::NAN);
     }
-    ritz(&w, &h).ok_or(f64::NAN)
 }
+
+/// The most steps of block inverse iteration a cluster gets before its
+/// subspace is judged (see `invariant_subspace`): two suffice where the
+/// cluster stands apart; a near neighbour slows the convergence.
+pub const STEPS: usize = 6;
 
 /// The Ritz pairs of the subspace with orthonormal basis `w` and Rayleigh
 /// quotient `h = w^H A w`: close but distinct Ritz values get their own
