@@ -112,16 +112,60 @@ pub fn impurity_at(case: &PurityCase, eps: f64) -> Result<(f64, usize, f64), Und
         a.retune_keeping_arm(n * (1.0 + eps * case.pattern[k]));
     }
     let modes = modal::of(&system).map_err(|e| Undecided(e.to_string()))?;
+    Ok(largest_impurity(&system, &modes))
+}
+
+/// The largest impurity of the modes that stand apart ([`standing_apart`]),
+/// their number, and the largest round-off of their parts (shared with
+/// x-offset-modes).
+pub fn largest_impurity(system: &System, modes: &modal::Modes) -> (f64, usize, f64) {
     let n = system.dof();
     let mut worst: f64 = 0.0;
     let mut count = 0;
     let mut roundoff: f64 = 0.0;
-    for m in standing_apart(&system, &modes) {
+    for m in standing_apart(system, modes) {
         count += 1;
-        worst = worst.max(impurity(content(&system, &m.shape)));
+        worst = worst.max(impurity(content(system, &m.shape)));
         roundoff = roundoff.max(absent_amplitude(n, modes.separation(m.cluster)));
     }
-    Ok((worst, count, roundoff))
+    (worst, count, roundoff)
+}
+
+/// The ratio of two measurements of [`largest_impurity`], at a perturbation
+/// and at twice it (`what` names the perturbation), or why it is not
+/// measured: the modes counted differ, or the smaller impurity lies within
+/// ten thousand times the round-off (shared with x-offset-modes).
+pub fn doubling_ratio(
+    small: (f64, usize, f64),
+    large: (f64, usize, f64),
+    what: &str,
+) -> Result<f64, Undecided> {
+    let ((small, n_small, roundoff_small), (large, n_large, roundoff_large)) = (small, large);
+    let roundoff = roundoff_small.max(roundoff_large);
+    if n_small != n_large || n_small == 0 {
+        return Err(Undecided(format!(
+            "{n_small} measured modes at the smaller {what}, {n_large} at the larger"
+        )));
+    }
+    if small <= 1e4 * roundoff {
+        return Err(Undecided(format!(
+            "impurity {small:e} within ten thousand times the round-off {roundoff:e}"
+        )));
+    }
+    Ok(large / small)
+}
+
+/// The candidate ratio for a perturbation doubled: 2 for the first-order
+/// law, and the controls' `sqrt 2` (`share-linear`) and 4
+/// (`second-order`) (shared with x-offset-modes).
+pub fn doubling_candidate(form: Form) -> Candidate {
+    let ratio: f64 = 2.0;
+    let value = match form {
+        Form::Mutant("share-linear") => ratio.sqrt(),
+        Form::Mutant("second-order") => ratio * ratio,
+        _ => ratio,
+    };
+    Candidate::all(vec![value], value)
 }
 
 /// The modes that stand apart (shared with x-damped-modes): a single
@@ -186,20 +230,11 @@ pub fn arb_purity_case() -> impl Strategy<Value = PurityCase> {
 /// The ratio of the largest impurities at the two spreads, or why it is
 /// not measured.
 fn ratio(case: &PurityCase) -> Result<f64, Undecided> {
-    let (small, n_small, roundoff_small) = impurity_at(case, SPREADS[0])?;
-    let (large, n_large, roundoff_large) = impurity_at(case, SPREADS[1])?;
-    let roundoff = roundoff_small.max(roundoff_large);
-    if n_small != n_large || n_small == 0 {
-        return Err(Undecided(format!(
-            "{n_small} measured modes at the smaller spread, {n_large} at the larger"
-        )));
-    }
-    if small <= 1e4 * roundoff {
-        return Err(Undecided(format!(
-            "impurity {small:e} within ten thousand times the round-off {roundoff:e}"
-        )));
-    }
-    Ok(large / small)
+    doubling_ratio(
+        impurity_at(case, SPREADS[0])?,
+        impurity_at(case, SPREADS[1])?,
+        "spread",
+    )
 }
 
 impl Check for ModePurity {
@@ -221,13 +256,7 @@ impl Check for ModePurity {
     }
 
     fn candidate(&self, _case: &PurityCase, form: Form) -> Result<Candidate, Undecided> {
-        let ratio = SPREADS[1] / SPREADS[0];
-        let value = match form {
-            Form::Mutant("share-linear") => ratio.sqrt(),
-            Form::Mutant("second-order") => ratio * ratio,
-            _ => ratio,
-        };
-        Ok(Candidate::all(vec![value], value))
+        Ok(doubling_candidate(form))
     }
 
     fn tolerance(&self, _case: &PurityCase) -> Tolerance {

@@ -27,9 +27,8 @@
 //! impurity at both displacements does not stand ten thousand times above
 //! the eigenvectors' round-off, or with no such mode, are not drawn.
 
-use super::mode_purity::standing_apart;
+use super::mode_purity::{doubling_candidate, doubling_ratio, largest_impurity};
 use crate::claim::*;
-use crate::modal::classify::{absent_amplitude, content, impurity};
 use crate::modal::strategy::arb_resolved_system;
 use crate::modal::{self};
 use crate::system::System;
@@ -103,36 +102,18 @@ pub fn impurity_at(case: &OffsetCase, eps: f64) -> Result<(f64, usize, f64), Und
     let mut system = case.system.clone();
     system.absorbers[case.absorber].angle += eps;
     let modes = modal::about_equilibrium(&system, false).map_err(|e| Undecided(e.to_string()))?;
-    let n = system.dof();
-    let mut worst: f64 = 0.0;
-    let mut count = 0;
-    let mut roundoff: f64 = 0.0;
-    for m in standing_apart(&system, &modes) {
-        count += 1;
-        worst = worst.max(impurity(content(&system, &m.shape)));
-        roundoff = roundoff.max(absent_amplitude(n, modes.separation(m.cluster)));
-    }
-    Ok((worst, count, roundoff))
+    Ok(largest_impurity(&system, &modes))
 }
 
 /// The ratio of the largest impurities at the two displacements, or why it
 /// is not measured.
 fn ratio(case: &OffsetCase) -> Result<f64, Undecided> {
     let eps = displacement(case)?;
-    let (small, n_small, roundoff_small) = impurity_at(case, eps)?;
-    let (large, n_large, roundoff_large) = impurity_at(case, 2.0 * eps)?;
-    let roundoff = roundoff_small.max(roundoff_large);
-    if n_small != n_large || n_small == 0 {
-        return Err(Undecided(format!(
-            "{n_small} measured modes at the smaller displacement, {n_large} at the larger"
-        )));
-    }
-    if small <= 1e4 * roundoff {
-        return Err(Undecided(format!(
-            "impurity {small:e} within ten thousand times the round-off {roundoff:e}"
-        )));
-    }
-    Ok(large / small)
+    doubling_ratio(
+        impurity_at(case, eps)?,
+        impurity_at(case, 2.0 * eps)?,
+        "displacement",
+    )
 }
 
 /// Resolved layouts, one absorber of a group of three or more.
@@ -178,13 +159,7 @@ impl Check for OffsetModes {
     }
 
     fn candidate(&self, _case: &OffsetCase, form: Form) -> Result<Candidate, Undecided> {
-        let ratio: f64 = 2.0;
-        let value = match form {
-            Form::Mutant("share-linear") => ratio.sqrt(),
-            Form::Mutant("second-order") => ratio * ratio,
-            _ => ratio,
-        };
-        Ok(Candidate::all(vec![value], value))
+        Ok(doubling_candidate(form))
     }
 
     fn tolerance(&self, _case: &OffsetCase) -> Tolerance {
