@@ -2,12 +2,16 @@
 //! `cargo bench --bench modal`).
 //!
 //! The dense solve is one eigen-decomposition of the real first-order
-//! matrix of order `2n - 2` (multishift QR), `O(n^3)` in the number of
-//! coordinates `n = 3 + N_a`, and per cluster of repeated eigenvalues (a
-//! group's absorber modes) one LU of order `n - 1` and a block inverse
-//! iteration. First the growth on two groups of 2 to 32 absorbers each,
-//! then the cyclic solver against the dense one at 10, 100 and 1000
-//! absorbers (see `cyclic` below).
+//! matrix of order `2n - 2`, `O(n^3)` in the number of coordinates
+//! `n = 3 + N_a`: where the stiffness is positive definite (at low
+//! enough speed) a skew-symmetric one
+//! (Hessenberg reduction to a tridiagonal, divide and conquer), otherwise
+//! the general one (multishift QR), with per cluster of repeated
+//! eigenvalues (a group's absorber modes) one LU of order `n - 1` and a
+//! block inverse iteration. First the growth on two groups of 2 to 32
+//! absorbers each, then the cyclic solver against both dense routes at 10,
+//! 100 and 1000 absorbers (see `cyclic` below). `cargo test --bench modal`
+//! runs it in the one build profile the tests use.
 
 use std::time::Instant;
 
@@ -45,17 +49,22 @@ fn main() {
 }
 
 /// The cyclic solver ([`cpva::modal::cyclic`]) against the dense one on
-/// two groups of `N_a / 2` absorbers each, `N_a = 10, 100, 1000`. Targets:
-/// the reduced solve well under a millisecond at 1000 absorbers (its cost
-/// is the linear-time assembly plus solves of order independent of the
-/// group sizes), and the dense one a matter of seconds there (LAPACK's
-/// general eigen-solver takes about 3 s at that order on one core); the
-/// bench exits non-zero past one millisecond for the cyclic solve or 30 s
-/// for the dense one, and checks that the two agree.
+/// two groups of `N_a / 2` absorbers each, `N_a = 10, 100, 1000`, below
+/// the speed where the stiffness loses its definiteness: the dense solve by
+/// its skew-symmetric route
+/// ([`cpva::modal::modes`]) and by the general one
+/// ([`cpva::modal::general`]). Targets: the reduced solve well under a
+/// millisecond at 1000 absorbers (its cost is the linear-time assembly
+/// plus solves of order independent of the group sizes), and the dense
+/// one no slower than LAPACK's general eigen-solver there (about 3 s at
+/// that order on one core); the bench exits non-zero past one millisecond
+/// for the cyclic solve, 6 s for the skew-symmetric route or 30 s for the
+/// general one, and checks that all three agree.
 fn cyclic() {
     use cpva::system::SystemBuilder;
     let mut worst = 0.0f64;
     let mut dense_worst = 0.0f64;
+    let mut general_worst = 0.0f64;
     for total in [10u32, 100, 1000] {
         let system = SystemBuilder::new(10.0, 1.0, 1.0e4, 20.0)
             .group(total / 2, 0.05 * 10.0 / total as f64, 0.3, 2.0, 0.0)
@@ -75,9 +84,13 @@ fn cyclic() {
         if total == 1000 {
             worst = reduced;
         }
+        let lin = cpva::system::Linear::of(&system);
         let start = Instant::now();
-        let modes = cpva::modal::of(&system).expect("balanced");
+        let modes = cpva::modal::modes(&lin, system.rotor.speed).expect("balanced");
         let dense = start.elapsed().as_secs_f64();
+        let start = Instant::now();
+        let general = cpva::modal::general(&lin, system.rotor.speed).expect("balanced");
+        let general_time = start.elapsed().as_secs_f64();
         assert_eq!(modes.modes.len(), count, "the two solvers count alike");
         let largest = modes
             .modes
@@ -88,6 +101,9 @@ fn cyclic() {
             .expect("cyclic")
             .eigenvalues();
         let mut apart: f64 = 0.0;
+        for (m, g) in modes.modes.iter().zip(&general.modes) {
+            apart = apart.max((m.lambda - g.lambda).norm() / largest);
+        }
         for m in &modes.modes {
             let k = (0..reduced_values.len())
                 .min_by(|&i, &j| {
@@ -106,9 +122,10 @@ fn cyclic() {
         }
         if total == 1000 {
             dense_worst = dense;
+            general_worst = general_time;
         }
         println!(
-            "{total} absorbers ({count} modes): cyclic {:.2e} s, dense {dense:.3} s, agreeing to {apart:.1e}",
+            "{total} absorbers ({count} modes): cyclic {:.2e} s, dense {dense:.3} s (general route {general_time:.3} s), agreeing to {apart:.1e}",
             reduced
         );
     }
@@ -116,8 +133,16 @@ fn cyclic() {
         eprintln!("the cyclic solve took {worst:.2e} s at 1000 absorbers (target: under 1e-3 s)");
         std::process::exit(1);
     }
-    if dense_worst > 30.0 {
-        eprintln!("the dense solve took {dense_worst:.1} s at 1000 absorbers (target: under 30 s)");
+    if dense_worst > 6.0 {
+        eprintln!(
+            "the dense solve took {dense_worst:.1} s at 1000 absorbers (target: under 6 s, LAPACK's general solver about 3 s)"
+        );
+        std::process::exit(1);
+    }
+    if general_worst > 30.0 {
+        eprintln!(
+            "the dense solve's general route took {general_worst:.1} s at 1000 absorbers (target: under 30 s)"
+        );
         std::process::exit(1);
     }
 }

@@ -5,10 +5,10 @@
 //!
 //! Reference: the modes of Eq. (8)'s first-order form `q' = v`,
 //! `M v' = -Omega G v - K q` ([`crate::modal::modes`]: a dense
-//! eigen-decomposition with the rigid-body rotation removed exactly,
-//! repeated eigenvalues' subspaces by block inverse iteration), for which
-//! the left side of the
-//! eigenproblem must vanish. Candidate: the left side of Eq. (11) as
+//! eigen-decomposition with the rigid-body rotation removed exactly, of
+//! the skew-symmetric form where the stiffness is positive definite, otherwise of
+//! the general one with repeated eigenvalues' subspaces by block inverse
+//! iteration), for which the left side of the eigenproblem must vanish. Candidate: the left side of Eq. (11) as
 //! printed, on every mode; the distance from each eigenvalue's conjugate to
 //! the nearest eigenvalue; and, for the rigid-body rotation `phi = e_mu` at
 //! `lambda = 0`, `K e_mu` (Eq. (11) there) and `Omega G e_mu` (the second
@@ -33,7 +33,7 @@ static META: Meta = Meta {
     statement: r"\text{the eigen-solutions of Eq. (8) solve } \lambda^2\mathbf{M}\phi + \lambda\Omega\mathbf{G}\phi + (\mathbf{K}_b - \Omega^2\mathbf{K}_\Omega)\phi = \mathbf{0}\text{, come in conjugate pairs, and } \lambda_1 = \bar\lambda_1 = 0 \text{ is the rigid-body rotation}",
     printed: r"\lambda^2\mathbf{M}\phi + \lambda\Omega\mathbf{G}\phi + (\mathbf{K}_b - \Omega^2\mathbf{K}_\Omega)\phi = \mathbf{0}. \quad (11) \qquad \text{The eigensolutions occur as complex conjugate pairs. [...] the pair of rigid body rotational modes with } \lambda_1 = \bar{\lambda}_1 = 0.",
     correction: None,
-    reference: "the modes of Eq. (8)'s first-order form q' = v, M v' = -Omega G v - K q (dense eigen-decomposition with the rigid-body rotation removed exactly, repeated eigenvalues' subspaces by block inverse iteration), on which the eigenproblem's left side vanishes",
+    reference: "the modes of Eq. (8)'s first-order form q' = v, M v' = -Omega G v - K q (dense eigen-decomposition with the rigid-body rotation removed exactly: of the skew-symmetric form where the stiffness is positive definite, otherwise of the general one with repeated eigenvalues' subspaces by block inverse iteration), on which the eigenproblem's left side vanishes",
     candidate: "Eq. (11)'s left side on every mode; the distance from each eigenvalue's conjugate to the nearest eigenvalue; K e_mu and Omega G e_mu for the rigid-body pair",
     mutations: &[
         Mutation {

@@ -186,6 +186,87 @@ proptest::proptest! {
     }
 }
 
+/// Where the stiffness is positive definite the undamped modes come from
+/// the skew-symmetric route (their eigenvalues exactly imaginary), far
+/// above the bearing critical speed from the general one (real parts of
+/// round-off size): the hand layout exercises both.
+#[test]
+fn the_skew_route_is_taken_where_the_stiffness_is_definite() {
+    for (speed, skew) in [(0.5, true), (3.0, true), (30.0, false)] {
+        let system = layout(speed);
+        let m = modal::modes(&Linear::of(&system), speed).unwrap();
+        let exact = m.modes.iter().all(|x| x.lambda.re == 0.0);
+        assert_eq!(exact, skew, "speed {speed}");
+    }
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(64))]
+
+    /// The skew-symmetric route and the general one share no
+    /// eigen-decomposition: their eigenvalues agree to round-off, every
+    /// mode solves Eq. (11), and each group of repeated
+    /// eigenvalues spans one subspace in both.
+    #[test]
+    fn the_skew_route_agrees_with_the_general_one(
+        system in cpva::system::strategy::arb_balanced_system()
+    ) {
+        let lin = Linear::of(&system);
+        let omega = system.rotor.speed;
+        let Ok(general) = modal::general(&lin, omega) else {
+            return Err(proptest::test_runner::TestCaseError::reject("the general solve refuses"));
+        };
+        let fastest = modal::modes(&lin, omega).expect("where the general solve succeeds");
+        proptest::prop_assert_eq!(fastest.modes.len(), general.modes.len());
+        let largest = general.modes.iter().map(|m| m.lambda.norm()).fold(0.0, f64::max);
+        for (a, b) in fastest.modes.iter().zip(&general.modes) {
+            let d = (a.lambda - b.lambda).norm() / largest;
+            proptest::prop_assert!(d < 1e-11, "{} against {}: {:e}", a.lambda, b.lambda, d);
+            let (ra, rb) = (
+                residual(&lin, omega, a.lambda, &a.shape),
+                residual(&lin, omega, b.lambda, &b.shape),
+            );
+            // 1e-13, or no worse than the general solve's where that is
+            // above it (near the speed where K loses its definiteness, on
+            // the general route)
+            proptest::prop_assert!(
+                ra < 1e-13 || ra <= rb,
+                "residuals {:e} and {:e} at {}",
+                ra,
+                rb,
+                a.lambda
+            );
+        }
+        for group in fastest.repeats() {
+            let at = fastest.modes[group[0]].lambda;
+            // the general solve's modes nearest the group's eigenvalue, as
+            // many as it has
+            let mut nearest: Vec<usize> = (0..general.modes.len()).collect();
+            nearest.sort_by(|&i, &j| {
+                (general.modes[i].lambda - at)
+                    .norm()
+                    .total_cmp(&(general.modes[j].lambda - at).norm())
+            });
+            let theirs: Vec<_> = nearest[..group.len()]
+                .iter()
+                .map(|&i| general.modes[i].shape.clone())
+                .collect();
+            let q = nalgebra::DMatrix::from_columns(&theirs).qr().q();
+            let separation = fastest.separation(fastest.modes[group[0]].cluster);
+            for &i in &group {
+                let phi = &fastest.modes[i].shape;
+                let outside = (phi - &q * (q.adjoint() * phi)).norm();
+                proptest::prop_assert!(
+                    outside < 1e-10 * separation,
+                    "mode {} leaves the general solve's subspace by {:e}",
+                    i,
+                    outside
+                );
+            }
+        }
+    }
+}
+
 #[test]
 fn the_cyclic_solver_refuses_what_is_not_symmetric() {
     let single = SystemBuilder::new(2.0, 0.5, 400.0, 3.0)

@@ -21,23 +21,40 @@
 //! size, so the eigenvalues come out with real parts of round-off size
 //! (the undamped system's are exactly imaginary where it is stable).
 //!
-//! **Repeated frequencies as subspaces.** Eigenvalues closer than
-//! [`CLUSTER`] (relative to the largest) form one cluster: the absorber
-//! modes of a group of `N_g >= 4` absorbers share one frequency exactly.
-//! A cluster of `k` eigenvalues gets `k` orthonormal vectors spanning its
-//! invariant subspace, found by block inverse iteration and accepted only
-//! if its residual is of round-off size, never `k` separately computed and
-//! nearly parallel vectors (the eigenvectors a dense solve returns for a
-//! repeated eigenvalue need not span its eigenspace). The cluster at the
-//! conjugate eigenvalue takes the conjugate vectors. The `mu` entry of
-//! each shape follows from the first row of Eq. (11) divided by `lambda`.
+//! **Two routes.** Where the stiffness `K_b - Omega^2 K_Omega` is positive
+//! definite off the rotation (below the speed at which it loses that, a
+//! little under the bearing critical speed; see claim s3-orthogonality),
+//! the undamped first-order form is similar to a real skew-symmetric matrix (see `skew_route`): its
+//! eigen-decomposition is that of a Hermitian matrix, with orthonormal
+//! eigenvectors that span every repeated eigenvalue's eigenspace by
+//! themselves and eigenvalues exactly imaginary. Elsewhere (above that
+//! speed, with damping, about a relative equilibrium) the general route
+//! below is taken; [`general`] forces it, for comparison.
 //!
-//! Cost: one dense eigen-decomposition of the real first-order matrix of
-//! order `2n - 2` (Hessenberg reduction, multishift QR with aggressive
-//! early deflation, back-substitution on the Schur form), `O(n^3)` in the
-//! number of coordinates `n = 3 + N_a`, and per cluster of `k > 1`
+//! **Repeated frequencies as subspaces, on the general route.**
+//! Eigenvalues closer than [`CLUSTER`] (relative to the largest) form one
+//! cluster: the absorber modes of a group of `N_g >= 4` absorbers share
+//! one frequency exactly. A cluster of `k` eigenvalues gets `k`
+//! orthonormal vectors spanning its invariant subspace, found by block
+//! inverse iteration and accepted only if its residual is of round-off
+//! size, never `k` separately computed and nearly parallel vectors (the
+//! eigenvectors a dense solve returns for a repeated eigenvalue need not
+//! span its eigenspace, and for a value repeated many times its
+//! back-substitution overflows). The cluster at the conjugate eigenvalue
+//! takes the conjugate vectors. The `mu` entry of each shape follows from
+//! the first row of Eq. (11) divided by `lambda`.
+//!
+//! Cost: `O(n^3)` in the number of coordinates `n = 3 + N_a`. The
+//! skew-symmetric route: one Cholesky factorization of order `n - 1`, one
+//! orthogonal reduction of the skew matrix of order `2n - 2` to a
+//! tridiagonal, a divide-and-conquer eigen-solve of that, and the
+//! back-transformation of half the vectors. The general route: one dense
+//! eigen-decomposition of the real first-order matrix of order `2n - 2`
+//! (Hessenberg reduction, multishift QR with aggressive early deflation,
+//! back-substitution on the Schur form), and per cluster of `k > 1`
 //! eigenvalues one LU of order `n - 1` and `O(n^2 k)` besides. The `modal`
-//! benchmark measures it up to 1000 absorbers.
+//! benchmark measures both up to 1000 absorbers (there about 2.7 s and
+//! 10 s on one core).
 
 use crate::numeric::Tolerance;
 use crate::system::linear::{Linear, MU, X, Y};
@@ -195,7 +212,25 @@ pub fn solve(system: &crate::system::System) -> Result<Modes, ModalError> {
 /// coordinate, and `K~ e_1 = G~ e_1 = 0` for a balanced layout. Time is
 /// scaled by `s = sqrt(|K~| + |G~|^2)`.
 pub fn modes(lin: &Linear, omega: f64) -> Result<Modes, ModalError> {
-    modes_of(lin, omega, false, None)
+    modes_of(lin, omega, false, None, Route::Fastest)
+}
+
+/// The modes of the undamped system of `lin` at speed `omega`, as
+/// [`modes`] computes them but always by the general eigen-solver, also
+/// where [`modes`] takes the skew-symmetric one (where the stiffness is
+/// positive definite): the two routes share no eigen-decomposition, which is
+/// what `tests/modal.rs` and the `modal` benchmark compare.
+pub fn general(lin: &Linear, omega: f64) -> Result<Modes, ModalError> {
+    modes_of(lin, omega, false, None, Route::General)
+}
+
+/// Which eigen-solver [`modes_of`] may use.
+#[derive(Clone, Copy, PartialEq)]
+enum Route {
+    /// The skew-symmetric one where it applies, else the general one.
+    Fastest,
+    /// The general one.
+    General,
 }
 
 /// The modes of the damped system of `lin` at speed `omega` (beyond the
@@ -210,7 +245,13 @@ pub fn damped(system: &crate::system::System) -> Result<Modes, ModalError> {
     if !system.is_balanced() {
         return about_equilibrium(system, true);
     }
-    modes_of(&Linear::of(system), system.rotor.speed, true, None)
+    modes_of(
+        &Linear::of(system),
+        system.rotor.speed,
+        true,
+        None,
+        Route::General,
+    )
 }
 
 /// The modes of an unbalanced layout about its relative equilibrium `q0`
@@ -245,7 +286,7 @@ pub fn about_equilibrium(
     v[X] = -q0[Y];
     v[Y] = q0[X];
     v[MU] = 1.0;
-    let mut modes = modes_of(&lin, system.rotor.speed, damped, Some(&v))?;
+    let mut modes = modes_of(&lin, system.rotor.speed, damped, Some(&v), Route::General)?;
     modes.equilibrium = Some(q0);
     Ok(modes)
 }
@@ -255,6 +296,7 @@ fn modes_of(
     omega: f64,
     damped: bool,
     rigid: Option<&DVector<f64>>,
+    route: Route,
 ) -> Result<Modes, ModalError> {
     let n = lin.M.nrows();
     // an offset rigid rotation v: the coordinates q = T q' with T = I + (v
@@ -315,14 +357,8 @@ fn modes_of(
     let permute = |m: &DMatrix<f64>| DMatrix::from_fn(n, n, |i, j| m[(order[i], order[j])]);
     let chol = permute(&lin.M).cholesky().ok_or(ModalError::Mass)?;
     let l = chol.l();
-    let congruent = |m: &DMatrix<f64>| {
-        // L^-1 m L^-T by two triangular solves
-        let left = l.solve_lower_triangular(m).expect("L is regular");
-        let both = l
-            .solve_lower_triangular(&left.transpose())
-            .expect("L is regular");
-        both.transpose()
-    };
+    // L^-1 m L^-T by two blocked triangular solves
+    let congruent = |m: &DMatrix<f64>| dense::congruent(&l, m);
     let sym = |m: DMatrix<f64>| (&m + m.transpose()) * 0.5;
     let skew = |m: DMatrix<f64>| (&m - m.transpose()) * 0.5;
     // exact symmetries, up to the round-off the solves left: K~ symmetric,
@@ -386,7 +422,18 @@ fn modes_of(
         None
     };
     let scale = inf(&reduced).max(1.0);
-    let (values, vectors) = eigen(&reduced)?;
+    // undamped and balanced with a positive definite reduced stiffness
+    // (at low enough speed): the skew-symmetric route, whose
+    // eigenvectors span every cluster's eigenspace by themselves
+    let skew = match route {
+        Route::Fastest if !damped && !offset => skew_route(&reduced),
+        _ => None,
+    };
+    let exact = skew.is_some();
+    let (values, vectors) = match skew {
+        Some(solved) => solved,
+        None => eigen(&reduced)?,
+    };
     // sorted by the imaginary part, then the real part
     let mut by_im: Vec<usize> = (0..r).collect();
     by_im.sort_by(|&a, &b| {
@@ -419,10 +466,21 @@ fn modes_of(
     for (ci, members) in clusters.iter().enumerate() {
         let count = members.len();
         let mean = members.iter().map(|&i| lambdas[i]).sum::<C64>() / count as f64;
-        let pairs = if count == 1 {
-            let v = vectors.column(by_im[members[0]]).into_owned();
-            let norm = v.norm();
-            vec![(lambdas[members[0]], v / C64::new(norm, 0.0))]
+        let finite = |i: usize| {
+            vectors
+                .column(by_im[i])
+                .iter()
+                .all(|v| v.re.is_finite() && v.im.is_finite())
+        };
+        let pairs = if exact || (count == 1 && finite(members[0])) {
+            members
+                .iter()
+                .map(|&i| {
+                    let v = vectors.column(by_im[i]).into_owned();
+                    let norm = v.norm();
+                    (lambdas[i], v / C64::new(norm, 0.0))
+                })
+                .collect()
         } else if let Some((_, mirror)) = solved.iter().find(|(first, pairs)| {
             // the mirror's members are exactly this cluster's conjugates (the
             // real solve returns exact conjugate pairs): its last member,
@@ -452,7 +510,11 @@ fn modes_of(
         }
     }
     let found: Found = found.into_iter().map(|f| f.expect("filled")).collect();
-    let found = neighbourhoods(&reduced, &clusters, found, largest, NULL_SPACE.bound(scale));
+    let found = if exact {
+        found
+    } else {
+        neighbourhoods(&reduced, &clusters, found, largest, NULL_SPACE.bound(scale))
+    };
     let mut x = DMatrix::from_element(n, lambdas.len(), C64::new(0.0, 0.0));
     for (slot, ((scaled, z), _)) in found.iter().enumerate() {
         // x: the rotation from the first row of the scaled Eq. (11),
@@ -825,6 +887,61 @@ fn neighbourhoods(
         }
     }
     found
+}
+
+/// The eigenvalues and eigenvectors (columns, in the order of the values)
+/// of the scaled first-order matrix `A = [[0, I], [-K, -G]]` of order `2m`
+/// (the rotation removed) of an undamped balanced layout, where `K` is
+/// positive definite (at speeds below the one where `K_b - Omega^2 K_Omega`
+/// loses its definiteness), by a skew-symmetric
+/// eigen-decomposition; `None` where `K` is not (then the general solver
+/// decides). With `K = L L^T` (Cholesky) and `y = (L^T x, x')`, `x' = A x`
+/// reads `y' = S y` with `S = [[0, L^T], [-L, -G]]` real and skew-symmetric,
+/// so the eigenvalues are `+-i w` and the eigenvectors of `i S`, a
+/// Hermitian matrix, are orthonormal: a repeated eigenvalue's span its
+/// eigenspace, and a close pair's are as accurate as a Hermitian solver
+/// makes them, with no inverse iteration or refinement after it. A
+/// perturbation of `S` by round-off is one of `K` and `G` by round-off
+/// (`|L|^2 = |K|`), so the route is backward stable for Eq. (11) however
+/// near that speed `K` is. The state `(x, x')` is recovered as
+/// `(b / lambda, b)` from the lower half `b = x'` of `y`; the eigenvalues
+/// of negative imaginary part take the conjugate vectors.
+fn skew_route(reduced: &DMatrix<f64>) -> Option<(Vec<C64>, DMatrix<C64>)> {
+    let r = reduced.nrows();
+    let m = r / 2;
+    let k = DMatrix::from_fn(m, m, |i, j| {
+        -0.5 * (reduced[(m + i, j)] + reduced[(m + j, i)])
+    });
+    let l = dense::cholesky(&k)?;
+    let s = DMatrix::from_fn(r, r, |i, j| match (i < m, j < m) {
+        (true, true) => 0.0,
+        (true, false) => l[(j - m, i)],
+        (false, true) => -l[(i - m, j)],
+        (false, false) => reduced[(i, j)],
+    });
+    let (w, z) = dense::skew_eigen(&s)?;
+    let mut values = Vec::with_capacity(r);
+    let mut vectors = DMatrix::from_element(r, r, C64::new(0.0, 0.0));
+    for (k, &wk) in w.iter().enumerate() {
+        let lambda = C64::new(0.0, wk);
+        for (slot, (l, conj)) in [(lambda, false), (lambda.conj(), true)]
+            .into_iter()
+            .enumerate()
+        {
+            let column = 2 * k + slot;
+            for i in 0..m {
+                let b = if conj {
+                    z[(m + i, k)].conj()
+                } else {
+                    z[(m + i, k)]
+                };
+                vectors[(i, column)] = b / l;
+                vectors[(m + i, column)] = b;
+            }
+            values.push(l);
+        }
+    }
+    Some((values, vectors))
 }
 
 /// The eigenvalues and eigenvectors of a real matrix (columns, in the
