@@ -494,14 +494,19 @@ fn modes_of(
                 .collect()
         } else {
             let bound = NULL_SPACE.bound(scale);
-            let pairs = invariant_subspace(&reduced, mean, count, bound).map_err(|residual| {
-                ModalError::Defective {
-                    lambda: mean * s,
-                    count,
-                    residual,
-                    bound,
-                }
-            })?;
+            let diameter = members
+                .iter()
+                .map(|&i| (lambdas[i] - mean).norm())
+                .fold(0.0, f64::max);
+            let pairs =
+                invariant_subspace(&reduced, mean, count, bound, diameter).map_err(|residual| {
+                    ModalError::Defective {
+                        lambda: mean * s,
+                        count,
+                        residual,
+                        bound,
+                    }
+                })?;
             solved.push((lambdas[*members.last().expect("non-empty")], pairs.clone()));
             pairs
         };
@@ -678,15 +683,19 @@ impl Modes {
 /// their common null space. The eigenvectors a dense solve computes for a
 /// repeated eigenvalue need not span its eigenspace; this does not use
 /// them. The subspace is accepted when it is invariant and the cluster
-/// semisimple: the residual `|A W - W H|` of its orthonormal basis `W` and
-/// the spread `|H - mu I|` must both lie within `bound`, or the larger is
-/// returned (a defective eigenvalue has no invariant subspace of
-/// eigenvectors of that dimension).
+/// semisimple: the residual `|A W - W H|` of its orthonormal basis `W`
+/// and the spread `|H - mu I|` beyond twice the cluster's `diameter` (the
+/// largest distance of its eigenvalues, as the dense solve found them,
+/// from `mu`) must both lie within `bound`, or the larger is returned (a
+/// defective eigenvalue has no invariant subspace of eigenvectors of that
+/// dimension, and the Rayleigh quotient of the subspace nearest one is far
+/// from `mu I` although its eigenvalues are close to `mu`).
 fn invariant_subspace(
     matrix: &DMatrix<f64>,
     mu: C64,
     k: usize,
     bound: f64,
+    diameter: f64,
 ) -> Result<Vec<(C64, DVector<C64>)>, f64> {
     let r = matrix.nrows();
     // the shift a little off the mean, so that an exactly repeated
@@ -727,12 +736,13 @@ fn invariant_subspace(
         // and on it the matrix is the eigenvalue times the identity, up to
         // the cluster's spread: a Jordan block is not (its eigenvectors are
         // fewer than its multiplicity, and its Ritz vectors all but
-        // parallel)
+        // parallel); the spread of close but distinct eigenvalues (damping
+        // splits a repeated one) is the cluster's own, allowed twice over
         let spread = dense::norm2(&(&h - DMatrix::from_diagonal_element(k, k, mu)));
         let worst = if spread.is_nan() {
             spread
         } else {
-            residual.max(spread)
+            residual.max(spread - 2.0 * diameter)
         };
         if worst.is_nan() || worst > bound {
             return Err(worst);
@@ -970,7 +980,7 @@ mod tests {
     #[test]
     fn a_semisimple_repeat_gets_its_eigenspace() {
         let a = companion(&[1.0, 0.0, 0.0, 1.0], &[0.0; 4], 2);
-        let pairs = invariant_subspace(&a, C64::new(0.0, 1.0), 2, 1e-12).expect("semisimple");
+        let pairs = invariant_subspace(&a, C64::new(0.0, 1.0), 2, 1e-12, 0.0).expect("semisimple");
         assert_eq!(pairs.len(), 2);
         for (t, z) in &pairs {
             assert!((t - C64::new(0.0, 1.0)).norm() < 1e-12, "{t}");
@@ -981,13 +991,33 @@ mod tests {
         assert!(overlap < 1e-12, "not orthogonal: {overlap}");
     }
 
+    /// Two close but distinct eigenvalues in one cluster (unit oscillators
+    /// of squared frequencies 1 and 1 + 4e-7: `i` and about `i (1 + 2e-7)`)
+    /// are a semisimple cluster: the spread of its Rayleigh quotient is its
+    /// own diameter, which is allowed, and without that allowance it would
+    /// be refused.
+    #[test]
+    fn close_distinct_eigenvalues_are_not_taken_for_a_jordan_block() {
+        let a = companion(&[1.0, 0.0, 0.0, 1.0 + 4e-7], &[0.0; 4], 2);
+        let top = (1.0f64 + 4e-7).sqrt();
+        let mean = C64::new(0.0, 0.5 * (1.0 + top));
+        let diameter = 0.5 * (top - 1.0);
+        let pairs = invariant_subspace(&a, mean, 2, 1e-9, diameter).expect("semisimple");
+        for (t, z) in &pairs {
+            let a_c = a.map(|v| C64::new(v, 0.0));
+            assert!((&a_c * z - z * *t).norm() < 1e-9);
+        }
+        assert!(invariant_subspace(&a, mean, 2, 1e-9, 0.0).is_err());
+    }
+
     /// A defective double eigenvalue (the critically damped oscillator
     /// `lambda^2 + 2 lambda + 1`: `-1` twice, one eigenvector) is refused
-    /// with its residual, not given two vectors.
+    /// with its residual, not given two vectors, also with the diameter of
+    /// about `sqrt(eps)` a dense solve gives such a pair.
     #[test]
     fn a_defective_repeat_is_refused() {
         let a = companion(&[1.0], &[2.0], 1);
-        let residual = invariant_subspace(&a, C64::new(-1.0, 0.0), 2, 1e-7)
+        let residual = invariant_subspace(&a, C64::new(-1.0, 0.0), 2, 1e-7, 1e-8)
             .expect_err("a Jordan block has one eigenvector");
         assert!(residual > 0.1, "{residual}");
     }
