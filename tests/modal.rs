@@ -186,6 +186,56 @@ proptest::proptest! {
     }
 }
 
+/// Whether `K_b - Omega^2 K_Omega` is positive definite off the rotation
+/// (its row and column struck out: for a balanced layout `K e_mu = 0`).
+fn definite(lin: &Linear, omega: f64) -> bool {
+    let k = lin.stiffness(omega);
+    let mu = cpva::system::linear::MU;
+    let rest = k.remove_row(mu).remove_column(mu);
+    rest.cholesky().is_some()
+}
+
+/// Just below the speed where the stiffness loses its definiteness a slow
+/// mode has a small stiffness and a small frequency, and the Cholesky
+/// factor a small pivot: the skew route is still taken (its own residual
+/// check passes; recovering the states of the modes whose upper half `a =
+/// L^T x` is the larger through `L^-T` instead of from the velocities
+/// fails it at 1e-8 from that speed), and every mode solves Eq. (11) to
+/// round-off, with no escape clause.
+#[test]
+fn the_skew_route_is_accurate_just_below_the_loss_of_definiteness() {
+    let lin = Linear::of(&layout(1.0));
+    let (mut lo, mut hi) = (0.5, 30.0);
+    assert!(definite(&lin, lo) && !definite(&lin, hi));
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if definite(&lin, mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    for gap in [1e-4, 1e-6, 1e-8] {
+        let speed = lo * (1.0 - gap);
+        let m = modal::modes(&lin, speed).unwrap();
+        assert!(
+            m.modes.iter().all(|x| x.lambda.re == 0.0),
+            "the skew route at {gap}"
+        );
+        let slowest = m
+            .modes
+            .iter()
+            .map(|x| x.lambda.norm())
+            .fold(f64::INFINITY, f64::min);
+        let largest = m.modes.iter().map(|x| x.lambda.norm()).fold(0.0, f64::max);
+        assert!(slowest < 1e-2 * largest, "a slow mode at {gap}: {slowest}");
+        for mode in &m.modes {
+            let r = residual(&lin, speed, mode.lambda, &mode.shape);
+            assert!(r < 1e-13, "{gap}: {} leaves {r:e}", mode.lambda);
+        }
+    }
+}
+
 /// Where the stiffness is positive definite the undamped modes come from
 /// the skew-symmetric route (their eigenvalues exactly imaginary), far
 /// above the bearing critical speed from the general one (real parts of
@@ -217,6 +267,12 @@ proptest::proptest! {
             return Err(proptest::test_runner::TestCaseError::reject("the general solve refuses"));
         };
         let fastest = modal::modes(&lin, omega).expect("where the general solve succeeds");
+        // the skew route is taken exactly where the stiffness is definite
+        // off the rotation (its eigenvalues exactly imaginary)
+        proptest::prop_assert_eq!(
+            fastest.modes.iter().all(|m| m.lambda.re == 0.0),
+            definite(&lin, omega)
+        );
         proptest::prop_assert_eq!(fastest.modes.len(), general.modes.len());
         let largest = general.modes.iter().map(|m| m.lambda.norm()).fold(0.0, f64::max);
         for (a, b) in fastest.modes.iter().zip(&general.modes) {
@@ -263,6 +319,47 @@ proptest::proptest! {
                     outside
                 );
             }
+        }
+    }
+}
+
+/// A frequency repeated a hundred times over (the absorber modes of two
+/// groups of 100) on both routes: every mode solves Eq. (11), and each
+/// group's absorber modes span as many dimensions as they are. On the
+/// general route the back-substitution for such a value's vectors
+/// overflows; the solve must take its eigenspace from the inverse
+/// iteration and not refuse the layout.
+#[test]
+fn a_frequency_repeated_a_hundred_times_is_solved_on_both_routes() {
+    let speed = 20.0;
+    let system = SystemBuilder::new(10.0, 1.0, 1.0e4, speed)
+        .group(100, 0.005, 0.3, 2.0, 0.0)
+        .group(100, 0.004, 0.25, 4.0, 7.0)
+        .build()
+        .unwrap();
+    let lin = Linear::of(&system);
+    let skew = modal::modes(&lin, speed).expect("the skew route");
+    let general = modal::general(&lin, speed).expect("the general route");
+    assert!(skew.modes.iter().all(|m| m.lambda.re == 0.0));
+    assert!(general.modes.iter().any(|m| m.lambda.re != 0.0));
+    for m in [&skew, &general] {
+        assert_eq!(m.modes.len(), 2 * (system.dof() - 1));
+        for mode in &m.modes {
+            assert!(residual(&lin, speed, mode.lambda, &mode.shape) < 1e-13);
+        }
+        // a group of 100: 97 absorber mode pairs at its order
+        for order in [2.0, 4.0] {
+            let at: Vec<_> = m
+                .modes
+                .iter()
+                .filter(|x| (x.lambda.im - order * speed).abs() < 1e-9 * order * speed)
+                .map(|x| x.shape.clone())
+                .collect();
+            assert_eq!(at.len(), 97, "order {order}");
+            let sv = nalgebra::DMatrix::from_columns(&at)
+                .svd(false, false)
+                .singular_values;
+            assert!(sv.iter().all(|&v| v > 1e-3), "order {order}: {}", sv.min());
         }
     }
 }

@@ -1,7 +1,9 @@
 //! Dense linear algebra for the modal solve, of LAPACK's grade: the
 //! eigen-decomposition of a general real matrix (Hessenberg reduction,
 //! multishift QR with aggressive early deflation, back-substitution on the
-//! real Schur form), thin QR, SVD and blocked products, by `faer`
+//! real Schur form) and of a real skew-symmetric one (Hessenberg reduction
+//! to a tridiagonal, divide and conquer), Cholesky, triangular solves,
+//! thin QR, SVD and blocked products, by `faer`
 //! (single-threaded: the claims already run in parallel). The modal code
 //! keeps its matrices in `nalgebra`; these functions convert at the
 //! boundary, which costs a copy, `O(r^2)`, against the `O(r^3)` they save.
@@ -190,6 +192,16 @@ pub(crate) fn norm2(m: &DMatrix<C64>) -> f64 {
         .unwrap_or(if m.is_empty() { 0.0 } else { f64::INFINITY })
 }
 
+/// The smallest singular value of a matrix with at least as many rows as
+/// columns; NaN if the SVD does not converge.
+pub(crate) fn smallest_singular_value(m: &DMatrix<C64>) -> f64 {
+    complex(m)
+        .singular_values()
+        .ok()
+        .and_then(|s| s.last().copied())
+        .unwrap_or(f64::NAN)
+}
+
 /// `u^-1 b` for a real upper triangular `u` and a complex `b` (blocked
 /// triangular solves of the real and imaginary parts).
 pub(crate) fn upper_solve(u: &DMatrix<f64>, b: &DMatrix<C64>) -> DMatrix<C64> {
@@ -250,9 +262,10 @@ pub(crate) fn cholesky(m: &DMatrix<f64>) -> Option<DMatrix<f64>> {
 /// eigenvalue's eigenspace and are accurate to round-off over the gap to
 /// the nearest other eigenvalue, as a Hermitian solver's are. `i T u = h
 /// u` is `T u = -i h u`: the negative `h` give the eigenvalues of positive
-/// imaginary part. Cost: the reduction, `10/3 r^3`, then `r^3` for the
-/// half of the vectors wanted, against about `25 r^3` for a general real
-/// eigen-decomposition with vectors.
+/// imaginary part. Cost: the reduction, `10/3 r^3`, the tridiagonal
+/// solve, and the reflectors applied to the half of the vectors wanted,
+/// `2 r^3`, against about `25 r^3` for a general real eigen-decomposition
+/// with vectors.
 pub(crate) fn skew_eigen(s: &DMatrix<f64>) -> Option<(Vec<f64>, DMatrix<C64>)> {
     use faer::dyn_stack::{MemBuffer, MemStack};
     use faer::linalg::{evd, householder};
@@ -312,28 +325,31 @@ pub(crate) fn skew_eigen(s: &DMatrix<f64>) -> Option<(Vec<f64>, DMatrix<C64>)> {
     if w.iter().any(|v| v.is_nan() || *v <= floor) {
         return None;
     }
-    // Q, formed from its reflectors (the first coordinate is left fixed)
-    let mut q = Mat::<f64>::identity(r, r);
+    // the vectors Q u, in the order of ascending w: Q's reflectors applied
+    // to the real and imaginary parts side by side (Q leaves the first
+    // coordinate fixed)
+    let mut parts = Mat::from_fn(r, 2 * half, |i, k| {
+        let z = u[(i, half - 1 - k % half)];
+        if k < half { z.re } else { z.im }
+    });
     let mut memory = MemBuffer::new(
         householder::apply_block_householder_sequence_on_the_left_in_place_scratch::<f64>(
             r - 1,
             bs,
-            r,
+            2 * half,
         ),
     );
     householder::apply_block_householder_sequence_on_the_left_in_place_with_conj(
         t.as_ref().submatrix(1, 0, r - 1, r - 1),
         factors.as_ref(),
         faer::Conj::No,
-        q.as_mut().submatrix_mut(1, 1, r - 1, r - 1),
+        parts.as_mut().submatrix_mut(1, 0, r - 1, 2 * half),
         par,
         MemStack::new(&mut memory),
     );
-    // the vectors Q u, in the order of ascending w
-    let re = Mat::from_fn(r, half, |i, k| u[(i, half - 1 - k)].re);
-    let im = Mat::from_fn(r, half, |i, k| u[(i, half - 1 - k)].im);
-    let (pr, pi) = (&q * &re, &q * &im);
-    let vectors = DMatrix::from_fn(r, half, |i, k| C64::new(pr[(i, k)], pi[(i, k)]));
+    let vectors = DMatrix::from_fn(r, half, |i, k| {
+        C64::new(parts[(i, k)], parts[(i, half + k)])
+    });
     if vectors
         .iter()
         .any(|v| !v.re.is_finite() || !v.im.is_finite())

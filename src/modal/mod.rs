@@ -86,8 +86,9 @@ pub const EQUILIBRIUM: Tolerance = Tolerance::iterative(1e-10);
 /// A cluster's invariant subspace is accepted when its residual `|A W - W
 /// H|` (orthonormal `W`, `H = W^H A W`) is below this bound on the scale of
 /// the reduced matrix (backward round-off of the decomposition, with a
-/// margin for the cluster's spread).
-pub const NULL_SPACE: Tolerance = Tolerance::iterative(1e-7);
+/// margin: the Ritz values it gives a cluster are as good as this
+/// residual, not round-off).
+pub const SUBSPACE: Tolerance = Tolerance::iterative(1e-7);
 
 /// One eigen-solution of Eq. (11).
 #[derive(Clone, Debug, PartialEq)]
@@ -142,9 +143,10 @@ pub enum ModalError {
     /// The mass matrix is not positive definite.
     #[error("the mass matrix is not positive definite")]
     Mass,
-    /// The dense eigen-decomposition did not converge.
+    /// The dense eigen-decomposition did not converge (or gave a value
+    /// that is not finite).
     #[error("the eigen-decomposition of the first-order form did not converge")]
-    Schur,
+    NoConvergence,
     /// A cluster has no invariant subspace of eigenvectors of its size:
     /// the eigenvalue is defective (or the cluster ill-separated).
     #[error(
@@ -493,20 +495,15 @@ fn modes_of(
                 .map(|(t, z)| (t.conj(), z.map(|v| v.conj())))
                 .collect()
         } else {
-            let bound = NULL_SPACE.bound(scale);
-            let diameter = members
-                .iter()
-                .map(|&i| (lambdas[i] - mean).norm())
-                .fold(0.0, f64::max);
-            let pairs =
-                invariant_subspace(&reduced, mean, count, bound, diameter).map_err(|residual| {
-                    ModalError::Defective {
-                        lambda: mean * s,
-                        count,
-                        residual,
-                        bound,
-                    }
-                })?;
+            let bound = SUBSPACE.bound(scale);
+            let pairs = invariant_subspace(&reduced, mean, count, bound).map_err(|residual| {
+                ModalError::Defective {
+                    lambda: mean * s,
+                    count,
+                    residual,
+                    bound,
+                }
+            })?;
             solved.push((lambdas[*members.last().expect("non-empty")], pairs.clone()));
             pairs
         };
@@ -518,7 +515,7 @@ fn modes_of(
     let found = if exact {
         found
     } else {
-        neighbourhoods(&reduced, &clusters, found, largest, NULL_SPACE.bound(scale))
+        neighbourhoods(&reduced, &clusters, found, largest, SUBSPACE.bound(scale))
     };
     let mut x = DMatrix::from_element(n, lambdas.len(), C64::new(0.0, 0.0));
     for (slot, ((scaled, z), _)) in found.iter().enumerate() {
@@ -682,20 +679,22 @@ impl Modes {
 /// vectors, exactly repeated ones (by symmetry) an orthonormal basis of
 /// their common null space. The eigenvectors a dense solve computes for a
 /// repeated eigenvalue need not span its eigenspace; this does not use
-/// them. The subspace is accepted when it is invariant and the cluster
-/// semisimple: the residual `|A W - W H|` of its orthonormal basis `W`
-/// and the spread `|H - mu I|` beyond twice the cluster's `diameter` (the
-/// largest distance of its eigenvalues, as the dense solve found them,
-/// from `mu`) must both lie within `bound`, or the larger is returned (a
-/// defective eigenvalue has no invariant subspace of eigenvectors of that
-/// dimension, and the Rayleigh quotient of the subspace nearest one is far
-/// from `mu I` although its eigenvalues are close to `mu`).
+/// them. The subspace is accepted when it is invariant, the residual `|A
+/// W - W H|` of its orthonormal basis `W` within `bound`, and the cluster
+/// semisimple: either its Rayleigh quotient is `mu I` to within `bound` (a
+/// repeated eigenvalue), or its unit Ritz vectors are far from parallel,
+/// their smallest singular value at least [`DISTINCT`] (close but distinct
+/// eigenvalues, as damping makes of a repeated one: their quotient's
+/// spread is their own distance). A defective eigenvalue has neither: no
+/// invariant subspace of eigenvectors of its multiplicity, a quotient far
+/// from `mu I`, and Ritz vectors all but parallel, of any block size.
+/// Refused, the larger of the residual and the spread `|H - mu I|` is
+/// returned.
 fn invariant_subspace(
     matrix: &DMatrix<f64>,
     mu: C64,
     k: usize,
     bound: f64,
-    diameter: f64,
 ) -> Result<Vec<(C64, DVector<C64>)>, f64> {
     let r = matrix.nrows();
     // the shift a little off the mean, so that an exactly repeated
@@ -733,23 +732,40 @@ fn invariant_subspace(
             steps += 1;
             continue;
         }
-        // and on it the matrix is the eigenvalue times the identity, up to
-        // the cluster's spread: a Jordan block is not (its eigenvectors are
-        // fewer than its multiplicity, and its Ritz vectors all but
-        // parallel); the spread of close but distinct eigenvalues (damping
-        // splits a repeated one) is the cluster's own, allowed twice over
+        // and on it the matrix is the eigenvalue times the identity (a
+        // repeated eigenvalue), or its Ritz vectors are far from parallel
+        // (close but distinct ones): a Jordan block is neither
         let spread = dense::norm2(&(&h - DMatrix::from_diagonal_element(k, k, mu)));
         let worst = if spread.is_nan() {
             spread
         } else {
-            residual.max(spread - 2.0 * diameter)
+            residual.max(spread)
         };
-        if worst.is_nan() || worst > bound {
+        if residual.is_nan() || residual > bound || spread.is_nan() {
             return Err(worst);
         }
-        return ritz(&basis, &h).ok_or(f64::NAN);
+        let pairs = ritz(&basis, &h).ok_or(f64::NAN)?;
+        if spread <= bound {
+            return Ok(pairs);
+        }
+        let vectors =
+            DMatrix::from_columns(&pairs.iter().map(|(_, z)| z.clone()).collect::<Vec<_>>());
+        let smallest = dense::smallest_singular_value(&vectors);
+        return if smallest.is_nan() || smallest < DISTINCT {
+            Err(worst)
+        } else {
+            Ok(pairs)
+        };
     }
 }
+
+/// The smallest singular value the unit Ritz vectors of a cluster whose
+/// Rayleigh quotient is not a multiple of the identity must have for its
+/// eigenvalues to be taken as close but distinct (see
+/// `invariant_subspace`): eigenvectors a thousandth of a radian apart, far
+/// above the `sqrt(eps)` of a double eigenvalue's defective pair and far
+/// below the angles between the modes of distinct frequencies.
+pub const DISTINCT: f64 = 1e-3;
 
 /// The most steps of block inverse iteration a cluster gets before its
 /// subspace is judged (see `invariant_subspace`): two suffice where the
@@ -903,18 +919,20 @@ fn neighbourhoods(
 /// of the scaled first-order matrix `A = [[0, I], [-K, -G]]` of order `2m`
 /// (the rotation removed) of an undamped balanced layout, where `K` is
 /// positive definite (at speeds below the one where `K_b - Omega^2 K_Omega`
-/// loses its definiteness), by a skew-symmetric
-/// eigen-decomposition; `None` where `K` is not (then the general solver
-/// decides). With `K = L L^T` (Cholesky) and `y = (L^T x, x')`, `x' = A x`
-/// reads `y' = S y` with `S = [[0, L^T], [-L, -G]]` real and skew-symmetric,
-/// so the eigenvalues are `+-i w` and the eigenvectors of `i S`, a
-/// Hermitian matrix, are orthonormal: a repeated eigenvalue's span its
-/// eigenspace, and a close pair's are as accurate as a Hermitian solver
-/// makes them, with no inverse iteration or refinement after it. A
-/// perturbation of `S` by round-off is one of `K` and `G` by round-off
-/// (`|L|^2 = |K|`), so the route is backward stable for Eq. (11) however
-/// near that speed `K` is. The state `(x, x')` is recovered as
-/// `(b / lambda, b)` from the lower half `b = x'` of `y`; the eigenvalues
+/// loses its definiteness), by a skew-symmetric eigen-decomposition;
+/// `None` where `K` is not, or where a mode's residual is not of round-off
+/// size (then the general solver decides). With `K = L L^T` (Cholesky) and
+/// `y = (a, b) = (L^T x, x')`, `x' = A x` reads `y' = S y` with `S = [[0,
+/// L^T], [-L, -G]]` real and skew-symmetric, so the eigenvalues are `+-i
+/// w` and the eigenvectors of `i S`, a Hermitian matrix, are orthonormal:
+/// a repeated eigenvalue's span its eigenspace, and a close pair's are as
+/// accurate as a Hermitian solver makes them, with no inverse iteration or
+/// refinement after it. The state `(x, lambda x)` is recovered as `x = b
+/// / lambda`, and each mode's residual in the scaled Eq. (11), `|K x +
+/// lambda G x + lambda^2 x|`, is checked against round-off of its terms
+/// (near the speed where `K` loses its definiteness a slow mode has a
+/// small `b`; there the route still holds to round-off, `tests/modal.rs`,
+/// and where it did not the general route would decide). The eigenvalues
 /// of negative imaginary part take the conjugate vectors.
 fn skew_route(reduced: &DMatrix<f64>) -> Option<(Vec<C64>, DMatrix<C64>)> {
     let r = reduced.nrows();
@@ -922,6 +940,7 @@ fn skew_route(reduced: &DMatrix<f64>) -> Option<(Vec<C64>, DMatrix<C64>)> {
     let k = DMatrix::from_fn(m, m, |i, j| {
         -0.5 * (reduced[(m + i, j)] + reduced[(m + j, i)])
     });
+    let g = DMatrix::from_fn(m, m, |i, j| -reduced[(m + i, m + j)]);
     let l = dense::cholesky(&k)?;
     let s = DMatrix::from_fn(r, r, |i, j| match (i < m, j < m) {
         (true, true) => 0.0,
@@ -930,23 +949,44 @@ fn skew_route(reduced: &DMatrix<f64>) -> Option<(Vec<C64>, DMatrix<C64>)> {
         (false, false) => reduced[(i, j)],
     });
     let (w, z) = dense::skew_eigen(&s)?;
+    let half = w.len();
+    let lambda = |k: usize| C64::new(0.0, w[k]);
+    let norm = |a: &DMatrix<f64>| {
+        a.row_iter()
+            .map(|row| row.iter().map(|v| v.abs()).sum::<f64>())
+            .fold(0.0, f64::max)
+    };
+    let (nk, ng) = (norm(&k), norm(&g));
+    // x from b, and each mode's residual in the scaled Eq. (11), relative
+    // to its terms; where one fails the round-off bound the general route
+    // decides
+    let x = DMatrix::from_fn(m, half, |i, k| z[(m + i, k)] / lambda(k));
+    let (kx, gx) = (dense::real_times(&k, &x), dense::real_times(&g, &x));
+    let worst: Vec<f64> = (0..half)
+        .map(|c| {
+            let l = lambda(c);
+            let column = x.column(c);
+            let residual = (kx.column(c) + gx.column(c) * l + column * (l * l)).norm();
+            residual / ((nk + w[c] * ng + w[c] * w[c]) * column.norm())
+        })
+        .collect();
+    let tolerance = Tolerance::roundoff(8 * r);
+    if worst
+        .iter()
+        .any(|v| v.is_nan() || *v > tolerance.bound(1.0))
+    {
+        return None;
+    }
     let mut values = Vec::with_capacity(r);
     let mut vectors = DMatrix::from_element(r, r, C64::new(0.0, 0.0));
-    for (k, &wk) in w.iter().enumerate() {
-        let lambda = C64::new(0.0, wk);
-        for (slot, (l, conj)) in [(lambda, false), (lambda.conj(), true)]
-            .into_iter()
-            .enumerate()
-        {
-            let column = 2 * k + slot;
+    for c in 0..half {
+        for (slot, conj) in [false, true].into_iter().enumerate() {
+            let column = 2 * c + slot;
+            let l = if conj { lambda(c).conj() } else { lambda(c) };
             for i in 0..m {
-                let b = if conj {
-                    z[(m + i, k)].conj()
-                } else {
-                    z[(m + i, k)]
-                };
-                vectors[(i, column)] = b / l;
-                vectors[(m + i, column)] = b;
+                let xi = if conj { x[(i, c)].conj() } else { x[(i, c)] };
+                vectors[(i, column)] = xi;
+                vectors[(m + i, column)] = xi * l;
             }
             values.push(l);
         }
@@ -959,7 +999,7 @@ fn skew_route(reduced: &DMatrix<f64>) -> Option<(Vec<C64>, DMatrix<C64>)> {
 /// reduction, multishift QR with aggressive early deflation and
 /// back-substitution on the real Schur form, `O(r^3)` for order `r`.
 fn eigen(matrix: &DMatrix<f64>) -> Result<(Vec<C64>, DMatrix<C64>), ModalError> {
-    dense::eigen(matrix).ok_or(ModalError::Schur)
+    dense::eigen(matrix).ok_or(ModalError::NoConvergence)
 }
 
 #[cfg(test)]
@@ -980,7 +1020,7 @@ mod tests {
     #[test]
     fn a_semisimple_repeat_gets_its_eigenspace() {
         let a = companion(&[1.0, 0.0, 0.0, 1.0], &[0.0; 4], 2);
-        let pairs = invariant_subspace(&a, C64::new(0.0, 1.0), 2, 1e-12, 0.0).expect("semisimple");
+        let pairs = invariant_subspace(&a, C64::new(0.0, 1.0), 2, 1e-12).expect("semisimple");
         assert_eq!(pairs.len(), 2);
         for (t, z) in &pairs {
             assert!((t - C64::new(0.0, 1.0)).norm() < 1e-12, "{t}");
@@ -993,31 +1033,38 @@ mod tests {
 
     /// Two close but distinct eigenvalues in one cluster (unit oscillators
     /// of squared frequencies 1 and 1 + 4e-7: `i` and about `i (1 + 2e-7)`)
-    /// are a semisimple cluster: the spread of its Rayleigh quotient is its
-    /// own diameter, which is allowed, and without that allowance it would
-    /// be refused.
+    /// are a semisimple cluster although its Rayleigh quotient's spread
+    /// passes the bound: their Ritz vectors are far from parallel.
     #[test]
     fn close_distinct_eigenvalues_are_not_taken_for_a_jordan_block() {
         let a = companion(&[1.0, 0.0, 0.0, 1.0 + 4e-7], &[0.0; 4], 2);
         let top = (1.0f64 + 4e-7).sqrt();
         let mean = C64::new(0.0, 0.5 * (1.0 + top));
-        let diameter = 0.5 * (top - 1.0);
-        let pairs = invariant_subspace(&a, mean, 2, 1e-9, diameter).expect("semisimple");
+        let pairs = invariant_subspace(&a, mean, 2, 1e-9).expect("semisimple");
         for (t, z) in &pairs {
             let a_c = a.map(|v| C64::new(v, 0.0));
             assert!((&a_c * z - z * *t).norm() < 1e-9);
         }
-        assert!(invariant_subspace(&a, mean, 2, 1e-9, 0.0).is_err());
+        assert!((pairs[0].0 - pairs[1].0).norm() > 1e-7);
+    }
+
+    /// A Jordan block of size four (`lambda^2 I + lambda G + K` with `K =
+    /// [[1, 1], [0, 1]]`, `G = 2 I`: `(lambda + 1)^4`, one eigenvector at
+    /// `-1`), whose computed eigenvalues a dense solve spreads by about
+    /// `eps^(1/4)`, is refused too.
+    #[test]
+    fn a_larger_jordan_block_is_refused() {
+        let a = companion(&[1.0, 1.0, 0.0, 1.0], &[2.0, 0.0, 0.0, 2.0], 2);
+        assert!(invariant_subspace(&a, C64::new(-1.0, 0.0), 4, 1e-7).is_err());
     }
 
     /// A defective double eigenvalue (the critically damped oscillator
     /// `lambda^2 + 2 lambda + 1`: `-1` twice, one eigenvector) is refused
-    /// with its residual, not given two vectors, also with the diameter of
-    /// about `sqrt(eps)` a dense solve gives such a pair.
+    /// with its residual, not given two vectors.
     #[test]
     fn a_defective_repeat_is_refused() {
         let a = companion(&[1.0], &[2.0], 1);
-        let residual = invariant_subspace(&a, C64::new(-1.0, 0.0), 2, 1e-7, 1e-8)
+        let residual = invariant_subspace(&a, C64::new(-1.0, 0.0), 2, 1e-7)
             .expect_err("a Jordan block has one eigenvector");
         assert!(residual > 0.1, "{residual}");
     }
