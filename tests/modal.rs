@@ -201,7 +201,10 @@ fn definite(lin: &Linear, omega: f64) -> bool {
 /// check passes; recovering the states of the modes whose upper half `a =
 /// L^T x` is the larger through `L^-T` instead of from the velocities
 /// fails it at 1e-8 from that speed), and every mode solves Eq. (11) to
-/// round-off, with no escape clause.
+/// round-off, with no escape clause. (At 1e-10 from it the slow mode is
+/// refused as a second zero eigenvalue; down to 2e-10 the route's own
+/// check still passes, so its fallback to the general route is a safety
+/// net this layout does not reach.)
 #[test]
 fn the_skew_route_is_accurate_just_below_the_loss_of_definiteness() {
     let lin = Linear::of(&layout(1.0));
@@ -215,7 +218,7 @@ fn the_skew_route_is_accurate_just_below_the_loss_of_definiteness() {
             hi = mid;
         }
     }
-    for gap in [1e-4, 1e-6, 1e-8] {
+    for gap in [1e-4, 1e-6, 1e-8, 1e-9] {
         let speed = lo * (1.0 - gap);
         let m = modal::modes(&lin, speed).unwrap();
         assert!(

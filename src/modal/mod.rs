@@ -27,17 +27,20 @@
 //! the undamped first-order form is similar to a real skew-symmetric matrix (see `skew_route`): its
 //! eigen-decomposition is that of a Hermitian matrix, with orthonormal
 //! eigenvectors that span every repeated eigenvalue's eigenspace by
-//! themselves and eigenvalues exactly imaginary. Elsewhere (above that
-//! speed, with damping, about a relative equilibrium) the general route
-//! below is taken; [`general`] forces it, for comparison.
+//! themselves and eigenvalues exactly imaginary; each of its modes is
+//! checked in Eq. (11) against round-off. Elsewhere (above that speed,
+//! with damping, about a relative equilibrium, or where that check fails)
+//! the general route below is taken; [`general`] forces it, for
+//! comparison.
 //!
 //! **Repeated frequencies as subspaces, on the general route.**
 //! Eigenvalues closer than [`CLUSTER`] (relative to the largest) form one
 //! cluster: the absorber modes of a group of `N_g >= 4` absorbers share
-//! one frequency exactly. A cluster of `k` eigenvalues gets `k`
-//! orthonormal vectors spanning its invariant subspace, found by block
-//! inverse iteration and accepted only if its residual is of round-off
-//! size, never `k` separately computed and nearly parallel vectors (the
+//! one frequency exactly. A cluster of `k` eigenvalues gets `k` vectors
+//! spanning its invariant subspace, found by block inverse iteration and
+//! accepted only if its residual is within [`SUBSPACE`] and its `k`
+//! vectors are far from parallel (orthonormal for an exactly repeated
+//! eigenvalue), never `k` separately computed and nearly parallel vectors (the
 //! eigenvectors a dense solve returns for a repeated eigenvalue need not
 //! span its eigenspace, and for a value repeated many times its
 //! back-substitution overflows). The cluster at the conjugate eigenvalue
@@ -148,7 +151,9 @@ pub enum ModalError {
     #[error("the eigen-decomposition of the first-order form did not converge")]
     NoConvergence,
     /// A cluster has no invariant subspace of eigenvectors of its size:
-    /// the eigenvalue is defective (or the cluster ill-separated).
+    /// the eigenvalue is defective, or the cluster ill-separated (its
+    /// subspace's residual above [`SUBSPACE`], or its Ritz vectors all but
+    /// parallel, below [`DISTINCT`]).
     #[error(
         "the eigenvalue {lambda} (repeated {count} times) has no invariant subspace of {count} eigenvectors (residual {residual:e} against bound {bound:e})"
     )]
@@ -681,13 +686,13 @@ impl Modes {
 /// repeated eigenvalue need not span its eigenspace; this does not use
 /// them. The subspace is accepted when it is invariant, the residual `|A
 /// W - W H|` of its orthonormal basis `W` within `bound`, and the cluster
-/// semisimple: either its Rayleigh quotient is `mu I` to within `bound` (a
-/// repeated eigenvalue), or its unit Ritz vectors are far from parallel,
-/// their smallest singular value at least [`DISTINCT`] (close but distinct
-/// eigenvalues, as damping makes of a repeated one: their quotient's
-/// spread is their own distance). A defective eigenvalue has neither: no
-/// invariant subspace of eigenvectors of its multiplicity, a quotient far
-/// from `mu I`, and Ritz vectors all but parallel, of any block size.
+/// semisimple: its unit Ritz vectors far from parallel, their smallest
+/// singular value at least [`DISTINCT`]. An exactly repeated eigenvalue
+/// gets an orthonormal basis (singular values 1), close but distinct ones
+/// (as damping makes of a repeated one) vectors at their own angles, and a
+/// defective eigenvalue, which has no invariant subspace of eigenvectors of
+/// its multiplicity, Ritz vectors all but parallel, of any block size (for
+/// a block of size `k` with coupling `c`, about `(eps / c)^((k - 1) / k)`).
 /// Refused, the larger of the residual and the spread `|H - mu I|` is
 /// returned.
 fn invariant_subspace(
@@ -732,9 +737,7 @@ fn invariant_subspace(
             steps += 1;
             continue;
         }
-        // and on it the matrix is the eigenvalue times the identity (a
-        // repeated eigenvalue), or its Ritz vectors are far from parallel
-        // (close but distinct ones): a Jordan block is neither
+        // and its Ritz vectors far from parallel: a Jordan block's are not
         let spread = dense::norm2(&(&h - DMatrix::from_diagonal_element(k, k, mu)));
         let worst = if spread.is_nan() {
             spread
@@ -745,27 +748,29 @@ fn invariant_subspace(
             return Err(worst);
         }
         let pairs = ritz(&basis, &h).ok_or(f64::NAN)?;
-        if spread <= bound {
-            return Ok(pairs);
-        }
-        let vectors =
-            DMatrix::from_columns(&pairs.iter().map(|(_, z)| z.clone()).collect::<Vec<_>>());
-        let smallest = dense::smallest_singular_value(&vectors);
-        return if smallest.is_nan() || smallest < DISTINCT {
-            Err(worst)
-        } else {
+        return if independent(&pairs) {
             Ok(pairs)
+        } else {
+            Err(worst)
         };
     }
 }
 
-/// The smallest singular value the unit Ritz vectors of a cluster whose
-/// Rayleigh quotient is not a multiple of the identity must have for its
-/// eigenvalues to be taken as close but distinct (see
-/// `invariant_subspace`): eigenvectors a thousandth of a radian apart, far
-/// above the `sqrt(eps)` of a double eigenvalue's defective pair and far
-/// below the angles between the modes of distinct frequencies.
+/// The smallest singular value the unit Ritz vectors of a cluster must
+/// have for it to be taken as semisimple (see `invariant_subspace`): two
+/// unit vectors at an angle `phi` have `sqrt(1 - cos phi)`, about `phi /
+/// sqrt 2`, so this admits eigenvectors about 1.4e-3 rad apart, far above
+/// the `sqrt(eps)` of a double eigenvalue's defective pair and far below
+/// the angles between the modes of distinct frequencies.
 pub const DISTINCT: f64 = 1e-3;
+
+/// Whether unit vectors are far from parallel: their smallest singular
+/// value at least [`DISTINCT`] (NaN is not).
+fn independent(pairs: &[Pair]) -> bool {
+    let vectors = DMatrix::from_columns(&pairs.iter().map(|(_, z)| z.clone()).collect::<Vec<_>>());
+    let smallest = dense::smallest_singular_value(&vectors);
+    !smallest.is_nan() && smallest >= DISTINCT
+}
 
 /// The most steps of block inverse iteration a cluster gets before its
 /// subspace is judged (see `invariant_subspace`): two suffice where the
@@ -1046,6 +1051,22 @@ mod tests {
             assert!((&a_c * z - z * *t).norm() < 1e-9);
         }
         assert!((pairs[0].0 - pairs[1].0).norm() > 1e-7);
+    }
+
+    /// Two unit vectors 1e-2 rad apart are independent, 1e-4 rad apart are
+    /// not: the threshold lies between (at about 1.4e-3 rad).
+    #[test]
+    fn independence_is_judged_by_the_angle() {
+        let at = |phi: f64| -> Vec<Pair> {
+            let one = C64::new(1.0, 0.0);
+            let e =
+                |a: f64| DVector::from_vec(vec![one * a.cos(), one * a.sin(), C64::new(0.0, 0.0)]);
+            vec![(one, e(0.0)), (one, e(phi))]
+        };
+        assert!(independent(&at(1e-2)));
+        assert!(independent(&at(2e-3)));
+        assert!(!independent(&at(1e-3)));
+        assert!(!independent(&at(1e-4)));
     }
 
     /// A Jordan block of size four (`lambda^2 I + lambda G + K` with `K =
