@@ -345,6 +345,21 @@ fn a_frequency_repeated_a_hundred_times_is_solved_on_both_routes() {
     let general = modal::general(&lin, speed).expect("the general route");
     assert!(skew.modes.iter().all(|m| m.lambda.re == 0.0));
     assert!(general.modes.iter().any(|m| m.lambda.re != 0.0));
+    // on either route each mode's conjugate is a mode with the conjugate
+    // shape, exactly (clusters and chains of close ones take their
+    // mirrors' vectors)
+    for m in [&skew, &general] {
+        for mode in &m.modes {
+            let mirror = mode.shape.map(|v| v.conj());
+            assert!(
+                m.modes
+                    .iter()
+                    .any(|o| o.lambda == mode.lambda.conj() && o.shape == mirror),
+                "no conjugate of the mode at {}",
+                mode.lambda
+            );
+        }
+    }
     for m in [&skew, &general] {
         assert_eq!(m.modes.len(), 2 * (system.dof() - 1));
         for mode in &m.modes {

@@ -56,8 +56,8 @@
 //! (Hessenberg reduction, multishift QR with aggressive early deflation,
 //! back-substitution on the Schur form), and per cluster of `k > 1`
 //! eigenvalues one LU of order `n - 1` and `O(n^2 k)` besides. The `modal`
-//! benchmark measures both up to 1000 absorbers (there about 2.7 s and
-//! 10 s on one core).
+//! benchmark measures both up to 1000 absorbers (there about 2 s and 8 s
+//! on one core).
 
 use crate::numeric::Tolerance;
 use crate::system::linear::{Linear, MU, X, Y};
@@ -835,7 +835,9 @@ pub const NEIGHBOUR: Tolerance = Tolerance::iterative(1e-3);
 /// the vectors are replaced by the Ritz vectors of their span (each to the
 /// slot whose eigenvalue is nearest its Ritz value; the eigenvalues are
 /// kept), if that span is invariant to within
-/// `bound`; otherwise they are left as they are. A chain of more than
+/// `bound`; otherwise they are left as they are. The chain at the
+/// conjugate eigenvalues of a chain already taken takes its conjugate
+/// vectors, as a cluster's mirror does. A chain of more than
 /// [`CHAIN`] clusters (a spectrum dense everywhere) is left too: its Ritz
 /// pairs would cost a singular value decomposition per cluster.
 fn neighbourhoods(
@@ -861,11 +863,24 @@ fn neighbourhoods(
             _ => chains.push(vec![c]),
         }
     }
+    // the chains already taken, for their mirrors: the matrix is real, so
+    // the chain at the conjugate eigenvalues takes the conjugate vectors
+    let mut taken: Vec<Vec<usize>> = Vec::new();
     for chain in chains
         .into_iter()
         .filter(|c| c.len() > 1 && c.len() <= CHAIN)
     {
         let slots: Vec<usize> = chain.iter().flat_map(|&c| clusters[c].clone()).collect();
+        if let Some(pairs) = taken
+            .iter()
+            .find_map(|earlier| mirrored(&found, earlier, &slots, largest))
+        {
+            for (d, c) in pairs {
+                found[d].0.1 = found[c].0.1.map(|v| v.conj());
+            }
+            continue;
+        }
+        taken.push(slots.clone());
         let start = DMatrix::from_columns(
             &slots
                 .iter()
@@ -918,6 +933,35 @@ fn neighbourhoods(
         }
     }
     found
+}
+
+/// The slots of `earlier` whose eigenvalues are the conjugates of those of
+/// `slots` (each within [`REPEAT`] of the largest, nearest first), as
+/// `(slot, earlier slot)` pairs; `None` unless every slot has one.
+fn mirrored(
+    found: &Found,
+    earlier: &[usize],
+    slots: &[usize],
+    largest: f64,
+) -> Option<Vec<(usize, usize)>> {
+    if earlier.len() != slots.len() {
+        return None;
+    }
+    let mut free = earlier.to_vec();
+    let mut pairs = Vec::with_capacity(slots.len());
+    for &d in slots {
+        let target = found[d].0.0.conj();
+        let k = (0..free.len()).min_by(|&a, &b| {
+            (found[free[a]].0.0 - target)
+                .norm()
+                .total_cmp(&(found[free[b]].0.0 - target).norm())
+        })?;
+        if (found[free[k]].0.0 - target).norm() > REPEAT.bound(largest) {
+            return None;
+        }
+        pairs.push((d, free.swap_remove(k)));
+    }
+    Some(pairs)
 }
 
 /// The eigenvalues and eigenvectors (columns, in the order of the values)
