@@ -181,6 +181,13 @@ pub enum ModalError {
     ExtraZero(f64),
 }
 
+/// The infinity norm (the largest row sum of moduli).
+fn inf(m: &DMatrix<f64>) -> f64 {
+    m.row_iter()
+        .map(|r| r.iter().map(|v| v.abs()).sum::<f64>())
+        .fold(0.0, f64::max)
+}
+
 fn norm1(m: &DMatrix<f64>) -> f64 {
     m.iter().map(|v| v.abs()).sum()
 }
@@ -389,11 +396,6 @@ fn modes_of(
             kt[(i, 0)] = 0.0;
         }
     }
-    let inf = |m: &DMatrix<f64>| {
-        m.row_iter()
-            .map(|r| r.iter().map(|v| v.abs()).sum::<f64>())
-            .fold(0.0, f64::max)
-    };
     let s = (inf(&kt) + inf(&gt).powi(2)).sqrt().max(f64::MIN_POSITIVE);
     // the first-order form without the rotation (index 0) and its rate
     let r = 2 * (n - 1);
@@ -1000,12 +1002,7 @@ fn skew_route(reduced: &DMatrix<f64>) -> Option<(Vec<C64>, DMatrix<C64>)> {
     let (w, z) = dense::skew_eigen(&s)?;
     let half = w.len();
     let lambda = |k: usize| C64::new(0.0, w[k]);
-    let norm = |a: &DMatrix<f64>| {
-        a.row_iter()
-            .map(|row| row.iter().map(|v| v.abs()).sum::<f64>())
-            .fold(0.0, f64::max)
-    };
-    let (nk, ng) = (norm(&k), norm(&g));
+    let (nk, ng) = (inf(&k), inf(&g));
     // x from b, and each mode's residual in the scaled Eq. (11), relative
     // to its terms; where one fails the round-off bound the general route
     // decides
