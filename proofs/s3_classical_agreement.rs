@@ -17,7 +17,9 @@
 //! tuned to `k`), and the rotational modes are the roots of
 //! `J_r + sum_g N_g I_g(nu) = 0` in the order `nu = w / Omega`: one between
 //! each two neighbouring group orders and one above the highest, `p` in
-//! all for `p` groups of distinct orders.
+//! all, `d` for groups at `d` distinct orders (groups at one order share
+//! a pole: their combination that cancels the torque is an absorber mode,
+//! x-mode-counts).
 //!
 //! Two claims. `s3-classical-agreement`: the rotation of the full model's
 //! steady response ([`crate::response`]), the rotor free to translate,
@@ -83,11 +85,11 @@ static MODES_META: Meta = Meta {
         equation: "",
         section: "§3.2",
     },
-    statement: r"\text{the full model's rotational modes, with the rotor free to translate, are the } p \text{ roots of } J_r + \textstyle\sum_g N_g I_g(\nu) = 0,\ I_g(\nu) = m_g (l_g + r_g)^2 \frac{n_g^2}{n_g^2 - \nu^2}",
+    statement: r"\text{the full model's rotational modes, with the rotor free to translate, are the } d \text{ roots of } J_r + \textstyle\sum_g N_g I_g(\nu) = 0,\ I_g(\nu) = m_g (l_g + r_g)^2 \frac{n_g^2}{n_g^2 - \nu^2} \text{ over the groups at } d \text{ distinct orders}",
     printed: r"\text{Taylor [8], Den Hartog [9], and Thomson [10] derived Eq. (23) and Newland [15] derived a nonlinear version of it. All of these works used a purely rotational degree of freedom model. The current derivation shows that Eq. (23) still holds for the more general model with rotor translation. The reason is the separation of modes into the three categories of translational, rotational, and absorber modes. Only rotational modes affect rotor rotation, and those modes are unchanged whether rotor translation is admitted or neglected.}",
     correction: None,
     reference: "the full model with the rotor free to translate: the number of its rotational modes (Im lambda > 0) and their orders |lambda| / Omega, from the modes of Eq. (11), classified",
-    candidate: "the purely rotational model with Den Hartog's effective inertias: p modes for p groups of distinct orders, at the roots of J_r + sum_g N_g I_g(nu) = 0",
+    candidate: "the purely rotational model with Den Hartog's effective inertias: one mode per distinct group order (groups at one order share a pole), at the roots of J_r + sum_g N_g I_g(nu) = 0",
     mutations: MUTATIONS,
 };
 
@@ -161,7 +163,8 @@ fn inertia(system: &System, nu: f64, form: Form) -> Option<(f64, f64)> {
 fn classical_orders(system: &System, form: Form) -> Vec<f64> {
     let mut poles: Vec<f64> = groups(system, form).iter().map(|g| g.3).collect();
     poles.sort_by(f64::total_cmp);
-    poles.dedup();
+    // groups at one order share a pole (their orders differ by round-off)
+    poles.dedup_by(|a, b| crate::system::layout::same_order(*a, *b));
     let f = |nu2: f64| inertia(system, nu2.sqrt(), form).map_or(f64::NAN, |(s, _)| s);
     let top = poles.last().copied().unwrap_or(1.0);
     let mut brackets: Vec<(f64, f64)> = poles

@@ -569,3 +569,116 @@ fn an_unbalanced_layout_has_its_modes_about_its_equilibrium() {
     let kinds = modes.kinds(&system);
     assert!(kinds.contains(&modal::classify::Kind::Mixed), "{kinds:?}");
 }
+
+/// The special values that the modal claims' statements and formulas treat
+/// apart, as features of a drawn layout.
+fn boundary_features(system: &System) -> Vec<&'static str> {
+    use cpva::system::layout::same_order;
+    let mut out = Vec::new();
+    let groups = system.groups();
+    let orders: Vec<f64> = groups
+        .iter()
+        .map(|g| system.absorbers[g[0]].order())
+        .collect();
+    let sizes: Vec<usize> = groups.iter().map(Vec::len).collect();
+    if orders
+        .iter()
+        .enumerate()
+        .any(|(i, a)| orders[..i].iter().any(|b| same_order(*a, *b)))
+    {
+        out.push("two groups at one order");
+    }
+    if orders.iter().any(|&n| same_order(n, 1.0)) {
+        out.push("a group at order 1");
+    }
+    if orders
+        .iter()
+        .any(|&n| same_order(n, n.round()) && !same_order(n, 1.0))
+    {
+        out.push("an integer order other than 1");
+    }
+    if orders
+        .iter()
+        .any(|&n| same_order(n, (n - 0.5).round() + 0.5))
+    {
+        out.push("a half-integer order");
+    }
+    if sizes.contains(&2) {
+        out.push("a pair");
+    }
+    if sizes.contains(&3) {
+        out.push("a group of three");
+    }
+    for (deg, name) in [
+        (0.0, "an offset of 0 deg"),
+        (45.0, "an offset of 45 deg"),
+        (90.0, "an offset of 90 deg"),
+    ] {
+        let beta = f64::to_radians(deg);
+        if groups
+            .iter()
+            .any(|g| (system.absorbers[g[0]].angle - beta).abs() < 1e-12)
+        {
+            out.push(name);
+        }
+    }
+    let critical = (system.rotor.bearing_stiffness / system.total_mass()).sqrt();
+    let ratio = system.rotor.speed / critical;
+    let across = cpva::system::strategy::ACROSS_CRITICAL;
+    if (ratio - (1.0 - across)).abs() < 1e-9 {
+        out.push("just below the bearing critical speed");
+    }
+    if (ratio - (1.0 + across)).abs() < 1e-9 {
+        out.push("just above the bearing critical speed");
+    }
+    out
+}
+
+/// The cases the modal claims draw at the binary's default reach the
+/// values their statements or formulas treat apart: groups sharing an
+/// order and order 1 (x-mode-counts' rule changes there, and the classical
+/// frequency equation's poles merge), pairs and groups of three (the
+/// smallest sizes the count rule and s3-mode-types speak of), integer and
+/// half-integer orders, the offsets 0, 45 and 90 degrees, and speeds just
+/// across the bearing critical speed. A rule that held only because its
+/// cases never went there would show here first.
+#[test]
+fn the_modal_claims_default_cases_reach_the_special_values() {
+    use cpva::claim::{RunConfig, draw_cases};
+    use cpva::proofs;
+    let wanted = [
+        "two groups at one order",
+        "a group at order 1",
+        "an integer order other than 1",
+        "a half-integer order",
+        "a pair",
+        "a group of three",
+        "an offset of 0 deg",
+        "an offset of 45 deg",
+        "an offset of 90 deg",
+        "just below the bearing critical speed",
+        "just above the bearing critical speed",
+    ];
+    let config = RunConfig::default();
+    let claims: [(&str, Vec<System>); 3] = [
+        (
+            "x-mode-counts",
+            draw_cases(&proofs::beyond::mode_counts::CLAIM, &config),
+        ),
+        (
+            "s3-mode-types",
+            draw_cases(&proofs::s3_mode_types::CLAIM, &config),
+        ),
+        (
+            "s3-classical-modes",
+            draw_cases(&proofs::s3_classical_agreement::MODES, &config),
+        ),
+    ];
+    for (id, cases) in &claims {
+        let seen: std::collections::BTreeSet<&str> =
+            cases.iter().flat_map(|s| boundary_features(s)).collect();
+        for w in wanted {
+            assert!(seen.contains(w), "{id}: no default case has {w}");
+        }
+    }
+}

@@ -485,7 +485,8 @@ fn the_rotation_is_the_same_with_the_translation_neglected() {
 #[test]
 fn the_classical_modes_claim_decides_every_layout_it_draws() {
     // layouts with a rotational mode in a cluster are not drawn; every
-    // drawn one is decided, with as many rotational modes as groups
+    // drawn one is decided, with as many rotational modes as distinct
+    // group orders (groups at one order share one: x-mode-counts)
     use cpva::claim::Check;
     use cpva::proofs::s3_classical_agreement::MODES;
     use proptest::strategy::ValueTree;
@@ -495,7 +496,8 @@ fn the_classical_modes_claim_decides_every_layout_it_draws() {
         let system = MODES.cases().new_tree(&mut runner).unwrap().current();
         if let Ok(r) = MODES.reference(&system) {
             decided += 1;
-            assert_eq!(r.values[0], system.groups().len() as f64);
+            let orders = cpva::proofs::beyond::mode_counts::by_order(&system, false).len();
+            assert_eq!(r.values[0], orders as f64);
         }
     }
     assert_eq!(decided, 64);

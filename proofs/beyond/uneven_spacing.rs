@@ -35,7 +35,7 @@
 //! their kinetic shares (as in s3-mode-types) and counted by kind as
 //! subspaces; only layouts whose classification is resolved (every rotor
 //! part a hundred times above or below its round-off bound) are drawn.
-//! Candidate: the counts of x-mode-counts' rule from the group sizes.
+//! Candidate: the counts of x-mode-counts' rule from the groups' orders and angles.
 
 use super::mode_counts::counted;
 use crate::claim::*;
@@ -56,7 +56,7 @@ static META: Meta = Meta {
     printed: r"\text{(not in the paper: its groups are evenly spaced)}",
     correction: None,
     reference: "the modes of Eq. (11) of a layout with one group of four to six absorbers moved to uneven but balanced angles (beta_i + eps d_i, eps from 0.02 to 0.25 rad, pivots moved by up to about 0.3 rad), classified by their kinetic shares (as in s3-mode-types) and counted by kind; resolved layouts only",
-    candidate: "the counts of x-mode-counts' rule from the group sizes, as for evenly spaced groups",
+    candidate: "the counts of x-mode-counts' rule from the groups' orders and angles, as for evenly spaced groups",
     mutations: &[
         Mutation {
             id: "mixed-like-mistuning",
@@ -198,14 +198,13 @@ impl Check for UnevenTypes {
     }
 
     fn candidate(&self, case: &UnevenCase, form: Form) -> Result<Candidate, Undecided> {
-        let sizes: Vec<usize> = case.system.groups().iter().map(Vec::len).collect();
-        let [rotational, translational, absorber, mixed] = counted(&sizes, Form::Printed);
+        let [rotational, translational, absorber, mixed] = counted(&case.system, Form::Printed);
         let counts = match form {
             Form::Mutant("mixed-like-mistuning") => {
                 [0, 0, absorber, mixed + rotational + translational]
             }
             Form::Mutant("absorber-modes-need-even-spacing") => {
-                let own = 2 * sizes[case.group].saturating_sub(3);
+                let own = 2 * case.system.groups()[case.group].len().saturating_sub(3);
                 [rotational, translational, absorber - own, mixed + own]
             }
             _ => [rotational, translational, absorber, mixed],
@@ -266,7 +265,7 @@ mod tests {
         let moved = respaced(&system, 0, &pattern, 0.2).expect("converges");
         let modes = modal::of(&moved).expect("balanced");
         assert!(resolved(&moved, &modes));
-        assert_eq!(census(&moved, &modes), counted(&[5, 3], Form::Printed));
+        assert_eq!(census(&moved, &modes), counted(&moved, Form::Printed));
         let mut spread = system.clone();
         for (k, &i) in system.groups()[0].iter().enumerate() {
             let n = spread.absorbers[i].order();

@@ -116,6 +116,16 @@ pub struct Absorber {
     pub damping: f64,
 }
 
+/// Two tuning orders closer than this, relative to the larger, are one
+/// order: absorbers written or drawn at one order get orders `sqrt(l / r)`
+/// that differ by the round-off of the square root and the quotient.
+pub const SAME_ORDER: f64 = 1e-9;
+
+/// Whether two tuning orders are one (see [`SAME_ORDER`]).
+pub fn same_order(a: f64, b: f64) -> bool {
+    (a - b).abs() <= SAME_ORDER * a.abs().max(b.abs())
+}
+
 impl Absorber {
     /// `l + r`: the distance of the mass from the centre at rest.
     pub fn arm(&self) -> f64 {

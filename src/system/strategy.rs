@@ -230,12 +230,62 @@ pub fn arb_system() -> impl Strategy<Value = crate::system::System> {
 /// classification resolves), rotor parameters over decades, and the speed
 /// from a tenth to five times the bearing critical speed `sqrt(k_r /
 /// m_tot)`, so that both sides of it are drawn.
+///
+/// The values the modal statements treat apart are drawn with positive
+/// probability (see [`arb_group_layout`]): groups sharing an order, order
+/// 1, integer and half-integer orders, offsets of 0, 45 and 90 degrees,
+/// and speeds just across the bearing critical speed.
 pub fn arb_balanced_system() -> impl Strategy<Value = crate::system::System> {
     arb_group_layout(2..=6, 0.5..6.0)
 }
 
+/// How far across the bearing critical speed the layouts of
+/// [`arb_group_layout`] are drawn, relative to it. At the critical speed
+/// itself the locked rotor's whirls in the rotating frame are at orders 0
+/// and 2, so its steady response there has no finite value, and the free
+/// model has a second zero eigenvalue near it (its stiffness loses
+/// definiteness): a speed no statement of the paper speaks of.
+pub const ACROSS_CRITICAL: f64 = 1e-3;
+
+/// A tuning order in `orders`: continuous most of the time, an integer of
+/// the range one time in eight, a half-integer one time in eight, and
+/// order 1 (where a whirl's coupling vanishes) one time in sixteen where
+/// the range holds it.
+pub fn arb_order(orders: std::ops::Range<f64>) -> BoxedStrategy<f64> {
+    let (lo, hi) = (orders.start, orders.end);
+    let grid = |offset: f64| -> Vec<f64> {
+        let first = (lo - offset).ceil() as i64;
+        (first..)
+            .map(|k| k as f64 + offset)
+            .take_while(|&n| n < hi)
+            .collect()
+    };
+    let mut choices: Vec<(u32, BoxedStrategy<f64>)> = vec![(12, orders.clone().boxed())];
+    for (weight, values) in [(2, grid(0.0)), (2, grid(0.5))] {
+        if !values.is_empty() {
+            choices.push((weight, prop::sample::select(values).boxed()));
+        }
+    }
+    if orders.contains(&1.0) {
+        choices.push((1, Just(1.0).boxed()));
+    }
+    prop::strategy::Union::new_weighted(choices).boxed()
+}
+
+/// An offset in degrees: anywhere one time in two, else 0, 45 or 90.
+pub fn arb_offset_deg() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        2 => 0.0f64..360.0,
+        1 => prop::sample::select(vec![0.0, 45.0, 90.0]),
+    ]
+}
+
 /// The layouts of [`arb_balanced_system`] with groups of `counts`
-/// absorbers tuned to `orders`.
+/// absorbers tuned to `orders` ([`arb_order`], offsets [`arb_offset_deg`]);
+/// one time in four a group after the first takes the order of the group
+/// before it (absorbers split over two radii), and one time in eight the
+/// rotor turns just across its bearing critical speed, [`ACROSS_CRITICAL`]
+/// below or above it.
 pub fn arb_group_layout(
     counts: std::ops::RangeInclusive<u32>,
     orders: std::ops::Range<f64>,
@@ -245,31 +295,44 @@ pub fn arb_group_layout(
         counts,
         arb_magnitude(-3.0, -1.0),
         0.1f64..1.0,
-        orders,
-        0.0f64..360.0,
+        arb_order(orders),
+        arb_offset_deg(),
+        prop::bool::weighted(0.25),
     )
-        .prop_map(|(count, mass, pivot_radius, order, offset_deg)| Group {
-            count,
-            mass,
-            pivot_radius,
-            path_radius: None,
-            tuning_order: Some(order),
-            offset_deg,
-            damping: 0.0,
+        .prop_map(|(count, mass, pivot_radius, order, offset_deg, shares)| {
+            let group = Group {
+                count,
+                mass,
+                pivot_radius,
+                path_radius: None,
+                tuning_order: Some(order),
+                offset_deg,
+                damping: 0.0,
+            };
+            (group, shares)
         });
+    let ratio = prop_oneof![
+        7 => arb_magnitude(-1.0, 0.7),
+        1 => prop::sample::select(vec![1.0 - ACROSS_CRITICAL, 1.0 + ACROSS_CRITICAL]),
+    ];
     (
         arb_magnitude(0.0, 3.0),
         arb_magnitude(-1.0, 2.0),
         arb_magnitude(3.0, 7.0),
-        arb_magnitude(-1.0, 0.7),
+        ratio,
         prop::collection::vec(group, 1..=3),
     )
         .prop_filter_map(
             "pivots must not coincide",
-            |(mass, inertia, bearing_stiffness, ratio, mut groups)| {
-                // the absorbers' masses were drawn relative to the rotor's
-                for g in &mut groups {
+            |(mass, inertia, bearing_stiffness, ratio, drawn)| {
+                let mut groups: Vec<Group> = Vec::with_capacity(drawn.len());
+                for (mut g, shares) in drawn {
+                    // the absorbers' masses were drawn relative to the rotor's
                     g.mass *= mass;
+                    if shares && let Some(before) = groups.last() {
+                        g.tuning_order = before.tuning_order;
+                    }
+                    groups.push(g);
                 }
                 rotor_at_ratio(mass, inertia, bearing_stiffness, ratio, groups, None)
             },
