@@ -14,8 +14,10 @@
 //! (13): `q = sum_i e_i conj(lambda_i) (conj(phi_i)^T F) phi_i /
 //! (i n Omega - lambda_i)` over every mode but the rigid-body pair, with
 //! `e_i = 1` (printed) or the mode's energy sign (corrected). The torque is left at
-//! zero: the rigid-body rotation, which Eq. (13) leaves out, would answer
-//! it; the in-plane force does not reach it in a balanced layout. Cases:
+//! zero, and the statement says so (in-plane forcing only): the rigid-body
+//! rotation, which Eq. (13) leaves out, would answer it; the in-plane force
+//! does not reach it in a balanced layout. The torque branch of Eq. (13) is
+//! not checked. Cases:
 //! balanced layouts whose modes the solve resolves, speeds on both sides
 //! of the bearing critical speed, an order drawn off every mode. Layouts
 //! with a mode of zero energy form (the undamped system flutters: modes of
@@ -38,7 +40,7 @@ static META: Meta = Meta {
         equation: "Eq. (13)",
         section: "§3",
     },
-    statement: r"\dot a_i - \lambda_i a_i = e_i\,\bar\lambda_i \bar\phi_i^T \mathbf F,\quad e_i = \bar{\mathbf u}_i^T \mathbf A \mathbf u_i = \pm 1",
+    statement: r"\dot a_i - \lambda_i a_i = e_i\,\bar\lambda_i \bar\phi_i^T \mathbf F,\quad e_i = \bar{\mathbf u}_i^T \mathbf A \mathbf u_i = \pm 1 \text{, for in-plane forcing (no torque on the rotor: the rigid-body rotation, which the sum leaves out, would answer one)}",
     printed: r"\dot{a}_i - \lambda_i a_i = \bar{\lambda}_i \bar{\phi}_i^T \mathbf{F}",
     correction: Some(Correction {
         latex: r"\dot a_i - \lambda_i a_i = e_i\,\bar\lambda_i \bar\phi_i^T \mathbf F \text{ with } e_i = \bar{\mathbf u}_i^T \mathbf A \mathbf u_i = \pm 1",
@@ -89,7 +91,7 @@ const ZERO: f64 = 1e-9;
 
 /// Whether a mode's energy form vanishes (it has left the imaginary axis:
 /// the undamped layout flutters), or the modes cannot be computed.
-fn flutters(system: &System) -> bool {
+pub fn flutters(system: &System) -> bool {
     let Ok(modes) = modal::of(system) else {
         return true;
     };
@@ -99,13 +101,39 @@ fn flutters(system: &System) -> bool {
         .any(|m| m.sign == 0)
 }
 
-struct Solved {
-    order: f64,
-    reference: DVector<C64>,
-    terms: Vec<(C64, C64, C64, i8, DVector<C64>)>,
+/// A forced case solved two ways: the forcing order, the model's steady
+/// response (rotor, then absorbers), and per mode but the rigid-body pair
+/// `(lambda_i, conj(phi_i)^T F, phi_i^T F, e_i, phi_i)` with the
+/// energy-normalized shapes.
+pub struct Solved {
+    /// The forcing order.
+    pub order: f64,
+    /// The model's steady response.
+    pub reference: DVector<C64>,
+    /// The modes' terms.
+    pub terms: Vec<(C64, C64, C64, i8, DVector<C64>)>,
+}
+
+impl Solved {
+    /// Eq. (13)'s steady superposition with the energy signs (the
+    /// corrected form), over every mode but the rigid-body pair.
+    pub fn superposition(&self, omega: f64) -> DVector<C64> {
+        let w = C64::new(0.0, self.order * omega);
+        let mut q = DVector::from_element(self.reference.len(), C64::new(0.0, 0.0));
+        for (lambda, projection, _, sign, phi) in &self.terms {
+            q += phi * (lambda.conj() * projection * f64::from(*sign) / (w - lambda));
+        }
+        q
+    }
 }
 
 fn solve(case: &ForcedCase) -> Result<Solved, Undecided> {
+    solve_with_torque(case, C64::new(0.0, 0.0))
+}
+
+/// The case solved with a torque `torque` on the rotor beside its in-plane
+/// force (Eq. (13)'s projection then has the term `conj(mu_i) T`).
+pub fn solve_with_torque(case: &ForcedCase, torque: C64) -> Result<Solved, Undecided> {
     let system = &case.system;
     let modes = modal::of(system).map_err(|e| Undecided(e.to_string()))?;
     let omega = system.rotor.speed;
@@ -133,7 +161,7 @@ fn solve(case: &ForcedCase) -> Result<Solved, Undecided> {
         order,
         fx: f[0],
         fy: f[1],
-        torque: C64::new(0.0, 0.0),
+        torque,
     };
     let plant = Plant::of(system).map_err(|e| Undecided(e.to_string()))?;
     let steady = plant.steady(&h).map_err(|e| Undecided(e.to_string()))?;
@@ -151,10 +179,10 @@ fn solve(case: &ForcedCase) -> Result<Solved, Undecided> {
             )));
         }
         let phi = m.u.rows(n, n).into_owned();
-        let (px, py) = (phi[0], phi[1]);
-        // conj(phi)^T F and phi^T F over the rotor rows x, y
-        let projection = px.conj() * f[0] + py.conj() * f[1];
-        let plain = px * f[0] + py * f[1];
+        let (px, py, pmu) = (phi[0], phi[1], phi[2]);
+        // conj(phi)^T F and phi^T F over the rotor rows x, y, mu
+        let projection = px.conj() * f[0] + py.conj() * f[1] + pmu.conj() * torque;
+        let plain = px * f[0] + py * f[1] + pmu * torque;
         terms.push((m.lambda, projection, plain, m.sign, phi));
     }
     Ok(Solved {

@@ -9,15 +9,30 @@
 //! rotational (no translation), translational (no rotation), an absorber
 //! mode (no rotor motion), or mixed (both). Counted, conjugates included.
 //! Candidate: the sentence, which says that no mode is mixed. Balanced
-//! layouts of groups of two to six absorbers, speeds on both sides of the
-//! bearing critical speed. How many of each kind there are is claim
-//! x-mode-counts. A layout with single absorbers, or groups of one, is not
-//! balanced and is outside the paper's symmetric setting: not drawn; nor is
-//! a layout whose modes the solve does not resolve
-//! ([`crate::modal::classify::RESOLVED`]).
+//! layouts of groups of two to six absorbers (`N_g >= 2`: a group of one
+//! is not balanced and is outside the paper's symmetric setting; nor are
+//! single absorbers), speeds on both sides of the bearing critical speed
+//! and at it, groups sharing an order, order 1 among the orders. How many
+//! of each kind there are is claim x-mode-counts. A layout whose modes the
+//! solve does not resolve ([`crate::modal::classify::RESOLVED`]) is not
+//! drawn.
+//!
+//! "No mixed mode" is a category, and a detector that never sees a mixed
+//! mode would confirm it on every layout. So each case carries a twin on
+//! which the category must come out the other way: the same layout with
+//! one absorber of its first group retuned by a part in [`TWIN_SPREAD`]
+//! (its arm kept, so the twin stays balanced). The group is then not
+//! symmetric, its uniform and whirl patterns couple through that absorber,
+//! and the twin must have mixed modes, though they move the rotor's other
+//! part only by about the mistuning: the claim holds only when the layout
+//! has no mixed mode and its twin has some. (A twin whose census is not
+//! resolved is not drawn.) The census's decisions are data
+//! ([`crate::modal::classify::Detector`]), and the tests plant slips in
+//! them (the joint rank replaced by the sum of the separate ranks, the
+//! absent threshold raised a millionfold) and show the claim fails.
 
 use crate::claim::*;
-use crate::modal::classify::{Kind, census};
+use crate::modal::classify::{Detector, Kind, census_by, resolved};
 use crate::modal::strategy::arb_resolved_system;
 use crate::modal::{self};
 use crate::system::System;
@@ -30,11 +45,11 @@ static META: Meta = Meta {
         equation: "",
         section: "§3",
     },
-    statement: r"\text{every mode of a layout of balanced groups is rotational (the rotor does not translate), translational (it does not turn) or an absorber mode (it is at rest)}",
+    statement: r"\text{every mode of a layout of balanced groups } (N_g \ge 2) \text{ is rotational (the rotor does not translate), translational (it does not turn) or an absorber mode (it is at rest); one absorber retuned, some mode is mixed}",
     printed: r"\text{There are only three mode types for the rotor-absorber system [6,7]: rotational, translational, and absorber modes. The rotational modes contain pure rotation (no translation) of the rotor, and the translational modes contain pure translation (no rotation) of the rotor. No rotor motion exists in the absorber modes.}",
     correction: None,
-    reference: "the modes of Eq. (11), classified by the shares of their kinetic norm (translation m_tot |x, y|^2, rotation J |mu|^2, absorbers sum m |s|^2; a part below the round-off of its eigenvector is absent), counted by kind, inside a cluster of close eigenvalues as ranks of subspaces",
-    candidate: "the sentence: no mode both translates and turns the rotor (the counts of the three types are not stated)",
+    reference: "the modes of Eq. (11), classified by the shares of their kinetic norm (translation m_tot |x, y|^2, rotation J |mu|^2, absorbers sum m |s|^2; a part below the round-off of its eigenvector is absent), counted by kind, inside a cluster of close eigenvalues as ranks of subspaces; and whether the twin (one absorber of the first group retuned by a part in TWIN_SPREAD, its arm kept) has a mixed mode",
+    candidate: "the sentence: no mode both translates and turns the rotor (the counts of the three types are not stated); and the twin with one absorber retuned has a mixed mode",
     mutations: &[
         Mutation {
             id: "two-types",
@@ -47,11 +62,43 @@ static META: Meta = Meta {
     ],
 };
 
-/// The claim.
-pub struct ModeTypes;
+/// How far the twin's absorber is retuned: `n (1 + TWIN_SPREAD)`.
+pub const TWIN_SPREAD: f64 = 1e-4;
+
+/// The twin of a layout: the first absorber of its first group retuned by
+/// [`TWIN_SPREAD`], its arm kept.
+pub fn twin(system: &System) -> System {
+    let mut out = system.clone();
+    if let Some(&first) = system.groups().first().and_then(|g| g.first()) {
+        let n = out.absorbers[first].order();
+        out.absorbers[first].retune_keeping_arm(n * (1.0 + TWIN_SPREAD));
+    }
+    out
+}
+
+/// Resolved layouts whose twin is resolved too.
+pub fn arb_twinned_system() -> impl Strategy<Value = System> {
+    arb_resolved_system().prop_filter("the twin's census is not resolved", |s| {
+        let t = twin(s);
+        modal::of(&t).is_ok_and(|m| resolved(&t, &m))
+    })
+}
+
+/// The claim, with the census's decisions it is judged by.
+pub struct ModeTypes {
+    detector: Detector,
+}
+
+impl ModeTypes {
+    /// The claim judged by `detector` (the catalogue's uses
+    /// [`Detector::STANDARD`]; the tests plant slips).
+    pub const fn with_detector(detector: Detector) -> Self {
+        ModeTypes { detector }
+    }
+}
 
 /// The catalogue entry.
-pub static CLAIM: ModeTypes = ModeTypes;
+pub static CLAIM: ModeTypes = ModeTypes::with_detector(Detector::STANDARD);
 
 impl Check for ModeTypes {
     type Case = System;
@@ -61,20 +108,31 @@ impl Check for ModeTypes {
     }
 
     fn cases(&self) -> BoxedStrategy<System> {
-        arb_resolved_system().boxed()
+        arb_twinned_system().boxed()
     }
 
     fn reference(&self, system: &System) -> Result<Reference, Undecided> {
         let modes = modal::of(system).map_err(|e| Undecided(e.to_string()))?;
-        Ok(Reference::counts(&census(system, &modes)))
+        let twin = twin(system);
+        let twin_modes = modal::of(&twin).map_err(|e| Undecided(format!("the twin: {e}")))?;
+        let [r, t, a, m] = census_by(system, &modes, self.detector);
+        let twin_mixed = census_by(&twin, &twin_modes, self.detector)[3];
+        Ok(Reference::counts(&[
+            r,
+            t,
+            a,
+            m,
+            usize::from(twin_mixed > 0),
+        ]))
     }
 
     fn candidate(&self, _system: &System, form: Form) -> Result<Candidate, Undecided> {
         let mixed = Some(0);
+        let twin_mixed = Some(1);
         Ok(Candidate::counts(&match form {
-            Form::Mutant("two-types") => [None, None, Some(0), mixed],
-            Form::Mutant("rigid-rotation-only") => [Some(0), None, None, mixed],
-            _ => [None, None, None, mixed],
+            Form::Mutant("two-types") => [None, None, Some(0), mixed, twin_mixed],
+            Form::Mutant("rigid-rotation-only") => [Some(0), None, None, mixed, twin_mixed],
+            _ => [None, None, None, mixed, twin_mixed],
         }))
     }
 
@@ -83,6 +141,9 @@ impl Check for ModeTypes {
     }
 
     fn component(&self, _system: &System, index: usize) -> String {
-        format!("number of {} modes", Kind::ALL[index].name())
+        match Kind::ALL.get(index) {
+            Some(kind) => format!("number of {} modes", kind.name()),
+            None => "the twin (one absorber retuned) has a mixed mode".into(),
+        }
     }
 }

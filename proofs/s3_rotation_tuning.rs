@@ -26,7 +26,7 @@ static META: Meta = Meta {
     statement: r"\text{on the full model, with the rotor free to translate, one group tuned to } jN \text{ makes } E_j = 0 \text{, at any speed and for any forces}",
     printed: r"\text{When the absorbers are tuned to the } jN \text{ th order } (n_g = jN)\text{, } E_j \text{ vanishes, and hence the rotor rotational vibration is eliminated at this excitation order. Unlike rotor translation, rotor rotation can be eliminated with a single group of absorbers.}",
     correction: None,
-    reference: "the full model's steady rotor rotation |mu| at orders jN and (j + 1) N (exact at exact tuning, the rotor free to translate), each relative to the same rotor with its absorbers locked, driven by the substructure loads of §2 summed directly",
+    reference: "the full model's steady rotor rotation |mu| at orders jN and (j + 1) N (exact at exact tuning, the rotor free to translate), each relative to the same rotor with its absorbers locked, driven by the substructure loads of §2 summed directly; the verdict rests on the tuned group's own rows of Eq. (8) (at exact tuning their sum constrains the rotation at the order to zero whatever the rest of the model), and does not test the rest: the model's terms are claims eq08 and eq16",
     candidate: "the sentence: zero at an order kN where a group is tuned to it, nothing where none is",
     mutations: &[
         Mutation {

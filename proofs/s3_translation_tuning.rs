@@ -43,7 +43,7 @@ static META: Meta = Meta {
         kind: ErratumKind::LimitOfValidity,
         difference: r"\text{the printed removal fails exactly where the group tuned to the order is a pair}",
     }),
-    reference: "the full model's steady rotor translation sqrt(|x|^2 + |y|^2) at orders jN - 1 and jN + 1 (exact at exact tuning), each relative to the same rotor with its absorbers locked, driven by the substructure loads of §2 summed directly over the substructures",
+    reference: "the full model's steady rotor translation sqrt(|x|^2 + |y|^2) at orders jN - 1 and jN + 1 (exact at exact tuning), each relative to the same rotor with its absorbers locked, driven by the substructure loads of §2 summed directly over the substructures; the verdict rests on the tuned groups' own rows of Eq. (8) (at exact tuning they constrain the rotor's two whirls at the order, so the amplitude vanishes whatever the rest of the model), and does not test the rest: the model's terms are claims eq08 and eq16",
     candidate: "the sentences: zero at jN - 1 where a group is tuned there, zero at jN + 1 where one is tuned there, nothing where none is (corrected: nothing where the tuned group is a pair)",
     mutations: &[
         Mutation {

@@ -37,8 +37,12 @@
 //! measured there (as the substructure loads drive them): the forward
 //! whirl at `jN - 1` (the paper's `A_j`), the rotation at `jN` (`E_j`), the
 //! backward whirl at `jN + 1` (`B_j`), each over the locked rotor's; 1
-//! where its modulus is below 1, 0 where not. Printed: all three below.
-//! Corrected: below exactly where the law's term is below 0 or above 2.
+//! where its modulus is below 1, 0 where not, and the modulus itself.
+//! Printed: all three below (the sentence states no value). Corrected:
+//! below exactly where the law's term is below 0 or above 2, and each
+//! modulus at `|1 / (1 - t)|`: the law's value is compared, not only its
+//! category, so that a slip in `t` that leaves every category as it was
+//! (a factor of 0.4 to 1.8 did, on the drawn cases) still fails.
 //! Cases: one group of three to six absorbers tuned between `jN - 1` and
 //! `jN + 1`, `jN` from 16 to 120 (large by any reading of the sentence),
 //! absorber masses from a thousandth to a tenth of the rotor's each, speeds
@@ -49,7 +53,7 @@
 //! held by a test (`tests/response.rs`), not by the claim, whose candidate
 //! is the exact law.
 
-use super::s4_common::terms;
+use super::s4_common::{law_check_conditioning, terms};
 use crate::claim::*;
 use crate::response::{Harmonic, Plant};
 use crate::system::strategy::{arb_magnitude, rotor_at_ratio};
@@ -73,8 +77,8 @@ static META: Meta = Meta {
         kind: ErratumKind::LimitOfValidity,
         difference: r"\text{the printed reduction fails exactly where some amplitude's coupling term lies between 0 and 2}",
     }),
-    reference: "the full model's steady response to a random forcing of the measured component at jN - 1, jN, jN + 1: the forward whirl at jN - 1 (A_j), the rotation at jN (E_j), the backward whirl at jN + 1 (B_j), each over the same rotor's with its absorbers locked: 1 where its modulus is below 1, 0 where not",
-    candidate: "all three below the locked level (corrected: below exactly where the law's coupling term is below 0 or above 2)",
+    reference: "the full model's steady response to a random forcing of the measured component at jN - 1, jN, jN + 1: the forward whirl at jN - 1 (A_j), the rotation at jN (E_j), the backward whirl at jN + 1 (B_j), each over the same rotor's with its absorbers locked: 1 where its modulus is below 1, 0 where not, and the modulus itself",
+    candidate: "all three below the locked level (corrected: below exactly where the law's coupling term is below 0 or above 2, and each at |1 / (1 - t)| of the locked level)",
     mutations: &[
         Mutation {
             id: "whirl-swapped",
@@ -219,6 +223,31 @@ impl CompromiseCase {
     }
 }
 
+/// The candidate from the three coupling terms `t` under a form: for each
+/// amplitude whether it is below the locked rotor's, and (where the form
+/// states a value: every form but the printed, which says only "small")
+/// its value `|1 / (1 - t)|`, so that the law is compared and not only its
+/// category.
+pub fn law_candidate(t: [f64; 3], form: Form) -> Candidate {
+    let below = |t: f64| match form {
+        Form::Printed => true,
+        Form::Mutant("first-order") => t.abs() > 1.0,
+        Form::Mutant("past-resonance") => !(0.0..=1.0).contains(&t),
+        _ => !(0.0..=2.0).contains(&t),
+    };
+    let mut values: Vec<Option<f64>> = t
+        .iter()
+        .map(|&t| Some(f64::from(u8::from(below(t)))))
+        .collect();
+    let law = |t: f64| match form {
+        Form::Mutant("first-order") => (1.0 / t).abs(),
+        _ => (1.0 / (1.0 - t)).abs(),
+    };
+    values.extend(t.iter().map(|&t| (form != Form::Printed).then(|| law(t))));
+    let scale = values.iter().flatten().fold(1.0f64, |m, v| m.max(v.abs()));
+    Candidate { values, scale }
+}
+
 fn arb_case() -> impl Strategy<Value = CompromiseCase> {
     let forces = prop::array::uniform3((-1.0f64..1.0, -1.0f64..1.0))
         .prop_filter("a forcing at each order", |f| {
@@ -294,20 +323,17 @@ impl Check for CompromiseTuning {
 
     fn reference(&self, case: &CompromiseCase) -> Result<Reference, Undecided> {
         let ratios = case.ratios().map_err(Undecided)?;
-        let flags = ratios.map(|r| usize::from(r < 1.0));
-        Ok(Reference::counts(&flags))
+        let mut values: Vec<f64> = ratios
+            .iter()
+            .map(|&r| f64::from(u8::from(r < 1.0)))
+            .collect();
+        values.extend(ratios);
+        let scale = ratios.iter().fold(1.0f64, |m, r| m.max(*r));
+        Ok(Reference { values, scale })
     }
 
     fn candidate(&self, case: &CompromiseCase, form: Form) -> Result<Candidate, Undecided> {
-        let below = |t: f64| match form {
-            Form::Printed => true,
-            Form::Mutant("first-order") => t.abs() > 1.0,
-            Form::Mutant("past-resonance") => !(0.0..=1.0).contains(&t),
-            _ => !(0.0..=2.0).contains(&t),
-        };
-        Ok(Candidate::counts(
-            &case.coupling(form).map(|t| Some(usize::from(below(t)))),
-        ))
+        Ok(law_candidate(case.coupling(form), form))
     }
 
     fn declared(&self, case: &CompromiseCase) -> Result<Declared<f64>, Undecided> {
@@ -318,8 +344,16 @@ impl Check for CompromiseTuning {
         ))
     }
 
-    fn tolerance(&self, _case: &CompromiseCase) -> Tolerance {
-        Tolerance::exact()
+    fn tolerance(&self, case: &CompromiseCase) -> Tolerance {
+        // the values: round-off of the solves and of the law, amplified by
+        // the cancellations they carry at each of the three orders (as in
+        // s4-detuning-amplitude); the categories differ by 1, far above it
+        let factor = case
+            .orders()
+            .iter()
+            .map(|&k| law_check_conditioning(&case.system, k))
+            .fold(1.0f64, f64::max);
+        Tolerance::roundoff(64 * case.system.dof()).scaled(factor)
     }
 
     fn component(&self, case: &CompromiseCase, index: usize) -> String {
@@ -329,9 +363,12 @@ impl Check for CompromiseTuning {
                 "forward whirl at jN - 1 = {minus} (A_j) below the locked rotor's (1) or not (0)"
             ),
             1 => format!("rotation at jN = {jn} (E_j) below the locked rotor's (1) or not (0)"),
-            _ => format!(
+            2 => format!(
                 "backward whirl at jN + 1 = {plus} (B_j) below the locked rotor's (1) or not (0)"
             ),
+            3 => format!("|A_j| over the locked rotor's at jN - 1 = {minus}"),
+            4 => format!("|E_j| over the locked rotor's at jN = {jn}"),
+            _ => format!("|B_j| over the locked rotor's at jN + 1 = {plus}"),
         }
     }
 }

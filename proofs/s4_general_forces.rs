@@ -39,7 +39,7 @@ static META: Meta = Meta {
     statement: r"\text{a group of } N_g \ge 3 \text{ tuned to an order } n \ge 2 \text{ holds the rotor still at } n\Omega \text{ for any } F_x, F_y, T \text{ at that order}",
     printed: r"\text{More generally, the absorbers can be designed to counteract vibrations resulting from periodic external forces and torques not arising from cyclically symmetric substructures. These forces and torques should first be expressed in the rotating basis } \{\mathbf{e}_1^0, \mathbf{e}_2^0\} \text{ as done in Eqs. (1a), (1b), (2a), (2b), (3), (4), (5). The subsequent derivations of the optimal absorber tuning order are identical.}",
     correction: None,
-    reference: "the full model's steady response to a random harmonic of F_x, F_y, T (complex, no substructures) at an integer order n from 2 to 12, with a group of three to six absorbers tuned to n: the rotor's translation and rotation relative to the locked rotor's",
+    reference: "the full model's steady response to a random harmonic of F_x, F_y, T (complex, no substructures) at an integer order n from 2 to 12, with a group of three to six absorbers tuned to n: the rotor's translation and rotation relative to the locked rotor's; the verdict rests on the tuned group's own rows of Eq. (8) (three independent constraints on the rotor at its order, whatever forces the rotor), and does not test the rest of the model: its terms are claims eq08 and eq16",
     candidate: "the paragraph read on the model: the group tuned to the forcing order leaves no rotor motion at it",
     mutations: &[
         Mutation {

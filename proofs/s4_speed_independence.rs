@@ -32,7 +32,7 @@ static META: Meta = Meta {
     statement: r"\text{a group tuned to an order of harmonic } j \text{ removes its amplitude at every speed } \Omega \text{ (the pendulum's frequency is } n \Omega\text{)}",
     printed: r"\text{According to Eqs. (18a), (18b), (18c) and (23), the rotor vibration amplitudes can be reduced at any rotor speed by tuning the absorber properly to the orders specified above. With zero damping in the system and perfect tuning of the absorbers, the rotor vibrations in Eqs. (18a), (18b), (18c) and (23) at the chosen order are zero at any speed. Thus, the optimal tuning orders of the absorbers for rotor translational and rotational vibration reductions are independent on the system rotor speed.}",
     correction: None,
-    reference: "the full model's steady response to the substructure loads at five speeds (0.05 to 20 times the case's) on the same layout: at each tuned order of harmonic j, the tuned amplitude over the locked rotor's at that speed",
+    reference: "the full model's steady response to the substructure loads at five speeds (0.05 to 20 times the case's) on the same layout: at each tuned order of harmonic j, the tuned amplitude over the locked rotor's at that speed; the verdict rests on the tuned groups' own rows of Eq. (8), whose constraints at exact tuning hold at every speed, and does not test the rest of the model: its terms are claims eq08 and eq16",
     candidate: "zero at every speed",
     mutations: &[Mutation {
         id: "fixed-frequency",

@@ -50,7 +50,7 @@ static META: Meta = Meta {
         kind: ErratumKind::LimitOfValidity,
         difference: r"\text{the printed count fails exactly where the group tuned to } jN - 1 \text{ or } jN + 1 \text{ is a pair}",
     }),
-    reference: "the full model's steady response to the substructure loads of §2 at orders jN - 1, jN, jN + 1 (exact at exact tuning), each amplitude (translation at jN -+ 1, rotation at jN) relative to the same rotor with its absorbers locked: 1 where it is removed (at most the round-off the tuning claims allow), 0 where not",
+    reference: "the full model's steady response to the substructure loads of §2 at orders jN - 1, jN, jN + 1 (exact at exact tuning), each amplitude (translation at jN -+ 1, rotation at jN) relative to the same rotor with its absorbers locked: 1 where it is removed (at most the round-off the tuning claims allow), 0 where not; the verdict rests on the tuned groups' own rows of Eq. (8) (the rank of their constraints at each order), and does not test the rest of the model: its terms are claims eq08 and eq16",
     candidate: "removed exactly where a group is tuned to the order (corrected: for the translation, a group of three or more)",
     mutations: &[
         Mutation {

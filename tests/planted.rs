@@ -259,3 +259,106 @@ fn a_printed_form_repaired_in_place_fails() {
         "the shared orders left out",
     );
 }
+
+// Slips planted in the detectors themselves: a categorical claim must
+// fail when what decides its category is broken, not only when its
+// candidate is.
+
+fn assert_detector_slip_fails(claim: &dyn Claim, what: &str) {
+    let r = claim.run(&config());
+    assert_eq!(
+        r.verdict,
+        Verdict::Fails,
+        "{} with {what}: {:?}",
+        r.id,
+        r.undecided
+    );
+}
+
+/// Without a slip the detector as data is the census as built.
+#[test]
+fn the_standard_detector_leaves_the_mode_types_holding() {
+    use cpva::modal::classify::Detector;
+    use proofs::s3_mode_types::ModeTypes;
+    static STANDARD: ModeTypes = ModeTypes::with_detector(Detector::STANDARD);
+    let r = STANDARD.run(&config());
+    assert_eq!(r.verdict, Verdict::HoldsNumerically, "{:?}", r.undecided);
+}
+
+/// The joint rank of a cluster's rotor part replaced by the sum of the
+/// separate ranks of translation and rotation: no mode can be counted
+/// mixed, and the twin shows it.
+#[test]
+fn mode_types_with_the_joint_rank_replaced_by_the_sum_fail() {
+    use cpva::modal::classify::Detector;
+    use proofs::s3_mode_types::ModeTypes;
+    static SLIPPED: ModeTypes = ModeTypes::with_detector(Detector {
+        joint_rank: false,
+        ..Detector::STANDARD
+    });
+    assert_detector_slip_fails(&SLIPPED, "the joint rank replaced by the sum");
+}
+
+/// The absent threshold raised a millionfold: the twin's mixed parts
+/// (about the mistuning, a part in ten thousand) are taken for round-off.
+#[test]
+fn mode_types_with_the_absent_threshold_raised_a_millionfold_fail() {
+    use cpva::modal::classify::Detector;
+    use proofs::s3_mode_types::ModeTypes;
+    static SLIPPED: ModeTypes = ModeTypes::with_detector(Detector {
+        absent_factor: 1e6,
+        ..Detector::STANDARD
+    });
+    assert_detector_slip_fails(&SLIPPED, "the absent threshold raised a millionfold");
+}
+
+/// s4-compromise-tuning's law with its coupling term `t` scaled by a
+/// factor in every form but the printed one (which states no law).
+struct ScaledCoupling(f64);
+
+impl Check for ScaledCoupling {
+    type Case = proofs::s4_compromise_tuning::CompromiseCase;
+    fn meta(&self) -> &Meta {
+        Check::meta(&proofs::s4_compromise_tuning::CLAIM)
+    }
+    fn cases(&self) -> BoxedStrategy<Self::Case> {
+        proofs::s4_compromise_tuning::CLAIM.cases()
+    }
+    fn counterexample(&self) -> Option<Self::Case> {
+        proofs::s4_compromise_tuning::CLAIM.counterexample()
+    }
+    fn reference(&self, case: &Self::Case) -> Result<Reference, Undecided> {
+        proofs::s4_compromise_tuning::CLAIM.reference(case)
+    }
+    fn candidate(&self, case: &Self::Case, form: Form) -> Result<Candidate, Undecided> {
+        if form == Form::Printed {
+            return proofs::s4_compromise_tuning::CLAIM.candidate(case, form);
+        }
+        let t = case.coupling(form).map(|t| self.0 * t);
+        Ok(proofs::s4_compromise_tuning::law_candidate(t, form))
+    }
+    fn declared(&self, case: &Self::Case) -> Result<Declared<f64>, Undecided> {
+        proofs::s4_compromise_tuning::CLAIM.declared(case)
+    }
+    fn tolerance(&self, case: &Self::Case) -> Tolerance {
+        proofs::s4_compromise_tuning::CLAIM.tolerance(case)
+    }
+}
+
+/// Scaling the law's coupling term by 0.4 or 1.8 changed no category on
+/// the drawn cases; the law's value is compared, so the slip fails. By a
+/// factor of 1 the wrapper leaves the claim an erratum.
+#[test]
+fn the_compromise_law_with_its_coupling_scaled_fails() {
+    let r = ScaledCoupling(1.0).run(&config());
+    assert_eq!(r.verdict, Verdict::Erratum, "{:?}", r.undecided);
+    for factor in [0.4, 0.9, 1.1, 1.8] {
+        let r = ScaledCoupling(factor).run(&config());
+        assert_eq!(
+            r.verdict,
+            Verdict::Fails,
+            "t scaled by {factor}: {:?}",
+            r.undecided
+        );
+    }
+}

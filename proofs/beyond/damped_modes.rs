@@ -29,11 +29,13 @@
 //! frequency, as x-mode-purity selects). Candidate: `Re (lambda_0 + delta
 //! lambda)` from the undamped mode ([`crate::modal::of`]), for modes on
 //! the imaginary axis to round-off (a fluttering layout's modes are left
-//! out: the formula needs `lambda_0 = i omega`). Tolerance: the second
-//! order, the shift over the gap to the next mode (at most `1e-3` of the
-//! shift for the modes chosen), a stated thousandth of the largest shift;
-//! a mode whose own shift is much smaller than the largest is checked the
-//! more loosely. Repeated modes (clusters) are not covered: damping splits
+//! out: the formula needs `lambda_0 = i omega`). Tolerance: from the
+//! check's own error terms on each case, the second order (ten times the
+//! square of the largest shift over the mode's gap to the nearest other
+//! eigenvalue) and the round-off of the damped solve's eigenvalue (that of
+//! the largest eigenvalue times the mode's separation); the largest over
+//! the modes chosen. (It was a stated thousandth of the largest shift, a
+//! thousand times more than the residuals needed.) Repeated modes (clusters) are not covered: damping splits
 //! them by degenerate perturbation, which the formula is not. The dense
 //! damped solve is the same solver as the undamped one with the dampers
 //! added (`tests/modal.rs` holds its shapes to the damped equation).
@@ -98,6 +100,11 @@ pub struct DampedCase {
 /// The damping's size relative to critical at the largest frequency.
 const KAPPA: f64 = 1e-6;
 
+/// The factor on the second-order estimate `|delta lambda|^2 / gap` in the
+/// tolerance: the estimate is of the order of the neglected term, not a
+/// bound on it.
+const SECOND_ORDER: f64 = 10.0;
+
 impl DampedCase {
     /// The layout with its dampers, for the largest undamped frequency
     /// `omega_max`.
@@ -111,11 +118,13 @@ impl DampedCase {
     }
 }
 
-/// Undamped modes `(lambda_0, phi)`, and the largest frequency.
-type Separated = (Vec<(C64, DVector<C64>)>, f64);
+/// Undamped modes `(lambda_0, phi, separation)` (the separation of
+/// [`modal::Modes::separation`], the largest `|lambda|` over the distance
+/// to the nearest other eigenvalue), and the largest frequency.
+type Separated = (Vec<(C64, DVector<C64>, f64)>, f64);
 
-/// The well-separated undamped modes `(lambda_0, phi)` of a layout with
-/// `Im lambda_0 > 0`, and the largest frequency.
+/// The well-separated undamped modes `(lambda_0, phi, separation)` of a
+/// layout with `Im lambda_0 > 0`, and the largest frequency.
 fn separated(system: &System) -> Result<Separated, Undecided> {
     let modes = modal::of(system).map_err(|e| Undecided(e.to_string()))?;
     let largest = modes
@@ -132,7 +141,7 @@ fn separated(system: &System) -> Result<Separated, Undecided> {
     };
     let chosen = standing_apart(system, &modes)
         .filter(|m| m.lambda.im > 0.0 && on_axis(m))
-        .map(|m| (m.lambda, m.shape.clone()))
+        .map(|m| (m.lambda, m.shape.clone(), modes.separation(m.cluster)))
         .collect();
     Ok((chosen, largest))
 }
@@ -208,7 +217,7 @@ impl Check for DampedModes {
         let damped = case.damped(largest);
         let modes = modal::damped(&damped).map_err(|e| Undecided(e.to_string()))?;
         let mut values = Vec::with_capacity(chosen.len());
-        for (lambda, _) in &chosen {
+        for (lambda, _, _) in &chosen {
             let nearest = modes
                 .modes
                 .iter()
@@ -227,24 +236,41 @@ impl Check for DampedModes {
         let damped = case.damped(largest);
         let shifts: Vec<C64> = chosen
             .iter()
-            .map(|(lambda, phi)| shift(&damped, *lambda, phi, form))
+            .map(|(lambda, phi, _)| shift(&damped, *lambda, phi, form))
             .collect();
         let values = chosen
             .iter()
             .zip(&shifts)
-            .map(|((lambda, _), d)| (lambda + d).re)
+            .map(|((lambda, _, _), d)| (lambda + d).re)
             .collect();
         // the size of the shifts (not of lambda_0's round-off real part)
         let scale = shifts.iter().fold(0.0f64, |m, d| m.max(d.norm()));
         Ok(Candidate::all(values, scale))
     }
 
-    fn tolerance(&self, _case: &DampedCase) -> Tolerance {
-        // the second order is the shift over the gap to the next mode, at
-        // most 1e-3 of the shift for the modes chosen (seeds 1-20 at 128
-        // cases: within 2.8e-8 of the largest decay rate; before fluttering
-        // modes were left out, where the formula does not apply, 7.3e-5)
-        Tolerance::truncation(1e-3)
+    fn tolerance(&self, case: &DampedCase) -> Tolerance {
+        // the error terms, per mode: the second order, the square of the
+        // largest first-order shift over the gap to the nearest other
+        // eigenvalue (largest / separation), times SECOND_ORDER; and the
+        // round-off of the damped solve's eigenvalue, that of the largest
+        // eigenvalue amplified by the mode's separation
+        let Ok((chosen, largest)) = separated(&case.system) else {
+            return Tolerance::exact();
+        };
+        let damped = case.damped(largest);
+        let shift_max = chosen
+            .iter()
+            .map(|(lambda, phi, _)| shift(&damped, *lambda, phi, Form::Printed).norm())
+            .fold(0.0, f64::max);
+        let n = case.system.dof();
+        let bound = chosen
+            .iter()
+            .map(|&(_, _, separation)| {
+                SECOND_ORDER * shift_max * shift_max * separation / largest
+                    + Tolerance::roundoff(n).bound(largest * separation)
+            })
+            .fold(0.0, f64::max);
+        Tolerance::absolute(bound)
     }
 
     fn component(&self, _case: &DampedCase, index: usize) -> String {

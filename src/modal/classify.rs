@@ -133,7 +133,35 @@ pub fn impurity(c: Content) -> f64 {
 /// rotational when the two subspaces are apart (`r = r_t + r_r`), else `r`
 /// mixed.
 pub fn census(system: &System, modes: &super::Modes) -> [usize; 4] {
-    census_with_margin(system, modes).0
+    census_by(system, modes, Detector::STANDARD)
+}
+
+/// The census's two decisions, as data: where a part counts as absent (a
+/// factor on [`absent_amplitude`]) and whether a cluster's rotor part is
+/// judged jointly (its rank against the separate ranks of translation and
+/// rotation, as [`census`] does) or taken to split always. [`census`] uses
+/// [`Detector::STANDARD`]; the tests plant slips here (a threshold raised,
+/// the joint rank replaced by the sum of the separate ones) and show the
+/// claims that count mode types reject them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Detector {
+    /// The factor on [`absent_amplitude`].
+    pub absent_factor: f64,
+    /// Whether the rotor part's rank is taken jointly.
+    pub joint_rank: bool,
+}
+
+impl Detector {
+    /// The census as built.
+    pub const STANDARD: Detector = Detector {
+        absent_factor: 1.0,
+        joint_rank: true,
+    };
+}
+
+/// [`census`] with the decisions of `detector`.
+pub fn census_by(system: &System, modes: &super::Modes, detector: Detector) -> [usize; 4] {
+    census_with_margin(system, modes, detector).0
 }
 
 /// A classification is resolved when every rotor part of every cluster is
@@ -147,10 +175,14 @@ pub const RESOLVED: f64 = 1e2;
 
 /// Whether the census of these modes is resolved (see [`RESOLVED`]).
 pub fn resolved(system: &System, modes: &super::Modes) -> bool {
-    census_with_margin(system, modes).1
+    census_with_margin(system, modes, Detector::STANDARD).1
 }
 
-fn census_with_margin(system: &System, modes: &super::Modes) -> ([usize; 4], bool) {
+fn census_with_margin(
+    system: &System,
+    modes: &super::Modes,
+    detector: Detector,
+) -> ([usize; 4], bool) {
     let m_tot = system.total_mass().sqrt();
     let j = system.total_inertia().sqrt();
     let mut out = [0; 4];
@@ -158,7 +190,7 @@ fn census_with_margin(system: &System, modes: &super::Modes) -> ([usize; 4], boo
     let n = system.dof();
     for (ci, members) in modes.clusters.iter().enumerate() {
         let k = members.len();
-        let absent = absent_amplitude(n, modes.separation(ci));
+        let absent = detector.absent_factor * absent_amplitude(n, modes.separation(ci));
         let unit: Vec<DVector<C64>> = members
             .iter()
             .map(|&i| {
@@ -181,8 +213,14 @@ fn census_with_margin(system: &System, modes: &super::Modes) -> ([usize; 4], boo
         };
         let r_t = rank(&[(X, m_tot), (Y, m_tot)]);
         let r_r = rank(&[(MU, j)]);
-        let r = rank(&[(X, m_tot), (Y, m_tot), (MU, j)]);
-        out[2] += k - r;
+        let r = if detector.joint_rank {
+            rank(&[(X, m_tot), (Y, m_tot), (MU, j)])
+        } else {
+            r_t + r_r
+        };
+        // (r <= k for the joint rank; the sum of the separate ranks, a
+        // planted slip, can pass it)
+        out[2] += k.saturating_sub(r);
         if r == r_t + r_r {
             out[0] += r_r;
             out[1] += r_t;

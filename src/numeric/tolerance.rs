@@ -60,6 +60,13 @@ impl Tolerance {
         Tolerance { abs: 0.0, rel }
     }
 
+    /// A bound the check computes on each case from its own error terms
+    /// (for example a first-order law's second-order estimate plus the
+    /// round-off of the solve it is compared with), whatever the scale.
+    pub const fn absolute(abs: f64) -> Self {
+        Tolerance { abs, rel: 0.0 }
+    }
+
     /// Equality: for categorical values (counts, or categories coded as
     /// integers), which either agree or do not.
     pub const fn exact() -> Self {
