@@ -33,15 +33,17 @@
 //! - §3, the model and the tuning: Eq. (8) (`s3_eq08_linear_model`,
 //!   `s3_matrix_structure`), Eq. (10) (`s3_eq10_force_vector`), Eqs.
 //!   (16)-(18) (`s3_eq16_...`, `s3_eq17_...`, `s3_projection_phase`,
+//!   the absorbers' phases of Eq. (15) in the modes, `s3_absorber_phase`,
 //!   `s3_eq18_translation_amplitudes`, `s3_eq18_shared_orders`), Eqs.
 //!   (19)-(23) (`s3_eq20_rotational`, `s3_eq21_secular`,
 //!   `s3_secular_in_time`, `s3_eq22_23_rotation`), dimensions
 //!   (`s3_dimensions`); the modes, Eqs. (11)-(13) (`s3_eq11_...`,
-//!   `s3_eq12_...`, `s3_orthogonality`, `s3_eq13_modal_equations`,
-//!   `s3_mode_types`, `s3_mode_shapes`), which loads reach which modes
+//!   `s3_eq12_...` (the arrangement, and the matrices with their
+//!   eigenproblem), `s3_orthogonality`, `s3_eq13_modal_equations`,
+//!   `s3_rigid_body_mode`, `s3_mode_types`, `s3_mode_shapes`), which loads reach which modes
 //!   (`s3_whirl_excitation`, `s3_mode_excitation`); the tuning on the
 //!   forced model
-//!   (`s3_translation_tuning`, `s3_rotation_tuning`,
+//!   (`s3_translation_tuning`, `s3_rotation_tuning`, `s3_near_tuning`,
 //!   `s3_amplitudes_on_model`), and the rotation against the purely
 //!   rotational model (`s3_classical_agreement`).
 //! - §4: one slip of the text (`s4_torque_coefficients`), unity tuning
@@ -78,12 +80,14 @@ pub mod s2_force_sentences;
 pub mod s2_r2_sign;
 pub mod s2_spacing_sentence;
 pub mod s2_torque_orders;
+pub mod s3_absorber_phase;
 pub mod s3_amplitudes_on_model;
 pub mod s3_classical_agreement;
 pub mod s3_dimensions;
 pub mod s3_eq08_linear_model;
 pub mod s3_eq10_force_vector;
 pub mod s3_eq11_eigenproblem;
+pub mod s3_eq12_eigenproblem;
 pub mod s3_eq12_state_space;
 pub mod s3_eq13_modal_equations;
 pub mod s3_eq16_absorber_equation;
@@ -99,8 +103,10 @@ pub mod s3_matrix_structure;
 pub mod s3_mode_excitation;
 pub mod s3_mode_shapes;
 pub mod s3_mode_types;
+pub mod s3_near_tuning;
 pub mod s3_orthogonality;
 pub mod s3_projection_phase;
+pub mod s3_rigid_body_mode;
 pub mod s3_rotation_tuning;
 pub mod s3_secular_in_time;
 pub mod s3_single_group;
@@ -140,8 +146,10 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s3_eq10_force_vector::CLAIM,
         &s3_eq11_eigenproblem::CLAIM,
         &s3_eq12_state_space::CLAIM,
+        &s3_eq12_eigenproblem::CLAIM,
         &s3_orthogonality::CLAIM,
         &s3_eq13_modal_equations::CLAIM,
+        &s3_rigid_body_mode::CLAIM,
         &s3_mode_types::CLAIM,
         &s3_mode_shapes::CLAIM,
         &s3_whirl_excitation::CLAIM,
@@ -150,6 +158,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s3_eq16_absorber_equation::CLAIM,
         &s3_eq17_harmonic_substitution::CLAIM,
         &s3_projection_phase::CLAIM,
+        &s3_absorber_phase::CLAIM,
         &s3_eq18_translation_amplitudes::CLAIM,
         &s3_eq18_shared_orders::CLAIM,
         &s3_amplitudes_on_model::CLAIM,
@@ -162,6 +171,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s3_eq22_23_rotation::CLAIM_22,
         &s3_eq22_23_rotation::CLAIM_23,
         &s3_rotation_tuning::CLAIM,
+        &s3_near_tuning::CLAIM,
         &s3_classical_agreement::CLAIM,
         &s3_classical_agreement::MODES,
         &s3_dimensions::CLAIM,

@@ -83,7 +83,7 @@ fn arb_state_case() -> impl Strategy<Value = StateCase> {
 }
 
 /// The blocks of Eqs. (12b)-(12c) as printed (or mutated).
-fn matrices(system: &System, form: Form) -> (DMatrix<f64>, DMatrix<f64>) {
+pub fn matrices(system: &System, form: Form) -> (DMatrix<f64>, DMatrix<f64>) {
     let lin = Linear::of(system);
     let omega = system.rotor.speed;
     let n = system.dof();

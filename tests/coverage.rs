@@ -100,11 +100,19 @@ fn status_labels_agree_with_the_verdicts_both_ways() {
                 "{} is labelled noted: it must be a slip, with a note and no claim",
                 i.key
             ),
+            Status::Definition => assert!(
+                i.claims.is_empty() && i.kind == Kind::Equation && i.note.is_some(),
+                "{} is labelled a definition: it must be an equation, with a note and no claim",
+                i.key
+            ),
         }
         // and the other way: what the verdicts say is what the label says
         if i.claims.is_empty() {
             assert!(
-                matches!(i.status, Status::NotYetChecked | Status::Noted),
+                matches!(
+                    i.status,
+                    Status::NotYetChecked | Status::Noted | Status::Definition
+                ),
                 "{}",
                 i.key
             );
@@ -147,10 +155,11 @@ fn the_readme_counts_what_the_map_says() {
         .collect::<Vec<_>>()
         .join(" ");
     let sentence = format!(
-        "Today {} items hold, {} are errata, {} are slips of notation noted in the errata, and {} are not yet checked",
+        "Today {} items hold, {} are errata, {} are slips of notation noted in the errata, {} are definitions with nothing to compute, and {} are not yet checked",
         n(Status::Holds),
         n(Status::Erratum),
         n(Status::Noted),
+        n(Status::Definition),
         n(Status::NotYetChecked)
     );
     assert!(

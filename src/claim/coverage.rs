@@ -31,6 +31,9 @@ pub enum Status {
     /// A slip of notation, recorded in the errata: there is nothing to
     /// compute, so no claim can check it.
     Noted,
+    /// A definition (a name given, an order of coordinates chosen): there
+    /// is nothing to compute; the claims that use it say so.
+    Definition,
 }
 
 impl std::fmt::Display for Status {
@@ -40,6 +43,7 @@ impl std::fmt::Display for Status {
             Status::Erratum => "erratum",
             Status::NotYetChecked => "not yet checked",
             Status::Noted => "noted (notation)",
+            Status::Definition => "definition (nothing to compute)",
         })
     }
 }

@@ -10,11 +10,12 @@ use std::fmt::Write;
 fn counts(items: &[Item]) -> String {
     let n = |s: Status| items.iter().filter(|i| i.status == s).count();
     format!(
-        "{} items: {} hold, {} errata, {} slips of notation noted, {} not yet checked",
+        "{} items: {} hold, {} errata, {} slips of notation noted, {} definitions, {} not yet checked",
         items.len(),
         n(Status::Holds),
         n(Status::Erratum),
         n(Status::Noted),
+        n(Status::Definition),
         n(Status::NotYetChecked)
     )
 }
