@@ -23,8 +23,8 @@
 //! one absorber of its first group retuned by a part in [`TWIN_SPREAD`]
 //! (its arm kept, so the twin stays balanced). The group is then not
 //! symmetric, its uniform and whirl patterns couple through that absorber,
-//! and the twin must have mixed modes, though they move the rotor's other
-//! part only by about the mistuning: the claim holds only when the layout
+//! and the twin must have mixed modes, though their other part is small
+//! (first order in the mistuning, x-mode-purity): the claim holds only when the layout
 //! has no mixed mode and its twin has some. (A twin whose census is not
 //! resolved is not drawn.) The census's decisions are data
 //! ([`crate::modal::classify::Detector`]), and the tests plant slips in
@@ -58,6 +58,10 @@ static META: Meta = Meta {
         Mutation {
             id: "rigid-rotation-only",
             description: "no rotational mode besides the rigid-body rotation",
+        },
+        Mutation {
+            id: "never-mixed",
+            description: "no mode mixed even with one absorber retuned (the twin pure as well)",
         },
     ],
 };
@@ -132,6 +136,7 @@ impl Check for ModeTypes {
         Ok(Candidate::counts(&match form {
             Form::Mutant("two-types") => [None, None, Some(0), mixed, twin_mixed],
             Form::Mutant("rigid-rotation-only") => [Some(0), None, None, mixed, twin_mixed],
+            Form::Mutant("never-mixed") => [None, None, None, mixed, Some(0)],
             _ => [None, None, None, mixed, twin_mixed],
         }))
     }

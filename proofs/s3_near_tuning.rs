@@ -14,12 +14,14 @@
 //! Reference: the full model's steady rotation at `jN` ([`crate::response`])
 //! under a harmonic torque, over the locked rotor's, with the group retuned
 //! (its arm kept) to a near order `n = jN + u (jN - n_c)` (`u` drawn in
-//! `[-0.9, 0.9]`, exact tuning among them), and to two twins on which the
-//! category must come out the other way: between the coupled resonance
-//! and the edge (`t = 3/2`) and beyond the resonance (`t = 1/2`), both
-//! raised to twice the locked level: 1 where the modulus is below 1, 0
-//! where not. Candidate: the sentence, reduced at the near order, and the
-//! twins not reduced. Cases: `N` from 3 to 8, `j` from 1 to 3, one group
+//! `[-0.9, 0.9]`, exact tuning among them), to the orders just inside and
+//! just outside the edge (`t = 2.1`, reduced to `1 / 1.1`, and `t = 1.9`,
+//! raised to `1 / 0.9`: they pin the edge to five percent in `t`), and to
+//! two twins on which the category must come out the other way: between
+//! the coupled resonance and the edge (`t = 3/2`) and beyond the resonance
+//! (`t = 1/2`), both raised to twice the locked level: 1 where the modulus
+//! is below 1, 0 where not. Candidate: the sentence, reduced at the near
+//! order and just inside the edge, and not reduced past it. Cases: `N` from 3 to 8, `j` from 1 to 3, one group
 //! of two to six absorbers of a thousandth to a tenth of the rotor's mass
 //! each, speeds on both sides of the bearing critical speed; layouts where
 //! the outer twin would lie below order 0.5 are not drawn. (The law's
@@ -42,10 +44,10 @@ static META: Meta = Meta {
         section: "§3.2",
     },
     statement: r"|E_j / E_j^{lock}| = |1/(1 - t)| < 1 \text{ for } n > n_c = \sqrt{(jN)^2 - c/2},\ t = -c/(n^2 - (jN)^2),\ c = N_g m_g \rho^2 (jN)^2 / J_{tot} \text{; below } n_c \text{ the rotation is raised}",
-    printed: r"\text{Note that the vibration can be reduced by tuning the absorbers close to order } jN \text{, and such detuning has some advantages when considering the effects of nonlinearity and mistuning among absorbers [15-17].}",
+    printed: r"\text{Note that the vibration can be reduced by tuning the absorbers close to order } jN \text{, and such detuning has some advantages when considering the effects of nonlinearity and mistuning among absorbers [15–17].}",
     correction: None,
-    reference: "the full model's steady rotation at jN under a harmonic torque over the locked rotor's, with the group retuned (its arm kept) to a near order jN + u (jN - n_c), |u| <= 0.9, and, as twins, to the orders below jN where the law's t is 3/2 (between the coupled resonance and the edge) and 1/2 (beyond the resonance): 1 where the modulus is below 1, 0 where not",
-    candidate: "the sentence: reduced at the near order (1); the twins past the edge not reduced (0)",
+    reference: "the full model's steady rotation at jN under a harmonic torque over the locked rotor's, with the group retuned (its arm kept) to a near order jN + u (jN - n_c), |u| <= 0.9, to the orders just inside and outside the edge (t = 2.1, 1.9), and, as twins, to the orders where t is 3/2 (between the coupled resonance and the edge) and 1/2 (beyond the resonance): 1 where the modulus is below 1, 0 where not",
+    candidate: "the sentence: reduced at the near order and just inside the edge (1); not reduced past it (0)",
     mutations: &[
         Mutation {
             id: "any-detuning",
@@ -107,11 +109,19 @@ impl NearCase {
         (n2 > 0.0).then(|| n2.sqrt())
     }
 
-    /// The near order and the two twins' (`t = 3/2` and `t = 1/2`).
-    pub fn orders(&self) -> Option<[f64; 3]> {
+    /// The near order, the orders just inside and just outside the edge
+    /// (`t = 2.1` and `t = 1.9`), and the two twins' (`t = 3/2` and `t =
+    /// 1/2`).
+    pub fn orders(&self) -> Option<[f64; 5]> {
         let jn = f64::from(self.jn);
         let edge = self.at_t(2.0)?;
-        Some([jn + self.u * (jn - edge), self.at_t(1.5)?, self.at_t(0.5)?])
+        Some([
+            jn + self.u * (jn - edge),
+            self.at_t(2.1)?,
+            self.at_t(1.9)?,
+            self.at_t(1.5)?,
+            self.at_t(0.5)?,
+        ])
     }
 
     /// The law's coupling term `t` at order `n`, under a form.
@@ -175,7 +185,7 @@ fn arb_case() -> impl Strategy<Value = NearCase> {
                 let system =
                     rotor_at_ratio(mass, inertia, bearing_stiffness, ratio, vec![group], None)?;
                 let case = NearCase { system, jn, u };
-                let [_, _, outer] = case.orders()?;
+                let [.., outer] = case.orders()?;
                 (outer >= 0.5).then_some(case)
             },
         )
@@ -196,7 +206,7 @@ impl Check for NearTuning {
         let orders = case
             .orders()
             .ok_or_else(|| Undecided("no twin below jN".into()))?;
-        let mut flags = [0usize; 3];
+        let mut flags = [0usize; 5];
         for (flag, n) in flags.iter_mut().zip(orders) {
             *flag = usize::from(case.ratio(n)? < 1.0);
         }
@@ -220,7 +230,7 @@ impl Check for NearTuning {
             .map(|&n| reduced(case.t(n, form)).map(usize::from))
             .collect();
         if form == Form::Printed {
-            flags = vec![Some(1), Some(0), Some(0)];
+            flags = vec![Some(1), Some(1), Some(0), Some(0), Some(0)];
         }
         Ok(Candidate::counts(&flags))
     }
@@ -230,9 +240,11 @@ impl Check for NearTuning {
     }
 
     fn component(&self, case: &NearCase, index: usize) -> String {
-        let orders = case.orders().unwrap_or([f64::NAN; 3]);
+        let orders = case.orders().unwrap_or([f64::NAN; 5]);
         let what = [
             "the near order",
+            "just inside the edge, t = 2.1,",
+            "just outside the edge, t = 1.9,",
             "the twin at t = 3/2",
             "the twin at t = 1/2",
         ];

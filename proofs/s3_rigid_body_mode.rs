@@ -14,14 +14,15 @@
 //! Jordan chain carries it), so that response must come from elsewhere
 //! (the paper's Eqs. (19)-(21)).
 //!
-//! Reference: on the model, `|conj(u_1)^T A u_1|` and `|conj(u_1)^T B u_1|`
-//! over the size of their terms, `|conj(u_1)^T (F, 0)|` over `|F|`, with
-//! `A`, `B` of Eq. (12) from the model's matrices and `u_1` the modal
-//! solve's rigid rotation; and whether the energy-signed superposition of
+//! Reference: on the model, `|conj(u_1)^T A u_1| = |phi_1^T K phi_1|` and
+//! `|B u_1| = |K phi_1|` over `|K| |phi_1|^2` (Frobenius), with `K` the model's
+//! stiffness and `phi_1` the modal solve's rigid rotation (the forcing
+//! `conj(u_1)^T (F, 0) = conj(lambda_1 phi_1)^T F` is zero by `lambda_1 =
+//! 0` alone, a definition, not computed); and whether the energy-signed superposition of
 //! Eq. (13) over every other mode (eq13's corrected form) misses the
 //! rotation of the model's steady response to a torque `T` at a drawn
 //! order by more than [`MISSED`] of it (1 if so). Candidate: the sentence,
-//! `[0, 0, 0, 1]`. The cases are eq13's (balanced layouts whose modes are
+//! `[0, 0, 1]`. The cases are eq13's (balanced layouts whose modes are
 //! resolved and do not flutter, an order between two mode frequencies) with
 //! a torque of modulus 0.1 to 1 besides the in-plane force. What it does
 //! not check: how the rigid-body response is then found (claims eq20,
@@ -29,7 +30,6 @@
 
 use super::s3_eq13_modal_equations::{self as eq13, ForcedCase, solve_with_torque};
 use crate::claim::*;
-use crate::modal::state::{state_space, state_vector};
 use crate::modal::{self, C64};
 use crate::system::Linear;
 use proptest::prelude::*;
@@ -44,7 +44,7 @@ static META: Meta = Meta {
     statement: r"\bar{\mathbf u}_1^T\mathbf A\mathbf u_1 = \bar{\mathbf u}_1^T\mathbf B\mathbf u_1 = \bar{\mathbf u}_1^T(\mathbf F, \mathbf 0)^T = 0 \text{ for } \mathbf u_1 = (0, \mathbf e_\mu)\text{, and } \textstyle\sum_{i \ge 2} \text{ of Eq. (13) misses the rotation a torque drives}",
     printed: r"\text{This diagonalization by modal analysis gives a trivial equation for the rigid body rotational mode associated with } a_1 \text{, and thus the rigid body mode response must be treated separately.}",
     correction: None,
-    reference: "on the model: |conj(u_1)^T A u_1| and |conj(u_1)^T B u_1| over the size of their terms and |conj(u_1)^T (F, 0)| over |F|, with A, B of Eq. (12) and u_1 = (0, phi_1) the modal solve's rigid rotation; and whether Eq. (13)'s energy-signed superposition over every other mode misses the steady rotation under a harmonic torque by more than a thousandth of it (1) or not (0)",
+    reference: "on the model: |conj(u_1)^T A u_1| = |phi_1^T K phi_1| and |B u_1| = |K phi_1| over the size of their terms, phi_1 the modal solve's rigid rotation (the forcing, conj(lambda_1 phi_1)^T F, is zero by lambda_1 = 0 alone); and whether Eq. (13)'s energy-signed superposition over every other mode misses the steady rotation under a harmonic torque by more than a thousandth of it (1) or not (0)",
     candidate: "the sentence: the three are zero (the equation of a_1 is 0 = 0) and the response must be found another way (1)",
     mutations: &[
         Mutation {
@@ -102,31 +102,25 @@ impl Check for RigidBodyMode {
         let omega = system.rotor.speed;
         let modes = modal::of(system).map_err(|e| Undecided(e.to_string()))?;
         let lin = Linear::of(system);
-        let (a, b) = state_space(&lin, omega);
-        let phi = modes.rigid.map(|v| C64::new(v, 0.0));
-        let u = state_vector(C64::new(0.0, 0.0), &phi);
-        let c = |m: &nalgebra::DMatrix<f64>| m.map(|v| C64::new(v, 0.0));
-        let form = |m: &nalgebra::DMatrix<f64>| (u.adjoint() * c(m) * &u)[(0, 0)].norm();
-        let size = |m: &nalgebra::DMatrix<f64>| {
-            (u.map(|v| v.norm()).transpose() * m.abs() * u.map(|v| v.norm()))[(0, 0)]
-        };
+        let k = lin.stiffness(omega);
+        let phi = &modes.rigid;
+        // conj(u_1)^T A u_1 = phi_1^T K phi_1 (the top block lambda_1 phi_1
+        // is zero), and B u_1 = (K phi_1, 0): both rest on K phi_1
+        // relative to the stiffness's size (its entries cancel along
+        // e_mu only to the round-off of their terms)
+        let size = k.norm() * phi.norm() * phi.norm();
+        let form = (phi.transpose() * &k * phi)[(0, 0)].abs();
+        let b_u = (&k * phi).norm() * phi.norm();
+        let b_size = size;
         let torque = C64::new(case.torque[0], case.torque[1]);
-        let f = &case.forced.force;
-        let n = system.dof();
-        let mut load = nalgebra::DVector::from_element(2 * n, C64::new(0.0, 0.0));
-        load[0] = C64::new(f[0][0], f[0][1]);
-        load[1] = C64::new(f[1][0], f[1][1]);
-        load[2] = torque;
-        let forcing = (u.adjoint() * &load)[(0, 0)].norm() / load.norm();
         let solved = solve_with_torque(&case.forced, torque)?;
         let rotation = solved.reference[2];
         let modal = solved.superposition(omega)[2];
         let missed = (rotation - modal).norm() > MISSED * rotation.norm();
         Ok(Reference {
             values: vec![
-                form(&a) / size(&a).max(f64::MIN_POSITIVE),
-                form(&b) / size(&b).max(f64::MIN_POSITIVE),
-                forcing,
+                form / size.max(f64::MIN_POSITIVE),
+                b_u / b_size.max(f64::MIN_POSITIVE),
                 f64::from(u8::from(missed)),
             ],
             scale: 1.0,
@@ -135,9 +129,9 @@ impl Check for RigidBodyMode {
 
     fn candidate(&self, _case: &TorqueCase, form: Form) -> Result<Candidate, Undecided> {
         let values = match form {
-            Form::Mutant("normalizable") => vec![1.0, 0.0, 0.0, 1.0],
-            Form::Mutant("others-suffice") => vec![0.0, 0.0, 0.0, 0.0],
-            _ => vec![0.0, 0.0, 0.0, 1.0],
+            Form::Mutant("normalizable") => vec![1.0, 0.0, 1.0],
+            Form::Mutant("others-suffice") => vec![0.0, 0.0, 0.0],
+            _ => vec![0.0, 0.0, 1.0],
         };
         Ok(Candidate::all(values, 1.0))
     }
@@ -149,9 +143,8 @@ impl Check for RigidBodyMode {
 
     fn component(&self, _case: &TorqueCase, index: usize) -> String {
         [
-            "|conj(u_1)^T A u_1| over its terms",
-            "|conj(u_1)^T B u_1| over its terms",
-            "|conj(u_1)^T (F, 0)| over |F|",
+            "|conj(u_1)^T A u_1| = |phi_1^T K phi_1| over its terms",
+            "|B u_1| = |K phi_1| over its terms",
             "Eq. (13) over the other modes misses the rotation under a torque (1) or not (0)",
         ]
         .get(index)

@@ -95,6 +95,9 @@ static META: Meta = Meta {
     ],
 };
 
+/// The largest relative tolerance the values are compared with.
+const MAX_REL: f64 = 1e-3;
+
 /// The claim.
 pub struct CompromiseTuning;
 
@@ -353,7 +356,11 @@ impl Check for CompromiseTuning {
             .iter()
             .map(|&k| law_check_conditioning(&case.system, k))
             .fold(1.0f64, f64::max);
-        Tolerance::roundoff(64 * case.system.dof()).scaled(factor)
+        // at most MAX_REL of the values' scale, so that the categories
+        // (which differ by 1) are never admitted by the conditioning: a
+        // case past it fails visibly rather than passing anything
+        let t = Tolerance::roundoff(64 * case.system.dof()).scaled(factor);
+        Tolerance::truncation(t.rel.min(MAX_REL))
     }
 
     fn component(&self, case: &CompromiseCase, index: usize) -> String {

@@ -631,7 +631,57 @@ fn boundary_features(system: &System) -> Vec<&'static str> {
     if (ratio - (1.0 + across)).abs() < 1e-9 {
         out.push("just above the bearing critical speed");
     }
+    let definiteness = Linear::of(system)
+        .definiteness_speed(critical)
+        .map(|d| system.rotor.speed / d);
+    if definiteness.is_some_and(|r| (r - (1.0 - across)).abs() < 1e-6) {
+        out.push("just below the loss of definiteness");
+    }
+    if definiteness.is_some_and(|r| (r - (1.0 + across)).abs() < 1e-6) {
+        out.push("just above the loss of definiteness");
+    }
     out
+}
+
+/// The speed where the stiffness loses definiteness, against the closed
+/// form of s3-orthogonality for groups of three or more, `Omega^2 = k_r /
+/// (m_tot + sum m r / (2 l))`: on eq13's counterexample layout 13.602 rad/s,
+/// below the bearing critical speed 13.640; and the stiffness is definite
+/// just below it and not just above.
+#[test]
+fn the_stiffness_loses_definiteness_where_the_closed_form_says() {
+    for (count, order) in [(3, 2.5), (4, 1.2), (6, 4.0)] {
+        let system = SystemBuilder::new(2.0, 0.5, 400.0, 30.0)
+            .group(count, 0.05, 0.3, order, 0.0)
+            .build()
+            .unwrap();
+        let critical = (400.0 / system.total_mass()).sqrt();
+        let lin = Linear::of(&system);
+        let found = lin.definiteness_speed(critical).expect("a crossing");
+        let extra: f64 = system
+            .absorbers
+            .iter()
+            .map(|a| a.mass * a.path_radius / (2.0 * a.pivot_radius))
+            .sum();
+        let closed = (400.0 / (system.total_mass() + extra)).sqrt();
+        assert!(
+            (found - closed).abs() <= 1e-10 * closed,
+            "{found} against {closed}"
+        );
+        assert!(found < critical);
+        let off_mu = |omega: f64| {
+            let k = lin.stiffness(omega);
+            let keep: Vec<usize> = (0..k.nrows()).filter(|&i| i != 2).collect();
+            nalgebra::DMatrix::from_fn(keep.len(), keep.len(), |i, j| k[(keep[i], keep[j])])
+                .symmetric_eigenvalues()
+                .min()
+        };
+        assert!(off_mu(found * (1.0 - 1e-6)) > 0.0);
+        assert!(off_mu(found * (1.0 + 1e-6)) < 0.0);
+        if count == 3 {
+            assert!((found - 13.602).abs() < 5e-4 && (critical - 13.640).abs() < 5e-4);
+        }
+    }
 }
 
 /// The cases the modal claims draw at the binary's default reach the
@@ -640,7 +690,9 @@ fn boundary_features(system: &System) -> Vec<&'static str> {
 /// frequency equation's poles merge), pairs and groups of three (the
 /// smallest sizes the count rule and s3-mode-types speak of), integer and
 /// half-integer orders, the offsets 0, 45 and 90 degrees, and speeds just
-/// across the bearing critical speed. A rule that held only because its
+/// across the bearing critical speed and the loss of definiteness (where
+/// the modal energies change sign and the dense solve changes route). A
+/// rule that held only because its
 /// cases never went there would show here first.
 #[test]
 fn the_modal_claims_default_cases_reach_the_special_values() {
@@ -658,6 +710,8 @@ fn the_modal_claims_default_cases_reach_the_special_values() {
         "an offset of 90 deg",
         "just below the bearing critical speed",
         "just above the bearing critical speed",
+        "just below the loss of definiteness",
+        "just above the loss of definiteness",
     ];
     let config = RunConfig::default();
     let claims: [(&str, Vec<System>); 3] = [

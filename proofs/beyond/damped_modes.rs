@@ -63,7 +63,7 @@ static META: Meta = Meta {
     mutations: &[
         Mutation {
             id: "non-gyroscopic",
-            description: "the classical modal damping, phi^H (lambda_0 D + Omega H) phi / (2 lambda_0 phi^H M phi), as if the rotor did not spin",
+            description: "the classical modal damping, -phi^H (lambda_0 D + Omega H) phi / (2 lambda_0 phi^H M phi), as if the rotor did not spin",
         },
         Mutation {
             id: "no-circulatory",

@@ -25,9 +25,12 @@
 //! `2 d` (`d` distinct orders), translational `2 (2 + sum_n r_n)`, absorber
 //! `2 sum_n (K_n - 1 - r_n)`, mixed none.
 //!
-//! For groups at distinct orders this is the familiar count: a group of
-//! three or more brings two translational patterns and `N_g - 3` absorber
-//! modes, a pair one and none. Two groups at one order (absorbers split
+//! For groups at distinct orders other than 1 this is the familiar count:
+//! a group of three or more brings two translational patterns and `N_g -
+//! 3` absorber modes, a pair one and none; at order 1 a group of three or
+//! more brings one translational pattern and `N_g - 2` absorber modes (the
+//! rotor-at-rest whirl at order 1 counted as an absorber mode: the rotor
+//! does not move in it). Two groups at one order (absorbers split
 //! over two radii) bring one rotational mode, not two, and the combination
 //! of their patterns that cancels its reactions is an absorber mode: on the
 //! four-bladed rotor with both groups of four at order 3, 2 rotational, 8

@@ -330,6 +330,45 @@ impl Linear {
         &self.K_b - &self.K_Omega * (omega * omega)
     }
 
+    /// The speed at which `K_b - Omega^2 K_Omega`, off the rotation `mu`,
+    /// stops being positive definite (a balanced layout about `q = 0`):
+    /// above it some modes carry negative energy (claim s3-orthogonality).
+    /// With `s = 1 / Omega^2` the smallest eigenvalue of `s K_b - K_Omega`
+    /// grows with `s` (`K_b` is semi-definite), so the speed is where it
+    /// crosses zero, found by bisection in `log s` between `10^{-4}` and
+    /// `10^4` times `1 / Omega_c^2`, `Omega_c = sqrt(k_r / m_tot)` the
+    /// bearing critical speed; to a relative `1e-12` in the speed. `None`
+    /// where there is no crossing in that range.
+    pub fn definiteness_speed(&self, critical: f64) -> Option<f64> {
+        let keep: Vec<usize> = (0..self.M.nrows()).filter(|&i| i != MU).collect();
+        let reduced = |m: &DMatrix<f64>| {
+            DMatrix::from_fn(keep.len(), keep.len(), |i, j| m[(keep[i], keep[j])])
+        };
+        let (kb, ko) = (reduced(&self.K_b), reduced(&self.K_Omega));
+        let smallest = |log_s: f64| {
+            let m = &kb * log_s.exp() - &ko;
+            m.symmetric_eigenvalues().min()
+        };
+        let base = (1.0 / (critical * critical)).ln();
+        let (mut lo, mut hi) = (
+            base - 4.0 * std::f64::consts::LN_10,
+            base + 4.0 * std::f64::consts::LN_10,
+        );
+        if !(smallest(lo) < 0.0 && smallest(hi) > 0.0) {
+            return None;
+        }
+        // a relative 1e-12 in the speed is 2e-12 in log s
+        while hi - lo > 2e-12 {
+            let mid = 0.5 * (lo + hi);
+            if smallest(mid) > 0.0 {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        Some((-0.5 * hi).exp())
+    }
+
     /// The dynamic stiffness of the damped Eq. (8) at speed `omega` and
     /// frequency `w`: `Z = K_b - Omega^2 K_Omega + Omega H - w^2 M + i w
     /// (Omega G + D)`, so that `Z q = F` for `q(t) = Re(q e^{i w t})` (a

@@ -234,13 +234,15 @@ pub fn arb_system() -> impl Strategy<Value = crate::system::System> {
 /// The values the modal statements treat apart are drawn with positive
 /// probability (see [`arb_group_layout`]): groups sharing an order, order
 /// 1, integer and half-integer orders, offsets of 0, 45 and 90 degrees,
-/// and speeds just across the bearing critical speed.
+/// and speeds just across the bearing critical speed and just across the
+/// speed where the stiffness loses definiteness.
 pub fn arb_balanced_system() -> impl Strategy<Value = crate::system::System> {
     arb_group_layout(2..=6, 0.5..6.0)
 }
 
-/// How far across the bearing critical speed the layouts of
-/// [`arb_group_layout`] are drawn, relative to it. At the critical speed
+/// How far across the bearing critical speed (and the speed where the
+/// stiffness loses definiteness) the layouts of [`arb_group_layout`] are
+/// drawn, relative to it. At the critical speed
 /// itself the locked rotor's whirls in the rotating frame are at orders 0
 /// and 2, so its steady response there has no finite value, and the free
 /// model has a second zero eigenvalue near it (its stiffness loses
@@ -283,9 +285,11 @@ pub fn arb_offset_deg() -> impl Strategy<Value = f64> {
 /// The layouts of [`arb_balanced_system`] with groups of `counts`
 /// absorbers tuned to `orders` ([`arb_order`], offsets [`arb_offset_deg`]);
 /// one time in four a group after the first takes the order of the group
-/// before it (absorbers split over two radii), and one time in eight the
-/// rotor turns just across its bearing critical speed, [`ACROSS_CRITICAL`]
-/// below or above it.
+/// before it (absorbers split over two radii), and one time in eight each
+/// the rotor turns just across its bearing critical speed or just across
+/// the speed where its stiffness loses definiteness
+/// ([`super::Linear::definiteness_speed`]), [`ACROSS_CRITICAL`] below or
+/// above it.
 pub fn arb_group_layout(
     counts: std::ops::RangeInclusive<u32>,
     orders: std::ops::Range<f64>,
@@ -311,9 +315,12 @@ pub fn arb_group_layout(
             };
             (group, shares)
         });
+    // the speed as a ratio to the bearing critical speed, or (a negative
+    // code) just across the speed where the stiffness loses definiteness
     let ratio = prop_oneof![
-        7 => arb_magnitude(-1.0, 0.7),
+        6 => arb_magnitude(-1.0, 0.7),
         1 => prop::sample::select(vec![1.0 - ACROSS_CRITICAL, 1.0 + ACROSS_CRITICAL]),
+        1 => prop::sample::select(vec![-(1.0 - ACROSS_CRITICAL), -(1.0 + ACROSS_CRITICAL)]),
     ];
     (
         arb_magnitude(0.0, 3.0),
@@ -334,7 +341,22 @@ pub fn arb_group_layout(
                     }
                     groups.push(g);
                 }
-                rotor_at_ratio(mass, inertia, bearing_stiffness, ratio, groups, None)
+                if ratio > 0.0 {
+                    return rotor_at_ratio(mass, inertia, bearing_stiffness, ratio, groups, None);
+                }
+                let at_critical =
+                    rotor_at_ratio(mass, inertia, bearing_stiffness, 1.0, groups.clone(), None)?;
+                let critical = at_critical.rotor.speed;
+                let definiteness =
+                    super::Linear::of(&at_critical).definiteness_speed(critical)? / critical;
+                rotor_at_ratio(
+                    mass,
+                    inertia,
+                    bearing_stiffness,
+                    -ratio * definiteness,
+                    groups,
+                    None,
+                )
             },
         )
 }
