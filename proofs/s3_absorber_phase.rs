@@ -36,7 +36,10 @@
 //! Omega)^2`, the control `coriolis-sign`). Cases: resolved balanced
 //! layouts with groups of three or more (a pair makes the translational
 //! modes elliptical, s3-mode-shapes, so both whirls and both phases are
-//! present), with such a mode. What it does not check: modes inside a
+//! present), with such a mode. Tolerance: the round-off of unit
+//! eigenvectors times the modes' separation (as the census's absent
+//! parts), carried from `X` into the absorbers by the factor
+//! `|(omega + sigma Omega)^2 / (n^2 Omega^2 - omega^2)|`. What it does not check: modes inside a
 //! cluster of close eigenvalues.
 
 use super::beyond::mode_purity::standing_apart;
@@ -144,6 +147,16 @@ impl Check for AbsorberPhase {
             .boxed()
     }
 
+    fn counterexample(&self) -> Option<System> {
+        // a group of four below the bearing critical speed (about 14 rad/s
+        // here): its translational modes stand apart, and the printed
+        // labels give each absorber after the first the opposite phase
+        crate::system::SystemBuilder::new(2.0, 0.5, 400.0, 3.0)
+            .group(4, 0.05, 0.3, 4.0, 10.0)
+            .build()
+            .ok()
+    }
+
     fn reference(&self, system: &System) -> Result<Reference, Undecided> {
         let (modes, _) = chosen(system)?;
         let mut values = Vec::new();
@@ -225,9 +238,23 @@ impl Check for AbsorberPhase {
 
     fn tolerance(&self, system: &System) -> Tolerance {
         // the round-off of unit eigenvectors, amplified by the modes'
-        // separation (as the census's absent parts)
-        let separation = chosen(system).map_or(1.0, |(_, s)| s);
-        Tolerance::absolute(absent_amplitude(system.dof(), separation))
+        // separation (as the census's absent parts), and carried from the
+        // rotor's X into each absorber by the corrected form's factor
+        // |(omega + sigma Omega)^2 / (n^2 Omega^2 - omega^2)|
+        let Ok((modes, separation)) = chosen(system) else {
+            return Tolerance::exact();
+        };
+        let o = system.rotor.speed;
+        let gain = modes
+            .iter()
+            .flat_map(|(_, sigma, w)| {
+                system.absorbers.iter().map(move |a| {
+                    let n = a.order();
+                    ((w + sigma * o).powi(2) / (n * n * o * o - w * w)).abs()
+                })
+            })
+            .fold(0.0, f64::max);
+        Tolerance::absolute(absent_amplitude(system.dof(), separation) * (1.0 + gain))
     }
 
     fn component(&self, system: &System, index: usize) -> String {
