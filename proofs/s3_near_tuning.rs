@@ -27,11 +27,10 @@
 //! the outer twin would lie below order 0.5 are not drawn. (The law's
 //! values are s4-detuning-amplitude's claim.)
 
-use super::s4_common::terms;
+use super::s4_common::{arb_one_group_rotor, terms};
 use crate::claim::*;
 use crate::response::{Harmonic, Plant};
-use crate::system::strategy::{arb_magnitude, rotor_at_ratio};
-use crate::system::{Group, System};
+use crate::system::System;
 use num_complex::Complex64 as C64;
 use proptest::prelude::*;
 use serde::Serialize;
@@ -155,40 +154,18 @@ fn arb_case() -> impl Strategy<Value = NearCase> {
     (
         (3u32..=8, 1u32..=3),
         -0.9f64..0.9,
-        (
-            2u32..=6,
-            arb_magnitude(-3.0, -1.0),
-            0.1f64..1.0,
-            0.0f64..360.0,
-        ),
-        (
-            arb_magnitude(0.0, 3.0),
-            arb_magnitude(-1.0, 2.0),
-            arb_magnitude(3.0, 7.0),
-            arb_magnitude(-1.0, 0.7),
-        ),
+        arb_one_group_rotor(2..=6, -1.0..0.7),
     )
-        .prop_filter_map(
-            "twins below jN above order 0.5",
-            |((n, j), u, (count, m, pivot_radius, offset_deg), rotor)| {
-                let jn = n * j;
-                let (mass, inertia, bearing_stiffness, ratio) = rotor;
-                let group = Group {
-                    count,
-                    mass: m * mass,
-                    pivot_radius,
-                    path_radius: None,
-                    tuning_order: Some(f64::from(jn)),
-                    offset_deg,
-                    damping: 0.0,
-                };
-                let system =
-                    rotor_at_ratio(mass, inertia, bearing_stiffness, ratio, vec![group], None)?;
-                let case = NearCase { system, jn, u };
-                let [.., outer] = case.orders()?;
-                (outer >= 0.5).then_some(case)
-            },
-        )
+        .prop_filter_map("twins below jN above order 0.5", |((n, j), u, drawn)| {
+            let jn = n * j;
+            let case = NearCase {
+                system: drawn.at(f64::from(jn))?,
+                jn,
+                u,
+            };
+            let [.., outer] = case.orders()?;
+            (outer >= 0.5).then_some(case)
+        })
 }
 
 impl Check for NearTuning {

@@ -6,7 +6,9 @@
 //! carries.
 
 use crate::claim::Form;
-use crate::system::System;
+use crate::system::strategy::{arb_magnitude, rotor_at_ratio};
+use crate::system::{Group, System};
+use proptest::prelude::*;
 
 /// The groups' `(N_g, m_g, rho_g, n_g)`.
 pub fn groups(system: &System) -> Vec<(f64, f64, f64, f64)> {
@@ -96,4 +98,58 @@ pub fn law_check_conditioning(system: &System, k: f64) -> f64 {
         .max(whirl_row(system, k - 1.0))
         .max(1.0);
     laws * rows * gap_conditioning(system, k)
+}
+
+/// One group drawn for the one-group claims (s3-near-tuning,
+/// s4-compromise-tuning): its count, each absorber's mass relative to the
+/// rotor's, pivot radius and offset; and the rotor's mass, inertia,
+/// bearing stiffness and speed ratio to its bearing critical speed.
+#[derive(Clone, Debug)]
+pub struct OneGroupRotor {
+    group: (u32, f64, f64, f64),
+    rotor: (f64, f64, f64, f64),
+}
+
+impl OneGroupRotor {
+    /// The undamped layout with the group tuned to `order`; `None` where the
+    /// file's rules refuse it.
+    pub fn at(&self, order: f64) -> Option<System> {
+        let (count, m, pivot_radius, offset_deg) = self.group;
+        let (mass, inertia, bearing_stiffness, ratio) = self.rotor;
+        let group = Group {
+            count,
+            mass: m * mass,
+            pivot_radius,
+            path_radius: None,
+            tuning_order: Some(order),
+            offset_deg,
+            damping: 0.0,
+        };
+        rotor_at_ratio(mass, inertia, bearing_stiffness, ratio, vec![group], None)
+    }
+}
+
+/// [`OneGroupRotor`]s: groups of `counts` absorbers of a thousandth to a
+/// tenth of the rotor's mass each, pivots from 0.1 to 1, any offset; rotor
+/// parameters over decades and the speed `10^ratio_decades` times the
+/// bearing critical speed.
+pub fn arb_one_group_rotor(
+    counts: std::ops::RangeInclusive<u32>,
+    ratio_decades: std::ops::Range<f64>,
+) -> impl Strategy<Value = OneGroupRotor> {
+    (
+        (
+            counts,
+            arb_magnitude(-3.0, -1.0),
+            0.1f64..1.0,
+            0.0f64..360.0,
+        ),
+        (
+            arb_magnitude(0.0, 3.0),
+            arb_magnitude(-1.0, 2.0),
+            arb_magnitude(3.0, 7.0),
+            arb_magnitude(ratio_decades.start, ratio_decades.end),
+        ),
+    )
+        .prop_map(|(group, rotor)| OneGroupRotor { group, rotor })
 }

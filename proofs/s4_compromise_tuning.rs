@@ -53,10 +53,10 @@
 //! held by a test (`tests/response.rs`), not by the claim, whose candidate
 //! is the exact law.
 
-use super::s4_common::{law_check_conditioning, terms};
+use super::s4_common::{arb_one_group_rotor, law_check_conditioning, terms};
 use crate::claim::*;
 use crate::response::{Harmonic, Plant};
-use crate::system::strategy::{arb_magnitude, rotor_at_ratio};
+use crate::system::strategy::rotor_at_ratio;
 use crate::system::{Group, System};
 use num_complex::Complex64 as C64;
 use proptest::prelude::*;
@@ -259,39 +259,17 @@ fn arb_case() -> impl Strategy<Value = CompromiseCase> {
     (
         (4u32..=40, 1u32..=3),
         -0.95f64..0.95,
-        (
-            3u32..=6,
-            arb_magnitude(-3.0, -1.0),
-            0.1f64..1.0,
-            0.0f64..360.0,
-        ),
-        (
-            arb_magnitude(0.0, 3.0),
-            arb_magnitude(-1.0, 2.0),
-            arb_magnitude(3.0, 7.0),
-            arb_magnitude(-2.5, 0.7),
-        ),
+        arb_one_group_rotor(3..=6, -2.5..0.7),
         forces,
     )
         .prop_filter_map(
             "jN from 16 to 120, away from the locked level and from a coupled resonance",
-            |((n, j), delta, (count, m, pivot_radius, offset_deg), rotor, forces)| {
+            |((n, j), delta, drawn, forces)| {
                 let jn = n * j;
                 if !(16..=120).contains(&jn) {
                     return None;
                 }
-                let (mass, inertia, bearing_stiffness, ratio) = rotor;
-                let group = Group {
-                    count,
-                    mass: m * mass,
-                    pivot_radius,
-                    path_radius: None,
-                    tuning_order: Some(f64::from(jn) + delta),
-                    offset_deg,
-                    damping: 0.0,
-                };
-                let system =
-                    rotor_at_ratio(mass, inertia, bearing_stiffness, ratio, vec![group], None)?;
+                let system = drawn.at(f64::from(jn) + delta)?;
                 let case = CompromiseCase {
                     system,
                     jn,
