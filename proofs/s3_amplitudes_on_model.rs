@@ -22,9 +22,14 @@
 //! All relative to the locked rotor's amplitude at the order. A pair of
 //! absorbers anywhere in the layout makes the translation elliptical (claim
 //! s3-mode-shapes), so the second whirl is not zero and Eq. (18) does not
-//! hold for the pair's neighbours either, except at an order where a tuned
-//! group of three or more holds the rotor still: limit of validity,
-//! declared by its failure set. Eq. (23) holds with pairs.
+//! hold for the pair's neighbours either; at `N <= 2` the orders of two
+//! harmonics meet (`jN + 1 = (j + 1) N - 1`), each absorber's two terms of
+//! Eq. (17) are one frequency, and the orthogonality that splits it into
+//! (18a) and (18b) is lost; each fails except at an order where a tuned
+//! group of three or more holds the rotor still. At `N = 1` every order is
+//! a rotation order and a translation order, and Eq. (23) fails too (the
+//! rotation also reaches `jN -+ 1`). Limits of validity, declared by their
+//! failure set; Eq. (23) holds with pairs, and at `N = 2`.
 
 use crate::claim::*;
 use crate::response::strategy::{Role, TuningCase, arb_tuning_case};
@@ -41,13 +46,13 @@ static META: Meta = Meta {
     statement: r"\text{the forced model's amplitudes at } jN \mp 1 \text{ and } jN \text{ have the forms of Eqs. (14), (15), (21) and satisfy (18a), (18b), (23) for every absorber, tuned or not}",
     printed: r"x(t) = \sum_{j=1}^{\infty} \{A_j \cos[(jN-1)\Omega t] + B_j \cos[(jN+1)\Omega t]\}, \quad y(t) = \sum_{j=1}^{\infty} \{A_j \sin[(jN-1)\Omega t] - B_j \sin[(jN+1)\Omega t]\}, \quad \hat{s}_g^{(i)}(t) = \sum_{j=1}^{\infty} \left\{ C_{g,j}^{(i)} \sin[(jN-1)\Omega t - \beta_g^{(i)}] + D_{g,j}^{(i)} \sin[(jN+1)\Omega t + \beta_g^{(i)}] \right\}, \quad A_j = \frac{n_g^2 - (jN-1)^2}{(jN)^2} C_{g,j}^{(i)}, \quad B_j = -\frac{n_g^2 - (jN+1)^2}{(jN)^2} D_{g,j}^{(i)}, \quad E_j = \frac{n_g^2 - (jN)^2}{(l_g + r_g) (jN)^2} H_{g,j}",
     correction: Some(Correction {
-        latex: r"\text{the same at an order } jN \mp 1 \text{ where every group has } N_g \ge 3 \text{ absorbers or one of them is tuned to it; (23) always}",
-        why: "Eq. (14) takes the translation at jN - 1 and jN + 1 to be circular whirls, which needs every group to be isotropic (three or more evenly spaced absorbers). A pair pushes along its line: the translation at the order is elliptical, the other whirl is not zero, and the absorber row is no longer Eq. (17)'s, so (18a) or (18b) fails for every absorber, unless a group of three or more tuned to that order holds the rotor still. The rotation is not affected: a pair's net torque comes only from the rotation, and Eq. (23) holds.",
+        latex: r"\text{the same at an order } jN \mp 1 \text{ where } N \ge 3 \text{ and every group has } N_g \ge 3 \text{ absorbers, or a group of three or more tuned to it holds the rotor still; (23) and } \mu = 0 \text{ at } jN \mp 1 \text{ where } N \ge 2",
+        why: "Eq. (14) takes the translation at jN - 1 and jN + 1 to be circular whirls of one harmonic each, which needs every group to be isotropic (three or more evenly spaced absorbers) and the orders of the harmonics apart (N >= 3). A pair pushes along its line: the translation at the order is elliptical, the other whirl is not zero, and the absorber row is no longer Eq. (17)'s, so (18a) or (18b) fails for every absorber. At N <= 2, jN + 1 = (j + 1) N - 1: an absorber's terms sin[(jN+1) Omega t + beta] and sin[((j+1)N-1) Omega t - beta] are one frequency, the integration that splits Eq. (17) into (18a) and (18b) no longer separates them, and the other whirl at the order is the other harmonic's. Either holds only where a group of three or more tuned to the order holds the rotor still (not at order 1, where no row holds the backward whirl). A pair's net torque comes only from the rotation, and Eq. (23) holds; at N = 1 every order carries translation and rotation, so (23) fails there.",
         kind: ErratumKind::LimitOfValidity,
-        difference: r"\text{the printed (14), (18a), (18b) fail exactly at an order } jN \mp 1 \text{ of a layout with a pair, unless a group of three or more is tuned to it}",
+        difference: r"\text{the printed (14), (18a), (18b) fail exactly at an order } jN \mp 1 \text{ of a layout with a pair, or at } N \le 2\text{, and (23) and } \mu = 0 \text{ at } N = 1\text{, unless a group of three or more tuned to the order holds the rotor still}",
     }),
     reference: "from the full model's steady response to the substructure loads (exact at exact tuning): A_j = (x + i y)/2 at jN - 1, B_j = (x - i y)/2 at jN + 1, E_j = i mu at jN, and the other whirl and mu at jN -+ 1, each relative to the locked rotor's amplitude at its order",
-    candidate: "the printed right-hand sides of (18a), (18b), (23) with C_i = i s_i e^{i beta_i} and D_i = i s_i e^{-i beta_i} (Eq. (15)), H = i s_i (Eq. (21)), from each absorber's own amplitude; zero for the whirl and the rotation Eq. (14) leaves out (corrected: nothing about the translation at an order where a pair makes it elliptical)",
+    candidate: "the printed right-hand sides of (18a), (18b), (23) with C_i = i s_i e^{i beta_i} and D_i = i s_i e^{-i beta_i} (Eq. (15)), H = i s_i (Eq. (21)), from each absorber's own amplitude; zero for the whirl and the rotation Eq. (14) leaves out (corrected: nothing where the failure set says the printed forms are out of reach)",
     mutations: &[
         Mutation {
             id: "phase-turned",
@@ -147,17 +152,36 @@ fn parts(values: &[C64]) -> Vec<f64> {
     values.iter().flat_map(|v| [v.re, v.im]).collect()
 }
 
-/// Whether the translation at `order` is elliptical: a pair in the layout,
-/// and no group of three or more tuned to the order to hold the rotor
-/// still there.
-fn elliptical(case: &TuningCase, order: f64) -> bool {
-    case.system.groups().iter().any(|g| g.len() == 2) && !case.isotropic_at(order)
+/// Whether a tuned group holds the rotor still at `order` (`x = y = mu =
+/// 0`): three or more absorbers, at an order other than 1 (where no row
+/// holds the backward whirl).
+fn still(case: &TuningCase, order: f64) -> bool {
+    order != 1.0 && case.isotropic_at(order)
 }
 
-/// `[elliptical at jN - 1, elliptical at jN + 1]`.
-fn failing(case: &TuningCase) -> [bool; 2] {
+/// Where the printed forms fail, each `true` unless a tuned group holds the
+/// rotor still at the order: `[(18a) and the backward whirl at jN - 1,
+/// (18b) and the forward whirl at jN + 1, (23), mu at jN - 1, mu at jN +
+/// 1]`. The translation at `jN -+ 1` is elliptical with a pair in the
+/// layout, and is two harmonics' at `N <= 2` (`jN + 1 = (j + 1) N - 1`),
+/// whose absorber terms `sin[(jN + 1) Omega t + beta]` and `sin[((j + 1) N -
+/// 1) Omega t - beta]` are then one frequency, so the orthogonality that
+/// splits Eq. (17) into (18a) and (18b) is lost. At `N = 1` every order is
+/// a rotation order and a translation order: (23) fails, and the rotation
+/// reaches `jN -+ 1`.
+fn failing(case: &TuningCase) -> [bool; 5] {
     let jn = f64::from(case.j * case.n());
-    [elliptical(case, jn - 1.0), elliptical(case, jn + 1.0)]
+    let pair = case.system.groups().iter().any(|g| g.len() == 2);
+    let (n1, n2) = (case.n() == 1, case.n() <= 2);
+    let whirl = |o: f64| (pair || n2) && !still(case, o);
+    let mu = |o: f64| n1 && !still(case, o);
+    [
+        whirl(jn - 1.0),
+        whirl(jn + 1.0),
+        mu(jn),
+        mu(jn - 1.0),
+        mu(jn + 1.0),
+    ]
 }
 
 impl Check for AmplitudesOnModel {
@@ -189,12 +213,18 @@ impl Check for AmplitudesOnModel {
 
     fn candidate(&self, case: &TuningCase, form: Form) -> Result<Candidate, Undecided> {
         let r = read(case)?;
-        // the corrected form says nothing of the translation at an order
-        // where a pair makes it elliptical
-        let [silent_minus, silent_plus] = if form == Form::Corrected {
+        // the corrected form says nothing where the printed one is out of
+        // its reach
+        let [
+            silent_minus,
+            silent_plus,
+            silent_rot,
+            silent_mu_minus,
+            silent_mu_plus,
+        ] = if form == Form::Corrected {
             failing(case)
         } else {
-            [false, false]
+            [false; 5]
         };
         let jn = r.jn;
         let i = C64::i();
@@ -230,13 +260,13 @@ impl Check for AmplitudesOnModel {
             scale += c.norm() * (n2 + (jn - 1.0).powi(2)) / jn2
                 + d.norm() * (n2 + (jn + 1.0).powi(2)) / jn2
                 + h.norm() * (n2 + jn2) / (arm * jn2);
-            let [a, b, e_j] = [(a, silent_minus), (b, silent_plus), (e_j, false)]
+            let [a, b, e_j] = [(a, silent_minus), (b, silent_plus), (e_j, silent_rot)]
                 .map(|(v, silent)| (!silent).then_some(v));
             for v in [a, b, e_j] {
                 values.extend([v.map(|v| v.re), v.map(|v| v.im)]);
             }
         }
-        for silent in [silent_minus, silent_plus, false, false] {
+        for silent in [silent_minus, silent_plus, silent_mu_minus, silent_mu_plus] {
             values.extend([(!silent).then_some(0.0); 2]);
         }
         Ok(Candidate { values, scale })

@@ -8,12 +8,13 @@
 //! loads of §2, at orders `jN` and `(j + 1) N`: `|mu|` relative to the same
 //! rotor with its absorbers locked. Candidate: the sentence: zero at an
 //! order `kN` where a group is tuned to it, nothing where none is. The
-//! cases are those of s3-translation-tuning (pairs included: a tuned pair's
+//! cases are those of s3-translation-tuning (`N = 1` and `2` included, and
+//! pairs: a tuned pair's
 //! two rows sum to `-2 n^2 (l + r) mu = 0`, so a pair removes the rotation
 //! too, though not the translation).
 
 use crate::claim::*;
-use crate::response::strategy::{TuningCase, arb_tuning_case};
+use crate::response::strategy::{Amplitude, TuningCase, arb_tuning_case};
 use proptest::prelude::*;
 
 static META: Meta = Meta {
@@ -64,10 +65,19 @@ impl Check for RotationTuning {
     }
 
     fn reference(&self, case: &TuningCase) -> Result<Reference, Undecided> {
+        // the round-off of the rotation is relative to the rotor's whole
+        // response at the order (at N = 1 the order is a translation order
+        // too)
+        let arm = case.longest_arm();
         let values = case
             .measure(&orders(case), |a| a.rotation())
             .map_err(Undecided)?;
-        Ok(Reference { values, scale: 1.0 })
+        let scale = case
+            .measure(&orders(case), |a| a.size_over(Amplitude::E, arm))
+            .map_err(Undecided)?
+            .into_iter()
+            .fold(1.0f64, f64::max);
+        Ok(Reference { values, scale })
     }
 
     fn candidate(&self, case: &TuningCase, form: Form) -> Result<Candidate, Undecided> {

@@ -22,7 +22,9 @@
 //! Candidate: zero at
 //! every order outside the family, nothing at the family's orders. Printed:
 //! the family `jN -+ 1`, `j >= 1`; corrected: `j >= 0`. The printed form
-//! fails exactly where the loads have a backward whirl at order 1 (the
+//! fails exactly where `N >= 3` and the loads have a backward whirl at
+//! order 1 (at `N = 2` order 1 is `jN - 1` of `j = 1`, at `N = 1` every
+//! order is in the printed family; the
 //! declared failure set, from the loads alone; its other half, a load
 //! without order 1 on which the printed family holds, is a test in
 //! `tests/response.rs`, since drawn loads always reach order 1). Cases:
@@ -51,7 +53,7 @@ static META: Meta = Meta {
         latex: r"\text{the same with } j \ge 0 \text{: the rotor also translates at order 1, the } j = 0 \text{ member of the } jN + 1 \text{ family}",
         why: "The paper takes the force's orders from its Eqs. (4)-(5), which leave out the j = 0 term of the jN + 1 family (eq04, eq05). The first harmonic of the loads reaches the hub as a backward whirl at order 1, a force fixed in space, and the rotor keeps the bearing's static deflection there whatever the absorbers (x-order-one).",
         kind: ErratumKind::Error,
-        difference: r"\text{the printed orders fail exactly where the loads have a backward whirl at order 1}",
+        difference: r"\text{the printed orders fail exactly where } N \ge 3 \text{ and the loads have a backward whirl at order 1 (at } N \le 2 \text{ order 1 is } jN - 1 \text{ of } j = 1 \text{, or every order is in the family)}",
     }),
     reference: "the full model's steady translation sqrt(|x|^2 + |y|^2) at every integer order from 1 to (j + 1) N + 1 under the substructure loads of §2, each over that order's response size (translation, rotation times the longest arm, largest absorber arc)",
     candidate: "zero at every order outside jN -+ 1 (printed: j >= 1; corrected: j >= 0), nothing at the family's orders",
@@ -115,12 +117,7 @@ impl Check for TranslationOrders {
         // the largest absorber arc (the solve's round-off at an order is
         // relative to it: a torque order's rotation leaks its round-off
         // into the translation)
-        let arm = case
-            .system
-            .absorbers
-            .iter()
-            .map(|a| a.arm())
-            .fold(0.0f64, f64::max);
+        let arm = case.longest_arm();
         let mut values = Vec::new();
         for order in orders(case) {
             let s = plant
@@ -151,7 +148,9 @@ impl Check for TranslationOrders {
     fn declared(&self, case: &TuningCase) -> Result<Declared<f64>, Undecided> {
         let loads = case.loads().map_err(Undecided)?;
         let (_, backward) = case.harmonic(&loads, 1).whirls();
-        Ok(Declared::Fails(backward.norm() > 0.0))
+        // at N <= 2 order 1 is in the printed family (jN - 1 at N = 2, j =
+        // 1; every order at N = 1)
+        Ok(Declared::Fails(case.n() >= 3 && backward.norm() > 0.0))
     }
 
     fn tolerance(&self, case: &TuningCase) -> Tolerance {

@@ -9,9 +9,11 @@
 //! speed, and so does its cancellation. Reference: the full model's steady
 //! response ([`crate::response`]) to the substructure loads of §2 on the
 //! same layout at five speeds, `0.05`, `0.3`, `1`, `3` and `20` times the
-//! case's, at each of `jN - 1`, `jN`, `jN + 1` where a group is tuned (for
-//! the translation a group of three or more): the tuned amplitude over the
-//! locked rotor's at that speed. Candidate: zero at every speed. Cases:
+//! case's, at each of `A_j` (the forward whirl at `jN - 1`), `E_j` (the
+//! rotation at `jN`) and `B_j` (the backward whirl at `jN + 1`) that a tuned
+//! group removes (for the whirls a group of three or more, or a pair at
+//! `jN - 1 = 1`; for the rotation two or more): the tuned amplitude over
+//! the locked rotor's at that speed. Candidate: zero at every speed. Cases:
 //! those of the tuning claims
 //! ([`crate::response::strategy::arb_tuning_case`]), whose speeds already
 //! span a tenth to five times the bearing critical speed, so the five
@@ -19,7 +21,7 @@
 
 use super::s4_common::{law, terms};
 use crate::claim::*;
-use crate::response::strategy::{TuningCase, arb_tuning_case};
+use crate::response::strategy::{Amplitude, TuningCase, arb_tuning_case};
 use proptest::prelude::*;
 
 static META: Meta = Meta {
@@ -49,20 +51,13 @@ pub static CLAIM: SpeedIndependence = SpeedIndependence;
 /// The speeds, as multiples of the case's.
 const FACTORS: [f64; 5] = [0.05, 0.3, 1.0, 3.0, 20.0];
 
-/// The tuned orders of harmonic `j` compared, with whether each is the
-/// rotation's: `jN -+ 1` where a group of three or more is tuned, `jN`
-/// where any group is.
-fn tuned(case: &TuningCase) -> Vec<(f64, bool)> {
-    let jn = f64::from(case.j * case.n());
-    [(jn - 1.0, false), (jn, true), (jn + 1.0, false)]
+/// The amplitudes of harmonic `j` compared: those a tuned group removes
+/// (for the whirls a group of three or more, or a pair at `jN - 1 = 1`;
+/// for the rotation two or more: [`Amplitude::removed_by`]).
+fn tuned(case: &TuningCase) -> Vec<Amplitude> {
+    Amplitude::ALL
         .into_iter()
-        .filter(|&(o, rotation)| {
-            if rotation {
-                case.tuned_to(o)
-            } else {
-                case.isotropic_at(o)
-            }
-        })
+        .filter(|&which| case.removes(which))
         .collect()
 }
 
@@ -90,31 +85,35 @@ impl Check for SpeedIndependence {
 
     fn reference(&self, case: &TuningCase) -> Result<Reference, Undecided> {
         let mut values = Vec::new();
+        // the round-off of each amplitude is relative to the whole
+        // response at its order (at N = 1 the rotation's order carries the
+        // translation too)
+        let arm = case.longest_arm();
+        let mut scale = 1.0f64;
         for f in FACTORS {
             let c = at_speed(case, f);
             let loads = c.loads().map_err(Undecided)?;
-            for (order, rotation) in tuned(case) {
+            for which in tuned(case) {
+                let order = which.order(case.n(), case.j);
                 let a = c
                     .at(&loads, order as usize)
                     .map_err(|e| Undecided(e.to_string()))?;
-                let r = if rotation {
-                    a.rotation()
-                } else {
-                    a.translation()
-                };
+                let r = a.amplitude(which);
                 if !r.is_finite() {
                     return Err(Undecided(format!("no locked amplitude at order {order}")));
                 }
                 values.push(r);
+                scale = scale.max(a.size_over(which, arm));
             }
         }
-        Ok(Reference { values, scale: 1.0 })
+        Ok(Reference { values, scale })
     }
 
     fn candidate(&self, case: &TuningCase, form: Form) -> Result<Candidate, Undecided> {
         let mut values = Vec::new();
         for f in FACTORS {
-            for (order, rotation) in tuned(case) {
+            for which in tuned(case) {
+                let order = which.order(case.n(), case.j);
                 values.push(Some(match form {
                     Form::Mutant("fixed-frequency") if f != 1.0 => {
                         // every absorber's frequency fixed in rad/s: order n / f
@@ -124,12 +123,10 @@ impl Check for SpeedIndependence {
                             a.retune_keeping_arm(n / f);
                         }
                         let t = terms(&c.system, order, Form::Printed);
-                        let slot = if rotation {
-                            2
-                        } else if order < f64::from(case.j * case.n()) {
-                            0
-                        } else {
-                            1
+                        let slot = match which {
+                            Amplitude::A => 0,
+                            Amplitude::B => 1,
+                            Amplitude::E => 2,
                         };
                         law(&t[slot]).abs()
                     }
@@ -146,10 +143,11 @@ impl Check for SpeedIndependence {
 
     fn component(&self, case: &TuningCase, index: usize) -> String {
         let t = tuned(case);
-        let (order, rotation) = t[index % t.len()];
+        let which = t[index % t.len()];
         format!(
-            "{} at the tuned order {order}, at {} times the speed, over the locked rotor's",
-            if rotation { "rotation" } else { "translation" },
+            "{} at the tuned order {}, at {} times the speed, over the locked rotor's",
+            which.name(),
+            which.order(case.n(), case.j),
             FACTORS[index / t.len()]
         )
     }

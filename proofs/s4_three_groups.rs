@@ -6,11 +6,11 @@
 //!
 //! "Needed" is the half the tuning claims leave open: they show that a
 //! tuned group removes its amplitude and say nothing where no group is
-//! tuned. Here every one of the three amplitudes of harmonic `j` (the
-//! translation at `jN - 1` and at `jN + 1`, the rotation at `jN`) is
-//! decided, removed or not, on every case, so that a group at another
-//! order that removed one of them would be caught: removing all three
-//! takes a group at each of the three orders.
+//! tuned. Here every one of the three amplitudes of harmonic `j` (`A_j`,
+//! the forward whirl at `jN - 1`; `E_j`, the rotation at `jN`; `B_j`, the
+//! backward whirl at `jN + 1`) is decided, removed or not, on every case,
+//! so that a group at another order that removed one of them would be
+//! caught: removing all three takes a group at each of the three orders.
 //!
 //! Reference: the full linear model's steady response ([`crate::response`],
 //! exact at exact tuning) to the substructure loads of §2, at the three
@@ -21,18 +21,18 @@
 //! which reaches round-off only for a group within round-off of the
 //! order). Candidate: removed exactly where a group is tuned to the order.
 //! Cases: those of the tuning claims
-//! ([`crate::response::strategy::arb_tuning_case`]): each of the three
-//! groups present one time in two, up to two more at order 1, `N -+ 1` or
-//! a random order, pairs one time in five.
+//! ([`crate::response::strategy::arb_tuning_case`]): `N` from 1 to 8, each
+//! of the three groups present one time in two, up to two more at order 1,
+//! `N -+ 1` or a random order, groups of two to six absorbers.
 //!
-//! A tuned pair removes the rotation but not the translation
-//! (s3-translation-tuning): with a pair at `jN - 1` or `jN + 1`, three
-//! groups are not enough. The printed count holds for groups of three or
-//! more at the two translation orders: a limit of validity, its failure set
-//! declared.
+//! A tuned pair removes the rotation but not the translation, but at
+//! `jN - 1 = 1` (s3-translation-tuning;
+//! [`crate::response::strategy::Amplitude::removed_by`]). The printed count
+//! holds for groups of three or more at `jN -+ 1`, and for a pair at `jN - 1
+//! = 1`: a limit of validity, its failure set declared.
 
 use crate::claim::*;
-use crate::response::strategy::{Role, TuningCase, arb_tuning_case};
+use crate::response::strategy::{Amplitude, Role, TuningCase, arb_tuning_case};
 use proptest::prelude::*;
 
 static META: Meta = Meta {
@@ -42,16 +42,16 @@ static META: Meta = Meta {
         equation: "",
         section: "§4",
     },
-    statement: r"\text{on the full model, of the translation at } jN \mp 1 \text{ and the rotation at } jN \text{, each is removed exactly when a group is tuned to its order, and by no group at another order: removing all three takes three groups}",
+    statement: r"\text{on the full model, of } A_j,\ B_j \text{ (the translation's whirls at } jN \mp 1\text{) and } E_j \text{ (the rotation at } jN\text{), each is removed exactly when a group is tuned to its order, and by no group at another order: removing all three takes three groups}",
     printed: r"\text{Three groups of absorbers that are tuned to orders } jN \pm 1 \text{ and } jN \text{ are needed to eliminate the rotor translational and rotational vibrations at harmonic } j \text{ as derived previously.}",
     correction: Some(Correction {
-        latex: r"\text{the same, with the groups at } jN \pm 1 \text{ of } N_g \ge 3 \text{ absorbers (a tuned pair removes the rotation at } jN \text{ but not the translation at } jN \pm 1\text{)}",
-        why: "A tuned group's rows are constraints on the rotor at its order; a group of three or more evenly spaced absorbers gives three independent ones (x = y = mu = 0), a pair two: the rotation and one line of the two whirls (s3-translation-tuning). A pair at jN - 1 or jN + 1 leaves translation there whatever the other groups, so three groups remove harmonic j only when the two at jN -+ 1 have three absorbers or more. Off its order a group does not remove any amplitude: its coupling term is finite and the rotor keeps 1 / (1 - sum) of the locked rotor's vibration (s4-detuning-amplitude).",
+        latex: r"\text{the same, with the groups at } jN \pm 1 \text{ of } N_g \ge 3 \text{ absorbers (a pair only at } jN - 1 = 1\text{; a tuned pair removes the rotation at } jN \text{ but not the translation at } jN \pm 1\text{)}",
+        why: "A tuned group's rows are constraints on the rotor at its order; a group of three or more evenly spaced absorbers gives three independent ones (both whirls and mu vanish), a pair two: the rotation and one line of the two whirls, which is the forward whirl alone only at order 1 (s3-translation-tuning). A pair at jN - 1 or jN + 1 leaves translation there whatever the other groups (but at jN - 1 = 1), so three groups remove harmonic j only when the two at jN -+ 1 have three absorbers or more. Off its order a group does not remove any amplitude: its coupling term is finite and the rotor keeps 1 / (1 - sum) of the locked rotor's vibration (s4-detuning-amplitude).",
         kind: ErratumKind::LimitOfValidity,
-        difference: r"\text{the printed count fails exactly where the group tuned to } jN - 1 \text{ or } jN + 1 \text{ is a pair}",
+        difference: r"\text{the printed count fails exactly where the group tuned to } jN \pm 1 \text{ is a pair, but at } jN - 1 = 1",
     }),
-    reference: "the full model's steady response to the substructure loads of §2 at orders jN - 1, jN, jN + 1 (exact at exact tuning), each amplitude (translation at jN -+ 1, rotation at jN) relative to the same rotor with its absorbers locked: 1 where it is removed (at most the round-off the tuning claims allow), 0 where not; the verdict rests on the tuned groups' own rows of Eq. (8) (the rank of their constraints at each order), and does not test the rest of the model: its terms are claims eq08 and eq16",
-    candidate: "removed exactly where a group is tuned to the order (corrected: for the translation, a group of three or more)",
+    reference: "the full model's steady response to the substructure loads of §2 at orders jN - 1, jN, jN + 1 (exact at exact tuning), each amplitude (the forward whirl at jN - 1, A_j; the rotation at jN, E_j; the backward whirl at jN + 1, B_j) relative to the same rotor with its absorbers locked: 1 where it is removed (at most the round-off the tuning claims allow), 0 where not; the verdict rests on the tuned groups' own rows of Eq. (8) (the rank of their constraints at each order), and does not test the rest of the model: its terms are claims eq08 and eq16",
+    candidate: "removed exactly where a group is tuned to the order (corrected: for A_j and B_j a group of three or more, or a pair at jN - 1 = 1)",
     mutations: &[
         Mutation {
             id: "one-group-both",
@@ -107,19 +107,15 @@ impl Check for ThreeGroups {
     }
 
     fn reference(&self, case: &TuningCase) -> Result<Reference, Undecided> {
-        let [minus, jn, plus] = orders(case);
         let loads = case.loads().map_err(Undecided)?;
         let floor = removed(case);
         let mut flags = Vec::new();
-        for (order, rotation) in [(minus, false), (jn, true), (plus, false)] {
+        for which in Amplitude::ALL {
+            let order = which.order(case.n(), case.j);
             let against = case
                 .at(&loads, order as usize)
                 .map_err(|e| Undecided(e.to_string()))?;
-            let ratio = if rotation {
-                against.rotation()
-            } else {
-                against.translation()
-            };
+            let ratio = against.amplitude(which);
             if !ratio.is_finite() {
                 return Err(Undecided(format!(
                     "no locked-rotor amplitude at order {order} to compare with"
@@ -134,29 +130,29 @@ impl Check for ThreeGroups {
         let [minus, jn, plus] = orders(case);
         // the controls vary the corrected statement, so that a case with a
         // pair does not reject them for the erratum's sake
-        let translation = |o: f64| {
+        let removed = |which: Amplitude| {
             if form == Form::Printed {
-                case.tuned_to(o)
+                case.tuned_to(which.order(case.n(), case.j))
             } else {
-                case.isotropic_at(o)
+                case.removes(which)
             }
         };
         let (t_minus, t_plus) = match form {
             Form::Mutant("one-group-both") => {
-                let either = translation(minus) || translation(plus);
+                let either = removed(Amplitude::A) || removed(Amplitude::B);
                 (either, either)
             }
             Form::Mutant("rotation-removes-translation") => (
-                translation(minus) || case.tuned_to(jn),
-                translation(plus) || case.tuned_to(jn),
+                removed(Amplitude::A) || case.tuned_to(jn),
+                removed(Amplitude::B) || case.tuned_to(jn),
             ),
-            _ => (translation(minus), translation(plus)),
+            _ => (removed(Amplitude::A), removed(Amplitude::B)),
         };
         let rotation = match form {
             Form::Mutant("translation-removes-rotation") => {
-                case.tuned_to(jn) || case.tuned_to(minus) || case.tuned_to(plus)
+                removed(Amplitude::E) || case.tuned_to(minus) || case.tuned_to(plus)
             }
-            _ => case.tuned_to(jn),
+            _ => removed(Amplitude::E),
         };
         Ok(Candidate::counts(&[
             Some(usize::from(t_minus)),
@@ -166,12 +162,9 @@ impl Check for ThreeGroups {
     }
 
     fn declared(&self, case: &TuningCase) -> Result<Declared<f64>, Undecided> {
-        let [minus, _, plus] = orders(case);
-        Ok(Declared::Fails(
-            [minus, plus]
-                .iter()
-                .any(|&o| case.tuned_to(o) && !case.isotropic_at(o)),
-        ))
+        Ok(Declared::Fails(Amplitude::ALL.iter().any(|&which| {
+            case.tuned_to(which.order(case.n(), case.j)) && !case.removes(which)
+        })))
     }
 
     fn tolerance(&self, _case: &TuningCase) -> Tolerance {
@@ -181,9 +174,9 @@ impl Check for ThreeGroups {
     fn component(&self, case: &TuningCase, index: usize) -> String {
         let [minus, jn, plus] = orders(case);
         match index {
-            0 => format!("translation at order jN - 1 = {minus} removed (1) or not (0)"),
-            1 => format!("rotation at order jN = {jn} removed (1) or not (0)"),
-            _ => format!("translation at order jN + 1 = {plus} removed (1) or not (0)"),
+            0 => format!("A_j (forward whirl) at order jN - 1 = {minus} removed (1) or not (0)"),
+            1 => format!("E_j (rotation) at order jN = {jn} removed (1) or not (0)"),
+            _ => format!("B_j (backward whirl) at order jN + 1 = {plus} removed (1) or not (0)"),
         }
     }
 }

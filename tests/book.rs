@@ -39,8 +39,10 @@ fn book_copy(name: &str) -> PathBuf {
     book
 }
 
+/// Few cases, enough that every claim decides (at two, none of
+/// s3-rotation-tuning's cases has a group at jN).
 fn quick() -> RunConfig {
-    RunConfig::new(2013, 2)
+    RunConfig::new(2013, 3)
 }
 
 fn pages(out: &Path) -> Vec<(String, String)> {

@@ -814,3 +814,125 @@ fn the_sampled_imperfections_figure_shows_parity_and_cost() {
         }
     }
 }
+
+/// At `N = 2` a tuned pair at `jN - 1 = 1` removes `A_1` (the forward
+/// whirl; the backward whirl's factor `(n - 1)^2` vanishes at order 1, so
+/// the pair's two rows are `mu = 0` and `W_f = 0`), though the rotor still
+/// translates there (the `j = 0` term's static deflection); a pair at `jN +
+/// 1 = 3` leaves `B_1`. s3-translation-tuning measured the whole
+/// translation at the order before it measured the whirls: on this case
+/// its corrected form (groups of three or more) would have failed.
+#[test]
+fn a_tuned_pair_at_order_one_removes_the_forward_whirl_only() {
+    use cpva::response::strategy::{Amplitude, Role, TuningCase};
+    let case = TuningCase::example(2, 1, &[(Role::Minus, 2), (Role::Plus, 2)]).unwrap();
+    let loads = case.loads().unwrap();
+    let one = case.at(&loads, 1).unwrap();
+    assert!(
+        one.amplitude(Amplitude::A) < 1e-12,
+        "{}",
+        one.amplitude(Amplitude::A)
+    );
+    // no torque at order 1 when N = 2: the rotation is round-off
+    assert!(one.steady.rotation() < 1e-15, "{}", one.steady.rotation());
+    assert!(one.translation() > 1e-3, "{}", one.translation());
+    let three = case.at(&loads, 3).unwrap();
+    assert!(three.amplitude(Amplitude::B) > 1e-3);
+    assert!(case.removes(Amplitude::A) && !case.removes(Amplitude::B));
+}
+
+/// What a tuning case has that a statement of the tuning claims treats
+/// specially.
+fn tuning_features(case: &cpva::response::strategy::TuningCase) -> Vec<&'static str> {
+    use cpva::response::strategy::Amplitude;
+    let mut out = Vec::new();
+    let n = case.n();
+    out.push(match n {
+        1 => "N = 1",
+        2 => "N = 2",
+        _ => "N >= 3",
+    });
+    if case.j == 1 {
+        out.push("j = 1");
+    } else {
+        out.push("j >= 2");
+    }
+    for which in Amplitude::ALL {
+        let order = which.order(n, case.j);
+        let sizes = case.sizes_at(order);
+        if !sizes.is_empty() {
+            out.push(match which {
+                Amplitude::A => "a group tuned exactly to jN - 1",
+                Amplitude::B => "a group tuned exactly to jN + 1",
+                Amplitude::E => "a group tuned exactly to jN",
+            });
+        }
+        if sizes.contains(&2) && which != Amplitude::E {
+            out.push(if order == 1.0 {
+                "a pair at jN - 1 = 1"
+            } else {
+                "a pair at jN -+ 1 other than 1"
+            });
+        }
+        if order == 1.0 && sizes.iter().any(|&k| k >= 3) {
+            out.push("a group of three or more at jN - 1 = 1");
+        }
+    }
+    let s = &case.system;
+    let critical = (s.rotor.bearing_stiffness / s.total_mass()).sqrt();
+    out.push(if s.rotor.speed < critical {
+        "below the bearing critical speed"
+    } else {
+        "above the bearing critical speed"
+    });
+    out
+}
+
+/// The default cases of the tuning claims reach what their statements and
+/// corrected forms name: `N = 1` and `2` (where the orders of two harmonics
+/// meet, and order 1 is `jN - 1`), a pair and a group of three or more at
+/// `jN - 1 = 1` (where a pair removes `A_j`), pairs at the other orders
+/// (where they do not), exact tuning at each of the three orders, and
+/// speeds on both sides of the bearing critical speed.
+#[test]
+fn the_tuning_claims_default_cases_reach_the_special_values() {
+    use cpva::claim::{RunConfig, draw_cases};
+    use cpva::proofs;
+    let wanted = [
+        "N = 1",
+        "N = 2",
+        "N >= 3",
+        "j = 1",
+        "j >= 2",
+        "a group tuned exactly to jN - 1",
+        "a group tuned exactly to jN + 1",
+        "a group tuned exactly to jN",
+        "a pair at jN - 1 = 1",
+        "a pair at jN -+ 1 other than 1",
+        "a group of three or more at jN - 1 = 1",
+        "below the bearing critical speed",
+        "above the bearing critical speed",
+    ];
+    let config = RunConfig::default();
+    let claims = [
+        (
+            "s3-translation-tuning",
+            draw_cases(&proofs::s3_translation_tuning::CLAIM, &config),
+        ),
+        (
+            "s3-rotation-tuning",
+            draw_cases(&proofs::s3_rotation_tuning::CLAIM, &config),
+        ),
+        (
+            "s4-three-groups",
+            draw_cases(&proofs::s4_three_groups::CLAIM, &config),
+        ),
+    ];
+    for (id, cases) in &claims {
+        let seen: std::collections::BTreeSet<&str> =
+            cases.iter().flat_map(tuning_features).collect();
+        for w in wanted {
+            assert!(seen.contains(w), "{id}: no default case has {w}: {seen:?}");
+        }
+    }
+}

@@ -27,7 +27,11 @@
 //! vanishes. For an odd group every such mode moves away and the residual
 //! is first order in `eps`. A group tuned to `jN` cancels the rotation,
 //! which the first-harmonic pattern reaches only through the translation:
-//! an odd group's residual there is second order. For an even group at
+//! an odd group's residual there is second order, where `jN` is no
+//! translation order (`N >= 2`). At `N = 1` it is one (`j = (j - 1) + 1`):
+//! the group's motion at exact tuning carries the first-harmonic patterns
+//! of the translation's forcing, and the detuning's first-harmonic pattern
+//! times those reaches the rotation at first order. For an even group at
 //! `jN` the mode left at the order couples to the rotation at second order
 //! and is detuned from it at second order too, so the rotation's residual
 //! rests on a ratio of second-order quantities: on drawn cases (seeds 9
@@ -46,7 +50,7 @@
 //! below `1e-6` (its square, on which the even groups' limit depends, not
 //! well above round-off) or the error above `3e-3` are not drawn.
 //! Candidate: 2 for an odd group at `jN -+ 1`, 1 for an even one, 4 at
-//! `jN`. Tolerance: the neglected orders, a stated twentieth of the larger
+//! `jN` (2 at `N = 1`). Tolerance: the neglected orders, a stated twentieth of the larger
 //! of the two ratios (the three values are a factor 2 apart).
 
 use super::mistuning::first_order_scale;
@@ -61,11 +65,11 @@ static META: Meta = Meta {
         equation: "",
         section: "beyond",
     },
-    statement: r"\text{a group of } N_g \ge 3 \text{ tuned to } n, \text{ one absorber's mass times } (1 + \varepsilon) \text{ or its angle } + \varepsilon\text{: about the offset equilibrium the residual at } n = jN \mp 1 \text{ is } O(\varepsilon) \text{ for odd } N_g \text{ and tends to a non-zero limit for even } N_g; \text{ at } n = jN \text{ it is } O(\varepsilon^2) \text{ for odd } N_g",
+    statement: r"\text{a group of } N_g \ge 3 \text{ tuned to } n, \text{ one absorber's mass times } (1 + \varepsilon) \text{ or its angle } + \varepsilon\text{: about the offset equilibrium the residual at } n = jN \mp 1 \text{ is } O(\varepsilon) \text{ for odd } N_g \text{ and tends to a non-zero limit for even } N_g; \text{ at } n = jN \text{ it is } O(\varepsilon^2) \text{ for odd } N_g \text{ and } N \ge 2\text{, } O(\varepsilon) \text{ at } N = 1",
     printed: r"\text{(not in the paper: its groups are balanced)}",
     correction: None,
     reference: "the full model's steady response at the group's order about the relative equilibrium of the layout with one absorber's mass times (1 + eps) or its angle + eps rad, at eps and 2 eps, eps sized so that the detuning the offset causes, |c0| / (r n^2), is 1e-3 of the case's first-order scale: the ratio of the residuals (translation at jN -+ 1, rotation at jN, over the locked rotor's)",
-    candidate: "2 for an odd group at jN -+ 1 (first order), 1 for an even one (a non-zero limit), 4 for an odd group at jN (second order)",
+    candidate: "2 for an odd group at jN -+ 1 (first order), 1 for an even one (a non-zero limit), 4 for an odd group at jN (second order), 2 there at N = 1 (where jN is a translation order too)",
     mutations: &[
         Mutation {
             id: "first-order",
@@ -202,7 +206,7 @@ pub fn residual_at_order(c: &TuningCase, group: usize) -> Result<f64, Undecided>
 }
 
 /// Tuning cases with a group of three or more at `jN - 1` or `jN + 1`, or
-/// of an odd number at `jN`, one of its absorbers, and the error.
+/// of an odd number at `jN` (none at order 1), one of its absorbers, and the error.
 pub fn arb_imbalance_case() -> impl Strategy<Value = ImbalanceCase> {
     (
         arb_tuning_case(),
@@ -214,8 +218,11 @@ pub fn arb_imbalance_case() -> impl Strategy<Value = ImbalanceCase> {
             "a tuned group of three or more, with a window for the first order",
             |(case, pick, member, mass)| {
                 let groups = case.system.groups();
+                // not at order 1: there the rotor keeps the j = 0 term's
+                // static deflection whatever the tuning (x-order-one)
                 let candidates = case.groups_where(|role, size| {
                     size >= 3
+                        && role_order(role, case.n(), case.j) != Some(1.0)
                         && match role {
                             Role::Minus | Role::Plus => true,
                             Role::Rotation => size % 2 == 1,
@@ -268,6 +275,11 @@ impl Check for Imbalance {
         let value = match (form, rotation) {
             (Form::Mutant("first-order"), _) => 2.0,
             (Form::Mutant("rotation-first-order"), true) => 2.0,
+            // at N = 1 the order jN is a translation order too: the
+            // group's motion has the first-harmonic patterns of the
+            // translation's forcing, and the detuning's pattern times
+            // them reaches the rotation at first order
+            (_, true) if m.case.n() == 1 => 2.0,
             (_, true) => 4.0,
             (Form::Mutant("parity-reversed"), false) => {
                 if odd {

@@ -150,7 +150,7 @@ pub fn residual_at_spread(m: &MistuningCase, spread_by: f64) -> Result<f64, Unde
 }
 
 /// Tuning cases with a group of three or more at `jN - 1`, `jN + 1` or
-/// `jN`, and a one-sided pattern for it.
+/// `jN` (not at order 1), and a one-sided pattern for it.
 pub fn arb_mistuning_case() -> impl Strategy<Value = MistuningCase> {
     (
         arb_tuning_case(),
@@ -162,8 +162,12 @@ pub fn arb_mistuning_case() -> impl Strategy<Value = MistuningCase> {
             "a tuned group of three or more",
             |(case, pattern, below, pick)| {
                 let groups = case.system.groups();
+                // not at order 1: there the rotor keeps the j = 0 term's
+                // static deflection whatever the tuning (x-order-one)
                 let candidates = case.groups_where(|role, size| {
-                    matches!(role, Role::Minus | Role::Plus | Role::Rotation) && size >= 3
+                    matches!(role, Role::Minus | Role::Plus | Role::Rotation)
+                        && size >= 3
+                        && role_order(role, case.n(), case.j) != Some(1.0)
                 });
                 if candidates.is_empty() {
                     return None;

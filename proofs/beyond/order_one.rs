@@ -14,8 +14,10 @@
 //! Reference: the full model's steady response ([`crate::response`]) at
 //! order 1 to the substructure loads of §2, its backward whirl divided by
 //! the closed form `Phi_b / k_r`. Candidate: 1. Cases: those of the tuning
-//! claims (`N >= 3`, where order 1 carries only this term), groups at order
-//! 1 among them.
+//! claims, groups at order 1 among them; at `N = 2` (and `N = 1`) order 1
+//! also carries the forward whirl of `j = 1` (`A_1`), which no row lets
+//! meet the backward one, so the claim holds there too, within the
+//! round-off of the whole response at the order.
 
 use crate::claim::*;
 use crate::response::Plant;
@@ -72,10 +74,14 @@ impl Check for OrderOne {
         if phi_b.norm() == 0.0 {
             return Err(Undecided("no order-1 force".into()));
         }
-        let ratio = steady.backward() * case.system.rotor.bearing_stiffness / phi_b;
+        let k = case.system.rotor.bearing_stiffness;
+        let ratio = steady.backward() * k / phi_b;
+        // the solve's round-off is relative to the whole response at the
+        // order: at N <= 2 the forward whirl A_1 shares it, and may be far
+        // larger than the static deflection
         Ok(Reference {
             values: vec![ratio.re, ratio.im],
-            scale: 1.0 + self.speed_ratio(case),
+            scale: 1.0 + self.speed_ratio(case) + steady.translation() * k / phi_b.norm(),
         })
     }
 

@@ -38,6 +38,63 @@ pub struct TuningCase {
     pub roles: Vec<Role>,
 }
 
+/// One of the three amplitudes of harmonic `j` the paper's tuning
+/// sentences name: `A_j`, the forward whirl at order `jN - 1`; `B_j`, the
+/// backward whirl at `jN + 1`; `E_j`, the rotation at `jN`. Where the
+/// orders of two harmonics meet (`N = 1, 2`) the other whirl at the same
+/// order belongs to another harmonic (at `N = 2`, order 1's backward whirl
+/// is the `j = 0` term of the `jN + 1` family).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub enum Amplitude {
+    /// `A_j`.
+    A,
+    /// `B_j`.
+    B,
+    /// `E_j`.
+    E,
+}
+
+impl Amplitude {
+    /// The three, in the order of their orders.
+    pub const ALL: [Amplitude; 3] = [Amplitude::A, Amplitude::E, Amplitude::B];
+
+    /// The order the amplitude sits at.
+    pub fn order(self, n: u32, j: u32) -> f64 {
+        let jn = f64::from(j * n);
+        match self {
+            Amplitude::A => jn - 1.0,
+            Amplitude::B => jn + 1.0,
+            Amplitude::E => jn,
+        }
+    }
+
+    /// Whether a group of `k` evenly spaced absorbers tuned exactly to
+    /// `order` removes the amplitude there, from the group's rows of Eq.
+    /// (8) alone: at exact tuning each absorber's row reads `e^{i beta}
+    /// (n - 1)^2 W_b + e^{-i beta} (n + 1)^2 W_f - 2 n^2 (l + r) mu = 0`.
+    /// Three or more angles make `W_b = W_f = mu = 0`, except the backward
+    /// whirl at order 1, whose factor vanishes; a pair (angles `pi` apart)
+    /// gives `mu = 0` and one line of `(W_b, W_f)`, which is `W_f = 0` only
+    /// at order 1. (One absorber would be one row, but it unbalances the
+    /// rotor, and its model is about a relative equilibrium.)
+    pub fn removed_by(self, k: usize, order: f64) -> bool {
+        match self {
+            Amplitude::A => k >= 3 || (k == 2 && order == 1.0),
+            Amplitude::B => k >= 3 && order != 1.0,
+            Amplitude::E => k >= 2,
+        }
+    }
+
+    /// The paper's name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Amplitude::A => "A_j",
+            Amplitude::B => "B_j",
+            Amplitude::E => "E_j",
+        }
+    }
+}
+
 /// The rotor's steady response at one order, beside the same rotor with
 /// its absorbers locked.
 #[derive(Clone, Debug)]
@@ -57,6 +114,33 @@ impl Against {
     /// Rotation relative to the locked rotor's.
     pub fn rotation(&self) -> f64 {
         self.steady.rotation() / self.locked[2].norm()
+    }
+
+    /// The rotor's whole response at this order (translation and rotation
+    /// times `arm`, in lengths) over the locked rotor's amplitude of the
+    /// kind of `which` in the same units: the scale of the solve's
+    /// round-off in [`Against::amplitude`]. Above 1 where the order carries
+    /// more than the amplitude (at `N = 1` translation and rotation share
+    /// every order).
+    pub fn size_over(&self, which: Amplitude, arm: f64) -> f64 {
+        let s = &self.steady;
+        let size = s.translation() + arm * s.rotation();
+        let locked = match which {
+            Amplitude::E => arm * self.locked[2].norm(),
+            _ => super::translation(&self.locked),
+        };
+        size / locked
+    }
+
+    /// One amplitude at this order, relative to the locked rotor's: the
+    /// whirl `|W_f|` (`A_j`) or `|W_b|` (`B_j`) over the locked rotor's
+    /// translation, or the rotation (`E_j`).
+    pub fn amplitude(&self, which: Amplitude) -> f64 {
+        match which {
+            Amplitude::A => self.steady.forward().norm() / super::translation(&self.locked),
+            Amplitude::B => self.steady.backward().norm() / super::translation(&self.locked),
+            Amplitude::E => self.rotation(),
+        }
     }
 }
 
@@ -97,6 +181,30 @@ impl TuningCase {
     /// Whether a group of three or more is tuned to `order`.
     pub fn isotropic_at(&self, order: f64) -> bool {
         self.sizes_at(order).iter().any(|&n| n >= 3)
+    }
+
+    /// Whether a group tuned to its order removes `amplitude` there.
+    pub fn removes(&self, amplitude: Amplitude) -> bool {
+        self.removes_at(amplitude, amplitude.order(self.n(), self.j))
+    }
+
+    /// Whether a group tuned to `order` removes the kind of `amplitude`
+    /// (forward whirl, backward whirl or rotation) there, at another
+    /// harmonic's order.
+    pub fn removes_at(&self, amplitude: Amplitude, order: f64) -> bool {
+        self.sizes_at(order)
+            .iter()
+            .any(|&k| amplitude.removed_by(k, order))
+    }
+
+    /// The longest absorber arm `l + r` (0 without absorbers): a rotation
+    /// times it is a length, to compare with the translation.
+    pub fn longest_arm(&self) -> f64 {
+        self.system
+            .absorbers
+            .iter()
+            .map(|a| a.arm())
+            .fold(0.0f64, f64::max)
     }
 
     /// The substructure loads.
@@ -221,28 +329,35 @@ pub fn role_order(role: Role, n: u32, j: u32) -> Option<f64> {
     }
 }
 
-/// Tuning cases: `N` from 3 to 8, `j` from 1 to 3; each of the groups at
-/// `jN - 1`, `jN + 1`, `jN` present or not (one time in two), and up to
-/// two more at order 1, `N -+ 1` or a random order; groups of two to six
-/// absorbers (a pair one time in five), each absorber's mass from a
+/// Tuning cases: `N` from 1 to 8 (1 one time in eight, 2 one time in
+/// four: where the orders of two harmonics meet, `jN + 1 = (j + 2) N - 1`
+/// at `N = 1`, order 1 of `j = 0` and `j = 1` at `N = 2`), `j` from 1 to 3
+/// (2 to 3 at `N = 1`, where `jN - 1 = 0` at `j = 1`);
+/// each of the groups at `jN - 1`, `jN + 1`, `jN` present or not (one
+/// time in two), and up to two more at order 1, `N -+ 1` (not order 0) or
+/// a random order; groups of two to six absorbers (a pair one time in
+/// five; not one, which unbalances the rotor: the linear model is then
+/// about a relative equilibrium that detunes every group, x-imbalance's
+/// subject), each absorber's mass from a
 /// thousandth to a tenth of the rotor's; rotor parameters over decades,
 /// the speed from a tenth to five times the bearing critical speed;
 /// substructure coefficients up to order `(j + 1) N + 1`, each of either
 /// sign over six decades.
 pub fn arb_tuning_case() -> impl Strategy<Value = TuningCase> {
-    arb_case(3..=8, 1..=3, None)
+    let n = prop_oneof![1 => Just(1u32), 2 => Just(2u32), 5 => 3u32..=8];
+    arb_case(n, 1..=3, None)
 }
 
 /// Cases of two substructures (`N = 2`, `j = 1`) with a group at order 1
 /// always (unity tuning, §4), the rest drawn as in [`arb_tuning_case`].
 pub fn arb_unity_case() -> impl Strategy<Value = TuningCase> {
-    arb_case(2..=2, 1..=1, Some(Role::Unity))
+    arb_case(Just(2u32), 1..=1, Some(Role::Unity))
 }
 
 /// Tuning cases over `ns` substructures and harmonics `js`, with a group in
 /// role `always` in every case when given.
 fn arb_case(
-    ns: std::ops::RangeInclusive<u32>,
+    ns: impl Strategy<Value = u32>,
     js: std::ops::RangeInclusive<u32>,
     always: Option<Role>,
 ) -> impl Strategy<Value = TuningCase> {
@@ -280,6 +395,9 @@ fn arb_case(
         .prop_filter_map(
             "pivots must not coincide",
             move |(n, j, main, extra, groups, rotor, (radius, coefficients))| {
+                // at N = 1 harmonic 1's order jN - 1 is 0, no order of
+                // vibration: j from 2
+                let j = if n == 1 { j.max(2) } else { j };
                 let mut roles: Vec<Role> = always.into_iter().collect();
                 for role in [Role::Minus, Role::Plus, Role::Rotation]
                     .into_iter()
@@ -288,7 +406,10 @@ fn arb_case(
                     .map(|(r, _)| r)
                 {
                     let order = role_order(role, n, j);
-                    if roles.iter().all(|r| role_order(*r, n, j) != order) {
+                    // order 0 (N - 1 at N = 1) is no tuning
+                    if order.is_some_and(|o| o > 0.0)
+                        && roles.iter().all(|r| role_order(*r, n, j) != order)
+                    {
                         roles.push(role);
                     }
                 }
@@ -296,7 +417,10 @@ fn arb_case(
                 // taken (N - 1 = jN - 1 when j = 1) is left out
                 for role in extra {
                     let order = role_order(role, n, j);
-                    if order.is_none() || roles.iter().all(|r| role_order(*r, n, j) != order) {
+                    if order.is_none()
+                        || order.is_some_and(|o| o > 0.0)
+                            && roles.iter().all(|r| role_order(*r, n, j) != order)
+                    {
                         roles.push(role);
                     }
                 }
