@@ -268,15 +268,7 @@ fn single_group() -> Result<Figure, String> {
         let mut points = Vec::new();
         for i in 0..=240 {
             let ratio = 10f64.powf(-1.0 + 1.5 * f64::from(i) / 240.0);
-            let group = Group {
-                count: 4,
-                mass: 0.5,
-                pivot_radius: 0.3,
-                path_radius: None,
-                tuning_order: Some(order),
-                offset_deg: 0.0,
-                damping: 0.0,
-            };
+            let group = Group::tuned(4, 0.5, 0.3, order, 0.0);
             let Some(system) =
                 rotor_at_ratio(50.0, 2.0, 1.0e6, ratio, vec![group], Some(four_bladed()))
             else {

@@ -111,14 +111,8 @@ fn arb_case() -> impl Strategy<Value = HigherCase> {
             |((n, j), (g1, g2), rotor, forces)| {
                 let (mass, inertia, bearing_stiffness, ratio) = rotor;
                 let make = |(count, m, pivot_radius, offset_deg): (u32, f64, f64, f64),
-                            order: f64| Group {
-                    count,
-                    mass: m * mass,
-                    pivot_radius,
-                    path_radius: None,
-                    tuning_order: Some(order),
-                    offset_deg,
-                    damping: 0.0,
+                            order: f64| {
+                    Group::tuned(count, m * mass, pivot_radius, order, offset_deg)
                 };
                 let nf = f64::from(n);
                 let groups = vec![make(g1, nf - 1.0), make(g2, nf + 1.0)];

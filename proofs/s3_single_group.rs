@@ -182,14 +182,8 @@ fn arb_case() -> impl Strategy<Value = SingleGroupCase> {
                 let (mass, inertia, bearing_stiffness, ratio) = rotor;
                 let order = |minus: bool| f64::from(n) + if minus { -1.0 } else { 1.0 };
                 let make = |(count, m, pivot_radius, offset_deg): (u32, f64, f64, f64),
-                            minus: bool| Group {
-                    count,
-                    mass: m * mass,
-                    pivot_radius,
-                    path_radius: None,
-                    tuning_order: Some(order(minus)),
-                    offset_deg,
-                    damping: 0.0,
+                            minus: bool| {
+                    Group::tuned(count, m * mass, pivot_radius, order(minus), offset_deg)
                 };
                 let len = n as usize + 2;
                 let list = |k: usize| c[k * 14..k * 14 + len].to_vec();

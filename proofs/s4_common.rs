@@ -116,15 +116,7 @@ impl OneGroupRotor {
     pub fn at(&self, order: f64) -> Option<System> {
         let (count, m, pivot_radius, offset_deg) = self.group;
         let (mass, inertia, bearing_stiffness, ratio) = self.rotor;
-        let group = Group {
-            count,
-            mass: m * mass,
-            pivot_radius,
-            path_radius: None,
-            tuning_order: Some(order),
-            offset_deg,
-            damping: 0.0,
-        };
+        let group = Group::tuned(count, m * mass, pivot_radius, order, offset_deg);
         rotor_at_ratio(mass, inertia, bearing_stiffness, ratio, vec![group], None)
     }
 }

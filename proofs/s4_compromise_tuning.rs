@@ -207,15 +207,7 @@ impl CompromiseCase {
     /// each, at twice the bearing critical speed.
     pub fn example(n: u32, j: u32, delta: f64, fraction: f64) -> Option<CompromiseCase> {
         let jn = n * j;
-        let group = Group {
-            count: 4,
-            mass: fraction * 2.0,
-            pivot_radius: 0.3,
-            path_radius: None,
-            tuning_order: Some(f64::from(jn) + delta),
-            offset_deg: 10.0,
-            damping: 0.0,
-        };
+        let group = Group::tuned(4, fraction * 2.0, 0.3, f64::from(jn) + delta, 10.0);
         let system = rotor_at_ratio(2.0, 0.7, 900.0, 2.0, vec![group], None)?;
         Some(CompromiseCase {
             system,

@@ -146,25 +146,10 @@ impl Check for GeneralForces {
             .prop_filter_map(
                 "pivots must not coincide",
                 |(order, count, others, (mass, inertia, k, ratio, m_g, l_g), force)| {
-                    let mut groups = vec![Group {
-                        count,
-                        mass: m_g * mass,
-                        pivot_radius: l_g,
-                        path_radius: None,
-                        tuning_order: Some(f64::from(order)),
-                        offset_deg: 0.0,
-                        damping: 0.0,
-                    }];
+                    let mut groups =
+                        vec![Group::tuned(count, m_g * mass, l_g, f64::from(order), 0.0)];
                     for (c, m, l, n, offset) in others {
-                        groups.push(Group {
-                            count: c,
-                            mass: m * mass,
-                            pivot_radius: l,
-                            path_radius: None,
-                            tuning_order: Some(n),
-                            offset_deg: offset,
-                            damping: 0.0,
-                        });
+                        groups.push(Group::tuned(c, m * mass, l, n, offset));
                     }
                     let system = rotor_at_ratio(mass, inertia, k, ratio, groups, None)?;
                     Some(ForcedOrder {

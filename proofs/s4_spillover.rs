@@ -134,15 +134,7 @@ impl SpilloverCase {
     /// second layout. At `k_2`, below the group's order, the rotation is
     /// lowered (its `t < 0`): the printed rise fails there.
     pub fn example() -> Option<SpilloverCase> {
-        let group = |order: f64, offset_deg: f64| Group {
-            count: 4,
-            mass: 0.02,
-            pivot_radius: 0.3,
-            path_radius: None,
-            tuning_order: Some(order),
-            offset_deg,
-            damping: 0.0,
-        };
+        let group = |order: f64, offset_deg: f64| Group::tuned(4, 0.02, 0.3, order, offset_deg);
         let first = rotor_at_ratio(2.0, 0.7, 900.0, 0.5, vec![group(6.0, 0.0)], None)?;
         let mut both = rotor_at_ratio(
             2.0,
@@ -204,15 +196,7 @@ fn arb_case() -> impl Strategy<Value = SpilloverCase> {
                 let (mass, inertia, bearing_stiffness, ratio) = rotor;
                 let make =
                     |(count, m, pivot_radius, order, offset_deg): (u32, f64, f64, f64, f64)| {
-                        Group {
-                            count,
-                            mass: m * mass,
-                            pivot_radius,
-                            path_radius: None,
-                            tuning_order: Some(order),
-                            offset_deg,
-                            damping: 0.0,
-                        }
+                        Group::tuned(count, m * mass, pivot_radius, order, offset_deg)
                     };
                 let mut groups: Vec<Group> = Vec::new();
                 for g in others {

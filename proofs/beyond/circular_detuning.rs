@@ -126,15 +126,7 @@ fn arb_released_group() -> impl Strategy<Value = ReleasedGroup> {
                         speed,
                         bearing_damping: 0.0,
                     },
-                    groups: vec![Group {
-                        count,
-                        mass,
-                        pivot_radius: pivot,
-                        path_radius: None,
-                        tuning_order: Some(order),
-                        offset_deg: 0.0,
-                        damping: 0.0,
-                    }],
+                    groups: vec![Group::tuned(count, mass, pivot, order, 0.0)],
                     absorbers: Vec::new(),
                     substructures: None,
                 })

@@ -182,6 +182,17 @@ mod tests {
     use super::*;
     use crate::system::SystemBuilder;
 
+    /// The rotor of `examples/four-bladed-3-5.toml` (50 kg, 2 kg m^2,
+    /// 1e6 N/m, 30 rad/s) with two groups `(count, mass, pivot, order,
+    /// offset_deg)`.
+    fn two_groups(a: (u32, f64, f64, f64, f64), b: (u32, f64, f64, f64, f64)) -> System {
+        SystemBuilder::new(50.0, 2.0, 1.0e6, 30.0)
+            .group(a.0, a.1, a.2, a.3, a.4)
+            .group(b.0, b.1, b.2, b.3, b.4)
+            .build()
+            .expect("valid")
+    }
+
     fn counts(system: &System) -> [usize; 4] {
         let modes = modal::of(system).expect("balanced");
         assert!(crate::modal::classify::resolved(system, &modes));
@@ -194,11 +205,7 @@ mod tests {
     /// (now the control `orders-apart`) says 4, 12, 4.
     #[test]
     fn two_groups_at_one_order_share_their_patterns() {
-        let system = SystemBuilder::new(50.0, 2.0, 1.0e6, 30.0)
-            .group(4, 0.5, 0.3, 3.0, 0.0)
-            .group(4, 0.4, 0.25, 3.0, 45.0)
-            .build()
-            .expect("valid");
+        let system = two_groups((4, 0.5, 0.3, 3.0, 0.0), (4, 0.4, 0.25, 3.0, 45.0));
         assert_eq!(counts(&system), [2, 8, 10, 0]);
         assert_eq!(counted(&system, Form::Printed), [2, 8, 10, 0]);
         assert_eq!(
@@ -206,11 +213,7 @@ mod tests {
             [4, 12, 4, 0]
         );
         // at distinct orders the two counts agree
-        let apart = SystemBuilder::new(50.0, 2.0, 1.0e6, 30.0)
-            .group(4, 0.5, 0.3, 3.0, 0.0)
-            .group(4, 0.4, 0.25, 5.0, 45.0)
-            .build()
-            .expect("valid");
+        let apart = two_groups((4, 0.5, 0.3, 3.0, 0.0), (4, 0.4, 0.25, 5.0, 45.0));
         assert_eq!(counts(&apart), [4, 12, 4, 0]);
         assert_eq!(counted(&apart, Form::Printed), [4, 12, 4, 0]);
     }
@@ -220,18 +223,10 @@ mod tests {
     /// degrees apart) rank 2.
     #[test]
     fn pairs_at_one_order_count_by_their_directions() {
-        let on_a_line = SystemBuilder::new(50.0, 2.0, 1.0e6, 30.0)
-            .group(2, 0.5, 0.3, 3.0, 0.0)
-            .group(2, 0.4, 0.25, 3.0, 180.0)
-            .build()
-            .expect("valid");
+        let on_a_line = two_groups((2, 0.5, 0.3, 3.0, 0.0), (2, 0.4, 0.25, 3.0, 180.0));
         assert_eq!(counts(&on_a_line), [2, 6, 4, 0]);
         assert_eq!(counted(&on_a_line, Form::Printed), [2, 6, 4, 0]);
-        let across = SystemBuilder::new(50.0, 2.0, 1.0e6, 30.0)
-            .group(2, 0.5, 0.3, 3.0, 0.0)
-            .group(2, 0.4, 0.25, 3.0, 45.0)
-            .build()
-            .expect("valid");
+        let across = two_groups((2, 0.5, 0.3, 3.0, 0.0), (2, 0.4, 0.25, 3.0, 45.0));
         assert_eq!(counts(&across), [2, 8, 2, 0]);
         assert_eq!(counted(&across, Form::Printed), [2, 8, 2, 0]);
         assert_ne!(

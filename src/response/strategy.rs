@@ -286,14 +286,14 @@ impl TuningCase {
             groups: groups
                 .iter()
                 .enumerate()
-                .map(|(k, (role, count))| Group {
-                    count: *count,
-                    mass: 0.03 + 0.01 * k as f64,
-                    pivot_radius: 0.3,
-                    path_radius: None,
-                    tuning_order: Some(role_order(*role, n, j).unwrap_or(2.5)),
-                    offset_deg: 17.0 * k as f64,
-                    damping: 0.0,
+                .map(|(k, (role, count))| {
+                    Group::tuned(
+                        *count,
+                        0.03 + 0.01 * k as f64,
+                        0.3,
+                        role_order(*role, n, j).unwrap_or(2.5),
+                        17.0 * k as f64,
+                    )
                 })
                 .collect(),
             absorbers: Vec::new(),
@@ -432,16 +432,14 @@ fn arb_case(
                 let groups: Vec<Group> = roles
                     .iter()
                     .zip(groups)
-                    .map(|(role, (count, m, pivot_radius, u, offset_deg))| Group {
-                        count,
-                        mass: m * mass,
-                        pivot_radius,
-                        path_radius: None,
-                        tuning_order: Some(
+                    .map(|(role, (count, m, pivot_radius, u, offset_deg))| {
+                        Group::tuned(
+                            count,
+                            m * mass,
+                            pivot_radius,
                             role_order(*role, n, j).unwrap_or(0.5 + u * (top - 0.5)),
-                        ),
-                        offset_deg,
-                        damping: 0.0,
+                            offset_deg,
+                        )
                     })
                     .collect();
                 let order = ((j + 1) * n + 1) as usize;

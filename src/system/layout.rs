@@ -57,6 +57,23 @@ pub struct Group {
     pub damping: f64,
 }
 
+impl Group {
+    /// An undamped group of `count` absorbers of mass `mass` with pivots at
+    /// `pivot_radius`, tuned to `order` (the path radius follows), the
+    /// first at `offset_deg` from `e1`.
+    pub fn tuned(count: u32, mass: f64, pivot_radius: f64, order: f64, offset_deg: f64) -> Group {
+        Group {
+            count,
+            mass,
+            pivot_radius,
+            path_radius: None,
+            tuning_order: Some(order),
+            offset_deg,
+            damping: 0.0,
+        }
+    }
+}
+
 /// One absorber placed by hand.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -419,15 +436,9 @@ impl SystemBuilder {
         order: f64,
         offset_deg: f64,
     ) -> Self {
-        self.spec.groups.push(Group {
-            count,
-            mass,
-            pivot_radius,
-            path_radius: None,
-            tuning_order: Some(order),
-            offset_deg,
-            damping: 0.0,
-        });
+        self.spec
+            .groups
+            .push(Group::tuned(count, mass, pivot_radius, order, offset_deg));
         self
     }
 

@@ -183,14 +183,9 @@ pub fn arb_system() -> impl Strategy<Value = crate::system::System> {
         -1i32..=1,
         0.0f64..360.0,
     )
-        .prop_map(|(count, mass, pivot_radius, j, d, offset_deg)| Group {
-            count,
-            mass,
-            pivot_radius,
-            path_radius: None,
-            tuning_order: Some(f64::from((j * count as i32 + d).max(1))),
-            offset_deg,
-            damping: 0.0,
+        .prop_map(|(count, mass, pivot_radius, j, d, offset_deg)| {
+            let order = f64::from((j * count as i32 + d).max(1));
+            Group::tuned(count, mass, pivot_radius, order, offset_deg)
         });
     let single = (
         arb_magnitude(-2.0, 0.0),
@@ -304,15 +299,7 @@ pub fn arb_group_layout(
         prop::bool::weighted(0.25),
     )
         .prop_map(|(count, mass, pivot_radius, order, offset_deg, shares)| {
-            let group = Group {
-                count,
-                mass,
-                pivot_radius,
-                path_radius: None,
-                tuning_order: Some(order),
-                offset_deg,
-                damping: 0.0,
-            };
+            let group = Group::tuned(count, mass, pivot_radius, order, offset_deg);
             (group, shares)
         });
     // the speed as a ratio to the bearing critical speed, or (a negative
