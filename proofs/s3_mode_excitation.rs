@@ -24,11 +24,14 @@
 //! the sentences: zero in-plane forcing and zero net absorber force for
 //! rotational and absorber modes, zero torque forcing and zero net absorber
 //! torque for translational and absorber modes, and a forced response in
-//! which the in-plane force does not turn the rotor nor the torque move it.
-//! The nonzero parts are not stated as numbers: the controls show that the
-//! reactions and the torque's forcing of rotational modes are not zero
-//! (that the in-plane force reaches the translational modes is shown by
-//! claim s3-whirl-excitation's controls). Modes of a cluster of close
+//! which the in-plane force does not turn the rotor nor the torque move it;
+//! and the positive half, "excite", as a value: the two circular forces
+//! together reach a translational mode by the square root of its
+//! translation share, `hypot(plus, minus) = sqrt(share)` (at unit kinetic
+//! norm they are an orthogonal basis of the plane), and the torque a
+//! rotational mode by the square root of its rotation share, so that a
+//! forcing that reached no mode at all would fail. The reactions' nonzero
+//! parts are not stated as numbers (the controls show they are not zero). Modes of a cluster of close
 //! eigenvalues are measured only where every vector of the cluster is an
 //! absorber mode (then every vector of the subspace has no rotor part,
 //! whatever the basis); a cluster holding a weakly coupled translational
@@ -64,8 +67,8 @@ static META: Meta = Meta {
     statement: r"\text{translational: } \bar\phi^T (0, 0, T) = 0,\ \text{no net absorber torque; rotational: } \bar\phi^T (F_x, F_y, 0) = 0,\ \text{no net absorber force; absorber modes: neither load, neither reaction}",
     printed: r"\text{Translational modes are the only modes relevant to translation of the rotor. They are also the only mode type that is excited by the net forces } F_x \text{ and } F_y \text{ from the substructures. In translational modes, the absorbers exert a net force on the rotor but not a net torque [6,7].} \ldots \text{ The net torque T from the substructures excites only the rotational modes, and they are the only modes relevant to rotor rotation. The absorbers exert a net torque but no net force on the rotor for rotational modes [6,7].} \ldots \text{ Absorber modes are not excited by the substructure forces and do not contribute to the steady state response, as seen in Eq. (13).}",
     correction: None,
-    reference: "the modes of Eq. (11), classified; per mode of unit kinetic norm, the moduli of its modal forcing conj(phi)^T F by the unit circular in-plane forces (F_x = +-i F_y) and the unit torque, and the absorbers' net force and torque on the rotor (their own terms of the rotor rows of Eq. (8) applied to the mode, over the mode's inertia force at its frequency); and, without the modes, the direct steady response at an order between the modes: the rotation's share under a unit F_x or F_y, the translation's share under a unit torque",
-    candidate: "the sentences: zero in-plane forcing and no net absorber force in rotational and absorber modes; zero torque forcing and no net absorber torque in translational and absorber modes; no rotation from the in-plane force and no translation from the torque in the forced response",
+    reference: "the modes of Eq. (11), classified; per mode of unit kinetic norm, the moduli of its modal forcing conj(phi)^T F by the unit circular in-plane forces (F_x = +-i F_y) and the unit torque, and the absorbers' net force and torque on the rotor (their own terms of the rotor rows of Eq. (8) applied to the mode, over the mode's inertia force at its frequency), and the load of its kind's forcing over the square root of the mode's share of that kind (classify::content); and, without the modes, the direct steady response at an order between the modes: the rotation's share under a unit F_x or F_y, the translation's share under a unit torque",
+    candidate: "the sentences: zero in-plane forcing and no net absorber force in rotational and absorber modes; zero torque forcing and no net absorber torque in translational and absorber modes; no rotation from the in-plane force and no translation from the torque in the forced response; and the excitation itself: the two circular forces reach a translational mode by sqrt of its translation share, the torque a rotational one by sqrt of its rotation share",
     mutations: &[
         Mutation {
             id: "swapped-reactions",
@@ -106,13 +109,28 @@ fn measure(system: &System) -> Result<(Vec<Surveyed>, Probe, f64), Undecided> {
     Ok((measured, probe, separation))
 }
 
-fn values(m: &Surveyed) -> [f64; 5] {
+/// Per mode: the forcings by the two circular forces and the torque, the
+/// net absorber force and torque, and, sixth, how much of its own share
+/// the load of its kind reaches: `hypot(plus, minus) / sqrt(translation
+/// share)` for a translational mode, `torque / sqrt(rotation share)` for a
+/// rotational one (0 for the others, not compared). At unit kinetic norm
+/// the two circular forces are an orthogonal basis of the plane, so the
+/// first is 1 whatever the whirl, and so is the second: the positive half
+/// of the sentences ("excite"), so that a forcing that reached no mode at
+/// all would fail.
+fn values(m: &Surveyed) -> [f64; 6] {
+    let reached = match m.kind {
+        Kind::Translational => m.forcing.plus.hypot(m.forcing.minus) / m.content.translation.sqrt(),
+        Kind::Rotational => m.forcing.torque / m.content.rotation.sqrt(),
+        _ => 0.0,
+    };
     [
         m.forcing.plus,
         m.forcing.minus,
         m.forcing.torque,
         m.reaction.force,
         m.reaction.torque,
+        reached,
     ]
 }
 
@@ -139,23 +157,25 @@ impl Check for ModeExcitation {
 
     fn candidate(&self, system: &System, form: Form) -> Result<Candidate, Undecided> {
         let (modes, _, _) = measure(system)?;
-        let zero = Some(0.0);
+        let (zero, one) = (Some(0.0), Some(1.0));
         let mut values: Vec<Option<f64>> = modes
             .iter()
             .flat_map(|m| match (m.kind, form) {
                 (Kind::Translational, Form::Mutant("swapped-reactions")) => {
-                    [None, None, zero, zero, None]
+                    [None, None, zero, zero, None, None]
                 }
-                (Kind::Translational, _) => [None, None, zero, None, zero],
+                (Kind::Translational, _) => [None, None, zero, None, zero, one],
                 (Kind::Rotational, Form::Mutant("swapped-reactions")) => {
-                    [zero, zero, None, None, zero]
+                    [zero, zero, None, None, zero, None]
                 }
-                (Kind::Rotational, Form::Mutant("rigid-only")) => [zero, zero, zero, zero, None],
-                (Kind::Rotational, _) => [zero, zero, None, zero, None],
-                (Kind::Absorber, _) => [zero; 5],
+                (Kind::Rotational, Form::Mutant("rigid-only")) => {
+                    [zero, zero, zero, zero, None, None]
+                }
+                (Kind::Rotational, _) => [zero, zero, None, zero, None, one],
+                (Kind::Absorber, _) => [zero, zero, zero, zero, zero, None],
                 // no mixed mode occurs (claim s3-mode-types); the
                 // sentences say nothing of one
-                (Kind::Mixed, _) => [None; 5],
+                (Kind::Mixed, _) => [None; 6],
             })
             .collect();
         // the forced response: no rotation from the in-plane force, no
@@ -171,23 +191,24 @@ impl Check for ModeExcitation {
 
     fn component(&self, system: &System, index: usize) -> String {
         let measured = measure(system).map_or(0, |m| m.0.len());
-        if index >= 5 * measured {
+        if index >= 6 * measured {
             return [
                 "forced response: rotation's share under a unit F_x or F_y",
                 "forced response: translation's share under a unit torque",
-            ][(index - 5 * measured).min(1)]
+            ][(index - 6 * measured).min(1)]
             .into();
         }
         format!(
             "mode {}: {}",
-            index / 5 + 1,
+            index / 6 + 1,
             [
                 "forcing by F_x = i F_y",
                 "forcing by F_x = -i F_y",
                 "forcing by the torque",
                 "net absorber force on the rotor",
-                "net absorber torque on the rotor"
-            ][index % 5]
+                "net absorber torque on the rotor",
+                "forcing by the load of its kind over the square root of its share (1: it is excited)"
+            ][index % 6]
         )
     }
 }

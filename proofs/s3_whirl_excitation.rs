@@ -27,7 +27,11 @@
 //! order between the modes under each unit circular force, and the whirl
 //! defect `|x - tau i y| / (|x| + |y|)` of the rotor's response, zero when
 //! only modes of the force's own whirl answer. Candidate: the sentence: the
-//! force with `tau = -sigma` gives a translational mode zero, neither
+//! force with `tau = -sigma` gives a translational mode zero, the one with
+//! `tau = sigma` gives it `sqrt 2` times what the force along a line gives
+//! (the sentence's "they do, however, excite", as a value: with `x = sigma
+//! i y` the two are `|conj y| |1 + 1|` and `|conj y| |1 - sigma i|`, so a
+//! forcing that reached no mode at all fails), neither
 //! circular force reaches the other modes, and the response whirls the
 //! force's way; the force along a line is not stated on (its control shows
 //! it does reach the translational modes). Modes of a cluster of close
@@ -61,7 +65,7 @@ static META: Meta = Meta {
         equation: "",
         section: "§3.1",
     },
-    statement: r"\bar\phi_i^T \mathbf F = 0 \text{ for a translational mode with } x_i = -\tau i y_i \text{ and a force with } F_x = \tau i F_y",
+    statement: r"\bar\phi_i^T \mathbf F = 0 \text{ for a translational mode with } x_i = -\tau i y_i \text{ and a force with } F_x = \tau i F_y\text{; with } x_i = \tau i y_i \text{ it is } \sqrt 2 \text{ times the forcing by the force along the line } F_x = F_y",
     printed: r"\text{When considering a translational mode whose two rotor translational modal deflections are } -90^\circ \text{ out-of-phase, the right-hand side of the first equality of Eq. (13) vanishes when calculated for the } F_x \text{ and } F_y \text{ components that are } 90^\circ \text{ out-of-phase. Thus, these components of } F_x \text{ and } F_y \text{ cannot excite these modes. They do, however, excite the translational modes where the x and y translations are } 90^\circ \text{ out-of-phase.}",
     correction: Some(Correction {
         latex: r"\text{the same, for layouts whose groups all have } N_g \ge 3 \text{ absorbers}",
@@ -69,8 +73,8 @@ static META: Meta = Meta {
         kind: ErratumKind::LimitOfValidity,
         difference: r"\text{the printed selectivity fails exactly on layouts with a group of two absorbers}",
     }),
-    reference: "the modes of Eq. (11), classified; for each isolated translational mode of unit kinetic norm, the modulus of its modal forcing conj(phi)^T F by the unit circular forces F_x = -sigma i F_y and F_x = sigma i F_y and by the unit force along the line F_x = F_y; for each isolated rotational and absorber mode, by the two circular forces; and, without the modes, the whirl defect |x - tau i y| / (|x| + |y|) of the direct steady response to each unit circular force F_x = tau i F_y at an order between the modes",
-    candidate: "the sentence: zero for the circular force of the opposite whirl, zero for both circular forces on the other modes, a response that whirls the force's way (corrected: nothing on the translational modes and the response of layouts with a pair); nothing about the rest",
+    reference: "the modes of Eq. (11), classified; for each isolated translational mode of unit kinetic norm, the modulus of its modal forcing conj(phi)^T F by the unit circular forces F_x = -sigma i F_y and F_x = sigma i F_y and by the unit force along the line F_x = F_y, and the own whirl's over the line's; for each isolated rotational and absorber mode, by the two circular forces; and, without the modes, the whirl defect |x - tau i y| / (|x| + |y|) of the direct steady response to each unit circular force F_x = tau i F_y at an order between the modes",
+    candidate: "the sentence: zero for the circular force of the opposite whirl, and for its own whirl sqrt 2 times the forcing along a line (they do excite them: with x = sigma i y the two are |conj y| |1 + 1| and |conj y| |1 - sigma i|), zero for both circular forces on the other modes, a response that whirls the force's way (corrected: nothing on the translational modes and the response of layouts with a pair); nothing about the rest",
     mutations: &[
         Mutation {
             id: "opposite-whirl",
@@ -89,13 +93,22 @@ pub struct WhirlExcitation;
 /// The catalogue entry.
 pub static CLAIM: WhirlExcitation = WhirlExcitation;
 
-/// One measured mode: whether it is translational, and its three forcings.
-type Row = (bool, [f64; 3]);
+/// One measured mode: whether it is translational, its three forcings, and
+/// (a translational mode's) the own whirl's forcing over the line's.
+type Row = (bool, [f64; 4]);
+
+/// The own whirl's forcing over the line force's on a mode with `x = sigma
+/// i y` exactly: `|conj(y)| |1 + 1|` against `|conj(y)| |1 - sigma i|`.
+/// The positive half of the sentence ("they do, however, excite") as a
+/// value, so that a forcing that reached no mode at all would fail.
+const OWN_OVER_LINE: f64 = std::f64::consts::SQRT_2;
 
 /// Per isolated mode: whether it is translational, and the three
 /// forcings (a translational mode's ordered by its sign `sigma`: opposite
-/// whirl, own whirl, line; another mode's `tau = +1`, `tau = -1`, line);
-/// and the largest separation of the layout's clusters.
+/// whirl, own whirl, line; another mode's `tau = +1`, `tau = -1`, line)
+/// with, fourth, a translational mode's own over line forcing (0 for the
+/// others, not compared); and the largest separation of the layout's
+/// clusters.
 fn measure(system: &System) -> Result<(Vec<Row>, [f64; 2], f64), Undecided> {
     let modes = modal::of(system).map_err(|e| Undecided(e.to_string()))?;
     let separation = (0..modes.clusters.len())
@@ -108,9 +121,11 @@ fn measure(system: &System) -> Result<(Vec<Row>, [f64; 2], f64), Undecided> {
         .map(|m| {
             let f = m.forcing;
             if m.kind == Kind::Translational {
-                (true, [f.circular(-m.sigma), f.circular(m.sigma), f.line])
+                let own = f.circular(m.sigma);
+                let ratio = if f.line > 0.0 { own / f.line } else { 0.0 };
+                (true, [f.circular(-m.sigma), own, f.line, ratio])
             } else {
-                (false, [f.plus, f.minus, f.line])
+                (false, [f.plus, f.minus, f.line, 0.0])
             }
         })
         .collect();
@@ -150,11 +165,13 @@ impl Check for WhirlExcitation {
             .flat_map(|(translational, _)| match form {
                 // a circular force reaches no rotational or absorber mode;
                 // the force along a line is claim s3-mode-excitation's
-                _ if !translational => [Some(0.0), Some(0.0), None],
-                _ if silent => [None, None, None],
-                Form::Mutant("opposite-whirl") => [None, Some(0.0), None],
-                Form::Mutant("line-force-silent") => [Some(0.0), None, Some(0.0)],
-                _ => [Some(0.0), None, None],
+                _ if !translational => [Some(0.0), Some(0.0), None, None],
+                _ if silent => [None, None, None, None],
+                Form::Mutant("opposite-whirl") => [None, Some(0.0), None, Some(0.0)],
+                Form::Mutant("line-force-silent") => {
+                    [Some(0.0), None, Some(0.0), Some(OWN_OVER_LINE)]
+                }
+                _ => [Some(0.0), None, None, Some(OWN_OVER_LINE)],
             })
             .collect();
         // the forced response to a circular force whirls the force's way
@@ -178,13 +195,19 @@ impl Check for WhirlExcitation {
 
     fn component(&self, system: &System, index: usize) -> String {
         let rows = measure(system).map_or(Vec::new(), |m| m.0);
-        if index >= 3 * rows.len() {
-            let tau = ["+1", "-1"][(index - 3 * rows.len()).min(1)];
+        if index >= 4 * rows.len() {
+            let tau = ["+1", "-1"][(index - 4 * rows.len()).min(1)];
             return format!(
                 "forced response to F_x = tau i F_y, tau = {tau}: whirl defect |x - tau i y| / (|x| + |y|)"
             );
         }
-        let translational = rows.get(index / 3).is_none_or(|r| r.0);
+        let translational = rows.get(index / 4).is_none_or(|r| r.0);
+        if index % 4 == 3 {
+            return format!(
+                "mode {} (translational): forcing by F_x = sigma i F_y over forcing by F_x = F_y (sqrt 2 for a circular whirl)",
+                index / 4 + 1
+            );
+        }
         let loads = if translational {
             [
                 "F_x = -sigma i F_y (opposite whirl)",
@@ -201,8 +224,8 @@ impl Check for WhirlExcitation {
         };
         format!(
             "mode {} ({kind}): forcing by {}",
-            index / 3 + 1,
-            loads[index % 3]
+            index / 4 + 1,
+            loads[index % 4]
         )
     }
 }

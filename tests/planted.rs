@@ -362,3 +362,53 @@ fn the_compromise_law_with_its_coupling_scaled_fails() {
         );
     }
 }
+
+// A computation that reaches nothing: the claim's reference with every
+// value zero. A claim whose candidate stated only zeros held on it (the
+// mode-excitation sentences did before they stated the excitation itself
+// as a value); a claim that says what is excited must fail.
+
+struct ReachesNothing<C: Check + 'static>(&'static C);
+
+impl<C: Check + 'static> Check for ReachesNothing<C> {
+    type Case = C::Case;
+    fn meta(&self) -> &Meta {
+        self.0.meta()
+    }
+    fn cases(&self) -> BoxedStrategy<C::Case> {
+        self.0.cases()
+    }
+    fn counterexample(&self) -> Option<C::Case> {
+        self.0.counterexample()
+    }
+    fn reference(&self, case: &C::Case) -> Result<Reference, Undecided> {
+        let r = self.0.reference(case)?;
+        Ok(Reference {
+            values: vec![0.0; r.values.len()],
+            scale: r.scale,
+        })
+    }
+    fn candidate(&self, case: &C::Case, form: Form) -> Result<Candidate, Undecided> {
+        self.0.candidate(case, form)
+    }
+    fn declared(&self, case: &C::Case) -> Result<Declared<f64>, Undecided> {
+        self.0.declared(case)
+    }
+    fn tolerance(&self, case: &C::Case) -> Tolerance {
+        self.0.tolerance(case)
+    }
+    fn component(&self, case: &C::Case, index: usize) -> String {
+        self.0.component(case, index)
+    }
+}
+
+#[test]
+fn the_excitation_claims_fail_on_a_forcing_that_reaches_nothing() {
+    let claims: [Box<dyn Claim>; 2] = [
+        Box::new(ReachesNothing(&proofs::s3_mode_excitation::CLAIM)),
+        Box::new(ReachesNothing(&proofs::s3_whirl_excitation::CLAIM)),
+    ];
+    for claim in &claims {
+        assert_detector_slip_fails(claim.as_ref(), "a reference of zeros");
+    }
+}
