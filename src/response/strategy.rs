@@ -185,13 +185,7 @@ impl TuningCase {
 
     /// Whether a group tuned to its order removes `amplitude` there.
     pub fn removes(&self, amplitude: Amplitude) -> bool {
-        self.removes_at(amplitude, amplitude.order(self.n(), self.j))
-    }
-
-    /// Whether a group tuned to `order` removes the kind of `amplitude`
-    /// (forward whirl, backward whirl or rotation) there, at another
-    /// harmonic's order.
-    pub fn removes_at(&self, amplitude: Amplitude, order: f64) -> bool {
+        let order = amplitude.order(self.n(), self.j);
         self.sizes_at(order)
             .iter()
             .any(|&k| amplitude.removed_by(k, order))
