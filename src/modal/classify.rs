@@ -108,16 +108,13 @@ pub fn kind(c: Content, absent: f64) -> Kind {
 }
 
 /// How far a mode is from the nearest of the three types: the amplitude
-/// of the part that type lacks (the square root of its share), the least
-/// of `sqrt(translation)` (as a rotational mode), `sqrt(rotation)` (as a
-/// translational one) and `sqrt(translation + rotation)` (as an absorber
-/// mode). Zero for a pure mode; a mixed mode of a mistuned layout has it of
-/// the size of the mistuning.
+/// of the part that type lacks (the square root of its share), the lesser
+/// of `sqrt(translation)` (as a rotational mode) and `sqrt(rotation)` (as
+/// a translational one); as an absorber mode it lacks `sqrt(translation +
+/// rotation)`, never the least of the three. Zero for a pure mode; a mixed
+/// mode of a mistuned layout has it of the size of the mistuning.
 pub fn impurity(c: Content) -> f64 {
-    c.translation
-        .sqrt()
-        .min(c.rotation.sqrt())
-        .min((c.translation + c.rotation).sqrt())
+    c.translation.sqrt().min(c.rotation.sqrt())
 }
 
 /// How many modes (eigenvectors, conjugates counted) of each kind, in the
@@ -245,4 +242,48 @@ pub fn kinetic_norm(system: &System, phi: &DVector<C64>) -> f64 {
         .map(|(k, ab)| ab.mass * phi[S1 + k].norm_sqr())
         .sum();
     (t + r + a).sqrt()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::system::SystemBuilder;
+
+    /// A rotor part whose amplitude sits at the round-off bound cannot be
+    /// told from round-off: the census is not resolved there, and is again
+    /// a thousandfold below it.
+    #[test]
+    fn a_rotor_part_at_the_round_off_bound_is_not_resolved() {
+        let system = SystemBuilder::new(50.0, 2.0, 1.0e6, 30.0)
+            .group(4, 0.5, 0.3, 3.0, 0.0)
+            .build()
+            .expect("valid");
+        let mut modes = super::super::of(&system).expect("balanced");
+        assert!(resolved(&system, &modes));
+        let n = system.dof();
+        let bound = |modes: &super::super::Modes, i: usize| {
+            absent_amplitude(n, modes.separation(modes.modes[i].cluster))
+        };
+        let i = (0..modes.modes.len())
+            .find(|&i| {
+                let m = &modes.modes[i];
+                modes.clusters[m.cluster].len() == 1
+                    && kind(content(&system, &m.shape), bound(&modes, i)) == Kind::Rotational
+            })
+            .expect("an isolated rotational mode");
+        // a translation of amplitude `factor` times the bound at unit
+        // kinetic norm
+        let plant = |modes: &mut super::super::Modes, factor: f64| {
+            let c = kinetic_norm(&system, &modes.modes[i].shape);
+            let x = factor * bound(modes, i) * c / system.total_mass().sqrt();
+            modes.modes[i].shape[X] = C64::new(x, 0.0);
+            modes.modes[i].shape[Y] = C64::new(0.0, 0.0);
+        };
+        plant(&mut modes, 1.0);
+        assert!(!resolved(&system, &modes));
+        plant(&mut modes, 1e-3);
+        assert!(resolved(&system, &modes));
+        plant(&mut modes, 1e3);
+        assert!(resolved(&system, &modes));
+    }
 }
