@@ -249,9 +249,9 @@ mod tests {
     use super::*;
     use crate::system::SystemBuilder;
 
-    /// A rotor part whose amplitude sits at the round-off bound cannot be
-    /// told from round-off: the census is not resolved there, and is again
-    /// a thousandfold below it.
+    /// A rotor part whose amplitude sits near the round-off bound (a tenth
+    /// of it, or ten times) cannot be told from round-off: the census is
+    /// not resolved there, and is again a thousandfold below or above.
     #[test]
     fn a_rotor_part_at_the_round_off_bound_is_not_resolved() {
         let system = SystemBuilder::new(50.0, 2.0, 1.0e6, 30.0)
@@ -279,11 +279,14 @@ mod tests {
             modes.modes[i].shape[X] = C64::new(x, 0.0);
             modes.modes[i].shape[Y] = C64::new(0.0, 0.0);
         };
-        plant(&mut modes, 1.0);
-        assert!(!resolved(&system, &modes));
-        plant(&mut modes, 1e-3);
-        assert!(resolved(&system, &modes));
-        plant(&mut modes, 1e3);
-        assert!(resolved(&system, &modes));
+        // on both sides of the bound, inside the band of a hundredfold
+        for factor in [0.1, 10.0] {
+            plant(&mut modes, factor);
+            assert!(!resolved(&system, &modes), "{factor}");
+        }
+        for factor in [1e-3, 1e3] {
+            plant(&mut modes, factor);
+            assert!(resolved(&system, &modes), "{factor}");
+        }
     }
 }
