@@ -249,6 +249,28 @@ mod tests {
     use super::*;
     use crate::system::SystemBuilder;
 
+    /// An eigenvector's scale is arbitrary: the census of the same modes
+    /// with every shape scaled by `1e4` or `1e-4` is the same (each vector
+    /// is brought to unit kinetic norm before its parts are measured).
+    #[test]
+    fn the_census_does_not_depend_on_the_eigenvectors_scale() {
+        let system = SystemBuilder::new(50.0, 2.0, 1.0e6, 30.0)
+            .group(4, 0.5, 0.3, 3.0, 0.0)
+            .group(2, 0.4, 0.25, 5.0, 45.0)
+            .build()
+            .expect("valid");
+        let modes = super::super::of(&system).expect("balanced");
+        let counts = census(&system, &modes);
+        for scale in [1e4, 1e-4] {
+            let mut scaled = modes.clone();
+            for m in &mut scaled.modes {
+                m.shape *= C64::new(scale, 0.0);
+            }
+            assert_eq!(census(&system, &scaled), counts, "{scale}");
+            assert!(resolved(&system, &scaled), "{scale}");
+        }
+    }
+
     /// A rotor part whose amplitude sits near the round-off bound (a tenth
     /// of it, or ten times) cannot be told from round-off: the census is
     /// not resolved there, and is again a thousandfold below or above.
