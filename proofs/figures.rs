@@ -3,7 +3,7 @@
 //! forms. The report draws them (`cpva::report::plots`).
 
 use crate::claim::Form;
-use crate::claim::figure::{Figure, Frame, Layer, Mark};
+use crate::claim::figure::{Figure, Frame, Layer, Mark, Scale};
 use crate::system::strategy::LoadCase;
 use crate::system::{NetLoads, Substructures};
 use std::f64::consts::TAU;
@@ -129,13 +129,14 @@ fn force_spectrum() -> Result<Figure, String> {
             },
             Layer {
                 label: "Eq. (4) as printed".into(),
-                mark: Mark::Crosses,
+                mark: Mark::Markers,
                 points: (0..=max)
                     .filter(|&n| printed.amplitude(n) > 0.0)
                     .map(|n| (n as f64, printed.amplitude(n)))
                     .collect(),
             },
         ],
+        ..Figure::default()
     })
 }
 
@@ -176,6 +177,7 @@ fn force_orbits() -> Result<Figure, String> {
             path(orbit(&four, 5), "N = 4, order 5 = N + 1: backward whirl"),
             path(orbit(&two, 3), "N = 2, order 3 = 2N - 1 = N + 1: both"),
         ],
+        ..Figure::default()
     })
 }
 
@@ -223,7 +225,8 @@ fn tuning_sweep() -> Result<Figure, String> {
                 } else {
                     p.translation[k]
                 }?;
-                (v > 0.0).then(|| (p.tuning, (v / base).log10()))
+                // an exact zero stays (minus infinity: drawn on the floor)
+                Some((p.tuning, (v / base).log10()))
             })
             .collect();
         layers.push(Layer {
@@ -236,10 +239,12 @@ fn tuning_sweep() -> Result<Figure, String> {
         name: "tuning-sweep",
         caption: "N = 4, one group of four absorbers: the rotor against its tuning order".into(),
         x_desc: "tuning order n_g of the group".into(),
-        y_desc: "log10 (amplitude / absorbers locked)".into(),
+        y_desc: "amplitude / absorbers locked".into(),
         size: (720, 400),
         frame: Frame::Lines,
         layers,
+        y_scale: Scale::Log10,
+        ..Figure::default()
     })
 }
 
@@ -295,11 +300,14 @@ fn single_group() -> Result<Figure, String> {
     Ok(Figure {
         name: "single-group",
         caption: "N = 4, one group of four at N - 1 or N + 1: the translation left at harmonic 1 against the speed".into(),
-        x_desc: "log10 (speed / bearing critical speed)".into(),
-        y_desc: "log10 (translation at harmonic 1 / absorbers locked)".into(),
+        x_desc: "speed / bearing critical speed".into(),
+        y_desc: "translation at harmonic 1 / absorbers locked".into(),
         size: (720, 400),
         frame: Frame::Lines,
         layers,
+            x_scale: Scale::Log10,
+        y_scale: Scale::Log10,
+        ..Figure::default()
     })
 }
 
@@ -339,8 +347,8 @@ fn compromise() -> Result<Figure, String> {
     Ok(Figure {
         name: "compromise",
         caption: "one group of four at jN + 0.3, absorbers of 2 % of the rotor mass each: harmonic j against jN".into(),
-        x_desc: "log10 jN".into(),
-        y_desc: "log10 (amplitude / absorbers locked)".into(),
+        x_desc: "jN".into(),
+        y_desc: "amplitude / absorbers locked".into(),
         size: (720, 400),
         frame: Frame::Lines,
         layers: vec![
@@ -350,10 +358,13 @@ fn compromise() -> Result<Figure, String> {
             line("large jN law of |B_j|: 4 (1 - delta) / (eps jN)", asymptote),
             Layer {
                 label: "eps jN = 8 (1 - delta): |B_j| at the locked level".into(),
-                mark: Mark::Crosses,
+                mark: Mark::Markers,
                 points: vec![(threshold, 0.0)],
             },
         ],
+            x_scale: Scale::Log10,
+        y_scale: Scale::Log10,
+        ..Figure::default()
     })
 }
 
@@ -402,8 +413,8 @@ fn mode_purity() -> Result<Figure, String> {
     Ok(Figure {
         name: "mode-purity",
         caption: "N = 4 rotor, groups of four at orders 3 and 5, the first group's orders spread by eps (pattern 1, -1/2, 1/4, -3/4): how far the modes depart from the three types".into(),
-        x_desc: "log10 eps (relative spread of the orders)".into(),
-        y_desc: "log10 largest impurity".into(),
+        x_desc: "eps (relative spread of the orders)".into(),
+        y_desc: "largest impurity".into(),
         size: (720, 400),
         frame: Frame::Lines,
         layers: vec![
@@ -418,6 +429,9 @@ fn mode_purity() -> Result<Figure, String> {
                 points: vec![(x0, y0), (last, y0 + last - x0)],
             },
         ],
+            x_scale: Scale::Log10,
+        y_scale: Scale::Log10,
+        ..Figure::default()
     })
 }
 
@@ -481,6 +495,7 @@ fn mode_phases() -> Result<Figure, String> {
         size: (720, 400),
         frame: Frame::Lines,
         layers,
+            ..Figure::default()
     })
 }
 
@@ -582,10 +597,11 @@ fn time_history() -> Result<Figure, String> {
             },
             Layer {
                 label: "group tuned to 4 (linear steady state)".into(),
-                mark: Mark::Crosses,
+                mark: Mark::Markers,
                 points: linear,
             },
         ],
+            ..Figure::default()
     })
 }
 
@@ -649,8 +665,8 @@ fn damped_limit() -> Result<Figure, String> {
     Ok(Figure {
         name: "damped-limit",
         caption: "four blades, one group tuned to 4: the rotation left at order 4 against the absorbers' damping ratio".into(),
-        x_desc: "log10 damping ratio of the absorbers".into(),
-        y_desc: "log10 (rotation / absorbers locked)".into(),
+        x_desc: "damping ratio of the absorbers".into(),
+        y_desc: "rotation / absorbers locked".into(),
         size: (720, 400),
         frame: Frame::Lines,
         layers: vec![
@@ -661,15 +677,18 @@ fn damped_limit() -> Result<Figure, String> {
             },
             Layer {
                 label: "first-order law 2 zeta J_tot / (N_g m rho^2)".into(),
-                mark: Mark::Crosses,
+                mark: Mark::Markers,
                 points: law,
             },
             Layer {
                 label: "nonlinear model, simulated (swing 1e-3, blade loads)".into(),
-                mark: Mark::Crosses,
+                mark: Mark::Markers,
                 points: simulated,
             },
         ],
+            x_scale: Scale::Log10,
+        y_scale: Scale::Log10,
+        ..Figure::default()
     })
 }
 
@@ -738,14 +757,14 @@ fn large_amplitude() -> Result<Figure, String> {
             "four blades, one group of four tuned to 4 on circular paths (damping ratio {ZETA}, constant drive torque): how far the rotation at order 4 departs from the linear steady state as the swing grows (the claim covers swings up to 0.2 rad); the leading order reaches {:.0} % of the rotation with absorbers locked at a swing of {at_share:.3} rad",
             SHARE * 100.0
         ),
-        x_desc: "log10 swing of the group in the linear steady state (rad)".into(),
-        y_desc: "log10 (departure / rotation with absorbers locked)".into(),
+        x_desc: "swing of the group in the linear steady state (rad)".into(),
+        y_desc: "departure / rotation with absorbers locked".into(),
         size: (720, 420),
         frame: Frame::Lines,
         layers: vec![
             Layer {
                 label: "nonlinear model (simulated)".into(),
-                mark: Mark::Crosses,
+                mark: Mark::Markers,
                 points: simulated,
             },
             Layer {
@@ -767,6 +786,9 @@ fn large_amplitude() -> Result<Figure, String> {
                 points: vec![(-1.5, SHARE.log10()), (-0.5, SHARE.log10())],
             },
         ],
+        x_scale: Scale::Log10,
+        y_scale: Scale::Log10,
+        ..Figure::default()
     })
 }
 
@@ -832,11 +854,14 @@ fn mistuning() -> Result<Figure, String> {
     Ok(Figure {
         name: "mistuning",
         caption: "N = 4, j = 1, groups of four at N - 1, N + 1, N: one group's orders spread to n (1 + s delta_i), the residual at its order against s".into(),
-        x_desc: "log10 (spread s)".into(),
-        y_desc: "log10 (residual / absorbers locked)".into(),
+        x_desc: "spread s".into(),
+        y_desc: "residual / absorbers locked".into(),
         size: (720, 400),
         frame: Frame::Lines,
         layers,
+            x_scale: Scale::Log10,
+        y_scale: Scale::Log10,
+        ..Figure::default()
     })
 }
 
@@ -938,11 +963,14 @@ fn imbalance() -> Result<Figure, String> {
     Ok(Figure {
         name: "imbalance",
         caption: "N = 4, j = 1: one absorber's mass times (1 + eps), the residual at the group's order (about the offset equilibrium) against eps, beside a spread of orders".into(),
-        x_desc: "log10 (error eps)".into(),
-        y_desc: "log10 (residual / absorbers locked)".into(),
+        x_desc: "error eps".into(),
+        y_desc: "residual / absorbers locked".into(),
         size: (720, 400),
         frame: Frame::Lines,
         layers: imbalance_curves()?,
+            x_scale: Scale::Log10,
+        y_scale: Scale::Log10,
+        ..Figure::default()
     })
 }
 
@@ -1029,10 +1057,13 @@ fn imperfections() -> Result<Figure, String> {
         caption: format!(
             "N = 4, j = 1: every absorber of the group at N - 1 with a random error up to s in its order, its mass or its angle; the median residual at that order over {SAMPLES} draws, against s"
         ),
-        x_desc: "log10 (largest error s)".into(),
-        y_desc: "log10 (median residual / absorbers locked)".into(),
+        x_desc: "largest error s".into(),
+        y_desc: "median residual / absorbers locked".into(),
         size: (720, 400),
         frame: Frame::Lines,
         layers: imperfection_medians()?,
+        x_scale: Scale::Log10,
+        y_scale: Scale::Log10,
+        ..Figure::default()
     })
 }

@@ -168,9 +168,11 @@ pub enum Command {
         /// Print JSON (schema `cpva-sweep`) instead of CSV.
         #[arg(long)]
         json: bool,
-        /// Also draw the sweep as an SVG figure into this file: log10 of
-        /// the response relative to the locked absorbers, per order. An
-        /// existing file is replaced only if an earlier sweep wrote it.
+        /// Also draw the sweep as an SVG figure into this file: the
+        /// response relative to the locked absorbers, per order, on a
+        /// logarithmic axis (an exact zero marked on its floor, a resonance
+        /// a gap). An existing file is replaced only if an earlier sweep
+        /// wrote it.
         #[arg(long, value_name = "FILE.svg")]
         plot: Option<PathBuf>,
         /// No progress bar on standard error.
@@ -280,10 +282,9 @@ pub enum Command {
         /// names and the samples t, q and the velocities qd.
         #[arg(long)]
         json: bool,
-        /// Also draw the rotor's translation (over the largest absorber arm)
-        /// and rotation against revolutions as an SVG figure into this
-        /// file. An existing file is replaced only if an earlier cpva plot
-        /// wrote it.
+        /// Also draw the rotor's translation (m) and rotation (rad) against
+        /// revolutions, in two panels, as an SVG figure into this file. An
+        /// existing file is replaced only if an earlier cpva plot wrote it.
         #[arg(long, value_name = "FILE.svg")]
         plot: Option<PathBuf>,
         /// No progress bar on standard error.
@@ -1057,7 +1058,7 @@ fn simulate(file: &Path, args: &SimulateArgs, out: &mut dyn Write, err: &mut dyn
         }
     };
     if let Some(plot) = &args.plot {
-        let figure = report::simulate::history_figure(&system, &history);
+        let figure = report::simulate::history_figure(&history);
         let written = report::plots::render(&figure)
             .and_then(|svg| write_plot(plot, &format!("{SIMULATE_MARK}\n{svg}")));
         if let Err(e) = written {

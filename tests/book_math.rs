@@ -24,6 +24,46 @@ fn every_stored_formula_renders() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
+/// The style checks every figure passes, read from the drawing: tick
+/// labels distinct on every axis and present in the SVG, every layer in the
+/// legend with something drawn (or saying that it is exactly zero).
+pub fn assert_reads_right(name: &str, svg: &str, drawn: &cpva::report::plots::Drawn) {
+    assert!(svg.starts_with("<svg"), "{name}");
+    // the texts of the SVG, as drawn
+    let texts: std::collections::BTreeSet<&str> = svg
+        .split("<text")
+        .skip(1)
+        .filter_map(|t| {
+            t.split_once('>')
+                .and_then(|(_, rest)| rest.split_once("</text>"))
+        })
+        .map(|(text, _)| text.trim())
+        .collect();
+    for (k, p) in drawn.panels.iter().enumerate() {
+        for (axis, ticks) in [("x", &p.x_ticks), ("y", &p.y_ticks)] {
+            assert!(ticks.len() >= 2, "{name} panel {k}: {axis} ticks {ticks:?}");
+            let mut seen = std::collections::BTreeSet::new();
+            for t in ticks {
+                assert!(
+                    seen.insert(t),
+                    "{name} panel {k}: {axis} tick {t} twice in {ticks:?}"
+                );
+                assert!(
+                    texts.contains(t.as_str()),
+                    "{name}: tick {t} not in the SVG"
+                );
+            }
+        }
+        for (text, count) in &p.legend {
+            assert!(texts.contains(text.as_str()), "{name}: legend {text}");
+            assert!(
+                *count > 0 || text.contains("exactly 0 everywhere"),
+                "{name}: {text} has nothing drawn"
+            );
+        }
+    }
+}
+
 #[test]
 fn every_figure_draws_as_svg_with_its_legend() {
     let figures = cpva::proofs::figures::all().expect("figures");
@@ -31,10 +71,16 @@ fn every_figure_draws_as_svg_with_its_legend() {
     // each figure is listed under its own name (what `figures::named` finds)
     let names: Vec<&str> = figures.iter().map(|f| f.name).collect();
     assert_eq!(names, cpva::proofs::figures::names());
+    // CPVA_FIGURES=DIR writes them there, to look at
+    let dir = std::env::var_os("CPVA_FIGURES").map(std::path::PathBuf::from);
     for f in &figures {
-        let svg = cpva::report::plots::render(f).expect("drawn");
-        assert!(svg.starts_with("<svg"), "{}", f.name);
-        for layer in &f.layers {
+        let (svg, drawn) = cpva::report::plots::render_drawn(f).expect("drawn");
+        if let Some(dir) = &dir {
+            std::fs::write(dir.join(format!("{}.svg", f.name)), &svg).expect("written");
+        }
+        assert_reads_right(f.name, &svg, &drawn);
+        let layers = std::iter::once(f).chain(&f.panels).flat_map(|p| &p.layers);
+        for layer in layers {
             assert!(!layer.points.is_empty(), "{}: {}", f.name, layer.label);
             assert!(
                 svg.contains(&layer.label),

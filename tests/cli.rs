@@ -1046,6 +1046,15 @@ fn modes_draws_a_campbell_diagram_it_may_replace() {
     assert_eq!(points[0]["modes"].as_array().unwrap().len(), 10);
     let svg = std::fs::read_to_string(&plot).unwrap();
     assert!(svg.contains("<svg") && svg.contains("rotational modes"));
+    // the loads' orders, the tuning orders and the operating speed
+    for line in [
+        "3 Ω: tuning of group 1; loads at N − 1",
+        "4 Ω: loads at N",
+        "5 Ω: tuning of group 2; loads at N + 1",
+        "operating speed Ω = 30 rad/s",
+    ] {
+        assert!(svg.contains(line), "{line}");
+    }
     // its own figure is replaced, and so is a sweep's; a user's file is not
     assert_eq!(cpva(&args).status.code(), Some(0));
     std::fs::write(&plot, "my notes").unwrap();
@@ -1165,7 +1174,11 @@ fn simulate_writes_a_time_history_as_csv_json_and_a_plot() {
     let out = cpva(&with_plot);
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     let svg = std::fs::read_to_string(&plot).unwrap();
-    assert!(svg.starts_with("<!-- written by cpva simulate -->") && svg.contains("rotation mu"));
+    assert!(svg.starts_with("<!-- written by cpva simulate -->"));
+    // one quantity per panel, each with its unit
+    for axis in ["translation |x + i y| (m)", "rotation μ (rad)"] {
+        assert!(svg.contains(axis), "{axis}");
+    }
     std::fs::write(&plot, "my notes").unwrap();
     let out = cpva(&with_plot);
     assert_eq!(out.status.code(), Some(1));

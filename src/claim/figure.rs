@@ -7,8 +7,8 @@
 pub enum Mark {
     /// A bar from zero to each point (a spectrum).
     Bars,
-    /// A cross at each point with a non-zero value.
-    Crosses,
+    /// A marker at each point (its shape differs from layer to layer).
+    Markers,
     /// A line through the points, a dot at the first and a triangle at the
     /// seventh (where it goes next).
     Path,
@@ -28,6 +28,19 @@ pub enum Frame {
     Lines,
 }
 
+/// How values map to an axis.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Scale {
+    /// The values as they are.
+    #[default]
+    Linear,
+    /// The values are the base-10 logarithms of the quantity the axis
+    /// names: ticks at whole decades, labelled `10^k`. A value of minus
+    /// infinity (the logarithm of an exact zero) is drawn at the axis floor
+    /// with its own marker and said in the legend.
+    Log10,
+}
+
 /// One layer of a figure.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Layer {
@@ -35,7 +48,9 @@ pub struct Layer {
     pub label: String,
     /// How it is drawn.
     pub mark: Mark,
-    /// Its points.
+    /// Its points. A point with a NaN coordinate is a gap (a line is not
+    /// drawn across it: a resonance in a sweep, say); on a
+    /// [`Scale::Log10`] axis minus infinity is an exact zero.
     pub points: Vec<(f64, f64)>,
 }
 
@@ -72,6 +87,32 @@ pub struct Figure {
     pub size: (u32, u32),
     /// How the axes are framed.
     pub frame: Frame,
+    /// How x values map to the axis.
+    pub x_scale: Scale,
+    /// How y values map to the axis.
+    pub y_scale: Scale,
     /// The layers, drawn in order (and coloured in order).
     pub layers: Vec<Layer>,
+    /// Further panels drawn below this one, each with its own axes and
+    /// legend (one quantity per axis: a translation in m and a rotation in
+    /// rad are two panels). Their names, captions and sizes are not used;
+    /// the whole figure is `size` high.
+    pub panels: Vec<Figure>,
+}
+
+impl Default for Figure {
+    fn default() -> Figure {
+        Figure {
+            name: "",
+            caption: String::new(),
+            x_desc: String::new(),
+            y_desc: String::new(),
+            size: (760, 440),
+            frame: Frame::Lines,
+            x_scale: Scale::Linear,
+            y_scale: Scale::Linear,
+            layers: Vec::new(),
+            panels: Vec::new(),
+        }
+    }
 }

@@ -129,6 +129,14 @@ pub struct Campbell {
     pub modes: Vec<Result<Vec<(f64, Kind)>, String>>,
     /// The groups' tuning orders (the lines `n_g Omega`).
     pub orders: Vec<f64>,
+    /// The orders at which the substructure loads force the rotor (force
+    /// or torque above the round-off of their sums; none without
+    /// substructures).
+    pub excitation: Vec<f64>,
+    /// The number of substructures N (none without substructures).
+    pub blades: Option<u32>,
+    /// The system file's operating speed, rad/s.
+    pub operating: f64,
 }
 
 /// The Campbell diagram of a layout over `points` evenly spaced speeds
@@ -186,10 +194,28 @@ pub fn campbell(
         .iter()
         .map(|g| system.absorbers[g[0]].order())
         .collect();
+    let (excitation, blades) = match &system.substructures {
+        Some(s) => {
+            let loads = s.net_loads(0.0)?;
+            let floor = s.roundoff(&loads);
+            let forced = (1..=loads.fx.max_order())
+                .filter(|&n| {
+                    loads.fx.amplitude(n) + loads.fy.amplitude(n) + loads.torque.amplitude(n)
+                        > floor
+                })
+                .map(|n| n as f64)
+                .collect();
+            (forced, Some(s.n))
+        }
+        None => (Vec::new(), None),
+    };
     Ok(Campbell {
         speeds,
         modes,
         orders,
+        excitation,
+        blades,
+        operating: system.rotor.speed,
     })
 }
 

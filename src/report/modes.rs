@@ -248,10 +248,62 @@ pub fn json(
     serde_json::to_string_pretty(&doc).map(|s| s + "\n")
 }
 
-/// The Campbell diagram as a figure: a cross per mode and speed, one layer
-/// per kind, and the lines `n_g Omega` of the groups' orders.
+/// What an order is to the loads of N substructures: `jN`, `jN - 1` or
+/// `jN + 1` (several at N = 1 and 2).
+fn load_order_name(n: f64, blades: u32) -> String {
+    let (n, b) = (n.round() as i64, i64::from(blades));
+    let mut names = Vec::new();
+    for (offset, sign) in [(0, ""), (1, " − 1"), (-1, " + 1")] {
+        let m = n + offset;
+        if m == 0 && offset == -1 {
+            names.push("0N + 1".to_string());
+        } else if m > 0 && m % b == 0 {
+            let j = m / b;
+            let jn = if j == 1 {
+                "N".to_string()
+            } else {
+                format!("{j}N")
+            };
+            names.push(format!("{jn}{sign}"));
+        }
+    }
+    names.join(" = ")
+}
+
+/// The speeds at which a line `n Omega` meets a mode branch (the k-th
+/// lowest listed frequency at each speed), by linear interpolation between
+/// neighbouring speeds with the same number of modes; modes that sit on
+/// the line itself (a tuned absorber mode) do not count.
+fn crossings(campbell: &Campbell, n: f64) -> Vec<(f64, f64)> {
+    let mut out = Vec::new();
+    for (k, pair) in campbell.modes.windows(2).enumerate() {
+        let (Ok(a), Ok(b)) = (&pair[0], &pair[1]) else {
+            continue;
+        };
+        if a.len() != b.len() {
+            continue;
+        }
+        let (sa, sb) = (campbell.speeds[k], campbell.speeds[k + 1]);
+        for (ma, mb) in a.iter().zip(b) {
+            let (da, db) = (ma.0 - n * sa, mb.0 - n * sb);
+            let off = |d: f64, w: f64| d.abs() > 1e-6 * w.max(1.0);
+            if off(da, ma.0) && off(db, mb.0) && (da < 0.0) != (db < 0.0) {
+                let t = da / (da - db);
+                let s = sa + t * (sb - sa);
+                out.push((s, n * s));
+            }
+        }
+    }
+    out
+}
+
+/// The Campbell diagram as a figure: a marker per mode and speed, one layer
+/// (and shape) per kind; the lines `n Omega` of the groups' tuning orders
+/// and of the orders the loads force (named `jN`, `jN - 1`, `jN + 1`); the
+/// operating speed; and the speeds where a load order meets a mode.
 pub fn campbell_figure(campbell: &Campbell, name: &'static str) -> Figure {
     let mut layers = Vec::new();
+    let mut top: f64 = 0.0;
     for kind in Kind::ALL {
         let points: Vec<(f64, f64)> = campbell
             .speeds
@@ -264,35 +316,146 @@ pub fn campbell_figure(campbell: &Campbell, name: &'static str) -> Figure {
                     .map(move |&(w, _)| (s, w))
             })
             .collect();
+        top = points.iter().map(|p| p.1).fold(top, f64::max);
         if !points.is_empty() {
             layers.push(Layer {
                 label: format!("{} modes", kind.name()),
-                mark: Mark::Crosses,
+                mark: Mark::Markers,
                 points,
             });
         }
     }
+    let top = if top > 0.0 { top * 1.05 } else { 1.0 };
     let (first, last) = (
         campbell.speeds.first().copied().unwrap_or(0.0),
         campbell.speeds.last().copied().unwrap_or(1.0),
     );
-    let mut orders = campbell.orders.clone();
+    // the load orders of the first two harmonic families (j <= 2), beside
+    // the tuning orders: higher ones leave the frame and crowd it
+    let highest = campbell.blades.map_or(0.0, |b| f64::from(2 * b + 1));
+    let excitation: Vec<f64> = campbell
+        .excitation
+        .iter()
+        .copied()
+        .filter(|&n| n <= highest)
+        .collect();
+    let left_out = campbell.excitation.len() - excitation.len();
+    let mut orders: Vec<f64> = campbell.orders.iter().chain(&excitation).copied().collect();
     orders.sort_by(f64::total_cmp);
     orders.dedup();
+    let mut meets = Vec::new();
+    let mut lines = Vec::new();
     for n in orders {
-        layers.push(Layer {
-            label: format!("order {n:.4} (n Omega)"),
+        let mut what = Vec::new();
+        let groups: Vec<String> = campbell
+            .orders
+            .iter()
+            .enumerate()
+            .filter(|(_, o)| **o == n)
+            .map(|(g, _)| (g + 1).to_string())
+            .collect();
+        if !groups.is_empty() {
+            let s = if groups.len() > 1 { "s" } else { "" };
+            what.push(format!("tuning of group{s} {}", groups.join(", ")));
+        }
+        if excitation.contains(&n) {
+            match campbell.blades.map(|b| load_order_name(n, b)) {
+                Some(name) if !name.is_empty() => what.push(format!("loads at {name}")),
+                _ => what.push("loads".into()),
+            }
+            meets.extend(crossings(campbell, n));
+        }
+        // the line stops at the top of the modes
+        let end = if n * last > top { top / n } else { last };
+        lines.push(Layer {
+            label: format!("{n} Ω: {}", what.join("; ")),
             mark: Mark::Line,
-            points: vec![(first, n * first), (last, n * last)],
+            points: vec![(first, n * first), (end, n * end)],
         });
     }
+    if !meets.is_empty() {
+        layers.push(Layer {
+            label: "a load order meets a mode (resonance speed)".into(),
+            mark: Mark::Markers,
+            points: meets,
+        });
+    }
+    layers.extend(lines);
+    if (first..=last).contains(&campbell.operating) {
+        layers.push(Layer {
+            label: format!("operating speed Ω = {} rad/s", campbell.operating),
+            mark: Mark::Line,
+            points: vec![(campbell.operating, 0.0), (campbell.operating, top)],
+        });
+    }
+    let caption = if left_out > 0 {
+        format!(
+            "Campbell diagram: the mode frequencies against the rotor speed, by type ({left_out} load orders above 2N + 1 not drawn)"
+        )
+    } else {
+        "Campbell diagram: the mode frequencies against the rotor speed, by type".into()
+    };
     Figure {
         name,
-        caption: "Campbell diagram: the mode frequencies against the rotor speed, by type".into(),
-        x_desc: "rotor speed Omega (rad/s)".into(),
-        y_desc: "mode frequency |Im lambda| (rad/s)".into(),
-        size: (760, 480),
+        caption,
+        x_desc: "rotor speed Ω (rad/s)".into(),
+        y_desc: "mode frequency |Im λ| in the rotating frame (rad/s)".into(),
+        size: (760, 520),
         frame: Frame::Lines,
         layers,
+        ..Figure::default()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn load_orders_are_named_by_their_family() {
+        assert_eq!(load_order_name(3.0, 4), "N − 1");
+        assert_eq!(load_order_name(4.0, 4), "N");
+        assert_eq!(load_order_name(9.0, 4), "2N + 1");
+        assert_eq!(load_order_name(1.0, 4), "0N + 1");
+        // where the families meet, every name
+        assert_eq!(load_order_name(3.0, 2), "2N − 1 = N + 1");
+        assert_eq!(load_order_name(1.0, 2), "N − 1 = 0N + 1");
+    }
+
+    #[test]
+    fn a_mode_branch_crossing_an_order_line_is_found_between_the_speeds() {
+        let campbell = Campbell {
+            speeds: vec![1.0, 2.0, 3.0],
+            modes: vec![
+                Ok(vec![(3.0, Kind::Translational), (6.0, Kind::Absorber)]),
+                Ok(vec![(1.0, Kind::Translational), (12.0, Kind::Absorber)]),
+                Ok(vec![(1.0, Kind::Translational), (18.0, Kind::Absorber)]),
+            ],
+            orders: vec![6.0],
+            excitation: vec![2.0, 6.0],
+            blades: Some(4),
+            operating: 2.5,
+        };
+        // 3 - 2 = 1 at speed 1, 1 - 4 = -3 at speed 2: a quarter of the way
+        assert_eq!(crossings(&campbell, 2.0), vec![(1.25, 2.5)]);
+        // a mode on the line itself (a tuned absorber) is not a crossing
+        assert!(crossings(&campbell, 6.0).is_empty());
+        let figure = campbell_figure(&campbell, "c");
+        let labels: Vec<&str> = figure.layers.iter().map(|l| l.label.as_str()).collect();
+        // an order outside the families (dissimilar substructures) is named
+        // as loads only
+        assert!(
+            labels.contains(&"6 Ω: tuning of group 1; loads"),
+            "{labels:?}"
+        );
+        assert!(labels.contains(&"2 Ω: loads"), "{labels:?}");
+        assert!(
+            labels.contains(&"operating speed Ω = 2.5 rad/s"),
+            "{labels:?}"
+        );
+        assert!(
+            labels.contains(&"a load order meets a mode (resonance speed)"),
+            "{labels:?}"
+        );
     }
 }

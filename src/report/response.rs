@@ -293,9 +293,13 @@ pub fn sweep_json(sweep: &Sweep) -> Result<String, serde_json::Error> {
     serde_json::to_string_pretty(&doc).map(|s| s + "\n")
 }
 
-/// The figure of `cpva sweep --plot`: log10 of the rotor's translation (and
+/// The figure of `cpva sweep --plot`: the rotor's translation (and
 /// rotation, where forced) relative to the locked rotor, per forced order,
-/// against the group's tuning order (gaps at resonances).
+/// against the group's tuning order, on a logarithmic axis: an exact zero
+/// (exact tuning) sits on the floor with its own marker, a resonance is a
+/// gap in its curve, and a curve that is zero everywhere says so in the
+/// legend. At most `max_layers` curves; the caption says when some are
+/// left out.
 pub fn sweep_figure(sweep: &Sweep, max_layers: usize) -> Figure {
     let mut layers = Vec::new();
     for (k, &o) in sweep.orders.iter().enumerate() {
@@ -310,14 +314,19 @@ pub fn sweep_figure(sweep: &Sweep, max_layers: usize) -> Figure {
             let Some(base) = locked.filter(|b| *b > 0.0) else {
                 continue;
             };
+            // log10 of the ratio: minus infinity at an exact zero, NaN (a
+            // gap) where there is no steady state
             let points: Vec<(f64, f64)> = sweep
                 .points
                 .iter()
-                .filter_map(|p| pick(p, k).map(|v| (p.tuning, v / base)))
-                .filter(|(_, v)| *v > 0.0)
-                .map(|(t, v)| (t, v.log10()))
+                .map(|p| {
+                    (
+                        p.tuning,
+                        pick(p, k).map_or(f64::NAN, |v| (v / base).log10()),
+                    )
+                })
                 .collect();
-            if !points.is_empty() {
+            if points.iter().any(|p| !p.1.is_nan()) {
                 layers.push(Layer {
                     label: format!("{what} at order {o}"),
                     mark: Mark::Line,
@@ -326,17 +335,25 @@ pub fn sweep_figure(sweep: &Sweep, max_layers: usize) -> Figure {
             }
         }
     }
+    let all = layers.len();
     layers.truncate(max_layers);
+    let left_out = if all > layers.len() {
+        format!(" (the first {} of {all} curves)", layers.len())
+    } else {
+        String::new()
+    };
     Figure {
         name: "sweep",
         caption: format!(
-            "rotor response against the tuning order of group {}",
+            "rotor response against the tuning order of group {}{left_out}",
             sweep.group
         ),
         x_desc: format!("tuning order of group {}", sweep.group),
-        y_desc: "log10 (response / locked absorbers)".into(),
+        y_desc: "response / absorbers locked".into(),
         size: (760, 440),
         frame: Frame::Lines,
+        y_scale: crate::claim::figure::Scale::Log10,
         layers,
+        ..Figure::default()
     }
 }

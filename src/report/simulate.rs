@@ -67,22 +67,16 @@ pub fn json(
     serde_json::to_string_pretty(&doc).map(|s| s + "\n")
 }
 
-/// The rotor's translation over the largest absorber arm (the arm is 1
-/// without absorbers), `sqrt(x^2 + y^2) / rho`, and its rotation `mu`,
-/// against revolutions: the figure of `cpva simulate --plot`.
-pub fn history_figure(system: &System, history: &History) -> Figure {
-    let arm = system
-        .absorbers
-        .iter()
-        .map(|a| a.arm())
-        .fold(0.0f64, f64::max);
-    let arm = if arm > 0.0 { arm } else { 1.0 };
+/// The rotor's translation `sqrt(x^2 + y^2)` (m) and its rotation `mu`
+/// (rad) against revolutions, in two panels (one quantity per axis): the
+/// figure of `cpva simulate --plot`.
+pub fn history_figure(history: &History) -> Figure {
     let revs = |t: f64| t * history.omega / TAU;
     let translation = history
         .t
         .iter()
         .zip(&history.q)
-        .map(|(&t, q)| (revs(t), q[0].hypot(q[1]) / arm))
+        .map(|(&t, q)| (revs(t), q[0].hypot(q[1])))
         .collect();
     let rotation = history
         .t
@@ -92,22 +86,26 @@ pub fn history_figure(system: &System, history: &History) -> Figure {
         .collect();
     Figure {
         name: "simulate",
-        caption: "rotor translation and rotation against time".into(),
+        caption: "the rotor in time, on the nonlinear model".into(),
         x_desc: "revolutions".into(),
-        y_desc: format!("translation / {arm:.3} m, rotation (rad)"),
-        size: (760, 440),
+        y_desc: "translation |x + i y| (m)".into(),
+        size: (760, 560),
         frame: Frame::Lines,
-        layers: vec![
-            Layer {
-                label: "translation sqrt(x^2 + y^2) / arm".into(),
-                mark: Mark::Line,
-                points: translation,
-            },
-            Layer {
-                label: "rotation mu".into(),
+        layers: vec![Layer {
+            label: "translation sqrt(x^2 + y^2)".into(),
+            mark: Mark::Line,
+            points: translation,
+        }],
+        panels: vec![Figure {
+            x_desc: "revolutions".into(),
+            y_desc: "rotation μ (rad)".into(),
+            layers: vec![Layer {
+                label: "rotation μ".into(),
                 mark: Mark::Line,
                 points: rotation,
-            },
-        ],
+            }],
+            ..Figure::default()
+        }],
+        ..Figure::default()
     }
 }
