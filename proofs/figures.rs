@@ -534,8 +534,9 @@ fn time_history() -> Result<Figure, String> {
     let locked = locked.build().map_err(|e| e.to_string())?;
     let omega = r.speed;
     let window = 2 * SAMPLES + 1;
-    // the points of the window and its sample times
-    type Curve = (Vec<(f64, f64)>, Vec<f64>);
+    // the points of the window, its sample times, and the rotation's
+    // spectrum over it (the amplitude |mu_n| of each order)
+    type Curve = (Vec<(f64, f64)>, Vec<f64>, Vec<(f64, f64)>);
     let curve = |system: &crate::system::System| -> Result<Curve, String> {
         let (history, _, _) = settled(system, 2, &mut |_| {}).map_err(|e| e.to_string())?;
         let start = history.t.len() - window;
@@ -554,10 +555,16 @@ fn time_history() -> Result<Figure, String> {
                 ((t - t0) * omega / TAU, q[2] - slow)
             })
             .collect();
-        Ok((points, history.t[start..].to_vec()))
+        let spectrum = fitted.amplitudes[2]
+            .iter()
+            .take(12)
+            .enumerate()
+            .map(|(k, a)| ((k + 1) as f64, a.norm()))
+            .collect();
+        Ok((points, history.t[start..].to_vec(), spectrum))
     };
-    let (simulated_locked, _) = curve(&locked)?;
-    let (simulated_tuned, times) = curve(&tuned)?;
+    let (simulated_locked, _, spectrum_locked) = curve(&locked)?;
+    let (simulated_tuned, times, spectrum_tuned) = curve(&tuned)?;
     let t0 = times[0];
     // the linear steady state of the tuned layout, order by order
     let plant = crate::response::Plant::of(&tuned).map_err(|e| e.to_string())?;
@@ -579,10 +586,10 @@ fn time_history() -> Result<Figure, String> {
         .collect();
     Ok(Figure {
         name: "time-history",
-        caption: "four blades, a torque at order 4: the rotor's rotation in time, settled, on the nonlinear model".into(),
+        caption: "four blades, a torque at order 4: the rotor's rotation in time, settled, on the nonlinear model, and its spectrum over the window".into(),
         x_desc: "revolutions (after settling)".into(),
-        y_desc: "rotation mu about its mean (rad)".into(),
-        size: (760, 400),
+        y_desc: "rotation μ about its mean (rad)".into(),
+        size: (760, 640),
         frame: Frame::Lines,
         layers: vec![
             Layer {
@@ -601,7 +608,25 @@ fn time_history() -> Result<Figure, String> {
                 points: linear,
             },
         ],
+            panels: vec![Figure {
+            x_desc: "order n of the rotation (multiples of the rotor speed)".into(),
+            y_desc: "amplitude |μ_n| over the window (rad)".into(),
+            frame: Frame::Spectrum,
+            layers: vec![
+                Layer {
+                    label: "absorbers locked (simulated)".into(),
+                    mark: Mark::Bars,
+                    points: spectrum_locked,
+                },
+                Layer {
+                    label: "group tuned to 4 = N, damping ratio 0.01 (simulated)".into(),
+                    mark: Mark::Markers,
+                    points: spectrum_tuned,
+                },
+            ],
             ..Figure::default()
+        }],
+        ..Figure::default()
     })
 }
 
