@@ -124,7 +124,19 @@ pub enum Command {
     /// printed above the table; with a damped bearing it has no steady
     /// state and is refused.
     ///
-    /// Exit status: 0 printed (resonances included); 1 the file cannot be
+    /// Beside each rotating-frame order the table gives the same forcing's
+    /// order in the fixed frame (4F: a forward whirl at 4 per revolution).
+    /// Above it, order 0: the rotor's static deflection by the loads' mean
+    /// force, and under the mean torque, undriven, the rotor's acceleration
+    /// and the absorbers' offset (Eq. (21)). Below it, what an absorber is
+    /// sized by: the arc |s| (m) and the swing |s| / r (rad, deg) of each
+    /// group and single absorber per order and summed over the orders,
+    /// with a warning where the sum passes 0.2 rad (the largest swing the
+    /// catalogue checks the circular paths at), where it passes the path's
+    /// half-turn, and where the paths' softening, n (1 - theta^2 / 16),
+    /// moves the rotor by more than 5 % of the locked rotor's response.
+    ///
+    /// Exit status: 0 printed (resonances and warnings included); 1 the file cannot be
     /// read, is invalid, has no substructures, or is unbalanced with a
     /// damped bearing or without a relative equilibrium; 2 usage error.
     Response {
@@ -854,8 +866,9 @@ fn response(file: &Path, json: bool, out: &mut dyn Write, err: &mut dyn Write) -
             return FAILED;
         }
     };
+    let extras = response_extras(&system, &rows);
     if json {
-        match report::response::json(&system, &rows) {
+        match report::response::json(&system, &rows, &extras) {
             Ok(text) => put(out, err, &text, OK),
             Err(e) => {
                 let _ = writeln!(err, "error: {e}");
@@ -863,7 +876,45 @@ fn response(file: &Path, json: bool, out: &mut dyn Write, err: &mut dyn Write) -
             }
         }
     } else {
-        put(out, err, &report::response::text(&system, &rows), OK)
+        put(
+            out,
+            err,
+            &report::response::text(&system, &rows, &extras),
+            OK,
+        )
+    }
+}
+
+/// What `cpva response` shows beside its table: order 0, the swings, and
+/// how far the circular paths' softening moves the rotor at each order.
+fn response_extras(
+    system: &crate::system::System,
+    rows: &[crate::response::table::Row],
+) -> report::response::Extras {
+    let departures = rows
+        .iter()
+        .map(|row| {
+            let st = row.steady.as_ref().ok()?;
+            let locked = row.locked.as_ref().ok().map_or(0.0, |l| {
+                crate::response::translation(l) + row.arm * l[2].norm()
+            });
+            // nothing to measure against, or nothing swings
+            if locked <= row.noise || st.absorbers.iter().all(|s| s.norm() == 0.0) {
+                return None;
+            }
+            Some(crate::simulate::detuning::departure(
+                system,
+                &row.harmonic,
+                st,
+                locked,
+                row.arm,
+            ))
+        })
+        .collect();
+    report::response::Extras {
+        mean: crate::response::table::mean(system),
+        swings: crate::response::table::swings(system, rows),
+        departures,
     }
 }
 

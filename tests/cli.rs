@@ -725,6 +725,33 @@ fn response_shows_exact_cancellation_and_its_json_has_a_schema() {
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     let table = text(&out.stdout);
     assert!(table.contains("4 absorber(s) at exact tuning"), "{table}");
+    // the fixed frame beside the rotating one: orders 3 and 5 are both
+    // 4 per revolution on the ground
+    let row = |n: &str| {
+        table
+            .lines()
+            .find(|l| l.split_whitespace().next() == Some(n))
+            .unwrap_or_else(|| panic!("row {n} in {table}"))
+            .split_whitespace()
+            .nth(1)
+            .unwrap()
+            .to_string()
+    };
+    assert_eq!(row("3"), "4F");
+    assert_eq!(row("4"), "4T");
+    assert_eq!(row("5"), "4B");
+    assert_eq!(row("1"), "0");
+    // order 0 and the swings, no warning at these small swings
+    assert!(table.contains("order 0, the loads' mean"), "{table}");
+    assert!(table.contains("mu'' = -6.1792e1 rad/s^2"), "{table}");
+    assert!(
+        table.contains("absorber swings on their circular paths"),
+        "{table}"
+    );
+    assert!(
+        !table.contains("half-turn") && !table.contains("NaN"),
+        "{table}"
+    );
     let out = cpva(&["response", "examples/four-bladed-3-5.toml", "--json"]);
     assert_eq!(out.status.code(), Some(0));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
@@ -744,6 +771,51 @@ fn response_shows_exact_cancellation_and_its_json_has_a_schema() {
         one["response"]["rotor"]["translation"],
         one["locked"]["translation"]
     );
+    // the swing of the order-5 group at order 5 is its absorbers' |s| / r
+    let s5 = &at(5.0)["response"]["absorbers"][4];
+    let arc = s5[0].as_f64().unwrap().hypot(s5[1].as_f64().unwrap());
+    let group = &v["swings"][1];
+    assert_eq!(group["name"], "groups[1]");
+    let five = group["orders"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|o| o["order"] == 5.0)
+        .unwrap();
+    let r = 0.25 / 25.0;
+    assert!((five["swing"].as_f64().unwrap() - arc / r).abs() < 1e-12 * arc / r);
+    assert_eq!(at(5.0)["fixed_frame"], "4B");
+    assert!(v["mean"]["acceleration"].as_f64().unwrap() < 0.0);
+}
+
+#[test]
+fn response_warns_where_the_swings_leave_the_linear_range() {
+    // undamped, near exact tuning about its offset equilibrium: the linear
+    // answer needs swings no circular path allows
+    let out = cpva(&["response", "examples/four-bladed-imperfect.toml"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let table = text(&out.stdout);
+    assert!(
+        table.contains("warning: absorbers[0] swings up to")
+            && table.contains("past the half-turn of its circular path"),
+        "{table}"
+    );
+    // never a NaN, in text or JSON, on any example
+    for example in std::fs::read_dir("examples").unwrap() {
+        let path = example.unwrap().path();
+        for json in [false, true] {
+            let mut args = vec!["response", path.to_str().unwrap()];
+            if json {
+                args.push("--json");
+            }
+            let out = cpva(&args);
+            let all = text(&out.stdout) + &text(&out.stderr);
+            assert!(
+                !all.contains("NaN") && !all.contains("inf"),
+                "{path:?}: {all}"
+            );
+        }
+    }
 }
 
 #[test]
@@ -862,7 +934,7 @@ fn sweep_names_the_bad_argument() {
     for (args, needle) in [
         (vec!["--group", "7", "--orders", "2..4"], "--group 7"),
         (vec!["--group", "0", "--orders", "4..2"], "below the last"),
-        (vec!["--group", "0", "--orders", "0..4"], "[0.001, 1000]"),
+        (vec!["--group", "0", "--orders", "0..4"], "[0.01, 1000]"),
         (
             vec!["--group", "0", "--orders", "2..4", "--points", "1"],
             "--points",
@@ -1251,4 +1323,56 @@ fn derive_symbolic_prints_the_derivation_for_every_n() {
         assert!(stderr.contains(id), "lists {id}: {stderr}");
     }
     assert!(out.stdout.is_empty());
+}
+
+#[test]
+fn a_file_outside_what_the_solvers_serve_is_refused_by_its_field() {
+    let dir = scratch("ranges");
+    let base = std::fs::read_to_string("examples/four-bladed-3-5.toml").unwrap();
+    for (from, to, needle) in [
+        (
+            "speed = 30.0 ",
+            "speed = 1e-12 ",
+            "rotor.speed: must lie between",
+        ),
+        (
+            "speed = 30.0 ",
+            "speed = 1e11 ",
+            "rotor.speed: must lie between",
+        ),
+        (
+            "tuning_order = 3.0 ",
+            "tuning_order = 0.001 ",
+            "groups[0].tuning_order: must lie between",
+        ),
+    ] {
+        assert!(base.contains(from), "{from}");
+        let file = dir.join("f.toml");
+        std::fs::write(&file, base.replacen(from, to, 1)).unwrap();
+        for command in ["response", "modes", "model"] {
+            let out = cpva(&[command, file.to_str().unwrap()]);
+            let stderr = text(&out.stderr);
+            assert_eq!(out.status.code(), Some(1), "{command} {to}: {stderr}");
+            assert!(stderr.contains(needle), "{command} {to}: {stderr}");
+            assert!(out.stdout.is_empty(), "{command} {to}");
+        }
+    }
+    // the ends of the speed range are served: no NaN, no internal message
+    let critical = (1.0e6f64 / 53.6).sqrt();
+    // (just inside each end)
+    for (ratio, inside) in [(1.0e-3, 1.0 + 1e-9), (1.0e3, 1.0 - 1e-9)] {
+        let file = dir.join("edge.toml");
+        let speed = format!("speed = {:e} ", ratio * critical * inside);
+        std::fs::write(&file, base.replacen("speed = 30.0 ", &speed, 1)).unwrap();
+        for command in ["response", "modes"] {
+            let out = cpva(&[command, file.to_str().unwrap()]);
+            let all = text(&out.stdout) + &text(&out.stderr);
+            assert_eq!(out.status.code(), Some(0), "{command} at {ratio}: {all}");
+            assert!(
+                !all.contains("NaN") && !all.contains("not resolved"),
+                "{command} at {ratio}: {all}"
+            );
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -936,3 +936,79 @@ fn the_tuning_claims_default_cases_reach_the_special_values() {
         }
     }
 }
+
+/// Order 0 is Eq. (21) on the model: under the loads' mean torque `T_0`,
+/// undriven, the rotor turns at `mu'' = T_0 / J_tot` and each absorber sits
+/// at `-G_1 = -r (l + r) T_0 / (l Omega^2 J_tot)` (Eq. (21c) with `T_0 = N
+/// L S_0`), from the layout's numbers and not from the model's matrices;
+/// a bare rotor under one blade's mean force deflects by `F / (k_r - m
+/// Omega^2)`.
+#[test]
+fn the_mean_response_is_eq_21_and_the_static_deflection() {
+    use cpva::response::table::mean;
+    for file in [
+        include_str!("../examples/four-bladed-3-5.toml"),
+        include_str!("../examples/four-bladed-damped.toml"),
+    ] {
+        let system = System::from_toml(file).unwrap();
+        let m = mean(&system).unwrap();
+        let t0 = m.force[2];
+        assert!(t0 != 0.0);
+        let j: f64 = system.rotor.inertia
+            + system
+                .absorbers
+                .iter()
+                .map(|a| a.mass * a.arm() * a.arm())
+                .sum::<f64>();
+        assert!(
+            (m.acceleration / (t0 / j) - 1.0).abs() < 1e-12,
+            "{}",
+            m.acceleration
+        );
+        let w2 = system.rotor.speed.powi(2);
+        for (a, s) in system.absorbers.iter().zip(&m.offsets) {
+            let g1 = a.path_radius * a.arm() * t0 / (a.pivot_radius * w2 * j);
+            assert!((s / -g1 - 1.0).abs() < 1e-12, "{s} against {}", -g1);
+        }
+        // identical evenly spaced blades: no mean force, no deflection
+        assert_eq!(m.deflection, [0.0, 0.0]);
+    }
+    // one blade: a mean force in the rotating frame, held by the bearing
+    // softened by the spin
+    let mut one = System::from_toml(include_str!("../examples/four-bladed-3-5.toml")).unwrap();
+    one.absorbers.clear();
+    one.substructures.as_mut().unwrap().n = 1;
+    let m = mean(&one).unwrap();
+    let k = one.rotor.bearing_stiffness - one.rotor.mass * one.rotor.speed.powi(2);
+    assert!(m.force[0].abs() + m.force[1].abs() > 0.0);
+    for i in 0..2 {
+        assert!((m.deflection[i] - m.force[i] / k).abs() <= 1e-12 * m.force[i].abs() / k);
+    }
+}
+
+/// The departure `cpva response` warns by is the circular paths' softening
+/// on the steady state: at a small swing it is the closed form of claim
+/// x-large-amplitude (`leading_departure`, the rotation's change over the
+/// locked rotation), from the linear swings as from zero; past the 5 %
+/// swing the book's figure names (0.223 rad) it is above 5 %.
+#[test]
+fn the_response_departure_is_the_large_amplitude_law() {
+    use cpva::simulate::detuning::{Drive, departure, leading_departure};
+    use cpva::simulate::strategy::swing_case;
+    for (swing, above) in [(0.01, false), (0.3, true)] {
+        let case = swing_case(swing, 0.025, [0.3, -0.2, 0.7, 0.4]).expect("a case");
+        let s = &case.system;
+        let h = cpva::response::table::harmonics(s).unwrap()[3];
+        let plant = Plant::of(s).unwrap();
+        let linear = plant.steady(&h).unwrap();
+        let locked = plant.locked(&h).unwrap()[2].norm();
+        let arm = s.substructures.as_ref().unwrap().radius;
+        let d = departure(s, &h, &linear, arm * locked, arm).unwrap();
+        if swing < 0.1 {
+            let phi = linear.absorbers[0] / s.absorbers[0].path_radius;
+            let law = leading_departure(s, phi, Drive::Speed).norm() / locked;
+            assert!((d / law - 1.0).abs() < 0.02, "{d} against {law}");
+        }
+        assert_eq!(d > 0.05, above, "{swing}: {d}");
+    }
+}

@@ -103,6 +103,157 @@ pub fn table(system: &System) -> Result<Vec<Row>, String> {
         .collect())
 }
 
+/// How far a set of absorbers (a group, or one absorber) swings on its
+/// paths in the steady response: per order, and summed over the orders
+/// (a bound on the peak swing: the orders' phases can line up), each the
+/// largest over its members.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Swing {
+    /// The file's name for it: `groups[0]` or `absorbers[2]`.
+    pub name: String,
+    /// Its absorbers (indices into the system's absorbers).
+    pub members: Vec<usize>,
+    /// Per order with a steady state: `(order, arc |s| in m, swing |s| / r
+    /// in rad)`.
+    pub per_order: Vec<(f64, f64, f64)>,
+    /// The arc summed over the orders, m.
+    pub arc_sum: f64,
+    /// The swing summed over the orders, rad.
+    pub swing_sum: f64,
+}
+
+/// The swings of every group and single absorber over the rows of
+/// [`table`] (rows without a steady state are left out; a free absorber
+/// mode at exact tuning swings by the minimum-norm amount the table shows).
+pub fn swings(system: &System, rows: &[Row]) -> Vec<Swing> {
+    let mut sets: Vec<(String, Vec<usize>)> = system
+        .groups()
+        .into_iter()
+        .enumerate()
+        .filter(|(_, m)| !m.is_empty())
+        .map(|(g, m)| (format!("groups[{g}]"), m))
+        .collect();
+    for (k, a) in system.absorbers.iter().enumerate() {
+        if a.group.is_none() {
+            sets.push((a.origin.clone(), vec![k]));
+        }
+    }
+    sets.into_iter()
+        .map(|(name, members)| {
+            let mut per_order = Vec::new();
+            let mut sums = vec![(0.0, 0.0); members.len()];
+            for row in rows {
+                let Ok(st) = &row.steady else { continue };
+                let (mut arc, mut swing) = (0.0f64, 0.0f64);
+                for (k, &i) in members.iter().enumerate() {
+                    let s = st.absorbers[i].norm();
+                    let theta = s / system.absorbers[i].path_radius;
+                    arc = arc.max(s);
+                    swing = swing.max(theta);
+                    sums[k].0 += s;
+                    sums[k].1 += theta;
+                }
+                per_order.push((row.harmonic.order, arc, swing));
+            }
+            Swing {
+                name,
+                members,
+                per_order,
+                arc_sum: sums.iter().map(|s| s.0).fold(0.0, f64::max),
+                swing_sum: sums.iter().map(|s| s.1).fold(0.0, f64::max),
+            }
+        })
+        .collect()
+}
+
+/// The response at order 0, to the loads' mean: the paper's Eq. (21) for
+/// any layout. The rotation has no stiffness, so a mean torque `T_0` that
+/// no drive balances turns the rotor at a constant acceleration `mu'' =
+/// alpha`, and every other coordinate sits still: `K_rr q_r + M_r,mu alpha
+/// = F_0,r` over the rows other than `mu`, `K_mu,r q_r + M_mu,mu alpha =
+/// T_0` on its row (the linear model about the relative equilibrium). For a
+/// group that is Eq. (21b), `s_g = -G_1` with `G_1 = r_g (l_g + r_g) T_0 /
+/// (l_g Omega^2 J_tot)`; a drive that holds the speed takes `T_0` and
+/// leaves only the deflection by the mean force.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Mean {
+    /// The loads' mean: `F_x`, `F_y` (N) and `T` (N m) at order 0.
+    pub force: [f64; 3],
+    /// The rotor centre's static deflection `(x, y)`, m.
+    pub deflection: [f64; 2],
+    /// The rotor's acceleration `mu''` under the undriven mean torque,
+    /// rad/s^2.
+    pub acceleration: f64,
+    /// Each absorber's offset on its path under it, m of arc.
+    pub offsets: Vec<f64>,
+}
+
+/// The response at order 0 ([`Mean`]).
+pub fn mean(system: &System) -> Result<Mean, String> {
+    use crate::system::linear::{Linear, MU, S1};
+    let s = system
+        .substructures
+        .as_ref()
+        .ok_or("the file has no [substructures]")?;
+    let loads = s.net_loads(0.0)?;
+    let floor = s.roundoff(&loads);
+    let clean = |v: f64| if v.abs() <= floor { 0.0 } else { v };
+    let force = [
+        clean(loads.fx.cos[0]),
+        clean(loads.fy.cos[0]),
+        clean(loads.torque.cos[0]),
+    ];
+    let linear = if system.is_balanced() {
+        Linear::of(system)
+    } else {
+        let (q0, _) = crate::system::lagrangian::relative_equilibrium(system)?;
+        Linear::at(system, &q0)
+    };
+    let omega = system.rotor.speed;
+    let n = system.dof();
+    let k = linear.stiffness(omega) + &linear.H * omega;
+    let c = &linear.G * omega + &linear.D;
+    // a steady acceleration needs the rotation free of stiffness and of
+    // velocity coupling (mu' = alpha t grows)
+    let scale = k.amax().max(c.amax() * omega).max(f64::MIN_POSITIVE);
+    let coupled = (0..n)
+        .map(|i| k[(i, MU)].abs().max(c[(i, MU)].abs() * omega))
+        .fold(0.0, f64::max);
+    if coupled > 1e-12 * scale {
+        return Err(format!(
+            "order 0: the rotation is coupled to the other coordinates by stiffness or velocity ({coupled:e} against {scale:e}), so the mean torque has no steady solution"
+        ));
+    }
+    let mut a = k.clone();
+    for i in 0..n {
+        a[(i, MU)] = linear.M[(i, MU)];
+    }
+    let mut f = nalgebra::DVector::zeros(n);
+    f[0] = force[0];
+    f[1] = force[1];
+    f[MU] = force[2];
+    let q = a
+        .lu()
+        .solve(&f)
+        .ok_or("order 0: the static stiffness is singular (a free mode at zero frequency)")?;
+    if q.iter().any(|v| !v.is_finite()) {
+        return Err("order 0: the static response is not finite".into());
+    }
+    // lengths at round-off of the largest set to zero
+    let size = (0..n)
+        .filter(|&i| i != MU)
+        .map(|i| q[i].abs())
+        .fold(0.0, f64::max);
+    let noise = crate::numeric::Tolerance::roundoff(64 * n).bound(size);
+    let clean = |v: f64| if v.abs() <= noise { 0.0 } else { v };
+    Ok(Mean {
+        force,
+        deflection: [clean(q[0]), clean(q[1])],
+        acceleration: q[MU],
+        offsets: (S1..n).map(|i| clean(q[i])).collect(),
+    })
+}
+
 /// The rotor's response at each forced order for one tuning of the swept
 /// group: `None` where it has no steady state (a resonance) or it is not
 /// unique; zero where it is zero to round-off.

@@ -86,6 +86,20 @@ pub fn detuned_steady(
     ratio: &dyn Fn(f64) -> f64,
     drive: Drive,
 ) -> Result<Detuned, String> {
+    detuned_steady_from(system, h, ratio, drive, &vec![0.0; system.absorbers.len()])
+}
+
+/// [`detuned_steady`] iterated from the swings `start` (radians on the
+/// path, one per absorber) instead of zero: from the linear steady state's
+/// own swings, an undamped group at exact tuning (whose linear dynamic
+/// stiffness is singular) is detuned before the first solve.
+pub fn detuned_steady_from(
+    system: &System,
+    h: &Harmonic,
+    ratio: &dyn Fn(f64) -> f64,
+    drive: Drive,
+    start: &[f64],
+) -> Result<Detuned, String> {
     let linear = Linear::of(system);
     let omega = system.rotor.speed;
     let w = h.order * omega;
@@ -95,7 +109,7 @@ pub fn detuned_steady(
     f[1] = h.fy;
     f[2] = h.torque;
     let na = system.absorbers.len();
-    let mut swings = vec![0.0; na];
+    let mut swings = start.to_vec();
     for iterations in 1..=MAX_ITERATIONS {
         let mut lin = linear.clone();
         for (k, theta) in swings.iter().enumerate() {
@@ -176,4 +190,33 @@ pub fn leading_departure(system: &System, phi: C64, drive: Drive) -> C64 {
     };
     let damped = C64::new(1.0, 2.0 * zeta * inertia / (count * m * rho * rho));
     -(r / rho) * phi * phi.norm_sqr() / 8.0 * (1.0 - rise) / damped
+}
+
+/// How far the circular paths' softening moves the rotor at one order, for
+/// `cpva response`: the size of the detuned steady state's rotor motion
+/// minus the linear one (`sqrt(|x|^2 + |y|^2) + L |mu|`, `L` the
+/// substructure radius `arm`), over the locked rotor's `locked` (same
+/// measure), at held speed, iterated from the linear swings. Only a
+/// balanced layout (the linearization about `q = 0`).
+pub fn departure(
+    system: &System,
+    h: &Harmonic,
+    linear: &crate::response::Steady,
+    locked: f64,
+    arm: f64,
+) -> Result<f64, String> {
+    if !system.is_balanced() {
+        return Err("an unbalanced layout (its response is about the relative equilibrium)".into());
+    }
+    let start: Vec<f64> = linear
+        .absorbers
+        .iter()
+        .zip(&system.absorbers)
+        .map(|(s, a)| s.norm() / a.path_radius)
+        .collect();
+    let d = detuned_steady_from(system, h, &circular_order_ratio, Drive::Speed, &start)?;
+    let dx = d.q[0] - linear.rotor[0];
+    let dy = d.q[1] - linear.rotor[1];
+    let dmu = d.q[2] - linear.rotor[2];
+    Ok(((dx.norm_sqr() + dy.norm_sqr()).sqrt() + arm * dmu.norm()) / locked)
 }

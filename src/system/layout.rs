@@ -208,10 +208,20 @@ pub const MAX_ABSORBERS: u64 = 1000;
 /// kilometre), narrow enough that the products in Eq. (8) stay finite.
 pub const MAGNITUDE_RANGE: (f64, f64) = (1e-12, 1e12);
 
-/// The range of a tuning order `n = sqrt(l / r)`: a path radius a million
-/// times the pivot distance, or a millionth of it, is no pendulum that
-/// Eq. (8) describes.
-pub const ORDER_RANGE: (f64, f64) = (1e-3, 1e3);
+/// The range of a tuning order `n = sqrt(l / r)`: a path radius ten
+/// thousand times the pivot distance, or a millionth of it, is no pendulum
+/// that Eq. (8) describes (and at order 1e-3, a path a million times the
+/// pivot distance, the solves lose the rotor's rigid rotation in
+/// round-off).
+pub const ORDER_RANGE: (f64, f64) = (1e-2, 1e3);
+
+/// The range of a system file's speed over the bearing critical speed
+/// `sqrt(k_r / m_tot)`: outside it the bearing's stiffness and the spin's
+/// (`m_tot Omega^2`, the absorbers' `m l Omega^2 / r`) differ by more than
+/// a million, and the mode census loses the smaller in round-off (at a
+/// ten-thousandth of the critical speed it no longer resolves; at 1e-12
+/// rad/s every order looks like a resonance).
+pub const SPEED_RATIO_RANGE: (f64, f64) = (1e-3, 1e3);
 
 /// The most substructures a system file may have (a bladed disk has tens
 /// to hundreds).
@@ -494,10 +504,28 @@ impl SystemBuilder {
 impl System {
     /// Read a system file (TOML). Unknown keys, missing fields and values
     /// of the wrong type are errors that name the key.
+    /// A file's speed must lie within [`SPEED_RATIO_RANGE`] of the
+    /// bearing critical speed (a built system may go further, at its own
+    /// risk).
     pub fn from_toml(text: &str) -> Result<System, ModelError> {
         let spec: SystemSpec =
             toml::from_str(text).map_err(|e| ModelError::Syntax(e.to_string()))?;
-        System::from_spec(spec)
+        let system = System::from_spec(spec)?;
+        let critical = (system.rotor.bearing_stiffness / system.total_mass()).sqrt();
+        let (lo, hi) = SPEED_RATIO_RANGE;
+        let ratio = system.rotor.speed / critical;
+        if !(lo..=hi).contains(&ratio) {
+            return Err(field(
+                "rotor.speed",
+                format!(
+                    "must lie between {lo:e} and {hi:e} times the bearing critical speed sqrt(k_r / m_tot) = {critical:.6e} rad/s, that is {:.6e} to {:.6e} rad/s, got {} ({ratio:.3e} times it): beyond, the bearing's stiffness and the spin's differ by more than a million and the solves lose the smaller in round-off",
+                    lo * critical,
+                    hi * critical,
+                    system.rotor.speed
+                ),
+            ));
+        }
+        Ok(system)
     }
 
     /// Validate a description and expand its groups.
