@@ -59,8 +59,9 @@ pub enum Command {
         /// Seed of the case generator; the same seed gives the same output.
         #[arg(long, default_value_t = DEFAULT_SEED)]
         seed: u64,
-        /// Drawn cases per claim (stored counterexamples are run on top).
-        #[arg(long, default_value_t = DEFAULT_CASES, value_parser = clap::value_parser!(u32).range(1..))]
+        /// Drawn cases per claim, 1 to 10000 (stored counterexamples are run
+        /// on top).
+        #[arg(long, default_value_t = DEFAULT_CASES, value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_CASES)))]
         cases: u32,
         /// Run only these claims (ids as listed by `cpva list`).
         #[arg(long, num_args = 1.., value_name = "ID")]
@@ -171,11 +172,13 @@ pub enum Command {
         /// `[[groups]]`.
         #[arg(long, value_name = "G")]
         group: usize,
-        /// The range of tuning orders, e.g. `2.5..5.5`.
-        #[arg(long, value_name = "A..B", value_parser = parse_range)]
+        /// The range of tuning orders, e.g. `2.5..5.5` (within 0.01 to
+        /// 1000, the first below the last).
+        #[arg(long, value_name = "A..B", value_parser = parse_order_range)]
         orders: (f64, f64),
-        /// Number of evenly spaced tuning orders, ends included.
-        #[arg(long, default_value_t = 201, value_name = "K")]
+        /// Number of evenly spaced tuning orders, ends included (2 to
+        /// 1000000).
+        #[arg(long, default_value_t = 201, value_name = "K", value_parser = parse_sweep_points)]
         points: usize,
         /// Print JSON (schema `cpva-sweep`) instead of CSV.
         #[arg(long)]
@@ -235,11 +238,12 @@ pub enum Command {
         #[arg(long)]
         json: bool,
         /// The range of rotor speeds of the Campbell diagram, in rad/s, e.g.
-        /// `10..400` (both positive). Needs `--plot` or `--json`.
-        #[arg(long, value_name = "A..B", value_parser = parse_range)]
+        /// `10..400` (both positive, the first below the last). Needs
+        /// `--plot` or `--json`.
+        #[arg(long, value_name = "A..B", value_parser = parse_speed_range)]
         speeds: Option<(f64, f64)>,
-        /// Number of evenly spaced speeds, ends included.
-        #[arg(long, default_value_t = 101, value_name = "K", requires = "speeds")]
+        /// Number of evenly spaced speeds, ends included (2 to 10000).
+        #[arg(long, default_value_t = 101, value_name = "K", requires = "speeds", value_parser = parse_speed_points)]
         points: usize,
         /// Draw the Campbell diagram as an SVG figure into this file. An
         /// existing file is replaced only if an earlier cpva plot wrote it.
@@ -806,8 +810,67 @@ fn parse_range(text: &str) -> Result<(f64, f64), String> {
     Ok((number(a)?, number(b)?))
 }
 
+/// An increasing range.
+fn increasing(range: (f64, f64)) -> Result<(f64, f64), String> {
+    if range.0 < range.1 {
+        Ok(range)
+    } else {
+        Err(format!(
+            "{}..{}: the first must be below the last",
+            range.0, range.1
+        ))
+    }
+}
+
+/// A range of tuning orders within the accepted orders.
+fn parse_order_range(text: &str) -> Result<(f64, f64), String> {
+    let (lo, hi) = crate::system::layout::ORDER_RANGE;
+    let r = parse_range(text)?;
+    for v in [r.0, r.1] {
+        if !(v.is_finite() && (lo..=hi).contains(&v)) {
+            return Err(format!("a tuning order must lie in [{lo}, {hi}], got {v}"));
+        }
+    }
+    increasing(r)
+}
+
+/// A range of positive speeds.
+fn parse_speed_range(text: &str) -> Result<(f64, f64), String> {
+    let r = parse_range(text)?;
+    for v in [r.0, r.1] {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(format!(
+                "a speed must be a positive number of rad/s (at rest the absorbers have no restoring force), got {v}"
+            ));
+        }
+    }
+    increasing(r)
+}
+
 /// The most revolutions `cpva simulate` integrates in one run.
 pub const MAX_REVOLUTIONS: f64 = 100_000.0;
+
+/// The most drawn cases per claim `cpva verify` takes (a run of 73 claims
+/// at this many takes hours; the catalogue is checked at 64).
+pub const MAX_CASES: u32 = 10_000;
+
+/// A count of points between 2 and `max`.
+fn parse_points(text: &str, max: usize) -> Result<usize, String> {
+    match text.trim().parse::<usize>() {
+        Ok(k) if (2..=max).contains(&k) => Ok(k),
+        _ => Err(format!(
+            "must be a whole number from 2 to {max}, got {text}"
+        )),
+    }
+}
+
+fn parse_sweep_points(text: &str) -> Result<usize, String> {
+    parse_points(text, crate::response::table::MAX_POINTS)
+}
+
+fn parse_speed_points(text: &str) -> Result<usize, String> {
+    parse_points(text, crate::modal::table::MAX_SPEEDS)
+}
 
 fn parse_revolutions(text: &str) -> Result<f64, String> {
     let r: f64 = text

@@ -147,6 +147,22 @@ fn derive_prints_an_exact_derivation() {
     let v: serde_json::Value =
         serde_json::from_slice(&cpva(&["derive", "eq04", "--json"]).stdout).expect("JSON");
     assert_eq!(v["derivation_instance"], "N = 4");
+    // plain text reads without LaTeX, for every claim with an exact check;
+    // --latex keeps it
+    let exact: Vec<&str> = cpva::proofs::catalogue()
+        .iter()
+        .filter(|c| c.has_exact())
+        .map(|c| c.meta().id)
+        .collect();
+    assert!(exact.len() >= 6);
+    for id in exact {
+        let t = text(&cpva(&["derive", id]).stdout);
+        assert!(!t.is_empty() && !t.contains('\\'), "{id}: {t}");
+        let l = text(&cpva(&["derive", id, "--latex"]).stdout);
+        assert!(l.contains('\\'), "{id}: {l}");
+    }
+    let t = text(&cpva(&["derive", "eq04"]).stdout);
+    assert!(t.contains("F_x = N/2 Σ_(j=1)^∞"), "{t}");
 }
 
 #[test]
@@ -894,7 +910,7 @@ fn sweep_writes_csv_json_and_a_plot_it_may_replace() {
     let csv = text(&out.stdout);
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(lines.len(), 6, "{csv}");
-    assert!(lines[0].starts_with("tuning_order,translation_1,rotation_1,translation_3"));
+    assert!(lines[0].starts_with("tuning_order,translation_1_m,rotation_1_rad,translation_3_m"));
     // at the tuning order 3 the translation at order 3 is exactly zero
     let row: Vec<&str> = lines[3].split(',').collect();
     assert_eq!(row[0], "3");
@@ -931,19 +947,31 @@ fn sweep_writes_csv_json_and_a_plot_it_may_replace() {
 
 #[test]
 fn sweep_names_the_bad_argument() {
-    for (args, needle) in [
-        (vec!["--group", "7", "--orders", "2..4"], "--group 7"),
-        (vec!["--group", "0", "--orders", "4..2"], "below the last"),
-        (vec!["--group", "0", "--orders", "0..4"], "[0.01, 1000]"),
+    // a group the file does not have is the file's error (1); a range or
+    // count no file could serve is a usage error (2)
+    for (args, code, needle) in [
+        (vec!["--group", "7", "--orders", "2..4"], 1, "--group 7"),
+        (
+            vec!["--group", "0", "--orders", "4..2"],
+            2,
+            "below the last",
+        ),
+        (vec!["--group", "0", "--orders", "0..4"], 2, "[0.01, 1000]"),
         (
             vec!["--group", "0", "--orders", "2..4", "--points", "1"],
+            2,
             "--points",
+        ),
+        (
+            vec!["--group", "0", "--orders", "2..4", "--points", "0"],
+            2,
+            "from 2 to 1000000",
         ),
     ] {
         let mut full = vec!["sweep", "examples/four-bladed-3-5.toml"];
         full.extend(args);
         let out = cpva(&full);
-        assert_eq!(out.status.code(), Some(1), "{full:?}");
+        assert_eq!(out.status.code(), Some(code), "{full:?}");
         assert!(
             text(&out.stderr).contains(needle),
             "{full:?}: {}",
@@ -1144,11 +1172,11 @@ fn modes_draws_a_campbell_diagram_it_may_replace() {
 #[test]
 fn modes_names_the_bad_argument() {
     for (args, code, needle) in [
-        (vec!["--speeds", "0..10", "--json"], 1, "positive"),
-        (vec!["--speeds", "20..10", "--json"], 1, "below the last"),
+        (vec!["--speeds", "0..10", "--json"], 2, "positive"),
+        (vec!["--speeds", "20..10", "--json"], 2, "below the last"),
         (
             vec!["--speeds", "1..10", "--points", "1", "--json"],
-            1,
+            2,
             "--points",
         ),
         (vec!["--speeds", "1..10"], 2, "give --plot"),
@@ -1213,7 +1241,7 @@ fn simulate_writes_a_time_history_as_csv_json_and_a_plot() {
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     let csv = text(&out.stdout);
     let lines: Vec<&str> = csv.lines().collect();
-    assert_eq!(lines[0], "t,x,y,mu,s1,s2,s3,s4");
+    assert_eq!(lines[0], "t_s,x_m,y_m,mu_rad,s1_m,s2_m,s3_m,s4_m");
     assert_eq!(
         lines.len(),
         1 + 2 * 16 + 1,

@@ -2,6 +2,7 @@
 //! JSON (schema `cpva-derive`).
 
 use super::SCHEMA_VERSION;
+use super::math::plain;
 use serde_json::json;
 use std::fmt::Write;
 
@@ -56,15 +57,22 @@ pub fn derivation_text(
             meta.id, meta.source.section, meta.source.equation, meta.title
         );
         let _ = writeln!(out, "checked: {}", exact.description);
-        let _ = writeln!(out, "printed: {}", meta.printed);
+        let _ = writeln!(out, "printed: {}", plain(meta.printed));
         if let Some(at) = &exact.derivation_instance {
             let _ = writeln!(out, "derivation shown: {at}");
         }
-        out.push_str(&derivation.text());
+        let _ = writeln!(out, "derivation for {}", derivation.claim);
+        for (i, step) in derivation.steps.iter().enumerate() {
+            let _ = writeln!(out, "\n{}. {}\n   {}", i + 1, step.rule, plain(&step.latex));
+        }
         out.push('\n');
         for (regime, d) in &exact.printed_differences {
             if exact.general.is_none() && exact.derivation_instance.as_deref() == Some("every N") {
-                let _ = writeln!(out, "derived minus printed, for every j, {regime}: {d}");
+                let _ = writeln!(
+                    out,
+                    "derived minus printed, for every j, {regime}: {}",
+                    plain(d)
+                );
             }
         }
         if exact.outcomes.len() > 1 {
@@ -104,11 +112,11 @@ pub fn derivation_text(
         verdict(exact.printed_failures)
     );
     if let Some(c) = &exact.printed_counterexample {
-        let _ = writeln!(
-            out,
-            "{}  first difference: {c}",
-            if latex { "% " } else { "" }
-        );
+        if latex {
+            let _ = writeln!(out, "%   first difference: {c}");
+        } else {
+            let _ = writeln!(out, "  first difference: {}", plain(c));
+        }
     }
     if let Some(c) = &meta.correction {
         let _ = writeln!(
@@ -118,7 +126,7 @@ pub fn derivation_text(
             verdict(exact.corrected_failures)
         );
         if !latex {
-            let _ = writeln!(out, "corrected: {}", c.latex);
+            let _ = writeln!(out, "corrected: {}", plain(c.latex));
         }
     }
     out

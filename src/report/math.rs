@@ -119,3 +119,275 @@ mod tests {
         assert!(render_markdown_math("an unclosed $x").is_err());
     }
 }
+
+/// The LaTeX the catalogue writes, as plain text for a terminal: Greek
+/// letters and relations as Unicode (`\Omega` is Ω, `\ge` is ≥), `\frac{a}{b}`
+/// as `a/b` (parenthesized where needed), `\ddot{x}` as `x''`, sizing
+/// commands and grouping braces dropped, subscripts kept as `P_11` or
+/// `_(j=1)`. What it does not know it writes by name, without the
+/// backslash: the output never holds one.
+pub fn plain(latex: &str) -> String {
+    let chars: Vec<char> = latex.chars().collect();
+    let mut k = 0;
+    let out = plain_until(&chars, &mut k, None);
+    // runs of spaces from dropped commands
+    let mut s = String::with_capacity(out.len());
+    for c in out.chars() {
+        if !(c == ' ' && s.ends_with(' ')) {
+            s.push(c);
+        }
+    }
+    s.replace(" )", ")")
+        .replace("( ", "(")
+        .replace(" ]", "]")
+        .replace("[ ", "[")
+        .trim()
+        .to_string()
+}
+
+/// A simple operand prints without parentheses in a fraction or a power.
+fn simple(s: &str) -> bool {
+    s.chars().count() == 1
+        || (!s.is_empty()
+            && s.chars()
+                .all(|c| c.is_alphanumeric() || c == '_' || c == '.'))
+}
+
+fn symbol(name: &str) -> Option<&'static str> {
+    Some(match name {
+        "Omega" => "Ω",
+        "omega" => "ω",
+        "theta" => "θ",
+        "psi" => "ψ",
+        "beta" => "β",
+        "mu" => "μ",
+        "lambda" => "λ",
+        "sigma" => "σ",
+        "delta" => "δ",
+        "phi" => "φ",
+        "Phi" => "Φ",
+        "pi" => "π",
+        "rho" => "ρ",
+        "varepsilon" | "epsilon" => "ε",
+        "zeta" => "ζ",
+        "alpha" => "α",
+        "gamma" => "γ",
+        "eta" => "η",
+        "kappa" => "κ",
+        "nu" => "ν",
+        "tau" => "τ",
+        "chi" => "χ",
+        "Delta" => "Δ",
+        "Sigma" => "Σ",
+        "Psi" => "Ψ",
+        "Theta" => "Θ",
+        "Lambda" => "Λ",
+        "infty" => "∞",
+        "dots" | "ldots" | "cdots" => "…",
+        "ge" | "geq" => "≥",
+        "le" | "leq" => "≤",
+        "ne" | "neq" => "≠",
+        "pm" => "±",
+        "mp" => "∓",
+        "times" => "×",
+        "cdot" => "·",
+        "circ" => "°",
+        "to" | "rightarrow" => "→",
+        "mid" => "|",
+        "ll" => "≪",
+        "gg" => "≫",
+        "in" => "∈",
+        "cup" => "∪",
+        "sum" => "Σ",
+        "prod" => "Π",
+        "approx" => "≈",
+        "equiv" => "≡",
+        "partial" => "∂",
+        "sin" => "sin",
+        "cos" => "cos",
+        "tan" => "tan",
+        "exp" => "exp",
+        "ln" => "ln",
+        "log" => "log",
+        "arg" => "arg",
+        "max" => "max",
+        "min" => "min",
+        "quad" | "qquad" | "," | ";" | ":" | " " => " ",
+        "!" => "",
+        "{" => "{",
+        "}" => "}",
+        "|" => "‖",
+        "\\" => "; ",
+        // sizing and spacing that carry nothing in text
+        "left" | "right" | "big" | "Big" | "bigg" | "Bigg" | "bigl" | "bigr" | "Bigl" | "Bigr"
+        | "textstyle" | "displaystyle" | "nonumber" => "",
+        _ => return None,
+    })
+}
+
+/// Convert up to the closing brace (when `close` is `Some('}')`) or the end.
+fn plain_until(chars: &[char], k: &mut usize, close: Option<char>) -> String {
+    let mut out = String::new();
+    while *k < chars.len() {
+        let c = chars[*k];
+        if Some(c) == close {
+            *k += 1;
+            return out;
+        }
+        *k += 1;
+        match c {
+            '{' => {
+                let inner = plain_until(chars, k, Some('}'));
+                out.push_str(&inner);
+            }
+            '_' | '^' => {
+                let arg = argument(chars, k);
+                out.push(c);
+                if simple(&arg) {
+                    out.push_str(&arg);
+                } else {
+                    out.push('(');
+                    out.push_str(&arg);
+                    out.push(')');
+                }
+                spaced(chars, *k, &mut out);
+            }
+            '&' => out.push(' '),
+            '~' => out.push(' '),
+            '\\' => {
+                // a command: letters, or one other character
+                let start = *k;
+                while *k < chars.len() && chars[*k].is_ascii_alphabetic() {
+                    *k += 1;
+                }
+                if *k == start && *k < chars.len() {
+                    *k += 1;
+                }
+                let name: String = chars[start..*k].iter().collect();
+                match name.as_str() {
+                    "frac" | "tfrac" | "dfrac" => {
+                        let a = argument(chars, k);
+                        let b = argument(chars, k);
+                        let wrap = |s: String| if simple(&s) { s } else { format!("({s})") };
+                        out.push_str(&format!("{}/{}", wrap(a), wrap(b)));
+                        spaced(chars, *k, &mut out);
+                    }
+                    "sqrt" => {
+                        let a = argument(chars, k);
+                        out.push_str(&format!("√({a})"));
+                    }
+                    "ddot" => {
+                        let a = argument(chars, k);
+                        out.push_str(&format!("{a}''"));
+                    }
+                    "dot" => {
+                        let a = argument(chars, k);
+                        out.push_str(&format!("{a}'"));
+                    }
+                    "bar" | "overline" => {
+                        let a = argument(chars, k);
+                        out.push_str(&format!("{a}\u{0304}"));
+                    }
+                    "hat" | "widehat" => {
+                        let a = argument(chars, k);
+                        out.push_str(&format!("{a}\u{0302}"));
+                    }
+                    "text" | "mathrm" | "mathbf" | "mathit" | "operatorname" | "boldsymbol"
+                    | "mathcal" | "textrm" | "textit" | "underbrace" | "overbrace" => {
+                        let a = argument(chars, k);
+                        out.push_str(&a);
+                    }
+                    "begin" | "end" => {
+                        let _ = argument(chars, k);
+                    }
+                    other => match symbol(other) {
+                        Some(s) => {
+                            // a word-like symbol keeps a space from what follows
+                            out.push_str(s);
+                            if !s.is_empty()
+                                && s.chars().all(|c| c.is_ascii_alphabetic())
+                                && chars
+                                    .get(*k)
+                                    .is_some_and(|c| c.is_alphanumeric() || *c == '\\')
+                            {
+                                out.push(' ');
+                            }
+                        }
+                        None => out.push_str(other),
+                    },
+                }
+            }
+            other => out.push(other),
+        }
+    }
+    out
+}
+
+/// A space before what follows when it would run into the last token
+/// (`r_g s_g`, not `r_gs_g`).
+fn spaced(chars: &[char], k: usize, out: &mut String) {
+    if chars
+        .get(k)
+        .is_some_and(|c| c.is_alphanumeric() || *c == '\\')
+    {
+        out.push(' ');
+    }
+}
+
+/// One argument: a braced group, a command with its own arguments, or one
+/// character.
+fn argument(chars: &[char], k: &mut usize) -> String {
+    while *k < chars.len() && chars[*k] == ' ' {
+        *k += 1;
+    }
+    match chars.get(*k) {
+        Some('{') => {
+            *k += 1;
+            plain_until(chars, k, Some('}'))
+        }
+        Some('\\') => {
+            // the command alone (a Greek letter, say)
+            let start = *k;
+            *k += 1;
+            while *k < chars.len() && chars[*k].is_ascii_alphabetic() {
+                *k += 1;
+            }
+            let text: String = chars[start..*k].iter().collect();
+            plain(&text)
+        }
+        Some(&c) => {
+            *k += 1;
+            c.to_string()
+        }
+        None => String::new(),
+    }
+}
+
+#[cfg(test)]
+mod plain_tests {
+    use super::plain;
+
+    #[test]
+    fn latex_reads_as_plain_text() {
+        assert_eq!(
+            plain(
+                r"F_x = \frac{N}{2} \sum_{j=1}^{\infty} \left\{ (P_{jN-1} - T_{jN-1}) \cos[(jN - 1)\Omega t] \right\} \quad (4)"
+            ),
+            "F_x = N/2 Σ_(j=1)^∞ { (P_(jN-1) - T_(jN-1)) cos[(jN - 1)Ω t] } (4)"
+        );
+        assert_eq!(
+            plain(r"\left(\frac{1}{2} P_{11} + \frac{1}{2} T_{11}\right)"),
+            "(1/2 P_11 + 1/2 T_11)"
+        );
+        assert_eq!(
+            plain(r"\ddot{\mu} + \frac{l_g}{r_g}\bar{s}_g"),
+            "μ'' + l_g/r_g s\u{0304}_g"
+        );
+        assert_eq!(
+            plain(r"\delta_{N1}P_0 \ge 1,\ j \ne 0"),
+            "δ_N1 P_0 ≥ 1, j ≠ 0"
+        );
+        assert_eq!(plain(r"\sin\theta"), "sin θ");
+        assert!(!plain(r"\unknowncommand{x} \\ y").contains('\\'));
+    }
+}

@@ -450,12 +450,14 @@ fn cell(v: Option<f64>) -> String {
     v.map_or(String::new(), |v| format!("{v:e}"))
 }
 
-/// The CSV of `cpva sweep`: one row per tuning, columns the translation and
-/// rotation at each forced order (empty where there is no steady state).
+/// The CSV of `cpva sweep`: one row per tuning, columns the translation
+/// (m) and rotation (rad) at each forced order, the unit in the column's
+/// name (empty where there is no steady state), numbers in the shortest
+/// form that reads back to the same value.
 pub fn sweep_csv(sweep: &Sweep) -> String {
     let mut s = String::from("tuning_order");
     for o in &sweep.orders {
-        let _ = write!(s, ",translation_{o},rotation_{o}");
+        let _ = write!(s, ",translation_{o}_m,rotation_{o}_rad");
     }
     s.push('\n');
     for p in &sweep.points {

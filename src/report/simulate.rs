@@ -10,15 +10,25 @@ use serde::Serialize;
 use std::f64::consts::TAU;
 use std::fmt::Write as _;
 
-/// The CSV of `cpva simulate`: a header `t,x,y,mu,s1,...`, then one row
-/// per sample (seconds, metres, radians, metres of arc).
+/// The CSV of `cpva simulate`: a header `t_s,x_m,y_m,mu_rad,s1_m,...`
+/// (each coordinate with its unit: seconds, metres, radians, metres of
+/// arc), then one row per sample, in the shortest form that reads back to
+/// the same value.
 pub fn csv(system: &System, history: &History) -> String {
     let mut out = String::new();
-    let _ = writeln!(out, "t,{}", system.coordinates().join(","));
+    let header: Vec<String> = system
+        .coordinates()
+        .into_iter()
+        .map(|c| {
+            let unit = if c == "mu" { "rad" } else { "m" };
+            format!("{c}_{unit}")
+        })
+        .collect();
+    let _ = writeln!(out, "t_s,{}", header.join(","));
     for (t, q) in history.t.iter().zip(&history.q) {
-        let _ = write!(out, "{t:.10e}");
+        let _ = write!(out, "{t:e}");
         for v in q {
-            let _ = write!(out, ",{v:.10e}");
+            let _ = write!(out, ",{v:e}");
         }
         out.push('\n');
     }

@@ -333,7 +333,11 @@ pub fn sweep(
     let mut out = Vec::with_capacity(points);
     let mut retuned = system.clone();
     for k in 0..points {
-        let tuning = from + (to - from) * k as f64 / (points - 1) as f64;
+        // to twelve significant digits, so that the orders are the short
+        // decimals a reader expects (4.991, not 4.9910000000000005) and a
+        // sweep through an exact tuning reaches it exactly
+        let raw = from + (to - from) * k as f64 / (points - 1) as f64;
+        let tuning: f64 = format!("{raw:.11e}").parse().unwrap_or(raw);
         for &i in &groups[group] {
             let a = &mut retuned.absorbers[i];
             a.path_radius = a.pivot_radius / (tuning * tuning);
