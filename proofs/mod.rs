@@ -197,6 +197,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &beyond::damped_limit::CLAIM,
         &beyond::damped_modes::CLAIM,
         &beyond::time_domain::CLAIM,
+        &beyond::drive_drift::CLAIM,
         &beyond::circular_detuning::CLAIM,
         &beyond::large_amplitude::CLAIM,
     ]

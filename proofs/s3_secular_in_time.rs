@@ -233,6 +233,7 @@ impl Check for SecularInTime {
             qd: vec![0.0; n],
             loads: s.substructures.as_ref(),
             drive: 0.0,
+            governor: None,
         };
         let history = simulate_from(s, &start, &settings, &mut |_| {})
             .map_err(|e| Undecided(e.to_string()))?;
@@ -281,6 +282,7 @@ impl Check for SecularInTime {
             qd: vec![0.0; s.dof()],
             loads: s.substructures.as_ref(),
             drive: 0.0,
+            governor: None,
         };
         let (_, _, _, _, g1) = case.constants();
         let absolute = Tolerance::integration(absolute_tolerance(s, &start, RTOL)).rel / g1.abs();

@@ -271,15 +271,29 @@ pub enum Command {
     /// with the file's damping; each substructure's reaction pushes at its
     /// attachment, in the directions of the turned rotor body, as a
     /// function of time at the mean speed. A constant drive torque balances
-    /// the loads' mean torque (-N L S_0), so the rotor does not spin up. The
-    /// rotor starts at rest in the turning frame, absorbers at the bottom
-    /// of their paths, with the rotation rate that keeps the rigid-body
-    /// rotation from drifting. Integrated by Dormand-Prince 8(5,3) at the
-    /// given tolerance, one sample interval at a time.
+    /// the loads' mean torque (-N L S_0), so the rotor does not spin up.
+    /// The rotor starts at rest in the turning frame, absorbers at the
+    /// bottom of their paths (or at --start), with the rotation rate that
+    /// keeps the rigid-body rotation from drifting. Integrated by
+    /// Dormand-Prince 8(5,3) at the given tolerance, one sample interval at
+    /// a time.
+    ///
+    /// The drive (--drive): `speed`, the default, holds the mean speed
+    /// with a governor besides the constant torque, a torsional spring and
+    /// damper on the rotation, -J_tot (sqrt 2 w_g mu' + w_g^2 mu) with w_g
+    /// = Omega / 20: it takes the slow mean torques of second order in the
+    /// vibration, so the rotation settles at an offset. Like any drive's
+    /// stiffness it changes the vibration a little (0.7 % at order 4 of
+    /// examples/four-bladed-damped.toml, where the absorbers have taken
+    /// most of the rotation; cpva response and the catalogue's time-domain
+    /// claims are the constant torque's). `torque` is the constant torque alone: the
+    /// mean rotation then drifts as T_2 t^2 / (2 J_tot), T_2 the mean torque
+    /// of the load force at the whirling rotor centre and of the bearing
+    /// damper (claim x-drive-drift).
     ///
     /// Exit status: 0 written; 1 the file cannot be read, is invalid or has
-    /// no substructures, the integration fails, or the plot cannot be
-    /// written; 2 usage error.
+    /// no substructures (and no --start), the integration fails, or the
+    /// plot cannot be written; 2 usage error.
     Simulate {
         /// The system file (TOML), with a `[substructures]` table.
         #[arg(value_name = "FILE")]
@@ -287,6 +301,15 @@ pub enum Command {
         /// Revolutions to integrate (at most 100000).
         #[arg(long, value_name = "R", value_parser = parse_revolutions)]
         revolutions: f64,
+        /// What holds the mean speed: `speed` (a governor besides the
+        /// constant torque) or `torque` (the constant torque alone).
+        #[arg(long, value_enum, default_value_t = DriveChoice::Speed)]
+        drive: DriveChoice,
+        /// Start every absorber this far along its path, in radians (the
+        /// swing s / r, at most 3), at rest, the rotor at rest: a free
+        /// vibration when the file has no substructures.
+        #[arg(long, value_name = "THETA", value_parser = parse_swing)]
+        start: Option<f64>,
         /// Samples written per revolution (4 to 4096).
         #[arg(long, default_value_t = 64, value_name = "K", value_parser = clap::value_parser!(u32).range(4..=4096))]
         samples: u32,
@@ -493,6 +516,8 @@ pub fn run(
         Command::Simulate {
             file,
             revolutions,
+            drive,
+            start,
             samples,
             rtol,
             json,
@@ -506,6 +531,8 @@ pub fn run(
                     rtol,
                     ..crate::simulate::Settings::default()
                 },
+                drive,
+                start,
                 json,
                 plot,
                 progress: terminal.stderr && !quiet,
@@ -1140,9 +1167,30 @@ fn modes(file: &Path, args: &ModesArgs, out: &mut dyn Write, err: &mut dyn Write
     }
 }
 
+/// What holds the rotor's mean speed in `cpva simulate`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum DriveChoice {
+    /// A governor besides the constant torque.
+    Speed,
+    /// The constant torque alone.
+    Torque,
+}
+
+/// A start swing in radians on the path.
+fn parse_swing(text: &str) -> Result<f64, String> {
+    match text.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() && v.abs() <= 3.0 => Ok(v),
+        _ => Err(format!(
+            "must be a swing in radians on the path between -3 and 3 (a circular path ends at the half-turn, pi), got {text}"
+        )),
+    }
+}
+
 /// The options of `cpva simulate`.
 struct SimulateArgs {
     settings: crate::simulate::Settings,
+    drive: DriveChoice,
+    start: Option<f64>,
     json: bool,
     plot: Option<PathBuf>,
     progress: bool,
@@ -1164,7 +1212,14 @@ fn simulate(file: &Path, args: &SimulateArgs, out: &mut dyn Write, err: &mut dyn
     let total = args.settings.revolutions.ceil() as usize;
     let mut bar = progress_bar(total, "revolutions", args.progress);
     let mut progress = |fraction: f64| bar((fraction * total as f64).round() as usize);
-    let history = match crate::simulate::simulate(&system, &args.settings, &mut progress) {
+    let governor = match args.drive {
+        DriveChoice::Speed => Some(crate::simulate::Governor::at(system.rotor.speed)),
+        DriveChoice::Torque => None,
+    };
+    let run = crate::simulate::forced_start(&system, governor, args.start).and_then(|start| {
+        crate::simulate::simulate_from(&system, &start, &args.settings, &mut progress)
+    });
+    let history = match run {
         Ok(h) => h,
         Err(e) => {
             let _ = writeln!(err, "error: {}: {e}", file.display());

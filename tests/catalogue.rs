@@ -148,6 +148,7 @@ claim_tests! {
     x_damped_limit => "x-damped-limit",
     x_damped_modes => "x-damped-modes",
     x_time_domain => "x-time-domain",
+    x_drive_drift => "x-drive-drift",
     x_circular_detuning => "x-circular-detuning",
     x_large_amplitude => "x-large-amplitude",
 }

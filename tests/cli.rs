@@ -1404,3 +1404,57 @@ fn a_file_outside_what_the_solvers_serve_is_refused_by_its_field() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn simulate_holds_its_speed_by_default_and_starts_from_a_swing() {
+    let base = [
+        "simulate",
+        "examples/four-bladed-damped.toml",
+        "--revolutions",
+        "2",
+        "--json",
+        "-q",
+    ];
+    let out = cpva(&base);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["drive"], "speed");
+    assert_eq!(v["governor"]["rate"], 1.5);
+    let mut torque = base.to_vec();
+    torque.extend(["--drive", "torque"]);
+    let v: serde_json::Value = serde_json::from_slice(&cpva(&torque).stdout).unwrap();
+    assert_eq!(v["drive"], "torque");
+    assert!(v["governor"].is_null());
+    // a free vibration from a swing: no substructures needed
+    let free = [
+        "simulate",
+        "examples/four-bladed-4.toml",
+        "--revolutions",
+        "1",
+        "--start",
+        "0.1",
+        "--json",
+        "-q",
+    ];
+    let out = cpva(&free);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let q0 = v["q"][0].as_array().unwrap();
+    let r = 0.3 / 16.0;
+    assert!((q0[3].as_f64().unwrap() - 0.1 * r).abs() < 1e-15, "{q0:?}");
+    assert_eq!(q0[0], 0.0);
+    // without a swing that file has nothing to drive it
+    let out = cpva(&free[..4]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(text(&out.stderr).contains("no [substructures]"));
+    // a swing past what a circular path allows is a usage error
+    let out = cpva(&[
+        "simulate",
+        "examples/four-bladed-4.toml",
+        "--revolutions",
+        "1",
+        "--start",
+        "4",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+}

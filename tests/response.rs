@@ -939,8 +939,9 @@ fn the_tuning_claims_default_cases_reach_the_special_values() {
 
 /// Order 0 is Eq. (21) on the model: under the loads' mean torque `T_0`,
 /// undriven, the rotor turns at `mu'' = T_0 / J_tot` and each absorber sits
-/// at `-G_1 = -r (l + r) T_0 / (l Omega^2 J_tot)` (Eq. (21c) with `T_0 = N
-/// L S_0`), from the layout's numbers and not from the model's matrices;
+/// at `-r (l + r) T_0 / (l Omega^2 J_tot)`, which is `+G_1` of Eq. (21c)
+/// with `T_0 = -N L S_0` (erratum eq21: the paper prints `-G_1`), from the
+/// layout's numbers and not from the model's matrices;
 /// a bare rotor under one blade's mean force deflects by `F / (k_r - m
 /// Omega^2)`.
 #[test]
@@ -967,8 +968,8 @@ fn the_mean_response_is_eq_21_and_the_static_deflection() {
         );
         let w2 = system.rotor.speed.powi(2);
         for (a, s) in system.absorbers.iter().zip(&m.offsets) {
-            let g1 = a.path_radius * a.arm() * t0 / (a.pivot_radius * w2 * j);
-            assert!((s / -g1 - 1.0).abs() < 1e-12, "{s} against {}", -g1);
+            let offset = -a.path_radius * a.arm() * t0 / (a.pivot_radius * w2 * j);
+            assert!((s / offset - 1.0).abs() < 1e-12, "{s} against {offset}");
         }
         // identical evenly spaced blades: no mean force, no deflection
         assert_eq!(m.deflection, [0.0, 0.0]);

@@ -110,6 +110,7 @@ fn the_fit_recovers_what_was_written() {
         qd: Vec::new(),
         per_revolution: per,
         drive: 0.0,
+        governor: None,
         steps: 0,
     };
     for m in 0..=revolutions * per {
@@ -367,4 +368,101 @@ fn the_large_amplitude_figure_grows_as_the_swing_squared() {
         10f64.powf(simulated[above].0),
     );
     assert!(lo < named && named < hi * 1.1, "{lo} {named} {hi}");
+}
+
+/// `cpva simulate`'s default drive holds the mean speed: with the governor
+/// the rotation's slow part is a thousandth of its vibration (with the
+/// constant torque alone it drifts, and curves at claim x-drive-drift's
+/// rate), and the governed
+/// vibration is the steady state of the damped linear model with the
+/// governor's spring and damper on the rotation added (a dense solve of
+/// `Z + K_g + i w D_g`), order by order, to the integration's accuracy;
+/// the governor itself moves the rotation at order 4 by 0.7 % in size, as
+/// its doc says (a drive's stiffness against the part the absorbers left).
+#[test]
+fn the_governor_holds_the_speed_and_leaves_the_vibration() {
+    let system =
+        cpva::system::System::from_toml(include_str!("../examples/four-bladed-damped.toml"))
+            .unwrap();
+    let omega = system.rotor.speed;
+    let governor = Governor::at(omega);
+    let (settings, _, _) = settling_settings(&system, FIT_REVOLUTIONS).unwrap();
+    let run = |g: Option<Governor>| {
+        let start = forced_start(&system, g, None).unwrap();
+        let h = simulate_from(&system, &start, &settings, &mut |_| {}).unwrap();
+        fit(&h, FIT_REVOLUTIONS, 8).unwrap()
+    };
+    let (free, held) = (run(None), run(Some(governor)));
+    let j = system.total_inertia();
+    // the constant torque's curvature is T_2 / (2 J), the governor's none
+    let (load, damper) = cpva::proofs::beyond::drive_drift::mean_torques(&system, true).unwrap();
+    let t2 = load + damper;
+    assert!(
+        (2.0 * j * free.curvature[2] / t2 - 1.0).abs() < 1e-2,
+        "{}",
+        free.curvature[2]
+    );
+    // the slow part of the rotation over the fitted window: under the
+    // constant torque a start's drift and the curvature (about 1e-5 rad
+    // here), under the governor an offset of 1e-8 (T_2 over the
+    // governor's stiffness, and what is left of its own transient)
+    let window = FIT_REVOLUTIONS as f64 * TAU / omega;
+    let slow = |f: &Fitted| {
+        f.mean[2].abs() + f.drift[2].abs() * window + f.curvature[2].abs() * window * window
+    };
+    let vibration = held.amplitudes[2]
+        .iter()
+        .fold(0.0f64, |a, v| a.max(v.norm()));
+    assert!(
+        slow(&held) < 1e-2 * slow(&free),
+        "{} against {}",
+        slow(&held),
+        slow(&free)
+    );
+    assert!(
+        slow(&held) < 1e-3 * vibration,
+        "{} against {vibration}",
+        slow(&held)
+    );
+    // the governed linear model, order by order
+    let linear = cpva::system::Linear::of(&system);
+    let (kg, dg) = governor.gains(j);
+    let n = system.dof();
+    let mut size = 0.0f64;
+    let mut worst = 0.0f64;
+    // the rotation's misfit against the governed and the plain model
+    let (mut governed_mu, mut plain_mu) = (0.0f64, 0.0f64);
+    for h in harmonics(&system).unwrap() {
+        let w = h.order * omega;
+        let mut z = linear.dynamic_stiffness(omega, w);
+        z[(2, 2)] += C64::new(kg, w * dg);
+        let mut f = nalgebra::DVector::from_element(n, C64::new(0.0, 0.0));
+        f[0] = h.fx;
+        f[1] = h.fy;
+        f[2] = h.torque;
+        let q = z.lu().solve(&f).unwrap();
+        let k = h.order as usize - 1;
+        for c in 0..n {
+            let simulated = held.amplitudes[c][k];
+            size = size.max(q[c].norm());
+            worst = worst.max((simulated - q[c]).norm());
+        }
+        let plain = Plant::of(&system).unwrap().steady(&h).unwrap().rotor[2];
+        governed_mu = governed_mu.max((held.amplitudes[2][k] - q[2]).norm());
+        plain_mu = plain_mu.max((held.amplitudes[2][k] - plain).norm());
+        if h.order == 4.0 {
+            let change = (q[2].norm() / plain.norm() - 1.0).abs();
+            // the governor's doc: 0.7 % here, where the absorbers have
+            // taken most of the rotation
+            assert!(change > 1e-3 && change < 1e-2, "{change}");
+        }
+    }
+    // to the terms the linear model leaves out (a swing of 5e-3 rad,
+    // amplified by the least damped mode), and ten times closer in the
+    // rotation than the model without the governor
+    assert!(worst < 1e-3 * size, "{worst:e} of {size:e}");
+    assert!(
+        governed_mu < 0.1 * plain_mu,
+        "{governed_mu:e} against {plain_mu:e}"
+    );
 }

@@ -153,6 +153,7 @@ pub fn measured_ratio(case: &ReleasedGroup) -> Result<f64, String> {
         qd: vec![0.0; dof],
         loads: None,
         drive: 0.0,
+        governor: None,
     };
     // the revolutions that hold PERIODS absorber periods and a little more,
     // sampled SAMPLES times per absorber period

@@ -34,6 +34,9 @@
 //! - [`time_domain`]: the damped nonlinear model driven by the
 //!   substructure loads settles on the linear steady state at small
 //!   amplitude (claim x-time-domain).
+//! - [`drive_drift`]: under a constant drive torque the rotation drifts at
+//!   the second-order mean torques of the load force at the whirling rotor
+//!   centre and of the bearing damper (claim x-drive-drift).
 //! - [`large_amplitude`]: at large swings a group tuned to the order on a
 //!   circular path lets the rotor's vibration back as the path's
 //!   first-order detuning predicts (claim x-large-amplitude).
@@ -46,6 +49,7 @@ pub mod conservation;
 pub mod damped_limit;
 pub mod damped_modes;
 pub mod damping;
+pub mod drive_drift;
 pub mod imbalance;
 pub mod large_amplitude;
 pub mod mistuning;

@@ -108,7 +108,7 @@ pub fn text(system: &System, rows: &[Row], extras: &Extras) -> String {
         Ok(m) => {
             let _ = writeln!(
                 s,
-                "order 0, the loads' mean (F_x, F_y) = ({:.4e}, {:.4e}) N, T = {:.4e} N m: the rotor centre sits at (x, y) = ({:.4e}, {:.4e}) m;\n  undriven, the mean torque turns the rotor at mu'' = {:.4e} rad/s^2, each absorber offset on its path by up to {:.4e} m (Eq. (21b)); a drive that holds the speed takes the torque and leaves no offset\n",
+                "order 0, the loads' mean (F_x, F_y) = ({:.4e}, {:.4e}) N, T = {:.4e} N m: the rotor centre sits at (x, y) = ({:.4e}, {:.4e}) m;\n  undriven, the mean torque turns the rotor at mu'' = {:.4e} rad/s^2, each absorber offset on its path by up to {:.4e} m (Eq. (21b), with the sign of erratum eq21); a drive that holds the speed takes the torque and leaves no offset\n",
                 m.force[0],
                 m.force[1],
                 m.force[2],

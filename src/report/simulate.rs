@@ -36,6 +36,12 @@ pub fn csv(system: &System, history: &History) -> String {
 }
 
 #[derive(Serialize)]
+struct GovernorDoc {
+    rate: f64,
+    damping_ratio: f64,
+}
+
+#[derive(Serialize)]
 struct Doc<'a> {
     schema: &'static str,
     version: u32,
@@ -44,6 +50,8 @@ struct Doc<'a> {
     samples_per_revolution: usize,
     rtol: f64,
     drive_torque: f64,
+    drive: &'static str,
+    governor: Option<GovernorDoc>,
     coordinates: Vec<String>,
     accepted_steps: usize,
     t: &'a [f64],
@@ -68,6 +76,15 @@ pub fn json(
         samples_per_revolution: history.per_revolution,
         rtol: settings.rtol,
         drive_torque: history.drive,
+        drive: if history.governor.is_some() {
+            "speed"
+        } else {
+            "torque"
+        },
+        governor: history.governor.map(|g| GovernorDoc {
+            rate: g.rate,
+            damping_ratio: g.damping_ratio,
+        }),
         coordinates: system.coordinates(),
         accepted_steps: history.steps,
         t: &history.t,

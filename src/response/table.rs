@@ -172,9 +172,11 @@ pub fn swings(system: &System, rows: &[Row]) -> Vec<Swing> {
 /// alpha`, and every other coordinate sits still: `K_rr q_r + M_r,mu alpha
 /// = F_0,r` over the rows other than `mu`, `K_mu,r q_r + M_mu,mu alpha =
 /// T_0` on its row (the linear model about the relative equilibrium). For a
-/// group that is Eq. (21b), `s_g = -G_1` with `G_1 = r_g (l_g + r_g) T_0 /
-/// (l_g Omega^2 J_tot)`; a drive that holds the speed takes `T_0` and
-/// leaves only the deflection by the mean force.
+/// group that gives `alpha = T_0 / J_tot` and the offset
+/// `s_g = -r_g (l_g + r_g) T_0 / (l_g Omega^2 J_tot)`, which with `T_0 = -N L S_0` is `+G_1`
+/// of Eq. (21c) (the paper prints `-G_1`: erratum eq21). A drive that
+/// holds the speed takes `T_0` and leaves only the deflection by the mean
+/// force.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Mean {
     /// The loads' mean: `F_x`, `F_y` (N) and `T` (N m) at order 0.

@@ -18,7 +18,10 @@
 //! **The mean speed is held.** The constant part of the load torque
 //! (`-N L S_0`, the term of Eq. (21) that would spin the rotor up) is
 //! balanced by a constant drive torque of the opposite sign, computed as
-//! the mean of the directly summed torque over one revolution. The rotor
+//! the mean of the directly summed torque over one revolution. What it
+//! leaves, the mean torques of second order in the vibration, makes the
+//! rotation drift (claim x-drive-drift), unless a [`Governor`] holds it
+//! ([`simulate_governed`]; `cpva simulate`'s default). The rotor
 //! starts at rest in the turning frame (`q = 0`, absorbers at the bottom
 //! of their paths, no vibration) except for its rotation rate:
 //! `mu'(0) = P(0) / J_tot`, with `P` the zero-mean antiderivative of the
@@ -35,7 +38,7 @@
 
 use crate::numeric::Tolerance;
 use crate::system::dynamics::lagrange_parts;
-use crate::system::linear::{Linear, MU};
+use crate::system::linear::{Linear, MU, S1};
 use crate::system::{Substructures, System};
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64 as C64;
@@ -242,6 +245,8 @@ pub struct History {
     pub per_revolution: usize,
     /// The drive torque that balances the loads' mean torque.
     pub drive: f64,
+    /// The governor that held the mean speed, if one did.
+    pub governor: Option<Governor>,
     /// Accepted integration steps.
     pub steps: usize,
 }
@@ -250,6 +255,8 @@ struct Driven<'a> {
     system: &'a System,
     subs: Option<&'a Substructures>,
     drive: f64,
+    /// The governor's stiffness and damping on `mu`.
+    governor: (f64, f64),
     failed: std::rc::Rc<std::cell::RefCell<Option<String>>>,
 }
 
@@ -262,6 +269,7 @@ impl ode_solvers::System<f64, DVector<f64>> for Driven<'_> {
         let (q, qd) = (&y.as_slice()[..n], &y.as_slice()[n..2 * n]);
         let parts = lagrange_parts(self.system, q, qd);
         let mut rhs = &parts.forces - &parts.velocity_terms;
+        rhs[MU] -= self.governor.0 * q[MU] + self.governor.1 * qd[MU];
         if let Some(subs) = self.subs {
             let load = load_forces(subs, self.system.rotor.speed, t, q[MU], self.drive);
             for (i, f) in load.iter().enumerate() {
@@ -292,24 +300,108 @@ pub fn simulate(
     settings: &Settings,
     progress: &mut dyn FnMut(f64),
 ) -> Result<History, SimulateError> {
-    let subs = system
-        .substructures
-        .as_ref()
-        .ok_or(SimulateError::NoLoads)?;
+    simulate_governed(system, settings, None, progress)
+}
+
+/// [`simulate`] with a governor besides the constant drive torque (`None`:
+/// the constant torque alone, which leaves the drift of claim
+/// x-drive-drift).
+pub fn simulate_governed(
+    system: &System,
+    settings: &Settings,
+    governor: Option<Governor>,
+    progress: &mut dyn FnMut(f64),
+) -> Result<History, SimulateError> {
+    let start = forced_start(system, governor, None)?;
+    simulate_from(system, &start, settings, progress)
+}
+
+/// A governor that holds the rotor's mean speed: besides the constant
+/// drive torque, `-J_tot (2 zeta_g w_g mu' + w_g^2 mu)`, a torsional
+/// spring and damper to the frame turning at `Omega` acting on the
+/// rotation alone. It takes the slow mean torques of second order (claim
+/// x-drive-drift) and the speed the start's transients leave, so the
+/// rotation settles at an offset instead of drifting. It is a real drive's
+/// stiffness, and the vibration feels it: on a rigid rotor the rotation at
+/// order `n` changes in size by `1 / sqrt(1 + r^4)`, `r = w_g / (n
+/// Omega)`, but where absorbers have taken most of the rotation the
+/// governor's damping `2 zeta_g w_g J_tot` is first order against what is
+/// left (0.7 % at order 4 of `examples/four-bladed-damped.toml`); the
+/// governed linear model (the dynamic stiffness with `K_g + i w D_g` added
+/// on `mu`) is what a governed run settles on (`tests/simulate.rs`), and
+/// the constant torque alone is what the catalogue's time-domain claims
+/// compare with the paper's model.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Governor {
+    /// Its natural frequency `w_g`, rad/s.
+    pub rate: f64,
+    /// Its damping ratio `zeta_g`.
+    pub damping_ratio: f64,
+}
+
+impl Governor {
+    /// The governor of `cpva simulate` at speed `omega`: `w_g = Omega /
+    /// 20`, `zeta_g = 1 / sqrt(2)` (its own e-fold takes 4.5 revolutions:
+    /// at `Omega / 100` what the start's transients leave of it is still
+    /// half the vibration after 40 revolutions).
+    pub fn at(omega: f64) -> Governor {
+        Governor {
+            rate: omega / 20.0,
+            damping_ratio: std::f64::consts::FRAC_1_SQRT_2,
+        }
+    }
+
+    /// Its stiffness and damping on `mu` for a rotor of inertia `j`.
+    pub fn gains(&self, j: f64) -> (f64, f64) {
+        (
+            j * self.rate * self.rate,
+            2.0 * self.damping_ratio * self.rate * j,
+        )
+    }
+}
+
+/// The start of a forced run (the module's documentation): the loads of
+/// the file, the constant drive torque that balances their mean, the
+/// rotation rate that keeps the rigid rotation from drifting, and
+/// `governor`. With `swing` (radians on the path) every absorber starts
+/// that far along its path, at rest, the rotor at rest: without
+/// substructures that is a free vibration (no loads, no drive).
+pub fn forced_start(
+    system: &System,
+    governor: Option<Governor>,
+    swing: Option<f64>,
+) -> Result<Start<'_>, SimulateError> {
+    let n = system.dof();
+    let mut q = vec![0.0; n];
+    if let Some(theta) = swing {
+        for (k, a) in system.absorbers.iter().enumerate() {
+            q[S1 + k] = theta * a.path_radius;
+        }
+    }
+    let Some(subs) = system.substructures.as_ref() else {
+        return match swing {
+            Some(_) => Ok(Start {
+                q,
+                qd: vec![0.0; n],
+                loads: None,
+                drive: 0.0,
+                governor,
+            }),
+            None => Err(SimulateError::NoLoads),
+        };
+    };
     subs.validate()
         .map_err(|e| SimulateError::Loads(e.to_string()))?;
-    let omega = system.rotor.speed;
-    let n = system.dof();
-    let (mean, p0) = torque_parts(subs, omega);
-    let mut qd0 = vec![0.0; n];
-    qd0[MU] = p0 / system.total_inertia();
-    let start = Start {
-        q: vec![0.0; n],
-        qd: qd0,
+    let (mean, p0) = torque_parts(subs, system.rotor.speed);
+    let mut qd = vec![0.0; n];
+    qd[MU] = p0 / system.total_inertia();
+    Ok(Start {
+        q,
+        qd,
         loads: Some(subs),
         drive: -mean,
-    };
-    simulate_from(system, &start, settings, progress)
+        governor,
+    })
 }
 
 /// Where a simulation starts and what drives it.
@@ -323,6 +415,8 @@ pub struct Start<'a> {
     pub loads: Option<&'a Substructures>,
     /// A constant torque on the rotor besides them.
     pub drive: f64,
+    /// A governor on the rotation besides the constant torque, or none.
+    pub governor: Option<Governor>,
 }
 
 /// Simulate the nonlinear system from `start` (the forced run of
@@ -365,6 +459,7 @@ pub fn simulate_from(
         qd: vec![y.as_slice()[n..2 * n].to_vec()],
         per_revolution: per,
         drive,
+        governor: start.governor,
         steps: 0,
     };
     let atol = absolute_tolerance(system, start, settings.rtol);
@@ -381,6 +476,9 @@ pub fn simulate_from(
                 system,
                 subs: start.loads,
                 drive,
+                governor: start
+                    .governor
+                    .map_or((0.0, 0.0), |g| g.gains(system.total_inertia())),
                 failed: failed.clone(),
             };
             let mut stepper = Dop853::from_param(

@@ -1,0 +1,159 @@
+//! Beyond the paper: why a rotor held by a constant drive torque drifts,
+//! and at what rate. The drive of [`crate::simulate::simulate`] balances
+//! the loads' mean torque about the rotor centre, `-N L S_0` (the term of
+//! Eq. (21) that would spin the rotor up). What it leaves are the mean
+//! torques of second order in the vibration: the angular momentum about
+//! the bearing centre changes at the external torques' moment about that
+//! centre, and besides the prescribed moment about the rotor centre two of
+//! them have a mean when the rotor centre whirls:
+//!
+//! - the net load force acting at the displaced rotor centre, `R_c x F`,
+//!   whose mean over a period of order `n` is `(1/2) Re(X conj(F_y) - Y
+//!   conj(F_x))` (rotating-frame amplitudes of the rotor centre `X, Y` and
+//!   of the force `F_x, F_y`; the cross product does not depend on the
+//!   frame);
+//! - the bearing damper, `-c_b R_c x V` with `V` the rotor centre's
+//!   velocity in the fixed frame: with `z = x + i y` in the turning frame
+//!   `Im(conj(Z) dZ/dt) = (x y' - y x') + Omega |z|^2`, whose mean is `n
+//!   Omega Im(X conj(Y)) + (Omega / 2)(|X|^2 + |Y|^2)`.
+//!
+//! The bearing spring is central and isotropic (no moment), the absorbers'
+//! damping is internal, and in the steady state the orbital angular
+//! momentum and the absorbers' are constant on average, so the rotor's
+//! rotation speeds up at `J_tot mu'' = T_2`, the sum of the two over the
+//! forced orders: `mu` grows as `T_2 t^2 / (2 J_tot)`. That is the drift a
+//! user of `cpva simulate --drive torque` sees (the default drive holds
+//! the mean speed with a governor and has none).
+//!
+//! **Check.** The reference simulates the damped nonlinear model as claim
+//! x-time-domain does and reads the curvature `c` of the rotation's slow
+//! part from the least-squares fit of its last revolutions (mean, drift,
+//! curvature and harmonics together): `T_2 = 2 J_tot c`. The candidate
+//! sums the two mean torques over the damped linear model's steady state,
+//! order by order. They share the steady state's physics but not the law:
+//! the simulation never forms a mean torque. The two terms nearly cancel
+//! on the example (7.3e-8 and -6.9e-8 N m), so each alone, and the damper
+//! written in the turning frame (its `Omega |z|^2` missing), are the
+//! negative controls. Tolerance: as x-time-domain's, relative to the sum
+//! of the two terms' sizes (the terms left out are third order, amplified
+//! by the least damped mode).
+
+use crate::claim::*;
+use crate::response::Plant;
+use crate::response::table::harmonics;
+use crate::simulate::strategy::{ForcedCase, arb_forced_case};
+use crate::simulate::{RTOL, SETTLE, least_damping_ratio, steady_run};
+use proptest::prelude::*;
+
+static META: Meta = Meta {
+    id: "x-drive-drift",
+    title: "under a constant drive torque the rotor's rotation drifts at the second-order mean torques",
+    source: Source {
+        equation: "Eq. (21)",
+        section: "beyond §3",
+    },
+    statement: r"\text{with the loads' mean torque balanced by a constant drive, } J_{tot}\,\ddot\mu = T_2 = \sum_n \tfrac12\operatorname{Re}(X\bar F_y - Y\bar F_x) - c_b\big[n\Omega\operatorname{Im}(X\bar Y) + \tfrac{\Omega}{2}(|X|^2 + |Y|^2)\big]",
+    printed: r"\text{(not in the paper: Eq. (21) has the mean load torque only)}",
+    correction: None,
+    reference: "the damped nonlinear model driven by the substructure loads with the constant drive torque, integrated 25 e-folds of its least damped mode; 2 J_tot times the curvature of the rotation's slow part, fitted by least squares with the harmonics over the last 4 revolutions",
+    candidate: "the two mean torques summed over the damped linear model's steady state (response::Plant), order by order",
+    mutations: &[
+        Mutation {
+            id: "without-damper",
+            description: "the load force's moment at the whirling rotor centre alone (the bearing damper's mean torque left out)",
+        },
+        Mutation {
+            id: "without-load-moment",
+            description: "the bearing damper's mean torque alone (the load force at the displaced centre left out)",
+        },
+        Mutation {
+            id: "damper-in-turning-frame",
+            description: "the damper's torque from the rotating-frame velocity (its Omega |z|^2 part missing)",
+        },
+    ],
+};
+
+/// The claim.
+pub struct DriveDrift;
+
+/// The catalogue entry.
+pub static CLAIM: DriveDrift = DriveDrift;
+
+/// The amplitudes drawn (those of x-time-domain).
+pub const AMPLITUDES: std::ops::Range<f64> = super::time_domain::AMPLITUDES;
+
+/// The two mean torques of the steady state: the load force's moment at
+/// the whirling rotor centre, and the bearing damper's (with or without
+/// its `Omega |z|^2` part), N m.
+pub fn mean_torques(
+    system: &crate::system::System,
+    fixed_frame: bool,
+) -> Result<(f64, f64), String> {
+    let plant = Plant::of(system).map_err(|e| e.to_string())?;
+    let omega = system.rotor.speed;
+    let cb = system.rotor.bearing_damping;
+    let (mut load, mut damper) = (0.0, 0.0);
+    for h in harmonics(system)? {
+        let s = plant.steady(&h).map_err(|e| e.to_string())?;
+        let (x, y) = (s.rotor[0], s.rotor[1]);
+        load += 0.5 * (x * h.fy.conj() - y * h.fx.conj()).re;
+        let orbit = if fixed_frame {
+            0.5 * omega * (x.norm_sqr() + y.norm_sqr())
+        } else {
+            0.0
+        };
+        damper -= cb * (h.order * omega * (x * y.conj()).im + orbit);
+    }
+    Ok((load, damper))
+}
+
+impl Check for DriveDrift {
+    type Case = ForcedCase;
+
+    fn meta(&self) -> &Meta {
+        &META
+    }
+
+    fn cases(&self) -> BoxedStrategy<ForcedCase> {
+        arb_forced_case(AMPLITUDES).boxed()
+    }
+
+    fn case_budget(&self) -> Option<u32> {
+        Some(4)
+    }
+
+    fn reference(&self, case: &ForcedCase) -> Result<Reference, Undecided> {
+        let run = steady_run(&case.system, &mut |_| {}).map_err(|e| Undecided(e.to_string()))?;
+        let t2 = 2.0 * case.system.total_inertia() * run.fitted.curvature[2];
+        let (load, damper) = mean_torques(&case.system, true).map_err(Undecided)?;
+        Ok(Reference {
+            values: vec![t2],
+            scale: load.abs() + damper.abs(),
+        })
+    }
+
+    fn candidate(&self, case: &ForcedCase, form: Form) -> Result<Candidate, Undecided> {
+        let fixed = form != Form::Mutant("damper-in-turning-frame");
+        let (load, damper) = mean_torques(&case.system, fixed).map_err(Undecided)?;
+        let t2 = match form {
+            Form::Mutant("without-damper") => load,
+            Form::Mutant("without-load-moment") => damper,
+            _ => load + damper,
+        };
+        let (l, d) = mean_torques(&case.system, true).map_err(Undecided)?;
+        Ok(Candidate::all(vec![t2], l.abs() + d.abs()))
+    }
+
+    fn tolerance(&self, case: &ForcedCase) -> Tolerance {
+        let zeta = least_damping_ratio(&case.system).unwrap_or(1.0);
+        let amplified = 1.0 / (2.0 * zeta);
+        let integration = Tolerance::integration(RTOL).rel;
+        Tolerance::truncation(
+            case.amplitude * amplified + integration + (-SETTLE).exp() * amplified,
+        )
+    }
+
+    fn component(&self, _case: &ForcedCase, _index: usize) -> String {
+        "T_2 (N m)".into()
+    }
+}
