@@ -1013,3 +1013,27 @@ fn the_response_departure_is_the_large_amplitude_law() {
         assert_eq!(d > 0.05, above, "{swing}: {d}");
     }
 }
+
+/// With one group exactly tuned and another near tuning at the same order
+/// (the near-tuned path with exact constraints beside it), the absorber
+/// motions the forcing leaves free are the null space of the whole
+/// dynamic stiffness at that frequency: counted by a dense SVD of `Z(n
+/// Omega)`, independent of the block solve (mutation testing found the
+/// count unchecked on this path: `t + rank` passed every test).
+#[test]
+fn the_free_absorber_modes_are_the_null_space_on_the_near_tuned_path() {
+    let mut system = System::from_toml(include_str!("../examples/four-bladed-3-5.toml")).unwrap();
+    for a in &mut system.absorbers[4..] {
+        a.retune_keeping_arm(3.0 * (1.0 + 1e-9));
+    }
+    let h = forcing(3.0, (1.0, 0.2), (-0.3, 0.8), (0.5, -0.1));
+    let steady = Plant::of(&system).unwrap().steady(&h).unwrap();
+    assert_eq!(steady.tuned, vec![0, 1, 2, 3]);
+    assert_eq!(steady.near, vec![4, 5, 6, 7]);
+    let z = Linear::of(&system).dynamic_stiffness(system.rotor.speed, 3.0 * system.rotor.speed);
+    let sv = z.svd(false, false).singular_values;
+    let top = sv.max();
+    let nullity = sv.iter().filter(|s| **s <= 1e-12 * top).count();
+    assert_eq!(steady.free, nullity);
+    assert_eq!(nullity, 1);
+}
