@@ -154,6 +154,51 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// How a layout holds its cancellation when each absorber is made a
+    /// little off: a seeded tolerance study on the file.
+    ///
+    /// Each absorber's order (its arm kept, so the layout stays balanced),
+    /// mass and angle get errors drawn uniformly in [-s, s], independently:
+    /// one kind at a time, then all together. At every order the loads
+    /// force to which an absorber of the perfect layout is tuned (with the
+    /// file's damping), the residual is the rotor's response (sqrt(|x|^2 + |y|^2) +
+    /// L |mu|) over the locked rotor's: the median, 90 % and largest over
+    /// the draws, how it scales with the error (first order, second order,
+    /// or not vanishing: claims x-mistuning and x-imbalance), the
+    /// first-order law's value at s beside the sampled one, and the kinds
+    /// ranked. Mass and angle errors unbalance the rotor: with a damped
+    /// bearing there is then no steady state and that kind is refused.
+    ///
+    /// Exit status: 0 written; 1 the file cannot be read, is invalid, has
+    /// no substructures or no absorber tuned to a forced order,
+    /// or the plot cannot be written; 2 usage error.
+    Tolerance {
+        /// The system file (TOML), with a `[substructures]` table.
+        #[arg(value_name = "FILE")]
+        file: PathBuf,
+        /// The spread of each kind, e.g. `order=0.5%,mass=1%,angle=0.2deg`
+        /// (order and mass relative, below 50 %; angle in deg or rad,
+        /// below 10 deg).
+        #[arg(long, value_parser = crate::response::tolerance::Spread::parse)]
+        spread: crate::response::tolerance::Spread,
+        /// Draws per kind (1 to 100000).
+        #[arg(long, default_value_t = 64, value_name = "K", value_parser = parse_samples)]
+        samples: usize,
+        /// Seed of the draws; the same seed gives the same output.
+        #[arg(long, default_value_t = DEFAULT_SEED)]
+        seed: u64,
+        /// Print JSON (schema `cpva-tolerance`, with every draw's residual).
+        #[arg(long)]
+        json: bool,
+        /// Also draw the residuals' distributions as an SVG figure into
+        /// this file. An existing file is replaced only if an earlier cpva
+        /// plot wrote it.
+        #[arg(long, value_name = "FILE.svg")]
+        plot: Option<PathBuf>,
+        /// No progress bar on standard error.
+        #[arg(long, short)]
+        quiet: bool,
+    },
     /// Sweep the tuning order of one group and print the rotor's steady
     /// response at every forced order against it (CSV by default).
     ///
@@ -539,6 +584,25 @@ pub fn run(
             };
             simulate(&file, &args, out, err)
         }
+        Command::Tolerance {
+            file,
+            spread,
+            samples,
+            seed,
+            json,
+            plot,
+            quiet,
+        } => tolerance(
+            &file,
+            spread,
+            samples,
+            seed,
+            json,
+            plot.as_deref(),
+            terminal.stderr && !quiet,
+            out,
+            err,
+        ),
         Command::Book {
             book,
             out: dir,
@@ -891,6 +955,16 @@ fn parse_points(text: &str, max: usize) -> Result<usize, String> {
     }
 }
 
+fn parse_samples(text: &str) -> Result<usize, String> {
+    match text.trim().parse::<usize>() {
+        Ok(k) if (1..=crate::response::tolerance::MAX_SAMPLES).contains(&k) => Ok(k),
+        _ => Err(format!(
+            "must be a whole number from 1 to {}, got {text}",
+            crate::response::tolerance::MAX_SAMPLES
+        )),
+    }
+}
+
 fn parse_sweep_points(text: &str) -> Result<usize, String> {
     parse_points(text, crate::response::table::MAX_POINTS)
 }
@@ -1194,6 +1268,61 @@ struct SimulateArgs {
     json: bool,
     plot: Option<PathBuf>,
     progress: bool,
+}
+
+/// The first line of a figure `cpva tolerance` writes.
+const TOLERANCE_MARK: &str = "<!-- written by cpva tolerance -->";
+
+#[allow(clippy::too_many_arguments)]
+fn tolerance(
+    file: &Path,
+    spread: crate::response::tolerance::Spread,
+    samples: usize,
+    seed: u64,
+    json: bool,
+    plot: Option<&Path>,
+    progress: bool,
+    out: &mut dyn Write,
+    err: &mut dyn Write,
+) -> u8 {
+    let Some(system) = system_file(file, err) else {
+        return FAILED;
+    };
+    if let Some(plot) = plot
+        && let Err(e) = check_plot_target(plot)
+    {
+        let _ = writeln!(err, "error: --plot {}: {e}", plot.display());
+        return FAILED;
+    }
+    let total = samples * spread.kinds().len();
+    let mut bar = progress_bar(total, "draws", progress);
+    let study = match crate::response::tolerance::study(&system, spread, samples, seed, &mut bar) {
+        Ok(s) => s,
+        Err(e) => {
+            let _ = writeln!(err, "error: {}: {e}", file.display());
+            return FAILED;
+        }
+    };
+    if let Some(plot) = plot {
+        let figure = report::tolerance::figure(&study);
+        let written = report::plots::render(&figure)
+            .and_then(|svg| write_plot(plot, &format!("{TOLERANCE_MARK}\n{svg}")));
+        if let Err(e) = written {
+            let _ = writeln!(err, "error: --plot {}: {e}", plot.display());
+            return FAILED;
+        }
+    }
+    if json {
+        match report::tolerance::json(&study) {
+            Ok(t) => put(out, err, &t, OK),
+            Err(e) => {
+                let _ = writeln!(err, "error: {e}");
+                FAILED
+            }
+        }
+    } else {
+        put(out, err, &report::tolerance::text(&study), OK)
+    }
 }
 
 /// The first line of a figure `cpva simulate` writes.

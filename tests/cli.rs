@@ -1458,3 +1458,124 @@ fn simulate_holds_its_speed_by_default_and_starts_from_a_swing() {
     ]);
     assert_eq!(out.status.code(), Some(2));
 }
+
+#[test]
+fn tolerance_ranks_the_imperfections_of_a_users_file() {
+    // the undamped two groups of four at 3 and 5: razor-edge; a spread of
+    // orders is of first order, a mass or angle error of an even group does
+    // not vanish with the error (claim x-imbalance)
+    let out = cpva(&[
+        "tolerance",
+        "examples/four-bladed-3-5.toml",
+        "--spread",
+        "order=0.5%,mass=1%,angle=0.2deg",
+        "--samples",
+        "8",
+        "--json",
+        "-q",
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["schema"], "cpva-tolerance");
+    assert_eq!(v["undamped"], true);
+    let kinds = v["kinds"].as_array().unwrap();
+    let names: Vec<&str> = kinds.iter().map(|k| k["kind"].as_str().unwrap()).collect();
+    assert_eq!(names, ["order", "mass", "angle", "all"]);
+    let orders = |k: usize| kinds[k]["orders"].as_array().unwrap().clone();
+    let at: Vec<f64> = orders(0)
+        .iter()
+        .map(|o| o["order"].as_f64().unwrap())
+        .collect();
+    assert_eq!(at, [3.0, 5.0]);
+    for o in orders(0) {
+        let p = o["exponent"].as_f64().unwrap();
+        assert!((p - 1.0).abs() < 0.1, "orders: first order, {p}");
+        assert_eq!(o["residuals"].as_array().unwrap().len(), 8);
+        assert!(o["median"].as_f64().unwrap() > 0.0);
+    }
+    for o in orders(1) {
+        let p = o["exponent"].as_f64().unwrap();
+        assert!(p.abs() < 0.1, "masses of an even group: not vanishing, {p}");
+    }
+    // the same seed gives the same draws; another seed others
+    let again = cpva(&[
+        "tolerance",
+        "examples/four-bladed-3-5.toml",
+        "--spread",
+        "order=0.5%,mass=1%,angle=0.2deg",
+        "--samples",
+        "8",
+        "--json",
+        "-q",
+    ]);
+    assert_eq!(again.stdout, out.stdout);
+    let other = cpva(&[
+        "tolerance",
+        "examples/four-bladed-3-5.toml",
+        "--spread",
+        "order=0.5%,mass=1%,angle=0.2deg",
+        "--samples",
+        "8",
+        "--json",
+        "-q",
+        "--seed",
+        "7",
+    ]);
+    assert_ne!(other.stdout, out.stdout);
+    // the table ranks the kinds and says the layout is razor-edge
+    let out = cpva(&[
+        "tolerance",
+        "examples/four-bladed-3-5.toml",
+        "--spread",
+        "order=0.5%,mass=1%",
+        "--samples",
+        "8",
+        "-q",
+    ]);
+    let t = text(&out.stdout);
+    assert!(
+        t.contains("razor-edge") && t.contains("ranked by the largest median residual"),
+        "{t}"
+    );
+    assert!(
+        t.contains("does not vanish") && t.contains("first order"),
+        "{t}"
+    );
+    // a damped bearing: mass errors unbalance the rotor and are refused by
+    // name, the orders studied with the file's damping
+    let out = cpva(&[
+        "tolerance",
+        "examples/four-bladed-damped.toml",
+        "--spread",
+        "order=1%,mass=1%",
+        "--samples",
+        "4",
+        "-q",
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let t = text(&out.stdout);
+    assert!(
+        t.contains("mass  refused") && t.contains("bearing is damped"),
+        "{t}"
+    );
+    assert!(!t.contains("razor-edge"), "{t}");
+    // usage errors
+    for (spread, needle) in [("pivot=1%", "unknown kind"), ("order=1%,order=2%", "twice")] {
+        let out = cpva(&[
+            "tolerance",
+            "examples/four-bladed-3-5.toml",
+            "--spread",
+            spread,
+        ]);
+        assert_eq!(out.status.code(), Some(2));
+        assert!(text(&out.stderr).contains(needle), "{}", text(&out.stderr));
+    }
+    // a file with nothing tuned to a forced order
+    let out = cpva(&[
+        "tolerance",
+        "examples/four-bladed-4.toml",
+        "--spread",
+        "order=1%",
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+}

@@ -180,12 +180,12 @@ fn bad_files_get_errors_that_name_the_field_and_the_rule() {
         (
             "tuning_order = 3.0",
             "tuning_order = 1e-200",
-            "groups[0].tuning_order: must lie between 1e-3 and 1e3, got 1e-200",
+            "groups[0].tuning_order: must lie between 1e-2 and 1e3, got 1e-200",
         ),
         (
             "tuning_order = 3.0",
             "tuning_order = 1e9",
-            "groups[0].tuning_order: must lie between 1e-3 and 1e3",
+            "groups[0].tuning_order: must lie between 1e-2 and 1e3",
         ),
         (
             "tuning_order = 3.0",

@@ -20,6 +20,7 @@ pub mod modes;
 pub mod plots;
 pub mod response;
 pub mod simulate;
+pub mod tolerance;
 pub mod verify;
 
 pub use derive::derivation_text;

@@ -70,6 +70,7 @@ use serde::Serialize;
 
 pub mod strategy;
 pub mod table;
+pub mod tolerance;
 
 /// Singular values below this fraction of the largest are zero (the rank
 /// of a matrix whose entries each come from a few operations on the
