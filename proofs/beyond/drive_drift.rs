@@ -28,15 +28,23 @@
 //! **Check.** The reference simulates the damped nonlinear model as claim
 //! x-time-domain does and reads the curvature `c` of the rotation's slow
 //! part from the least-squares fit of its last revolutions (mean, drift,
-//! curvature and harmonics together): `T_2 = 2 J_tot c`. The candidate
-//! sums the two mean torques over the damped linear model's steady state,
-//! order by order. They share the steady state's physics but not the law:
-//! the simulation never forms a mean torque. The two terms nearly cancel
-//! on the example (7.3e-8 and -6.9e-8 N m), so each alone, and the damper
-//! written in the turning frame (its `Omega |z|^2` missing), are the
-//! negative controls. Tolerance: as x-time-domain's, relative to the sum
-//! of the two terms' sizes (the terms left out are third order, amplified
-//! by the least damped mode).
+//! curvature and harmonics together): `mu'' = 2 c`. The candidate is `T_2
+//! / J_tot`, the two mean torques summed over the damped linear model's
+//! steady state, order by order. The simulation never forms a mean
+//! torque; the tolerance's scale, `(|load| + |damper|) / J_tot`, is taken
+//! from the candidate's two terms (it sets how much is allowed, not what
+//! is compared). The two terms nearly cancel (on the damped example 7.3e-8
+//! and -6.9e-8 N m, generic for light absorbers), so the check pins `T_2`
+//! only to the tolerance times the terms' sum: on the example the
+//! simulated curvature gives `T_2` to 2.5e-4 of itself, which is a
+//! measurement, not what the check guarantees. Negative controls: each
+//! term alone, the damper written in the turning frame (its `Omega
+//! |z|^2` missing), its rate term with a factor 1/2 (the mean of `x y' - y
+//! x'` taken as if it were a product of two amplitudes), and the rotor's
+//! inertia `J_r` for `J_tot`. Tolerance: as x-time-domain's (the terms
+//! left out are third order, amplified by the least damped mode; the
+//! integration's share is the run's relative tolerance, not derived for a
+//! curvature).
 
 use crate::claim::*;
 use crate::response::Plant;
@@ -55,8 +63,8 @@ static META: Meta = Meta {
     statement: r"\text{with the loads' mean torque balanced by a constant drive, } J_{tot}\,\ddot\mu = T_2 = \sum_n \tfrac12\operatorname{Re}(X\bar F_y - Y\bar F_x) - c_b\big[n\Omega\operatorname{Im}(X\bar Y) + \tfrac{\Omega}{2}(|X|^2 + |Y|^2)\big]",
     printed: r"\text{(not in the paper: Eq. (21) has the mean load torque only)}",
     correction: None,
-    reference: "the damped nonlinear model driven by the substructure loads with the constant drive torque, integrated 25 e-folds of its least damped mode; 2 J_tot times the curvature of the rotation's slow part, fitted by least squares with the harmonics over the last 4 revolutions",
-    candidate: "the two mean torques summed over the damped linear model's steady state (response::Plant), order by order",
+    reference: "the damped nonlinear model driven by the substructure loads with the constant drive torque, integrated 25 e-folds of its least damped mode; twice the curvature of the rotation's slow part (its acceleration), fitted by least squares with the harmonics over the last 4 revolutions",
+    candidate: "the two mean torques summed over the damped linear model's steady state (response::Plant), order by order, over J_tot",
     mutations: &[
         Mutation {
             id: "without-damper",
@@ -69,6 +77,14 @@ static META: Meta = Meta {
         Mutation {
             id: "damper-in-turning-frame",
             description: "the damper's torque from the rotating-frame velocity (its Omega |z|^2 part missing)",
+        },
+        Mutation {
+            id: "half-rate-term",
+            description: "the mean of x y' - y x' taken with a factor 1/2, n Omega Im(X conj Y) / 2",
+        },
+        Mutation {
+            id: "rotor-inertia",
+            description: "the rotor's own inertia J_r for J_tot (the absorbers' share of the spin left out)",
         },
     ],
 };
@@ -89,6 +105,16 @@ pub fn mean_torques(
     system: &crate::system::System,
     fixed_frame: bool,
 ) -> Result<(f64, f64), String> {
+    torques(system, fixed_frame, 1.0)
+}
+
+/// [`mean_torques`] with the damper's rate term times `rate` (a planted
+/// slip at 1/2).
+fn torques(
+    system: &crate::system::System,
+    fixed_frame: bool,
+    rate: f64,
+) -> Result<(f64, f64), String> {
     let plant = Plant::of(system).map_err(|e| e.to_string())?;
     let omega = system.rotor.speed;
     let cb = system.rotor.bearing_damping;
@@ -102,9 +128,16 @@ pub fn mean_torques(
         } else {
             0.0
         };
-        damper -= cb * (h.order * omega * (x * y.conj()).im + orbit);
+        damper -= cb * (rate * h.order * omega * (x * y.conj()).im + orbit);
     }
     Ok((load, damper))
+}
+
+/// The size the tolerance is taken against: the two terms' sizes over
+/// `J_tot`, rad/s^2.
+fn scale(case: &ForcedCase) -> Result<f64, Undecided> {
+    let (load, damper) = mean_torques(&case.system, true).map_err(Undecided)?;
+    Ok((load.abs() + damper.abs()) / case.system.total_inertia())
 }
 
 impl Check for DriveDrift {
@@ -124,24 +157,32 @@ impl Check for DriveDrift {
 
     fn reference(&self, case: &ForcedCase) -> Result<Reference, Undecided> {
         let run = steady_run(&case.system, &mut |_| {}).map_err(|e| Undecided(e.to_string()))?;
-        let t2 = 2.0 * case.system.total_inertia() * run.fitted.curvature[2];
-        let (load, damper) = mean_torques(&case.system, true).map_err(Undecided)?;
         Ok(Reference {
-            values: vec![t2],
-            scale: load.abs() + damper.abs(),
+            values: vec![2.0 * run.fitted.curvature[2]],
+            scale: scale(case)?,
         })
     }
 
     fn candidate(&self, case: &ForcedCase, form: Form) -> Result<Candidate, Undecided> {
+        let s = &case.system;
         let fixed = form != Form::Mutant("damper-in-turning-frame");
-        let (load, damper) = mean_torques(&case.system, fixed).map_err(Undecided)?;
+        let rate = if form == Form::Mutant("half-rate-term") {
+            0.5
+        } else {
+            1.0
+        };
+        let (load, damper) = torques(s, fixed, rate).map_err(Undecided)?;
         let t2 = match form {
             Form::Mutant("without-damper") => load,
             Form::Mutant("without-load-moment") => damper,
             _ => load + damper,
         };
-        let (l, d) = mean_torques(&case.system, true).map_err(Undecided)?;
-        Ok(Candidate::all(vec![t2], l.abs() + d.abs()))
+        let inertia = if form == Form::Mutant("rotor-inertia") {
+            s.rotor.inertia
+        } else {
+            s.total_inertia()
+        };
+        Ok(Candidate::all(vec![t2 / inertia], scale(case)?))
     }
 
     fn tolerance(&self, case: &ForcedCase) -> Tolerance {
@@ -154,6 +195,6 @@ impl Check for DriveDrift {
     }
 
     fn component(&self, _case: &ForcedCase, _index: usize) -> String {
-        "T_2 (N m)".into()
+        "mu'' = T_2 / J_tot (rad/s^2)".into()
     }
 }
