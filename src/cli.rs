@@ -947,22 +947,21 @@ pub const MAX_CASES: u32 = 10_000;
 
 /// A count of points between 2 and `max`.
 fn parse_points(text: &str, max: usize) -> Result<usize, String> {
+    parse_count(text, 2, max)
+}
+
+/// A whole number from `min` to `max`.
+fn parse_count(text: &str, min: usize, max: usize) -> Result<usize, String> {
     match text.trim().parse::<usize>() {
-        Ok(k) if (2..=max).contains(&k) => Ok(k),
+        Ok(k) if (min..=max).contains(&k) => Ok(k),
         _ => Err(format!(
-            "must be a whole number from 2 to {max}, got {text}"
+            "must be a whole number from {min} to {max}, got {text}"
         )),
     }
 }
 
 fn parse_samples(text: &str) -> Result<usize, String> {
-    match text.trim().parse::<usize>() {
-        Ok(k) if (1..=crate::response::tolerance::MAX_SAMPLES).contains(&k) => Ok(k),
-        _ => Err(format!(
-            "must be a whole number from 1 to {}, got {text}",
-            crate::response::tolerance::MAX_SAMPLES
-        )),
-    }
+    parse_count(text, 1, crate::response::tolerance::MAX_SAMPLES)
 }
 
 fn parse_sweep_points(text: &str) -> Result<usize, String> {

@@ -49,8 +49,8 @@
 use crate::claim::*;
 use crate::response::Plant;
 use crate::response::table::harmonics;
+use crate::simulate::steady_run;
 use crate::simulate::strategy::{ForcedCase, arb_forced_case};
-use crate::simulate::{RTOL, SETTLE, least_damping_ratio, steady_run};
 use proptest::prelude::*;
 
 static META: Meta = Meta {
@@ -186,12 +186,7 @@ impl Check for DriveDrift {
     }
 
     fn tolerance(&self, case: &ForcedCase) -> Tolerance {
-        let zeta = least_damping_ratio(&case.system).unwrap_or(1.0);
-        let amplified = 1.0 / (2.0 * zeta);
-        let integration = Tolerance::integration(RTOL).rel;
-        Tolerance::truncation(
-            case.amplitude * amplified + integration + (-SETTLE).exp() * amplified,
-        )
+        super::time_domain::settled_tolerance(case)
     }
 
     fn component(&self, _case: &ForcedCase, _index: usize) -> String {

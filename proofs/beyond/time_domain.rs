@@ -178,14 +178,7 @@ impl Check for TimeDomain {
     }
 
     fn tolerance(&self, case: &ForcedCase) -> Tolerance {
-        // the smallest damping ratio of the modes (the reference fails on a
-        // case without damping, so the value here is then never used)
-        let zeta = least_damping_ratio(&case.system).unwrap_or(1.0);
-        let amplified = 1.0 / (2.0 * zeta);
-        let integration = Tolerance::integration(RTOL).rel;
-        Tolerance::truncation(
-            case.amplitude * amplified + integration + (-SETTLE).exp() * amplified,
-        )
+        settled_tolerance(case)
     }
 
     fn component(&self, case: &ForcedCase, index: usize) -> String {
@@ -198,6 +191,20 @@ impl Check for TimeDomain {
             index / per + 1
         )
     }
+}
+
+/// The tolerance of a settled simulation against the linear model, fixed
+/// in advance (the module's documentation): the terms the linear model
+/// leaves out, `a / (2 zeta)`, the integration's global error and what is
+/// left of the transients, amplified the same way. `zeta` is the smallest
+/// damping ratio of the modes (the reference fails on a case without
+/// damping, so the value here is then never used). Claim x-drive-drift
+/// takes the same.
+pub fn settled_tolerance(case: &ForcedCase) -> Tolerance {
+    let zeta = least_damping_ratio(&case.system).unwrap_or(1.0);
+    let amplified = 1.0 / (2.0 * zeta);
+    let integration = Tolerance::integration(RTOL).rel;
+    Tolerance::truncation(case.amplitude * amplified + integration + (-SETTLE).exp() * amplified)
 }
 
 /// The steady state of a variant of the damped Eq. (8), its gyroscopic
