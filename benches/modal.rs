@@ -11,11 +11,16 @@
 //! block inverse iteration. First the growth on two groups of 2 to 32
 //! absorbers each, then the cyclic solver against both dense routes at 10,
 //! 100 and 1000 absorbers (see `cyclic` below). `cargo test --bench modal`
-//! runs it in the one build profile the tests use.
+//! runs it in the one build profile the tests use. `-- lapack` runs only
+//! the comparison with LAPACK's general eigen-solver (see [`lapack`]).
 
 use std::time::Instant;
 
 fn main() {
+    if std::env::args().any(|a| a == "lapack") {
+        lapack();
+        return;
+    }
     use cpva::system::SystemBuilder;
     let mut last: Option<(usize, f64)> = None;
     for per_group in [2u32, 4, 8, 16, 32] {
@@ -145,4 +150,135 @@ fn cyclic() {
         );
         std::process::exit(1);
     }
+}
+
+/// An unbalanced layout of `n` absorbers, every one at its own angle and
+/// tuning (the `model` benchmark's).
+fn unbalanced(n: usize) -> cpva::system::System {
+    let mut b = cpva::system::SystemBuilder::new(50.0, 2.0, 1.0e6, 30.0);
+    for k in 0..n {
+        let angle = 360.0 * k as f64 / n as f64 + 0.05 * ((k * 7919) % 13) as f64;
+        let order = 2.0 + 4.0 * ((k * 104_729) % 97) as f64 / 97.0;
+        b = b.absorber(0.1, 0.3, 0.3 / (order * order), angle);
+    }
+    b.build().expect("a valid layout")
+}
+
+/// The dense modal solve against LAPACK's general eigen-solver (`dgeev`
+/// with right eigenvectors, one thread, through `scripts/lapack-eig`) on
+/// the same first-order matrix ([`cpva::modal::first_order`]) at 1000
+/// absorbers, the time to build the matrix (the equilibrium, the
+/// linearization, the mass normalization) left out: the general route on
+/// two balanced groups (target: within 1.5 times LAPACK's time), the
+/// skew-symmetric route on the same (target: at or below LAPACK's time),
+/// and an unbalanced layout about its relative equilibrium (every absorber
+/// at its own angle and tuning; the skew-symmetric route, with the same
+/// target). Each side's time is the best of two runs. The ratios are
+/// printed; the bench exits non-zero past a target, and skips the
+/// comparison (saying so) where python3 with numpy
+/// is missing.
+fn lapack() {
+    use cpva::system::{Linear, SystemBuilder};
+    let balanced = SystemBuilder::new(10.0, 1.0, 1.0e4, 20.0)
+        .group(500, 0.0005, 0.3, 2.0, 0.0)
+        .group(500, 0.0004, 0.25, 4.0, 7.0)
+        .build()
+        .expect("a valid layout");
+    let unbalanced = unbalanced(1000);
+    let general = |s: &cpva::system::System| cpva::modal::general(&Linear::of(s), s.rotor.speed);
+    let skew = |s: &cpva::system::System| cpva::modal::of(s);
+    let offset = |s: &cpva::system::System| cpva::modal::about_equilibrium(s, false);
+    type Solve =
+        dyn Fn(&cpva::system::System) -> Result<cpva::modal::Modes, cpva::modal::ModalError>;
+    let cases: [(&str, &cpva::system::System, &Solve, f64); 3] = [
+        (
+            "general route, two balanced groups",
+            &balanced,
+            &general,
+            1.5,
+        ),
+        (
+            "skew-symmetric route, two balanced groups",
+            &balanced,
+            &skew,
+            1.0,
+        ),
+        (
+            "unbalanced layout about its equilibrium",
+            &unbalanced,
+            &offset,
+            1.0,
+        ),
+    ];
+    let mut failed = false;
+    for (name, system, solve, target) in cases {
+        let start = Instant::now();
+        let (matrix, _) = cpva::modal::first_order(system).expect("a first-order form");
+        let setup = start.elapsed().as_secs_f64();
+        // the best of two, as for LAPACK
+        let mut whole = f64::INFINITY;
+        let mut modes = None;
+        for _ in 0..2 {
+            let start = Instant::now();
+            modes = Some(solve(system).expect("modes"));
+            whole = whole.min(start.elapsed().as_secs_f64());
+        }
+        let modes = modes.expect("solved");
+        let solve = (whole - setup).max(0.0);
+        let exact = modes.modes.iter().all(|m| m.lambda.re == 0.0);
+        let path = std::env::temp_dir().join(format!("cpva-first-order-{}.npy", matrix.nrows()));
+        write_npy(&path, &matrix).expect("the matrix written");
+        let reference = std::process::Command::new("python3")
+            .arg(concat!(env!("CARGO_MANIFEST_DIR"), "/scripts/lapack-eig"))
+            .arg(&path)
+            .output();
+        let _ = std::fs::remove_file(&path);
+        print!(
+            "{name}, order {} ({} modes{}): cpva {solve:.2} s (whole solve {whole:.2} s, building the matrix {setup:.2} s)",
+            matrix.nrows(),
+            modes.modes.len(),
+            if exact { ", exactly imaginary" } else { "" }
+        );
+        match reference {
+            Ok(out) if out.status.success() => {
+                let seconds: f64 = String::from_utf8_lossy(&out.stdout)
+                    .trim()
+                    .parse()
+                    .expect("seconds");
+                let ratio = solve / seconds;
+                println!(", LAPACK dgeev {seconds:.2} s: {ratio:.2}x (target {target}x)");
+                if ratio > target {
+                    eprintln!("{name}: {ratio:.2}x LAPACK's time, past the target {target}x");
+                    failed = true;
+                }
+            }
+            _ => println!(", LAPACK not compared (scripts/lapack-eig needs python3 with numpy)"),
+        }
+    }
+    if failed {
+        std::process::exit(1);
+    }
+}
+
+/// `m` as a NumPy `.npy` file (version 1.0, little-endian `f64`, row-major).
+fn write_npy(path: &std::path::Path, m: &nalgebra::DMatrix<f64>) -> std::io::Result<()> {
+    let mut header = format!(
+        "{{'descr': '<f8', 'fortran_order': False, 'shape': ({}, {}), }}",
+        m.nrows(),
+        m.ncols()
+    );
+    // magic (6) + version (2) + length (2) + header, padded to 64 with '\n'
+    while (10 + header.len() + 1) % 64 != 0 {
+        header.push(' ');
+    }
+    header.push('\n');
+    let mut bytes = b"\x93NUMPY\x01\x00".to_vec();
+    bytes.extend_from_slice(&(header.len() as u16).to_le_bytes());
+    bytes.extend_from_slice(header.as_bytes());
+    for i in 0..m.nrows() {
+        for j in 0..m.ncols() {
+            bytes.extend_from_slice(&m[(i, j)].to_le_bytes());
+        }
+    }
+    std::fs::write(path, bytes)
 }

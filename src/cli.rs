@@ -260,8 +260,11 @@ pub enum Command {
     /// flutters) is marked with its growth rate. A layout made only of
     /// groups is solved block by block from its cyclic symmetry (a
     /// thousand absorbers in under a second), any other densely (its cost
-    /// grows as the cube of the absorber count: 0.04 s at 100 absorbers,
-    /// about 11 s at 1000).
+    /// grows as the cube of the absorber count: about 6 s at 1000 on
+    /// these machines, where the stiffness is definite; the general
+    /// route, above that speed or with --damped, takes several times
+    /// longer). On a terminal the dense solve's stage is shown on standard
+    /// error.
     ///
     /// Exit status: 0 printed; 1 the file cannot be read or is invalid, an
     /// unbalanced layout has no relative equilibrium, or the plot cannot be
@@ -1096,6 +1099,21 @@ fn progress_bar(total: usize, what: &'static str, enabled: bool) -> impl FnMut(u
     }
 }
 
+/// The stage a dense modal solve is in, on one line of standard error
+/// (with the seconds since the solve began).
+fn stage_line(enabled: bool) -> impl FnMut(crate::modal::Stage) {
+    let start = std::time::Instant::now();
+    move |stage| {
+        if enabled {
+            let _ = write!(
+                std::io::stderr().lock(),
+                "\r\x1b[2K[{:.1} s] modes: {stage}",
+                start.elapsed().as_secs_f64()
+            );
+        }
+    }
+}
+
 /// The options of `cpva sweep`.
 struct SweepArgs {
     group: usize,
@@ -1192,11 +1210,16 @@ fn modes(file: &Path, args: &ModesArgs, out: &mut dyn Write, err: &mut dyn Write
         let _ = writeln!(err, "error: --plot {}: {e}", plot.display());
         return FAILED;
     }
+    let mut stage = stage_line(args.progress);
     let listed = if args.damped {
-        crate::modal::table::damped(&system)
+        crate::modal::table::damped_reporting(&system, &mut stage)
     } else {
-        crate::modal::table::table(&system)
+        crate::modal::table::table_reporting(&system, &mut stage)
     };
+    if args.progress {
+        // the stage line, cleared
+        let _ = write!(std::io::stderr().lock(), "\r\x1b[2K");
+    }
     let table = match listed {
         Ok(t) => t,
         Err(e) => {

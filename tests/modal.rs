@@ -507,7 +507,10 @@ fn damped_modes_solve_the_damped_equation_and_a_fixed_frame_damper_stabilizes() 
 /// (what the deflation about q = 0 cannot take), and the eigenvalues agree
 /// with a dense Schur decomposition of the whole first-order form
 /// (nalgebra's, without the deflation: its double zero keeps only about
-/// half the digits, the rest agree to round-off).
+/// half the digits, the rest agree to round-off). The solve takes the
+/// skew-symmetric route there (the raised stiffness of
+/// [`modal::about_equilibrium`]), which shares no decomposition with the
+/// Schur form.
 #[test]
 fn an_unbalanced_layout_has_its_modes_about_its_equilibrium() {
     let text = include_str!("../examples/four-bladed-uneven.toml");
@@ -522,6 +525,10 @@ fn an_unbalanced_layout_has_its_modes_about_its_equilibrium() {
     for m in &modes.modes {
         let r = residual(&lin, omega, m.lambda, &m.shape);
         assert!(r < 1e-13, "residual {r:e} at {}", m.lambda);
+        // below the speed where the stiffness loses its definiteness the
+        // raised stiffness K~_rr + g g^T is definite: the skew-symmetric
+        // route, whose eigenvalues are exactly imaginary
+        assert_eq!(m.lambda.re, 0.0, "the skew-symmetric route at {}", m.lambda);
     }
     // the rigid rotation: K v = 0, G v != 0
     let v = &modes.rigid;
@@ -735,4 +742,71 @@ fn the_modal_claims_default_cases_reach_the_special_values() {
             assert!(seen.contains(w), "{id}: no default case has {w}");
         }
     }
+}
+
+/// A dense solve tells its stages in order: about an unbalanced layout's
+/// equilibrium the equilibrium first, then the first-order form of order
+/// `2n - 2`, its decomposition (the skew-symmetric route there), the
+/// shapes; on the general route each cluster of repeated eigenvalues that
+/// needs an invariant subspace is told with how many are done, from 0 to
+/// one less than their number. The stages are what `cpva modes` shows on a
+/// terminal.
+#[test]
+fn a_dense_solve_tells_its_stages_in_order() {
+    use cpva::modal::Stage;
+    let text = include_str!("../examples/four-bladed-uneven.toml");
+    let system = System::from_toml(text).unwrap();
+    let r = 2 * (system.dof() - 1);
+    let mut told = Vec::new();
+    cpva::modal::solve_reporting(&system, &mut |s| told.push(s)).unwrap();
+    assert_eq!(
+        told,
+        [
+            Stage::Equilibrium,
+            Stage::FirstOrder(r),
+            Stage::Decomposition {
+                order: r,
+                skew: true
+            },
+            Stage::Shapes
+        ]
+    );
+    // damped: the general route, and a group's repeated absorber modes
+    // (eight absorbers at one order: the patterns 2, 3, 4 away from the
+    // rotor, 3 and 5 repeated) need their subspaces
+    let system = SystemBuilder::new(50.0, 2.0, 1.0e6, 30.0)
+        .group(8, 0.1, 0.3, 3.0, 0.0)
+        .damping(0.0, 0.5)
+        .build()
+        .unwrap();
+    let r = 2 * (system.dof() - 1);
+    let mut told = Vec::new();
+    cpva::modal::damped_reporting(&system, &mut |s| told.push(s)).unwrap();
+    assert_eq!(told[0], Stage::FirstOrder(r));
+    assert_eq!(
+        told[1],
+        Stage::Decomposition {
+            order: r,
+            skew: false
+        }
+    );
+    assert_eq!(told.last(), Some(&Stage::Shapes));
+    let subspaces: Vec<(usize, usize)> = told
+        .iter()
+        .filter_map(|s| match s {
+            Stage::Subspace { done, total } => Some((*done, *total)),
+            _ => None,
+        })
+        .collect();
+    assert!(!subspaces.is_empty(), "{told:?}");
+    let total = subspaces[0].1;
+    assert_eq!(
+        subspaces,
+        (0..total).map(|d| (d, total)).collect::<Vec<_>>(),
+        "counted from 0 to one less than their number"
+    );
+    assert_eq!(
+        Stage::Subspace { done: 1, total: 4 }.to_string(),
+        "invariant subspaces of repeated eigenvalues, 1 of 4 done"
+    );
 }

@@ -28,10 +28,11 @@
 //! eigen-decomposition is that of a Hermitian matrix, with orthonormal
 //! eigenvectors that span every repeated eigenvalue's eigenspace by
 //! themselves and eigenvalues exactly imaginary; each of its modes is
-//! checked in Eq. (11) against round-off. Elsewhere (above that speed,
-//! with damping, about a relative equilibrium, or where that check fails)
-//! the general route below is taken; [`general`] forces it, for
-//! comparison.
+//! checked in Eq. (11) against round-off. About an unbalanced layout's
+//! relative equilibrium the same holds for the stiffness raised by the
+//! rotation's gyroscopic coupling (see [`about_equilibrium`]). Elsewhere
+//! (above that speed, with damping, or where that check fails) the general
+//! route below is taken; [`general`] forces it, for comparison.
 //!
 //! **Repeated frequencies as subspaces, on the general route.**
 //! Eigenvalues closer than [`CLUSTER`] (relative to the largest) form one
@@ -56,8 +57,13 @@
 //! (Hessenberg reduction, multishift QR with aggressive early deflation,
 //! back-substitution on the Schur form), and per cluster of `k > 1`
 //! eigenvalues one LU of order `n - 1` and `O(n^2 k)` besides. The `modal`
-//! benchmark measures both up to 1000 absorbers (there about 2 s and 8 s
-//! on one core).
+//! benchmark measures both up to 1000 absorbers and, with `-- lapack`,
+//! against LAPACK's general eigen-solver on the same matrix (at 1000
+//! absorbers on one core: the skew-symmetric route 1.0 to 1.1 times
+//! LAPACK's time on two balanced groups, 0.6 to 0.75 times about an
+//! unbalanced layout's equilibrium; the general route about 4 times, most
+//! of it the Schur iteration, which is `faer`'s, and the inverse iteration
+//! of two clusters of 500).
 
 use crate::numeric::Tolerance;
 use crate::system::linear::{Linear, MU, X, Y};
@@ -204,14 +210,79 @@ pub fn of(system: &crate::system::System) -> Result<Modes, ModalError> {
 /// ([`about_equilibrium`]) for an unbalanced one. The first two agree to round-off (`tests/modal.rs`);
 /// the claims use [`of`], `cpva modes` this.
 pub fn solve(system: &crate::system::System) -> Result<Modes, ModalError> {
+    solve_reporting(system, &mut |_| {})
+}
+
+/// [`solve`], telling `progress` each [`Stage`] of a dense solve as it
+/// starts (`cpva modes` shows them: a dense solve of a thousand absorbers
+/// takes seconds).
+pub fn solve_reporting(
+    system: &crate::system::System,
+    progress: &mut dyn FnMut(Stage),
+) -> Result<Modes, ModalError> {
     if !system.is_balanced() {
-        return about_equilibrium(system, false);
+        return equilibrium_modes(system, false, progress);
     }
     match cyclic::modes(system) {
         Ok(c) => Ok(c.to_modes(system)),
         // not symmetric, or a block the reduced solve could not take: the
         // dense solver decides
-        Err(_) => of(system),
+        Err(_) => modes_of(
+            &Linear::of(system),
+            system.rotor.speed,
+            false,
+            None,
+            Route::Fastest,
+            progress,
+        ),
+    }
+}
+
+/// A step of a dense modal solve, told as it starts.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Stage {
+    /// The relative equilibrium of an unbalanced layout (Newton's steps).
+    Equilibrium,
+    /// The mass-normalized first-order form, of this order.
+    FirstOrder(usize),
+    /// Its eigen-decomposition: by the skew-symmetric route (`true`) or
+    /// the general one.
+    Decomposition {
+        /// The order of the matrix.
+        order: usize,
+        /// The skew-symmetric route.
+        skew: bool,
+    },
+    /// The invariant subspace of a cluster of repeated eigenvalues: the
+    /// `(done + 1)`-th of `total` (the general route).
+    Subspace {
+        /// Clusters done.
+        done: usize,
+        /// Clusters that need one.
+        total: usize,
+    },
+    /// The mode shapes in the model's coordinates.
+    Shapes,
+}
+
+impl std::fmt::Display for Stage {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Stage::Equilibrium => write!(f, "the relative equilibrium"),
+            Stage::FirstOrder(order) => write!(f, "the first-order form (order {order})"),
+            Stage::Decomposition { order, skew: true } => write!(
+                f,
+                "eigen-decomposition of order {order}, skew-symmetric route"
+            ),
+            Stage::Decomposition { order, skew: false } => {
+                write!(f, "eigen-decomposition of order {order}, general route")
+            }
+            Stage::Subspace { done, total } => write!(
+                f,
+                "invariant subspaces of repeated eigenvalues, {done} of {total} done"
+            ),
+            Stage::Shapes => write!(f, "the mode shapes"),
+        }
     }
 }
 
@@ -226,7 +297,7 @@ pub fn solve(system: &crate::system::System) -> Result<Modes, ModalError> {
 /// coordinate, and `K~ e_1 = G~ e_1 = 0` for a balanced layout. Time is
 /// scaled by `s = sqrt(|K~| + |G~|^2)`.
 pub fn modes(lin: &Linear, omega: f64) -> Result<Modes, ModalError> {
-    modes_of(lin, omega, false, None, Route::Fastest)
+    modes_of(lin, omega, false, None, Route::Fastest, &mut |_| {})
 }
 
 /// The modes of the undamped system of `lin` at speed `omega`, as
@@ -235,7 +306,7 @@ pub fn modes(lin: &Linear, omega: f64) -> Result<Modes, ModalError> {
 /// positive definite): the two routes share no eigen-decomposition, which is
 /// what `tests/modal.rs` and the `modal` benchmark compare.
 pub fn general(lin: &Linear, omega: f64) -> Result<Modes, ModalError> {
-    modes_of(lin, omega, false, None, Route::General)
+    modes_of(lin, omega, false, None, Route::General, &mut |_| {})
 }
 
 /// Which eigen-solver [`modes_of`] may use.
@@ -256,8 +327,16 @@ enum Route {
 /// damper acts on `mu`). The eigenvalues leave the imaginary axis: `Re
 /// lambda < 0` is the decay rate of a stable mode.
 pub fn damped(system: &crate::system::System) -> Result<Modes, ModalError> {
+    damped_reporting(system, &mut |_| {})
+}
+
+/// [`damped`], telling `progress` each [`Stage`] as it starts.
+pub fn damped_reporting(
+    system: &crate::system::System,
+    progress: &mut dyn FnMut(Stage),
+) -> Result<Modes, ModalError> {
     if !system.is_balanced() {
-        return about_equilibrium(system, true);
+        return equilibrium_modes(system, true, progress);
     }
     modes_of(
         &Linear::of(system),
@@ -265,6 +344,7 @@ pub fn damped(system: &crate::system::System) -> Result<Modes, ModalError> {
         true,
         None,
         Route::General,
+        progress,
     )
 }
 
@@ -275,10 +355,16 @@ pub fn damped(system: &crate::system::System) -> Result<Modes, ModalError> {
 /// the whole offset configuration: `v = (z x c0, 1, 0)`, with `c0` the
 /// rotor's centre at rest, and `K v = 0` but `G v != 0`, so `lambda = 0`
 /// is still double with the one eigenvector `v` and a Jordan chain `(w,
-/// v)` with `K w = -Omega G v`. It is removed exactly as for a balanced
-/// layout, in coordinates whose rotation is `v` (see [`modes`]): the
-/// invariant plane of the chain is split off by a change of basis of the
-/// first-order form, which leaves its other `2n - 2` eigenvalues. With
+/// v)` with `K w = -Omega G v`. It is removed exactly, in coordinates
+/// whose rotation is `v`, mass-normalized as in [`modes`]: there the
+/// rotation's row of Eq. (11) gives `lambda x_0 = g^T x_r` (`g = G~ e_1`),
+/// and the other rows are the gyroscopic system
+/// `(lambda^2 + lambda G~_rr + K~_rr + g g^T) x_r = 0`, whose `2n - 2`
+/// eigenvalues are the others.
+/// Its stiffness is positive definite where the equilibrium is stable
+/// below the speed where `K~_rr` loses its definiteness, and there the
+/// skew-symmetric route of [`modes`] applies (exactly imaginary
+/// eigenvalues, orthonormal eigenvectors); elsewhere the general one. With
 /// `damped`, a bearing damper is refused (the offset rotor then whirls in
 /// the fixed frame and has no relative equilibrium); the undamped model
 /// leaves the dampers out, as for a balanced layout. [`Modes::equilibrium`]
@@ -289,42 +375,104 @@ pub fn about_equilibrium(
     system: &crate::system::System,
     damped: bool,
 ) -> Result<Modes, ModalError> {
+    equilibrium_modes(system, damped, &mut |_| {})
+}
+
+fn equilibrium_modes(
+    system: &crate::system::System,
+    damped: bool,
+    progress: &mut dyn FnMut(Stage),
+) -> Result<Modes, ModalError> {
     if damped && system.rotor.bearing_damping != 0.0 {
         return Err(ModalError::DampedImbalance(system.rotor.bearing_damping));
     }
-    let (q0, _) = crate::system::lagrangian::relative_equilibrium(system)
-        .map_err(ModalError::NoEquilibrium)?;
-    let lin = Linear::at(system, &q0);
-    let n = system.dof();
-    let mut v = DVector::zeros(n);
-    v[X] = -q0[Y];
-    v[Y] = q0[X];
-    v[MU] = 1.0;
-    let mut modes = modes_of(&lin, system.rotor.speed, damped, Some(&v), Route::General)?;
+    progress(Stage::Equilibrium);
+    let (q0, lin, v) = offset_rotation(system)?;
+    let mut modes = modes_of(
+        &lin,
+        system.rotor.speed,
+        damped,
+        Some(&v),
+        Route::Fastest,
+        progress,
+    )?;
     modes.equilibrium = Some(q0);
     Ok(modes)
 }
 
-fn modes_of(
+/// An unbalanced layout's relative equilibrium `q0`, the linearization
+/// there and its rigid rotation `v = (z x c0, 1, 0)`.
+fn offset_rotation(
+    system: &crate::system::System,
+) -> Result<(Vec<f64>, Linear, DVector<f64>), ModalError> {
+    let (q0, _) = crate::system::lagrangian::relative_equilibrium(system)
+        .map_err(ModalError::NoEquilibrium)?;
+    let lin = Linear::at(system, &q0);
+    let mut v = DVector::zeros(system.dof());
+    v[X] = -q0[Y];
+    v[Y] = q0[X];
+    v[MU] = 1.0;
+    Ok((q0, lin, v))
+}
+
+/// The real first-order matrix of order `2n - 2` that the dense modal
+/// solve of the undamped `system` decomposes (about its relative
+/// equilibrium if it is unbalanced): mass-normalized, in the scaled time of
+/// [`modes`], with the rigid rotation's plane split off; its eigenvalues
+/// times the returned time scale `s` are the modes' `lambda`. For
+/// comparing the solve with another eigen-solver on the same matrix (the
+/// `modal` benchmark does, against LAPACK's).
+pub fn first_order(system: &crate::system::System) -> Result<(DMatrix<f64>, f64), ModalError> {
+    let omega = system.rotor.speed;
+    let reduced = if system.is_balanced() {
+        reduce(&Linear::of(system), omega, false, None)?
+    } else {
+        let (_, lin, v) = offset_rotation(system)?;
+        reduce(&lin, omega, false, Some(&v))?
+    };
+    Ok((reduced.reduced, reduced.s))
+}
+
+/// The scaled first-order form [`modes_of`] decomposes, with what it
+/// takes to turn its eigenvectors back into mode shapes.
+struct Reduced {
+    /// The order `2n - 2` matrix without the rotation and its rate.
+    reduced: DMatrix<f64>,
+    /// The offset rigid rotation `v` (about a relative equilibrium): the
+    /// coordinates `q = T q'` with `T = I + (v - e_mu) e_mu^T`.
+    transform: Option<DVector<f64>>,
+    /// The coordinates' order, the rotation first.
+    order: Vec<usize>,
+    /// The Cholesky factor of the permuted mass matrix.
+    l: DMatrix<f64>,
+    /// The mass-normalized gyroscopic matrix `G~`.
+    gt: DMatrix<f64>,
+    /// The time scale `s`.
+    s: f64,
+}
+
+fn reduce(
     lin: &Linear,
     omega: f64,
     damped: bool,
     rigid: Option<&DVector<f64>>,
-    route: Route,
-) -> Result<Modes, ModalError> {
+) -> Result<Reduced, ModalError> {
     let n = lin.M.nrows();
     // an offset rigid rotation v: the coordinates q = T q' with T = I + (v
     // - e_mu) e_mu^T make it the rotation of q', and every matrix X becomes
-    // T^T X T
-    let transform = rigid.map(|v| {
-        let mut t = DMatrix::identity(n, n);
-        t.set_column(MU, v);
-        t
-    });
+    // T^T X T: X with its column mu replaced by X v, then its row mu by
+    // v^T of that (a rank-one change, O(n^2))
+    let transform = rigid.cloned();
     let moved;
     let lin = match &transform {
-        Some(t) => {
-            let c = |m: &DMatrix<f64>| t.transpose() * m * t;
+        Some(v) => {
+            let c = |m: &DMatrix<f64>| {
+                let mut y = m.clone();
+                y.set_column(MU, &(m * v));
+                let row = v.transpose() * &y;
+                y.set_row(MU, &row);
+                y
+            };
             moved = Linear {
                 M: c(&lin.M),
                 G: c(&lin.G),
@@ -407,41 +555,77 @@ fn modes_of(
             reduced[(n - 1 + i, n - 1 + j)] = -gt[(i + 1, j + 1)] / s;
         }
     }
-    // with G~ e_1 = g != 0 (an offset rotation), the Jordan chain of the
-    // double zero is (e_1, 0), (w, e_1) with K~ w = -g: in the basis with
-    // (w, e_1) for the rate, the plane is invariant again, and the
-    // remaining matrix differs from the deleted one only in its upper
-    // right block, I - w g^T
-    let chain = if offset {
-        let g_r = DVector::from_fn(n - 1, |i, _| gt[(i + 1, 0)] / s);
-        let k_r = DMatrix::from_fn(n - 1, n - 1, |i, j| kt[(i + 1, j + 1)] / (s * s));
-        let w = -k_r.lu().solve(&g_r).ok_or_else(|| {
-            ModalError::NoEquilibrium(
-                "the stiffness without the rigid rotation is singular: a second zero eigenvalue"
-                    .into(),
-            )
-        })?;
+    // with G~ e_1 = g != 0 (an offset rotation; the rotation's row of G~
+    // is -g^T, its skew part's, as no damper acts on the rigid rotation)
+    // the rotation's row of the scaled Eq. (11) gives lambda x_0 = g^T x_r
+    // for lambda != 0, and the other rows then read (lambda^2 + lambda
+    // G~_rr + K~_rr + g g^T) x_r = 0: a gyroscopic system of its own, the
+    // stiffness raised by g g^T, whose first-order form has no zero
+    // eigenvalue (K~_rr is positive definite off the rotation where the
+    // equilibrium is stable, and g g^T only adds to it) and is
+    // skew-symmetric in the right coordinates where K~_rr + g g^T is
+    // definite; the double zero with its Jordan chain is what is left out.
+    // Written with the row and the column of G~ as they are
+    if offset {
         for i in 0..n - 1 {
             for j in 0..n - 1 {
-                reduced[(i, n - 1 + j)] -= w[i] * g_r[j];
+                reduced[(n - 1 + i, j)] += gt[(i + 1, 0)] * gt[(0, j + 1)] / (s * s);
             }
         }
-        Some((w, g_r))
-    } else {
-        None
-    };
+    }
+    Ok(Reduced {
+        reduced,
+        transform,
+        order,
+        l,
+        gt,
+        s,
+    })
+}
+
+fn modes_of(
+    lin: &Linear,
+    omega: f64,
+    damped: bool,
+    rigid: Option<&DVector<f64>>,
+    route: Route,
+    progress: &mut dyn FnMut(Stage),
+) -> Result<Modes, ModalError> {
+    let n = lin.M.nrows();
+    progress(Stage::FirstOrder(2 * (n - 1)));
+    let Reduced {
+        reduced,
+        transform,
+        order,
+        l,
+        gt,
+        s,
+    } = reduce(lin, omega, damped, rigid)?;
+    let r = 2 * (n - 1);
     let scale = inf(&reduced).max(1.0);
     // undamped and balanced with a positive definite reduced stiffness
     // (at low enough speed): the skew-symmetric route, whose
     // eigenvectors span every cluster's eigenspace by themselves
     let skew = match route {
-        Route::Fastest if !damped && !offset => skew_route(&reduced),
+        Route::Fastest if !damped => {
+            progress(Stage::Decomposition {
+                order: r,
+                skew: true,
+            });
+            skew_route(&reduced)
+        }
         _ => None,
     };
     let exact = skew.is_some();
     let (values, vectors) = match skew {
         Some(solved) => solved,
-        None => eigen(&reduced)?,
+        None => {
+            progress(Stage::Decomposition {
+                order: r,
+                skew: false,
+            });
+            eigen(&reduced)?
+        }
     };
     // sorted by the imaginary part, then the real part
     let mut by_im: Vec<usize> = (0..r).collect();
@@ -472,16 +656,23 @@ fn modes_of(
     // a cluster's subspace, kept for its mirror: the matrix is real, so the
     // cluster at the conjugate eigenvalue has the conjugate vectors
     let mut solved: Vec<(C64, Vec<Pair>)> = Vec::new();
+    let finite = |i: usize| {
+        vectors
+            .column(by_im[i])
+            .iter()
+            .all(|v| v.re.is_finite() && v.im.is_finite())
+    };
+    let direct = |members: &[usize]| exact || (members.len() == 1 && finite(members[0]));
+    let total = clusters.iter().filter(|m| !direct(m)).count();
+    let mut done = 0;
     for (ci, members) in clusters.iter().enumerate() {
         let count = members.len();
         let mean = members.iter().map(|&i| lambdas[i]).sum::<C64>() / count as f64;
-        let finite = |i: usize| {
-            vectors
-                .column(by_im[i])
-                .iter()
-                .all(|v| v.re.is_finite() && v.im.is_finite())
-        };
-        let pairs = if exact || (count == 1 && finite(members[0])) {
+        if !direct(members) {
+            progress(Stage::Subspace { done, total });
+            done += 1;
+        }
+        let pairs = if direct(members) {
             members
                 .iter()
                 .map(|&i| {
@@ -524,21 +715,13 @@ fn modes_of(
     } else {
         neighbourhoods(&reduced, &clusters, found, largest, SUBSPACE.bound(scale))
     };
+    progress(Stage::Shapes);
     let mut x = DMatrix::from_element(n, lambdas.len(), C64::new(0.0, 0.0));
     for (slot, ((scaled, z), _)) in found.iter().enumerate() {
         // x: the rotation from the first row of the scaled Eq. (11),
-        // lambda x_0 + (G~ x)_0 / s = 0 (its stiffness row vanishes)
+        // lambda x_0 + (G~ x)_0 / s = 0 (its stiffness row vanishes; G~'s
+        // row vanishes too for a balanced layout)
         let mut g_row = C64::new(0.0, 0.0);
-        if let Some((w, g_r)) = &chain {
-            // the rate along the chain, v_1 = g^T y_v / lambda, then x_r =
-            // y_x + w v_1 and x_0 = v_1 / lambda
-            let v1 = (0..n - 1).map(|i| g_r[i] * z[n - 1 + i]).sum::<C64>() / scaled;
-            for i in 1..n {
-                x[(i, slot)] = z[i - 1] + w[i - 1] * v1;
-            }
-            x[(0, slot)] = v1 / scaled;
-            continue;
-        }
         for i in 1..n {
             x[(i, slot)] = z[i - 1];
             g_row += gt[(0, i)] / s * z[i - 1];
@@ -555,8 +738,13 @@ fn modes_of(
             for (i, &o) in order.iter().enumerate() {
                 phi[o] = y[(i, slot)];
             }
-            if let Some(t) = &transform {
-                phi = t.map(|v| C64::new(v, 0.0)) * phi;
+            if let Some(v) = &transform {
+                // phi = T phi' = phi' + (v - e_mu) phi'_mu
+                let rotation = phi[MU];
+                for i in (0..n).filter(|&i| i != MU) {
+                    phi[i] += rotation * v[i];
+                }
+                phi[MU] = rotation * v[MU];
             }
             let norm = phi.norm();
             Mode {

@@ -67,7 +67,15 @@ fn eigenvalue_roundoff(n: usize, separation: f64, largest: f64) -> f64 {
 
 /// The listed modes of a layout at its own speed.
 pub fn table(system: &System) -> Result<Table, ModalError> {
-    let modes = super::solve(system)?;
+    table_reporting(system, &mut |_| {})
+}
+
+/// [`table`], telling `progress` each stage of a dense solve as it starts.
+pub fn table_reporting(
+    system: &System,
+    progress: &mut dyn FnMut(super::Stage),
+) -> Result<Table, ModalError> {
+    let modes = super::solve_reporting(system, progress)?;
     Ok(list(system, &modes))
 }
 
@@ -75,7 +83,15 @@ pub fn table(system: &System) -> Result<Table, ModalError> {
 /// the paper, [`super::damped`]): `growth` is then the (negative) decay
 /// rate of each stable mode.
 pub fn damped(system: &System) -> Result<Table, ModalError> {
-    let modes = super::damped(system)?;
+    damped_reporting(system, &mut |_| {})
+}
+
+/// [`damped`], telling `progress` each stage as it starts.
+pub fn damped_reporting(
+    system: &System,
+    progress: &mut dyn FnMut(super::Stage),
+) -> Result<Table, ModalError> {
+    let modes = super::damped_reporting(system, progress)?;
     Ok(Table {
         damped: true,
         ..list(system, &modes)

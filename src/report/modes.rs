@@ -63,12 +63,33 @@ pub fn text(system: &System, table: &Table) -> String {
     );
     if let Some(q0) = &table.equilibrium {
         let names = system.coordinates();
-        let at: Vec<String> = names
+        let mut at: Vec<String> = names
             .iter()
             .zip(q0)
             .filter(|(_, v)| **v != 0.0)
             .map(|(n, v)| format!("{n} = {v:.6e}"))
             .collect();
+        // past a dozen coordinates, the rotor's and the arcs' range (every
+        // value is in --json)
+        if at.len() > 12 {
+            let arcs = &q0[3.min(q0.len())..];
+            let (low, high) = arcs
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
+                    (l.min(*v), h.max(*v))
+                });
+            at = names
+                .iter()
+                .zip(q0)
+                .take(3)
+                .filter(|(_, v)| **v != 0.0)
+                .map(|(n, v)| format!("{n} = {v:.6e}"))
+                .collect();
+            at.push(format!(
+                "the {} arcs from {low:.6e} to {high:.6e} m, each in --json",
+                arcs.len()
+            ));
+        }
         let _ = writeln!(
             s,
             "the layout is unbalanced: linearized about its relative equilibrium q0 ({}), where the rigid-body rotation turns the offset configuration, (z x c0, 1, 0) (beyond the paper)",
