@@ -514,8 +514,20 @@ fn damped_modes_solve_the_damped_equation_and_a_fixed_frame_damper_stabilizes() 
 #[test]
 fn an_unbalanced_layout_has_its_modes_about_its_equilibrium() {
     let text = include_str!("../examples/four-bladed-uneven.toml");
-    let system = cpva::system::System::from_toml(text).unwrap();
-    assert!(!system.is_balanced());
+    let example = cpva::system::System::from_toml(text).unwrap();
+    assert!(!example.is_balanced());
+    // at the file's speed (the skew-symmetric route), near the bearing
+    // critical speed (a fluttering pair) and above it (the general route:
+    // the stiffness is no longer definite)
+    for (speed, skew) in [(example.rotor.speed, true), (140.0, false), (200.0, false)] {
+        let mut system = example.clone();
+        system.rotor.speed = speed;
+        unbalanced_modes_agree(&system, skew);
+    }
+}
+
+fn unbalanced_modes_agree(system: &System, skew: bool) {
+    let system = system.clone();
     let modes = modal::about_equilibrium(&system, false).expect("an equilibrium");
     let q0 = modes.equilibrium.clone().expect("about q0");
     let lin = Linear::at(&system, &q0);
@@ -525,11 +537,17 @@ fn an_unbalanced_layout_has_its_modes_about_its_equilibrium() {
     for m in &modes.modes {
         let r = residual(&lin, omega, m.lambda, &m.shape);
         assert!(r < 1e-13, "residual {r:e} at {}", m.lambda);
-        // below the speed where the stiffness loses its definiteness the
-        // raised stiffness K~_rr + g g^T is definite: the skew-symmetric
-        // route, whose eigenvalues are exactly imaginary
-        assert_eq!(m.lambda.re, 0.0, "the skew-symmetric route at {}", m.lambda);
     }
+    // below the speed where the stiffness loses its definiteness the raised
+    // stiffness K~_rr + g g^T is definite: the skew-symmetric route, whose
+    // eigenvalues are exactly imaginary; above it the general route's are
+    // not all
+    assert_eq!(
+        modes.modes.iter().all(|m| m.lambda.re == 0.0),
+        skew,
+        "the skew-symmetric route at {} rad/s",
+        omega
+    );
     // the rigid rotation: K v = 0, G v != 0
     let v = &modes.rigid;
     let k = lin.stiffness(omega);
