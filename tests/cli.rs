@@ -1579,3 +1579,125 @@ fn tolerance_ranks_the_imperfections_of_a_users_file() {
     ]);
     assert_eq!(out.status.code(), Some(1));
 }
+
+/// A fuzz over the accepted extremes of a system file: each field of
+/// `examples/four-bladed-3-5.toml` at each end of what the file check
+/// accepts (masses, inertia, stiffness and lengths 1e-12 and 1e12 SI, an
+/// order 1e-2 and 1e3, angles of a million degrees, one absorber in a
+/// group), one at a time and in seeded combinations. `model`, `modes` and
+/// `response` either answer (exit 0, no `NaN` or `inf` in what they print)
+/// or refuse in the file's terms (exit 1, naming a field or the layout,
+/// nothing on standard output); never a panic.
+#[test]
+fn every_accepted_extreme_is_served_or_refused_in_the_files_terms() {
+    let dir = scratch("extremes");
+    let base = std::fs::read_to_string("examples/four-bladed-3-5.toml").unwrap();
+    // (the line's start, its occurrence, the two ends)
+    let fields: [(&str, usize, [&str; 2]); 11] = [
+        ("mass =", 0, ["1e-12", "1e12"]),
+        ("inertia =", 0, ["1e-12", "1e12"]),
+        ("bearing_stiffness =", 0, ["1e-12", "1e12"]),
+        ("mass =", 1, ["1e-12", "1e12"]),
+        ("pivot_radius =", 0, ["1e-12", "1e12"]),
+        ("tuning_order =", 0, ["0.01", "1000.0"]),
+        ("offset_deg =", 0, ["1e6", "-1e6"]),
+        ("count =", 0, ["1", "1000"]),
+        ("radius =", 0, ["1e-12", "1e12"]),
+        ("n =", 0, ["1", "1000"]),
+        ("speed =", 0, ["1e-12", "1e12"]),
+    ];
+    let with = |choice: &[Option<usize>]| -> String {
+        let mut seen = vec![0usize; fields.len()];
+        base.lines()
+            .map(|line| {
+                for (f, (start, nth, ends)) in fields.iter().enumerate() {
+                    if line.starts_with(start) {
+                        let k = seen[f];
+                        seen[f] += 1;
+                        if k == *nth
+                            && let Some(end) = choice[f]
+                        {
+                            return format!("{start} {}", ends[end]);
+                        }
+                    }
+                }
+                line.to_string()
+            })
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    let mut files = Vec::new();
+    for f in 0..fields.len() {
+        for end in 0..2 {
+            let mut choice = vec![None; fields.len()];
+            choice[f] = Some(end);
+            files.push(choice);
+        }
+    }
+    // seeded combinations: each field at its base value or one end
+    let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
+    for _ in 0..12 {
+        let choice: Vec<Option<usize>> = (0..fields.len())
+            .map(|_| {
+                state = state
+                    .wrapping_mul(6_364_136_223_846_793_005)
+                    .wrapping_add(1_442_695_040_888_963_407);
+                match (state >> 33) % 4 {
+                    0 => Some(0),
+                    1 => Some(1),
+                    _ => None,
+                }
+            })
+            .collect();
+        files.push(choice);
+    }
+    let mut answered = 0;
+    for (k, choice) in files.iter().enumerate() {
+        let contents = with(choice);
+        // every layout here is balanced but for a group of one absorber
+        let single = choice[7] == Some(0);
+        let file = dir.join(format!("f{k}.toml"));
+        std::fs::write(&file, &contents).unwrap();
+        for command in ["model", "modes", "response"] {
+            let out = cpva(&[command, file.to_str().unwrap()]);
+            let stdout = text(&out.stdout);
+            let stderr = text(&out.stderr);
+            let case = format!("{command} on\n{contents}\n{stderr}");
+            assert!(!stderr.contains("panicked"), "{case}");
+            match out.status.code() {
+                Some(0) => {
+                    answered += 1;
+                    for bad in ["NaN", "inf"] {
+                        assert!(!stdout.contains(bad), "{bad} in {case}\n{stdout}");
+                    }
+                    if command == "modes" {
+                        assert_eq!(
+                            stdout.contains("the layout is unbalanced"),
+                            single,
+                            "balanced unless a group has one absorber: {case}\n{stdout}"
+                        );
+                    }
+                }
+                Some(1) => {
+                    assert!(stdout.is_empty(), "{case}");
+                    assert!(
+                        [
+                            "rotor.",
+                            "groups[",
+                            "absorbers[",
+                            "substructures.",
+                            "the layout"
+                        ]
+                        .iter()
+                        .any(|n| stderr.contains(n)),
+                        "a refusal names a field or the layout: {case}"
+                    );
+                }
+                other => panic!("exit {other:?}: {case}"),
+            }
+        }
+    }
+    // most of the extremes are served, not refused
+    assert!(answered > files.len(), "{answered} answers");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -182,6 +182,10 @@ pub enum ModalError {
     /// The relative equilibrium of an unbalanced layout was not found.
     #[error("no relative equilibrium: {0}")]
     NoEquilibrium(String),
+    /// A balanced layout whose rigid rotation is lost in the round-off of
+    /// its matrices (arms far longer than the rest of the system).
+    #[error("{0}")]
+    LostRotation(String),
     /// The reduced matrix has a zero eigenvalue: a second rigid-body motion.
     #[error("a zero eigenvalue besides the rigid-body rotation (|lambda| = {0:e})")]
     ExtraZero(f64),
@@ -234,7 +238,31 @@ pub fn solve_reporting(
             None,
             Route::Fastest,
             progress,
-        ),
+        )
+        .map_err(|e| lost_rotation(system, e)),
+    }
+}
+
+/// A balanced layout whose rigid rotation the dense solve cannot tell from
+/// round-off (its column of `K` and `G` is a cancellation of terms that
+/// grow with the arms): said in the file's terms, with the longest arm.
+fn lost_rotation(system: &crate::system::System, e: ModalError) -> ModalError {
+    match e {
+        ModalError::Unbalanced {
+            stiffness,
+            gyroscopic,
+        } => {
+            let longest = system
+                .absorbers
+                .iter()
+                .max_by(|a, b| a.arm().total_cmp(&b.arm()));
+            let (arm, origin) =
+                longest.map_or((0.0, String::new()), |a| (a.arm(), a.origin.clone()));
+            ModalError::LostRotation(format!(
+                "the layout is balanced, but the modal solve cannot tell its rigid rotation from round-off (|K e_mu| = {stiffness:.1e}, |G e_mu| = {gyroscopic:.1e} of the matrices): its arms are too long for the rest of the system in double precision (the longest, pivot_radius + path_radius = {arm:.6e} m, at {origin}); the modes are not computed"
+            ))
+        }
+        other => other,
     }
 }
 
@@ -346,6 +374,7 @@ pub fn damped_reporting(
         Route::General,
         progress,
     )
+    .map_err(|e| lost_rotation(system, e))
 }
 
 /// The modes of an unbalanced layout about its relative equilibrium `q0`

@@ -90,6 +90,9 @@ pub fn text(system: &System, table: &Table) -> String {
                 arcs.len()
             ));
         }
+        if at.is_empty() {
+            at.push("every coordinate 0".into());
+        }
         let _ = writeln!(
             s,
             "the layout is unbalanced: linearized about its relative equilibrium q0 ({}), where the rigid-body rotation turns the offset configuration, (z x c0, 1, 0) (beyond the paper)",

@@ -579,7 +579,10 @@ impl System {
                 group.tuning_order,
             )?;
             for i in 0..group.count {
-                let angle = (group.offset_deg.to_radians()
+                // the degrees reduced to one turn first (exactly: a
+                // floating-point remainder is exact), so that an offset of
+                // a million degrees keeps the even spacing to round-off
+                let angle = (group.offset_deg.rem_euclid(360.0).to_radians()
                     + TAU * f64::from(i) / f64::from(group.count))
                 .rem_euclid(TAU);
                 absorbers.push(Absorber {
@@ -606,7 +609,7 @@ impl System {
                 mass: a.mass,
                 pivot_radius: a.pivot_radius,
                 path_radius: path,
-                angle: a.angle_deg.to_radians().rem_euclid(TAU),
+                angle: a.angle_deg.rem_euclid(360.0).to_radians().rem_euclid(TAU),
                 damping: a.damping,
             });
         }
