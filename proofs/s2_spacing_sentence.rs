@@ -37,7 +37,7 @@ static META: Meta = Meta {
     id: "s2-spacing-sentence",
     title: "which turn brings substructure k to the place of k + 1",
     source: Source {
-        equation: "",
+        equation: "after Eq. (2)",
         section: "§2",
     },
     statement: r"\text{turned by } 2\pi/N\text{, substructure } k \text{ reaches the place of substructure } k + 1 \text{ (mod } N\text{)}",

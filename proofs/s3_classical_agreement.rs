@@ -82,7 +82,7 @@ static MODES_META: Meta = Meta {
     id: "s3-classical-modes",
     title: "the rotational modes are the purely rotational model's",
     source: Source {
-        equation: "",
+        equation: "after Eq. (23)",
         section: "§3.2",
     },
     statement: r"\text{the full model's rotational modes, with the rotor free to translate, are the } d \text{ roots of } J_r + \textstyle\sum_g N_g I_g(\nu) = 0,\ I_g(\nu) = m_g (l_g + r_g)^2 \frac{n_g^2}{n_g^2 - \nu^2} \text{ over the groups at } d \text{ distinct orders}",

@@ -31,7 +31,7 @@ static META: Meta = Meta {
     id: "s3-higher-harmonic",
     title: "groups at N -+ 1 leave A_j and B_j of a higher harmonic, by the law off tuning",
     source: Source {
-        equation: "",
+        equation: "after Eq. (18)",
         section: "§3.1",
     },
     statement: r"\text{for } j \ge 2 \text{, groups of } N_g \ge 3 \text{ at } N \pm 1 \text{ leave } |A_j|, |B_j| \text{ at } |1/(1 - t)| \text{ of the locked rotor's, } t \text{ the two groups' coupling terms at } jN \mp 1",

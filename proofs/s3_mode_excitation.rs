@@ -61,7 +61,7 @@ static META: Meta = Meta {
     id: "s3-mode-excitation",
     title: "the in-plane force reaches only translational modes, the torque only rotational ones",
     source: Source {
-        equation: "",
+        equation: "after Eqs. (14), (18), (23)",
         section: "§3.1, §3.2",
     },
     statement: r"\text{translational: } \bar\phi^T (0, 0, T) = 0,\ \text{no net absorber torque; rotational: } \bar\phi^T (F_x, F_y, 0) = 0,\ \text{no net absorber force; absorber modes: neither load, neither reaction}",

@@ -35,7 +35,7 @@ static META: Meta = Meta {
     id: "s3-mode-shapes",
     title: "whirl, phases and orders of the three mode types",
     source: Source {
-        equation: "",
+        equation: "after Eq. (13)",
         section: "§3.1",
     },
     statement: r"\text{translational: } x = \pm i y \text{ and } s_i \propto e^{\mp i\beta_i} \text{ within a group; rotational: a group's absorbers alike; absorber modes at } n_g\Omega",

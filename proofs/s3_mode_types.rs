@@ -42,7 +42,7 @@ static META: Meta = Meta {
     id: "s3-mode-types",
     title: "three mode types, and no mixed mode",
     source: Source {
-        equation: "",
+        equation: "after Eq. (11)",
         section: "§3",
     },
     statement: r"\text{every mode of a layout of balanced groups } (N_g \ge 2) \text{ is rotational (the rotor does not translate), translational (it does not turn) or an absorber mode (it is at rest); one absorber retuned, some mode is mixed}",

@@ -21,7 +21,7 @@ static META: Meta = Meta {
     id: "s3-rotation-tuning",
     title: "one group at jN removes the rotation at harmonic j",
     source: Source {
-        equation: "",
+        equation: "after Eq. (23)",
         section: "§3.2",
     },
     statement: r"\text{on the full model, with the rotor free to translate, one group tuned to } jN \text{ makes } E_j = 0 \text{, at any speed and for any forces}",

@@ -54,7 +54,7 @@ static META: Meta = Meta {
     id: "s3-single-group",
     title: "one group at N - 1 leaves the other whirl, changed; two groups remove harmonic 1",
     source: Source {
-        equation: "",
+        equation: "after Eq. (18)",
         section: "§3.1",
     },
     statement: r"\text{one group at } N - 1 \text{ leaves } R_1 = \frac{|B_1^{lock}| / |1 - t_B|}{\sqrt{|A_1^{lock}|^2 + |B_1^{lock}|^2}},\ t_B = -\frac{N_g m_g N^3 \Omega^2}{8 (k_r - m_{tot} N^2 \Omega^2)} \text{, of the translation at harmonic 1 (a group at } N + 1 \text{: } A_1 \text{ and } B_1 \text{ exchanged, } t_A = -t_B\text{); two groups at } N \pm 1 \text{ leave none}",

@@ -44,7 +44,7 @@ static META: Meta = Meta {
     id: "s3-translation-orders",
     title: "in steady state the rotor translates only at orders jN -+ 1, order 1 included",
     source: Source {
-        equation: "",
+        equation: "after Eq. (13)",
         section: "§3.1",
     },
     statement: r"\text{the steady translation } (x, y) \text{ vanishes at every order but } jN \pm 1,\ j \ge 0 \text{ (order 1 included)}",

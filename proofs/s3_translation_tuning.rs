@@ -41,7 +41,7 @@ static META: Meta = Meta {
     id: "s3-translation-tuning",
     title: "groups at jN - 1 and jN + 1 remove the translation at harmonic j",
     source: Source {
-        equation: "",
+        equation: "after Eq. (18)",
         section: "§3.1",
     },
     statement: r"\text{on the full model, a group tuned to } jN-1 \text{ makes } A_j = 0 \text{ and one tuned to } jN+1 \text{ makes } B_j = 0 \text{, at any speed and for any forces}",

@@ -62,7 +62,7 @@ static META: Meta = Meta {
     id: "s3-whirl-excitation",
     title: "a circular force drives only the translational modes of its own whirl",
     source: Source {
-        equation: "",
+        equation: "after Eq. (13)",
         section: "§3.1",
     },
     statement: r"\bar\phi_i^T \mathbf F = 0 \text{ for a translational mode with } x_i = -\tau i y_i \text{ and a force with } F_x = \tau i F_y\text{; with } x_i = \tau i y_i \text{ it is } \sqrt 2 \text{ times the forcing by the force along the line } F_x = F_y",

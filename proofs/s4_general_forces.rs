@@ -33,7 +33,7 @@ static META: Meta = Meta {
     id: "s4-general-forces",
     title: "any force at a tuned order is cancelled",
     source: Source {
-        equation: "",
+        equation: "after Eq. (23)",
         section: "§4",
     },
     statement: r"\text{a group of } N_g \ge 3 \text{ tuned to an order } n \ge 2 \text{ holds the rotor still at } n\Omega \text{ for any } F_x, F_y, T \text{ at that order}",

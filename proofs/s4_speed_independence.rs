@@ -28,7 +28,7 @@ static META: Meta = Meta {
     id: "s4-speed-independence",
     title: "a tuned group's cancellation holds at every speed",
     source: Source {
-        equation: "",
+        equation: "after Eq. (23)",
         section: "§4",
     },
     statement: r"\text{a group tuned to an order of harmonic } j \text{ removes its amplitude at every speed } \Omega \text{ (the pendulum's frequency is } n \Omega\text{)}",

@@ -39,7 +39,7 @@ static META: Meta = Meta {
     id: "s4-three-groups",
     title: "three groups, at jN - 1, jN and jN + 1, are needed to remove harmonic j",
     source: Source {
-        equation: "",
+        equation: "after Eq. (23)",
         section: "§4",
     },
     statement: r"\text{on the full model, of } A_j,\ B_j \text{ (the translation's whirls at } jN \mp 1\text{) and } E_j \text{ (the rotation at } jN\text{), each is removed exactly when a group is tuned to its order, and by no group at another order: removing all three takes three groups}",

@@ -32,7 +32,7 @@ static META: Meta = Meta {
     id: "s4-unity-tuning",
     title: "N = 2: a group at order 1 leaves the order-1 vibration",
     source: Source {
-        equation: "",
+        equation: "after Eq. (23)",
         section: "§4",
     },
     statement: r"N = 2\text{: a group tuned to order 1 removes } A_1 \text{ (the forward whirl at } \Omega\text{), not the backward whirl of the omitted } j = 0 \text{ term, which stays } \Phi_b / k_r",

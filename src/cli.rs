@@ -84,7 +84,16 @@ pub enum Command {
         quiet: bool,
     },
     /// List the claim ids with their sources and titles.
-    List,
+    ///
+    /// Exit status: 0 listed; 1 no claim names the equation; 2 usage error.
+    List {
+        /// Only the claims on this printed equation: those whose source names
+        /// it (`Eq. (18)`, a range `Eqs. (14)-(23)`), the sentences that follow
+        /// it (`after Eq. (18)`) and the claims beyond the paper that extend it
+        /// (`extends Eq. (11)`).
+        #[arg(long, value_name = "N")]
+        equation: Option<u32>,
+    },
     /// The coverage map: every numbered equation of the paper and every
     /// sentence of §2-§5 that states a result, with the claims that check it
     /// and its status (holds, erratum, noted: a slip of notation with nothing
@@ -484,7 +493,22 @@ pub fn run(
     err: &mut dyn Write,
 ) -> u8 {
     match cli.command {
-        Command::List => put(out, err, &report::list_text(catalogue), OK),
+        Command::List { equation: None } => put(out, err, &report::list_text(catalogue), OK),
+        Command::List { equation: Some(n) } => {
+            let on: Vec<&'static dyn Claim> = catalogue
+                .iter()
+                .copied()
+                .filter(|c| c.meta().source.equations().contains(&n))
+                .collect();
+            if on.is_empty() {
+                let _ = writeln!(
+                    err,
+                    "error: --equation {n}: no claim names Eq. ({n}) (the paper numbers its equations 1 to 23; `cpva coverage` shows what checks each)"
+                );
+                return FAILED;
+            }
+            put(out, err, &report::list_text(&on), OK)
+        }
         Command::Coverage { json } => match crate::proofs::coverage::map() {
             Ok(items) if json => put(out, err, &report::coverage::to_json(&items), OK),
             Ok(items) => put(out, err, &report::coverage::to_text(&items), OK),

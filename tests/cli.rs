@@ -1701,3 +1701,50 @@ fn every_accepted_extreme_is_served_or_refused_in_the_files_terms() {
     assert!(answered > files.len(), "{answered} answers");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Every claim names a printed equation: its own, the one its sentence
+/// follows (`after Eq. (18)`), or for a claim beyond the paper the one it
+/// extends; `cpva list --equation N` finds them all, and says so when none
+/// names N.
+#[test]
+fn list_finds_every_claim_on_an_equation() {
+    for claim in cpva::proofs::catalogue() {
+        let m = claim.meta();
+        assert!(
+            !m.source.equations().is_empty(),
+            "{} names no equation: {:?}",
+            m.id,
+            m.source.equation
+        );
+    }
+    let out = cpva(&["list", "--equation", "18"]);
+    assert_eq!(out.status.code(), Some(0));
+    let listed: Vec<String> = text(&out.stdout)
+        .lines()
+        .map(|l| l.split_whitespace().next().unwrap_or("").to_string())
+        .collect();
+    let expected: Vec<&str> = cpva::proofs::catalogue()
+        .iter()
+        .filter(|c| c.meta().source.equations().contains(&18))
+        .map(|c| c.meta().id)
+        .collect();
+    assert_eq!(listed, expected);
+    for id in [
+        "eq18",
+        "s3-translation-tuning",
+        "s3-single-group",
+        "x-mistuning",
+    ] {
+        assert!(
+            listed.iter().any(|l| l == id),
+            "{id} on Eq. (18): {listed:?}"
+        );
+    }
+    assert!(!listed.iter().any(|l| l == "eq04"), "{listed:?}");
+    let out = cpva(&["list", "--equation", "9"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(out.stdout.is_empty());
+    assert!(text(&out.stderr).contains("no claim names Eq. (9)"));
+    let out = cpva(&["list", "--equation", "x"]);
+    assert_eq!(out.status.code(), Some(2));
+}

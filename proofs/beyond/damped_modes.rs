@@ -52,7 +52,7 @@ static META: Meta = Meta {
     id: "x-damped-modes",
     title: "damped modes: light damping sets the decay rate from the undamped mode",
     source: Source {
-        equation: "",
+        equation: "extends Eq. (11)",
         section: "beyond",
     },
     statement: r"\operatorname{Re}\lambda = \operatorname{Re}\left(-\frac{\phi^H(\lambda_0 D + \Omega H)\phi}{\phi^H(2\lambda_0 M + \Omega G)\phi}\right) + O(c^2) \text{ for each well-separated undamped mode } (\lambda_0, \phi)",

@@ -62,7 +62,7 @@ static META: Meta = Meta {
     id: "x-imbalance",
     title: "imbalance: an even group does not recover its cancellation as the error vanishes",
     source: Source {
-        equation: "",
+        equation: "extends Eqs. (18), (23)",
         section: "beyond",
     },
     statement: r"\text{a group of } N_g \ge 3 \text{ tuned to } n, \text{ one absorber's mass times } (1 + \varepsilon) \text{ or its angle } + \varepsilon\text{: about the offset equilibrium the residual at } n = jN \mp 1 \text{ is } O(\varepsilon) \text{ for odd } N_g \text{ and tends to a non-zero limit for even } N_g; \text{ at } n = jN \text{ it is } O(\varepsilon^2) \text{ for odd } N_g \text{ and } N \ge 2\text{, } O(\varepsilon) \text{ at } N = 1",

@@ -37,7 +37,7 @@ static META: Meta = Meta {
     id: "x-mistuning",
     title: "mistuning: the residual grows linearly with the spread",
     source: Source {
-        equation: "",
+        equation: "extends Eqs. (18), (23)",
         section: "beyond",
     },
     statement: r"\text{a tuned group of } N_g \ge 3 \text{ whose orders spread to one side, } n(1 + \varepsilon\delta_i) \text{ with all } \delta_i \text{ of one sign, leaves a rotor amplitude at its order proportional to } \varepsilon",

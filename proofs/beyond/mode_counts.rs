@@ -57,7 +57,7 @@ static META: Meta = Meta {
     id: "x-mode-counts",
     title: "how many modes of each type",
     source: Source {
-        equation: "",
+        equation: "extends Eq. (11)",
         section: "beyond",
     },
     statement: r"\text{rotational } 2d,\ \text{translational } 2\big(2 + \textstyle\sum_n r_n\big),\ \text{absorber } 2\textstyle\sum_n (K_n - 1 - r_n) \text{ over the } d \text{ distinct orders } n \text{, } K_n \text{ absorbers at } n \text{, } r_n = 1 \text{ at } n = 1 \text{ or when their directions lie on one line, else } 2",

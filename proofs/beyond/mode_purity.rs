@@ -51,7 +51,7 @@ static META: Meta = Meta {
     id: "x-mode-purity",
     title: "mistuned modes: the departure from the three types grows linearly",
     source: Source {
-        equation: "",
+        equation: "extends Eq. (11)",
         section: "beyond",
     },
     statement: r"\max_{i \text{ well separated}} \min\left(\sqrt{t_i}, \sqrt{r_i}\right) = c\,\varepsilon + O(\varepsilon^2) \text{ for orders } n_i = n(1 + \varepsilon\delta_i) \text{ in one group, } \textstyle\sum_i \delta_i e^{i\beta_i} \ne 0",

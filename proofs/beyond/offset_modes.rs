@@ -38,7 +38,7 @@ static META: Meta = Meta {
     id: "x-offset-modes",
     title: "an absorber off its place: the modes about the equilibrium depart from the three types linearly",
     source: Source {
-        equation: "",
+        equation: "extends Eq. (11)",
         section: "beyond",
     },
     statement: r"\max_{i \text{ well separated}} \min\left(\sqrt{t_i}, \sqrt{r_i}\right) = c\,\varepsilon + O(\varepsilon^2) \text{ about the relative equilibrium, one pivot at } \beta_k + \varepsilon",

@@ -28,7 +28,7 @@ static META: Meta = Meta {
     id: "x-order-one",
     title: "the order-1 force cannot be cancelled",
     source: Source {
-        equation: "",
+        equation: "extends Eqs. (4)-(5)",
         section: "beyond",
     },
     statement: r"\text{at order 1 the rotor's backward whirl is } W_b = \Phi_b / k_r \text{ (the static deflection in the fixed frame) whatever the absorbers and their tuning}",

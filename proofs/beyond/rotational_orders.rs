@@ -30,7 +30,7 @@ static META: Meta = Meta {
     id: "x-rotational-orders",
     title: "rotational modes at fixed orders of the speed",
     source: Source {
-        equation: "",
+        equation: "extends Eq. (20)",
         section: "beyond",
     },
     statement: r"|\lambda_{\text{rot}}| / \Omega \text{ does not depend on } \Omega \text{ (no torsional stiffness)}",

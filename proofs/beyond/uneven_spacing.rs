@@ -49,7 +49,7 @@ static META: Meta = Meta {
     id: "x-uneven-types",
     title: "unevenly spaced balanced groups keep the three mode types and their counts",
     source: Source {
-        equation: "",
+        equation: "extends Eq. (11)",
         section: "beyond",
     },
     statement: r"\textstyle\sum_i e^{i\beta_i} = 0 \text{ over a group of identical absorbers at any angles } \beta_i \Rightarrow \text{rotational } 2p,\ \text{translational } 2\big(2 + \sum_g t_g\big),\ \text{absorber } 2\sum_g \max(N_g - 3, 0),\ \text{mixed } 0",

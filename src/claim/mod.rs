@@ -119,10 +119,46 @@ pub struct Mutation {
 /// Where in the paper a claim comes from.
 #[derive(Clone, Debug, Serialize)]
 pub struct Source {
-    /// Equation numbers, e.g. `Eq. (4)`; empty for a sentence.
+    /// Equation numbers, e.g. `Eq. (4)`; for a sentence the equation it
+    /// follows, `after Eq. (18)`; for a claim beyond the paper the one it
+    /// extends, `extends Eq. (11)` ([`Source::equations`] reads them).
     pub equation: &'static str,
     /// Section, e.g. `§2`.
     pub section: &'static str,
+}
+
+impl Source {
+    /// The numbers of the printed equations the field names: `Eq. (4)`,
+    /// `Eqs. (18), (23)`, a range `Eqs. (14)-(23)`, a sub-equation `(12b)`
+    /// as 12, and a sentence's place `after Eq. (15)` or a claim beyond
+    /// the paper's `extends Eq. (11)` alike.
+    pub fn equations(&self) -> Vec<u32> {
+        let mut out: Vec<u32> = Vec::new();
+        let text = self.equation;
+        let mut last: Option<(u32, usize)> = None;
+        let mut rest = text;
+        let mut offset = 0;
+        while let Some(open) = rest.find('(') {
+            let after = &rest[open + 1..];
+            let digits: String = after.chars().take_while(|c| c.is_ascii_digit()).collect();
+            let close = after.find(')').map_or(after.len(), |c| c + 1);
+            if let Ok(n) = digits.parse::<u32>() {
+                // a range: "-" between the previous number's group and this one
+                if let Some((m, end)) = last
+                    && text[end..offset + open].trim() == "-"
+                {
+                    out.extend(m + 1..n);
+                }
+                out.push(n);
+                last = Some((n, offset + open + 1 + close));
+            }
+            offset += open + 1 + close;
+            rest = &text[offset.min(text.len())..];
+        }
+        out.sort_unstable();
+        out.dedup();
+        out
+    }
 }
 
 /// Everything about a claim except its check.
@@ -431,5 +467,33 @@ impl<C: Check> Claim for C {
     }
     fn has_general(&self) -> bool {
         Check::has_general(self)
+    }
+}
+
+#[cfg(test)]
+mod source_tests {
+    use super::Source;
+
+    fn numbers(equation: &'static str) -> Vec<u32> {
+        Source {
+            equation,
+            section: "§3",
+        }
+        .equations()
+    }
+
+    #[test]
+    fn an_equation_field_names_its_numbers() {
+        assert_eq!(numbers("Eq. (4)"), [4]);
+        assert_eq!(numbers("Eqs. (18), (23)"), [18, 23]);
+        assert_eq!(numbers("Eqs. (14)-(23)"), (14..=23).collect::<Vec<_>>());
+        assert_eq!(numbers("Eqs. (4)-(5)"), [4, 5]);
+        assert_eq!(numbers("Eqs. (12b), (12c)"), [12]);
+        assert_eq!(numbers("after Eq. (15)"), [15]);
+        assert_eq!(numbers("extends Eq. (11)"), [11]);
+        assert_eq!(numbers("Eq. (8), Eq. (10)"), [8, 10]);
+        assert_eq!(numbers("(14), (15), (18), (23)"), [14, 15, 18, 23]);
+        assert!(numbers("").is_empty());
+        assert!(numbers("(a)").is_empty());
     }
 }

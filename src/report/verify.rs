@@ -154,10 +154,21 @@ fn table(
                 .map_or(String::new(), |k| format!("; only case {k}"))
         );
     }
+    // the id and source columns as wide as their longest entry
+    let source_of =
+        |r: &ClaimReport| format!("{} {}", r.source.section, short_equation(r.source.equation));
+    let id_width = shown
+        .iter()
+        .map(|r| r.id.chars().count())
+        .fold(5, usize::max);
+    let source_width = shown
+        .iter()
+        .map(|r| source_of(r).chars().count())
+        .fold(6, usize::max);
     if !shown.is_empty() {
         let _ = writeln!(
             out,
-            "{:<20} {:<14} {:>5}  {:<20} {:<18} negative controls",
+            "{:<id_width$} {:<source_width$} {:>5}  {:<20} {:<18} negative controls",
             "claim", "source", "cases", "residual / tol", "verdict"
         );
     }
@@ -181,9 +192,9 @@ fn table(
         let controls = format!("{rejected}/{} rejected", verdicts.len());
         let _ = writeln!(
             out,
-            "{:<20} {:<14} {:>5}  {:<20} {} {}",
+            "{:<id_width$} {:<source_width$} {:>5}  {:<20} {} {}",
             r.id,
-            format!("{} {}", r.source.section, short_equation(r.source.equation)),
+            source_of(r),
             r.cases,
             residual,
             // padded before it is painted: escapes take no column
@@ -363,8 +374,12 @@ fn table(
     out
 }
 
+/// An equation field without the words `Eq.`, `Eqs.` and `extends` (a
+/// claim beyond the paper says so in its section).
 fn short_equation(e: &str) -> String {
-    e.replace("Eqs. ", "").replace("Eq. ", "")
+    e.replace("Eqs. ", "")
+        .replace("Eq. ", "")
+        .replace("extends ", "")
 }
 
 /// The text of `cpva list`: id, source and title in aligned columns.
