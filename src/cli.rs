@@ -1102,6 +1102,7 @@ fn response_extras(
         })
         .collect();
     report::response::Extras {
+        equilibrium: crate::response::table::equilibrium(system),
         mean: crate::response::table::mean(system),
         swings: crate::response::table::swings(system, rows),
         departures,

@@ -71,7 +71,7 @@ struct Document<'a> {
 
 /// Write the JSON document.
 pub fn write_json(system: &System, summary: &Summary, w: &mut dyn Write) -> io::Result<()> {
-    let (ix, iy) = system.imbalance();
+    let (ix, iy) = summary.imbalance;
     let lin = &summary.linear;
     let doc = Document {
         schema: "cpva-model",
@@ -114,13 +114,13 @@ pub fn write_text(system: &System, summary: &Summary, w: &mut dyn Write) -> io::
     let mut w = io::BufWriter::new(w);
     let names = system.coordinates();
     write!(w, "{system}")?;
-    let (ix, iy) = system.imbalance();
+    let (ix, iy) = summary.imbalance;
     writeln!(
         w,
         "imbalance sum m (l + r) (cos beta, sin beta) = ({}, {}){}",
         value(ix),
         value(iy),
-        if system.is_balanced() {
+        if summary.balanced {
             ""
         } else {
             ": not balanced, q = 0 is not the relative equilibrium"

@@ -38,6 +38,9 @@ fn shown(value: f64, locked: f64, noise: impl Fn(f64) -> bool) -> (String, Strin
 /// What `cpva response` shows beside its table, computed by the caller.
 #[derive(Clone, Debug)]
 pub struct Extras {
+    /// The relative equilibrium an unbalanced layout responds about
+    /// ([`crate::response::table::equilibrium`]).
+    pub equilibrium: Option<Vec<f64>>,
     /// The response at order 0, or why there is none.
     pub mean: Result<Mean, String>,
     /// The swings of each group and single absorber.
@@ -90,7 +93,7 @@ pub fn text(system: &System, rows: &[Row], extras: &Extras) -> String {
         system.absorbers.len(),
         system.groups().len()
     );
-    if let Some(q0) = equilibrium(system) {
+    if let Some(q0) = &extras.equilibrium {
         let _ = writeln!(
             s,
             "not balanced: the response is about the relative equilibrium q0 = ({}) (undamped, mu = 0), and x, y, mu, s are deviations from it",
@@ -271,18 +274,6 @@ fn swings_text(s: &mut String, rows: &[Row], extras: &Extras) {
     }
 }
 
-/// The relative equilibrium an unbalanced layout responds about (`None`
-/// for a balanced one, or where there is none: the rows then carry the
-/// error).
-fn equilibrium(system: &System) -> Option<Vec<f64>> {
-    if system.is_balanced() {
-        return None;
-    }
-    crate::system::lagrangian::relative_equilibrium(system)
-        .ok()
-        .map(|(q0, _)| q0)
-}
-
 #[derive(Serialize)]
 struct Document<'a> {
     schema: &'static str,
@@ -379,7 +370,7 @@ pub fn json(system: &System, rows: &[Row], extras: &Extras) -> Result<String, se
         version: SCHEMA_VERSION,
         speed: system.rotor.speed,
         coordinates: system.coordinates(),
-        equilibrium: equilibrium(system),
+        equilibrium: extras.equilibrium.clone(),
         mean: extras.mean.as_ref().ok().map(|m| MeanDoc {
             force: m.force,
             deflection: m.deflection,

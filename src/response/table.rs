@@ -103,6 +103,18 @@ pub fn table(system: &System) -> Result<Vec<Row>, String> {
         .collect())
 }
 
+/// The relative equilibrium an unbalanced layout responds about (`None`
+/// for a balanced one, or where there is none: the rows then carry the
+/// error).
+pub fn equilibrium(system: &System) -> Option<Vec<f64>> {
+    if system.is_balanced() {
+        return None;
+    }
+    crate::system::lagrangian::relative_equilibrium(system)
+        .ok()
+        .map(|(q0, _)| q0)
+}
+
 /// How far a set of absorbers (a group, or one absorber) swings on its
 /// paths in the steady response: per order, and summed over the orders
 /// (a bound on the peak swing: the orders' phases can line up), each the

@@ -45,6 +45,11 @@ pub struct Summary {
     /// The round-off bound of those direct sums: a coefficient below it is
     /// zero as far as the computation can tell.
     pub forcing_roundoff: f64,
+    /// The imbalance `sum m (l + r) (cos beta, sin beta)`
+    /// ([`System::imbalance`]).
+    pub imbalance: (f64, f64),
+    /// Whether it vanishes to round-off ([`System::is_balanced`]).
+    pub balanced: bool,
 }
 
 impl Summary {
@@ -60,6 +65,8 @@ impl Summary {
             equilibrium: lagrangian::relative_equilibrium(system),
             forcing,
             forcing_roundoff,
+            imbalance: system.imbalance(),
+            balanced: system.is_balanced(),
         }
     }
 }
