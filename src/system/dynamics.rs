@@ -88,18 +88,29 @@ pub fn lagrange_parts(system: &System, q: &[f64], qd: &[f64]) -> LagrangeParts {
             .collect::<Vec<_>>()
     };
     let damping = damping_forces(system, &constant(q), &constant(qd));
+    // q with its second infinitesimal along q' itself: a derivative along
+    // q'_a of it is the directional one, sum_b L_{q'_a q_b} q'_b, in one
+    // evaluation instead of one per b
+    let along: Vec<HyperDual> = q
+        .iter()
+        .zip(qd)
+        .map(|(&a, &d)| HyperDual {
+            a,
+            b: 0.0,
+            c: d,
+            d: 0.0,
+        })
+        .collect();
     for a in 0..n {
         // L_q (first derivative along e1), and the dampers' forces
         forces[a] = eval(Some(a), None).b + damping[a].a;
-        for b in 0..n {
-            if b >= a {
-                let v = eval(Some(n + a), Some(n + b)).d;
-                mass[(a, b)] = v;
-                mass[(b, a)] = v;
-            }
-            // d/dt (L_q'_a) contains L_{q'_a q_b} q'_b
-            velocity_terms[a] += eval(Some(n + a), Some(b)).d * qd[b];
+        for b in a..n {
+            let v = eval(Some(n + a), Some(n + b)).d;
+            mass[(a, b)] = v;
+            mass[(b, a)] = v;
         }
+        // d/dt (L_q'_a) contains L_{q'_a q_b} q'_b
+        velocity_terms[a] = lagrangian(system, &along, &seeded(qd, Some(a), None, 0)).d;
     }
     LagrangeParts {
         mass,
