@@ -54,6 +54,14 @@ impl HyperDual {
         self.chain(s, c, -s)
     }
 
+    /// `(sin, cos)`, from one evaluation of the sine and cosine of the
+    /// value (the same numbers [`HyperDual::sin`] and [`HyperDual::cos`]
+    /// give apart).
+    pub fn sin_cos(self) -> (Self, Self) {
+        let (s, c) = self.a.sin_cos();
+        (self.chain(s, c, -s), self.chain(c, -s, -c))
+    }
+
     /// `cos`.
     pub fn cos(self) -> Self {
         let (s, c) = self.a.sin_cos();
@@ -147,16 +155,18 @@ pub fn lagrangian(system: &System, q: &[HyperDual], qd: &[HyperDual]) -> HyperDu
     let r = &system.rotor;
     let mut t = norm2(velocity(centre, centre_rate)) * (0.5 * r.mass)
         + (omega + mud) * (omega + mud) * (0.5 * r.inertia);
-    let (cm, sm) = (mu.cos(), mu.sin());
+    let (sm, cm) = mu.sin_cos();
     let turn = |p: V2| (cm * p.0 - sm * p.1, sm * p.0 + cm * p.1);
     for (k, a) in system.absorbers.iter().enumerate() {
         let (s, sd) = (q[3 + k], qd[3 + k]);
         let beta = HyperDual::constant(a.angle);
         let around = beta + s * (1.0 / a.path_radius);
-        let pivot = (beta.cos() * a.pivot_radius, beta.sin() * a.pivot_radius);
-        let on_path = (around.cos() * a.path_radius, around.sin() * a.path_radius);
+        let (sb, cb) = beta.sin_cos();
+        let (sa, ca) = around.sin_cos();
+        let pivot = (cb * a.pivot_radius, sb * a.pivot_radius);
+        let on_path = (ca * a.path_radius, sa * a.path_radius);
         let u = v_add(pivot, on_path);
-        let along = (-around.sin(), around.cos());
+        let along = (-sa, ca);
         let w = v_add(centre, turn(u));
         let wd = v_add(
             v_add(centre_rate, v_scale(perp(turn(u)), mud)),
