@@ -25,27 +25,30 @@
 //! # Contents
 //!
 //! - §2, the substructure loads: the cyclic sums (`s2_cyclic_sums`), Eq. (1)
-//!   (`s2_eq01_reactions`, `s2_r2_sign`), Eq. (2) (`s2_eq02_...`,
+//!   (`s2_eq01_reactions`, `s2_r2_sign`), Eq. (2) (`s2_eq02_identical_substructures`,
 //!   `s2_spacing_sentence`), Eqs. (3)-(5) and their sentences
 //!   (`s2_eq03_expansion`, `s2_eq04_net_force_x`, `s2_eq05_net_force_y`,
-//!   `s2_force_sentences`), Eqs. (6)-(7) (`s2_eq06_...`, `s2_eq07_...`,
+//!   `s2_force_sentences`), Eqs. (6)-(7) (`s2_eq06_torque_expansion`, `s2_eq07_net_torque`,
 //!   `s2_torque_orders`), dimensions (`s2_dimensions`).
 //! - §3, the model and the tuning: Eq. (8) (`s3_eq08_linear_model`,
 //!   `s3_matrix_structure`), Eq. (10) (`s3_eq10_force_vector`), Eqs.
-//!   (16)-(18) (`s3_eq16_...`, `s3_eq17_...`, `s3_projection_phase`,
+//!   (16)-(18) (`s3_eq16_absorber_equation`,
+//!   `s3_eq17_harmonic_substitution`, `s3_projection_phase`,
 //!   the absorbers' phases of Eq. (15) in the modes, `s3_absorber_phase`,
 //!   `s3_eq18_translation_amplitudes`, `s3_eq18_shared_orders`), Eqs.
 //!   (19)-(23) (`s3_eq20_rotational`, `s3_eq21_secular`,
 //!   `s3_secular_in_time`, `s3_eq22_23_rotation`), dimensions
-//!   (`s3_dimensions`); the modes, Eqs. (11)-(13) (`s3_eq11_...`,
-//!   `s3_eq12_...` (the arrangement, and the matrices with their
-//!   eigenproblem), `s3_orthogonality`, `s3_eq13_modal_equations`,
+//!   (`s3_dimensions`); the modes, Eqs. (11)-(13) (`s3_eq11_eigenproblem`,
+//!   `s3_eq12_state_space` (the arrangement) and `s3_eq12_eigenproblem`
+//!   (the matrices with their eigenproblem), `s3_orthogonality`, `s3_eq13_modal_equations`,
 //!   `s3_rigid_body_mode`, `s3_mode_types`, `s3_mode_shapes`), which loads reach which modes
 //!   (`s3_whirl_excitation`, `s3_mode_excitation`); the tuning on the
 //!   forced model
-//!   (`s3_translation_tuning`, `s3_rotation_tuning`, `s3_near_tuning`,
-//!   `s3_amplitudes_on_model`), and the rotation against the purely
-//!   rotational model (`s3_classical_agreement`).
+//!   (`s3_translation_orders`, `s3_translation_tuning`,
+//!   `s3_single_group`, `s3_higher_harmonic`, `s3_rotation_tuning`,
+//!   `s3_near_tuning`, `s3_amplitudes_on_model`), and the rotation against
+//!   the purely rotational model (`s3_classical_agreement`); what the
+//!   checks for every `N` and `j` share: `s3_general`.
 //! - §4: one slip of the text (`s4_torque_coefficients`), unity tuning
 //!   (`s4_unity_tuning`), forces not from substructures
 //!   (`s4_general_forces`), the amplitudes off tuning
@@ -54,8 +57,9 @@
 //!   (`s4_compromise_tuning`), spillover and other groups
 //!   (`s4_spillover`), the speed (`s4_speed_independence`); what they
 //!   share: `s4_common`.
-//! - Beyond the paper: the free nonlinear model conserves energy and angular
-//!   momentum, and its dampers are what they say (`beyond`).
+//! - Beyond the paper (`beyond`, its own contents): the model itself
+//!   (conservation, dampers), the modes of layouts the paper does not
+//!   treat, mistuning, imbalance, damping, and the nonlinear time domain.
 //! - The coverage map of the whole paper (`coverage`, data in
 //!   `coverage.toml`) and the book's figures (`figures`).
 //!

@@ -6,8 +6,11 @@
 //! absorbers tuned to orders `jN - 1` and `jN + 1` cancel a rotor's in-plane
 //! translation at harmonic `j`, and order `jN` cancels its rotation.
 //!
-//! The data flows one way: [`algebra`] and [`numeric`] <- [`system`] <-
-//! [`modal`], [`response`] <- [`simulate`] <- [`proofs`]; [`claim`] <- [`proofs`] <- [`report`] <- [`cli`].
+//! The imports run one way (a module uses only those to its left):
+//! [`algebra`], [`numeric`] <- [`system`] <- [`response`] <- [`modal`],
+//! [`simulate`] <- [`proofs`]; [`algebra`], [`numeric`] <- [`claim`] <-
+//! [`proofs`]; [`report`] renders what all of these produce, and [`cli`]
+//! drives them.
 //!
 //! - [`algebra`]: the exact algebra (rationals, polynomials, trigonometric
 //!   polynomials, dimensions, derivations, and Fourier series and harmonic

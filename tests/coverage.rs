@@ -171,3 +171,53 @@ fn the_readme_counts_what_the_map_says() {
         "the README gives the number of items"
     );
 }
+
+/// The catalogue's module headers list what their folders hold: every
+/// file under `proofs/` is named in `proofs/mod.rs`'s contents, every file
+/// under `proofs/beyond/` in `proofs/beyond/mod.rs`'s (as a link), and
+/// nothing is named there that is not a file.
+#[test]
+fn the_catalogue_headers_list_their_files() {
+    for (folder, header, link) in [
+        ("proofs", include_str!("../proofs/mod.rs"), false),
+        (
+            "proofs/beyond",
+            include_str!("../proofs/beyond/mod.rs"),
+            true,
+        ),
+    ] {
+        let header: String = header
+            .lines()
+            .take_while(|l| l.starts_with("//!"))
+            .collect::<Vec<_>>()
+            .join("\n");
+        let mut files: Vec<String> = std::fs::read_dir(folder)
+            .unwrap()
+            .filter_map(|e| {
+                let name = e.unwrap().file_name().into_string().unwrap();
+                name.strip_suffix(".rs")
+                    .filter(|m| *m != "mod")
+                    .map(str::to_string)
+            })
+            .collect();
+        files.sort();
+        for m in &files {
+            let named = if link {
+                format!("[`{m}`]")
+            } else {
+                format!("`{m}`")
+            };
+            assert!(header.contains(&named), "{folder}/mod.rs does not name {m}");
+        }
+        if link {
+            // every link in the contents is a file
+            for part in header.split("[`").skip(1) {
+                let m = part.split('`').next().unwrap();
+                assert!(
+                    files.iter().any(|f| f == m),
+                    "{folder}/mod.rs names {m}, which is not a file"
+                );
+            }
+        }
+    }
+}
