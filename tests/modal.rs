@@ -507,10 +507,10 @@ fn damped_modes_solve_the_damped_equation_and_a_fixed_frame_damper_stabilizes() 
 /// (what the deflation about q = 0 cannot take), and the eigenvalues agree
 /// with a dense Schur decomposition of the whole first-order form
 /// (nalgebra's, without the deflation: its double zero keeps only about
-/// half the digits, the rest agree to round-off). The solve takes the
-/// skew-symmetric route there (the raised stiffness of
-/// [`modal::about_equilibrium`]), which shares no decomposition with the
-/// Schur form.
+/// half the digits, the rest agree to round-off). At the file's speed the
+/// solve takes the skew-symmetric route (the raised stiffness of
+/// [`modal::about_equilibrium`]), at 140 and 200 rad/s the general one;
+/// neither shares a decomposition with the Schur form.
 #[test]
 fn an_unbalanced_layout_has_its_modes_about_its_equilibrium() {
     let text = include_str!("../examples/four-bladed-uneven.toml");
@@ -827,4 +827,82 @@ fn a_dense_solve_tells_its_stages_in_order() {
         Stage::Subspace { done: 1, total: 4 }.to_string(),
         "invariant subspaces of repeated eigenvalues, 1 of 4 done"
     );
+}
+
+/// The damped modes about an unbalanced layout's equilibrium (absorber
+/// dampers only: a bearing damper is refused there): every mode solves
+/// `(lambda^2 M + lambda (Omega G + D) + K) phi = 0` with the matrices
+/// linearized at `q0`, and the eigenvalues agree with a dense Schur
+/// decomposition of the whole damped first-order form, undeflated; every
+/// mode decays.
+#[test]
+fn an_unbalanced_layout_has_its_damped_modes_about_its_equilibrium() {
+    let text = include_str!("../examples/four-bladed-uneven.toml");
+    let mut system = System::from_toml(text).unwrap();
+    for a in &mut system.absorbers {
+        a.damping = 0.5;
+    }
+    assert!(!system.is_balanced());
+    let modes = modal::damped(&system).expect("damped modes about q0");
+    let q0 = modes.equilibrium.clone().expect("about q0");
+    let lin = Linear::at(&system, &q0);
+    let omega = system.rotor.speed;
+    let n = system.dof();
+    assert_eq!(modes.modes.len(), 2 * n - 2);
+    let k = lin.stiffness(omega) + &lin.H * omega;
+    let c = &lin.G * omega + &lin.D;
+    let complex = |m: &nalgebra::DMatrix<f64>| m.map(|v| C64::new(v, 0.0));
+    let largest_lambda = modes
+        .modes
+        .iter()
+        .map(|m| m.lambda.norm())
+        .fold(0.0, f64::max);
+    for m in &modes.modes {
+        let l = m.lambda;
+        let r = (complex(&lin.M) * (l * l) + complex(&c) * l + complex(&k)) * &m.shape;
+        let scale = (l.norm_sqr() * lin.M.abs().sum() + l.norm() * c.abs().sum() + k.abs().sum())
+            * m.shape.iter().map(|v| v.norm()).sum::<f64>();
+        assert!(
+            r.norm() / scale < 1e-13,
+            "residual {:e} at {l}",
+            r.norm() / scale
+        );
+        assert!(l.re < -1e-9 * largest_lambda, "lambda {l} decays");
+    }
+    let m_inv = lin.M.clone().try_inverse().unwrap();
+    let mut a = nalgebra::DMatrix::zeros(2 * n, 2 * n);
+    for i in 0..n {
+        a[(i, n + i)] = 1.0;
+    }
+    let (mk, mc) = (-(&m_inv * &k), -(&m_inv * &c));
+    for i in 0..n {
+        for j in 0..n {
+            a[(n + i, j)] = mk[(i, j)];
+            a[(n + i, n + j)] = mc[(i, j)];
+        }
+    }
+    let mut full: Vec<C64> = nalgebra::linalg::Schur::new(a)
+        .complex_eigenvalues()
+        .iter()
+        .copied()
+        .collect();
+    full.sort_by(|x, y| x.norm().total_cmp(&y.norm()));
+    let largest = full.last().unwrap().norm();
+    assert!(
+        full[1].norm() < 1e-6 * largest,
+        "the double zero: {}",
+        full[1]
+    );
+    let mut rest: Vec<C64> = full[2..].to_vec();
+    for m in &modes.modes {
+        let k = (0..rest.len())
+            .min_by(|&i, &j| {
+                (rest[i] - m.lambda)
+                    .norm()
+                    .total_cmp(&(rest[j] - m.lambda).norm())
+            })
+            .unwrap();
+        let d = (rest.swap_remove(k) - m.lambda).norm() / largest;
+        assert!(d < 1e-10, "eigenvalue {} off by {d:e}", m.lambda);
+    }
 }

@@ -28,9 +28,13 @@
 //! eigen-decomposition is that of a Hermitian matrix, with orthonormal
 //! eigenvectors that span every repeated eigenvalue's eigenspace by
 //! themselves and eigenvalues exactly imaginary; each of its modes is
-//! checked in Eq. (11) against round-off. About an unbalanced layout's
-//! relative equilibrium the same holds for the stiffness raised by the
-//! rotation's gyroscopic coupling (see [`about_equilibrium`]). Elsewhere
+//! checked against round-off in the reduced, scaled equation it solves.
+//! About an unbalanced layout's relative equilibrium the same holds for
+//! the stiffness raised by the rotation's gyroscopic coupling (see
+//! [`about_equilibrium`]). That check catches a decomposition that failed,
+//! not a slip in forming the reduced matrix: `tests/modal.rs` holds the
+//! modes to Eq. (11) in the model's coordinates and to an undeflated Schur
+//! form. Elsewhere
 //! (above that speed, with damping, or where that check fails) the general
 //! route below is taken; [`general`] forces it, for comparison.
 //!
@@ -390,10 +394,11 @@ pub fn damped_reporting(
 /// and the other rows are the gyroscopic system
 /// `(lambda^2 + lambda G~_rr + K~_rr + g g^T) x_r = 0`, whose `2n - 2`
 /// eigenvalues are the others.
-/// Its stiffness is positive definite where the equilibrium is stable
-/// below the speed where `K~_rr` loses its definiteness, and there the
-/// skew-symmetric route of [`modes`] applies (exactly imaginary
-/// eigenvalues, orthonormal eigenvectors); elsewhere the general one. With
+/// Its stiffness is positive definite wherever `K~_rr` is (below the
+/// speed where that loses its definiteness; `g g^T` may keep it definite
+/// a little beyond), and there the skew-symmetric route of [`modes`]
+/// applies (exactly imaginary eigenvalues, orthonormal eigenvectors);
+/// where it is not, the general one. With
 /// `damped`, a bearing damper is refused (the offset rotor then whirls in
 /// the fixed frame and has no relative equilibrium); the undamped model
 /// leaves the dampers out, as for a balanced layout. [`Modes::equilibrium`]
@@ -447,7 +452,9 @@ fn offset_rotation(
 /// The real first-order matrix of order `2n - 2` that the dense modal
 /// solve of the undamped `system` decomposes (about its relative
 /// equilibrium if it is unbalanced): mass-normalized, in the scaled time of
-/// [`modes`], with the rigid rotation's plane split off; its eigenvalues
+/// [`modes`], with the rigid rotation and its rate eliminated (deleted for
+/// a balanced layout; about an equilibrium through the raised stiffness of
+/// [`about_equilibrium`]); its eigenvalues
 /// times the returned time scale `s` are the modes' `lambda`. For
 /// comparing the solve with another eigen-solver on the same matrix (the
 /// `modal` benchmark does, against LAPACK's).
@@ -589,11 +596,12 @@ fn reduce(
     // the rotation's row of the scaled Eq. (11) gives lambda x_0 = g^T x_r
     // for lambda != 0, and the other rows then read (lambda^2 + lambda
     // G~_rr + K~_rr + g g^T) x_r = 0: a gyroscopic system of its own, the
-    // stiffness raised by g g^T, whose first-order form has no zero
-    // eigenvalue (K~_rr is positive definite off the rotation where the
-    // equilibrium is stable, and g g^T only adds to it) and is
+    // stiffness raised by g g^T; its determinant is that of the whole
+    // pencil over lambda^2, so exactly the double zero with its Jordan
+    // chain is left out (a further zero would be a triple zero of the
+    // whole, which ExtraZero reports), and its first-order form is
     // skew-symmetric in the right coordinates where K~_rr + g g^T is
-    // definite; the double zero with its Jordan chain is what is left out.
+    // definite (wherever K~_rr is: g g^T only adds to it).
     // Written with the row and the column of G~ as they are
     if offset {
         for i in 0..n - 1 {
@@ -632,9 +640,10 @@ fn modes_of(
     } = reduce(lin, omega, damped, rigid)?;
     let r = 2 * (n - 1);
     let scale = inf(&reduced).max(1.0);
-    // undamped and balanced with a positive definite reduced stiffness
-    // (at low enough speed): the skew-symmetric route, whose
-    // eigenvectors span every cluster's eigenspace by themselves
+    // undamped with a positive definite reduced stiffness (at low enough
+    // speed; about an equilibrium the raised one): the skew-symmetric
+    // route, whose eigenvectors span every cluster's eigenspace by
+    // themselves
     let skew = match route {
         Route::Fastest if !damped => {
             progress(Stage::Decomposition {
@@ -1185,9 +1194,11 @@ fn mirrored(
 
 /// The eigenvalues and eigenvectors (columns, in the order of the values)
 /// of the scaled first-order matrix `A = [[0, I], [-K, -G]]` of order `2m`
-/// (the rotation removed) of an undamped balanced layout, where `K` is
-/// positive definite (at speeds below the one where `K_b - Omega^2 K_Omega`
-/// loses its definiteness), by a skew-symmetric eigen-decomposition;
+/// (the rotation removed) of an undamped layout, where `K` is positive
+/// definite (at speeds below the one where `K_b - Omega^2 K_Omega` loses
+/// its definiteness; about an unbalanced layout's equilibrium `K` is the
+/// raised stiffness of [`about_equilibrium`]), by a skew-symmetric
+/// eigen-decomposition;
 /// `None` where `K` is not, or where a mode's residual is not of round-off
 /// size (then the general solver decides). With `K = L L^T` (Cholesky) and
 /// `y = (a, b) = (L^T x, x')`, `x' = A x` reads `y' = S y` with `S = [[0,
