@@ -140,33 +140,51 @@ pub fn closed_form_spectrum(
     out
 }
 
-/// The settings of a form of Eqs. (4)-(5), shared by both: the assembly,
-/// and the signs `(minus, plus)` (each `1` or `-1`) that the mutations
-/// `minus-branch-*-sign` and `plus-branch-*-sign` flip on one coefficient
-/// of the `jN - 1` and `jN + 1` branches (eq04 and eq05 name the
-/// coefficient each flips). `order-jN` places the `jN - 1` branch at order
-/// `jN`, `factor-N` uses the factor `N` in place of `N / 2`,
-/// `minus-from-two` starts the `jN - 1` branch at `j = 2` (an off-by-one
-/// in an index range).
-pub fn force_settings(n: u32, form: crate::claim::Form) -> (ForceForm, f64, f64) {
-    use crate::claim::Form;
-    let mut settings = match form {
-        Form::Printed => ForceForm::printed(n),
-        _ => ForceForm::corrected(n),
+/// A slip in the assembly of Eqs. (4)-(5), shared by eq04 and eq05: each
+/// maps its own mutations onto these (eq04 and eq05 name the coefficient
+/// each sign slip flips). `OrderJn` places the `jN - 1` branch at order
+/// `jN`, `FactorN` uses the factor `N` in place of `N / 2`,
+/// `MinusFromTwo` starts the `jN - 1` branch at `j = 2` (an off-by-one in
+/// an index range), `MinusSign` and `PlusSign` flip the sign of one
+/// coefficient of the `jN - 1` and `jN + 1` branches.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ForceSlip {
+    /// The `jN - 1` branch at order `jN`.
+    OrderJn,
+    /// The factor `N` in place of `N / 2`.
+    FactorN,
+    /// The `jN - 1` branch from `j = 2`.
+    MinusFromTwo,
+    /// One coefficient of the `jN - 1` branch with the wrong sign.
+    MinusSign,
+    /// One coefficient of the `jN + 1` branch with the wrong sign.
+    PlusSign,
+}
+
+/// The settings of a form of Eqs. (4)-(5), shared by both: the assembly
+/// (as printed, else corrected, with the slip if any), and the signs
+/// `(minus, plus)` (each `1` or `-1`) of the coefficient a sign slip flips.
+pub fn force_settings(n: u32, printed: bool, slip: Option<ForceSlip>) -> (ForceForm, f64, f64) {
+    let mut settings = if printed {
+        ForceForm::printed(n)
+    } else {
+        ForceForm::corrected(n)
     };
-    match form {
-        Form::Mutant("order-jN") => settings.minus_shift = 0,
-        Form::Mutant("factor-N") => settings.factor = f64::from(n),
-        Form::Mutant("minus-from-two") => settings.j_min_minus = 2,
+    match slip {
+        Some(ForceSlip::OrderJn) => settings.minus_shift = 0,
+        Some(ForceSlip::FactorN) => settings.factor = f64::from(n),
+        Some(ForceSlip::MinusFromTwo) => settings.j_min_minus = 2,
         _ => {}
     }
-    let minus = match form {
-        Form::Mutant("minus-branch-T-sign" | "minus-branch-cos-sign") => -1.0,
-        _ => 1.0,
+    let minus = if slip == Some(ForceSlip::MinusSign) {
+        -1.0
+    } else {
+        1.0
     };
-    let plus = match form {
-        Form::Mutant("plus-branch-S-sign" | "plus-branch-sin-sign") => -1.0,
-        _ => 1.0,
+    let plus = if slip == Some(ForceSlip::PlusSign) {
+        -1.0
+    } else {
+        1.0
     };
     (settings, minus, plus)
 }
@@ -208,10 +226,10 @@ pub fn closed_form(
 /// The exact check of a closed form of §2 (Eqs. (4), (5), (7)): the net
 /// load derived from Eqs. (1)-(2) with the cyclic-sum rule for every
 /// `N = 1..=64` at `I = 3N + 2`, against `closed(N, form)`.
-pub fn exact_closed_form(
+pub fn exact_closed_form<M: crate::claim::Mutations>(
     meta: &crate::claim::Meta,
     which: Net,
-    closed: fn(u64, crate::claim::Form) -> Trig,
+    closed: fn(u64, crate::claim::Form<M>) -> Trig,
     declared: Option<fn(u64) -> Trig>,
 ) -> crate::claim::exact::ExactReport {
     let what = match which {
@@ -357,9 +375,9 @@ pub fn general_closed_form(
 }
 
 /// A closed form for every `N` of a regime, in a form.
-pub type GeneralForm = fn(
+pub type GeneralForm<M> = fn(
     crate::algebra::series::Regime,
-    crate::claim::Form,
+    crate::claim::Form<M>,
 ) -> Result<crate::algebra::series::Series, String>;
 
 /// What a correction declares for every `N` of a regime.
@@ -375,11 +393,11 @@ pub type GeneralDeclared =
 /// derivation, each form's series against the same form in the concrete
 /// algebra (`concrete`), and each zero the canonical form decides against
 /// the concrete difference; a disagreement is an error (undecided).
-pub fn general_check(
+pub fn general_check<M: crate::claim::Mutations>(
     meta: &crate::claim::Meta,
     which: Net,
-    closed: GeneralForm,
-    concrete: fn(u64, crate::claim::Form) -> Trig,
+    closed: GeneralForm<M>,
+    concrete: fn(u64, crate::claim::Form<M>) -> Trig,
     declared: Option<GeneralDeclared>,
 ) -> crate::claim::exact::ExactReport {
     use crate::algebra::series::Regime;
@@ -391,7 +409,17 @@ pub fn general_check(
     if meta.correction.is_some() {
         forms.push(Form::Corrected);
     }
-    forms.extend(meta.mutations.iter().map(|m| Form::Mutant(m.id)));
+    for m in 0..meta.mutations.len() {
+        match crate::claim::mutant::<M>(meta, m) {
+            Ok(m) => forms.push(Form::Mutant(m)),
+            Err(e) => {
+                return crate::claim::exact::ExactReport {
+                    error: Some(e),
+                    ..crate::claim::exact::ExactReport::empty(meta.id)
+                };
+            }
+        }
+    }
     // the bound from which the rewrite and every comparison are decided:
     // the threshold of all the series compared, taken together
     let mut t = general.threshold;

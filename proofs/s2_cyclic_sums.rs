@@ -37,6 +37,15 @@ pub struct CyclicSums;
 /// The catalogue entry.
 pub static CLAIM: CyclicSums = CyclicSums;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        OffByOne = "off-by-one": "cos sum is N when N divides i + 1 instead of i",
+        SinForCos = "sin-for-cos": "the sine sum is N and the cosine sum 0 when N divides i",
+        OnlyAtZero = "only-at-zero": "cos sum is N only for i = 0, forgetting the other multiples",
+    }
+}
+
 static META: Meta = Meta {
     id: "s2-cyclic-sums",
     title: "sums of cos(i psi_k) and sin(i psi_k)",
@@ -54,23 +63,11 @@ static META: Meta = Meta {
     }),
     reference: "direct sum of the N terms, i (k-1) reduced mod N in integers",
     candidate: "the printed sentences at (N, i); corrected: the lemma (N if N | i else 0, 0)",
-    mutations: &[
-        Mutation {
-            id: "off-by-one",
-            description: "cos sum is N when N divides i + 1 instead of i",
-        },
-        Mutation {
-            id: "sin-for-cos",
-            description: "the sine sum is N and the cosine sum 0 when N divides i",
-        },
-        Mutation {
-            id: "only-at-zero",
-            description: "cos sum is N only for i = 0, forgetting the other multiples",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 impl Check for CyclicSums {
+    type Mutant = Mutant;
     type Case = CyclicCase;
 
     fn meta(&self) -> &Meta {
@@ -96,7 +93,7 @@ impl Check for CyclicSums {
         })
     }
 
-    fn candidate(&self, case: &CyclicCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &CyclicCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let n = case.n as i64;
         let big = case.n as f64;
         let divides = |m: i64| m.rem_euclid(n) == 0;
@@ -107,10 +104,10 @@ impl Check for CyclicSums {
             Form::Printed if divides(case.i) => (Some(big), None),
             Form::Printed => (Some(0.0), Some(0.0)),
             Form::Corrected => (Some(if divides(case.i) { big } else { 0.0 }), Some(0.0)),
-            Form::Mutant("off-by-one") => {
+            Form::Mutant(Mutant::OffByOne) => {
                 (Some(if divides(case.i + 1) { big } else { 0.0 }), Some(0.0))
             }
-            Form::Mutant("sin-for-cos") => {
+            Form::Mutant(Mutant::SinForCos) => {
                 (Some(0.0), Some(if divides(case.i) { big } else { 0.0 }))
             }
             Form::Mutant(_) => (Some(if case.i == 0 { big } else { 0.0 }), Some(0.0)),

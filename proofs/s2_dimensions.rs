@@ -11,6 +11,13 @@ use crate::claim::exact::{self, EncodedEquation, ExactOnly, ExactReport};
 use crate::claim::*;
 use crate::system::exact::loads::{coefficient, harmonic, loads, psi};
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        TorqueWithoutRadius = "torque-without-radius": "Eq. (7) without its factor L",
+    }
+}
+
 static META: Meta = Meta {
     id: "s2-dimensions",
     title: "dimensions of Eqs. (1)-(7)",
@@ -23,17 +30,14 @@ static META: Meta = Meta {
     correction: None,
     reference: "the dimension of every term, from the symbols' definitions",
     candidate: "the printed equations",
-    mutations: &[Mutation {
-        id: "torque-without-radius",
-        description: "Eq. (7) without its factor L",
-    }],
+    mutations: Mutant::LIST,
 };
 
 fn sym(name: &str) -> Trig {
     Trig::constant(Poly::sym(name))
 }
 
-fn equations(form: Form) -> Vec<EncodedEquation> {
+fn equations(form: Form<Mutant>) -> Vec<EncodedEquation> {
     let n = 3u64;
     let truncation = 11;
     let (r1, r2) = loads(truncation);
@@ -58,7 +62,7 @@ fn equations(form: Form) -> Vec<EncodedEquation> {
         |(p, q, s, t)| (&q - &s, -&(&p + &t)),
     );
     // Eq. (7): -N L (S_0 + sum_j S_jN cos jN theta + T_jN sin jN theta)
-    let radius = if form == Form::Mutant("torque-without-radius") {
+    let radius = if form == Form::Mutant(Mutant::TorqueWithoutRadius) {
         Poly::int(1)
     } else {
         Poly::sym("L")

@@ -17,6 +17,14 @@ pub struct Eq01;
 /// The catalogue entry.
 pub static CLAIM: Eq01 = Eq01;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        R2WithRotation = "r2-with-rotation": "R_2 positive in the direction of rotation (signs of both R_2 terms flipped)",
+        CosSinSwapped1a = "cos-sin-swapped-1a": "Eq. (1a) with cos and sin exchanged",
+    }
+}
+
 static META: Meta = Meta {
     id: "eq01",
     title: "reaction of one substructure in e1, e2",
@@ -29,19 +37,11 @@ static META: Meta = Meta {
     correction: None,
     reference: "R_1 e_r - R_2 e_t with e_r, e_t from rotations of e1",
     candidate: "Eq. (1) as printed",
-    mutations: &[
-        Mutation {
-            id: "r2-with-rotation",
-            description: "R_2 positive in the direction of rotation (signs of both R_2 terms flipped)",
-        },
-        Mutation {
-            id: "cos-sin-swapped-1a",
-            description: "Eq. (1a) with cos and sin exchanged",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 impl Check for Eq01 {
+    type Mutant = Mutant;
     type Case = ReactionCase;
 
     fn meta(&self) -> &Meta {
@@ -60,12 +60,12 @@ impl Check for Eq01 {
         })
     }
 
-    fn candidate(&self, c: &ReactionCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, c: &ReactionCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let (s, co) = c.psi.sin_cos();
         let (r1, r2) = (c.r1, c.r2);
         let v = match form {
             Form::Printed | Form::Corrected => vec![r1 * co + r2 * s, r1 * s - r2 * co],
-            Form::Mutant("r2-with-rotation") => vec![r1 * co - r2 * s, r1 * s + r2 * co],
+            Form::Mutant(Mutant::R2WithRotation) => vec![r1 * co - r2 * s, r1 * s + r2 * co],
             Form::Mutant(_) => vec![r1 * s + r2 * co, r1 * s - r2 * co],
         };
         Ok(Candidate::all(v, r1.abs() + r2.abs()))

@@ -124,6 +124,14 @@ pub struct Eq02;
 /// The catalogue entry.
 pub static CLAIM: Eq02 = Eq02;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        LaggingPhase = "lagging-phase": "the basis cos[i(Omega t - psi_k)]: substructures shifted the wrong way",
+        PhaseNotMultiplied = "phase-not-multiplied": "the basis cos(i Omega t + psi_k): the phase not multiplied by the order",
+    }
+}
+
 static META: Meta = Meta {
     id: "eq02",
     title: "identical substructures: one load history shifted by psi_k",
@@ -136,19 +144,11 @@ static META: Meta = Meta {
     correction: None,
     reference: "Fourier coefficients of the load field (a + b cos(phi - c))^d over the azimuth, by quadrature on a grid of its own, for every k",
     candidate: "each substructure's history sampled in time, projected on harmonics of Omega t and rewritten in the basis of Eq. (2)",
-    mutations: &[
-        Mutation {
-            id: "lagging-phase",
-            description: "the basis cos[i(Omega t - psi_k)]: substructures shifted the wrong way",
-        },
-        Mutation {
-            id: "phase-not-multiplied",
-            description: "the basis cos(i Omega t + psi_k): the phase not multiplied by the order",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 impl Check for Eq02 {
+    type Mutant = Mutant;
     type Case = FieldCase;
 
     fn meta(&self) -> &Meta {
@@ -177,7 +177,7 @@ impl Check for Eq02 {
         })
     }
 
-    fn candidate(&self, case: &FieldCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &FieldCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let order = case.order();
         let m = samples(case);
         let table = AngleTable::new(m as u64);
@@ -196,7 +196,7 @@ impl Check for Eq02 {
             let s2 = Spectrum::project(&r2, case.theta, order, &table).map_err(Undecided)?;
             for i in 0..=order {
                 let (c, s) = match form {
-                    Form::Mutant("phase-not-multiplied") => {
+                    Form::Mutant(Mutant::PhaseNotMultiplied) => {
                         let (s, c) = psi.sin_cos();
                         (c, s)
                     }
@@ -207,7 +207,7 @@ impl Check for Eq02 {
                 };
                 // a cos + b sin (of i Omega t) = P cos[i(Omega t + phase)] + Q sin[...]
                 let to_basis = |a: f64, b: f64| match form {
-                    Form::Mutant("lagging-phase") => (a * c + b * s, -a * s + b * c),
+                    Form::Mutant(Mutant::LaggingPhase) => (a * c + b * s, -a * s + b * c),
                     _ => (a * c - b * s, a * s + b * c),
                 };
                 let (p, q) = to_basis(s1.cos[i], s1.sin[i]);

@@ -25,6 +25,16 @@ pub struct Eq03;
 /// The catalogue entry.
 pub static CLAIM: Eq03 = Eq03;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        FirstBracketTSign = "first-bracket-T-sign": "(P_i + T_i) in place of (P_i - T_i) in the first bracket",
+        ThirdBracketSign = "third-bracket-sign": "(P_i - T_i) sin in place of (T_i - P_i) sin in the third bracket",
+        SwapIPlusMinus = "swap-i-plus-minus": "cyclic sums over (i - 1) psi_k and (i + 1) psi_k exchanged",
+        FourthBracketSign = "fourth-bracket-sign": "+ (P_i + T_i) sin in place of - (P_i + T_i) sin in the fourth bracket",
+    }
+}
+
 static META: Meta = Meta {
     id: "eq03",
     title: "product-to-sum expansion of F_x",
@@ -42,24 +52,7 @@ static META: Meta = Meta {
     }),
     reference: "per harmonic: the products of Eqs. (1a) and (2) summed over k (and at a free angle); in total: sum_k F_xk",
     candidate: "the last line of Eq. (3), cyclic sums by direct summation",
-    mutations: &[
-        Mutation {
-            id: "first-bracket-T-sign",
-            description: "(P_i + T_i) in place of (P_i - T_i) in the first bracket",
-        },
-        Mutation {
-            id: "third-bracket-sign",
-            description: "(P_i - T_i) sin in place of (T_i - P_i) sin in the third bracket",
-        },
-        Mutation {
-            id: "swap-i-plus-minus",
-            description: "cyclic sums over (i - 1) psi_k and (i + 1) psi_k exchanged",
-        },
-        Mutation {
-            id: "fourth-bracket-sign",
-            description: "+ (P_i + T_i) sin in place of - (P_i + T_i) sin in the fourth bracket",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The four brackets of the last line of Eq. (3) for harmonic `i` at rotor
@@ -68,27 +61,27 @@ static META: Meta = Meta {
 fn last_line_term(
     case: &LoadCase,
     i: usize,
-    form: Form,
+    form: Form<Mutant>,
     c: &dyn Fn(i64) -> f64,
     s: &dyn Fn(i64) -> f64,
 ) -> f64 {
     let (p, q, ss, t) = case.loads.coefficients(i as i64);
     let (si, ci) = ((i as f64) * case.theta).sin_cos();
     let (up, down) = match form {
-        Form::Mutant("swap-i-plus-minus") => (i as i64 - 1, i as i64 + 1),
+        Form::Mutant(Mutant::SwapIPlusMinus) => (i as i64 - 1, i as i64 + 1),
         _ => (i as i64 + 1, i as i64 - 1),
     };
-    let first_t = if form == Form::Mutant("first-bracket-T-sign") {
+    let first_t = if form == Form::Mutant(Mutant::FirstBracketTSign) {
         -t
     } else {
         t
     };
-    let third = if form == Form::Mutant("third-bracket-sign") {
+    let third = if form == Form::Mutant(Mutant::ThirdBracketSign) {
         (p - t) * si
     } else {
         (t - p) * si
     };
-    let fourth = if form == Form::Mutant("fourth-bracket-sign") {
+    let fourth = if form == Form::Mutant(Mutant::FourthBracketSign) {
         (p + t) * si
     } else {
         -(p + t) * si
@@ -100,6 +93,7 @@ fn last_line_term(
 }
 
 impl Check for Eq03 {
+    type Mutant = Mutant;
     type Case = LoadCase;
 
     fn meta(&self) -> &Meta {
@@ -159,7 +153,7 @@ impl Check for Eq03 {
         })
     }
 
-    fn candidate(&self, case: &LoadCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &LoadCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let l = &case.loads;
         let n = u64::from(l.n);
         let order = l.truncation();
@@ -285,7 +279,7 @@ impl Check for Eq03 {
 
 /// The last line of Eq. (3) for one substructure at a free angle `psi`
 /// (before the sum over `k`), harmonics `1..=truncation`, in exact algebra.
-pub fn last_line_symbolic(truncation: i64, form: Form) -> Trig {
+pub fn last_line_symbolic(truncation: i64, form: Form<Mutant>) -> Trig {
     let half = Poly::rational(q(1, 2));
     let mut out = Trig::zero();
     for i in 1..=truncation {
@@ -293,20 +287,20 @@ pub fn last_line_symbolic(truncation: i64, form: Form) -> Trig {
         let ci = Trig::cos(Freq::of(theta(), i));
         let si = Trig::sin(Freq::of(theta(), i));
         let (up, down) = match form {
-            Form::Mutant("swap-i-plus-minus") => (i - 1, i + 1),
+            Form::Mutant(Mutant::SwapIPlusMinus) => (i - 1, i + 1),
             _ => (i + 1, i - 1),
         };
-        let first_t = if form == Form::Mutant("first-bracket-T-sign") {
+        let first_t = if form == Form::Mutant(Mutant::FirstBracketTSign) {
             -&t
         } else {
             t.clone()
         };
-        let third = if form == Form::Mutant("third-bracket-sign") {
+        let third = if form == Form::Mutant(Mutant::ThirdBracketSign) {
             &p - &t
         } else {
             &t - &p
         };
-        let fourth = if form == Form::Mutant("fourth-bracket-sign") {
+        let fourth = if form == Form::Mutant(Mutant::FourthBracketSign) {
             &p + &t
         } else {
             -&(&p + &t)

@@ -13,7 +13,7 @@
 //! gives only half of it).
 
 use super::s2_common::{
-    closed_form, closed_form_spectrum, exact_closed_form, force_settings, general_check,
+    ForceSlip, closed_form, closed_form_spectrum, exact_closed_form, force_settings, general_check,
     general_closed_form, load_tolerance, net_loads, real_families, spectrum_component,
     steady_family,
 };
@@ -30,6 +30,17 @@ pub struct Eq04;
 
 /// The catalogue entry.
 pub static CLAIM: Eq04 = Eq04;
+
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        MinusBranchTSign = "minus-branch-T-sign": "(P + T) in place of (P - T) at order jN - 1",
+        OrderJN = "order-jN": "the jN - 1 terms placed at order jN",
+        FactorN = "factor-N": "factor N in place of N/2",
+        PlusBranchSSign = "plus-branch-S-sign": "(Q + S) in place of (Q - S) at order jN + 1",
+        MinusFromTwo = "minus-from-two": "the jN - 1 branch summed from j = 2 (an off-by-one in an index range)",
+    }
+}
 
 static META: Meta = Meta {
     id: "eq04",
@@ -48,31 +59,11 @@ static META: Meta = Meta {
     }),
     reference: "sum over k of the geometric reaction vectors, projected on each order",
     candidate: "the closed form of Eq. (4), order by order",
-    mutations: &[
-        Mutation {
-            id: "minus-branch-T-sign",
-            description: "(P + T) in place of (P - T) at order jN - 1",
-        },
-        Mutation {
-            id: "order-jN",
-            description: "the jN - 1 terms placed at order jN",
-        },
-        Mutation {
-            id: "factor-N",
-            description: "factor N in place of N/2",
-        },
-        Mutation {
-            id: "plus-branch-S-sign",
-            description: "(Q + S) in place of (Q - S) at order jN + 1",
-        },
-        Mutation {
-            id: "minus-from-two",
-            description: "the jN - 1 branch summed from j = 2 (an off-by-one in an index range)",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 impl Check for Eq04 {
+    type Mutant = Mutant;
     type Case = LoadCase;
 
     fn meta(&self) -> &Meta {
@@ -95,7 +86,7 @@ impl Check for Eq04 {
         })
     }
 
-    fn candidate(&self, case: &LoadCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &LoadCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let l = &case.loads;
         Ok(Candidate::all(
             spectrum(l, form).interleaved(),
@@ -151,8 +142,8 @@ impl Check for Eq04 {
 
 /// The spectrum of `F_x` by Eq. (4) in the given form (the book's figure
 /// draws the printed one).
-pub fn spectrum(l: &crate::system::Substructures, form: Form) -> crate::numeric::Spectrum {
-    let (settings, minus_t, plus_s) = force_settings(l.n, form);
+pub fn spectrum(l: &crate::system::Substructures, form: Form<Mutant>) -> crate::numeric::Spectrum {
+    let (settings, minus_t, plus_s) = settings(l.n, form);
     let mut spectrum = closed_form_spectrum(
         l,
         settings,
@@ -171,8 +162,8 @@ pub fn truncation(n: u64) -> i64 {
 }
 
 /// The closed form in exact algebra.
-pub fn symbolic(n: u64, form: Form) -> Trig {
-    let (settings, minus_t, plus_s) = force_settings(n as u32, form);
+pub fn symbolic(n: u64, form: Form<Mutant>) -> Trig {
+    let (settings, minus_t, plus_s) = settings(n as u32, form);
     let (mt, ps) = (Poly::int(minus_t as i64), Poly::int(plus_s as i64));
     let mut f = closed_form(
         n,
@@ -203,9 +194,9 @@ pub fn declared(n: u64) -> Trig {
 /// The closed form for every `N` of a regime (see
 /// [`general_closed_form`]): the same settings as [`symbolic`], nothing
 /// truncated; the corrected form's `delta_{N1} P_0` in the regime `N = 1`.
-pub fn general(regime: Regime, form: Form) -> Result<Series, String> {
+pub fn general(regime: Regime, form: Form<Mutant>) -> Result<Series, String> {
     // the factor's multiple of N is read from the settings at N = 1
-    let (settings, minus_t, plus_s) = force_settings(1, form);
+    let (settings, minus_t, plus_s) = settings(1, form);
     let (mt, ps) = (Poly::int(minus_t as i64), Poly::int(plus_s as i64));
     let mut s = general_closed_form(
         regime,
@@ -240,4 +231,20 @@ pub fn general_declared(regime: Regime) -> Result<Series, String> {
         _ => {}
     }
     Ok(Series::new(regime, f))
+}
+
+/// The assembly of a form (see [`force_settings`]): each of this claim's
+/// mutations is one of the shared slips.
+fn settings(n: u32, form: Form<Mutant>) -> (super::s2_common::ForceForm, f64, f64) {
+    let slip = match form {
+        Form::Mutant(m) => Some(match m {
+            Mutant::MinusBranchTSign => ForceSlip::MinusSign,
+            Mutant::OrderJN => ForceSlip::OrderJn,
+            Mutant::FactorN => ForceSlip::FactorN,
+            Mutant::PlusBranchSSign => ForceSlip::PlusSign,
+            Mutant::MinusFromTwo => ForceSlip::MinusFromTwo,
+        }),
+        _ => None,
+    };
+    force_settings(n, form == Form::Printed, slip)
 }

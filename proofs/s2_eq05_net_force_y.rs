@@ -12,7 +12,9 @@
 //! steady `-S_0` survives too (the `jN - 1 = 0` term of the printed form
 //! gives only half of it).
 
-use super::s2_common::{closed_form, closed_form_spectrum, exact_closed_form, force_settings};
+use super::s2_common::{
+    ForceSlip, closed_form, closed_form_spectrum, exact_closed_form, force_settings,
+};
 use super::s2_common::{
     general_check, general_closed_form, load_tolerance, net_loads, real_families,
     spectrum_component, steady_family,
@@ -31,6 +33,17 @@ pub struct Eq05;
 /// The catalogue entry.
 pub static CLAIM: Eq05 = Eq05;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        MinusBranchCosSign = "minus-branch-cos-sign": "+ (Q + S) cos in place of - (Q + S) cos at order jN - 1",
+        OrderJN = "order-jN": "the jN - 1 terms placed at order jN",
+        FactorN = "factor-N": "factor N in place of N/2",
+        PlusBranchSinSign = "plus-branch-sin-sign": "+ (P + T) sin in place of - (P + T) sin at order jN + 1",
+        MinusFromTwo = "minus-from-two": "the jN - 1 branch summed from j = 2 (an off-by-one in an index range)",
+    }
+}
+
 static META: Meta = Meta {
     id: "eq05",
     title: "net force F_y in closed form",
@@ -48,31 +61,11 @@ static META: Meta = Meta {
     }),
     reference: "sum over k of the geometric reaction vectors, projected on each order",
     candidate: "the closed form of Eq. (5), order by order",
-    mutations: &[
-        Mutation {
-            id: "minus-branch-cos-sign",
-            description: "+ (Q + S) cos in place of - (Q + S) cos at order jN - 1",
-        },
-        Mutation {
-            id: "order-jN",
-            description: "the jN - 1 terms placed at order jN",
-        },
-        Mutation {
-            id: "factor-N",
-            description: "factor N in place of N/2",
-        },
-        Mutation {
-            id: "plus-branch-sin-sign",
-            description: "+ (P + T) sin in place of - (P + T) sin at order jN + 1",
-        },
-        Mutation {
-            id: "minus-from-two",
-            description: "the jN - 1 branch summed from j = 2 (an off-by-one in an index range)",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 impl Check for Eq05 {
+    type Mutant = Mutant;
     type Case = LoadCase;
 
     fn meta(&self) -> &Meta {
@@ -95,9 +88,9 @@ impl Check for Eq05 {
         })
     }
 
-    fn candidate(&self, case: &LoadCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &LoadCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let l = &case.loads;
-        let (settings, minus, plus) = force_settings(l.n, form);
+        let (settings, minus, plus) = settings(l.n, form);
         // the printed signs are - (Q + S) cos and - (P + T) sin
         let (minus_cos, plus_sin) = (-minus, -plus);
         // (coefficient of cos, coefficient of sin)
@@ -165,8 +158,8 @@ pub fn truncation(n: u64) -> i64 {
 }
 
 /// The closed form in exact algebra.
-pub fn symbolic(n: u64, form: Form) -> Trig {
-    let (settings, minus, plus) = force_settings(n as u32, form);
+pub fn symbolic(n: u64, form: Form<Mutant>) -> Trig {
+    let (settings, minus, plus) = settings(n as u32, form);
     let (minus_cos, plus_sin) = (-minus, -plus);
     let (mc, ps) = (Poly::int(minus_cos as i64), Poly::int(plus_sin as i64));
     let mut f = closed_form(
@@ -198,9 +191,9 @@ pub fn declared(n: u64) -> Trig {
 /// The closed form for every `N` of a regime (see
 /// [`general_closed_form`]): the same settings as [`symbolic`], nothing
 /// truncated; the corrected form's `-delta_{N1} S_0` in the regime `N = 1`.
-pub fn general(regime: Regime, form: Form) -> Result<Series, String> {
+pub fn general(regime: Regime, form: Form<Mutant>) -> Result<Series, String> {
     // the factor's multiple of N is read from the settings at N = 1
-    let (settings, minus, plus) = force_settings(1, form);
+    let (settings, minus, plus) = settings(1, form);
     let (minus_cos, plus_sin) = (-minus, -plus);
     let (mc, ps) = (Poly::int(minus_cos as i64), Poly::int(plus_sin as i64));
     let mut s = general_closed_form(
@@ -236,4 +229,20 @@ pub fn general_declared(regime: Regime) -> Result<Series, String> {
         _ => {}
     }
     Ok(Series::new(regime, f))
+}
+
+/// The assembly of a form (see [`force_settings`]): each of this claim's
+/// mutations is one of the shared slips.
+fn settings(n: u32, form: Form<Mutant>) -> (super::s2_common::ForceForm, f64, f64) {
+    let slip = match form {
+        Form::Mutant(m) => Some(match m {
+            Mutant::MinusBranchCosSign => ForceSlip::MinusSign,
+            Mutant::OrderJN => ForceSlip::OrderJn,
+            Mutant::FactorN => ForceSlip::FactorN,
+            Mutant::PlusBranchSinSign => ForceSlip::PlusSign,
+            Mutant::MinusFromTwo => ForceSlip::MinusFromTwo,
+        }),
+        _ => None,
+    };
+    force_settings(n, form == Form::Printed, slip)
 }

@@ -23,6 +23,15 @@ pub struct Eq06;
 /// The catalogue entry.
 pub static CLAIM: Eq06 = Eq06;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        SineBracketSign = "sine-bracket-sign": "[T_i cos + S_i sin] in place of [T_i cos - S_i sin]",
+        CosineBracketSwapped = "cosine-bracket-swapped": "[S_i sin + T_i cos] in place of [S_i cos + T_i sin]",
+        NoMinus = "no-minus": "the leading minus sign dropped",
+    }
+}
+
 static META: Meta = Meta {
     id: "eq06",
     title: "expansion of the net torque T",
@@ -35,40 +44,27 @@ static META: Meta = Meta {
     correction: None,
     reference: "-L sum_k of the terms of Eq. (2b) (per harmonic, and at a free angle), and -L sum_k R_2k",
     candidate: "the last line of Eq. (6), cyclic sums by direct summation",
-    mutations: &[
-        Mutation {
-            id: "sine-bracket-sign",
-            description: "[T_i cos + S_i sin] in place of [T_i cos - S_i sin]",
-        },
-        Mutation {
-            id: "cosine-bracket-swapped",
-            description: "[S_i sin + T_i cos] in place of [S_i cos + T_i sin]",
-        },
-        Mutation {
-            id: "no-minus",
-            description: "the leading minus sign dropped",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 fn last_line_term(
     case: &LoadCase,
     i: usize,
-    form: Form,
+    form: Form<Mutant>,
     c: &dyn Fn(i64) -> f64,
     s: &dyn Fn(i64) -> f64,
 ) -> f64 {
     let (_, _, ss, t) = case.loads.coefficients(i as i64);
     let (si, ci) = ((i as f64) * case.theta).sin_cos();
     let first = match form {
-        Form::Mutant("cosine-bracket-swapped") => ss * si + t * ci,
+        Form::Mutant(Mutant::CosineBracketSwapped) => ss * si + t * ci,
         _ => ss * ci + t * si,
     };
     let second = match form {
-        Form::Mutant("sine-bracket-sign") => t * ci + ss * si,
+        Form::Mutant(Mutant::SineBracketSign) => t * ci + ss * si,
         _ => t * ci - ss * si,
     };
-    let sign = if form == Form::Mutant("no-minus") {
+    let sign = if form == Form::Mutant(Mutant::NoMinus) {
         1.0
     } else {
         -1.0
@@ -77,6 +73,7 @@ fn last_line_term(
 }
 
 impl Check for Eq06 {
+    type Mutant = Mutant;
     type Case = LoadCase;
 
     fn meta(&self) -> &Meta {
@@ -119,7 +116,7 @@ impl Check for Eq06 {
         })
     }
 
-    fn candidate(&self, case: &LoadCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &LoadCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let l = &case.loads;
         let n = u64::from(l.n);
         let order = l.truncation();
@@ -130,7 +127,7 @@ impl Check for Eq06 {
         let cyclic: Vec<f64> = (1..=order)
             .map(|i| last_line_term(case, i, form, &cyc_c, &cyc_s))
             .collect();
-        let sign = if form == Form::Mutant("no-minus") {
+        let sign = if form == Form::Mutant(Mutant::NoMinus) {
             1.0
         } else {
             -1.0
@@ -207,9 +204,9 @@ impl Check for Eq06 {
 
 /// The last line of Eq. (6) for one substructure at a free angle `psi`
 /// (the constant `N L S_0` as `L S_0` per substructure), in exact algebra.
-pub fn last_line_symbolic(truncation: i64, form: Form) -> Trig {
+pub fn last_line_symbolic(truncation: i64, form: Form<Mutant>) -> Trig {
     let l = Poly::sym("L");
-    let sign = Poly::int(if form == Form::Mutant("no-minus") {
+    let sign = Poly::int(if form == Form::Mutant(Mutant::NoMinus) {
         1
     } else {
         -1
@@ -220,11 +217,11 @@ pub fn last_line_symbolic(truncation: i64, form: Form) -> Trig {
         let ci = Trig::cos(Freq::of(theta(), i));
         let si = Trig::sin(Freq::of(theta(), i));
         let first = match form {
-            Form::Mutant("cosine-bracket-swapped") => &si.scale(&s) + &ci.scale(&t),
+            Form::Mutant(Mutant::CosineBracketSwapped) => &si.scale(&s) + &ci.scale(&t),
             _ => &ci.scale(&s) + &si.scale(&t),
         };
         let second = match form {
-            Form::Mutant("sine-bracket-sign") => &ci.scale(&t) + &si.scale(&s),
+            Form::Mutant(Mutant::SineBracketSign) => &ci.scale(&t) + &si.scale(&s),
             _ => &ci.scale(&t) - &si.scale(&s),
         };
         let term = &(&first * &Trig::cos(freq(0, i))) + &(&second * &Trig::sin(freq(0, i)));

@@ -23,6 +23,17 @@ pub struct Eq07;
 /// The catalogue entry.
 pub static CLAIM: Eq07 = Eq07;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        NoMinus = "no-minus": "the leading minus sign dropped",
+        CosSinSwapped = "cos-sin-swapped": "S_jN with sin and T_jN with cos",
+        SteadyWithoutN = "steady-without-N": "steady torque -L S_0 in place of -N L S_0",
+        FromJZero = "from-j-zero": "the sum over j from j = 0 (an off-by-one in an index range: S_0 counted twice)",
+        FromJTwo = "from-j-two": "the sum over j from j = 2 (an off-by-one in an index range: order N left out)",
+    }
+}
+
 static META: Meta = Meta {
     id: "eq07",
     title: "net torque T in closed form",
@@ -35,31 +46,11 @@ static META: Meta = Meta {
     correction: None,
     reference: "sum over k of (attachment point x reaction vector), projected on each order",
     candidate: "the closed form of Eq. (7), order by order",
-    mutations: &[
-        Mutation {
-            id: "no-minus",
-            description: "the leading minus sign dropped",
-        },
-        Mutation {
-            id: "cos-sin-swapped",
-            description: "S_jN with sin and T_jN with cos",
-        },
-        Mutation {
-            id: "steady-without-N",
-            description: "steady torque -L S_0 in place of -N L S_0",
-        },
-        Mutation {
-            id: "from-j-zero",
-            description: "the sum over j from j = 0 (an off-by-one in an index range: S_0 counted twice)",
-        },
-        Mutation {
-            id: "from-j-two",
-            description: "the sum over j from j = 2 (an off-by-one in an index range: order N left out)",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 impl Check for Eq07 {
+    type Mutant = Mutant;
     type Case = LoadCase;
 
     fn meta(&self) -> &Meta {
@@ -78,17 +69,17 @@ impl Check for Eq07 {
         })
     }
 
-    fn candidate(&self, case: &LoadCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &LoadCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let l = &case.loads;
         let max = l.truncation() + 1;
         let nl = f64::from(l.n) * l.radius;
-        let sign = if form == Form::Mutant("no-minus") {
+        let sign = if form == Form::Mutant(Mutant::NoMinus) {
             1.0
         } else {
             -1.0
         };
         let mut spectrum = Spectrum::zeros(max);
-        let steady = if form == Form::Mutant("steady-without-N") {
+        let steady = if form == Form::Mutant(Mutant::SteadyWithoutN) {
             l.radius
         } else {
             nl
@@ -97,7 +88,7 @@ impl Check for Eq07 {
         let n = l.n as usize;
         for order in (n * first_j(form) as usize..=max).step_by(n) {
             let (_, _, s, t) = l.coefficients(order as i64);
-            let (a, b) = if form == Form::Mutant("cos-sin-swapped") {
+            let (a, b) = if form == Form::Mutant(Mutant::CosSinSwapped) {
                 (t, s)
             } else {
                 (s, t)
@@ -145,16 +136,16 @@ impl Check for Eq07 {
 }
 
 /// Eq. (7) in exact algebra, truncated at `I = 3N + 2`.
-pub fn symbolic(n: u64, form: Form) -> Trig {
+pub fn symbolic(n: u64, form: Form<Mutant>) -> Trig {
     let truncation = 3 * n as i64 + 2;
     let l = Poly::sym("L");
-    let sign = if form == Form::Mutant("no-minus") {
+    let sign = if form == Form::Mutant(Mutant::NoMinus) {
         1
     } else {
         -1
     };
     let nl = &Poly::int(sign * n as i64) * &l;
-    let steady = if form == Form::Mutant("steady-without-N") {
+    let steady = if form == Form::Mutant(Mutant::SteadyWithoutN) {
         &Poly::int(sign) * &l
     } else {
         nl.clone()
@@ -167,7 +158,7 @@ pub fn symbolic(n: u64, form: Form) -> Trig {
             coefficient("S", order, truncation),
             coefficient("T", order, truncation),
         );
-        let (a, b) = if form == Form::Mutant("cos-sin-swapped") {
+        let (a, b) = if form == Form::Mutant(Mutant::CosSinSwapped) {
             (tt, s)
         } else {
             (s, tt)
@@ -179,30 +170,30 @@ pub fn symbolic(n: u64, form: Form) -> Trig {
 }
 
 /// The first `j` of the sum (1 as printed).
-fn first_j(form: Form) -> i64 {
+fn first_j(form: Form<Mutant>) -> i64 {
     match form {
-        Form::Mutant("from-j-zero") => 0,
-        Form::Mutant("from-j-two") => 2,
+        Form::Mutant(Mutant::FromJZero) => 0,
+        Form::Mutant(Mutant::FromJTwo) => 2,
         _ => 1,
     }
 }
 
 /// Eq. (7) for every `N` of a regime, nothing truncated.
-pub fn general(regime: Regime, form: Form) -> Result<Series, String> {
+pub fn general(regime: Regime, form: Form<Mutant>) -> Result<Series, String> {
     let l = Poly::sym("L");
-    let sign = if form == Form::Mutant("no-minus") {
+    let sign = if form == Form::Mutant(Mutant::NoMinus) {
         1
     } else {
         -1
     };
     let nl = &(&Poly::int(sign) * &Poly::var(big_n())) * &l;
-    let steady = if form == Form::Mutant("steady-without-N") {
+    let steady = if form == Form::Mutant(Mutant::SteadyWithoutN) {
         &Poly::int(sign) * &l
     } else {
         nl.clone()
     };
     let (s, t) = (Poly::sym("S"), Poly::sym("T"));
-    let (a, b) = if form == Form::Mutant("cos-sin-swapped") {
+    let (a, b) = if form == Form::Mutant(Mutant::CosSinSwapped) {
         (t, s)
     } else {
         (s, t)

@@ -29,6 +29,14 @@ pub static EQUAL_AMPLITUDES: EqualAmplitudes = EqualAmplitudes;
 /// Catalogue entry: the phase sentence.
 pub static PHASE: ForcePhase = ForcePhase;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum OrdersMutant {
+        TorqueOrders = "torque-orders": "the orders jN (those of the torque) in place of jN +- 1",
+        FirstHarmonicOnly = "first-harmonic-only": "only the orders N - 1, N + 1 (and 1): the harmonics j >= 2 forgotten",
+    }
+}
+
 static ORDERS_META: Meta = Meta {
     id: "s2-force-orders",
     title: "the net force has only the orders jN +- 1",
@@ -46,17 +54,15 @@ static ORDERS_META: Meta = Meta {
     }),
     reference: "amplitude of each order of the directly summed F_x and F_y",
     candidate: "zero at every order outside the stated list",
-    mutations: &[
-        Mutation {
-            id: "torque-orders",
-            description: "the orders jN (those of the torque) in place of jN +- 1",
-        },
-        Mutation {
-            id: "first-harmonic-only",
-            description: "only the orders N - 1, N + 1 (and 1): the harmonics j >= 2 forgotten",
-        },
-    ],
+    mutations: OrdersMutant::LIST,
 };
+
+crate::mutations! {
+    /// The declared mutations.
+    pub enum AmplitudesMutant {
+        PairEqual = "pair-equal": "the amplitude of F_x at jN - 1 equal to that of F_y at jN + 1",
+    }
+}
 
 static AMPLITUDES_META: Meta = Meta {
     id: "s2-equal-amplitudes",
@@ -75,11 +81,16 @@ static AMPLITUDES_META: Meta = Meta {
     }),
     reference: "amplitude of each order of the directly summed F_x",
     candidate: "amplitude of the same order of the directly summed F_y",
-    mutations: &[Mutation {
-        id: "pair-equal",
-        description: "the amplitude of F_x at jN - 1 equal to that of F_y at jN + 1",
-    }],
+    mutations: AmplitudesMutant::LIST,
 };
+
+crate::mutations! {
+    /// The declared mutations.
+    pub enum PhaseMutant {
+        InPhase = "in-phase": "phi = 0 on both branches",
+        SameSign = "same-sign": "phi = +90 degrees on both branches",
+    }
+}
 
 static PHASE_META: Meta = Meta {
     id: "s2-force-phase",
@@ -98,16 +109,7 @@ static PHASE_META: Meta = Meta {
     }),
     reference: "complex amplitude X_x of each order of the directly summed F_x",
     candidate: "e^{i phi} times the complex amplitude X_y of the directly summed F_y",
-    mutations: &[
-        Mutation {
-            id: "in-phase",
-            description: "phi = 0 on both branches",
-        },
-        Mutation {
-            id: "same-sign",
-            description: "phi = +90 degrees on both branches",
-        },
-    ],
+    mutations: PhaseMutant::LIST,
 };
 
 fn cases() -> BoxedStrategy<LoadCase> {
@@ -115,7 +117,7 @@ fn cases() -> BoxedStrategy<LoadCase> {
 }
 
 /// The corrected range of the `+` branch starts at `j = 0`.
-fn j_min_plus(form: Form) -> u64 {
+fn j_min_plus<M: PartialEq>(form: Form<M>) -> u64 {
     if form == Form::Printed { 1 } else { 0 }
 }
 
@@ -126,6 +128,7 @@ fn amplitudes(net: &NetLoads) -> Vec<f64> {
 }
 
 impl Check for ForceOrders {
+    type Mutant = OrdersMutant;
     type Case = LoadCase;
 
     fn meta(&self) -> &Meta {
@@ -148,13 +151,13 @@ impl Check for ForceOrders {
         })
     }
 
-    fn candidate(&self, case: &LoadCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &LoadCase, form: Form<OrdersMutant>) -> Result<Candidate, Undecided> {
         let l = &case.loads;
         let big_n = l.n as usize;
         let values = (0..=l.truncation() + 1)
             .flat_map(|n| {
                 let listed = match form {
-                    Form::Mutant("torque-orders") => n % big_n == 0,
+                    Form::Mutant(OrdersMutant::TorqueOrders) => n % big_n == 0,
                     Form::Mutant(_first_harmonic_only) => {
                         n == 1 || n + 1 == big_n || n == big_n + 1
                     }
@@ -198,6 +201,7 @@ impl Check for ForceOrders {
 }
 
 impl Check for EqualAmplitudes {
+    type Mutant = AmplitudesMutant;
     type Case = LoadCase;
 
     fn meta(&self) -> &Meta {
@@ -222,7 +226,11 @@ impl Check for EqualAmplitudes {
         })
     }
 
-    fn candidate(&self, case: &LoadCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(
+        &self,
+        case: &LoadCase,
+        form: Form<AmplitudesMutant>,
+    ) -> Result<Candidate, Undecided> {
         let net = net_loads(case)?;
         let max = net.fy.max_order();
         let values = (1..=max)
@@ -272,6 +280,7 @@ impl Check for EqualAmplitudes {
 }
 
 impl Check for ForcePhase {
+    type Mutant = PhaseMutant;
     type Case = LoadCase;
 
     fn meta(&self) -> &Meta {
@@ -299,7 +308,7 @@ impl Check for ForcePhase {
         })
     }
 
-    fn candidate(&self, case: &LoadCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &LoadCase, form: Form<PhaseMutant>) -> Result<Candidate, Undecided> {
         let net = net_loads(case)?;
         let i = Complex64::i();
         let values = (1..=net.fy.max_order())
@@ -308,7 +317,7 @@ impl Check for ForcePhase {
                 // e^{i phi} for phi = +-90 degrees is exactly +-i
                 let rotation = match (branch(n, case.loads.n, j_min_plus(form)), form) {
                     (Branch::Both | Branch::None, _) => None,
-                    (_, Form::Mutant("in-phase")) => Some(Complex64::new(1.0, 0.0)),
+                    (_, Form::Mutant(PhaseMutant::InPhase)) => Some(Complex64::new(1.0, 0.0)),
                     (_, Form::Mutant(_same_sign)) => Some(i),
                     (Branch::Minus, Form::Printed) => Some(-i),
                     (Branch::Plus, Form::Printed) => Some(i),

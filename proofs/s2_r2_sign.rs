@@ -22,6 +22,13 @@ pub static CLAIM: R2Sign = R2Sign;
 /// The radius used: the relation is linear in `L`.
 const L: f64 = 1.7;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        R2WithRotation = "r2-with-rotation": "Eq. (1) with R_2 positive in the direction of rotation",
+    }
+}
+
 static META: Meta = Meta {
     id: "s2-r2-sign",
     title: "sign of R_2k: Eq. (1) against Eq. (6)",
@@ -34,13 +41,11 @@ static META: Meta = Meta {
     correction: None,
     reference: "-L R_2k, the summand of Eq. (6)",
     candidate: "virtual work per unit rotation of the Eq. (1) force",
-    mutations: &[Mutation {
-        id: "r2-with-rotation",
-        description: "Eq. (1) with R_2 positive in the direction of rotation",
-    }],
+    mutations: Mutant::LIST,
 };
 
 impl Check for R2Sign {
+    type Mutant = Mutant;
     type Case = ReactionCase;
 
     fn meta(&self) -> &Meta {
@@ -58,7 +63,7 @@ impl Check for R2Sign {
         })
     }
 
-    fn candidate(&self, c: &ReactionCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, c: &ReactionCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let (s, co) = c.psi.sin_cos();
         let sign = if matches!(form, Form::Mutant(_)) {
             -1.0

@@ -33,6 +33,14 @@ pub struct SpacingSentence;
 /// The catalogue entry.
 pub static CLAIM: SpacingSentence = SpacingSentence;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        TurnedBackwards = "turned-backwards": "k - 1 (the turn taken against the rotation)",
+        TwoPlaces = "two-places": "k + 2 (the spacing counted twice)",
+    }
+}
+
 static META: Meta = Meta {
     id: "s2-spacing-sentence",
     title: "which turn brings substructure k to the place of k + 1",
@@ -50,16 +58,7 @@ static META: Meta = Meta {
     }),
     reference: "the substructure whose place k reaches, from positions on the unit circle, after turns of psi_k and of 2 pi / N",
     candidate: "k + 1 (mod N) after the turn the form names (psi_k as printed, 2 pi / N corrected)",
-    mutations: &[
-        Mutation {
-            id: "turned-backwards",
-            description: "k - 1 (the turn taken against the rotation)",
-        },
-        Mutation {
-            id: "two-places",
-            description: "k + 2 (the spacing counted twice)",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The substructure (1-based) whose place substructure `k` reaches after
@@ -73,6 +72,7 @@ fn reached(case: &SpacingCase, turn: f64) -> f64 {
 }
 
 impl Check for SpacingSentence {
+    type Mutant = Mutant;
     type Case = SpacingCase;
 
     fn meta(&self) -> &Meta {
@@ -99,14 +99,14 @@ impl Check for SpacingSentence {
         })
     }
 
-    fn candidate(&self, case: &SpacingCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &SpacingCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let n = i64::from(case.n);
         let next = |step: i64| ((i64::from(case.k) - 1 + step).rem_euclid(n) + 1) as f64;
         let values = match form {
             // about the turn psi_k; nothing about the spacing
             Form::Printed => vec![Some(next(1)), None],
             Form::Corrected => vec![None, Some(next(1))],
-            Form::Mutant("turned-backwards") => vec![None, Some(next(-1))],
+            Form::Mutant(Mutant::TurnedBackwards) => vec![None, Some(next(-1))],
             Form::Mutant(_two_places) => vec![None, Some(next(2))],
         };
         Ok(Candidate {

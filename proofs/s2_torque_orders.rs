@@ -16,6 +16,13 @@ pub struct TorqueOrders;
 /// The catalogue entry.
 pub static CLAIM: TorqueOrders = TorqueOrders;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        ForceOrders = "force-orders": "the torque at the force orders jN +- 1 only (zero elsewhere)",
+    }
+}
+
 static META: Meta = Meta {
     id: "s2-torque-orders",
     title: "the torque has only the orders jN",
@@ -28,13 +35,11 @@ static META: Meta = Meta {
     correction: None,
     reference: "amplitude of each order of the directly summed torque",
     candidate: "zero at every order not a multiple of N",
-    mutations: &[Mutation {
-        id: "force-orders",
-        description: "the torque at the force orders jN +- 1 only (zero elsewhere)",
-    }],
+    mutations: Mutant::LIST,
 };
 
 impl Check for TorqueOrders {
+    type Mutant = Mutant;
     type Case = LoadCase;
 
     fn meta(&self) -> &Meta {
@@ -54,7 +59,7 @@ impl Check for TorqueOrders {
         })
     }
 
-    fn candidate(&self, case: &LoadCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &LoadCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let l = &case.loads;
         let big_n = l.n as usize;
         let values = (0..=l.truncation() + 1)

@@ -51,6 +51,15 @@ use crate::system::System;
 use crate::system::linear::S1;
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        SameSign = "same-sign": "the phase -beta for both whirls (the backward family lagging as the forward one does)",
+        InPhase = "in-phase": "every absorber of a group in phase, as in the rotational modes",
+        CoriolisSign = "coriolis-sign": "the absorber row's Coriolis terms with the opposite sign: the factor (omega - sigma Omega)^2",
+    }
+}
+
 static META: Meta = Meta {
     id: "s3-absorber-phase",
     title: "in translational modes each absorber is phased by its pivot angle",
@@ -68,20 +77,7 @@ static META: Meta = Meta {
     }),
     reference: "the modal solve's translational modes that stand apart (Im lambda > 0, on the imaginary axis, unit shapes): each absorber's entry",
     candidate: "printed: within each group s_1 e^{+sigma i (beta_i - beta_1)}, the phases as labelled; corrected: -sigma i X (omega + sigma Omega)^2 e^{-sigma i beta_i} / (n_i^2 Omega^2 - omega^2) from the mode's rotor part, sigma = +1 where it whirls forward, -1 backward",
-    mutations: &[
-        Mutation {
-            id: "same-sign",
-            description: "the phase -beta for both whirls (the backward family lagging as the forward one does)",
-        },
-        Mutation {
-            id: "in-phase",
-            description: "every absorber of a group in phase, as in the rotational modes",
-        },
-        Mutation {
-            id: "coriolis-sign",
-            description: "the absorber row's Coriolis terms with the opposite sign: the factor (omega - sigma Omega)^2",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -133,6 +129,7 @@ fn chosen(system: &System) -> Result<Chosen, Undecided> {
 }
 
 impl Check for AbsorberPhase {
+    type Mutant = Mutant;
     type Case = System;
 
     fn meta(&self) -> &Meta {
@@ -169,7 +166,7 @@ impl Check for AbsorberPhase {
         Ok(Reference { values, scale: 1.0 })
     }
 
-    fn candidate(&self, system: &System, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let (modes, _) = chosen(system)?;
         let omega_r = system.rotor.speed;
         let mut values = vec![None; 2 * modes.len() * system.absorbers.len()];
@@ -191,19 +188,19 @@ impl Check for AbsorberPhase {
                 continue;
             }
             let x = phi[0];
-            let phase_sigma = if form == Form::Mutant("same-sign") {
+            let phase_sigma = if form == Form::Mutant(Mutant::SameSign) {
                 1.0
             } else {
                 *sigma
             };
-            let coriolis = if form == Form::Mutant("coriolis-sign") {
+            let coriolis = if form == Form::Mutant(Mutant::CoriolisSign) {
                 -sigma
             } else {
                 *sigma
             };
             for (k, a) in system.absorbers.iter().enumerate() {
                 let n = a.order();
-                let phase = if form == Form::Mutant("in-phase") {
+                let phase = if form == Form::Mutant(Mutant::InPhase) {
                     C64::new(1.0, 0.0)
                 } else {
                     C64::from_polar(1.0, -phase_sigma * a.angle)

@@ -36,6 +36,16 @@ use crate::response::strategy::{Role, TuningCase, arb_tuning_case};
 use num_complex::Complex64 as C64;
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        PhaseTurned = "phase-turned": "Eq. (15) with the phases turned: C_i from sin(theta + beta_i), D_i from sin(theta - beta_i)",
+        PlainDenominator = "plain-denominator": "Eq. (23) without the arm: E_j = (n_g^2 - (jN)^2) / (jN)^2 H_{g,j}",
+        Sign18b = "sign-18b": "(18b) with the sign of (18a): B_j = +(n_g^2 - (jN+1)^2) / (jN)^2 D",
+        Sign18a = "sign-18a": "(18a) with the sign of (18b): A_j = -(n_g^2 - (jN-1)^2) / (jN)^2 C",
+    }
+}
+
 static META: Meta = Meta {
     id: "s3-amplitudes-on-model",
     title: "Eqs. (14), (15), (18), (23) on the forced model",
@@ -53,24 +63,7 @@ static META: Meta = Meta {
     }),
     reference: "from the full model's steady response to the substructure loads (exact at exact tuning): A_j = (x + i y)/2 at jN - 1, B_j = (x - i y)/2 at jN + 1, E_j = i mu at jN, and the other whirl and mu at jN -+ 1, each relative to the locked rotor's amplitude at its order",
     candidate: "the printed right-hand sides of (18a), (18b), (23) with C_i = i s_i e^{i beta_i} and D_i = i s_i e^{-i beta_i} (Eq. (15)), H = i s_i (Eq. (21)), from each absorber's own amplitude; zero for the whirl and the rotation Eq. (14) leaves out (corrected: nothing where the failure set says the printed forms are out of reach)",
-    mutations: &[
-        Mutation {
-            id: "phase-turned",
-            description: "Eq. (15) with the phases turned: C_i from sin(theta + beta_i), D_i from sin(theta - beta_i)",
-        },
-        Mutation {
-            id: "plain-denominator",
-            description: "Eq. (23) without the arm: E_j = (n_g^2 - (jN)^2) / (jN)^2 H_{g,j}",
-        },
-        Mutation {
-            id: "sign-18b",
-            description: "(18b) with the sign of (18a): B_j = +(n_g^2 - (jN+1)^2) / (jN)^2 D",
-        },
-        Mutation {
-            id: "sign-18a",
-            description: "(18a) with the sign of (18b): A_j = -(n_g^2 - (jN-1)^2) / (jN)^2 C",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -185,6 +178,7 @@ fn failing(case: &TuningCase) -> [bool; 5] {
 }
 
 impl Check for AmplitudesOnModel {
+    type Mutant = Mutant;
     type Case = TuningCase;
 
     fn meta(&self) -> &Meta {
@@ -211,7 +205,7 @@ impl Check for AmplitudesOnModel {
         Ok(Reference { values, scale })
     }
 
-    fn candidate(&self, case: &TuningCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &TuningCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let r = read(case)?;
         // the corrected form says nothing where the printed one is out of
         // its reach
@@ -231,24 +225,24 @@ impl Check for AmplitudesOnModel {
         let mut values = Vec::new();
         let mut scale = 1.0;
         for &(n2, arm, beta, [s_minus, s_plus, s_rot]) in &r.absorbers {
-            let turned = form == Form::Mutant("phase-turned");
+            let turned = form == Form::Mutant(Mutant::PhaseTurned);
             let e = C64::from_polar(1.0, if turned { -beta } else { beta });
             let c = i * s_minus * e;
             let d = i * s_plus * e.conj();
             let h = i * s_rot;
-            let sign_a = if form == Form::Mutant("sign-18a") {
+            let sign_a = if form == Form::Mutant(Mutant::Sign18a) {
                 -1.0
             } else {
                 1.0
             };
             let a = c * (sign_a * (n2 - (jn - 1.0).powi(2)) / (jn * jn));
-            let sign_b = if form == Form::Mutant("sign-18b") {
+            let sign_b = if form == Form::Mutant(Mutant::Sign18b) {
                 1.0
             } else {
                 -1.0
             };
             let b = d * (sign_b * (n2 - (jn + 1.0).powi(2)) / (jn * jn));
-            let arm = if form == Form::Mutant("plain-denominator") {
+            let arm = if form == Form::Mutant(Mutant::PlainDenominator) {
                 1.0
             } else {
                 arm

@@ -47,21 +47,14 @@ use num_complex::Complex64 as C64;
 use proptest::prelude::*;
 use serde::Serialize;
 
-/// The controls both claims share: slips of the classical model.
-const MUTATIONS: &[Mutation] = &[
-    Mutation {
-        id: "locked-inertia-twice",
-        description: "the absorbers' effective inertias added to J_tot (their locked inertia counted twice) instead of to J_r",
-    },
-    Mutation {
-        id: "orders-not-squares",
-        description: "the effective inertia with n_g / (n_g - k) for n_g^2 / (n_g^2 - k^2)",
-    },
-    Mutation {
-        id: "pivot-arm",
-        description: "the effective inertia with the pivot radius l_g for the arm l_g + r_g",
-    },
-];
+crate::mutations! {
+    /// The controls both claims share: slips of the classical model.
+    pub enum Mutant {
+        LockedInertiaTwice = "locked-inertia-twice": "the absorbers' effective inertias added to J_tot (their locked inertia counted twice) instead of to J_r",
+        OrdersNotSquares = "orders-not-squares": "the effective inertia with n_g / (n_g - k) for n_g^2 / (n_g^2 - k^2)",
+        PivotArm = "pivot-arm": "the effective inertia with the pivot radius l_g for the arm l_g + r_g",
+    }
+}
 
 static META: Meta = Meta {
     id: "s3-classical-agreement",
@@ -75,7 +68,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "the full model with the rotor free to translate: its steady rotation under a random force and torque at order k, as mu (-k^2 Omega^2 J_tot) / T",
     candidate: "the purely rotational model with Den Hartog's effective inertias: J_tot / (J_r + sum_g N_g I_g(k))",
-    mutations: MUTATIONS,
+    mutations: Mutant::LIST,
 };
 
 static MODES_META: Meta = Meta {
@@ -90,7 +83,7 @@ static MODES_META: Meta = Meta {
     correction: None,
     reference: "the full model with the rotor free to translate: the number of its rotational modes (Im lambda > 0) and their orders |lambda| / Omega, from the modes of Eq. (11), classified",
     candidate: "the purely rotational model with Den Hartog's effective inertias: one mode per distinct group order (groups at one order share a pole), at the roots of J_r + sum_g N_g I_g(nu) = 0",
-    mutations: MUTATIONS,
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -118,14 +111,14 @@ pub struct ForcedLayout {
 
 /// The groups' `(N_g, m_g, arm, n_g)` under a form (the arm is `l_g + r_g`,
 /// or `l_g` for the pivot-arm control).
-fn groups(system: &System, form: Form) -> Vec<(f64, f64, f64, f64)> {
+fn groups(system: &System, form: Form<Mutant>) -> Vec<(f64, f64, f64, f64)> {
     system
         .groups()
         .iter()
         .map(|members| {
             let a = &system.absorbers[members[0]];
             let arm = match form {
-                Form::Mutant("pivot-arm") => a.pivot_radius,
+                Form::Mutant(Mutant::PivotArm) => a.pivot_radius,
                 _ => a.arm(),
             };
             (members.len() as f64, a.mass, arm, a.order())
@@ -136,15 +129,15 @@ fn groups(system: &System, form: Form) -> Vec<(f64, f64, f64, f64)> {
 /// The classical model's inertia at order `nu`, `J + sum_g N_g I_g(nu)`,
 /// with its terms' magnitude; `None` where a group is tuned to `nu`
 /// (infinite effective inertia).
-fn inertia(system: &System, nu: f64, form: Form) -> Option<(f64, f64)> {
+fn inertia(system: &System, nu: f64, form: Form<Mutant>) -> Option<(f64, f64)> {
     let base = match form {
-        Form::Mutant("locked-inertia-twice") => system.total_inertia(),
+        Form::Mutant(Mutant::LockedInertiaTwice) => system.total_inertia(),
         _ => system.rotor.inertia,
     };
     let (mut sum, mut size) = (base, base.abs());
     for (count, m, arm, n) in groups(system, form) {
         let (num, gap) = match form {
-            Form::Mutant("orders-not-squares") => (n, n - nu),
+            Form::Mutant(Mutant::OrdersNotSquares) => (n, n - nu),
             _ => (n * n, n * n - nu * nu),
         };
         if gap == 0.0 {
@@ -160,7 +153,7 @@ fn inertia(system: &System, nu: f64, form: Form) -> Option<(f64, f64)> {
 /// The roots of the classical frequency equation `inertia(nu) = 0` in
 /// `nu > 0`: one between each two neighbouring distinct group orders and
 /// one above the highest, by bisection on `nu^2`.
-fn classical_orders(system: &System, form: Form) -> Vec<f64> {
+fn classical_orders(system: &System, form: Form<Mutant>) -> Vec<f64> {
     let mut poles: Vec<f64> = groups(system, form).iter().map(|g| g.3).collect();
     poles.sort_by(f64::total_cmp);
     // groups at one order share a pole (their orders differ by round-off)
@@ -272,6 +265,7 @@ fn forced(case: &ForcedLayout) -> Result<(C64, f64), Undecided> {
 }
 
 impl Check for ClassicalAgreement {
+    type Mutant = Mutant;
     type Case = ForcedLayout;
 
     fn meta(&self) -> &Meta {
@@ -290,7 +284,7 @@ impl Check for ClassicalAgreement {
         })
     }
 
-    fn candidate(&self, case: &ForcedLayout, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &ForcedLayout, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let ratio = inertia(&case.system, case.order, form)
             .map_or(0.0, |(sum, _)| case.system.total_inertia() / sum);
         Ok(Candidate::all(vec![ratio, 0.0], 1.0f64.max(ratio.abs())))
@@ -323,6 +317,7 @@ impl Check for ClassicalAgreement {
 }
 
 impl Check for ClassicalModes {
+    type Mutant = Mutant;
     type Case = System;
 
     fn meta(&self) -> &Meta {
@@ -350,7 +345,7 @@ impl Check for ClassicalModes {
         })
     }
 
-    fn candidate(&self, system: &System, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let (orders, _) = model_orders(system)?.ok_or_else(|| {
             Undecided("a rotational mode shares a cluster with another mode".into())
         })?;

@@ -10,6 +10,13 @@ use crate::claim::exact::{self, EncodedEquation, ExactOnly, ExactReport};
 use crate::claim::*;
 use crate::system::exact::absorber::{amp, cos_tb, int, l_plus_r, n2, omega2, sin_tb};
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        M23WithoutArm = "23-without-arm": "Eq. (23) without (l_g + r_g)",
+    }
+}
+
 static META: Meta = Meta {
     id: "s3-dimensions",
     title: "dimensions of Eqs. (14)-(23)",
@@ -27,10 +34,7 @@ static META: Meta = Meta {
     }),
     reference: "the dimension of every term, from the symbols' definitions",
     candidate: "the printed equations",
-    mutations: &[Mutation {
-        id: "23-without-arm",
-        description: "Eq. (23) without (l_g + r_g)",
-    }],
+    mutations: Mutant::LIST,
 };
 
 fn c(v: Poly) -> Trig {
@@ -41,7 +45,7 @@ fn p(name: &str) -> Poly {
     Poly::sym(name)
 }
 
-fn equations(form: Form) -> Vec<EncodedEquation> {
+fn equations(form: Form<Mutant>) -> Vec<EncodedEquation> {
     let (n, j) = (4i64, 1i64);
     let jn = j * n;
     let (a, b, cc, d, e, h) = (

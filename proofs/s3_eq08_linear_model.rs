@@ -27,22 +27,22 @@ pub struct Eq08;
 /// `M[mu, s_i]` with the pivot distance `l_i` in place of the arm
 /// `l_i + r_i`, the absorbers' centrifugal stiffness `(l_i + r_i) / r_i` in
 /// place of `l_i / r_i`.
-fn mutated(system: &System, form: Form) -> Linear {
+fn mutated(system: &System, form: Form<Mutant>) -> Linear {
     let mut lin = Linear::of(system);
     match form {
-        Form::Mutant("coriolis-sign") => {
+        Form::Mutant(Mutant::CoriolisSign) => {
             // G[y, x] = 2 m_tot = -G[x, y] holds the rotor part alone
             lin.G[(Y, X)] = -lin.G[(Y, X)];
             lin.G[(X, Y)] = -lin.G[(X, Y)];
         }
-        Form::Mutant("pivot-arm") => {
+        Form::Mutant(Mutant::PivotArm) => {
             for (k, a) in system.absorbers.iter().enumerate() {
                 let v = a.mass * a.pivot_radius;
                 lin.M[(MU, S1 + k)] = v;
                 lin.M[(S1 + k, MU)] = v;
             }
         }
-        Form::Mutant("centrifugal-stiffness") => {
+        Form::Mutant(Mutant::CentrifugalStiffness) => {
             for (k, a) in system.absorbers.iter().enumerate() {
                 lin.K_Omega[(S1 + k, S1 + k)] = -a.mass * a.arm() / a.path_radius;
             }
@@ -54,6 +54,15 @@ fn mutated(system: &System, form: Form) -> Linear {
 
 /// The catalogue entry.
 pub static CLAIM: Eq08 = Eq08;
+
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        CoriolisSign = "coriolis-sign": "the Coriolis coupling of x and y with the wrong sign",
+        PivotArm = "pivot-arm": "M[mu, s] with the pivot distance l in place of the arm l + r",
+        CentrifugalStiffness = "centrifugal-stiffness": "the absorbers' centrifugal stiffness (l + r) / r in place of l / r",
+    }
+}
 
 static META: Meta = Meta {
     id: "eq08",
@@ -67,20 +76,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "the Lagrangian's Hessian by automatic differentiation: M = L_q'q', Omega G = L_q'q - L_q'q^T, K = -L_qq",
     candidate: "the closed-form M, Omega G and K_b - Omega^2 K_Omega",
-    mutations: &[
-        Mutation {
-            id: "coriolis-sign",
-            description: "the Coriolis coupling of x and y with the wrong sign",
-        },
-        Mutation {
-            id: "pivot-arm",
-            description: "M[mu, s] with the pivot distance l in place of the arm l + r",
-        },
-        Mutation {
-            id: "centrifugal-stiffness",
-            description: "the absorbers' centrifugal stiffness (l + r) / r in place of l / r",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 fn flatten(
@@ -92,6 +88,7 @@ fn flatten(
 }
 
 impl Check for Eq08 {
+    type Mutant = Mutant;
     type Case = System;
 
     fn meta(&self) -> &Meta {
@@ -109,7 +106,7 @@ impl Check for Eq08 {
         Ok(Reference { values, scale })
     }
 
-    fn candidate(&self, system: &System, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let lin = mutated(system, form);
         let omega = system.rotor.speed;
         let values = flatten(&lin.M, &(&lin.G * omega), &lin.stiffness(omega));

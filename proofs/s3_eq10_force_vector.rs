@@ -34,6 +34,14 @@ pub struct Eq10;
 /// The catalogue entry.
 pub static CLAIM: Eq10 = Eq10;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        TorqueSign = "torque-sign": "T = +L sum_k R_2k",
+        LoadsOnAbsorbers = "loads-on-absorbers": "the net force also acting along each absorber's path",
+    }
+}
+
 static META: Meta = Meta {
     id: "eq10",
     title: "the force vector of the substructure loads",
@@ -46,16 +54,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "virtual work: sum_k F_k . dp_k/dq at q = 0, by automatic differentiation",
     candidate: "Eq. (10): sums of Eq. (1), the torque of Eq. (6), zeros on the absorbers",
-    mutations: &[
-        Mutation {
-            id: "torque-sign",
-            description: "T = +L sum_k R_2k",
-        },
-        Mutation {
-            id: "loads-on-absorbers",
-            description: "the net force also acting along each absorber's path",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 fn arb_forcing() -> impl Strategy<Value = ForcingCase> {
@@ -85,6 +84,7 @@ fn psi(n: u32, k: usize) -> f64 {
 }
 
 impl Check for Eq10 {
+    type Mutant = Mutant;
     type Case = ForcingCase;
 
     fn meta(&self) -> &Meta {
@@ -121,7 +121,7 @@ impl Check for Eq10 {
         Ok(Reference { values: q, scale })
     }
 
-    fn candidate(&self, c: &ForcingCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, c: &ForcingCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let (mut fx, mut fy, mut t) = (0.0, 0.0, 0.0);
         let mut scale = 0.0;
         for (k, &(r1, r2)) in c.reactions.iter().enumerate() {
@@ -131,13 +131,13 @@ impl Check for Eq10 {
             t += -c.radius * r2;
             scale += (r1.abs() + r2.abs()) * (1.0 + c.radius);
         }
-        if form == Form::Mutant("torque-sign") {
+        if form == Form::Mutant(Mutant::TorqueSign) {
             t = -t;
         }
         let mut values = vec![fx, fy, t];
         for a in &c.system.absorbers {
             let (s, co) = a.angle.sin_cos();
-            values.push(if form == Form::Mutant("loads-on-absorbers") {
+            values.push(if form == Form::Mutant(Mutant::LoadsOnAbsorbers) {
                 -fx * s + fy * co
             } else {
                 0.0

@@ -23,6 +23,15 @@ use crate::system::linear::{Linear, MU};
 use crate::system::strategy::arb_balanced_system;
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        GyroscopicSign = "gyroscopic-sign": "lambda^2 M - lambda Omega G + K (the eigenproblem of the reversed rotation)",
+        CentrifugalSign = "centrifugal-sign": "K_b + Omega^2 K_Omega (the centrifugal stiffening taken as softening's opposite)",
+        NoLambdaOnG = "no-lambda-on-g": "lambda^2 M + Omega G + K (the gyroscopic term without its lambda)",
+    }
+}
+
 static META: Meta = Meta {
     id: "eq11",
     title: "the eigenproblem of Eq. (8) and its conjugate pairs",
@@ -35,34 +44,27 @@ static META: Meta = Meta {
     correction: None,
     reference: "the modes of Eq. (8)'s first-order form q' = v, M v' = -Omega G v - K q (dense eigen-decomposition with the rigid-body rotation removed exactly: of the skew-symmetric form where the stiffness is positive definite, otherwise of the general one with repeated eigenvalues' subspaces by block inverse iteration), on which the eigenproblem's left side vanishes",
     candidate: "Eq. (11)'s left side on every mode; the distance from each eigenvalue's conjugate to the nearest eigenvalue; K e_mu and Omega G e_mu for the rigid-body pair",
-    mutations: &[
-        Mutation {
-            id: "gyroscopic-sign",
-            description: "lambda^2 M - lambda Omega G + K (the eigenproblem of the reversed rotation)",
-        },
-        Mutation {
-            id: "centrifugal-sign",
-            description: "K_b + Omega^2 K_Omega (the centrifugal stiffening taken as softening's opposite)",
-        },
-        Mutation {
-            id: "no-lambda-on-g",
-            description: "lambda^2 M + Omega G + K (the gyroscopic term without its lambda)",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The left side of Eq. (11) in a form, for `(lambda, phi)`: its entries
 /// and the sum of the moduli of its terms.
-fn left_side(lin: &Linear, omega: f64, form: Form, lambda: C64, phi: &[C64]) -> (Vec<C64>, f64) {
+fn left_side(
+    lin: &Linear,
+    omega: f64,
+    form: Form<Mutant>,
+    lambda: C64,
+    phi: &[C64],
+) -> (Vec<C64>, f64) {
     let n = phi.len();
-    let k = if form == Form::Mutant("centrifugal-sign") {
+    let k = if form == Form::Mutant(Mutant::CentrifugalSign) {
         &lin.K_b + &lin.K_Omega * (omega * omega)
     } else {
         lin.stiffness(omega)
     };
     let g_factor = match form {
-        Form::Mutant("gyroscopic-sign") => -lambda,
-        Form::Mutant("no-lambda-on-g") => C64::new(1.0, 0.0),
+        Form::Mutant(Mutant::GyroscopicSign) => -lambda,
+        Form::Mutant(Mutant::NoLambdaOnG) => C64::new(1.0, 0.0),
         _ => lambda,
     };
     let mut scale = 0.0;
@@ -103,6 +105,7 @@ fn count(system: &System) -> usize {
 }
 
 impl Check for Eq11 {
+    type Mutant = Mutant;
     type Case = System;
 
     fn meta(&self) -> &Meta {
@@ -131,7 +134,7 @@ impl Check for Eq11 {
         })
     }
 
-    fn candidate(&self, system: &System, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let modes = modal::of(system).map_err(undecided)?;
         let lin = Linear::of(system);
         let omega = system.rotor.speed;

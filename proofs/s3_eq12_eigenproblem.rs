@@ -19,13 +19,22 @@
 //! assembly), and the entries of `A - A^T` and `B + B^T`. Cases: balanced
 //! layouts of the modal claims whose modes the solve gives.
 
-use super::s3_eq12_state_space::matrices;
+use super::s3_eq12_state_space::{MatrixSlip, matrices};
 use crate::claim::*;
 use crate::modal::{self, C64};
 use crate::system::System;
 use crate::system::strategy::arb_balanced_system;
 use nalgebra::{DMatrix, DVector};
 use proptest::prelude::*;
+
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        BSymmetric = "b-symmetric": "B's lower-left block +K in place of -K (B symmetric, not skew)",
+        AIdentity = "a-identity": "A's lower block the identity in place of K (the usual companion form's A with the paper's B)",
+        UOrder = "u-order": "the eigenvector read as u_i = (phi_i, lambda_i phi_i), the order of the printed state z = (q, q')",
+    }
+}
 
 static META: Meta = Meta {
     id: "eq12-eigenproblem",
@@ -39,20 +48,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "the modes of Eq. (11) from the modal solve (which forms neither A nor B), on which the eigenproblem's left side vanishes; zero for A - A^T and B + B^T",
     candidate: "(lambda_i A + B) u_i with u_i = (lambda_i phi_i, phi_i) and A, B assembled from the printed blocks of Eqs. (12b)-(12c); the entries of A - A^T and B + B^T",
-    mutations: &[
-        Mutation {
-            id: "b-symmetric",
-            description: "B's lower-left block +K in place of -K (B symmetric, not skew)",
-        },
-        Mutation {
-            id: "a-identity",
-            description: "A's lower block the identity in place of K (the usual companion form's A with the paper's B)",
-        },
-        Mutation {
-            id: "u-order",
-            description: "the eigenvector read as u_i = (phi_i, lambda_i phi_i), the order of the printed state z = (q, q')",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -66,6 +62,7 @@ fn sum_abs(m: &DMatrix<f64>) -> f64 {
 }
 
 impl Check for Eq12Eigenproblem {
+    type Mutant = Mutant;
     type Case = System;
 
     fn meta(&self) -> &Meta {
@@ -81,7 +78,7 @@ impl Check for Eq12Eigenproblem {
     fn reference(&self, system: &System) -> Result<Reference, Undecided> {
         let modes = modal::of(system).map_err(|e| Undecided(e.to_string()))?;
         let n = system.dof();
-        let (a, b) = matrices(system, Form::Printed);
+        let (a, b) = matrices(system, None);
         let (sa, sb) = (sum_abs(&a), sum_abs(&b));
         let scale = modes
             .modes
@@ -95,10 +92,15 @@ impl Check for Eq12Eigenproblem {
         })
     }
 
-    fn candidate(&self, system: &System, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let modes = modal::of(system).map_err(|e| Undecided(e.to_string()))?;
         let n = system.dof();
-        let (a, b) = matrices(system, form);
+        let slip = match form {
+            Form::Mutant(Mutant::BSymmetric) => Some(MatrixSlip::BSymmetric),
+            Form::Mutant(Mutant::AIdentity) => Some(MatrixSlip::AIdentity),
+            Form::Mutant(Mutant::UOrder) | Form::Printed | Form::Corrected => None,
+        };
+        let (a, b) = matrices(system, slip);
         let c = |m: &DMatrix<f64>| m.map(|v| C64::new(v, 0.0));
         let (ac, bc) = (c(&a), c(&b));
         let mut values = Vec::new();
@@ -106,7 +108,7 @@ impl Check for Eq12Eigenproblem {
         for m in &modes.modes {
             // unit shapes, so that every mode weighs alike
             let phi = &m.shape / C64::new(m.shape.norm(), 0.0);
-            let (top, bottom) = if form == Form::Mutant("u-order") {
+            let (top, bottom) = if form == Form::Mutant(Mutant::UOrder) {
                 (phi.clone(), &phi * m.lambda)
             } else {
                 (&phi * m.lambda, phi.clone())

@@ -20,6 +20,15 @@ use nalgebra::{DMatrix, DVector};
 use proptest::prelude::*;
 use serde::Serialize;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        StateOrder = "state-order": "A z' + B z with the printed state z = (q, q') (the eigenvector read as (phi, lambda phi))",
+        BSymmetric = "b-symmetric": "B's lower-left block +K in place of -K (B symmetric, not skew)",
+        AIdentity = "a-identity": "A's lower block the identity in place of K, with B as printed (the usual companion form's A with the paper's B)",
+    }
+}
+
 static META: Meta = Meta {
     id: "eq12",
     title: "the state-space form of Eq. (8)",
@@ -37,20 +46,7 @@ static META: Meta = Meta {
     }),
     reference: "Eq. (8)'s left side M q'' + Omega G q' + K q from the closed-form matrices, and zero for the second block row; zero for A - A^T and B + B^T",
     candidate: "A and B assembled as Eqs. (12b)-(12c), multiplied as Eq. (12a) prints (or as corrected); the entries of A - A^T and B + B^T",
-    mutations: &[
-        Mutation {
-            id: "state-order",
-            description: "A z' + B z with the printed state z = (q, q') (the eigenvector read as (phi, lambda phi))",
-        },
-        Mutation {
-            id: "b-symmetric",
-            description: "B's lower-left block +K in place of -K (B symmetric, not skew)",
-        },
-        Mutation {
-            id: "a-identity",
-            description: "A's lower block the identity in place of K, with B as printed (the usual companion form's A with the paper's B)",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// A layout and a random state `(q, q', q'')`.
@@ -83,7 +79,18 @@ fn arb_state_case() -> impl Strategy<Value = StateCase> {
 }
 
 /// The blocks of Eqs. (12b)-(12c) as printed (or mutated).
-pub fn matrices(system: &System, form: Form) -> (DMatrix<f64>, DMatrix<f64>) {
+/// A slip in the matrices of Eq. (12), shared with eq12 (each claim maps
+/// its own mutations onto it).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MatrixSlip {
+    /// B's lower-left block `+K` in place of `-K`.
+    BSymmetric,
+    /// A's lower block the identity in place of `K`.
+    AIdentity,
+}
+
+/// The matrices `A`, `B` of Eq. (12), with a slip if any.
+pub fn matrices(system: &System, slip: Option<MatrixSlip>) -> (DMatrix<f64>, DMatrix<f64>) {
     let lin = Linear::of(system);
     let omega = system.rotor.speed;
     let n = system.dof();
@@ -91,7 +98,7 @@ pub fn matrices(system: &System, form: Form) -> (DMatrix<f64>, DMatrix<f64>) {
     let mut a = DMatrix::zeros(2 * n, 2 * n);
     let mut b = DMatrix::zeros(2 * n, 2 * n);
     a.view_mut((0, 0), (n, n)).copy_from(&lin.M);
-    let lower = if form == Form::Mutant("a-identity") {
+    let lower = if slip == Some(MatrixSlip::AIdentity) {
         DMatrix::identity(n, n)
     } else {
         k.clone()
@@ -99,7 +106,7 @@ pub fn matrices(system: &System, form: Form) -> (DMatrix<f64>, DMatrix<f64>) {
     a.view_mut((n, n), (n, n)).copy_from(&lower);
     b.view_mut((0, 0), (n, n)).copy_from(&(&lin.G * omega));
     b.view_mut((0, n), (n, n)).copy_from(&k);
-    let skew = if form == Form::Mutant("b-symmetric") {
+    let skew = if slip == Some(MatrixSlip::BSymmetric) {
         k.clone()
     } else {
         -&k
@@ -123,6 +130,7 @@ pub struct Eq12;
 pub static CLAIM: Eq12 = Eq12;
 
 impl Check for Eq12 {
+    type Mutant = Mutant;
     type Case = StateCase;
 
     fn meta(&self) -> &Meta {
@@ -169,11 +177,16 @@ impl Check for Eq12 {
         Ok(Reference { values, scale })
     }
 
-    fn candidate(&self, c: &StateCase, form: Form) -> Result<Candidate, Undecided> {
-        let (a, b) = matrices(&c.system, form);
+    fn candidate(&self, c: &StateCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+        let slip = match form {
+            Form::Mutant(Mutant::BSymmetric) => Some(MatrixSlip::BSymmetric),
+            Form::Mutant(Mutant::AIdentity) => Some(MatrixSlip::AIdentity),
+            Form::Mutant(Mutant::StateOrder) | Form::Printed | Form::Corrected => None,
+        };
+        let (a, b) = matrices(&c.system, slip);
         // the state and its rate, as each form reads them
         let (z, zd) = match form {
-            Form::Printed | Form::Mutant("state-order") => {
+            Form::Printed | Form::Mutant(Mutant::StateOrder) => {
                 (stacked(&c.q, &c.qd), stacked(&c.qd, &c.qdd))
             }
             _ => (stacked(&c.qd, &c.q), stacked(&c.qdd, &c.qd)),

@@ -33,6 +33,15 @@ use crate::system::{Linear, System};
 use nalgebra::DVector;
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        LambdaUnconjugated = "lambda-unconjugated": "lambda_i in place of conj(lambda_i) on the right-hand side",
+        Half = "half": "the steady modal response with a factor 1/2 (the real forcing split into its two exponentials, counted once)",
+        PhiUnconjugated = "phi-unconjugated": "phi_i^T F in place of conj(phi_i)^T F",
+    }
+}
+
 static META: Meta = Meta {
     id: "eq13",
     title: "the modal equations",
@@ -50,20 +59,7 @@ static META: Meta = Meta {
     }),
     reference: "the steady response of the full model to one harmonic of in-plane force (x, y, every absorber), solved directly from Z(n Omega), independent of the modes",
     candidate: "the superposition of Eq. (13)'s steady modal responses over every mode but the rigid-body pair, with the energy-normalized state vectors (e_i = 1 printed, the mode's energy sign corrected)",
-    mutations: &[
-        Mutation {
-            id: "lambda-unconjugated",
-            description: "lambda_i in place of conj(lambda_i) on the right-hand side",
-        },
-        Mutation {
-            id: "half",
-            description: "the steady modal response with a factor 1/2 (the real forcing split into its two exponentials, counted once)",
-        },
-        Mutation {
-            id: "phi-unconjugated",
-            description: "phi_i^T F in place of conj(phi_i)^T F",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -197,6 +193,7 @@ fn parts(v: &DVector<C64>) -> Vec<f64> {
 }
 
 impl Check for ModalEquations {
+    type Mutant = Mutant;
     type Case = ForcedCase;
 
     fn meta(&self) -> &Meta {
@@ -246,7 +243,7 @@ impl Check for ModalEquations {
         })
     }
 
-    fn candidate(&self, case: &ForcedCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &ForcedCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let s = solve(case)?;
         let w = C64::new(0.0, s.order * case.system.rotor.speed);
         let mut q = DVector::from_element(s.reference.len(), C64::new(0.0, 0.0));
@@ -257,17 +254,17 @@ impl Check for ModalEquations {
                 Form::Printed => 1.0,
                 _ => f64::from(*sign),
             };
-            let l = if form == Form::Mutant("lambda-unconjugated") {
+            let l = if form == Form::Mutant(Mutant::LambdaUnconjugated) {
                 *lambda
             } else {
                 lambda.conj()
             };
-            let p = if form == Form::Mutant("phi-unconjugated") {
+            let p = if form == Form::Mutant(Mutant::PhiUnconjugated) {
                 *plain
             } else {
                 *projection
             };
-            let half = if form == Form::Mutant("half") {
+            let half = if form == Form::Mutant(Mutant::Half) {
                 0.5
             } else {
                 1.0

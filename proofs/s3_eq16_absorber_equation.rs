@@ -15,6 +15,14 @@ use crate::system::lagrangian::linearize;
 use crate::system::strategy::arb_system;
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        StiffnessWithoutOmega = "stiffness-without-omega": "the term x sin(beta) without its Omega^2",
+        CoriolisOnce = "coriolis-once": "Omega x' cos(beta) + Omega y' sin(beta): the Coriolis terms without their factor 2",
+    }
+}
+
 static META: Meta = Meta {
     id: "eq16",
     title: "the equation of one absorber",
@@ -32,16 +40,7 @@ static META: Meta = Meta {
     }),
     reference: "the absorber's row of the linearized Lagrangian divided by its mass; and the dimension of every term",
     candidate: "the coefficients of Eq. (16); its terms",
-    mutations: &[
-        Mutation {
-            id: "stiffness-without-omega",
-            description: "the term x sin(beta) without its Omega^2",
-        },
-        Mutation {
-            id: "coriolis-once",
-            description: "Omega x' cos(beta) + Omega y' sin(beta): the Coriolis terms without their factor 2",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// Eq. (16) as printed: `(l_g + r_g) \ddot{u}` in place of
@@ -55,10 +54,10 @@ fn printed() -> Trig {
     &(&absorber_equation() - &Trig::constant(&rot + &sdd)) + &Trig::constant(&rot_printed + &sd)
 }
 
-fn equations(form: Form) -> Vec<exact::EncodedEquation> {
+fn equations(form: Form<Mutant>) -> Vec<exact::EncodedEquation> {
     let e = match form {
         Form::Printed => printed(),
-        Form::Corrected | Form::Mutant("coriolis-once") => absorber_equation(),
+        Form::Corrected | Form::Mutant(Mutant::CoriolisOnce) => absorber_equation(),
         Form::Mutant(_) => {
             let sb = Trig::sin(Freq::of(crate::system::exact::absorber::beta(), 1));
             let x = Poly::sym("x");
@@ -84,6 +83,7 @@ pub struct Eq16Claim;
 pub static CLAIM: Eq16Claim = Eq16Claim;
 
 impl Check for Eq16Claim {
+    type Mutant = Mutant;
     type Case = AbsorberCase;
 
     fn meta(&self) -> &Meta {
@@ -134,18 +134,18 @@ impl Check for Eq16Claim {
         Ok(Reference { values, scale })
     }
 
-    fn candidate(&self, c: &AbsorberCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, c: &AbsorberCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let a = &c.system.absorbers[c.absorber];
         let omega = c.system.rotor.speed;
         let (sb, cb) = a.angle.sin_cos();
         let o2 = omega * omega;
         let printed = form == Form::Printed;
-        let coriolis = if form == Form::Mutant("coriolis-once") {
+        let coriolis = if form == Form::Mutant(Mutant::CoriolisOnce) {
             1.0
         } else {
             2.0
         };
-        let x_stiffness = if form == Form::Mutant("stiffness-without-omega") {
+        let x_stiffness = if form == Form::Mutant(Mutant::StiffnessWithoutOmega) {
             sb
         } else {
             o2 * sb

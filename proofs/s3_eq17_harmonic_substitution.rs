@@ -27,6 +27,17 @@ use crate::system::exact::absorber::{
     amp, equation_ratios, int, n2, omega2, record_translational, sin_tb, substituted_with,
 };
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        FirstBraceOrder = "first-brace-order": "(jN + 1)^2 in place of (jN - 1)^2 in the first brace",
+        SecondBraceSign = "second-brace-sign": "+ [(jN + 1)^2 - n_g^2] D in place of - [...] D",
+        PhaseSign = "phase-sign": "sin[(jN - 1) Omega t + beta] in the first family",
+        FromJTwo = "from-j-two": "the sum over j from j = 2 (an off-by-one in an index range)",
+        PrintedCOrder = "printed-C-order": "the printed form (both families with the factor 1) with (jN)^2 in place of (jN - 1)^2 in the C term: judged as an equation only",
+    }
+}
+
 static META: Meta = Meta {
     id: "eq17",
     title: "translational responses in the absorber equation",
@@ -44,47 +55,26 @@ static META: Meta = Meta {
     }),
     reference: "Eqs. (14a), (14b), (15) differentiated and substituted into Eq. (16) (corrected), exactly: the whole, and at each order the ratio of every amplitude's coefficient to the first's",
     candidate: "Eq. (17) as printed (each family with the factor 1), the same ratios; corrected: the identity with the factors -Omega^2, +Omega^2",
-    mutations: &[
-        Mutation {
-            id: "first-brace-order",
-            description: "(jN + 1)^2 in place of (jN - 1)^2 in the first brace",
-        },
-        Mutation {
-            id: "second-brace-sign",
-            description: "+ [(jN + 1)^2 - n_g^2] D in place of - [...] D",
-        },
-        Mutation {
-            id: "phase-sign",
-            description: "sin[(jN - 1) Omega t + beta] in the first family",
-        },
-        Mutation {
-            id: "from-j-two",
-            description: "the sum over j from j = 2 (an off-by-one in an index range)",
-        },
-        Mutation {
-            id: "printed-C-order",
-            description: "the printed form (both families with the factor 1) with (jN)^2 in place of (jN - 1)^2 in the C term: judged as an equation only",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 const HARMONICS: i64 = 3;
 
 /// Whether a form is the printed equation or a mutation of it: it says
 /// nothing about the whole expression, only about the equation.
-fn printed_style(form: Form) -> bool {
-    matches!(form, Form::Printed | Form::Mutant("printed-C-order"))
+fn printed_style(form: Form<Mutant>) -> bool {
+    matches!(form, Form::Printed | Form::Mutant(Mutant::PrintedCOrder))
 }
 
 /// Eq. (17)'s left side: as printed each family with the factor 1, as
 /// corrected the first times `-Omega^2` and the second times `+Omega^2`.
-fn family_sum(n: i64, form: Form) -> Trig {
+fn family_sum(n: i64, form: Form<Mutant>) -> Trig {
     let (first, second) = match form {
-        Form::Printed | Form::Mutant("printed-C-order") => (int(1), int(1)),
+        Form::Printed | Form::Mutant(Mutant::PrintedCOrder) => (int(1), int(1)),
         _ => (-&omega2(), omega2()),
     };
     let mut out = Trig::zero();
-    let first_j = if form == Form::Mutant("from-j-two") {
+    let first_j = if form == Form::Mutant(Mutant::FromJTwo) {
         2
     } else {
         1
@@ -92,20 +82,20 @@ fn family_sum(n: i64, form: Form) -> Trig {
     for j in first_j..=HARMONICS {
         let jn2 = int((j * n) * (j * n));
         let first_order = match form {
-            Form::Mutant("first-brace-order") => j * n + 1,
-            Form::Mutant("printed-C-order") => j * n,
+            Form::Mutant(Mutant::FirstBraceOrder) => j * n + 1,
+            Form::Mutant(Mutant::PrintedCOrder) => j * n,
             _ => j * n - 1,
         };
         let a_brace =
             &(&jn2 * &amp("A", j)) + &(&(&int(first_order * first_order) - &n2()) * &amp("C", j));
-        let d_sign = if form == Form::Mutant("second-brace-sign") {
+        let d_sign = if form == Form::Mutant(Mutant::SecondBraceSign) {
             1
         } else {
             -1
         };
         let b_brace = &(&jn2 * &amp("B", j))
             + &(&int(d_sign) * &(&(&int((j * n + 1) * (j * n + 1)) - &n2()) * &amp("D", j)));
-        let beta_sign = if form == Form::Mutant("phase-sign") {
+        let beta_sign = if form == Form::Mutant(Mutant::PhaseSign) {
             1
         } else {
             -1
@@ -154,24 +144,24 @@ fn check() -> ExactReport {
 /// Eq. (17)'s left side for every `N`, as [`family_sum`] writes it for
 /// each: the whole (about which the printed equation says nothing) and the
 /// same compared as an equation at each order.
-fn general_forms(r: Regime, form: Form) -> Result<Vec<Option<Part>>, String> {
+fn general_forms(r: Regime, form: Form<Mutant>) -> Result<Vec<Option<Part>>, String> {
     let (first, second) = match form {
-        Form::Printed | Form::Mutant("printed-C-order") => (int(1), int(1)),
+        Form::Printed | Form::Mutant(Mutant::PrintedCOrder) => (int(1), int(1)),
         _ => (-&omega2(), omega2()),
     };
     let jn = &Poly::var(j_symbol()) * &Poly::var(big_n());
     let sq = |p: &Poly| p * p;
     let first_order = match form {
-        Form::Mutant("first-brace-order") => &jn + &int(1),
-        Form::Mutant("printed-C-order") => jn.clone(),
+        Form::Mutant(Mutant::FirstBraceOrder) => &jn + &int(1),
+        Form::Mutant(Mutant::PrintedCOrder) => jn.clone(),
         _ => &jn - &int(1),
     };
-    let d_sign = if form == Form::Mutant("second-brace-sign") {
+    let d_sign = if form == Form::Mutant(Mutant::SecondBraceSign) {
         1
     } else {
         -1
     };
-    let beta_sign = if form == Form::Mutant("phase-sign") {
+    let beta_sign = if form == Form::Mutant(Mutant::PhaseSign) {
         1
     } else {
         -1
@@ -197,7 +187,7 @@ fn general_forms(r: Regime, form: Form) -> Result<Vec<Option<Part>>, String> {
         ),
     ]
     .concat();
-    let from = if form == Form::Mutant("from-j-two") {
+    let from = if form == Form::Mutant(Mutant::FromJTwo) {
         2
     } else {
         1

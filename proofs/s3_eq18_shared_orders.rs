@@ -31,6 +31,15 @@ use crate::system::exact::absorber::{
     balance_determinant, beta, int, omega2, record_translational, response_orders, substituted_with,
 };
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        PrintedRelativeSign = "printed-relative-sign": "+(1/4) Omega^4 (jN)^2 (j'N)^2 sin 2 beta: the sign the printed relative sign of Eq. (17) would give",
+        Cos2beta = "cos-2beta": "cos 2 beta in place of sin 2 beta: the families would separate except at beta = 45 degrees",
+        SameIndex = "same-index": "(jN)^4 in place of (jN)^2 (j'N)^2: the two families' indices confused",
+    }
+}
+
 static META: Meta = Meta {
     id: "eq18-shared-orders",
     title: "Eq. (18) at the orders both families share (N <= 2)",
@@ -43,20 +52,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "Eq. (16) with Eqs. (14)-(15) substituted (j = 1..4): at each shared order, the complex coefficients X_A, X_B of A_j' and B_j in the balance, and Im(conj(X_A) X_B)",
     candidate: "-(1/4) Omega^4 (jN)^2 (j'N)^2 sin 2 beta, from the factors -Omega^2, +Omega^2 and the phases -beta, +beta of the two families",
-    mutations: &[
-        Mutation {
-            id: "printed-relative-sign",
-            description: "+(1/4) Omega^4 (jN)^2 (j'N)^2 sin 2 beta: the sign the printed relative sign of Eq. (17) would give",
-        },
-        Mutation {
-            id: "cos-2beta",
-            description: "cos 2 beta in place of sin 2 beta: the families would separate except at beta = 45 degrees",
-        },
-        Mutation {
-            id: "same-index",
-            description: "(jN)^4 in place of (jN)^2 (j'N)^2: the two families' indices confused",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 const HARMONICS: i64 = 4;
@@ -92,24 +88,24 @@ pub fn determinants(n: i64) -> Vec<Trig> {
 }
 
 /// The determinant as stated (or mutated), order by order.
-fn stated(n: i64, form: Form) -> Vec<Option<Trig>> {
+fn stated(n: i64, form: Form<Mutant>) -> Vec<Option<Trig>> {
     shared_orders(n)
         .into_iter()
         .map(|(_, j_first, j_second)| {
             let (a, b) = (j_first * n, j_second * n);
-            let squares = if form == Form::Mutant("same-index") {
+            let squares = if form == Form::Mutant(Mutant::SameIndex) {
                 int(b * b * b * b)
             } else {
                 int(a * a * b * b)
             };
-            let sign = if form == Form::Mutant("printed-relative-sign") {
+            let sign = if form == Form::Mutant(Mutant::PrintedRelativeSign) {
                 1
             } else {
                 -1
             };
             let factor = &(&Poly::rational(q(sign, 4)) * &squares) * &(&omega2() * &omega2());
             let two_beta = Freq::of(beta(), 2);
-            let angle = if form == Form::Mutant("cos-2beta") {
+            let angle = if form == Form::Mutant(Mutant::Cos2beta) {
                 Trig::cos(two_beta)
             } else {
                 Trig::sin(two_beta)

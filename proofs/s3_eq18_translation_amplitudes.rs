@@ -24,6 +24,16 @@ use crate::system::exact::absorber::{
 };
 use crate::system::exact::loads::theta;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        M18aOrder = "18a-order": "(jN + 1)^2 in place of (jN - 1)^2 in (18a)",
+        M18bSign = "18b-sign": "(18b) without its minus sign",
+        M18aDenominator = "18a-denominator": "denominator (jN - 1)^2 in place of (jN)^2 in (18a)",
+        FromJTwo = "from-j-two": "the relations stated from j = 2 (an off-by-one in the range of Eq. (18c))",
+    }
+}
+
 static META: Meta = Meta {
     id: "eq18",
     title: "rotor translation against absorber amplitude",
@@ -41,24 +51,7 @@ static META: Meta = Meta {
     }),
     reference: "the part of Eq. (16) (with Eqs. (14)-(15) substituted) at each frequency of Omega t",
     candidate: "Eq. (18a) or (18b), cross-multiplied, at that frequency",
-    mutations: &[
-        Mutation {
-            id: "18a-order",
-            description: "(jN + 1)^2 in place of (jN - 1)^2 in (18a)",
-        },
-        Mutation {
-            id: "18b-sign",
-            description: "(18b) without its minus sign",
-        },
-        Mutation {
-            id: "18a-denominator",
-            description: "denominator (jN - 1)^2 in place of (jN)^2 in (18a)",
-        },
-        Mutation {
-            id: "from-j-two",
-            description: "the relations stated from j = 2 (an off-by-one in the range of Eq. (18c))",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 const HARMONICS: i64 = 3;
@@ -76,19 +69,19 @@ fn parts(n: i64) -> Vec<Trig> {
         .collect()
 }
 
-fn relations(n: i64, form: Form) -> Vec<Option<Trig>> {
+fn relations(n: i64, form: Form<Mutant>) -> Vec<Option<Trig>> {
     if form == Form::Corrected && n <= 2 {
         return vec![None; 2 * HARMONICS as usize];
     }
     let mut out = Vec::new();
     for j in 1..=HARMONICS {
         let jn = j * n;
-        let denominator = if form == Form::Mutant("18a-denominator") {
+        let denominator = if form == Form::Mutant(Mutant::M18aDenominator) {
             int((jn - 1) * (jn - 1))
         } else {
             int(jn * jn)
         };
-        let order_a = if form == Form::Mutant("18a-order") {
+        let order_a = if form == Form::Mutant(Mutant::M18aOrder) {
             jn + 1
         } else {
             jn - 1
@@ -97,14 +90,14 @@ fn relations(n: i64, form: Form) -> Vec<Option<Trig>> {
         let rel_a =
             &(&denominator * &amp("A", j)) - &(&(&n2() - &int(order_a * order_a)) * &amp("C", j));
         // (18b): (jN)^2 B + (n^2 - (jN+1)^2) D = 0
-        let sign_b = if form == Form::Mutant("18b-sign") {
+        let sign_b = if form == Form::Mutant(Mutant::M18bSign) {
             -1
         } else {
             1
         };
         let rel_b = &(&int(jn * jn) * &amp("B", j))
             + &(&int(sign_b) * &(&(&n2() - &int((jn + 1) * (jn + 1))) * &amp("D", j)));
-        if j == 1 && form == Form::Mutant("from-j-two") {
+        if j == 1 && form == Form::Mutant(Mutant::FromJTwo) {
             // no relation stated at j = 1: the part there must vanish
             out.push(Some(Trig::zero()));
             out.push(Some(Trig::zero()));
@@ -152,7 +145,7 @@ fn check() -> ExactReport {
 
 /// Eq. (18) cross-multiplied for every `N` of a regime, as the two parts
 /// (at the orders `jN - 1` and `jN + 1`) that [`relations`] sums over `j`.
-fn general_forms(r: Regime, form: Form) -> Result<Vec<Option<Part>>, String> {
+fn general_forms(r: Regime, form: Form<Mutant>) -> Result<Vec<Option<Part>>, String> {
     if form == Form::Corrected {
         match r {
             Regime::Exactly(n) if n <= 2 => return Ok(vec![None, None]),
@@ -165,17 +158,17 @@ fn general_forms(r: Regime, form: Form) -> Result<Vec<Option<Part>>, String> {
     let jn = &Poly::var(j_symbol()) * &Poly::var(big_n());
     let sq = |p: &Poly| p * p;
     let (minus, plus) = (&jn - &int(1), &jn + &int(1));
-    let denominator = if form == Form::Mutant("18a-denominator") {
+    let denominator = if form == Form::Mutant(Mutant::M18aDenominator) {
         sq(&minus)
     } else {
         sq(&jn)
     };
-    let order_a = if form == Form::Mutant("18a-order") {
+    let order_a = if form == Form::Mutant(Mutant::M18aOrder) {
         plus.clone()
     } else {
         minus.clone()
     };
-    let sign_b = if form == Form::Mutant("18b-sign") {
+    let sign_b = if form == Form::Mutant(Mutant::M18bSign) {
         -1
     } else {
         1
@@ -199,7 +192,7 @@ fn general_forms(r: Regime, form: Form) -> Result<Vec<Option<Part>>, String> {
         ),
     ]
     .concat();
-    let from = if form == Form::Mutant("from-j-two") {
+    let from = if form == Form::Mutant(Mutant::FromJTwo) {
         2
     } else {
         1
@@ -213,7 +206,7 @@ fn general_forms(r: Regime, form: Form) -> Result<Vec<Option<Part>>, String> {
 
 /// [`relations`] gathered as the general parts: the `jN - 1` terms, then
 /// the `jN + 1` terms, summed over `j`.
-fn concrete_forms(n: i64, form: Form) -> Vec<Option<Trig>> {
+fn concrete_forms(n: i64, form: Form<Mutant>) -> Vec<Option<Trig>> {
     let rel = relations(n, form);
     (0..2)
         .map(|k| {

@@ -40,6 +40,16 @@ pub struct RotationalEquations;
 /// The catalogue entry.
 pub static CLAIM: RotationalEquations = RotationalEquations;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        PivotInertia = "pivot-inertia": "the absorbers' inertia taken at their pivots: J_r + sum N_g m_g l_g^2",
+        PivotCoupling = "pivot-coupling": "the coupling N_g m_g l_g (the pivot radius for the arm l_g + r_g) in both equations",
+        InvertedOrder = "inverted-order": "the restoring term Omega^2 N_g m_g r_g / l_g",
+        OneAbsorber = "one-absorber": "the restoring term of one absorber, Omega^2 m_g l_g / r_g, in the group's summed equation",
+    }
+}
+
 static META: Meta = Meta {
     id: "eq20",
     title: "Eq. (19) substituted into Eq. (8) gives the rotational equations (20a)-(20b)",
@@ -52,24 +62,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "the model's rows (closed form of Eq. (8)) times the matrix P of Eq. (19): M P, Omega G P, (K_b - Omega^2 K_Omega) P; the x, y, mu and every absorber's row, each block over its own size",
     candidate: "the left-hand coefficients printed in Eqs. (20a)-(20b) (the latter over N_g, per absorber) from J_r, N_g, m_g, l_g, r_g; zero Coriolis terms and translation rows",
-    mutations: &[
-        Mutation {
-            id: "pivot-inertia",
-            description: "the absorbers' inertia taken at their pivots: J_r + sum N_g m_g l_g^2",
-        },
-        Mutation {
-            id: "pivot-coupling",
-            description: "the coupling N_g m_g l_g (the pivot radius for the arm l_g + r_g) in both equations",
-        },
-        Mutation {
-            id: "inverted-order",
-            description: "the restoring term Omega^2 N_g m_g r_g / l_g",
-        },
-        Mutation {
-            id: "one-absorber",
-            description: "the restoring term of one absorber, Omega^2 m_g l_g / r_g, in the group's summed equation",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The matrix `P` of Eq. (19): column 0 is `mu`, column `1 + g` puts one
@@ -118,7 +111,7 @@ impl RotationalEquations {
     /// The printed coefficients, block by block (`M`, `Omega G`, `K`), rows
     /// `x`, `y`, `mu` (Eq. (20a)) and each absorber's (Eq. (20b) over
     /// `N_g`), columns `mu, s_1, ..., s_p`.
-    fn candidate_blocks(&self, system: &System, form: Form) -> [Vec<f64>; 3] {
+    fn candidate_blocks(&self, system: &System, form: Form<Mutant>) -> [Vec<f64>; 3] {
         let groups = system.groups();
         let p = groups.len();
         let cols = 1 + p;
@@ -133,13 +126,13 @@ impl RotationalEquations {
             let n_g = members.len() as f64;
             let (mass, l, r) = (a.mass, a.pivot_radius, a.path_radius);
             let arm = match form {
-                Form::Mutant("pivot-coupling") => l,
+                Form::Mutant(Mutant::PivotCoupling) => l,
                 _ => l + r,
             };
             inertia += n_g
                 * mass
                 * match form {
-                    Form::Mutant("pivot-inertia") => l * l,
+                    Form::Mutant(Mutant::PivotInertia) => l * l,
                     _ => (l + r) * (l + r),
                 };
             // (20a): the coupling to the group's s''
@@ -148,8 +141,8 @@ impl RotationalEquations {
             let restoring = omega
                 * omega
                 * match form {
-                    Form::Mutant("inverted-order") => n_g * mass * r / l,
-                    Form::Mutant("one-absorber") => mass * l / r,
+                    Form::Mutant(Mutant::InvertedOrder) => n_g * mass * r / l,
+                    Form::Mutant(Mutant::OneAbsorber) => mass * l / r,
                     _ => n_g * mass * l / r,
                 };
             for &member in members {
@@ -165,6 +158,7 @@ impl RotationalEquations {
 }
 
 impl Check for RotationalEquations {
+    type Mutant = Mutant;
     type Case = System;
 
     fn meta(&self) -> &Meta {
@@ -192,7 +186,7 @@ impl Check for RotationalEquations {
         Ok(Reference { values, scale: 3.0 })
     }
 
-    fn candidate(&self, system: &System, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let values = normalized(self.candidate_blocks(system, form), normalizers(system));
         Ok(Candidate::all(values, 3.0))
     }

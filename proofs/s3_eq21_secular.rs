@@ -23,6 +23,14 @@ use crate::system::{Linear, System, SystemBuilder};
 use proptest::prelude::*;
 use serde::Serialize;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        WithoutHalf = "without-half": "t^2 coefficient -(l_g Omega^2)/(r_g (l_g + r_g)) G_1, without the 1/2",
+        PrintedOffsetSign = "printed-offset-sign": "the corrected drift with the printed offset -G_1",
+    }
+}
+
 static META: Meta = Meta {
     id: "eq21",
     title: "the steady drift of the rotational response",
@@ -40,16 +48,7 @@ static META: Meta = Meta {
     }),
     reference: "the generalized force of the steady torque, (0, 0, T_0, 0, ...); exactly: Eqs. (20a)-(20b) with the steady torque, cleared of denominators",
     candidate: "the model's rows M q'' + Omega G q' + K q at the drift and offset of Eq. (21), at two times; exactly: the residual left by the steady part of Eq. (21)",
-    mutations: &[
-        Mutation {
-            id: "without-half",
-            description: "t^2 coefficient -(l_g Omega^2)/(r_g (l_g + r_g)) G_1, without the 1/2",
-        },
-        Mutation {
-            id: "printed-offset-sign",
-            description: "the corrected drift with the printed offset -G_1",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 fn p(name: &str) -> Poly {
@@ -59,7 +58,7 @@ fn p(name: &str) -> Poly {
 /// The residuals of (20a) and (20b), both multiplied by `W = 2 (l_g + r_g)`
 /// and with `G_1 = Num / Den` cleared: `alpha Num + beta Den` for each
 /// residual `alpha G_1 + beta`.
-fn residuals(form: Form) -> Vec<Option<Trig>> {
+fn residuals(form: Form<Mutant>) -> Vec<Option<Trig>> {
     let g1p = Poly::var(Sym::new("G_{1}"));
     let w = &Poly::int(2) * &l_plus_r();
     // W * mu'' and the offset c, per form
@@ -71,7 +70,7 @@ fn residuals(form: Form) -> Vec<Option<Trig>> {
         ),
         // mu = -n^2 Omega^2 G1 t^2 / (2 (l + r)): W mu'' = -2 n^2 Omega^2 G1
         Form::Corrected => (&Poly::int(-2) * &(&(&n2() * &omega2()) * &g1p), g1p.clone()),
-        Form::Mutant("without-half") => {
+        Form::Mutant(Mutant::WithoutHalf) => {
             (&Poly::int(-4) * &(&(&n2() * &omega2()) * &g1p), g1p.clone())
         }
         Form::Mutant(_) => (&Poly::int(-2) * &(&(&n2() * &omega2()) * &g1p), -&g1p),
@@ -137,7 +136,7 @@ fn exact_check() -> ExactReport {
         |_, record| {
             let mut derivation = Derivation::new("eq21");
             if record {
-                let show = |form: Form| {
+                let show = |form: Form<Mutant>| {
                     let r = residuals(form);
                     let latex = |k: usize| r[k].as_ref().map(Trig::latex).unwrap_or_default();
                     format!(
@@ -293,6 +292,7 @@ pub struct Eq21;
 pub static CLAIM: Eq21 = Eq21;
 
 impl Check for Eq21 {
+    type Mutant = Mutant;
     type Case = DriftCase;
 
     fn meta(&self) -> &Meta {
@@ -329,7 +329,7 @@ impl Check for Eq21 {
         })
     }
 
-    fn candidate(&self, case: &DriftCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &DriftCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let (_, l, r, g1) = case.constants();
         let o2 = case.system.rotor.speed * case.system.rotor.speed;
         // the t^2 coefficient and the offset of each form
@@ -338,7 +338,7 @@ impl Check for Eq21 {
             Form::Printed => (l / r * (l + r) * g1, -g1),
             // corrected: -(l Omega^2 / (2 r (l + r))) G_1 t^2, offset +G_1
             Form::Corrected => (-l * o2 / (2.0 * r * (l + r)) * g1, g1),
-            Form::Mutant("without-half") => (-l * o2 / (r * (l + r)) * g1, g1),
+            Form::Mutant(Mutant::WithoutHalf) => (-l * o2 / (r * (l + r)) * g1, g1),
             Form::Mutant(_printed_offset_sign) => (-l * o2 / (2.0 * r * (l + r)) * g1, -g1),
         };
         let (values, scale) = case.rows(c, offset);

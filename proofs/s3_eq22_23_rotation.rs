@@ -26,6 +26,14 @@ fn substituted(n: i64) -> Trig {
     substitute(&absorber_equation(), &[(r"\mu", mu), ("s", s)])
 }
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant22 {
+        HBraceOrder = "h-brace-order": "(jN - 1)^2 in place of (jN)^2 in the H bracket",
+        NoArm = "no-arm": "(l_g + r_g) dropped from the E term",
+    }
+}
+
 static META_22: Meta = Meta {
     id: "eq22",
     title: "rotational responses in the absorber equation",
@@ -38,28 +46,19 @@ static META_22: Meta = Meta {
     correction: None,
     reference: "the oscillating parts of Eqs. (21a)-(21b) substituted into Eq. (16) (corrected), exactly",
     candidate: "Eq. (22) times -Omega^2",
-    mutations: &[
-        Mutation {
-            id: "h-brace-order",
-            description: "(jN - 1)^2 in place of (jN)^2 in the H bracket",
-        },
-        Mutation {
-            id: "no-arm",
-            description: "(l_g + r_g) dropped from the E term",
-        },
-    ],
+    mutations: Mutant22::LIST,
 };
 
-fn eq22(n: i64, form: Form) -> Trig {
+fn eq22(n: i64, form: Form<Mutant22>) -> Trig {
     let mut out = Trig::zero();
     for j in 1..=HARMONICS {
         let jn = j * n;
-        let arm = if form == Form::Mutant("no-arm") {
+        let arm = if form == Form::Mutant(Mutant22::NoArm) {
             int(1)
         } else {
             l_plus_r()
         };
-        let h_order = if form == Form::Mutant("h-brace-order") {
+        let h_order = if form == Form::Mutant(Mutant22::HBraceOrder) {
             jn - 1
         } else {
             jn
@@ -97,21 +96,17 @@ fn check_22() -> ExactReport {
 
 /// The arm `l_g + r_g` (or 1, the `no-arm` mutation) and `(jN)^2` for
 /// every `N`.
-fn arm_and_square(form: Form) -> (Poly, Poly) {
+fn arm_and_square(no_arm: bool) -> (Poly, Poly) {
     let jn = &Poly::var(j_symbol()) * &Poly::var(big_n());
-    let arm = if form == Form::Mutant("no-arm") {
-        int(1)
-    } else {
-        l_plus_r()
-    };
+    let arm = if no_arm { int(1) } else { l_plus_r() };
     (arm, &jn * &jn)
 }
 
 /// Eq. (22) times `-Omega^2` for every `N`, as [`eq22`] writes it for each.
-fn general_22(r: Regime, form: Form) -> Result<Vec<Option<Part>>, String> {
-    let (arm, jn2) = arm_and_square(form);
+fn general_22(r: Regime, form: Form<Mutant22>) -> Result<Vec<Option<Part>>, String> {
+    let (arm, jn2) = arm_and_square(form == Form::Mutant(Mutant22::NoArm));
     let jn = &Poly::var(j_symbol()) * &Poly::var(big_n());
-    let h_order = if form == Form::Mutant("h-brace-order") {
+    let h_order = if form == Form::Mutant(Mutant22::HBraceOrder) {
         &jn - &int(1)
     } else {
         jn
@@ -146,6 +141,15 @@ fn check_22_all() -> ExactReport {
 /// Catalogue entry for Eq. (22).
 pub static CLAIM_22: ExactOnly = ExactOnly::with_general(&META_22, check_22_all);
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant23 {
+        NoArm = "no-arm": "(l_g + r_g) missing from the denominator",
+        ForceOrder = "force-order": "n_g^2 - (jN - 1)^2 in place of n_g^2 - (jN)^2",
+        FromJTwo = "from-j-two": "the relation stated from j = 2 (an off-by-one in an index range)",
+    }
+}
+
 static META_23: Meta = Meta {
     id: "eq23",
     title: "rotor rotation against absorber amplitude",
@@ -158,37 +162,24 @@ static META_23: Meta = Meta {
     correction: None,
     reference: "the part of Eq. (16) (with the rotational response substituted) at each frequency jN Omega",
     candidate: "Eq. (23) cross-multiplied, at that frequency",
-    mutations: &[
-        Mutation {
-            id: "no-arm",
-            description: "(l_g + r_g) missing from the denominator",
-        },
-        Mutation {
-            id: "force-order",
-            description: "n_g^2 - (jN - 1)^2 in place of n_g^2 - (jN)^2",
-        },
-        Mutation {
-            id: "from-j-two",
-            description: "the relation stated from j = 2 (an off-by-one in an index range)",
-        },
-    ],
+    mutations: Mutant23::LIST,
 };
 
-fn eq23(n: i64, form: Form) -> Vec<Option<Trig>> {
+fn eq23(n: i64, form: Form<Mutant23>) -> Vec<Option<Trig>> {
     (1..=HARMONICS)
         .map(|j| {
             let jn = j * n;
-            let arm = if form == Form::Mutant("no-arm") {
+            let arm = if form == Form::Mutant(Mutant23::NoArm) {
                 int(1)
             } else {
                 l_plus_r()
             };
-            let order = if form == Form::Mutant("force-order") {
+            let order = if form == Form::Mutant(Mutant23::ForceOrder) {
                 jn - 1
             } else {
                 jn
             };
-            if j == 1 && form == Form::Mutant("from-j-two") {
+            if j == 1 && form == Form::Mutant(Mutant23::FromJTwo) {
                 // no relation stated at j = 1: the part there must vanish
                 return Some(Trig::zero());
             }
@@ -241,17 +232,17 @@ fn check_23() -> ExactReport {
 
 /// Eq. (23) cross-multiplied, times `-Omega^2 sin(jN theta)`, for every
 /// `N`, as [`eq23`] writes it for each `j`.
-fn general_23(r: Regime, form: Form) -> Result<Vec<Option<Part>>, String> {
-    let (arm, jn2) = arm_and_square(form);
+fn general_23(r: Regime, form: Form<Mutant23>) -> Result<Vec<Option<Part>>, String> {
+    let (arm, jn2) = arm_and_square(form == Form::Mutant(Mutant23::NoArm));
     let jn = &Poly::var(j_symbol()) * &Poly::var(big_n());
-    let order = if form == Form::Mutant("force-order") {
+    let order = if form == Form::Mutant(Mutant23::ForceOrder) {
         &jn - &int(1)
     } else {
         jn
     };
     let w2 = -&omega2();
     // arm (jN)^2 E - (n^2 - order^2) H
-    let from = if form == Form::Mutant("from-j-two") {
+    let from = if form == Form::Mutant(Mutant23::FromJTwo) {
         2
     } else {
         1

@@ -11,7 +11,7 @@ use crate::algebra::balance::Balance;
 use crate::algebra::derivation::Derivation;
 use crate::algebra::series::Regime;
 use crate::claim::exact::{Derived, ExactReport, judge};
-use crate::claim::{Declared, Form, Meta};
+use crate::claim::{Declared, Form, Meta, Mutations};
 use crate::system::exact::absorber::{
     absorber_equation, amp, beta, equation_ratios, rotational_response, substitute,
     substituted_with,
@@ -77,17 +77,17 @@ pub const UP_TO: u64 = 64;
 
 /// A claim's forms for every `N`: its parts in a regime (`None` where the
 /// form says nothing).
-pub type BalanceForm = fn(Regime, Form) -> Result<Vec<Option<Part>>, String>;
+pub type BalanceForm<M> = fn(Regime, Form<M>) -> Result<Vec<Option<Part>>, String>;
 
 /// The same forms in the concrete algebra at `N = n` with `harmonics`
 /// amplitudes, gathered as the general parts are.
-pub type ConcreteForm = fn(i64, Form) -> Vec<Option<Trig>>;
+pub type ConcreteForm<M> = fn(i64, Form<M>) -> Vec<Option<Trig>>;
 
 /// What a correction declares in a regime.
 pub type BalanceDeclared = fn(Regime) -> Result<Declared<Part>, String>;
 
 /// What a §3 check for every `N` compares.
-pub struct BalanceCheck {
+pub struct BalanceCheck<M> {
     /// The rotational response (Eq. (21)) or the translational one (Eqs.
     /// (14)-(15)).
     pub rotation: bool,
@@ -99,14 +99,14 @@ pub struct BalanceCheck {
     /// The amplitudes of the concrete algebra's responses, `j = 1..=harmonics`.
     pub harmonics: i64,
     /// The forms.
-    pub closed: BalanceForm,
+    pub closed: BalanceForm<M>,
     /// The same in the concrete algebra.
-    pub concrete: ConcreteForm,
+    pub concrete: ConcreteForm<M>,
     /// What a correction declares in a regime.
     pub declared: Option<BalanceDeclared>,
 }
 
-fn parts_of(whole: &Balance, check: &BalanceCheck) -> Result<Vec<Part>, String> {
+fn parts_of<M>(whole: &Balance, check: &BalanceCheck<M>) -> Result<Vec<Part>, String> {
     let mut parts: Vec<Part> = match check.slices {
         None => vec![Part::Identity(whole.clone())],
         Some(cs) => cs
@@ -135,12 +135,26 @@ fn concrete_slice(whole: &Trig, n: i64, c: i64, top: i64) -> Trig {
 }
 
 /// Run the check for every `N` and `j` of a §3 claim.
-pub fn general_balance_check(meta: &Meta, what: &str, check: &BalanceCheck) -> ExactReport {
+pub fn general_balance_check<M: Mutations>(
+    meta: &Meta,
+    what: &str,
+    check: &BalanceCheck<M>,
+) -> ExactReport {
     let mut forms = vec![Form::Printed];
     if meta.correction.is_some() {
         forms.push(Form::Corrected);
     }
-    forms.extend(meta.mutations.iter().map(|m| Form::Mutant(m.id)));
+    for m in 0..meta.mutations.len() {
+        match crate::claim::mutant::<M>(meta, m) {
+            Ok(m) => forms.push(Form::Mutant(m)),
+            Err(e) => {
+                return ExactReport {
+                    error: Some(e),
+                    ..ExactReport::empty(what)
+                };
+            }
+        }
+    }
     // the bound from which every comparison is decided: the threshold of
     // everything compared, taken together
     let probe = Regime::AtLeast(1);
@@ -316,7 +330,7 @@ pub fn general_balance_check(meta: &Meta, what: &str, check: &BalanceCheck) -> E
     report
 }
 
-fn record_steps(d: &mut Derivation, check: &BalanceCheck, regimes: &[Regime]) {
+fn record_steps<M>(d: &mut Derivation, check: &BalanceCheck<M>, regimes: &[Regime]) {
     d.step(
         if check.rotation {
             "the oscillating parts of Eq. (21): mu = sum_{j >= 1} E_j sin(jN theta), s = sum_{j >= 1} H_j sin(jN theta), x = y = 0, as waves over a symbolic j"

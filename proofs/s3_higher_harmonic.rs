@@ -27,6 +27,14 @@ use num_complex::Complex64 as C64;
 use proptest::prelude::*;
 use serde::Serialize;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        Removed = "removed": "groups at N -+ 1 remove A_j and B_j for every j",
+        Untouched = "untouched": "groups off tuning leave the locked rotor's A_j and B_j (t = 0)",
+    }
+}
+
 static META: Meta = Meta {
     id: "s3-higher-harmonic",
     title: "groups at N -+ 1 leave A_j and B_j of a higher harmonic, by the law off tuning",
@@ -39,16 +47,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "the full model's steady response with groups at N - 1 and N + 1 to a random forward forcing at jN - 1 and backward forcing at jN + 1: |A_j| and |B_j| over the locked rotor's",
     candidate: "|1 / (1 - t)| from the two groups' coupling terms (the law of s4-detuning-amplitude)",
-    mutations: &[
-        Mutation {
-            id: "removed",
-            description: "groups at N -+ 1 remove A_j and B_j for every j",
-        },
-        Mutation {
-            id: "untouched",
-            description: "groups off tuning leave the locked rotor's A_j and B_j (t = 0)",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The printed sentences (§3.1, after the UH-60 paragraph).
@@ -79,8 +78,8 @@ impl HigherCase {
         let jn = f64::from(self.jn);
         let sum = |v: &Vec<f64>| v.iter().sum::<f64>();
         [
-            sum(&terms(&self.system, jn - 1.0, Form::Printed)[0]),
-            sum(&terms(&self.system, jn + 1.0, Form::Printed)[1]),
+            sum(&terms(&self.system, jn - 1.0)[0]),
+            sum(&terms(&self.system, jn + 1.0)[1]),
         ]
     }
 }
@@ -131,6 +130,7 @@ fn arb_case() -> impl Strategy<Value = HigherCase> {
 }
 
 impl Check for HigherHarmonic {
+    type Mutant = Mutant;
     type Case = HigherCase;
 
     fn meta(&self) -> &Meta {
@@ -165,13 +165,13 @@ impl Check for HigherHarmonic {
         Ok(Reference { values, scale })
     }
 
-    fn candidate(&self, case: &HigherCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &HigherCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let values: Vec<f64> = case
             .coupling()
             .iter()
             .map(|&t| match form {
-                Form::Mutant("removed") => 0.0,
-                Form::Mutant("untouched") => 1.0,
+                Form::Mutant(Mutant::Removed) => 0.0,
+                Form::Mutant(Mutant::Untouched) => 1.0,
                 _ => law(&[t]).abs(),
             })
             .collect();
@@ -186,9 +186,7 @@ impl Check for HigherHarmonic {
         let jn = f64::from(case.jn);
         let (mut laws, mut gaps): (f64, f64) = (1.0, 1.0);
         for (slot, k) in [(0usize, jn - 1.0), (1, jn + 1.0)] {
-            laws = laws.max(law_conditioning(
-                &terms(&case.system, k, Form::Printed)[slot],
-            ));
+            laws = laws.max(law_conditioning(&terms(&case.system, k)[slot]));
             gaps = gaps.max(gap_conditioning(&case.system, k));
         }
         let factor = laws * gaps;

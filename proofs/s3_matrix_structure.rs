@@ -17,6 +17,13 @@ pub struct MatrixStructure;
 /// The catalogue entry.
 pub static CLAIM: MatrixStructure = MatrixStructure;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        GSymmetric = "g-symmetric": "G symmetric rather than skew-symmetric",
+    }
+}
+
 static META: Meta = Meta {
     id: "s3-matrix-structure",
     title: "M symmetric positive definite, G skew, K symmetric",
@@ -29,13 +36,11 @@ static META: Meta = Meta {
     correction: None,
     reference: "the transposes (G negated), and whether a Cholesky factorization of M exists (1) or not (0)",
     candidate: "the closed-form matrices, and 1 for 'M is positive definite'",
-    mutations: &[Mutation {
-        id: "g-symmetric",
-        description: "G symmetric rather than skew-symmetric",
-    }],
+    mutations: Mutant::LIST,
 };
 
 impl Check for MatrixStructure {
+    type Mutant = Mutant;
     type Case = System;
 
     fn meta(&self) -> &Meta {
@@ -61,7 +66,7 @@ impl Check for MatrixStructure {
         Ok(Reference { values, scale })
     }
 
-    fn candidate(&self, system: &System, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let l = Linear::of(system);
         let mut values: Vec<f64> = l.M.iter().copied().collect();
         // claimed value of -G^T entry by entry: G itself if skew, -G if symmetric

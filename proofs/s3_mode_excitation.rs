@@ -57,6 +57,14 @@ use crate::modal::{self};
 use crate::system::System;
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        SwappedReactions = "swapped-reactions": "the reactions the other way round: no net absorber force in translational modes, no net absorber torque in rotational ones",
+        RigidOnly = "rigid-only": "the torque reaches only the rigid-body rotation (as on a rotor without absorbers): zero torque forcing on the rotational modes",
+    }
+}
+
 static META: Meta = Meta {
     id: "s3-mode-excitation",
     title: "the in-plane force reaches only translational modes, the torque only rotational ones",
@@ -69,16 +77,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "the modes of Eq. (11), classified; per mode of unit kinetic norm, the moduli of its modal forcing conj(phi)^T F by the unit circular in-plane forces (F_x = +-i F_y) and the unit torque, and the absorbers' net force and torque on the rotor (their own terms of the rotor rows of Eq. (8) applied to the mode, over the mode's inertia force at its frequency), and the load of its kind's forcing over the square root of the mode's share of that kind (classify::content); and, without the modes, the direct steady response at an order between the modes: the rotation's share under a unit F_x or F_y, the translation's share under a unit torque",
     candidate: "the sentences: zero in-plane forcing and no net absorber force in rotational and absorber modes; zero torque forcing and no net absorber torque in translational and absorber modes; no rotation from the in-plane force and no translation from the torque in the forced response; and the excitation itself: the two circular forces reach a translational mode by sqrt of its translation share, the torque a rotational one by sqrt of its rotation share",
-    mutations: &[
-        Mutation {
-            id: "swapped-reactions",
-            description: "the reactions the other way round: no net absorber force in translational modes, no net absorber torque in rotational ones",
-        },
-        Mutation {
-            id: "rigid-only",
-            description: "the torque reaches only the rigid-body rotation (as on a rotor without absorbers): zero torque forcing on the rotational modes",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -135,6 +134,7 @@ fn values(m: &Surveyed) -> [f64; 6] {
 }
 
 impl Check for ModeExcitation {
+    type Mutant = Mutant;
     type Case = System;
 
     fn meta(&self) -> &Meta {
@@ -155,20 +155,20 @@ impl Check for ModeExcitation {
         })
     }
 
-    fn candidate(&self, system: &System, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let (modes, _, _) = measure(system)?;
         let (zero, one) = (Some(0.0), Some(1.0));
         let mut values: Vec<Option<f64>> = modes
             .iter()
             .flat_map(|m| match (m.kind, form) {
-                (Kind::Translational, Form::Mutant("swapped-reactions")) => {
+                (Kind::Translational, Form::Mutant(Mutant::SwappedReactions)) => {
                     [None, None, zero, zero, None, None]
                 }
                 (Kind::Translational, _) => [None, None, zero, None, zero, one],
-                (Kind::Rotational, Form::Mutant("swapped-reactions")) => {
+                (Kind::Rotational, Form::Mutant(Mutant::SwappedReactions)) => {
                     [zero, zero, None, None, zero, None]
                 }
-                (Kind::Rotational, Form::Mutant("rigid-only")) => {
+                (Kind::Rotational, Form::Mutant(Mutant::RigidOnly)) => {
                     [zero, zero, zero, zero, None, None]
                 }
                 (Kind::Rotational, _) => [zero, zero, None, zero, None, one],

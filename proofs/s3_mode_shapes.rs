@@ -31,6 +31,15 @@ use crate::system::System;
 use crate::system::linear::{S1, X, Y};
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        PhaseSign = "phase-sign": "absorber phases e^{+sigma i beta} in place of e^{-sigma i beta} (Eq. (15)'s signs turned)",
+        FixedFrameOrder = "fixed-frame-order": "absorber modes at (n_g + 1) Omega (the order seen from the fixed frame)",
+        InPhase = "in-phase": "x and y in phase with equal amplitude (x / y = 1)",
+    }
+}
+
 static META: Meta = Meta {
     id: "s3-mode-shapes",
     title: "whirl, phases and orders of the three mode types",
@@ -48,20 +57,7 @@ static META: Meta = Meta {
     }),
     reference: "the modes of Eq. (11), classified by kind; measured on the unit shape: the whirl defect x - sigma i y and the spread of s_i e^{sigma i beta_i} within each group for translational modes, the spread of s_i for rotational modes, the distance of |lambda| / Omega from the nearest group order for absorber modes",
     candidate: "the sentences: x = sigma i y with sigma = +-1, no spread, the group's order (corrected: nothing about the translational modes of a layout with a pair)",
-    mutations: &[
-        Mutation {
-            id: "phase-sign",
-            description: "absorber phases e^{+sigma i beta} in place of e^{-sigma i beta} (Eq. (15)'s signs turned)",
-        },
-        Mutation {
-            id: "fixed-frame-order",
-            description: "absorber modes at (n_g + 1) Omega (the order seen from the fixed frame)",
-        },
-        Mutation {
-            id: "in-phase",
-            description: "x and y in phase with equal amplitude (x / y = 1)",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// One measured quantity per mode, and which kind it belongs to.
@@ -197,6 +193,7 @@ pub struct ModeShapes;
 pub static CLAIM: ModeShapes = ModeShapes;
 
 impl Check for ModeShapes {
+    type Mutant = Mutant;
     type Case = System;
 
     fn meta(&self) -> &Meta {
@@ -219,7 +216,7 @@ impl Check for ModeShapes {
         })
     }
 
-    fn candidate(&self, system: &System, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let m = measure(system)?;
         let silent = form == Form::Corrected && has_pair(system);
         let mut values = Vec::new();
@@ -231,7 +228,7 @@ impl Check for ModeShapes {
                 Kind::Translational if silent => values.extend([None, None, None]),
                 Kind::Translational => {
                     // in phase, x = y: the defect is y (1 - sigma i)
-                    let (re, im) = if form == Form::Mutant("in-phase") {
+                    let (re, im) = if form == Form::Mutant(Mutant::InPhase) {
                         let d = m.y[k] * C64::new(1.0, -sigma);
                         (d.re, d.im)
                     } else {
@@ -240,7 +237,7 @@ impl Check for ModeShapes {
                     // with s_i = c e^{+sigma i beta_i} (the mutant) the
                     // measured s_i e^{sigma i beta_i} = c e^{2 sigma i beta_i}
                     // spreads by |c| times the spread of e^{2 sigma i beta_i}
-                    let spread_predicted = if form == Form::Mutant("phase-sign") {
+                    let spread_predicted = if form == Form::Mutant(Mutant::PhaseSign) {
                         m.angles
                             .iter()
                             .zip(&m.magnitudes[k])
@@ -257,7 +254,7 @@ impl Check for ModeShapes {
                     };
                     values.extend([Some(re), Some(im), Some(spread_predicted)]);
                 }
-                Kind::Absorber if form == Form::Mutant("fixed-frame-order") => {
+                Kind::Absorber if form == Form::Mutant(Mutant::FixedFrameOrder) => {
                     // at (n + 1) Omega for its own group's order n
                     let w = m.orders[m.own[k]] + 1.0;
                     let distance = m

@@ -38,6 +38,15 @@ use crate::modal::{self};
 use crate::system::System;
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        TwoTypes = "two-types": "only rotational and translational modes (no absorber modes)",
+        RigidRotationOnly = "rigid-rotation-only": "no rotational mode besides the rigid-body rotation",
+        NeverMixed = "never-mixed": "no mode mixed even with one absorber retuned (the twin pure as well)",
+    }
+}
+
 static META: Meta = Meta {
     id: "s3-mode-types",
     title: "three mode types, and no mixed mode",
@@ -50,20 +59,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "the modes of Eq. (11), classified by the shares of their kinetic norm (translation m_tot |x, y|^2, rotation J |mu|^2, absorbers sum m |s|^2; a part below the round-off of its eigenvector is absent), counted by kind, inside a cluster of close eigenvalues as ranks of subspaces; and whether the twin (one absorber of the first group retuned by a part in TWIN_SPREAD, its arm kept) has a mixed mode",
     candidate: "the sentence: no mode both translates and turns the rotor (the counts of the three types are not stated); and the twin with one absorber retuned has a mixed mode",
-    mutations: &[
-        Mutation {
-            id: "two-types",
-            description: "only rotational and translational modes (no absorber modes)",
-        },
-        Mutation {
-            id: "rigid-rotation-only",
-            description: "no rotational mode besides the rigid-body rotation",
-        },
-        Mutation {
-            id: "never-mixed",
-            description: "no mode mixed even with one absorber retuned (the twin pure as well)",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// How far the twin's absorber is retuned: `n (1 + TWIN_SPREAD)`.
@@ -105,6 +101,7 @@ impl ModeTypes {
 pub static CLAIM: ModeTypes = ModeTypes::with_detector(Detector::STANDARD);
 
 impl Check for ModeTypes {
+    type Mutant = Mutant;
     type Case = System;
 
     fn meta(&self) -> &Meta {
@@ -130,13 +127,13 @@ impl Check for ModeTypes {
         ]))
     }
 
-    fn candidate(&self, _system: &System, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, _system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let mixed = Some(0);
         let twin_mixed = Some(1);
         Ok(Candidate::counts(&match form {
-            Form::Mutant("two-types") => [None, None, Some(0), mixed, twin_mixed],
-            Form::Mutant("rigid-rotation-only") => [Some(0), None, None, mixed, twin_mixed],
-            Form::Mutant("never-mixed") => [None, None, None, mixed, Some(0)],
+            Form::Mutant(Mutant::TwoTypes) => [None, None, Some(0), mixed, twin_mixed],
+            Form::Mutant(Mutant::RigidRotationOnly) => [Some(0), None, None, mixed, twin_mixed],
+            Form::Mutant(Mutant::NeverMixed) => [None, None, None, mixed, Some(0)],
             _ => [None, None, None, mixed, twin_mixed],
         }))
     }

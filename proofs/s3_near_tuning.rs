@@ -35,6 +35,15 @@ use num_complex::Complex64 as C64;
 use proptest::prelude::*;
 use serde::Serialize;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        AnyDetuning = "any-detuning": "any detuning reduces the rotation (the twins below the edge reduced too)",
+        FirstOrderEdge = "first-order-edge": "the edge where the near-tuning law -1 / t reaches 1 (t = 1, n^2 = (jN)^2 - c), not t = 2: the twin between the resonance and the edge (t = 3/2) counted as reduced",
+        LockedInertia = "locked-inertia": "the law's t over J_r instead of J_tot (the absorbers' locked inertia left out)",
+    }
+}
+
 static META: Meta = Meta {
     id: "s3-near-tuning",
     title: "tuning close to jN still reduces the rotation",
@@ -47,20 +56,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "the full model's steady rotation at jN under a harmonic torque over the locked rotor's, with the group retuned (its arm kept) to a near order jN + u (jN - n_c), |u| <= 0.9, to the orders just inside and outside the edge (t = 2.1, 1.9), and, as twins, to the orders where t is 3/2 (between the coupled resonance and the edge) and 1/2 (beyond the resonance): 1 where the modulus is below 1, 0 where not",
     candidate: "the sentence: reduced at the near order and just inside the edge (1); not reduced past it (0)",
-    mutations: &[
-        Mutation {
-            id: "any-detuning",
-            description: "any detuning reduces the rotation (the twins below the edge reduced too)",
-        },
-        Mutation {
-            id: "first-order-edge",
-            description: "the edge where the near-tuning law -1 / t reaches 1 (t = 1, n^2 = (jN)^2 - c), not t = 2: the twin between the resonance and the edge (t = 3/2) counted as reduced",
-        },
-        Mutation {
-            id: "locked-inertia",
-            description: "the law's t over J_r instead of J_tot (the absorbers' locked inertia left out)",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -83,17 +79,17 @@ pub struct NearCase {
 impl NearCase {
     /// `c = N_g m_g rho^2 (jN)^2 / J` (with `J_tot`, or `J_r` under
     /// `locked-inertia`), from the law's rotation term at `jN`.
-    fn c(&self, form: Form) -> f64 {
+    fn c(&self, form: Form<Mutant>) -> f64 {
         let jn = f64::from(self.jn);
         let terms_at = |n: f64| {
             let mut s = self.system.clone();
             for a in &mut s.absorbers {
                 a.retune_keeping_arm(n);
             }
-            terms(&s, jn, Form::Printed)[2].iter().sum::<f64>() * (jn * jn - n * n)
+            terms(&s, jn)[2].iter().sum::<f64>() * (jn * jn - n * n)
         };
         let c = terms_at(0.5 * jn);
-        if form == Form::Mutant("locked-inertia") {
+        if form == Form::Mutant(Mutant::LockedInertia) {
             c * self.system.total_inertia() / self.system.rotor.inertia
         } else {
             c
@@ -124,7 +120,7 @@ impl NearCase {
     }
 
     /// The law's coupling term `t` at order `n`, under a form.
-    fn t(&self, n: f64, form: Form) -> f64 {
+    fn t(&self, n: f64, form: Form<Mutant>) -> f64 {
         let jn = f64::from(self.jn);
         -self.c(form) / (n * n - jn * jn)
     }
@@ -169,6 +165,7 @@ fn arb_case() -> impl Strategy<Value = NearCase> {
 }
 
 impl Check for NearTuning {
+    type Mutant = Mutant;
     type Case = NearCase;
 
     fn meta(&self) -> &Meta {
@@ -190,7 +187,7 @@ impl Check for NearTuning {
         Ok(Reference::counts(&flags))
     }
 
-    fn candidate(&self, case: &NearCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &NearCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let orders = case
             .orders()
             .ok_or_else(|| Undecided("no twin below jN".into()))?;
@@ -198,8 +195,8 @@ impl Check for NearTuning {
             // the sentence: reduced close to jN; the twins, past the edge,
             // are the category that must come out the other way
             Form::Printed => None,
-            Form::Mutant("any-detuning") => Some(true),
-            Form::Mutant("first-order-edge") => Some(!(0.0..=1.0).contains(&t)),
+            Form::Mutant(Mutant::AnyDetuning) => Some(true),
+            Form::Mutant(Mutant::FirstOrderEdge) => Some(!(0.0..=1.0).contains(&t)),
             _ => Some(!(0.0..=2.0).contains(&t)),
         };
         let mut flags: Vec<Option<usize>> = orders

@@ -31,6 +31,15 @@ use crate::system::strategy::arb_balanced_system;
 use nalgebra::{DMatrix, DVector};
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        BSign = "b-sign": "conj(U)^T B U = +diag(0, 0, lambda_2, ...)",
+        OneZero = "one-zero": "diag(0, 1, 1, ..., 1): one zero for the rigid-body rotation, not two",
+        TwiceNegative = "twice-negative": "two negative-energy eigenvectors (a mode and its conjugate) for every negative eigenvalue of K",
+    }
+}
+
 static META: Meta = Meta {
     id: "s3-orthogonality",
     title: "orthogonality of the state-space modes",
@@ -48,20 +57,7 @@ static META: Meta = Meta {
     }),
     reference: "the modes of Eq. (11) as state vectors (lambda phi, phi), recombined on the pencil within each cluster of close eigenvalues and scaled to |conj(u)^T A u| = 1, the rigid-body (0, e_mu) twice first; conj(U)^T A U and conj(U)^T B U with A, B as derived (B's entries over the largest |lambda|); the signs on the diagonal counted",
     candidate: "the printed diagonal matrices (or, corrected, the zero off-diagonals, B_kk = -lambda_k A_kk and the count of -1 from the negative eigenvalues of K)",
-    mutations: &[
-        Mutation {
-            id: "b-sign",
-            description: "conj(U)^T B U = +diag(0, 0, lambda_2, ...)",
-        },
-        Mutation {
-            id: "one-zero",
-            description: "diag(0, 1, 1, ..., 1): one zero for the rigid-body rotation, not two",
-        },
-        Mutation {
-            id: "twice-negative",
-            description: "two negative-energy eigenvectors (a mode and its conjugate) for every negative eigenvalue of K",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The zero below which an energy form vanishes, relative to `|A|`.
@@ -147,6 +143,7 @@ pub struct Orthogonality;
 pub static CLAIM: Orthogonality = Orthogonality;
 
 impl Check for Orthogonality {
+    type Mutant = Mutant;
     type Case = System;
 
     fn meta(&self) -> &Meta {
@@ -203,12 +200,12 @@ impl Check for Orthogonality {
         })
     }
 
-    fn candidate(&self, system: &System, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         // the eigenvalues, in the reference's column order
         let p = products(system)?;
         let size = p.lambdas.len();
         // the mutants of the count keep the rest of the correction
-        let corrected = matches!(form, Form::Corrected | Form::Mutant("twice-negative"));
+        let corrected = matches!(form, Form::Corrected | Form::Mutant(Mutant::TwiceNegative));
         // unstable modes (real part): their energy form vanishes, and each
         // pairs with the mode at -conj(lambda) instead of with itself
         let largest = p.lambdas.iter().map(|l| l.norm()).fold(0.0, f64::max);
@@ -230,14 +227,14 @@ impl Check for Orthogonality {
                     } else if corrected {
                         None
                     } else if which == 0 {
-                        let zeros = if form == Form::Mutant("one-zero") {
+                        let zeros = if form == Form::Mutant(Mutant::OneZero) {
                             1
                         } else {
                             2
                         };
                         Some(C64::new(if i < zeros { 0.0 } else { 1.0 }, 0.0))
                     } else {
-                        let sign = if form == Form::Mutant("b-sign") {
+                        let sign = if form == Form::Mutant(Mutant::BSign) {
                             1.0
                         } else {
                             -1.0
@@ -252,8 +249,8 @@ impl Check for Orthogonality {
         values.extend(std::iter::repeat_n(Some(0.0), 2 * size));
         let unstable_count = p.lambdas.iter().filter(|&&l| unstable(l)).count();
         let negative = match form {
-            Form::Printed | Form::Mutant("b-sign") | Form::Mutant("one-zero") => 0,
-            Form::Mutant("twice-negative") => {
+            Form::Printed | Form::Mutant(Mutant::BSign) | Form::Mutant(Mutant::OneZero) => 0,
+            Form::Mutant(Mutant::TwiceNegative) => {
                 (2 * negative_stiffness(system)).saturating_sub(unstable_count)
             }
             // the negative directions of K, less the half of each unstable
@@ -261,7 +258,7 @@ impl Check for Orthogonality {
             _ => negative_stiffness(system).saturating_sub(unstable_count / 2),
         };
         let zeros = match form {
-            Form::Mutant("one-zero") => 1,
+            Form::Mutant(Mutant::OneZero) => 1,
             _ if corrected => 2 + unstable_count,
             _ => 2,
         };

@@ -30,6 +30,15 @@ use crate::system::exact::absorber::{
 };
 use crate::system::exact::loads::theta;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        Sin2beta = "sin-2beta": "sin 2 beta in place of cos 2 beta",
+        CosBeta = "cos-beta": "cos beta in place of cos 2 beta",
+        WithoutHalf = "without-half": "the average without its 1/2",
+    }
+}
+
 static META: Meta = Meta {
     id: "s3-projection-phase",
     title: "the projection that separates the coefficients of Eq. (17)",
@@ -47,20 +56,7 @@ static META: Meta = Meta {
     }),
     reference: "the absorber equation with Eqs. (14)-(15) substituted, times the printed multiplier, averaged over a period (its part at frequency zero of Omega t)",
     candidate: "the brace of Eq. (17) at that order times its factor (-Omega^2 or +Omega^2) and 1/2, as the sentence reads it; corrected: times cos(2 beta) / 2",
-    mutations: &[
-        Mutation {
-            id: "sin-2beta",
-            description: "sin 2 beta in place of cos 2 beta",
-        },
-        Mutation {
-            id: "cos-beta",
-            description: "cos beta in place of cos 2 beta",
-        },
-        Mutation {
-            id: "without-half",
-            description: "the average without its 1/2",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 const HARMONICS: i64 = 2;
@@ -86,13 +82,13 @@ fn braces(n: i64, m: i64) -> [Poly; 2] {
 }
 
 /// What a form says each projection gives.
-fn stated(n: i64, form: Form) -> Vec<Option<Trig>> {
+fn stated(n: i64, form: Form<Mutant>) -> Vec<Option<Trig>> {
     let half = Poly::rational(q(1, 2));
     let weight = match form {
         Form::Printed => Trig::constant(half),
         Form::Corrected => Trig::cos(Freq::of(beta(), 2)).scale(&half),
-        Form::Mutant("sin-2beta") => Trig::sin(Freq::of(beta(), 2)).scale(&half),
-        Form::Mutant("cos-beta") => Trig::cos(Freq::of(beta(), 1)).scale(&half),
+        Form::Mutant(Mutant::Sin2beta) => Trig::sin(Freq::of(beta(), 2)).scale(&half),
+        Form::Mutant(Mutant::CosBeta) => Trig::cos(Freq::of(beta(), 1)).scale(&half),
         Form::Mutant(_) => Trig::cos(Freq::of(beta(), 2)),
     };
     (1..=HARMONICS)

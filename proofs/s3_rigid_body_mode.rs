@@ -34,6 +34,14 @@ use crate::modal::{self, C64};
 use crate::system::Linear;
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        Normalizable = "normalizable": "the rigid pair normalized like the other modes, conj(u_1)^T A u_1 = 1 (a usable equation)",
+        OthersSuffice = "others-suffice": "the other modes' superposition gives the rotation under a torque, so nothing is left to treat separately",
+    }
+}
+
 static META: Meta = Meta {
     id: "s3-rigid-body-mode",
     title: "the rigid-body rotation's modal equation is trivial",
@@ -46,16 +54,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "on the model: |conj(u_1)^T A u_1| = |phi_1^T K phi_1| and |B u_1| = |K phi_1| over the size of their terms, phi_1 the modal solve's rigid rotation (the forcing, conj(lambda_1 phi_1)^T F, is zero by lambda_1 = 0 alone); and whether Eq. (13)'s energy-signed superposition over every other mode misses the steady rotation under a harmonic torque by more than a thousandth of it (1) or not (0)",
     candidate: "the sentence: the three are zero (the equation of a_1 is 0 = 0) and the response must be found another way (1)",
-    mutations: &[
-        Mutation {
-            id: "normalizable",
-            description: "the rigid pair normalized like the other modes, conj(u_1)^T A u_1 = 1 (a usable equation)",
-        },
-        Mutation {
-            id: "others-suffice",
-            description: "the other modes' superposition gives the rotation under a torque, so nothing is left to treat separately",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// How much of the steady rotation the superposition over the other modes
@@ -79,6 +78,7 @@ pub struct RigidBodyMode;
 pub static CLAIM: RigidBodyMode = RigidBodyMode;
 
 impl Check for RigidBodyMode {
+    type Mutant = Mutant;
     type Case = TorqueCase;
 
     fn meta(&self) -> &Meta {
@@ -127,10 +127,10 @@ impl Check for RigidBodyMode {
         })
     }
 
-    fn candidate(&self, _case: &TorqueCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, _case: &TorqueCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let values = match form {
-            Form::Mutant("normalizable") => vec![1.0, 0.0, 1.0],
-            Form::Mutant("others-suffice") => vec![0.0, 0.0, 0.0],
+            Form::Mutant(Mutant::Normalizable) => vec![1.0, 0.0, 1.0],
+            Form::Mutant(Mutant::OthersSuffice) => vec![0.0, 0.0, 0.0],
             _ => vec![0.0, 0.0, 1.0],
         };
         Ok(Candidate::all(values, 1.0))

@@ -17,6 +17,14 @@ use crate::claim::*;
 use crate::response::strategy::{Amplitude, TuningCase, arb_tuning_case};
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        TranslationOrders = "translation-orders": "a group tuned to jN - 1 or jN + 1 removes E_j",
+        EveryHarmonic = "every-harmonic": "a group tuned to jN removes the rotation at (j + 1) N as well",
+    }
+}
+
 static META: Meta = Meta {
     id: "s3-rotation-tuning",
     title: "one group at jN removes the rotation at harmonic j",
@@ -29,16 +37,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "the full model's steady rotor rotation |mu| at orders jN and (j + 1) N (exact at exact tuning, the rotor free to translate), each relative to the same rotor with its absorbers locked, driven by the substructure loads of §2 summed directly; the verdict rests on the tuned group's own rows of Eq. (8) (at exact tuning their sum constrains the rotation at the order to zero whatever the rest of the model), and does not test the rest: the model's terms are claims eq08 and eq16",
     candidate: "the sentence: zero at an order kN where a group is tuned to it, nothing where none is",
-    mutations: &[
-        Mutation {
-            id: "translation-orders",
-            description: "a group tuned to jN - 1 or jN + 1 removes E_j",
-        },
-        Mutation {
-            id: "every-harmonic",
-            description: "a group tuned to jN removes the rotation at (j + 1) N as well",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -54,6 +53,7 @@ fn orders(case: &TuningCase) -> [f64; 2] {
 }
 
 impl Check for RotationTuning {
+    type Mutant = Mutant;
     type Case = TuningCase;
 
     fn meta(&self) -> &Meta {
@@ -80,13 +80,13 @@ impl Check for RotationTuning {
         Ok(Reference { values, scale })
     }
 
-    fn candidate(&self, case: &TuningCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &TuningCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let [jn, next] = orders(case);
         let tuned = |o: f64| match form {
-            Form::Mutant("translation-orders") if o == jn => {
+            Form::Mutant(Mutant::TranslationOrders) if o == jn => {
                 case.tuned_to(o) || case.tuned_to(o - 1.0) || case.tuned_to(o + 1.0)
             }
-            Form::Mutant("every-harmonic") => case.tuned_to(o) || case.tuned_to(jn),
+            Form::Mutant(Mutant::EveryHarmonic) => case.tuned_to(o) || case.tuned_to(jn),
             _ => case.tuned_to(o),
         };
         Ok(Candidate {

@@ -51,6 +51,15 @@ use proptest::prelude::*;
 use serde::Serialize;
 use std::f64::consts::TAU;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        WithoutHalf = "without-half": "the corrected drift without its 1/2: -N L S_0 t^2 / J_tot",
+        PrintedOffsetSign = "printed-offset-sign": "the corrected drift with the printed offset -G_1",
+        RotorInertia = "rotor-inertia": "the drift of the rotor alone, -N L S_0 t^2 / (2 J_r), the absorbers' inertia left out",
+    }
+}
+
 static META: Meta = Meta {
     id: "s3-secular-in-time",
     title: "the steady torque on the nonlinear model: Eq. (21)'s drift and offset in time",
@@ -68,20 +77,7 @@ static META: Meta = Meta {
     }),
     reference: "the nonlinear model from the Lagrangian under the steady blade loads alone (no drive), from rest, settled for 25 e-folds of the least damped mode; the t^2 coefficient of mu and each absorber's constant offset fitted over the last 4 revolutions",
     candidate: "Eq. (21)'s t^2 coefficient and offset, in units of the corrected form's",
-    mutations: &[
-        Mutation {
-            id: "without-half",
-            description: "the corrected drift without its 1/2: -N L S_0 t^2 / J_tot",
-        },
-        Mutation {
-            id: "printed-offset-sign",
-            description: "the corrected drift with the printed offset -G_1",
-        },
-        Mutation {
-            id: "rotor-inertia",
-            description: "the drift of the rotor alone, -N L S_0 t^2 / (2 J_r), the absorbers' inertia left out",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -198,6 +194,7 @@ fn arb_case() -> impl Strategy<Value = SecularCase> {
 }
 
 impl Check for SecularInTime {
+    type Mutant = Mutant;
     type Case = SecularCase;
 
     fn meta(&self) -> &Meta {
@@ -244,16 +241,16 @@ impl Check for SecularInTime {
         Ok(Reference { values, scale: 1.0 })
     }
 
-    fn candidate(&self, case: &SecularCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &SecularCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let (nls0, j, l, r, g1) = case.constants();
         let o2 = case.system.rotor.speed * case.system.rotor.speed;
         let j_r = case.system.rotor.inertia;
         let (curvature, offset) = match form {
             // (21a)-(21b) as printed
             Form::Printed => (l / r * (l + r) * g1, -g1),
-            Form::Mutant("without-half") => (-nls0 / j, g1),
-            Form::Mutant("printed-offset-sign") => (-nls0 / (2.0 * j), -g1),
-            Form::Mutant("rotor-inertia") => (-nls0 / (2.0 * j_r), g1),
+            Form::Mutant(Mutant::WithoutHalf) => (-nls0 / j, g1),
+            Form::Mutant(Mutant::PrintedOffsetSign) => (-nls0 / (2.0 * j), -g1),
+            Form::Mutant(Mutant::RotorInertia) => (-nls0 / (2.0 * j_r), g1),
             // corrected: -(l Omega^2 / (2 r (l + r))) G_1 = -N L S_0 / (2 J)
             _ => (-l * o2 / (2.0 * r * (l + r)) * g1, g1),
         };

@@ -50,6 +50,15 @@ use num_complex::Complex64 as C64;
 use proptest::prelude::*;
 use serde::Serialize;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        OtherUntouched = "other-untouched": "the single group leaves the other whirl at the locked rotor's value (t = 0)",
+        BothRemoved = "both-removed": "the single group removes both whirls of harmonic 1",
+        GapSign = "gap-sign": "the other whirl's coupling term with the gap (N + 1)^2 - (N - 1)^2 for (N - 1)^2 - (N + 1)^2",
+    }
+}
+
 static META: Meta = Meta {
     id: "s3-single-group",
     title: "one group at N - 1 leaves the other whirl, changed; two groups remove harmonic 1",
@@ -62,20 +71,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "the full model's steady response to the substructure loads of §2 at orders N - 1 and N + 1: the rotor's translation at harmonic 1 over both orders, with one group and with the second group added, each over the same rotor's with its absorbers locked",
     candidate: "R_1 in closed form from the loads' whirls and the layout (the paper gives no share: this is the reading checked), and 0 with two groups",
-    mutations: &[
-        Mutation {
-            id: "other-untouched",
-            description: "the single group leaves the other whirl at the locked rotor's value (t = 0)",
-        },
-        Mutation {
-            id: "both-removed",
-            description: "the single group removes both whirls of harmonic 1",
-        },
-        Mutation {
-            id: "gap-sign",
-            description: "the other whirl's coupling term with the gap (N + 1)^2 - (N - 1)^2 for (N - 1)^2 - (N + 1)^2",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -111,16 +107,16 @@ impl SingleGroupCase {
     }
 
     /// The single group's coupling term on the other whirl under a form.
-    fn coupling(&self, form: Form) -> f64 {
+    fn coupling(&self, form: Form<Mutant>) -> f64 {
         let n = self.n();
         let t = if self.at_minus {
-            terms(&self.single.system, n + 1.0, Form::Printed)[1][0]
+            terms(&self.single.system, n + 1.0)[1][0]
         } else {
-            terms(&self.single.system, n - 1.0, Form::Printed)[0][0]
+            terms(&self.single.system, n - 1.0)[0][0]
         };
         match form {
-            Form::Mutant("gap-sign") => -t,
-            Form::Mutant("other-untouched") => 0.0,
+            Form::Mutant(Mutant::GapSign) => -t,
+            Form::Mutant(Mutant::OtherUntouched) => 0.0,
             _ => t,
         }
     }
@@ -238,6 +234,7 @@ fn arb_case() -> impl Strategy<Value = SingleGroupCase> {
 }
 
 impl Check for SingleGroup {
+    type Mutant = Mutant;
     type Case = SingleGroupCase;
 
     fn meta(&self) -> &Meta {
@@ -262,11 +259,15 @@ impl Check for SingleGroup {
         })
     }
 
-    fn candidate(&self, case: &SingleGroupCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(
+        &self,
+        case: &SingleGroupCase,
+        form: Form<Mutant>,
+    ) -> Result<Candidate, Undecided> {
         let [a, b] = case.locked().map_err(Undecided)?;
         let other = if case.at_minus { b } else { a };
         let one = match form {
-            Form::Mutant("both-removed") => Some(0.0),
+            Form::Mutant(Mutant::BothRemoved) => Some(0.0),
             _ => Some(other.norm() / (1.0 - case.coupling(form)).abs() / a.norm().hypot(b.norm())),
         };
         let scale = 1.0f64.max(one.unwrap_or(0.0));

@@ -40,6 +40,14 @@ use crate::response::Plant;
 use crate::response::strategy::{Role, TuningCase, arb_tuning_case};
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        TorqueOrders = "torque-orders": "the translation at the torque's orders jN, not at jN -+ 1",
+        OneFamily = "one-family": "the translation only at jN - 1 (the family of A_j)",
+    }
+}
+
 static META: Meta = Meta {
     id: "s3-translation-orders",
     title: "in steady state the rotor translates only at orders jN -+ 1, order 1 included",
@@ -57,16 +65,7 @@ static META: Meta = Meta {
     }),
     reference: "the full model's steady translation sqrt(|x|^2 + |y|^2) at every integer order from 1 to (j + 1) N + 1 under the substructure loads of §2, each over that order's response size (translation, rotation times the longest arm, largest absorber arc)",
     candidate: "zero at every order outside jN -+ 1 (printed: j >= 1; corrected: j >= 0), nothing at the family's orders",
-    mutations: &[
-        Mutation {
-            id: "torque-orders",
-            description: "the translation at the torque's orders jN, not at jN -+ 1",
-        },
-        Mutation {
-            id: "one-family",
-            description: "the translation only at jN - 1 (the family of A_j)",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -82,18 +81,19 @@ fn orders(case: &TuningCase) -> Vec<usize> {
 
 /// Whether `order` is in the family `jN -+ 1` with `j >= j_min` under a
 /// form.
-fn in_family(order: usize, n: usize, form: Form) -> bool {
+fn in_family(order: usize, n: usize, form: Form<Mutant>) -> bool {
     let j_min = if form == Form::Printed { 1 } else { 0 };
     let minus = (order + 1).is_multiple_of(n) && (order + 1) / n >= j_min.max(1);
     let plus = order >= 1 && (order - 1).is_multiple_of(n) && (order - 1) / n >= j_min;
     match form {
-        Form::Mutant("torque-orders") => order.is_multiple_of(n),
-        Form::Mutant("one-family") => minus,
+        Form::Mutant(Mutant::TorqueOrders) => order.is_multiple_of(n),
+        Form::Mutant(Mutant::OneFamily) => minus,
         _ => minus || plus,
     }
 }
 
 impl Check for TranslationOrders {
+    type Mutant = Mutant;
     type Case = TuningCase;
 
     fn meta(&self) -> &Meta {
@@ -134,7 +134,7 @@ impl Check for TranslationOrders {
         Ok(Reference { values, scale: 1.0 })
     }
 
-    fn candidate(&self, case: &TuningCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &TuningCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let n = case.n() as usize;
         Ok(Candidate {
             values: orders(case)

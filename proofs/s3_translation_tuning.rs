@@ -37,6 +37,15 @@ use crate::claim::*;
 use crate::response::strategy::{Amplitude, Role, TuningCase, arb_tuning_case};
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        RotationGroup = "rotation-group": "a group tuned to jN (the rotation's order) removes the translation at jN - 1 and jN + 1 too",
+        OneGroupBoth = "one-group-both": "one group tuned to jN - 1 removes both A_j and B_j",
+        FirstHarmonic = "first-harmonic": "groups tuned to N - 1 and N + 1 remove A_j and B_j for every j",
+    }
+}
+
 static META: Meta = Meta {
     id: "s3-translation-tuning",
     title: "groups at jN - 1 and jN + 1 remove the translation at harmonic j",
@@ -54,20 +63,7 @@ static META: Meta = Meta {
     }),
     reference: "the full model's steady whirls at the two orders (exact at exact tuning): the forward whirl |(x + i y)/2| at jN - 1 (A_j) and the backward whirl |(x - i y)/2| at jN + 1 (B_j), each relative to the same rotor's translation sqrt(|x|^2 + |y|^2) at the order with its absorbers locked, driven by the substructure loads of §2 summed directly over the substructures (where two harmonics meet at an order, N = 1, 2, the other whirl is the other harmonic's); the verdict rests on the tuned groups' own rows of Eq. (8) (at exact tuning they constrain the rotor's whirls at the order, so the amplitude vanishes whatever the rest of the model), and does not test the rest: the model's terms are claims eq08 and eq16",
     candidate: "the sentences: A_j zero where a group is tuned to jN - 1, B_j zero where one is tuned to jN + 1, nothing where none is (corrected: nothing where the tuned group is a pair, but at jN - 1 = 1)",
-    mutations: &[
-        Mutation {
-            id: "rotation-group",
-            description: "a group tuned to jN (the rotation's order) removes the translation at jN - 1 and jN + 1 too",
-        },
-        Mutation {
-            id: "one-group-both",
-            description: "one group tuned to jN - 1 removes both A_j and B_j",
-        },
-        Mutation {
-            id: "first-harmonic",
-            description: "groups tuned to N - 1 and N + 1 remove A_j and B_j for every j",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -83,6 +79,7 @@ fn orders(case: &TuningCase) -> [f64; 2] {
 }
 
 impl Check for TranslationTuning {
+    type Mutant = Mutant;
     type Case = TuningCase;
 
     fn meta(&self) -> &Meta {
@@ -111,17 +108,17 @@ impl Check for TranslationTuning {
         Ok(Reference { values, scale: 1.0 })
     }
 
-    fn candidate(&self, case: &TuningCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &TuningCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let [minus, plus] = orders(case);
         let jn = f64::from(case.j * case.n());
         let n = f64::from(case.n());
         let tuned = |which: Amplitude, o: f64| match form {
             Form::Corrected => case.removes(which),
-            Form::Mutant("first-harmonic") => {
+            Form::Mutant(Mutant::FirstHarmonic) => {
                 case.tuned_to(o) || case.tuned_to(if o < jn { n - 1.0 } else { n + 1.0 })
             }
-            Form::Mutant("rotation-group") => case.tuned_to(o) || case.tuned_to(jn),
-            Form::Mutant("one-group-both") => case.tuned_to(o) || case.tuned_to(minus),
+            Form::Mutant(Mutant::RotationGroup) => case.tuned_to(o) || case.tuned_to(jn),
+            Form::Mutant(Mutant::OneGroupBoth) => case.tuned_to(o) || case.tuned_to(minus),
             _ => case.tuned_to(o),
         };
         Ok(Candidate {

@@ -58,6 +58,14 @@ use crate::modal::{self};
 use crate::system::System;
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        OppositeWhirl = "opposite-whirl": "the force of the mode's own whirl gives zero (the labels paired crosswise)",
+        LineForceSilent = "line-force-silent": "an in-plane force along a line (F_x, F_y in phase) excites no translational mode",
+    }
+}
+
 static META: Meta = Meta {
     id: "s3-whirl-excitation",
     title: "a circular force drives only the translational modes of its own whirl",
@@ -75,16 +83,7 @@ static META: Meta = Meta {
     }),
     reference: "the modes of Eq. (11), classified; for each isolated translational mode of unit kinetic norm, the modulus of its modal forcing conj(phi)^T F by the unit circular forces F_x = -sigma i F_y and F_x = sigma i F_y and by the unit force along the line F_x = F_y, and the own whirl's over the line's; for each isolated rotational and absorber mode, by the two circular forces; and, without the modes, the whirl defect |x - tau i y| / (|x| + |y|) of the direct steady response to each unit circular force F_x = tau i F_y at an order between the modes",
     candidate: "the sentence: zero for the circular force of the opposite whirl, and for its own whirl sqrt 2 times the forcing along a line (they do excite them: with x = sigma i y the two are |conj y| |1 + 1| and |conj y| |1 - sigma i|), zero for both circular forces on the other modes, a response that whirls the force's way (corrected: nothing on the translational modes and the response of layouts with a pair); nothing about the rest",
-    mutations: &[
-        Mutation {
-            id: "opposite-whirl",
-            description: "the force of the mode's own whirl gives zero (the labels paired crosswise)",
-        },
-        Mutation {
-            id: "line-force-silent",
-            description: "an in-plane force along a line (F_x, F_y in phase) excites no translational mode",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -133,6 +132,7 @@ fn measure(system: &System) -> Result<(Vec<Row>, [f64; 2], f64), Undecided> {
 }
 
 impl Check for WhirlExcitation {
+    type Mutant = Mutant;
     type Case = System;
 
     fn meta(&self) -> &Meta {
@@ -157,7 +157,7 @@ impl Check for WhirlExcitation {
         })
     }
 
-    fn candidate(&self, system: &System, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let (rows, _, _) = measure(system)?;
         let silent = form == Form::Corrected && has_pair(system);
         let mut values: Vec<Option<f64>> = rows
@@ -167,8 +167,8 @@ impl Check for WhirlExcitation {
                 // the force along a line is claim s3-mode-excitation's
                 _ if !translational => [Some(0.0), Some(0.0), None, None],
                 _ if silent => [None, None, None, None],
-                Form::Mutant("opposite-whirl") => [None, Some(0.0), None, Some(0.0)],
-                Form::Mutant("line-force-silent") => {
+                Form::Mutant(Mutant::OppositeWhirl) => [None, Some(0.0), None, Some(0.0)],
+                Form::Mutant(Mutant::LineForceSilent) => {
                     [Some(0.0), None, Some(0.0), Some(OWN_OVER_LINE)]
                 }
                 _ => [Some(0.0), None, None, Some(OWN_OVER_LINE)],
@@ -178,7 +178,7 @@ impl Check for WhirlExcitation {
         // (the opposite-whirl control says the other way: nothing stated)
         values.extend(match form {
             _ if silent => [None, None],
-            Form::Mutant("opposite-whirl") => [None, None],
+            Form::Mutant(Mutant::OppositeWhirl) => [None, None],
             _ => [Some(0.0), Some(0.0)],
         });
         Ok(Candidate { values, scale: 1.0 })

@@ -5,7 +5,6 @@
 //! the layout's parameters, and the round-off amplifications a check of it
 //! carries.
 
-use crate::claim::Form;
 use crate::system::strategy::{arb_magnitude, rotor_at_ratio};
 use crate::system::{Group, System};
 use proptest::prelude::*;
@@ -22,28 +21,48 @@ pub fn groups(system: &System) -> Vec<(f64, f64, f64, f64)> {
         .collect()
 }
 
-/// The terms of the three laws' denominators, per group, under a form:
-/// forward whirl, backward whirl, rotation (each law is `1 / (1 - sum)`).
-pub fn terms(system: &System, k: f64, form: Form) -> [Vec<f64>; 3] {
+/// A slip in the law's terms: the mutations of s4-detuning-amplitude, as
+/// a value that claim maps its own mutations onto (the claims that read the
+/// law take it as stated, [`terms`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TermSlip {
+    /// The rotation law over the rotor's own inertia `J_r`.
+    RotorInertia,
+    /// The whirl's coupling without its `1/2`.
+    WithoutHalf,
+    /// `(n_g - k) 2k` for `n_g^2 - k^2`.
+    OrdersNotSquares,
+    /// The forward whirl's factor for the backward whirl too.
+    SameWhirlFactor,
+}
+
+/// The terms of the three laws' denominators, per group: forward whirl,
+/// backward whirl, rotation (each law is `1 / (1 - sum)`).
+pub fn terms(system: &System, k: f64) -> [Vec<f64>; 3] {
+    slipped_terms(system, k, None)
+}
+
+/// The terms of [`terms`] with a slip, if any.
+pub fn slipped_terms(system: &System, k: f64, slip: Option<TermSlip>) -> [Vec<f64>; 3] {
     let r = &system.rotor;
     let o2 = r.speed * r.speed;
     let m_tot = system.total_mass();
-    let inertia = match form {
-        Form::Mutant("rotor-inertia") => r.inertia,
+    let inertia = match slip {
+        Some(TermSlip::RotorInertia) => r.inertia,
         _ => system.total_inertia(),
     };
-    let half = match form {
-        Form::Mutant("without-half") => 1.0,
+    let half = match slip {
+        Some(TermSlip::WithoutHalf) => 1.0,
         _ => 0.5,
     };
     let mut out = [Vec::new(), Vec::new(), Vec::new()];
     for (count, m, rho, n) in groups(system) {
-        let gap = match form {
-            Form::Mutant("orders-not-squares") => (n - k) * 2.0 * k,
+        let gap = match slip {
+            Some(TermSlip::OrdersNotSquares) => (n - k) * 2.0 * k,
             _ => n * n - k * k,
         };
         for (slot, sigma) in [(0usize, 1.0), (1, -1.0)] {
-            let sigma = if form == Form::Mutant("same-whirl-factor") {
+            let sigma = if slip == Some(TermSlip::SameWhirlFactor) {
                 1.0
             } else {
                 sigma
@@ -90,7 +109,7 @@ pub fn gap_conditioning(system: &System, k: f64) -> f64 {
 /// the largest law's denominator, the locked whirl rows at `(k +- 1)
 /// Omega` and the gaps.
 pub fn law_check_conditioning(system: &System, k: f64) -> f64 {
-    let laws = terms(system, k, Form::Printed)
+    let laws = terms(system, k)
         .iter()
         .map(|g| law_conditioning(g))
         .fold(1.0f64, f64::max);

@@ -62,6 +62,15 @@ use num_complex::Complex64 as C64;
 use proptest::prelude::*;
 use serde::Serialize;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        WhirlSwapped = "whirl-swapped": "the forward whirl's coupling term for the backward whirl's and the reverse (the side raised taken as the lower one)",
+        FirstOrder = "first-order": "below the locked level where the near-tuning law -1 / t is, |t| > 1",
+        PastResonance = "past-resonance": "below the locked level as soon as the coupled resonance is passed, t < 0 or t > 1 (eps jN > 4 (1 - delta) for B_j)",
+    }
+}
+
 static META: Meta = Meta {
     id: "s4-compromise-tuning",
     title: "one group between jN - 1 and jN + 1 keeps harmonic j small only above a mass threshold",
@@ -79,20 +88,7 @@ static META: Meta = Meta {
     }),
     reference: "the full model's steady response to a random forcing of the measured component at jN - 1, jN, jN + 1: the forward whirl at jN - 1 (A_j), the rotation at jN (E_j), the backward whirl at jN + 1 (B_j), each over the same rotor's with its absorbers locked: 1 where its modulus is below 1, 0 where not, and the modulus itself",
     candidate: "all three below the locked level (corrected: below exactly where the law's coupling term is below 0 or above 2, and each at |1 / (1 - t)| of the locked level)",
-    mutations: &[
-        Mutation {
-            id: "whirl-swapped",
-            description: "the forward whirl's coupling term for the backward whirl's and the reverse (the side raised taken as the lower one)",
-        },
-        Mutation {
-            id: "first-order",
-            description: "below the locked level where the near-tuning law -1 / t is, |t| > 1",
-        },
-        Mutation {
-            id: "past-resonance",
-            description: "below the locked level as soon as the coupled resonance is passed, t < 0 or t > 1 (eps jN > 4 (1 - delta) for B_j)",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The largest relative tolerance the values are compared with.
@@ -128,19 +124,19 @@ impl CompromiseCase {
 
     /// The law's coupling term of each amplitude: the forward whirl at
     /// `jN - 1`, the rotation at `jN`, the backward whirl at `jN + 1`.
-    pub fn coupling(&self, form: Form) -> [f64; 3] {
+    pub fn coupling(&self, form: Form<Mutant>) -> [f64; 3] {
         let [minus, jn, plus] = self.orders();
         let sum = |v: &Vec<f64>| v.iter().sum::<f64>();
         let (forward, backward) = (
-            sum(&terms(&self.system, minus, Form::Printed)[0]),
-            sum(&terms(&self.system, plus, Form::Printed)[1]),
+            sum(&terms(&self.system, minus)[0]),
+            sum(&terms(&self.system, plus)[1]),
         );
-        let rotation = sum(&terms(&self.system, jn, Form::Printed)[2]);
+        let rotation = sum(&terms(&self.system, jn)[2]);
         match form {
-            Form::Mutant("whirl-swapped") => [
-                sum(&terms(&self.system, plus, Form::Printed)[1]),
+            Form::Mutant(Mutant::WhirlSwapped) => [
+                sum(&terms(&self.system, plus)[1]),
                 rotation,
-                sum(&terms(&self.system, minus, Form::Printed)[0]),
+                sum(&terms(&self.system, minus)[0]),
             ],
             _ => [forward, rotation, backward],
         }
@@ -223,11 +219,11 @@ impl CompromiseCase {
 /// states a value: every form but the printed, which says only "small")
 /// its value `|1 / (1 - t)|`, so that the law is compared and not only its
 /// category.
-pub fn law_candidate(t: [f64; 3], form: Form) -> Candidate {
+pub fn law_candidate(t: [f64; 3], form: Form<Mutant>) -> Candidate {
     let below = |t: f64| match form {
         Form::Printed => true,
-        Form::Mutant("first-order") => t.abs() > 1.0,
-        Form::Mutant("past-resonance") => !(0.0..=1.0).contains(&t),
+        Form::Mutant(Mutant::FirstOrder) => t.abs() > 1.0,
+        Form::Mutant(Mutant::PastResonance) => !(0.0..=1.0).contains(&t),
         _ => !(0.0..=2.0).contains(&t),
     };
     let mut values: Vec<Option<f64>> = t
@@ -235,7 +231,7 @@ pub fn law_candidate(t: [f64; 3], form: Form) -> Candidate {
         .map(|&t| Some(f64::from(u8::from(below(t)))))
         .collect();
     let law = |t: f64| match form {
-        Form::Mutant("first-order") => (1.0 / t).abs(),
+        Form::Mutant(Mutant::FirstOrder) => (1.0 / t).abs(),
         _ => (1.0 / (1.0 - t)).abs(),
     };
     values.extend(t.iter().map(|&t| (form != Form::Printed).then(|| law(t))));
@@ -278,6 +274,7 @@ fn arb_case() -> impl Strategy<Value = CompromiseCase> {
 }
 
 impl Check for CompromiseTuning {
+    type Mutant = Mutant;
     type Case = CompromiseCase;
 
     fn meta(&self) -> &Meta {
@@ -305,7 +302,7 @@ impl Check for CompromiseTuning {
         Ok(Reference { values, scale })
     }
 
-    fn candidate(&self, case: &CompromiseCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &CompromiseCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         Ok(law_candidate(case.coupling(form), form))
     }
 

@@ -38,7 +38,7 @@
 //! within a thousandth of a coupled resonance left out (the ratio's
 //! conditioning).
 
-use super::s4_common::{groups, law_check_conditioning, terms};
+use super::s4_common::{TermSlip, groups, law_check_conditioning, slipped_terms, terms};
 use crate::claim::*;
 use crate::response::{Harmonic, Plant};
 use crate::system::System;
@@ -46,6 +46,16 @@ use crate::system::strategy::arb_group_layout;
 use num_complex::Complex64 as C64;
 use proptest::prelude::*;
 use serde::Serialize;
+
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        OrdersNotSquares = "orders-not-squares": "the difference of the orders, (n_g - k) 2k, for the difference of their squares",
+        SameWhirlFactor = "same-whirl-factor": "the forward whirl's factor (k + 1)^4 for the backward whirl too",
+        WithoutHalf = "without-half": "the whirl's coupling N_g m_g (k +- 1)^4 Omega^2 without its 1/2",
+        RotorInertia = "rotor-inertia": "the rotation law over the rotor's own inertia J_r instead of J_tot",
+    }
+}
 
 static META: Meta = Meta {
     id: "s4-detuning-amplitude",
@@ -59,24 +69,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "the model's forced steady state at order k (absorbers eliminated numerically from Eq. (8)) over the same rotor with its absorbers locked: the forward whirl x + iy, the backward whirl x - iy, the rotation",
     candidate: "the three laws in closed form from the layout's parameters",
-    mutations: &[
-        Mutation {
-            id: "orders-not-squares",
-            description: "the difference of the orders, (n_g - k) 2k, for the difference of their squares",
-        },
-        Mutation {
-            id: "same-whirl-factor",
-            description: "the forward whirl's factor (k + 1)^4 for the backward whirl too",
-        },
-        Mutation {
-            id: "without-half",
-            description: "the whirl's coupling N_g m_g (k +- 1)^4 Omega^2 without its 1/2",
-        },
-        Mutation {
-            id: "rotor-inertia",
-            description: "the rotation law over the rotor's own inertia J_r instead of J_tot",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -125,7 +118,7 @@ fn arb_case() -> impl Strategy<Value = DetunedCase> {
                     return None;
                 }
                 // away from a coupled resonance (and from a locked whirl's)
-                let t = terms(&system, k, Form::Printed);
+                let t = terms(&system, k);
                 if t.iter().any(|g| (1.0 - g.iter().sum::<f64>()).abs() < 1e-3) {
                     return None;
                 }
@@ -149,6 +142,7 @@ fn flatten(ratios: &[C64; 3]) -> Vec<f64> {
 }
 
 impl Check for DetuningAmplitude {
+    type Mutant = Mutant;
     type Case = DetunedCase;
 
     fn meta(&self) -> &Meta {
@@ -171,8 +165,17 @@ impl Check for DetuningAmplitude {
         Ok(Reference { values, scale })
     }
 
-    fn candidate(&self, case: &DetunedCase, form: Form) -> Result<Candidate, Undecided> {
-        let t = terms(&case.system, case.order, form);
+    fn candidate(&self, case: &DetunedCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+        let slip = match form {
+            Form::Mutant(m) => Some(match m {
+                Mutant::OrdersNotSquares => TermSlip::OrdersNotSquares,
+                Mutant::SameWhirlFactor => TermSlip::SameWhirlFactor,
+                Mutant::WithoutHalf => TermSlip::WithoutHalf,
+                Mutant::RotorInertia => TermSlip::RotorInertia,
+            }),
+            _ => None,
+        };
+        let t = slipped_terms(&case.system, case.order, slip);
         let law = |g: &Vec<f64>| C64::new(1.0 / (1.0 - g.iter().sum::<f64>()), 0.0);
         let values = flatten(&[law(&t[0]), law(&t[1]), law(&t[2])]);
         let scale = values.iter().fold(1.0f64, |a, v| a.max(v.abs()));

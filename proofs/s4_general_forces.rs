@@ -29,6 +29,14 @@ use crate::system::{Group, System};
 use num_complex::Complex64 as C64;
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        OneWhirl = "one-whirl": "the group removes only the whirl its order names (the forward one, as for A_j), the other stays as with the absorbers locked",
+        TranslationOnly = "translation-only": "the group removes the translation but not the rotation at its order",
+    }
+}
+
 static META: Meta = Meta {
     id: "s4-general-forces",
     title: "any force at a tuned order is cancelled",
@@ -41,16 +49,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "the full model's steady response to a random harmonic of F_x, F_y, T (complex, no substructures) at an integer order n from 2 to 12, with a group of three to six absorbers tuned to n: the rotor's translation and rotation relative to the locked rotor's; the verdict rests on the tuned group's own rows of Eq. (8) (three independent constraints on the rotor at its order, whatever forces the rotor), and does not test the rest of the model: its terms are claims eq08 and eq16",
     candidate: "the paragraph read on the model: the group tuned to the forcing order leaves no rotor motion at it",
-    mutations: &[
-        Mutation {
-            id: "one-whirl",
-            description: "the group removes only the whirl its order names (the forward one, as for A_j), the other stays as with the absorbers locked",
-        },
-        Mutation {
-            id: "translation-only",
-            description: "the group removes the translation but not the rotation at its order",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -84,7 +83,7 @@ impl ForcedOrder {
 
 /// The whirls and rotation of a rotor response, relative to the locked
 /// rotor's translation (whirls) and rotation.
-fn measured(case: &ForcedOrder, form: Option<Form>) -> Result<Vec<f64>, Undecided> {
+fn measured(case: &ForcedOrder, form: Option<Form<Mutant>>) -> Result<Vec<f64>, Undecided> {
     let plant = Plant::of(&case.system).map_err(|e| Undecided(e.to_string()))?;
     let h = case.harmonic();
     let locked = plant.locked(&h).map_err(|e| Undecided(e.to_string()))?;
@@ -108,13 +107,14 @@ fn measured(case: &ForcedOrder, form: Option<Form>) -> Result<Vec<f64>, Undecide
                 s.rotation() / rotation,
             ]
         }
-        Some(Form::Mutant("one-whirl")) => vec![0.0, locked_whirls[1], 0.0],
-        Some(Form::Mutant("translation-only")) => vec![0.0, 0.0, locked_whirls[2]],
+        Some(Form::Mutant(Mutant::OneWhirl)) => vec![0.0, locked_whirls[1], 0.0],
+        Some(Form::Mutant(Mutant::TranslationOnly)) => vec![0.0, 0.0, locked_whirls[2]],
         Some(_) => vec![0.0, 0.0, 0.0],
     })
 }
 
 impl Check for GeneralForces {
+    type Mutant = Mutant;
     type Case = ForcedOrder;
 
     fn meta(&self) -> &Meta {
@@ -169,7 +169,7 @@ impl Check for GeneralForces {
         })
     }
 
-    fn candidate(&self, case: &ForcedOrder, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &ForcedOrder, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         Ok(Candidate::all(measured(case, Some(form))?, 1.0))
     }
 

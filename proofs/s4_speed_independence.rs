@@ -24,6 +24,13 @@ use crate::claim::*;
 use crate::response::strategy::{Amplitude, TuningCase, arb_tuning_case};
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        FixedFrequency = "fixed-frequency": "the absorbers tuned in rad/s at the case's speed (a spring-mass absorber): at speed f Omega a group's order is n / f, and the amplitude follows the law off tuning",
+    }
+}
+
 static META: Meta = Meta {
     id: "s4-speed-independence",
     title: "a tuned group's cancellation holds at every speed",
@@ -36,10 +43,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "the full model's steady response to the substructure loads at five speeds (0.05 to 20 times the case's) on the same layout: at each tuned order of harmonic j, the tuned amplitude over the locked rotor's at that speed; the verdict rests on the tuned groups' own rows of Eq. (8), whose constraints at exact tuning hold at every speed, and does not test the rest of the model: its terms are claims eq08 and eq16",
     candidate: "zero at every speed",
-    mutations: &[Mutation {
-        id: "fixed-frequency",
-        description: "the absorbers tuned in rad/s at the case's speed (a spring-mass absorber): at speed f Omega a group's order is n / f, and the amplitude follows the law off tuning",
-    }],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -69,6 +73,7 @@ fn at_speed(case: &TuningCase, factor: f64) -> TuningCase {
 }
 
 impl Check for SpeedIndependence {
+    type Mutant = Mutant;
     type Case = TuningCase;
 
     fn meta(&self) -> &Meta {
@@ -109,20 +114,20 @@ impl Check for SpeedIndependence {
         Ok(Reference { values, scale })
     }
 
-    fn candidate(&self, case: &TuningCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &TuningCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let mut values = Vec::new();
         for f in FACTORS {
             for which in tuned(case) {
                 let order = which.order(case.n(), case.j);
                 values.push(Some(match form {
-                    Form::Mutant("fixed-frequency") if f != 1.0 => {
+                    Form::Mutant(Mutant::FixedFrequency) if f != 1.0 => {
                         // every absorber's frequency fixed in rad/s: order n / f
                         let mut c = at_speed(case, f);
                         for a in &mut c.system.absorbers {
                             let n = a.order();
                             a.retune_keeping_arm(n / f);
                         }
-                        let t = terms(&c.system, order, Form::Printed);
+                        let t = terms(&c.system, order);
                         let slot = match which {
                             Amplitude::A => 0,
                             Amplitude::B => 1,

@@ -60,6 +60,14 @@ use num_complex::Complex64 as C64;
 use proptest::prelude::*;
 use serde::Serialize;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        GrowsWithDifference = "grows-with-difference": "the rotor at k_2 proportional to the difference of the squared orders at any distance: the near-tuning law -1 / t",
+        NeverRaised = "never-raised": "a group never raises the vibration at another order above the locked rotor's",
+    }
+}
+
 static META: Meta = Meta {
     id: "s4-spillover",
     title: "away from its order a group raises the rotor only where 0 < t < 2, not for large differences",
@@ -77,16 +85,7 @@ static META: Meta = Meta {
     }),
     reference: "the full model's steady response to random forces and torques at k_2 with a group tuned to k_1: the forward whirl, backward whirl and rotation over the locked rotor's (complex ratios), and whether each is above the locked level",
     candidate: "the law 1 / (1 - t) per component, above the locked level exactly where 0 < t < 2 (printed: above the locked level, no value)",
-    mutations: &[
-        Mutation {
-            id: "grows-with-difference",
-            description: "the rotor at k_2 proportional to the difference of the squared orders at any distance: the near-tuning law -1 / t",
-        },
-        Mutation {
-            id: "never-raised",
-            description: "a group never raises the vibration at another order above the locked rotor's",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -124,7 +123,7 @@ impl SpilloverCase {
     /// The law's sums `t` at `k_2` for the first layout: forward, backward,
     /// rotation.
     pub fn coupling(&self) -> [f64; 3] {
-        terms(&self.first, self.orders[1], Form::Printed).map(|g| g.iter().sum())
+        terms(&self.first, self.orders[1]).map(|g| g.iter().sum())
     }
 }
 
@@ -247,6 +246,7 @@ pub fn ratios(system: &System, h: &Harmonic) -> Result<[C64; 3], Undecided> {
 }
 
 impl Check for Spillover {
+    type Mutant = Mutant;
     type Case = SpilloverCase;
 
     fn meta(&self) -> &Meta {
@@ -269,16 +269,16 @@ impl Check for Spillover {
         Ok(Reference { values, scale })
     }
 
-    fn candidate(&self, case: &SpilloverCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &SpilloverCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let t = case.coupling();
         let value = |t: f64| match form {
-            Form::Mutant("grows-with-difference") => -1.0 / t,
+            Form::Mutant(Mutant::GrowsWithDifference) => -1.0 / t,
             _ => law(&[t]),
         };
         let raised = |t: f64| match form {
             Form::Printed => true,
-            Form::Mutant("never-raised") => false,
-            Form::Mutant("grows-with-difference") => (1.0 / t).abs() > 1.0,
+            Form::Mutant(Mutant::NeverRaised) => false,
+            Form::Mutant(Mutant::GrowsWithDifference) => (1.0 / t).abs() > 1.0,
             _ => t > 0.0 && t < 2.0,
         };
         let mut values: Vec<Option<f64>> = if form == Form::Printed {
@@ -330,6 +330,14 @@ fn law_tolerance(case: &SpilloverCase) -> Tolerance {
     Tolerance::roundoff(64 * case.both.dof()).scaled(factor)
 }
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum NoInterferenceMutant {
+        SecondGroupSpoils = "second-group-spoils": "the rotor at k_1 with the second group as 1 / (1 - t_2) of the locked rotor's, the second group's own law there, instead of zero",
+        OneGroupServesBoth = "one-group-serves-both": "the group at k_1 alone removes the vibration at k_2 too (one group for two orders)",
+    }
+}
+
 static NO_INTERFERENCE_META: Meta = Meta {
     id: "s4-no-interference",
     title: "a second group at the other order removes it and leaves the first group's zero",
@@ -342,16 +350,7 @@ static NO_INTERFERENCE_META: Meta = Meta {
     correction: None,
     reference: "the full model's steady response to random forces and torques: the rotor at k_2 with the group at k_1 alone, and at k_1 and k_2 with a group at k_2 added, each component over the locked rotor's",
     candidate: "|1 / (1 - t)| at k_2 with the first group alone (the law), zero at both orders with both groups",
-    mutations: &[
-        Mutation {
-            id: "second-group-spoils",
-            description: "the rotor at k_1 with the second group as 1 / (1 - t_2) of the locked rotor's, the second group's own law there, instead of zero",
-        },
-        Mutation {
-            id: "one-group-serves-both",
-            description: "the group at k_1 alone removes the vibration at k_2 too (one group for two orders)",
-        },
-    ],
+    mutations: NoInterferenceMutant::LIST,
 };
 
 /// The claim on other groups.
@@ -361,6 +360,7 @@ pub struct NoInterference;
 pub static NO_INTERFERENCE: NoInterference = NoInterference;
 
 impl Check for NoInterference {
+    type Mutant = NoInterferenceMutant;
     type Case = SpilloverCase;
 
     fn meta(&self) -> &Meta {
@@ -385,9 +385,13 @@ impl Check for NoInterference {
         Ok(Reference { values, scale })
     }
 
-    fn candidate(&self, case: &SpilloverCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(
+        &self,
+        case: &SpilloverCase,
+        form: Form<NoInterferenceMutant>,
+    ) -> Result<Candidate, Undecided> {
         let mut values: Vec<Option<f64>> = match form {
-            Form::Mutant("one-group-serves-both") => vec![Some(0.0); 3],
+            Form::Mutant(NoInterferenceMutant::OneGroupServesBoth) => vec![Some(0.0); 3],
             _ => case
                 .coupling()
                 .iter()
@@ -395,9 +399,9 @@ impl Check for NoInterference {
                 .collect(),
         };
         let at_k1: Vec<Option<f64>> = match form {
-            Form::Mutant("second-group-spoils") => {
+            Form::Mutant(NoInterferenceMutant::SecondGroupSpoils) => {
                 // the second group's own law at k_1, as if it acted there
-                let g = terms(&case.both, case.orders[0], Form::Printed);
+                let g = terms(&case.both, case.orders[0]);
                 g.iter()
                     .map(|v| Some(law(&[*v.last().unwrap_or(&0.0)]).abs()))
                     .collect()

@@ -35,6 +35,15 @@ use crate::claim::*;
 use crate::response::strategy::{Amplitude, Role, TuningCase, arb_tuning_case};
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        OneGroupBoth = "one-group-both": "one group at jN - 1 or jN + 1 removes the translation at both orders (two groups for harmonic j)",
+        TranslationRemovesRotation = "translation-removes-rotation": "a group at jN - 1 or jN + 1 removes the rotation at jN too",
+        RotationRemovesTranslation = "rotation-removes-translation": "a group at jN removes the translation at jN -+ 1 too",
+    }
+}
+
 static META: Meta = Meta {
     id: "s4-three-groups",
     title: "three groups, at jN - 1, jN and jN + 1, are needed to remove harmonic j",
@@ -52,20 +61,7 @@ static META: Meta = Meta {
     }),
     reference: "the full model's steady response to the substructure loads of §2 at orders jN - 1, jN, jN + 1 (exact at exact tuning), each amplitude (the forward whirl at jN - 1, A_j; the rotation at jN, E_j; the backward whirl at jN + 1, B_j) relative to the same rotor with its absorbers locked: 1 where it is removed (at most the round-off the tuning claims allow), 0 where not; the verdict rests on the tuned groups' own rows of Eq. (8) (the rank of their constraints at each order), and does not test the rest of the model: its terms are claims eq08 and eq16",
     candidate: "removed exactly where a group is tuned to the order (corrected: for A_j and B_j a group of three or more, or a pair at jN - 1 = 1)",
-    mutations: &[
-        Mutation {
-            id: "one-group-both",
-            description: "one group at jN - 1 or jN + 1 removes the translation at both orders (two groups for harmonic j)",
-        },
-        Mutation {
-            id: "translation-removes-rotation",
-            description: "a group at jN - 1 or jN + 1 removes the rotation at jN too",
-        },
-        Mutation {
-            id: "rotation-removes-translation",
-            description: "a group at jN removes the translation at jN -+ 1 too",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -87,6 +83,7 @@ fn removed(case: &TuningCase) -> f64 {
 }
 
 impl Check for ThreeGroups {
+    type Mutant = Mutant;
     type Case = TuningCase;
 
     fn meta(&self) -> &Meta {
@@ -126,7 +123,7 @@ impl Check for ThreeGroups {
         Ok(Reference::counts(&flags))
     }
 
-    fn candidate(&self, case: &TuningCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &TuningCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let [minus, jn, plus] = orders(case);
         // the controls vary the corrected statement, so that a case with a
         // pair does not reject them for the erratum's sake
@@ -138,18 +135,18 @@ impl Check for ThreeGroups {
             }
         };
         let (t_minus, t_plus) = match form {
-            Form::Mutant("one-group-both") => {
+            Form::Mutant(Mutant::OneGroupBoth) => {
                 let either = removed(Amplitude::A) || removed(Amplitude::B);
                 (either, either)
             }
-            Form::Mutant("rotation-removes-translation") => (
+            Form::Mutant(Mutant::RotationRemovesTranslation) => (
                 removed(Amplitude::A) || case.tuned_to(jn),
                 removed(Amplitude::B) || case.tuned_to(jn),
             ),
             _ => (removed(Amplitude::A), removed(Amplitude::B)),
         };
         let rotation = match form {
-            Form::Mutant("translation-removes-rotation") => {
+            Form::Mutant(Mutant::TranslationRemovesRotation) => {
                 removed(Amplitude::E) || case.tuned_to(minus) || case.tuned_to(plus)
             }
             _ => removed(Amplitude::E),

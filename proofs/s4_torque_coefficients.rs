@@ -17,6 +17,14 @@ use crate::claim::exact::{self, Derived, ExactOnly, ExactReport};
 use crate::claim::*;
 use crate::system::exact::loads::{Net, net};
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        RadialForTangential = "radial-for-tangential": "P_jN and Q_jN in place of S_jN and T_jN",
+        SineOnly = "sine-only": "T_jN alone",
+    }
+}
+
 static META: Meta = Meta {
     id: "s4-torque-coefficients",
     title: "the coefficients of the torque excitation at order jN",
@@ -34,16 +42,7 @@ static META: Meta = Meta {
     }),
     reference: "the net torque derived from Eqs. (1)-(2) with the cyclic-sum rule, differentiated with respect to P_jN, Q_jN, S_jN, T_jN: 1 where the derivative is not zero, else 0",
     candidate: "the coefficients the sentence names (1 each); corrected: S_jN and T_jN",
-    mutations: &[
-        Mutation {
-            id: "radial-for-tangential",
-            description: "P_jN and Q_jN in place of S_jN and T_jN",
-        },
-        Mutation {
-            id: "sine-only",
-            description: "T_jN alone",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 const NAMES: [&str; 4] = ["P", "Q", "S", "T"];
@@ -57,11 +56,11 @@ fn one(v: bool) -> Trig {
 }
 
 /// Which of `P, Q, S, T` at order `jN`, `j = 1, 2`, a form says take part.
-fn stated(form: Form) -> Vec<Option<Trig>> {
+fn stated(form: Form<Mutant>) -> Vec<Option<Trig>> {
     let part = |name: &str| match form {
         Form::Printed => true,
         Form::Corrected => name == "S" || name == "T",
-        Form::Mutant("radial-for-tangential") => name == "P" || name == "Q",
+        Form::Mutant(Mutant::RadialForTangential) => name == "P" || name == "Q",
         Form::Mutant(_sine_only) => name == "T",
     };
     (1..=2)

@@ -28,6 +28,14 @@ use crate::response::strategy::{Role, TuningCase, arb_unity_case};
 use crate::response::{Harmonic, translation};
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        ForwardLeft = "forward-left": "the group at order 1 leaves the forward whirl as the locked rotor has it (and the translation with it)",
+        RotatingStatic = "rotating-static": "what remains is the static deflection of the rotating frame, Phi_b / (k_r - m_tot Omega^2)",
+    }
+}
+
 static META: Meta = Meta {
     id: "s4-unity-tuning",
     title: "N = 2: a group at order 1 leaves the order-1 vibration",
@@ -45,16 +53,7 @@ static META: Meta = Meta {
     }),
     reference: "the full model's steady response at order 1 to the substructure loads of §2 (exact at exact tuning): the forward whirl (x + i y)/2 and the translation sqrt(|x|^2 + |y|^2), relative to the locked rotor's translation",
     candidate: "the sentence: no vibration at order 1 (both zero)",
-    mutations: &[
-        Mutation {
-            id: "forward-left",
-            description: "the group at order 1 leaves the forward whirl as the locked rotor has it (and the translation with it)",
-        },
-        Mutation {
-            id: "rotating-static",
-            description: "what remains is the static deflection of the rotating frame, Phi_b / (k_r - m_tot Omega^2)",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -92,6 +91,7 @@ fn closed(case: &TuningCase, h: &Harmonic, bearing: f64) -> Closed {
 }
 
 impl Check for UnityTuning {
+    type Mutant = Mutant;
     type Case = TuningCase;
 
     fn meta(&self) -> &Meta {
@@ -119,12 +119,12 @@ impl Check for UnityTuning {
         })
     }
 
-    fn candidate(&self, case: &TuningCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &TuningCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let h = order_one(case)?;
         let c = closed(case, &h, case.system.rotor.bearing_stiffness);
         let values = match form {
             Form::Corrected => vec![0.0, c.remainder / c.locked_translation],
-            Form::Mutant("forward-left") => {
+            Form::Mutant(Mutant::ForwardLeft) => {
                 let t =
                     (c.remainder * c.remainder + 2.0 * c.locked_forward * c.locked_forward).sqrt();
                 vec![
@@ -132,7 +132,7 @@ impl Check for UnityTuning {
                     t / c.locked_translation,
                 ]
             }
-            Form::Mutant("rotating-static") => {
+            Form::Mutant(Mutant::RotatingStatic) => {
                 let s = &case.system;
                 let soft =
                     s.rotor.bearing_stiffness - s.total_mass() * s.rotor.speed * s.rotor.speed;

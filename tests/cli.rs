@@ -223,6 +223,7 @@ fn planted(id: &'static str, holds: bool, exact_fails: bool) -> &'static dyn Cla
 
 impl Check for Planted {
     type Case = u32;
+    type Mutant = &'static str;
     fn meta(&self) -> &Meta {
         &self.meta
     }
@@ -235,7 +236,7 @@ impl Check for Planted {
             scale: f64::from(*x),
         })
     }
-    fn candidate(&self, x: &u32, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, x: &u32, form: Form<&'static str>) -> Result<Candidate, Undecided> {
         let x = f64::from(*x);
         let v = match form {
             Form::Mutant(_) => 3.0 * x,

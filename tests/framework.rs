@@ -66,6 +66,7 @@ fn toy(printed: Printed) -> Toy {
 
 impl Check for Toy {
     type Case = u32;
+    type Mutant = &'static str;
 
     fn meta(&self) -> &Meta {
         &self.meta
@@ -88,7 +89,7 @@ impl Check for Toy {
         })
     }
 
-    fn candidate(&self, x: &u32, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, x: &u32, form: Form<&'static str>) -> Result<Candidate, Undecided> {
         let x = f64::from(*x);
         let right = x * x;
         let v = match form {
@@ -369,6 +370,7 @@ struct ExactToy {
 
 impl Check for ExactToy {
     type Case = u32;
+    type Mutant = &'static str;
     fn meta(&self) -> &Meta {
         &self.inner.meta
     }
@@ -378,7 +380,7 @@ impl Check for ExactToy {
     fn reference(&self, x: &u32) -> Result<Reference, Undecided> {
         self.inner.reference(x)
     }
-    fn candidate(&self, x: &u32, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, x: &u32, form: Form<&'static str>) -> Result<Candidate, Undecided> {
         self.inner.candidate(x, form)
     }
     fn tolerance(&self, x: &u32) -> Tolerance {
@@ -429,6 +431,7 @@ fn one_undecided_case_among_judged_ones_leaves_the_claim_undecided() {
     struct EvenUndecided(Toy);
     impl Check for EvenUndecided {
         type Case = u32;
+        type Mutant = &'static str;
         fn meta(&self) -> &Meta {
             &self.0.meta
         }
@@ -442,7 +445,7 @@ fn one_undecided_case_among_judged_ones_leaves_the_claim_undecided() {
                 self.0.reference(x)
             }
         }
-        fn candidate(&self, x: &u32, form: Form) -> Result<Candidate, Undecided> {
+        fn candidate(&self, x: &u32, form: Form<&'static str>) -> Result<Candidate, Undecided> {
             self.0.candidate(x, form)
         }
         fn tolerance(&self, x: &u32) -> Tolerance {
@@ -802,7 +805,7 @@ fn an_exact_erratum_repaired_by_saying_nothing_fails() {
                     derivation: Default::default(),
                 })
             },
-            |_, form| {
+            |_, form: Form<&'static str>| {
                 Ok(vec![match form {
                     Form::Printed if printed_silent => None,
                     Form::Printed => Some(Trig::zero()),
@@ -825,4 +828,107 @@ fn an_exact_erratum_repaired_by_saying_nothing_fails() {
             .is_some_and(|c| c.contains("says nothing"))
     );
     assert_eq!(exact_verdict(&silent, true), Verdict::Fails);
+}
+
+// A claim as a value: `Numeric` with its mutations as an enum.
+
+cpva::mutations! {
+    enum Square {
+        Doubled = "doubled": "2 x^2",
+        PlusOne = "plus-one": "x^2 + 1",
+    }
+}
+
+static SQUARE_META: Meta = Meta {
+    id: "toy-square",
+    title: "toy",
+    source: Source {
+        equation: "Eq. (0)",
+        section: "§0",
+    },
+    statement: "x^2",
+    printed: "x^2",
+    correction: None,
+    reference: "repeated addition",
+    candidate: "x * x",
+    mutations: Square::LIST,
+};
+
+fn square_reference(x: &u32) -> Result<Reference, Undecided> {
+    let v = (0..*x).map(|_| f64::from(*x)).sum::<f64>();
+    Ok(Reference {
+        values: vec![v],
+        scale: v,
+    })
+}
+
+fn square_candidate(x: &u32, form: Form<Square>) -> Result<Candidate, Undecided> {
+    let x = f64::from(*x);
+    let v = match form {
+        Form::Printed | Form::Corrected => x * x,
+        Form::Mutant(Square::Doubled) => 2.0 * x * x,
+        Form::Mutant(Square::PlusOne) => x * x + 1.0,
+    };
+    Ok(Candidate::all(vec![v], v))
+}
+
+static EXACT_RUNS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
+fn square_exact() -> exact::ExactReport {
+    EXACT_RUNS.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+    exact::ExactReport {
+        instances: 1,
+        ..exact::ExactReport::empty("toy")
+    }
+}
+
+static SQUARE: Numeric<u32, Square> = Numeric {
+    meta: &SQUARE_META,
+    cases: || (1u32..1000).boxed(),
+    counterexample: None,
+    reference: square_reference,
+    candidate: square_candidate,
+    declared: None,
+    tolerance: |_| Tolerance::roundoff(4),
+    case_budget: None,
+    exact: Some(Exact {
+        check: square_exact,
+        general: false,
+    }),
+    component: None,
+};
+
+#[test]
+fn a_claim_as_a_value_runs_its_enum_mutations_and_computes_its_exact_check_once() {
+    let config = RunConfig::new(DEFAULT_SEED, 16);
+    let report = SQUARE.run(&config);
+    assert!(report.ok(), "{report:?}");
+    let ids: Vec<&str> = report.controls.iter().map(|c| c.id).collect();
+    assert_eq!(ids, ["doubled", "plus-one"]);
+    assert!(report.controls.iter().all(|c| c.rejected > 0), "{report:?}");
+    assert!(Claim::has_exact(&SQUARE) && !Claim::has_general(&SQUARE));
+    let _ = SQUARE.run(&config);
+    let _ = Claim::exact_report(&SQUARE);
+    assert_eq!(EXACT_RUNS.load(std::sync::atomic::Ordering::SeqCst), 1);
+}
+
+#[test]
+fn a_declared_mutation_outside_the_claims_type_leaves_it_undecided() {
+    static LISTED: [Mutation; 1] = [Mutation {
+        id: "tripled",
+        description: "3 x^2, which the claim's type does not have",
+    }];
+    let meta: &'static Meta = Box::leak(Box::new(Meta {
+        mutations: &LISTED,
+        ..SQUARE_META.clone()
+    }));
+    let claim = Numeric {
+        meta,
+        exact: None,
+        ..SQUARE
+    };
+    let report = claim.run(&RunConfig::new(DEFAULT_SEED, 4));
+    assert_eq!(report.verdict, Verdict::Undecided, "{report:?}");
+    let why = report.undecided.clone().unwrap_or_default();
+    assert!(why.contains("tripled"), "{why}");
 }

@@ -63,14 +63,17 @@ fn the_printed_range_is_the_rewrite_with_its_first_j_assumed_rather_than_derived
     // the paper's Eqs. (4)-(5) are what the rewrite gives when every kept
     // progression is taken to start at j = 1
     for (which, printed) in [
-        (Net::Fx, eq04::general as fn(Regime, Form) -> Result<_, _>),
-        (Net::Fy, eq05::general),
+        (
+            Net::Fx,
+            (|r| eq04::general(r, Form::Printed)) as fn(Regime) -> Result<_, _>,
+        ),
+        (Net::Fy, |r| eq05::general(r, Form::Printed)),
     ] {
         let g = General::new(which);
         for r in [Regime::Exactly(2), Regime::AtLeast(3)] {
             let assumed = g.net(r, RangeRule::AssumedFromOne).unwrap();
             let derived = g.net(r, RangeRule::Ceiling).unwrap();
-            let printed = printed(r, Form::Printed).unwrap();
+            let printed = printed(r).unwrap();
             assert!(assumed.minus(&printed).unwrap().is_zero().unwrap(), "{r:?}");
             assert!(!derived.minus(&printed).unwrap().is_zero().unwrap());
         }
@@ -80,7 +83,7 @@ fn the_printed_range_is_the_rewrite_with_its_first_j_assumed_rather_than_derived
         let assumed = g.net(r, RangeRule::AssumedFromOne).unwrap();
         assert!(
             !assumed
-                .minus(&printed(r, Form::Printed).unwrap())
+                .minus(&printed(r).unwrap())
                 .unwrap()
                 .is_zero()
                 .unwrap()
@@ -283,7 +286,7 @@ fn the_section_3_cross_check_rejects_a_form_that_differs_from_its_concrete_twin(
     use cpva::system::exact::absorber::{amp, int, l_plus_r, n2, omega2, sin_tb};
     // Eq. (23) cross-multiplied, with its order off by one in the general
     // form only (jN + 1 in place of jN)
-    fn shifted(r: Regime, _: Form) -> Result<Vec<Option<Part>>, String> {
+    fn shifted(r: Regime, _: Form<eq22_23::Mutant23>) -> Result<Vec<Option<Part>>, String> {
         let jn = &Poly::var(j_symbol()) * &Poly::var(big_n());
         let w2 = -&omega2();
         let waves = [
@@ -293,7 +296,7 @@ fn the_section_3_cross_check_rejects_a_form_that_differs_from_its_concrete_twin(
         .concat();
         Ok(vec![Some(Part::Identity(Balance::new(r, waves)))])
     }
-    fn concrete(n: i64, _: Form) -> Vec<Option<cpva::algebra::Trig>> {
+    fn concrete(n: i64, _: Form<eq22_23::Mutant23>) -> Vec<Option<cpva::algebra::Trig>> {
         let mut out = cpva::algebra::Trig::zero();
         for j in 1..=2 {
             let jn = j * n;

@@ -43,6 +43,7 @@ static META: Meta = Meta {
 
 impl Check for OneMistunedSubstructure {
     type Case = MistunedCase;
+    type Mutant = &'static str;
 
     fn meta(&self) -> &Meta {
         &META
@@ -77,7 +78,11 @@ impl Check for OneMistunedSubstructure {
         })
     }
 
-    fn candidate(&self, c: &MistunedCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(
+        &self,
+        c: &MistunedCase,
+        form: Form<&'static str>,
+    ) -> Result<Candidate, Undecided> {
         let l = &c.base.loads;
         let big_n = l.n as usize;
         let values = (0..=l.truncation() + 1)

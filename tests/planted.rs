@@ -23,6 +23,7 @@ struct Planted<C: Check + 'static> {
 
 impl<C: Check + 'static> Check for Planted<C> {
     type Case = C::Case;
+    type Mutant = C::Mutant;
     fn meta(&self) -> &Meta {
         self.inner.meta()
     }
@@ -35,7 +36,7 @@ impl<C: Check + 'static> Check for Planted<C> {
     fn reference(&self, case: &C::Case) -> Result<Reference, Undecided> {
         self.inner.reference(case)
     }
-    fn candidate(&self, case: &C::Case, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &C::Case, form: Form<C::Mutant>) -> Result<Candidate, Undecided> {
         let c = self.inner.candidate(case, form)?;
         Ok(if form == Form::Printed {
             (self.slip)(case, c)
@@ -124,7 +125,7 @@ fn eq04_printed_at_order_jn(case: &cpva::system::strategy::LoadCase, _: Candidat
 
 fn eq04_exact_at_order_jn() -> ExactReport {
     use proofs::s2_eq04_net_force_x as eq04;
-    fn planted(n: u64, form: Form) -> Trig {
+    fn planted(n: u64, form: Form<eq04::Mutant>) -> Trig {
         use proofs::s2_common::ForceForm;
         if form != Form::Printed {
             return eq04::symbolic(n, form);
@@ -318,6 +319,7 @@ struct ScaledCoupling(f64);
 
 impl Check for ScaledCoupling {
     type Case = proofs::s4_compromise_tuning::CompromiseCase;
+    type Mutant = proofs::s4_compromise_tuning::Mutant;
     fn meta(&self) -> &Meta {
         Check::meta(&proofs::s4_compromise_tuning::CLAIM)
     }
@@ -330,7 +332,11 @@ impl Check for ScaledCoupling {
     fn reference(&self, case: &Self::Case) -> Result<Reference, Undecided> {
         proofs::s4_compromise_tuning::CLAIM.reference(case)
     }
-    fn candidate(&self, case: &Self::Case, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(
+        &self,
+        case: &Self::Case,
+        form: Form<Self::Mutant>,
+    ) -> Result<Candidate, Undecided> {
         if form == Form::Printed {
             return proofs::s4_compromise_tuning::CLAIM.candidate(case, form);
         }
@@ -372,6 +378,7 @@ struct ReachesNothing<C: Check + 'static>(&'static C);
 
 impl<C: Check + 'static> Check for ReachesNothing<C> {
     type Case = C::Case;
+    type Mutant = C::Mutant;
     fn meta(&self) -> &Meta {
         self.0.meta()
     }
@@ -388,7 +395,7 @@ impl<C: Check + 'static> Check for ReachesNothing<C> {
             scale: r.scale,
         })
     }
-    fn candidate(&self, case: &C::Case, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &C::Case, form: Form<C::Mutant>) -> Result<Candidate, Undecided> {
         self.0.candidate(case, form)
     }
     fn declared(&self, case: &C::Case) -> Result<Declared<f64>, Undecided> {

@@ -38,6 +38,16 @@ use crate::system::{Group, Rotor, System, SystemSpec};
 use proptest::prelude::*;
 use std::f64::consts::TAU;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        Hardening = "hardening": "the order rises with the amplitude: 1 + theta_0^2 / 16",
+        Linear = "linear": "no detuning: the linear order at every amplitude",
+        Eighth = "eighth": "the detuning coefficient 1/8 (the square of the frequency's, taken for the frequency's)",
+        PeriodSeries = "period-series": "the period's series inverted term by term: 1 - theta_0^2 / 16 - 11 theta_0^4 / 3072",
+    }
+}
+
 static META: Meta = Meta {
     id: "x-circular-detuning",
     title: "a circular-path absorber's order falls with its amplitude",
@@ -50,24 +60,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "the free nonlinear model from the Lagrangian, a group released at theta_0 on a rotor that stays still (10^9 times heavier): the period from the upward zero crossings of the first absorber's arc over eight periods, as a frequency over n Omega",
     candidate: "the first-order detuning of a pendulum, 1 - theta_0^2 / 16",
-    mutations: &[
-        Mutation {
-            id: "hardening",
-            description: "the order rises with the amplitude: 1 + theta_0^2 / 16",
-        },
-        Mutation {
-            id: "linear",
-            description: "no detuning: the linear order at every amplitude",
-        },
-        Mutation {
-            id: "eighth",
-            description: "the detuning coefficient 1/8 (the square of the frequency's, taken for the frequency's)",
-        },
-        Mutation {
-            id: "period-series",
-            description: "the period's series inverted term by term: 1 - theta_0^2 / 16 - 11 theta_0^4 / 3072",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -174,6 +167,7 @@ pub fn measured_ratio(case: &ReleasedGroup) -> Result<f64, String> {
 }
 
 impl Check for CircularDetuning {
+    type Mutant = Mutant;
     type Case = ReleasedGroup;
 
     fn meta(&self) -> &Meta {
@@ -195,13 +189,13 @@ impl Check for CircularDetuning {
         })
     }
 
-    fn candidate(&self, case: &ReleasedGroup, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &ReleasedGroup, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let t2 = case.angle * case.angle;
         let value = match form {
-            Form::Mutant("hardening") => 1.0 + t2 / 16.0,
-            Form::Mutant("linear") => 1.0,
-            Form::Mutant("eighth") => 1.0 - t2 / 8.0,
-            Form::Mutant("period-series") => 1.0 - t2 / 16.0 - 11.0 * t2 * t2 / 3072.0,
+            Form::Mutant(Mutant::Hardening) => 1.0 + t2 / 16.0,
+            Form::Mutant(Mutant::Linear) => 1.0,
+            Form::Mutant(Mutant::Eighth) => 1.0 - t2 / 8.0,
+            Form::Mutant(Mutant::PeriodSeries) => 1.0 - t2 / 16.0 - 11.0 * t2 * t2 / 3072.0,
             _ => 1.0 - t2 / 16.0,
         };
         Ok(Candidate::all(vec![value], 1.0))

@@ -46,6 +46,13 @@ pub struct Conservation;
 /// The catalogue entry.
 pub static CLAIM: Conservation = Conservation;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        WithoutVelocityTerms = "without-velocity-terms": "the equations of motion without their velocity-dependent (Coriolis, gyroscopic) terms",
+    }
+}
+
 static META: Meta = Meta {
     id: "x-conservation",
     title: "the free model conserves energy and angular momentum",
@@ -58,10 +65,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "inertial energy and angular momentum at t = 0",
     candidate: "the same after one revolution (at most 40 bearing periods) of the integrated nonlinear equations",
-    mutations: &[Mutation {
-        id: "without-velocity-terms",
-        description: "the equations of motion without their velocity-dependent (Coriolis, gyroscopic) terms",
-    }],
+    mutations: Mutant::LIST,
 };
 
 fn arb_motion() -> impl Strategy<Value = MotionCase> {
@@ -150,6 +154,7 @@ pub fn vibration_energy(system: &System, q: &[f64], qd: &[f64]) -> f64 {
 }
 
 impl Check for Conservation {
+    type Mutant = Mutant;
     type Case = MotionCase;
 
     fn meta(&self) -> &Meta {
@@ -172,7 +177,7 @@ impl Check for Conservation {
         })
     }
 
-    fn candidate(&self, c: &MotionCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, c: &MotionCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let system = &c.system;
         let lagrange = |q: &[f64], qd: &[f64]| accelerations(system, q, qd);
         // the mutant forgets the velocity term L_{q'q} q' of d/dt L_{q'}

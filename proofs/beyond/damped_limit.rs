@@ -49,6 +49,17 @@ use crate::system::{Group, Rotor, System, SystemSpec};
 use num_complex::Complex64 as C64;
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        SecondOrder = "second-order": "damping enters at second order: the residual over the locked rotor's is (slope zeta)^2, not slope zeta",
+        BareDampingRatio = "bare-damping-ratio": "the residual ratio is 2 zeta whatever the rotor (the inertia and stiffness ratios forgotten)",
+        SameWhirlFactor = "same-whirl-factor": "both whirls with the factor (n + 1) of the forward one",
+        RotorAlone = "rotor-alone": "the rotor's own mass and inertia in the slopes instead of the totals with the absorbers (m_r, J_r for m_tot, J_tot)",
+        HalfWhirl = "half-whirl": "the whirl slopes with 2 n^2 for 4 n^2 (the half in the whirl's definition dropped)",
+    }
+}
+
 static META: Meta = Meta {
     id: "x-damped-limit",
     title: "with damping, a tuned group leaves a residual proportional to it",
@@ -61,28 +72,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "the full model's damped steady response at the tuned order to random F_x, F_y, T: forward whirl, backward whirl and rotation, each over the locked rotor's and over the absorbers' damping ratio zeta (in log10)",
     candidate: "the first-order slopes derived from the group's rows of Eq. (8): the locked rotor's dynamic stiffness of each row over the group's coupling to it (in log10)",
-    mutations: &[
-        Mutation {
-            id: "second-order",
-            description: "damping enters at second order: the residual over the locked rotor's is (slope zeta)^2, not slope zeta",
-        },
-        Mutation {
-            id: "bare-damping-ratio",
-            description: "the residual ratio is 2 zeta whatever the rotor (the inertia and stiffness ratios forgotten)",
-        },
-        Mutation {
-            id: "same-whirl-factor",
-            description: "both whirls with the factor (n + 1) of the forward one",
-        },
-        Mutation {
-            id: "rotor-alone",
-            description: "the rotor's own mass and inertia in the slopes instead of the totals with the absorbers (m_r, J_r for m_tot, J_tot)",
-        },
-        Mutation {
-            id: "half-whirl",
-            description: "the whirl slopes with 2 n^2 for 4 n^2 (the half in the whirl's definition dropped)",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -105,18 +95,18 @@ pub struct DampedCase {
 }
 
 /// The three slopes, `(n +- 1)` of the whirls as the form says.
-fn slopes(case: &DampedCase, form: Form) -> [f64; 3] {
+fn slopes(case: &DampedCase, form: Form<Mutant>) -> [f64; 3] {
     let s = &case.system;
     let a = &s.absorbers[0];
     let (n, omega) = (case.order, s.rotor.speed);
     let count = s.absorbers.len() as f64;
     let k = s.rotor.bearing_stiffness;
-    let (mass, inertia) = if form == Form::Mutant("rotor-alone") {
+    let (mass, inertia) = if form == Form::Mutant(Mutant::RotorAlone) {
         (s.rotor.mass, s.rotor.inertia)
     } else {
         (s.total_mass(), s.total_inertia())
     };
-    let factor = if form == Form::Mutant("half-whirl") {
+    let factor = if form == Form::Mutant(Mutant::HalfWhirl) {
         2.0
     } else {
         4.0
@@ -125,7 +115,7 @@ fn slopes(case: &DampedCase, form: Form) -> [f64; 3] {
         factor * n * n * (k - mass * p * p * omega * omega).abs()
             / (count * a.mass * p.powi(4) * omega * omega)
     };
-    let backward = if form == Form::Mutant("same-whirl-factor") {
+    let backward = if form == Form::Mutant(Mutant::SameWhirlFactor) {
         n + 1.0
     } else {
         n - 1.0
@@ -212,6 +202,7 @@ fn arb_damped_case() -> impl Strategy<Value = DampedCase> {
 }
 
 impl Check for DampedLimit {
+    type Mutant = Mutant;
     type Case = DampedCase;
 
     fn meta(&self) -> &Meta {
@@ -253,11 +244,13 @@ impl Check for DampedLimit {
         Ok(Reference { values, scale: 1.0 })
     }
 
-    fn candidate(&self, case: &DampedCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &DampedCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let mut v = slopes(case, form).to_vec();
         match form {
-            Form::Mutant("second-order") => v.iter_mut().for_each(|x| *x = *x * *x * case.zeta),
-            Form::Mutant("bare-damping-ratio") => v = vec![2.0; 3],
+            Form::Mutant(Mutant::SecondOrder) => {
+                v.iter_mut().for_each(|x| *x = *x * *x * case.zeta)
+            }
+            Form::Mutant(Mutant::BareDampingRatio) => v = vec![2.0; 3],
             _ => {}
         }
         Ok(Candidate::all(v.iter().map(|x| x.log10()).collect(), 1.0))

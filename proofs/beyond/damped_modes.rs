@@ -48,6 +48,16 @@ use crate::system::System;
 use nalgebra::DVector;
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        NonGyroscopic = "non-gyroscopic": "the classical modal damping, -phi^H (lambda_0 D + Omega H) phi / (2 lambda_0 phi^H M phi), as if the rotor did not spin",
+        NoCirculatory = "no-circulatory": "the bearing damper taken as a plain viscous damper in the rotating frame (no Omega H term)",
+        OppositeCirculatory = "opposite-circulatory": "the circulatory term with the opposite sign (a damper turning with the rotor)",
+        PhiTranspose = "phi-transpose": "the left eigenvector taken as phi^T instead of phi^H",
+    }
+}
+
 static META: Meta = Meta {
     id: "x-damped-modes",
     title: "damped modes: light damping sets the decay rate from the undamped mode",
@@ -60,24 +70,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "the modes of the damped model of a drawn balanced layout (bearing and absorber dampers, kappa = 1e-6 of critical at the largest frequency): Re lambda of the damped eigenvalue nearest each well-separated undamped mode",
     candidate: "Re (lambda_0 + delta lambda) with delta lambda = -phi^H (lambda_0 D + Omega H) phi / phi^H (2 lambda_0 M + Omega G) phi, from the undamped mode",
-    mutations: &[
-        Mutation {
-            id: "non-gyroscopic",
-            description: "the classical modal damping, -phi^H (lambda_0 D + Omega H) phi / (2 lambda_0 phi^H M phi), as if the rotor did not spin",
-        },
-        Mutation {
-            id: "no-circulatory",
-            description: "the bearing damper taken as a plain viscous damper in the rotating frame (no Omega H term)",
-        },
-        Mutation {
-            id: "opposite-circulatory",
-            description: "the circulatory term with the opposite sign (a damper turning with the rotor)",
-        },
-        Mutation {
-            id: "phi-transpose",
-            description: "the left eigenvector taken as phi^T instead of phi^H",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -149,23 +142,23 @@ fn separated(system: &System) -> Result<Separated, Undecided> {
 /// The first-order shift of an undamped mode by the dampers of `damped`,
 /// the candidate's form: with or without the gyroscopic term and the
 /// circulatory term.
-fn shift(damped: &System, lambda: C64, phi: &DVector<C64>, form: Form) -> C64 {
+fn shift(damped: &System, lambda: C64, phi: &DVector<C64>, form: Form<Mutant>) -> C64 {
     let lin = crate::system::Linear::of(damped);
     let omega = damped.rotor.speed;
     let c = |m: &nalgebra::DMatrix<f64>| m.map(|v| C64::new(v, 0.0));
-    let left = if form == Form::Mutant("phi-transpose") {
+    let left = if form == Form::Mutant(Mutant::PhiTranspose) {
         phi.transpose()
     } else {
         phi.adjoint()
     };
     let quad = |m: &nalgebra::DMatrix<C64>| (&left * m * phi)[(0, 0)];
     let circulatory = match form {
-        Form::Mutant("no-circulatory") => C64::new(0.0, 0.0),
-        Form::Mutant("opposite-circulatory") => -quad(&c(&(&lin.H * omega))),
+        Form::Mutant(Mutant::NoCirculatory) => C64::new(0.0, 0.0),
+        Form::Mutant(Mutant::OppositeCirculatory) => -quad(&c(&(&lin.H * omega))),
         _ => quad(&c(&(&lin.H * omega))),
     };
     let numerator = lambda * quad(&c(&lin.D)) + circulatory;
-    let gyroscopic = if form == Form::Mutant("non-gyroscopic") {
+    let gyroscopic = if form == Form::Mutant(Mutant::NonGyroscopic) {
         C64::new(0.0, 0.0)
     } else {
         quad(&c(&(&lin.G * omega)))
@@ -199,6 +192,7 @@ pub fn arb_damped_case() -> impl Strategy<Value = DampedCase> {
 }
 
 impl Check for DampedModes {
+    type Mutant = Mutant;
     type Case = DampedCase;
 
     fn meta(&self) -> &Meta {
@@ -231,7 +225,7 @@ impl Check for DampedModes {
         Ok(Reference { values, scale })
     }
 
-    fn candidate(&self, case: &DampedCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &DampedCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let (chosen, largest) = separated(&case.system)?;
         let damped = case.damped(largest);
         let shifts: Vec<C64> = chosen

@@ -21,6 +21,14 @@ pub struct Damping;
 /// The catalogue entry.
 pub static CLAIM: Damping = Damping;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        RotatingDamper = "rotating-damper": "the bearing damper written in the rotating frame (no circulatory terms)",
+        CirculatorySign = "circulatory-sign": "the circulatory terms with the wrong sign",
+    }
+}
+
 static META: Meta = Meta {
     id: "x-damping",
     title: "damping and circulatory matrices of the dampers",
@@ -33,16 +41,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "the dampers' generalized forces from their definition, differentiated automatically",
     candidate: "the closed-form D and Omega H",
-    mutations: &[
-        Mutation {
-            id: "rotating-damper",
-            description: "the bearing damper written in the rotating frame (no circulatory terms)",
-        },
-        Mutation {
-            id: "circulatory-sign",
-            description: "the circulatory terms with the wrong sign",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 fn flatten(a: &nalgebra::DMatrix<f64>, b: &nalgebra::DMatrix<f64>) -> Vec<f64> {
@@ -50,6 +49,7 @@ fn flatten(a: &nalgebra::DMatrix<f64>, b: &nalgebra::DMatrix<f64>) -> Vec<f64> {
 }
 
 impl Check for Damping {
+    type Mutant = Mutant;
     type Case = System;
 
     fn meta(&self) -> &Meta {
@@ -67,13 +67,13 @@ impl Check for Damping {
         Ok(Reference { values, scale })
     }
 
-    fn candidate(&self, system: &System, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let mut lin = Linear::of(system);
         match form {
             // the bearing damper taken to act in the rotating frame
-            Form::Mutant("rotating-damper") => lin.H.fill(0.0),
+            Form::Mutant(Mutant::RotatingDamper) => lin.H.fill(0.0),
             // the circulatory terms with their sign turned
-            Form::Mutant("circulatory-sign") => lin.H = -lin.H,
+            Form::Mutant(Mutant::CirculatorySign) => lin.H = -lin.H,
             _ => {}
         }
         let values = flatten(&lin.D, &(&lin.H * system.rotor.speed));

@@ -53,6 +53,17 @@ use crate::simulate::steady_run;
 use crate::simulate::strategy::{ForcedCase, arb_forced_case};
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        WithoutDamper = "without-damper": "the load force's moment at the whirling rotor centre alone (the bearing damper's mean torque left out)",
+        WithoutLoadMoment = "without-load-moment": "the bearing damper's mean torque alone (the load force at the displaced centre left out)",
+        DamperInTurningFrame = "damper-in-turning-frame": "the damper's torque from the rotating-frame velocity (its Omega |z|^2 part missing)",
+        HalfRateTerm = "half-rate-term": "the mean of x y' - y x' taken with a factor 1/2, n Omega Im(X conj Y) / 2",
+        RotorInertia = "rotor-inertia": "the rotor's own inertia J_r for J_tot (the absorbers' share of the spin left out)",
+    }
+}
+
 static META: Meta = Meta {
     id: "x-drive-drift",
     title: "under a constant drive torque the rotor's rotation drifts at the second-order mean torques",
@@ -65,28 +76,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "the damped nonlinear model driven by the substructure loads with the constant drive torque, integrated 25 e-folds of its least damped mode; twice the curvature of the rotation's slow part (its acceleration), fitted by least squares with the harmonics over the last 4 revolutions",
     candidate: "the two mean torques summed over the damped linear model's steady state (response::Plant), order by order, over J_tot",
-    mutations: &[
-        Mutation {
-            id: "without-damper",
-            description: "the load force's moment at the whirling rotor centre alone (the bearing damper's mean torque left out)",
-        },
-        Mutation {
-            id: "without-load-moment",
-            description: "the bearing damper's mean torque alone (the load force at the displaced centre left out)",
-        },
-        Mutation {
-            id: "damper-in-turning-frame",
-            description: "the damper's torque from the rotating-frame velocity (its Omega |z|^2 part missing)",
-        },
-        Mutation {
-            id: "half-rate-term",
-            description: "the mean of x y' - y x' taken with a factor 1/2, n Omega Im(X conj Y) / 2",
-        },
-        Mutation {
-            id: "rotor-inertia",
-            description: "the rotor's own inertia J_r for J_tot (the absorbers' share of the spin left out)",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -141,6 +131,7 @@ fn scale(case: &ForcedCase) -> Result<f64, Undecided> {
 }
 
 impl Check for DriveDrift {
+    type Mutant = Mutant;
     type Case = ForcedCase;
 
     fn meta(&self) -> &Meta {
@@ -163,21 +154,21 @@ impl Check for DriveDrift {
         })
     }
 
-    fn candidate(&self, case: &ForcedCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &ForcedCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let s = &case.system;
-        let fixed = form != Form::Mutant("damper-in-turning-frame");
-        let rate = if form == Form::Mutant("half-rate-term") {
+        let fixed = form != Form::Mutant(Mutant::DamperInTurningFrame);
+        let rate = if form == Form::Mutant(Mutant::HalfRateTerm) {
             0.5
         } else {
             1.0
         };
         let (load, damper) = torques(s, fixed, rate).map_err(Undecided)?;
         let t2 = match form {
-            Form::Mutant("without-damper") => load,
-            Form::Mutant("without-load-moment") => damper,
+            Form::Mutant(Mutant::WithoutDamper) => load,
+            Form::Mutant(Mutant::WithoutLoadMoment) => damper,
             _ => load + damper,
         };
-        let inertia = if form == Form::Mutant("rotor-inertia") {
+        let inertia = if form == Form::Mutant(Mutant::RotorInertia) {
             s.rotor.inertia
         } else {
             s.total_inertia()

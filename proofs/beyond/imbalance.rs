@@ -58,6 +58,15 @@ use crate::claim::*;
 use crate::response::strategy::{Role, TuningCase, arb_tuning_case, role_order};
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        FirstOrder = "first-order": "a small imbalance costs in proportion, as a small order spread does (ratio 2 for every group and order)",
+        ParityReversed = "parity-reversed": "the odd groups keep the limit and the even ones degrade linearly",
+        RotationFirstOrder = "rotation-first-order": "the rotation's residual is first order too (ratio 2 at jN)",
+    }
+}
+
 static META: Meta = Meta {
     id: "x-imbalance",
     title: "imbalance: an even group does not recover its cancellation as the error vanishes",
@@ -70,20 +79,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "the full model's steady response at the group's order about the relative equilibrium of the layout with one absorber's mass times (1 + eps) or its angle + eps rad, at eps and 2 eps, eps sized so that the detuning the offset causes, |c0| / (r n^2), is 1e-3 of the case's first-order scale: the ratio of the residuals (translation at jN -+ 1, rotation at jN, over the locked rotor's)",
     candidate: "2 for an odd group at jN -+ 1 (first order), 1 for an even one (a non-zero limit), 4 for an odd group at jN (second order), 2 there at N = 1 (where jN is a translation order too)",
-    mutations: &[
-        Mutation {
-            id: "first-order",
-            description: "a small imbalance costs in proportion, as a small order spread does (ratio 2 for every group and order)",
-        },
-        Mutation {
-            id: "parity-reversed",
-            description: "the odd groups keep the limit and the even ones degrade linearly",
-        },
-        Mutation {
-            id: "rotation-first-order",
-            description: "the rotation's residual is first order too (ratio 2 at jN)",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -247,6 +243,7 @@ pub fn arb_imbalance_case() -> impl Strategy<Value = ImbalanceCase> {
 }
 
 impl Check for Imbalance {
+    type Mutant = Mutant;
     type Case = ImbalanceCase;
 
     fn meta(&self) -> &Meta {
@@ -269,19 +266,19 @@ impl Check for Imbalance {
         })
     }
 
-    fn candidate(&self, m: &ImbalanceCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, m: &ImbalanceCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let rotation = m.case.roles[m.group] == Role::Rotation;
         let odd = m.case.system.groups()[m.group].len() % 2 == 1;
         let value = match (form, rotation) {
-            (Form::Mutant("first-order"), _) => 2.0,
-            (Form::Mutant("rotation-first-order"), true) => 2.0,
+            (Form::Mutant(Mutant::FirstOrder), _) => 2.0,
+            (Form::Mutant(Mutant::RotationFirstOrder), true) => 2.0,
             // at N = 1 the order jN is a translation order too: the
             // group's motion has the first-harmonic patterns of the
             // translation's forcing, and the detuning's pattern times
             // them reaches the rotation at first order
             (_, true) if m.case.n() == 1 => 2.0,
             (_, true) => 4.0,
-            (Form::Mutant("parity-reversed"), false) => {
+            (Form::Mutant(Mutant::ParityReversed), false) => {
                 if odd {
                     1.0
                 } else {

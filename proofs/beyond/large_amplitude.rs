@@ -82,6 +82,16 @@ use crate::system::linear::{MU, S1};
 use num_complex::Complex64 as C64;
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        Linear = "linear": "no detuning: the linear steady state at every swing",
+        Hardening = "hardening": "the path stiffening: the order rises as 1 + theta^2/16",
+        Eighth = "eighth": "the order falling as 1 - theta^2/8 (the stiffness's coefficient taken for the order's)",
+        Unsquared = "unsquared": "the stiffness scaled by the order's ratio instead of its square",
+    }
+}
+
 static META: Meta = Meta {
     id: "x-large-amplitude",
     title: "at large swings the tuned rotor departs from the linear steady state as the path's detuning predicts",
@@ -94,24 +104,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "the damped nonlinear model from the Lagrangian driven by the blade loads summed blade by blade, settled for 25 e-folds of its least damped mode; the rotation's harmonic at the tuned order fitted over the last 4 revolutions, over the locked rotor's",
     candidate: "the damped Eq. (8) at the load's frequency and at the mean speed the swings raise (constant drive torque), the group's restoring stiffness scaled by (1 - theta^2/16)^2 at the swing theta the solve gives (fixed point), over the locked rotor's",
-    mutations: &[
-        Mutation {
-            id: "linear",
-            description: "no detuning: the linear steady state at every swing",
-        },
-        Mutation {
-            id: "hardening",
-            description: "the path stiffening: the order rises as 1 + theta^2/16",
-        },
-        Mutation {
-            id: "eighth",
-            description: "the order falling as 1 - theta^2/8 (the stiffness's coefficient taken for the order's)",
-        },
-        Mutation {
-            id: "unsquared",
-            description: "the stiffness scaled by the order's ratio instead of its square",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -161,12 +154,12 @@ fn linear(case: &SwingCase) -> Result<Linear, String> {
 }
 
 /// The candidate under a law of the order's ratio.
-fn detuned(case: &SwingCase, form: Form) -> Result<Detuned, String> {
+fn detuned(case: &SwingCase, form: Form<Mutant>) -> Result<Detuned, String> {
     let law: &dyn Fn(f64) -> f64 = match form {
-        Form::Mutant("linear") => &|_| 1.0,
-        Form::Mutant("hardening") => &|t| 1.0 + t * t / 16.0,
-        Form::Mutant("eighth") => &|t| 1.0 - t * t / 8.0,
-        Form::Mutant("unsquared") => &|t| circular_order_ratio(t).sqrt(),
+        Form::Mutant(Mutant::Linear) => &|_| 1.0,
+        Form::Mutant(Mutant::Hardening) => &|t| 1.0 + t * t / 16.0,
+        Form::Mutant(Mutant::Eighth) => &|t| 1.0 - t * t / 8.0,
+        Form::Mutant(Mutant::Unsquared) => &|t| circular_order_ratio(t).sqrt(),
         _ => &circular_order_ratio,
     };
     detuned_steady(&case.system, &harmonic(case)?, law, Drive::Torque)
@@ -199,6 +192,7 @@ fn pair(v: C64, scale: f64) -> Vec<f64> {
 }
 
 impl Check for LargeAmplitude {
+    type Mutant = Mutant;
     type Case = SwingCase;
 
     fn meta(&self) -> &Meta {
@@ -240,7 +234,7 @@ impl Check for LargeAmplitude {
         })
     }
 
-    fn candidate(&self, case: &SwingCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &SwingCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let lin = linear(case).map_err(Undecided)?;
         let d = detuned(case, form).map_err(Undecided)?;
         let e = d.q[MU];

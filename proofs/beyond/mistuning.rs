@@ -33,6 +33,14 @@ use crate::claim::*;
 use crate::response::strategy::{Role, TuningCase, arb_tuning_case, role_order};
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        Quadratic = "quadratic": "the residual is second order in the spread (ratio 4), as for a minimum",
+        Robust = "robust": "the cancellation is insensitive to a small spread (ratio 1)",
+    }
+}
+
 static META: Meta = Meta {
     id: "x-mistuning",
     title: "mistuning: the residual grows linearly with the spread",
@@ -45,16 +53,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "the full model's steady response at the group's order with the orders spread to one side by eps and 2 eps in a drawn pattern, eps = 1e-5 of the ratio of the group's detuned stiffness to the rotor's dynamic stiffness (arms kept, so the layout stays balanced): the ratio of the rotor's two residual amplitudes",
     candidate: "2: the residual is first order in the spread",
-    mutations: &[
-        Mutation {
-            id: "quadratic",
-            description: "the residual is second order in the spread (ratio 4), as for a minimum",
-        },
-        Mutation {
-            id: "robust",
-            description: "the cancellation is insensitive to a small spread (ratio 1)",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -189,6 +188,7 @@ pub fn arb_mistuning_case() -> impl Strategy<Value = MistuningCase> {
 }
 
 impl Check for Mistuning {
+    type Mutant = Mutant;
     type Case = MistuningCase;
 
     fn meta(&self) -> &Meta {
@@ -211,11 +211,11 @@ impl Check for Mistuning {
         })
     }
 
-    fn candidate(&self, _m: &MistuningCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, _m: &MistuningCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let ratio = SPREADS[1] / SPREADS[0];
         let value = match form {
-            Form::Mutant("quadratic") => ratio * ratio,
-            Form::Mutant("robust") => 1.0,
+            Form::Mutant(Mutant::Quadratic) => ratio * ratio,
+            Form::Mutant(Mutant::Robust) => 1.0,
             _ => ratio,
         };
         Ok(Candidate::all(vec![value], value))

@@ -53,6 +53,16 @@ use crate::system::System;
 use crate::system::layout::same_order;
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        OrdersApart = "orders-apart": "every group counted at an order of its own (2 rotational per group, N_g - 3 absorber modes per group of three or more), as if no two groups shared an order",
+        PairsLikeTriples = "pairs-like-triples": "the directions' rank taken as 2 whatever they are (a pair, or pairs on one line, counted like a larger group)",
+        OrderOneLikeOthers = "order-one-like-others": "order 1 treated like any other (its backward whirl's factor (n - 1)^2 forgotten)",
+        NMinusTwo = "n-minus-two": "K_n - r_n absorber modes per order (the torque row forgotten)",
+    }
+}
+
 static META: Meta = Meta {
     id: "x-mode-counts",
     title: "how many modes of each type",
@@ -65,24 +75,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "the modes of Eq. (11), classified by their kinetic shares (as in s3-mode-types) and counted by kind",
     candidate: "the count from the absorbers at each distinct order: one rotational pattern, r_n translational ones (the rank of their directions; 1 at order 1), the rest absorber modes",
-    mutations: &[
-        Mutation {
-            id: "orders-apart",
-            description: "every group counted at an order of its own (2 rotational per group, N_g - 3 absorber modes per group of three or more), as if no two groups shared an order",
-        },
-        Mutation {
-            id: "pairs-like-triples",
-            description: "the directions' rank taken as 2 whatever they are (a pair, or pairs on one line, counted like a larger group)",
-        },
-        Mutation {
-            id: "order-one-like-others",
-            description: "order 1 treated like any other (its backward whirl's factor (n - 1)^2 forgotten)",
-        },
-        Mutation {
-            id: "n-minus-two",
-            description: "K_n - r_n absorber modes per order (the torque row forgotten)",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// Directions within this angle (radians) of one line lie on it.
@@ -110,13 +103,13 @@ pub fn by_order(system: &System, apart: bool) -> Vec<(f64, Vec<usize>)> {
 /// The rank `r_n` of the force rows of these absorbers at order `n`: 1 at
 /// order 1 or when their directions lie on one line, else 2 (see the
 /// module's derivation), under this claim's form.
-pub fn force_rank(system: &System, order: f64, members: &[usize], form: Form) -> usize {
-    let order_one = same_order(order, 1.0) && form != Form::Mutant("order-one-like-others");
+pub fn force_rank(system: &System, order: f64, members: &[usize], form: Form<Mutant>) -> usize {
+    let order_one = same_order(order, 1.0) && form != Form::Mutant(Mutant::OrderOneLikeOthers);
     let beta0 = system.absorbers[members[0]].angle;
     let on_a_line = members
         .iter()
         .all(|&i| (system.absorbers[i].angle - beta0).sin().abs() <= ON_A_LINE);
-    if order_one || (on_a_line && form != Form::Mutant("pairs-like-triples")) {
+    if order_one || (on_a_line && form != Form::Mutant(Mutant::PairsLikeTriples)) {
         1
     } else {
         2
@@ -127,14 +120,14 @@ pub fn force_rank(system: &System, order: f64, members: &[usize], form: Form) ->
 /// (eigenvectors, conjugates counted) that the rule gives for a layout of
 /// balanced groups, under this claim's form (shared with x-uneven-types,
 /// which passes [`Form::Printed`]).
-pub fn counted(system: &System, form: Form) -> [usize; 4] {
-    let sets = by_order(system, form == Form::Mutant("orders-apart"));
+pub fn counted(system: &System, form: Form<Mutant>) -> [usize; 4] {
+    let sets = by_order(system, form == Form::Mutant(Mutant::OrdersApart));
     let mut rotational = 0;
     let mut translational = 4;
     let mut absorber = 0;
     for (order, members) in &sets {
         let r = force_rank(system, *order, members, form);
-        let torque = usize::from(form != Form::Mutant("n-minus-two"));
+        let torque = usize::from(form != Form::Mutant(Mutant::NMinusTwo));
         rotational += 2;
         translational += 2 * r;
         absorber += 2 * members.len().saturating_sub(r + torque);
@@ -149,6 +142,7 @@ pub struct ModeCounts;
 pub static CLAIM: ModeCounts = ModeCounts;
 
 impl Check for ModeCounts {
+    type Mutant = Mutant;
     type Case = System;
 
     fn meta(&self) -> &Meta {
@@ -164,7 +158,7 @@ impl Check for ModeCounts {
         Ok(Reference::counts(&census(system, &modes)))
     }
 
-    fn candidate(&self, system: &System, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         Ok(Candidate::counts(&counted(system, form).map(Some)))
     }
 
@@ -209,7 +203,7 @@ mod tests {
         assert_eq!(counts(&system), [2, 8, 10, 0]);
         assert_eq!(counted(&system, Form::Printed), [2, 8, 10, 0]);
         assert_eq!(
-            counted(&system, Form::Mutant("orders-apart")),
+            counted(&system, Form::Mutant(Mutant::OrdersApart)),
             [4, 12, 4, 0]
         );
         // at distinct orders the two counts agree
@@ -230,7 +224,7 @@ mod tests {
         assert_eq!(counts(&across), [2, 8, 2, 0]);
         assert_eq!(counted(&across, Form::Printed), [2, 8, 2, 0]);
         assert_ne!(
-            counted(&on_a_line, Form::Mutant("pairs-like-triples")),
+            counted(&on_a_line, Form::Mutant(Mutant::PairsLikeTriples)),
             [2, 6, 4, 0]
         );
     }
@@ -246,7 +240,7 @@ mod tests {
         assert_eq!(counted(&system, Form::Printed), [2, 6, 6, 0]);
         assert_eq!(counts(&system), [2, 6, 6, 0]);
         assert_eq!(
-            counted(&system, Form::Mutant("order-one-like-others")),
+            counted(&system, Form::Mutant(Mutant::OrderOneLikeOthers)),
             [2, 8, 4, 0]
         );
     }

@@ -47,6 +47,14 @@ use crate::modal::{self};
 use crate::system::System;
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        ShareLinear = "share-linear": "the missing kinetic share (not its amplitude) first order in the mistuning: ratio sqrt 2",
+        SecondOrder = "second-order": "the modes stay pure to first order, the impurity growing as eps^2 (ratio 4)",
+    }
+}
+
 static META: Meta = Meta {
     id: "x-mode-purity",
     title: "mistuned modes: the departure from the three types grows linearly",
@@ -59,16 +67,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "the modes of Eq. (11) of the layout with one group's orders spread by eps and 2 eps in a drawn pattern (arms kept, so the layout stays balanced), eps = 1e-6: the largest impurity (the amplitude of the kinetic share the nearest type lacks) over the modes apart from every other mode and from every absorber's frequency by a thousandth of the largest eigenvalue, at each spread, and their ratio",
     candidate: "2: the impurity is first order in the mistuning",
-    mutations: &[
-        Mutation {
-            id: "share-linear",
-            description: "the missing kinetic share (not its amplitude) first order in the mistuning: ratio sqrt 2",
-        },
-        Mutation {
-            id: "second-order",
-            description: "the modes stay pure to first order, the impurity growing as eps^2 (ratio 4)",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -158,11 +157,11 @@ pub fn doubling_ratio(
 /// The candidate ratio for a perturbation doubled: 2 for the first-order
 /// law, and the controls' `sqrt 2` (`share-linear`) and 4
 /// (`second-order`) (shared with x-offset-modes).
-pub fn doubling_candidate(form: Form) -> Candidate {
+pub fn doubling_candidate(form: Form<Mutant>) -> Candidate {
     let ratio: f64 = 2.0;
     let value = match form {
-        Form::Mutant("share-linear") => ratio.sqrt(),
-        Form::Mutant("second-order") => ratio * ratio,
+        Form::Mutant(Mutant::ShareLinear) => ratio.sqrt(),
+        Form::Mutant(Mutant::SecondOrder) => ratio * ratio,
         _ => ratio,
     };
     Candidate::all(vec![value], value)
@@ -238,6 +237,7 @@ fn ratio(case: &PurityCase) -> Result<f64, Undecided> {
 }
 
 impl Check for ModePurity {
+    type Mutant = Mutant;
     type Case = PurityCase;
 
     fn meta(&self) -> &Meta {
@@ -255,7 +255,7 @@ impl Check for ModePurity {
         })
     }
 
-    fn candidate(&self, _case: &PurityCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, _case: &PurityCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         Ok(doubling_candidate(form))
     }
 

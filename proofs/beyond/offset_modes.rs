@@ -34,6 +34,14 @@ use crate::modal::{self};
 use crate::system::System;
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        ShareLinear = "share-linear": "the missing kinetic share (not its amplitude) first order in the displacement: ratio sqrt 2",
+        SecondOrder = "second-order": "the modes stay pure to first order, as for a balanced uneven group (x-uneven-types): ratio 4",
+    }
+}
+
 static META: Meta = Meta {
     id: "x-offset-modes",
     title: "an absorber off its place: the modes about the equilibrium depart from the three types linearly",
@@ -46,16 +54,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "the modes of Eq. (11) about the relative equilibrium of a layout with one absorber of a group of three or more turned by eps and 2 eps (eps = 1e-6 rad, less where the impurity would pass 1e-4): the largest impurity over the modes apart from every other mode and from every absorber's frequency by a thousandth of the largest eigenvalue, at each displacement, and their ratio",
     candidate: "2: the impurity is first order in the displacement",
-    mutations: &[
-        Mutation {
-            id: "share-linear",
-            description: "the missing kinetic share (not its amplitude) first order in the displacement: ratio sqrt 2",
-        },
-        Mutation {
-            id: "second-order",
-            description: "the modes stay pure to first order, as for a balanced uneven group (x-uneven-types): ratio 4",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -141,6 +140,7 @@ pub fn arb_offset_case() -> impl Strategy<Value = OffsetCase> {
 }
 
 impl Check for OffsetModes {
+    type Mutant = Mutant;
     type Case = OffsetCase;
 
     fn meta(&self) -> &Meta {
@@ -158,8 +158,12 @@ impl Check for OffsetModes {
         })
     }
 
-    fn candidate(&self, _case: &OffsetCase, form: Form) -> Result<Candidate, Undecided> {
-        Ok(doubling_candidate(form))
+    fn candidate(&self, _case: &OffsetCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+        // the same two slips as x-mode-purity's, by name
+        Ok(doubling_candidate(form.map(|m| match m {
+            Mutant::ShareLinear => super::mode_purity::Mutant::ShareLinear,
+            Mutant::SecondOrder => super::mode_purity::Mutant::SecondOrder,
+        })))
     }
 
     fn tolerance(&self, _case: &OffsetCase) -> Tolerance {

@@ -24,6 +24,14 @@ use crate::response::Plant;
 use crate::response::strategy::{TuningCase, arb_tuning_case};
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        UnityTuning = "unity-tuning": "a group tuned to order 1 cancels it",
+        RotatingStatic = "rotating-static": "the static deflection in the rotating frame, Phi_b / (k_r - m_tot Omega^2)",
+    }
+}
+
 static META: Meta = Meta {
     id: "x-order-one",
     title: "the order-1 force cannot be cancelled",
@@ -36,16 +44,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "the full model's steady response at order 1 to the substructure loads of §2: the backward whirl conj(x - i y) / 2, divided by the closed form Phi_b / k_r with Phi_b = conj(F_x - i F_y) / 2",
     candidate: "1: the static deflection of the bearing, the absorbers taking no part",
-    mutations: &[
-        Mutation {
-            id: "unity-tuning",
-            description: "a group tuned to order 1 cancels it",
-        },
-        Mutation {
-            id: "rotating-static",
-            description: "the static deflection in the rotating frame, Phi_b / (k_r - m_tot Omega^2)",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -55,6 +54,7 @@ pub struct OrderOne;
 pub static CLAIM: OrderOne = OrderOne;
 
 impl Check for OrderOne {
+    type Mutant = Mutant;
     type Case = TuningCase;
 
     fn meta(&self) -> &Meta {
@@ -85,10 +85,10 @@ impl Check for OrderOne {
         })
     }
 
-    fn candidate(&self, case: &TuningCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &TuningCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let value = match form {
-            Form::Mutant("unity-tuning") if case.tuned_to(1.0) => 0.0,
-            Form::Mutant("rotating-static") => 1.0 / (1.0 - self.speed_ratio(case)),
+            Form::Mutant(Mutant::UnityTuning) if case.tuned_to(1.0) => 0.0,
+            Form::Mutant(Mutant::RotatingStatic) => 1.0 / (1.0 - self.speed_ratio(case)),
             _ => 1.0,
         };
         Ok(Candidate::all(vec![value, 0.0], 1.0))

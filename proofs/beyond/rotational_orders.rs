@@ -26,6 +26,14 @@ use crate::modal::{self};
 use crate::system::System;
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        FixedFrequency = "fixed-frequency": "the rotational frequencies fixed in rad/s (like a rotor on a torsional spring): orders scaled by 1 / 2.5",
+        TranslationalToo = "translational-too": "the translational modes at fixed orders too",
+    }
+}
+
 static META: Meta = Meta {
     id: "x-rotational-orders",
     title: "rotational modes at fixed orders of the speed",
@@ -38,16 +46,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "the modes of Eq. (11) of the layout at its speed Omega and at 2.5 Omega, classified: the orders |Im lambda| / Omega of the isolated rotational (and translational) modes at 2.5 Omega",
     candidate: "the rotational modes' orders at Omega; nothing about the translational ones",
-    mutations: &[
-        Mutation {
-            id: "fixed-frequency",
-            description: "the rotational frequencies fixed in rad/s (like a rotor on a torsional spring): orders scaled by 1 / 2.5",
-        },
-        Mutation {
-            id: "translational-too",
-            description: "the translational modes at fixed orders too",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -102,6 +101,7 @@ fn measure(system: &System) -> Result<(Measured, f64), Undecided> {
 }
 
 impl Check for RotationalOrders {
+    type Mutant = Mutant;
     type Case = System;
 
     fn meta(&self) -> &Meta {
@@ -126,21 +126,21 @@ impl Check for RotationalOrders {
         })
     }
 
-    fn candidate(&self, system: &System, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let ([rot, trans], _) = measure(system)?;
         let mut values: Vec<Option<f64>> = Vec::new();
         let same = rot.0.len() == rot.1.len();
         for k in 0..rot.1.len() {
             values.push(match form {
                 _ if !same => None,
-                Form::Mutant("fixed-frequency") => Some(rot.0[k] / FACTOR),
+                Form::Mutant(Mutant::FixedFrequency) => Some(rot.0[k] / FACTOR),
                 _ => Some(rot.0[k]),
             });
         }
         let same = trans.0.len() == trans.1.len();
         for k in 0..trans.1.len() {
             values.push(match form {
-                Form::Mutant("translational-too") if same => Some(trans.0[k]),
+                Form::Mutant(Mutant::TranslationalToo) if same => Some(trans.0[k]),
                 _ => None,
             });
         }

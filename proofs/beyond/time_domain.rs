@@ -55,6 +55,17 @@ use nalgebra::DVector;
 use num_complex::Complex64 as C64;
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        TorqueNegated = "torque-negated": "the torque T of Eq. (10) with its sign turned (the forces kept)",
+        WithoutCoriolis = "without-coriolis": "the linear model without its gyroscopic matrix G (no Coriolis forces in the turning frame)",
+        GyroscopicSign = "gyroscopic-sign": "the gyroscopic matrix with its sign turned (the frame taken to turn the other way)",
+        BearingDamperRotating = "bearing-damper-rotating": "the bearing damper written in the turning frame (no circulatory matrix H)",
+        ConjugatePhase = "conjugate-phase": "the phasors read as e^{-i n Omega t} (the time convention reversed)",
+    }
+}
+
 static META: Meta = Meta {
     id: "x-time-domain",
     title: "the nonlinear simulation settles on the linear steady state",
@@ -67,28 +78,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "the nonlinear equations from the Lagrangian, driven by each substructure's reaction at its attachment, integrated from rest (the rotation at the rate that keeps it from drifting) for 25 e-folds of the least damped mode; harmonics fitted by least squares over the last 4 revolutions (with a mean, a drift and a curvature)",
     candidate: "the damped linear model's steady state, order by order (response::Plant), in the same dimensionless coordinates",
-    mutations: &[
-        Mutation {
-            id: "torque-negated",
-            description: "the torque T of Eq. (10) with its sign turned (the forces kept)",
-        },
-        Mutation {
-            id: "without-coriolis",
-            description: "the linear model without its gyroscopic matrix G (no Coriolis forces in the turning frame)",
-        },
-        Mutation {
-            id: "gyroscopic-sign",
-            description: "the gyroscopic matrix with its sign turned (the frame taken to turn the other way)",
-        },
-        Mutation {
-            id: "bearing-damper-rotating",
-            description: "the bearing damper written in the turning frame (no circulatory matrix H)",
-        },
-        Mutation {
-            id: "conjugate-phase",
-            description: "the phasors read as e^{-i n Omega t} (the time convention reversed)",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -122,6 +112,7 @@ fn largest(values: &[f64]) -> f64 {
 }
 
 impl Check for TimeDomain {
+    type Mutant = Mutant;
     type Case = ForcedCase;
 
     fn meta(&self) -> &Meta {
@@ -146,18 +137,18 @@ impl Check for TimeDomain {
         Ok(Reference { values, scale })
     }
 
-    fn candidate(&self, case: &ForcedCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &ForcedCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let system = &case.system;
         let plant = Plant::of(system).map_err(|e| Undecided(e.to_string()))?;
         let mut per_order = Vec::new();
         for mut h in harmonics(system).map_err(Undecided)? {
-            if form == Form::Mutant("torque-negated") {
+            if form == Form::Mutant(Mutant::TorqueNegated) {
                 h.torque = -h.torque;
             }
             let variant = match form {
-                Form::Mutant("without-coriolis") => Some((0.0, 1.0)),
-                Form::Mutant("gyroscopic-sign") => Some((-1.0, 1.0)),
-                Form::Mutant("bearing-damper-rotating") => Some((1.0, 0.0)),
+                Form::Mutant(Mutant::WithoutCoriolis) => Some((0.0, 1.0)),
+                Form::Mutant(Mutant::GyroscopicSign) => Some((-1.0, 1.0)),
+                Form::Mutant(Mutant::BearingDamperRotating) => Some((1.0, 0.0)),
                 _ => None,
             };
             let q: Vec<C64> = if let Some((g, h_factor)) = variant {
@@ -166,7 +157,7 @@ impl Check for TimeDomain {
                 let s = plant.steady(&h).map_err(|e| Undecided(e.to_string()))?;
                 s.rotor.iter().chain(&s.absorbers).copied().collect()
             };
-            per_order.push(if form == Form::Mutant("conjugate-phase") {
+            per_order.push(if form == Form::Mutant(Mutant::ConjugatePhase) {
                 q.iter().map(|v| v.conj()).collect()
             } else {
                 q

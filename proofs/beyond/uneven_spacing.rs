@@ -45,6 +45,14 @@ use crate::modal::{self, C64};
 use crate::system::System;
 use proptest::prelude::*;
 
+crate::mutations! {
+    /// The declared mutations.
+    pub enum Mutant {
+        MixedLikeMistuning = "mixed-like-mistuning": "uneven spacing mixes rotation and translation as an order spread does (x-mode-purity): every rotational and translational mode mixed",
+        AbsorberModesNeedEvenSpacing = "absorber-modes-need-even-spacing": "the uneven group's N_g - 3 absorber patterns reach the rotor (counted mixed): Eq. (15)'s rotor-free patterns need even spacing",
+    }
+}
+
 static META: Meta = Meta {
     id: "x-uneven-types",
     title: "unevenly spaced balanced groups keep the three mode types and their counts",
@@ -57,16 +65,7 @@ static META: Meta = Meta {
     correction: None,
     reference: "the modes of Eq. (11) of a layout with one group of four to six absorbers moved to uneven but balanced angles (beta_i + eps d_i, eps from 0.02 to 0.25 rad, pivots moved by up to about 0.3 rad), classified by their kinetic shares (as in s3-mode-types) and counted by kind; resolved layouts only",
     candidate: "the counts of x-mode-counts' rule from the groups' orders and angles, as for evenly spaced groups",
-    mutations: &[
-        Mutation {
-            id: "mixed-like-mistuning",
-            description: "uneven spacing mixes rotation and translation as an order spread does (x-mode-purity): every rotational and translational mode mixed",
-        },
-        Mutation {
-            id: "absorber-modes-need-even-spacing",
-            description: "the uneven group's N_g - 3 absorber patterns reach the rotor (counted mixed): Eq. (15)'s rotor-free patterns need even spacing",
-        },
-    ],
+    mutations: Mutant::LIST,
 };
 
 /// The claim.
@@ -182,6 +181,7 @@ pub fn arb_uneven_case() -> impl Strategy<Value = UnevenCase> {
 }
 
 impl Check for UnevenTypes {
+    type Mutant = Mutant;
     type Case = UnevenCase;
 
     fn meta(&self) -> &Meta {
@@ -197,13 +197,13 @@ impl Check for UnevenTypes {
         Ok(Reference::counts(&census(&case.system, &modes)))
     }
 
-    fn candidate(&self, case: &UnevenCase, form: Form) -> Result<Candidate, Undecided> {
+    fn candidate(&self, case: &UnevenCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
         let [rotational, translational, absorber, mixed] = counted(&case.system, Form::Printed);
         let counts = match form {
-            Form::Mutant("mixed-like-mistuning") => {
+            Form::Mutant(Mutant::MixedLikeMistuning) => {
                 [0, 0, absorber, mixed + rotational + translational]
             }
-            Form::Mutant("absorber-modes-need-even-spacing") => {
+            Form::Mutant(Mutant::AbsorberModesNeedEvenSpacing) => {
                 let own = 2 * case.system.groups()[case.group].len().saturating_sub(3);
                 [rotational, translational, absorber - own, mixed + own]
             }

@@ -4,7 +4,7 @@
 //! passes on an instance when the difference is exactly zero; there is no
 //! tolerance.
 
-use super::{ControlReport, Form, Meta};
+use super::{ControlReport, Form, Meta, Mutations};
 use crate::algebra::Trig;
 use crate::algebra::derivation::Derivation;
 use serde::Serialize;
@@ -253,17 +253,17 @@ pub fn undeclared<I, E>(_: &I) -> Result<ExactDeclared<E>, String> {
 /// `candidate` returns `None` for a part about which the form says nothing
 /// on that instance. `declared` is what the correction declares the printed
 /// form gets wrong there (for a claim without a correction, [`undeclared`]).
-pub fn judge<I, E: Expression>(
+pub fn judge<I, E: Expression, M: Mutations>(
     meta: &Meta,
     description: &str,
     instances: &[I],
     label: impl Fn(&I) -> String,
     reference: impl Fn(&I, bool) -> Result<Derived<E>, String>,
-    candidate: impl Fn(&I, Form) -> Result<Vec<Option<E>>, String>,
+    candidate: impl Fn(&I, Form<M>) -> Result<Vec<Option<E>>, String>,
     declared: impl Fn(&I) -> Result<ExactDeclared<E>, String>,
 ) -> ExactReport {
     let has_correction = meta.correction.is_some();
-    let base_form = if has_correction {
+    let base_form: Form<M> = if has_correction {
         Form::Corrected
     } else {
         Form::Printed
@@ -361,7 +361,7 @@ pub fn judge<I, E: Expression>(
             let mut mutants = Vec::new();
             let mut candidates = Vec::new();
             for m in 0..meta.mutations.len() {
-                let cand = candidate(inst, Form::Mutant(meta.mutations[m].id))?;
+                let cand = candidate(inst, Form::Mutant(super::mutant::<M>(meta, m)?))?;
                 let changed = changes_where_stated(&cand, &base)?;
                 let fails = differs(&derived, &cand)?.is_some();
                 mutants.push((changed, fails));
@@ -542,10 +542,10 @@ pub type EncodedEquation = (String, Vec<Trig>);
 /// when its terms differ there. `declared_failing` lists the equations the
 /// correction declares inhomogeneous as printed (empty without one); an
 /// equation that fails or holds otherwise counts as a declared failure.
-pub fn judge_dimensions(
+pub fn judge_dimensions<M: Mutations>(
     meta: &Meta,
     description: &str,
-    equations: impl Fn(Form) -> Vec<EncodedEquation>,
+    equations: impl Fn(Form<M>) -> Vec<EncodedEquation>,
     declared_failing: &[&str],
 ) -> ExactReport {
     use crate::algebra::dimension::homogeneity;
@@ -600,11 +600,18 @@ pub fn judge_dimensions(
             }
         }
     }
-    let mutants: Vec<Vec<EncodedEquation>> = meta
-        .mutations
-        .iter()
-        .map(|m| equations(Form::Mutant(m.id)))
+    let kinds: Result<Vec<M>, String> = (0..meta.mutations.len())
+        .map(|m| super::mutant(meta, m))
         .collect();
+    let kinds = match kinds {
+        Ok(kinds) => kinds,
+        Err(e) => {
+            report.error = Some(e);
+            return report;
+        }
+    };
+    let mutants: Vec<Vec<EncodedEquation>> =
+        kinds.iter().map(|&m| equations(Form::Mutant(m))).collect();
     report.distinct = distinct_pairs(meta, |i, j| mutants[i] != mutants[j]);
     report.controls = meta
         .mutations

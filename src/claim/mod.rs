@@ -36,16 +36,111 @@ use serde::Serialize;
 use std::fmt;
 
 /// Which variant of the formula under test a candidate is computed from.
+/// `M` is the claim's own type of declared mutations (see [`Mutations`]
+/// and [`mutations!`](crate::mutations)), so that a candidate names a
+/// mutation by its variant: a misspelt or withdrawn mutation is a compile
+/// error, not a case that silently falls through to the base form.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Form {
+pub enum Form<M> {
     /// The formula exactly as the paper prints it.
     Printed,
     /// The corrected form, for claims whose printed form fails.
     Corrected,
-    /// The declared mutation with this id in [`Meta::mutations`]: named,
-    /// so that a candidate matches a mutation by what it is, not by its
-    /// place in the list.
-    Mutant(&'static str),
+    /// One of the claim's declared mutations ([`Meta::mutations`]).
+    Mutant(M),
+}
+
+impl<M> Form<M> {
+    /// The same form with its mutation mapped: for a law shared by claims
+    /// whose mutations are each their own type (each claim says which of
+    /// the law's slips its mutation is, exhaustively).
+    pub fn map<N>(self, f: impl FnOnce(M) -> N) -> Form<N> {
+        match self {
+            Form::Printed => Form::Printed,
+            Form::Corrected => Form::Corrected,
+            Form::Mutant(m) => Form::Mutant(f(m)),
+        }
+    }
+}
+
+/// A claim's declared mutations as a type: usually an enum written with
+/// [`mutations!`](crate::mutations), which also writes the list
+/// [`Meta::mutations`] from the same lines, so that the two cannot differ.
+pub trait Mutations: Copy + PartialEq + fmt::Debug + Send + Sync + 'static {
+    /// The mutation's stable id, as in [`Mutation::id`].
+    fn id(self) -> &'static str;
+    /// The mutation with this id, if the type has one.
+    fn from_id(id: &'static str) -> Option<Self>;
+}
+
+/// Mutations named by their ids alone: for a test's toy claim whose list is
+/// changed at run time. A catalogue claim uses an enum.
+impl Mutations for &'static str {
+    fn id(self) -> &'static str {
+        self
+    }
+    fn from_id(id: &'static str) -> Option<Self> {
+        Some(id)
+    }
+}
+
+/// The mutation at `index` of the claim's list as the claim's own type,
+/// or why it is none of the type's.
+pub fn mutant<M: Mutations>(meta: &Meta, index: usize) -> Result<M, String> {
+    let id = meta.mutations[index].id;
+    M::from_id(id).ok_or_else(|| {
+        format!(
+            "the declared mutation `{id}` is none of the claim's mutation type {}",
+            std::any::type_name::<M>()
+        )
+    })
+}
+
+/// A claim's declared mutations: an enum with one variant per mutation,
+/// its [`Mutations`] impl, and the list `LIST` for [`Meta::mutations`],
+/// all from one list of `Variant = "id": "description"`.
+///
+/// ```
+/// cpva::mutations! {
+///     /// The slips this claim's check must reject.
+///     pub enum Mutant {
+///         FlipSign = "flip-sign": "the sign of the cross term reversed",
+///         Doubled = "doubled": "the factor 2 written twice",
+///     }
+/// }
+/// assert_eq!(Mutant::LIST[1].id, "doubled");
+/// assert_eq!(<Mutant as cpva::claim::Mutations>::from_id("flip-sign"), Some(Mutant::FlipSign));
+/// ```
+#[macro_export]
+macro_rules! mutations {
+    ($(#[$attr:meta])* $vis:vis enum $name:ident {
+        $( $(#[$vattr:meta])* $variant:ident = $id:literal : $description:literal ),* $(,)?
+    }) => {
+        $(#[$attr])*
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        $vis enum $name {
+            $( $(#[$vattr])* #[doc = $description] $variant ),*
+        }
+        impl $name {
+            /// The declared mutations, in order, for [`Meta::mutations`]($crate::claim::Meta::mutations).
+            pub const LIST: &'static [$crate::claim::Mutation] = &[
+                $( $crate::claim::Mutation { id: $id, description: $description } ),*
+            ];
+        }
+        impl $crate::claim::Mutations for $name {
+            fn id(self) -> &'static str {
+                match self {
+                    $( $name::$variant => $id ),*
+                }
+            }
+            fn from_id(id: &'static str) -> Option<Self> {
+                match id {
+                    $( $id => Some($name::$variant), )*
+                    _ => None,
+                }
+            }
+        }
+    };
 }
 
 /// What kind of slip an erratum is.
@@ -188,6 +283,15 @@ pub struct Meta {
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Undecided(pub String);
 
+/// Any error with a message leaves the case undecided with that message, so
+/// that a claim's computation propagates its errors with `?`. (`Undecided`
+/// itself has no `Display`, which keeps this apart from `From<T> for T`.)
+impl<E: fmt::Display> From<E> for Undecided {
+    fn from(e: E) -> Self {
+        Undecided(e.to_string())
+    }
+}
+
 /// The reference quantities of one case: every component is compared.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Reference {
@@ -247,6 +351,9 @@ pub trait Check: Sync {
     /// The parameters a case is drawn with.
     type Case: Clone + fmt::Debug + Serialize;
 
+    /// The claim's declared mutations (see [`mutations!`](crate::mutations)).
+    type Mutant: Mutations;
+
     /// Metadata.
     fn meta(&self) -> &Meta;
 
@@ -263,7 +370,11 @@ pub trait Check: Sync {
     fn reference(&self, case: &Self::Case) -> Result<Reference, Undecided>;
 
     /// The formula under test in the given form.
-    fn candidate(&self, case: &Self::Case, form: Form) -> Result<Candidate, Undecided>;
+    fn candidate(
+        &self,
+        case: &Self::Case,
+        form: Form<Self::Mutant>,
+    ) -> Result<Candidate, Undecided>;
 
     /// For a claim with a correction: what the correction declares the
     /// printed form gets wrong on this case (see [`Correction::difference`]),
@@ -310,6 +421,127 @@ pub trait Check: Sync {
     fn component(&self, case: &Self::Case, index: usize) -> String {
         let _ = case;
         format!("component {index}")
+    }
+}
+
+/// A numerical claim as a value: its metadata and the functions of its
+/// check, as [`exact::ExactOnly`] is for a claim checked only exactly.
+/// The framework does the rest: it draws the cases, compares, runs the
+/// controls, caches the exact check (it depends on neither seed nor case
+/// count) and knows from [`Numeric::exact`] whether there is one.
+///
+/// `C` is the case type, `M` the claim's mutations
+/// ([`mutations!`](crate::mutations)). Errors of any type with a message
+/// turn into [`Undecided`] by `?`.
+pub struct Numeric<C: 'static, M: 'static> {
+    /// Metadata.
+    pub meta: &'static Meta,
+    /// Where cases come from (a named `arb_*` strategy).
+    pub cases: fn() -> proptest::strategy::BoxedStrategy<C>,
+    /// A stored case on which the printed form fails (see
+    /// [`Check::counterexample`]).
+    pub counterexample: Option<fn() -> C>,
+    /// The independent computation.
+    pub reference: fn(&C) -> Result<Reference, Undecided>,
+    /// The formula under test in the given form.
+    pub candidate: fn(&C, Form<M>) -> Result<Candidate, Undecided>,
+    /// What the correction declares the printed form gets wrong (see
+    /// [`Check::declared`]); required with a correction.
+    pub declared: Option<DeclaredFn<C>>,
+    /// The tolerance for a case.
+    pub tolerance: fn(&C) -> Tolerance,
+    /// At most this many drawn cases (see [`Check::case_budget`]).
+    pub case_budget: Option<u32>,
+    /// The exact check, if the claim has one.
+    pub exact: Option<Exact>,
+    /// A name for a component of a case's quantities, for reports.
+    pub component: Option<fn(&C, usize) -> String>,
+}
+
+/// What a correction declares on a case ([`Numeric::declared`]).
+pub type DeclaredFn<C> = fn(&C) -> Result<Declared<f64>, Undecided>;
+
+/// A numerical claim's exact check: the function, and whether its report
+/// carries the check for every `N` and `j` ([`exact::ExactReport::general`]).
+#[derive(Clone, Copy)]
+pub struct Exact {
+    /// Runs the check (once: the framework keeps the report).
+    pub check: fn() -> exact::ExactReport,
+    /// Whether the report carries a general check.
+    pub general: bool,
+}
+
+impl Exact {
+    /// The check's report, computed on the first call and kept. Reports are
+    /// kept by the check function, so that two claims built on one check
+    /// share its report and a claim built on another never sees it.
+    pub fn report(&self) -> exact::ExactReport {
+        use std::collections::HashMap;
+        use std::sync::{Arc, Mutex, OnceLock};
+        type Cells = Mutex<HashMap<usize, Arc<OnceLock<exact::ExactReport>>>>;
+        static CELLS: OnceLock<Cells> = OnceLock::new();
+        let cell = {
+            let mut cells = CELLS
+                .get_or_init(Default::default)
+                .lock()
+                .unwrap_or_else(|poisoned| poisoned.into_inner());
+            cells.entry(self.check as usize).or_default().clone()
+        };
+        cell.get_or_init(self.check).clone()
+    }
+}
+
+impl<C, M> Check for Numeric<C, M>
+where
+    C: Clone + fmt::Debug + Serialize + Send + Sync + 'static,
+    M: Mutations,
+{
+    type Case = C;
+    type Mutant = M;
+
+    fn meta(&self) -> &Meta {
+        self.meta
+    }
+    fn cases(&self) -> proptest::strategy::BoxedStrategy<C> {
+        (self.cases)()
+    }
+    fn counterexample(&self) -> Option<C> {
+        self.counterexample.map(|f| f())
+    }
+    fn reference(&self, case: &C) -> Result<Reference, Undecided> {
+        (self.reference)(case)
+    }
+    fn candidate(&self, case: &C, form: Form<M>) -> Result<Candidate, Undecided> {
+        (self.candidate)(case, form)
+    }
+    fn declared(&self, case: &C) -> Result<Declared<f64>, Undecided> {
+        match self.declared {
+            Some(f) => f(case),
+            None => Err(Undecided(
+                "the correction declares no difference from the printed form".into(),
+            )),
+        }
+    }
+    fn tolerance(&self, case: &C) -> Tolerance {
+        (self.tolerance)(case)
+    }
+    fn case_budget(&self) -> Option<u32> {
+        self.case_budget
+    }
+    fn exact(&self) -> Option<exact::ExactReport> {
+        self.exact.map(|e| e.report())
+    }
+    fn has_exact(&self) -> bool {
+        self.exact.is_some()
+    }
+    fn has_general(&self) -> bool {
+        self.exact.is_some_and(|e| e.general)
+    }
+    fn component(&self, case: &C, index: usize) -> String {
+        match self.component {
+            Some(f) => f(case, index),
+            None => format!("component {index}"),
+        }
     }
 }
 

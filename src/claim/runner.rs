@@ -173,7 +173,7 @@ fn check_declared<C: Check + ?Sized>(
     claim: &C,
     case: &C::Case,
     reference: &super::Reference,
-    printed: &(Form, super::Candidate, super::Comparison),
+    printed: &(Form<C::Mutant>, super::Candidate, super::Comparison),
     tolerance: super::Tolerance,
 ) -> Result<DeclaredOutcome, super::Undecided> {
     let (_, printed_candidate, printed_cmp) = printed;
@@ -274,6 +274,11 @@ fn numeric<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> NumericOutcome {
         Form::Printed
     };
     let cases: Vec<(usize, C::Case)> = indexed_cases(claim, config);
+    // every declared mutation as the claim's own type (the macro that
+    // writes both makes them agree; a hand-written list may not)
+    let kinds: Result<Vec<C::Mutant>, String> = (0..meta.mutations.len())
+        .map(|m| super::mutant(meta, m))
+        .collect();
 
     let mut printed = FormTally::new();
     let mut corrected = FormTally::new();
@@ -287,9 +292,10 @@ fn numeric<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> NumericOutcome {
 
     'cases: for (index, case) in &cases {
         let outcome = (|| {
+            let kinds = kinds.clone().map_err(super::Undecided)?;
             let reference = claim.reference(case)?;
             let tolerance = claim.tolerance(case);
-            let named = |form: Form, what: &str| {
+            let named = |form: Form<C::Mutant>, what: &str| {
                 claim
                     .candidate(case, form)
                     .map_err(|e| super::Undecided(format!("{what}: {}", e.0)))
@@ -316,11 +322,10 @@ fn numeric<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> NumericOutcome {
             // a mutant that cannot be computed on this case (a wrong
             // variant may blow up) leaves the case to the verdict and
             // counts against its own control only
-            let mutants: Vec<Option<_>> = (0..meta.mutations.len())
-                .map(|m| {
-                    let cand = claim
-                        .candidate(case, Form::Mutant(meta.mutations[m].id))
-                        .ok()?;
+            let mutants: Vec<Option<_>> = kinds
+                .iter()
+                .map(|&kind| {
+                    let cand = claim.candidate(case, Form::Mutant(kind)).ok()?;
                     let cmp = compare(&reference, &cand, tolerance).ok()?;
                     Some((cand, cmp))
                 })
