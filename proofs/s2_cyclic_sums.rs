@@ -31,12 +31,6 @@ pub struct CyclicCase {
     pub i: i64,
 }
 
-/// The claim.
-pub struct CyclicSums;
-
-/// The catalogue entry.
-pub static CLAIM: CyclicSums = CyclicSums;
-
 crate::mutations! {
     /// The declared mutations.
     pub enum Mutant {
@@ -66,72 +60,77 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-impl Check for CyclicSums {
-    type Mutant = Mutant;
-    type Case = CyclicCase;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<CyclicCase> {
-        arb_n_cyclic()
-            .prop_flat_map(|n| (Just(n), arb_order_near_multiple(n)))
-            .prop_map(|(n, i)| CyclicCase { n, i })
-            .boxed()
-    }
-
-    fn counterexample(&self) -> Option<CyclicCase> {
-        Some(CyclicCase { n: 1, i: 1 })
-    }
-
-    fn reference(&self, case: &CyclicCase) -> Result<Reference, Undecided> {
-        let (c, s) = direct_cyclic_sums(case.n, case.i);
-        Ok(Reference {
-            values: vec![c, s],
-            scale: case.n as f64,
-        })
-    }
-
-    fn candidate(&self, case: &CyclicCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let n = case.n as i64;
-        let big = case.n as f64;
-        let divides = |m: i64| m.rem_euclid(n) == 0;
-        let (c, s) = match form {
-            // as printed: the first sentence at i = 1, the second where N
-            // does not divide i, the third (the cosine only) where it does
-            Form::Printed if case.i == 1 => (Some(0.0), Some(0.0)),
-            Form::Printed if divides(case.i) => (Some(big), None),
-            Form::Printed => (Some(0.0), Some(0.0)),
-            Form::Corrected => (Some(if divides(case.i) { big } else { 0.0 }), Some(0.0)),
-            Form::Mutant(Mutant::OffByOne) => {
-                (Some(if divides(case.i + 1) { big } else { 0.0 }), Some(0.0))
-            }
-            Form::Mutant(Mutant::SinForCos) => {
-                (Some(0.0), Some(if divides(case.i) { big } else { 0.0 }))
-            }
-            Form::Mutant(_) => (Some(if case.i == 0 { big } else { 0.0 }), Some(0.0)),
-        };
-        Ok(Candidate {
-            values: vec![c, s],
-            scale: big,
-        })
-    }
-
-    fn declared(&self, case: &CyclicCase) -> Result<Declared<f64>, Undecided> {
-        let first_sentence_at_one = case.n == 1 && case.i == 1;
-        Ok(Declared::Difference(vec![
-            if first_sentence_at_one { 1.0 } else { 0.0 },
-            0.0,
-        ]))
-    }
-
-    fn tolerance(&self, case: &CyclicCase) -> Tolerance {
-        Tolerance::roundoff(case.n as usize)
-    }
-
-    fn component(&self, case: &CyclicCase, index: usize) -> String {
-        let f = if index == 0 { "cos" } else { "sin" };
-        format!("sum_k {f}({} psi_k), N = {}", case.i, case.n)
-    }
+fn cases() -> BoxedStrategy<CyclicCase> {
+    arb_n_cyclic()
+        .prop_flat_map(|n| (Just(n), arb_order_near_multiple(n)))
+        .prop_map(|(n, i)| CyclicCase { n, i })
+        .boxed()
 }
+
+fn counterexample() -> Option<CyclicCase> {
+    Some(CyclicCase { n: 1, i: 1 })
+}
+
+fn reference(case: &CyclicCase) -> Result<Reference, Undecided> {
+    let (c, s) = direct_cyclic_sums(case.n, case.i);
+    Ok(Reference {
+        values: vec![c, s],
+        scale: case.n as f64,
+    })
+}
+
+fn candidate(case: &CyclicCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let n = case.n as i64;
+    let big = case.n as f64;
+    let divides = |m: i64| m.rem_euclid(n) == 0;
+    let (c, s) = match form {
+        // as printed: the first sentence at i = 1, the second where N
+        // does not divide i, the third (the cosine only) where it does
+        Form::Printed if case.i == 1 => (Some(0.0), Some(0.0)),
+        Form::Printed if divides(case.i) => (Some(big), None),
+        Form::Printed => (Some(0.0), Some(0.0)),
+        Form::Corrected => (Some(if divides(case.i) { big } else { 0.0 }), Some(0.0)),
+        Form::Mutant(Mutant::OffByOne) => {
+            (Some(if divides(case.i + 1) { big } else { 0.0 }), Some(0.0))
+        }
+        Form::Mutant(Mutant::SinForCos) => {
+            (Some(0.0), Some(if divides(case.i) { big } else { 0.0 }))
+        }
+        Form::Mutant(_) => (Some(if case.i == 0 { big } else { 0.0 }), Some(0.0)),
+    };
+    Ok(Candidate {
+        values: vec![c, s],
+        scale: big,
+    })
+}
+
+fn declared(case: &CyclicCase) -> Result<Declared<f64>, Undecided> {
+    let first_sentence_at_one = case.n == 1 && case.i == 1;
+    Ok(Declared::Difference(vec![
+        if first_sentence_at_one { 1.0 } else { 0.0 },
+        0.0,
+    ]))
+}
+
+fn tolerance(case: &CyclicCase) -> Tolerance {
+    Tolerance::roundoff(case.n as usize)
+}
+
+fn component(case: &CyclicCase, index: usize) -> String {
+    let f = if index == 0 { "cos" } else { "sin" };
+    format!("sum_k {f}({} psi_k), N = {}", case.i, case.n)
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<CyclicCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample,
+    reference,
+    candidate,
+    declared: Some(declared),
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

@@ -11,12 +11,6 @@ use crate::system::Substructures;
 use crate::system::strategy::{ReactionCase, arb_reaction_case};
 use proptest::prelude::*;
 
-/// The claim.
-pub struct Eq01;
-
-/// The catalogue entry.
-pub static CLAIM: Eq01 = Eq01;
-
 crate::mutations! {
     /// The declared mutations.
     pub enum Mutant {
@@ -40,42 +34,47 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-impl Check for Eq01 {
-    type Mutant = Mutant;
-    type Case = ReactionCase;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<ReactionCase> {
-        arb_reaction_case().boxed()
-    }
-
-    fn reference(&self, c: &ReactionCase) -> Result<Reference, Undecided> {
-        let f = Substructures::reaction_vector(c.r1, c.r2, c.psi);
-        Ok(Reference {
-            values: vec![f.x, f.y],
-            scale: c.r1.abs() + c.r2.abs(),
-        })
-    }
-
-    fn candidate(&self, c: &ReactionCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let (s, co) = c.psi.sin_cos();
-        let (r1, r2) = (c.r1, c.r2);
-        let v = match form {
-            Form::Printed | Form::Corrected => vec![r1 * co + r2 * s, r1 * s - r2 * co],
-            Form::Mutant(Mutant::R2WithRotation) => vec![r1 * co - r2 * s, r1 * s + r2 * co],
-            Form::Mutant(_) => vec![r1 * s + r2 * co, r1 * s - r2 * co],
-        };
-        Ok(Candidate::all(v, r1.abs() + r2.abs()))
-    }
-
-    fn tolerance(&self, _: &ReactionCase) -> Tolerance {
-        Tolerance::roundoff(8)
-    }
-
-    fn component(&self, _: &ReactionCase, index: usize) -> String {
-        ["F_xk", "F_yk"][index].to_string()
-    }
+fn cases() -> BoxedStrategy<ReactionCase> {
+    arb_reaction_case().boxed()
 }
+
+fn reference(c: &ReactionCase) -> Result<Reference, Undecided> {
+    let f = Substructures::reaction_vector(c.r1, c.r2, c.psi);
+    Ok(Reference {
+        values: vec![f.x, f.y],
+        scale: c.r1.abs() + c.r2.abs(),
+    })
+}
+
+fn candidate(c: &ReactionCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let (s, co) = c.psi.sin_cos();
+    let (r1, r2) = (c.r1, c.r2);
+    let v = match form {
+        Form::Printed | Form::Corrected => vec![r1 * co + r2 * s, r1 * s - r2 * co],
+        Form::Mutant(Mutant::R2WithRotation) => vec![r1 * co - r2 * s, r1 * s + r2 * co],
+        Form::Mutant(_) => vec![r1 * s + r2 * co, r1 * s - r2 * co],
+    };
+    Ok(Candidate::all(v, r1.abs() + r2.abs()))
+}
+
+fn tolerance(_: &ReactionCase) -> Tolerance {
+    Tolerance::roundoff(8)
+}
+
+fn component(_: &ReactionCase, index: usize) -> String {
+    ["F_xk", "F_yk"][index].to_string()
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<ReactionCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

@@ -118,12 +118,6 @@ fn samples(case: &FieldCase) -> usize {
     4 * (case.order() + 2)
 }
 
-/// The claim.
-pub struct Eq02;
-
-/// The catalogue entry.
-pub static CLAIM: Eq02 = Eq02;
-
 crate::mutations! {
     /// The declared mutations.
     pub enum Mutant {
@@ -147,91 +141,96 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-impl Check for Eq02 {
-    type Mutant = Mutant;
-    type Case = FieldCase;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<FieldCase> {
-        arb_field_case().boxed()
-    }
-
-    fn reference(&self, case: &FieldCase) -> Result<Reference, Undecided> {
-        let order = case.order();
-        // a grid of its own: three times as fine as the time grid
-        let g = 3 * samples(case) + 1;
-        let radial = field_coefficients(&case.radial, order, g);
-        let tangential = field_coefficients(&case.tangential, order, g);
-        let mut values = Vec::new();
-        for _k in 1..=case.n {
-            for i in 0..=order {
-                values.extend([radial[i].0, radial[i].1, tangential[i].0, tangential[i].1]);
-            }
-        }
-        Ok(Reference {
-            values,
-            scale: case.radial.bound() + case.tangential.bound(),
-        })
-    }
-
-    fn candidate(&self, case: &FieldCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let order = case.order();
-        let m = samples(case);
-        let table = AngleTable::new(m as u64);
-        let mut values = Vec::new();
-        for k in 1..=case.n {
-            let psi = TAU * f64::from(k - 1) / f64::from(case.n);
-            let spacing = Rotation2::new(psi);
-            let (mut r1, mut r2) = (Vec::with_capacity(m), Vec::with_capacity(m));
-            for sample in 0..m {
-                let rotor = Rotation2::new(case.theta + TAU * sample as f64 / m as f64);
-                let azimuth = (rotor * spacing).angle();
-                r1.push(case.radial.at(azimuth));
-                r2.push(case.tangential.at(azimuth));
-            }
-            let s1 = Spectrum::project(&r1, case.theta, order, &table).map_err(Undecided)?;
-            let s2 = Spectrum::project(&r2, case.theta, order, &table).map_err(Undecided)?;
-            for i in 0..=order {
-                let (c, s) = match form {
-                    Form::Mutant(Mutant::PhaseNotMultiplied) => {
-                        let (s, c) = psi.sin_cos();
-                        (c, s)
-                    }
-                    _ => {
-                        let r = (i as i128) * i128::from(k - 1);
-                        reduced_cos_sin(r, u64::from(case.n))
-                    }
-                };
-                // a cos + b sin (of i Omega t) = P cos[i(Omega t + phase)] + Q sin[...]
-                let to_basis = |a: f64, b: f64| match form {
-                    Form::Mutant(Mutant::LaggingPhase) => (a * c + b * s, -a * s + b * c),
-                    _ => (a * c - b * s, a * s + b * c),
-                };
-                let (p, q) = to_basis(s1.cos[i], s1.sin[i]);
-                let (ss, t) = to_basis(s2.cos[i], s2.sin[i]);
-                values.extend([p, q, ss, t]);
-            }
-        }
-        Ok(Candidate::all(
-            values,
-            case.radial.bound() + case.tangential.bound(),
-        ))
-    }
-
-    fn tolerance(&self, case: &FieldCase) -> Tolerance {
-        // a field value (d products) per sample, a projection over the
-        // samples, a rotation; or a quadrature over the finer grid
-        Tolerance::roundoff(3 * samples(case) * (case.order() + 4) + case.n as usize)
-    }
-
-    fn component(&self, case: &FieldCase, index: usize) -> String {
-        let per = 4 * (case.order() + 1);
-        let k = index / per + 1;
-        let i = (index % per) / 4;
-        let name = ["P", "Q", "S", "T"][index % 4];
-        format!("{name}_{i} seen by substructure k = {k}")
-    }
+fn cases() -> BoxedStrategy<FieldCase> {
+    arb_field_case().boxed()
 }
+
+fn reference(case: &FieldCase) -> Result<Reference, Undecided> {
+    let order = case.order();
+    // a grid of its own: three times as fine as the time grid
+    let g = 3 * samples(case) + 1;
+    let radial = field_coefficients(&case.radial, order, g);
+    let tangential = field_coefficients(&case.tangential, order, g);
+    let mut values = Vec::new();
+    for _k in 1..=case.n {
+        for i in 0..=order {
+            values.extend([radial[i].0, radial[i].1, tangential[i].0, tangential[i].1]);
+        }
+    }
+    Ok(Reference {
+        values,
+        scale: case.radial.bound() + case.tangential.bound(),
+    })
+}
+
+fn candidate(case: &FieldCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let order = case.order();
+    let m = samples(case);
+    let table = AngleTable::new(m as u64);
+    let mut values = Vec::new();
+    for k in 1..=case.n {
+        let psi = TAU * f64::from(k - 1) / f64::from(case.n);
+        let spacing = Rotation2::new(psi);
+        let (mut r1, mut r2) = (Vec::with_capacity(m), Vec::with_capacity(m));
+        for sample in 0..m {
+            let rotor = Rotation2::new(case.theta + TAU * sample as f64 / m as f64);
+            let azimuth = (rotor * spacing).angle();
+            r1.push(case.radial.at(azimuth));
+            r2.push(case.tangential.at(azimuth));
+        }
+        let s1 = Spectrum::project(&r1, case.theta, order, &table)?;
+        let s2 = Spectrum::project(&r2, case.theta, order, &table)?;
+        for i in 0..=order {
+            let (c, s) = match form {
+                Form::Mutant(Mutant::PhaseNotMultiplied) => {
+                    let (s, c) = psi.sin_cos();
+                    (c, s)
+                }
+                _ => {
+                    let r = (i as i128) * i128::from(k - 1);
+                    reduced_cos_sin(r, u64::from(case.n))
+                }
+            };
+            // a cos + b sin (of i Omega t) = P cos[i(Omega t + phase)] + Q sin[...]
+            let to_basis = |a: f64, b: f64| match form {
+                Form::Mutant(Mutant::LaggingPhase) => (a * c + b * s, -a * s + b * c),
+                _ => (a * c - b * s, a * s + b * c),
+            };
+            let (p, q) = to_basis(s1.cos[i], s1.sin[i]);
+            let (ss, t) = to_basis(s2.cos[i], s2.sin[i]);
+            values.extend([p, q, ss, t]);
+        }
+    }
+    Ok(Candidate::all(
+        values,
+        case.radial.bound() + case.tangential.bound(),
+    ))
+}
+
+fn tolerance(case: &FieldCase) -> Tolerance {
+    // a field value (d products) per sample, a projection over the
+    // samples, a rotation; or a quadrature over the finer grid
+    Tolerance::roundoff(3 * samples(case) * (case.order() + 4) + case.n as usize)
+}
+
+fn component(case: &FieldCase, index: usize) -> String {
+    let per = 4 * (case.order() + 1);
+    let k = index / per + 1;
+    let i = (index % per) / 4;
+    let name = ["P", "Q", "S", "T"][index % 4];
+    format!("{name}_{i} seen by substructure k = {k}")
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<FieldCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

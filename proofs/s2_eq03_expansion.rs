@@ -19,12 +19,6 @@ use crate::system::exact::loads::{coefficients, freq, loads, psi, reaction, thet
 use crate::system::strategy::{LoadCase, arb_load_case};
 use proptest::prelude::*;
 
-/// The claim.
-pub struct Eq03;
-
-/// The catalogue entry.
-pub static CLAIM: Eq03 = Eq03;
-
 crate::mutations! {
     /// The declared mutations.
     pub enum Mutant {
@@ -92,190 +86,192 @@ fn last_line_term(
         + ((q - ss) * ci + fourth) * s(down))
 }
 
-impl Check for Eq03 {
-    type Mutant = Mutant;
-    type Case = LoadCase;
+fn cases() -> BoxedStrategy<LoadCase> {
+    arb_load_case().boxed()
+}
 
-    fn meta(&self) -> &Meta {
-        &META
-    }
+fn counterexample() -> Option<LoadCase> {
+    Some(LoadCase::sparse(1, &[('p', 0, 1.0), ('p', 2, 0.5)]))
+}
 
-    fn cases(&self) -> BoxedStrategy<LoadCase> {
-        arb_load_case().boxed()
-    }
-
-    fn counterexample(&self) -> Option<LoadCase> {
-        Some(LoadCase::sparse(1, &[('p', 0, 1.0), ('p', 2, 0.5)]))
-    }
-
-    /// Components: `[constant, cyclic term i = 1..=I, free-angle term
-    /// i = 1..=I, total]`.
-    fn reference(&self, case: &LoadCase) -> Result<Reference, Undecided> {
-        let l = &case.loads;
-        let n = u64::from(l.n);
-        let order = l.truncation();
-        // the four products of Eqs. (1a) and (2) for harmonic i, given
-        // (cos psi, sin psi) and (cos, sin) of the angle i (theta + psi)
-        let product_terms = |i: usize, (cp, sp): (f64, f64), (ca, sa): (f64, f64)| {
-            let (p, q, s, t) = l.coefficients(i as i64);
-            p * ca * cp + q * sa * cp + s * ca * sp + t * sa * sp
-        };
-        let mut constant = 0.0;
-        let mut total = 0.0;
-        let mut cyclic = vec![0.0; order];
-        for k in 1..=l.n {
-            let psi_cs = reduced_cos_sin(i128::from(k - 1), n);
-            constant += l.p[0] * psi_cs.0 + l.s[0] * psi_cs.1;
-            for (slot, i) in cyclic.iter_mut().zip(1..=order) {
-                let (cr, sr) = reduced_cos_sin((i as i128) * i128::from(k - 1), n);
-                let (st, ct) = ((i as f64) * case.theta).sin_cos();
-                // the angle i (theta + psi_k), composed from its reduced parts
-                let angle = (ct * cr - st * sr, st * cr + ct * sr);
-                *slot += product_terms(i, psi_cs, angle);
-            }
-            let (r1, r2) = l.load(case.theta + l.psi(k));
-            total += crate::system::Substructures::reaction_vector(r1, r2, l.psi(k)).x;
+/// Components: `[constant, cyclic term i = 1..=I, free-angle term
+/// i = 1..=I, total]`.
+fn reference(case: &LoadCase) -> Result<Reference, Undecided> {
+    let l = &case.loads;
+    let n = u64::from(l.n);
+    let order = l.truncation();
+    // the four products of Eqs. (1a) and (2) for harmonic i, given
+    // (cos psi, sin psi) and (cos, sin) of the angle i (theta + psi)
+    let product_terms = |i: usize, (cp, sp): (f64, f64), (ca, sa): (f64, f64)| {
+        let (p, q, s, t) = l.coefficients(i as i64);
+        p * ca * cp + q * sa * cp + s * ca * sp + t * sa * sp
+    };
+    let mut constant = 0.0;
+    let mut total = 0.0;
+    let mut cyclic = vec![0.0; order];
+    for k in 1..=l.n {
+        let psi_cs = reduced_cos_sin(i128::from(k - 1), n);
+        constant += l.p[0] * psi_cs.0 + l.s[0] * psi_cs.1;
+        for (slot, i) in cyclic.iter_mut().zip(1..=order) {
+            let (cr, sr) = reduced_cos_sin((i as i128) * i128::from(k - 1), n);
+            let (st, ct) = ((i as f64) * case.theta).sin_cos();
+            // the angle i (theta + psi_k), composed from its reduced parts
+            let angle = (ct * cr - st * sr, st * cr + ct * sr);
+            *slot += product_terms(i, psi_cs, angle);
         }
-        let free: Vec<f64> = (1..=order)
-            .map(|i| {
-                let (sa, ca) = ((i as f64) * (case.theta + case.psi_free)).sin_cos();
-                let (s, c) = case.psi_free.sin_cos();
-                product_terms(i, (c, s), (ca, sa))
-            })
-            .collect();
-        let mut values = vec![constant];
-        values.extend(cyclic);
-        values.extend(free);
-        values.push(total);
-        Ok(Reference {
-            values,
-            scale: l.force_scale(),
+        let (r1, r2) = l.load(case.theta + l.psi(k));
+        total += crate::system::Substructures::reaction_vector(r1, r2, l.psi(k)).x;
+    }
+    let free: Vec<f64> = (1..=order)
+        .map(|i| {
+            let (sa, ca) = ((i as f64) * (case.theta + case.psi_free)).sin_cos();
+            let (s, c) = case.psi_free.sin_cos();
+            product_terms(i, (c, s), (ca, sa))
         })
-    }
+        .collect();
+    let mut values = vec![constant];
+    values.extend(cyclic);
+    values.extend(free);
+    values.push(total);
+    Ok(Reference {
+        values,
+        scale: l.force_scale(),
+    })
+}
 
-    fn candidate(&self, case: &LoadCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let l = &case.loads;
-        let n = u64::from(l.n);
-        let order = l.truncation();
-        let cyc_c = |m: i64| direct_cyclic_sums(n, m).0;
-        let cyc_s = |m: i64| direct_cyclic_sums(n, m).1;
-        let free_c = |m: i64| ((m as f64) * case.psi_free).cos();
-        let free_s = |m: i64| ((m as f64) * case.psi_free).sin();
-        let constant = match form {
-            Form::Printed => 0.0,
-            _ => {
-                if l.n == 1 {
-                    l.p[0]
-                } else {
-                    0.0
-                }
+fn candidate(case: &LoadCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let l = &case.loads;
+    let n = u64::from(l.n);
+    let order = l.truncation();
+    let cyc_c = |m: i64| direct_cyclic_sums(n, m).0;
+    let cyc_s = |m: i64| direct_cyclic_sums(n, m).1;
+    let free_c = |m: i64| ((m as f64) * case.psi_free).cos();
+    let free_s = |m: i64| ((m as f64) * case.psi_free).sin();
+    let constant = match form {
+        Form::Printed => 0.0,
+        _ => {
+            if l.n == 1 {
+                l.p[0]
+            } else {
+                0.0
             }
-        };
-        let cyclic: Vec<f64> = (1..=order)
-            .map(|i| last_line_term(case, i, form, &cyc_c, &cyc_s))
-            .collect();
-        let free: Vec<f64> = (1..=order)
-            .map(|i| last_line_term(case, i, form, &free_c, &free_s))
-            .collect();
-        let total = constant + cyclic.iter().sum::<f64>();
-        let mut values = vec![constant];
-        values.extend(cyclic);
-        values.extend(free);
-        values.push(total);
-        Ok(Candidate::all(values, l.force_scale()))
-    }
+        }
+    };
+    let cyclic: Vec<f64> = (1..=order)
+        .map(|i| last_line_term(case, i, form, &cyc_c, &cyc_s))
+        .collect();
+    let free: Vec<f64> = (1..=order)
+        .map(|i| last_line_term(case, i, form, &free_c, &free_s))
+        .collect();
+    let total = constant + cyclic.iter().sum::<f64>();
+    let mut values = vec![constant];
+    values.extend(cyclic);
+    values.extend(free);
+    values.push(total);
+    Ok(Candidate::all(values, l.force_scale()))
+}
 
-    fn declared(&self, case: &LoadCase) -> Result<Declared<f64>, Undecided> {
-        let l = &case.loads;
-        let steady = if l.n == 1 { l.p[0] } else { 0.0 };
-        let mut d = vec![steady];
-        d.extend(std::iter::repeat_n(0.0, 2 * l.truncation()));
-        d.push(steady);
-        Ok(Declared::Difference(d))
-    }
+fn declared(case: &LoadCase) -> Result<Declared<f64>, Undecided> {
+    let l = &case.loads;
+    let steady = if l.n == 1 { l.p[0] } else { 0.0 };
+    let mut d = vec![steady];
+    d.extend(std::iter::repeat_n(0.0, 2 * l.truncation()));
+    d.push(steady);
+    Ok(Declared::Difference(d))
+}
 
-    fn has_exact(&self) -> bool {
-        true
-    }
-
-    fn exact(&self) -> Option<ExactReport> {
-        // computed once: it depends on neither seed nor case count
-        static CELL: std::sync::OnceLock<Option<ExactReport>> = std::sync::OnceLock::new();
-        CELL.get_or_init(|| {
-            let instances: Vec<u64> = (1..=32).collect();
-            Some(exact::judge(
-                &META,
-                "F_xk of Eqs. (1)-(2) expanded exactly against the last line of Eq. (3) at a free angle psi, and both summed over k by the cyclic-sum rule; N = 1..=32, I = 3N + 2",
-                &instances,
-                |n| format!("N = {n}"),
-                |&n, record| {
-                    let truncation = 3 * n as i64 + 2;
-                    let (r1, r2) = loads(truncation);
-                    let (fx, _) = reaction(&r1, &r2);
-                    let (p0, _, s0, _) = coefficients(0, truncation);
-                    let constant = &Trig::cos(Freq::of(psi(), 1)).scale(&p0)
-                        + &Trig::sin(Freq::of(psi(), 1)).scale(&s0);
-                    let harmonic_part = &fx - &constant;
-                    let mut derivation = crate::algebra::derivation::Derivation::new("eq03");
-                    if record {
-                        derivation.certified(
-                        format!("F_xk = R_1k cos psi + R_2k sin psi, I = {truncation}, expanded ({} terms); the constant terms P_0 cos psi + S_0 sin psi set apart", fx.len()),
-                        crate::algebra::derivation::abbreviate(&harmonic_part.latex()),
-                        vec![
-                            Certificate::Given(vec![r1.clone(), r2.clone()]),
-                            Certificate::Products {
-                                took: vec![
-                                    (r1.clone(), Trig::cos(Freq::of(psi(), 1))),
-                                    (r2.clone(), Trig::sin(Freq::of(psi(), 1))),
-                                ],
-                                gave: fx.clone(),
-                            },
+/// The exact check (the framework computes it once: it depends on
+/// neither seed nor case count).
+fn exact() -> ExactReport {
+    let instances: Vec<u64> = (1..=32).collect();
+    exact::judge(
+        &META,
+        "F_xk of Eqs. (1)-(2) expanded exactly against the last line of Eq. (3) at a free angle psi, and both summed over k by the cyclic-sum rule; N = 1..=32, I = 3N + 2",
+        &instances,
+        |n| format!("N = {n}"),
+        |&n, record| {
+            let truncation = 3 * n as i64 + 2;
+            let (r1, r2) = loads(truncation);
+            let (fx, _) = reaction(&r1, &r2);
+            let (p0, _, s0, _) = coefficients(0, truncation);
+            let constant = &Trig::cos(Freq::of(psi(), 1)).scale(&p0)
+                + &Trig::sin(Freq::of(psi(), 1)).scale(&s0);
+            let harmonic_part = &fx - &constant;
+            let mut derivation = crate::algebra::derivation::Derivation::new("eq03");
+            if record {
+                derivation.certified(
+                format!("F_xk = R_1k cos psi + R_2k sin psi, I = {truncation}, expanded ({} terms); the constant terms P_0 cos psi + S_0 sin psi set apart", fx.len()),
+                crate::algebra::derivation::abbreviate(&harmonic_part.latex()),
+                vec![
+                    Certificate::Given(vec![r1.clone(), r2.clone()]),
+                    Certificate::Products {
+                        took: vec![
+                            (r1.clone(), Trig::cos(Freq::of(psi(), 1))),
+                            (r2.clone(), Trig::sin(Freq::of(psi(), 1))),
                         ],
-                    );
-                    }
-                    let total = crate::system::exact::loads::cyclic_sum_recorded(&fx, n, &mut derivation, record);
-                    Ok(Derived {
-                        parts: vec![harmonic_part, total],
-                        derivation,
-                    })
-                },
-                |&n, form| {
-                    let truncation = 3 * n as i64 + 2;
-                    let per_k = last_line_symbolic(truncation, form);
-                    let (mut total, _) = per_k.cyclic_sum(psi(), n);
-                    if form != Form::Printed && n == 1 {
-                        total = &total + &Trig::constant(coefficients(0, truncation).0);
-                    }
-                    Ok(vec![Some(per_k), Some(total)])
-                },
-                |&n| {
-                    // delta_{N1} P_0 in the total, nothing at the free angle
-                    let steady = if n == 1 {
-                        Trig::constant(coefficients(0, 3 * n as i64 + 2).0)
-                    } else {
-                        Trig::zero()
-                    };
-                    Ok(Declared::Difference(vec![Trig::zero(), steady]))
-                },
-            ))
-        })
-        .clone()
-    }
+                        gave: fx.clone(),
+                    },
+                ],
+            );
+            }
+            let total =
+                crate::system::exact::loads::cyclic_sum_recorded(&fx, n, &mut derivation, record);
+            Ok(Derived {
+                parts: vec![harmonic_part, total],
+                derivation,
+            })
+        },
+        |&n, form| {
+            let truncation = 3 * n as i64 + 2;
+            let per_k = last_line_symbolic(truncation, form);
+            let (mut total, _) = per_k.cyclic_sum(psi(), n);
+            if form != Form::Printed && n == 1 {
+                total = &total + &Trig::constant(coefficients(0, truncation).0);
+            }
+            Ok(vec![Some(per_k), Some(total)])
+        },
+        |&n| {
+            // delta_{N1} P_0 in the total, nothing at the free angle
+            let steady = if n == 1 {
+                Trig::constant(coefficients(0, 3 * n as i64 + 2).0)
+            } else {
+                Trig::zero()
+            };
+            Ok(Declared::Difference(vec![Trig::zero(), steady]))
+        },
+    )
+}
 
-    fn tolerance(&self, case: &LoadCase) -> Tolerance {
-        load_tolerance(case)
-    }
+fn tolerance(case: &LoadCase) -> Tolerance {
+    load_tolerance(case)
+}
 
-    fn component(&self, case: &LoadCase, index: usize) -> String {
-        let order = case.loads.truncation();
-        match index {
-            0 => "constant terms (P_0, S_0)".to_string(),
-            i if i <= order => format!("harmonic i = {i}, cyclic angles"),
-            i if i <= 2 * order => format!("harmonic i = {}, free angle", i - order),
-            _ => "F_x in total".to_string(),
-        }
+fn component(case: &LoadCase, index: usize) -> String {
+    let order = case.loads.truncation();
+    match index {
+        0 => "constant terms (P_0, S_0)".to_string(),
+        i if i <= order => format!("harmonic i = {i}, cyclic angles"),
+        i if i <= 2 * order => format!("harmonic i = {}, free angle", i - order),
+        _ => "F_x in total".to_string(),
     }
 }
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<LoadCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample,
+    reference,
+    candidate,
+    declared: Some(declared),
+    tolerance,
+    case_budget: None,
+    exact: Some(Exact {
+        check: exact,
+        general: false,
+    }),
+    component: Some(component),
+};
 
 /// The last line of Eq. (3) for one substructure at a free angle `psi`
 /// (before the sum over `k`), harmonics `1..=truncation`, in exact algebra.

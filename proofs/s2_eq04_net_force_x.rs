@@ -25,12 +25,6 @@ use crate::system::exact::loads::{Net, coefficient, coefficients, half, harmonic
 use crate::system::strategy::{LoadCase, arb_load_case};
 use proptest::prelude::*;
 
-/// The claim.
-pub struct Eq04;
-
-/// The catalogue entry.
-pub static CLAIM: Eq04 = Eq04;
-
 crate::mutations! {
     /// The declared mutations.
     pub enum Mutant {
@@ -62,83 +56,80 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-impl Check for Eq04 {
-    type Mutant = Mutant;
-    type Case = LoadCase;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<LoadCase> {
-        arb_load_case().boxed()
-    }
-
-    fn counterexample(&self) -> Option<LoadCase> {
-        Some(LoadCase::sparse(3, &[('p', 1, 1.0), ('t', 2, 0.5)]))
-    }
-
-    fn reference(&self, case: &LoadCase) -> Result<Reference, Undecided> {
-        let net = net_loads(case)?;
-        Ok(Reference {
-            values: net.fx.interleaved(),
-            scale: net.force_scale,
-        })
-    }
-
-    fn candidate(&self, case: &LoadCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let l = &case.loads;
-        Ok(Candidate::all(
-            spectrum(l, form).interleaved(),
-            l.force_scale(),
-        ))
-    }
-
-    fn declared(&self, case: &LoadCase) -> Result<Declared<f64>, Undecided> {
-        let l = &case.loads;
-        let half = f64::from(l.n) / 2.0;
-        let (p1, q1, s1, t1) = l.coefficients(1);
-        let mut d = crate::numeric::Spectrum::zeros(l.truncation() + 1);
-        d.add(1, half * (p1 + t1), half * (q1 - s1));
-        if l.n == 1 {
-            d.add(0, l.p[0] / 2.0, 0.0);
-        }
-        Ok(Declared::Difference(d.interleaved()))
-    }
-
-    fn has_exact(&self) -> bool {
-        true
-    }
-
-    fn has_general(&self) -> bool {
-        true
-    }
-
-    fn exact(&self) -> Option<ExactReport> {
-        // computed once: it depends on neither seed nor case count
-        static CELL: std::sync::OnceLock<Option<ExactReport>> = std::sync::OnceLock::new();
-        CELL.get_or_init(|| {
-            let mut r = exact_closed_form(&META, Net::Fx, symbolic, Some(declared));
-            r.general = Some(Box::new(general_check(
-                &META,
-                Net::Fx,
-                general,
-                symbolic,
-                Some(general_declared),
-            )));
-            Some(r)
-        })
-        .clone()
-    }
-
-    fn tolerance(&self, case: &LoadCase) -> Tolerance {
-        load_tolerance(case)
-    }
-
-    fn component(&self, _: &LoadCase, index: usize) -> String {
-        spectrum_component("F_x", index)
-    }
+fn cases() -> BoxedStrategy<LoadCase> {
+    arb_load_case().boxed()
 }
+
+fn counterexample() -> Option<LoadCase> {
+    Some(LoadCase::sparse(3, &[('p', 1, 1.0), ('t', 2, 0.5)]))
+}
+
+fn reference(case: &LoadCase) -> Result<Reference, Undecided> {
+    let net = net_loads(case)?;
+    Ok(Reference {
+        values: net.fx.interleaved(),
+        scale: net.force_scale,
+    })
+}
+
+fn candidate(case: &LoadCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let l = &case.loads;
+    Ok(Candidate::all(
+        spectrum(l, form).interleaved(),
+        l.force_scale(),
+    ))
+}
+
+fn case_declared(case: &LoadCase) -> Result<Declared<f64>, Undecided> {
+    let l = &case.loads;
+    let half = f64::from(l.n) / 2.0;
+    let (p1, q1, s1, t1) = l.coefficients(1);
+    let mut d = crate::numeric::Spectrum::zeros(l.truncation() + 1);
+    d.add(1, half * (p1 + t1), half * (q1 - s1));
+    if l.n == 1 {
+        d.add(0, l.p[0] / 2.0, 0.0);
+    }
+    Ok(Declared::Difference(d.interleaved()))
+}
+
+/// The exact check (the framework computes it once: it depends on
+/// neither seed nor case count).
+fn exact() -> ExactReport {
+    let mut r = exact_closed_form(&META, Net::Fx, symbolic, Some(declared));
+    r.general = Some(Box::new(general_check(
+        &META,
+        Net::Fx,
+        general,
+        symbolic,
+        Some(general_declared),
+    )));
+    r
+}
+
+fn tolerance(case: &LoadCase) -> Tolerance {
+    load_tolerance(case)
+}
+
+fn component(_: &LoadCase, index: usize) -> String {
+    spectrum_component("F_x", index)
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<LoadCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample,
+    reference,
+    candidate,
+    declared: Some(case_declared),
+    tolerance,
+    case_budget: None,
+    exact: Some(Exact {
+        check: exact,
+        general: true,
+    }),
+    component: Some(component),
+};
 
 /// The spectrum of `F_x` by Eq. (4) in the given form (the book's figure
 /// draws the printed one).

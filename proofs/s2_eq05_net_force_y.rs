@@ -27,12 +27,6 @@ use crate::system::exact::loads::{Net, coefficient, coefficients, half, harmonic
 use crate::system::strategy::{LoadCase, arb_load_case};
 use proptest::prelude::*;
 
-/// The claim.
-pub struct Eq05;
-
-/// The catalogue entry.
-pub static CLAIM: Eq05 = Eq05;
-
 crate::mutations! {
     /// The declared mutations.
     pub enum Mutant {
@@ -64,93 +58,90 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-impl Check for Eq05 {
-    type Mutant = Mutant;
-    type Case = LoadCase;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<LoadCase> {
-        arb_load_case().boxed()
-    }
-
-    fn counterexample(&self) -> Option<LoadCase> {
-        Some(LoadCase::sparse(3, &[('p', 1, 1.0), ('t', 2, 0.5)]))
-    }
-
-    fn reference(&self, case: &LoadCase) -> Result<Reference, Undecided> {
-        let net = net_loads(case)?;
-        Ok(Reference {
-            values: net.fy.interleaved(),
-            scale: net.force_scale,
-        })
-    }
-
-    fn candidate(&self, case: &LoadCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let l = &case.loads;
-        let (settings, minus, plus) = settings(l.n, form);
-        // the printed signs are - (Q + S) cos and - (P + T) sin
-        let (minus_cos, plus_sin) = (-minus, -plus);
-        // (coefficient of cos, coefficient of sin)
-        let mut spectrum = closed_form_spectrum(
-            l,
-            settings,
-            |(p, q, s, t)| (minus_cos * (q + s), p - t),
-            |(p, q, s, t)| (q - s, plus_sin * (p + t)),
-        );
-        if form != Form::Printed && l.n == 1 {
-            spectrum.add(0, -l.s[0], 0.0);
-        }
-        Ok(Candidate::all(spectrum.interleaved(), l.force_scale()))
-    }
-
-    fn declared(&self, case: &LoadCase) -> Result<Declared<f64>, Undecided> {
-        let l = &case.loads;
-        let half = f64::from(l.n) / 2.0;
-        let (p1, q1, s1, t1) = l.coefficients(1);
-        let mut d = crate::numeric::Spectrum::zeros(l.truncation() + 1);
-        d.add(1, half * (q1 - s1), -half * (p1 + t1));
-        if l.n == 1 {
-            d.add(0, -l.s[0] / 2.0, 0.0);
-        }
-        Ok(Declared::Difference(d.interleaved()))
-    }
-
-    fn has_exact(&self) -> bool {
-        true
-    }
-
-    fn has_general(&self) -> bool {
-        true
-    }
-
-    fn exact(&self) -> Option<ExactReport> {
-        // computed once: it depends on neither seed nor case count
-        static CELL: std::sync::OnceLock<Option<ExactReport>> = std::sync::OnceLock::new();
-        CELL.get_or_init(|| {
-            let mut r = exact_closed_form(&META, Net::Fy, symbolic, Some(declared));
-            r.general = Some(Box::new(general_check(
-                &META,
-                Net::Fy,
-                general,
-                symbolic,
-                Some(general_declared),
-            )));
-            Some(r)
-        })
-        .clone()
-    }
-
-    fn tolerance(&self, case: &LoadCase) -> Tolerance {
-        load_tolerance(case)
-    }
-
-    fn component(&self, _: &LoadCase, index: usize) -> String {
-        spectrum_component("F_y", index)
-    }
+fn cases() -> BoxedStrategy<LoadCase> {
+    arb_load_case().boxed()
 }
+
+fn counterexample() -> Option<LoadCase> {
+    Some(LoadCase::sparse(3, &[('p', 1, 1.0), ('t', 2, 0.5)]))
+}
+
+fn reference(case: &LoadCase) -> Result<Reference, Undecided> {
+    let net = net_loads(case)?;
+    Ok(Reference {
+        values: net.fy.interleaved(),
+        scale: net.force_scale,
+    })
+}
+
+fn candidate(case: &LoadCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let l = &case.loads;
+    let (settings, minus, plus) = settings(l.n, form);
+    // the printed signs are - (Q + S) cos and - (P + T) sin
+    let (minus_cos, plus_sin) = (-minus, -plus);
+    // (coefficient of cos, coefficient of sin)
+    let mut spectrum = closed_form_spectrum(
+        l,
+        settings,
+        |(p, q, s, t)| (minus_cos * (q + s), p - t),
+        |(p, q, s, t)| (q - s, plus_sin * (p + t)),
+    );
+    if form != Form::Printed && l.n == 1 {
+        spectrum.add(0, -l.s[0], 0.0);
+    }
+    Ok(Candidate::all(spectrum.interleaved(), l.force_scale()))
+}
+
+fn case_declared(case: &LoadCase) -> Result<Declared<f64>, Undecided> {
+    let l = &case.loads;
+    let half = f64::from(l.n) / 2.0;
+    let (p1, q1, s1, t1) = l.coefficients(1);
+    let mut d = crate::numeric::Spectrum::zeros(l.truncation() + 1);
+    d.add(1, half * (q1 - s1), -half * (p1 + t1));
+    if l.n == 1 {
+        d.add(0, -l.s[0] / 2.0, 0.0);
+    }
+    Ok(Declared::Difference(d.interleaved()))
+}
+
+/// The exact check (the framework computes it once: it depends on
+/// neither seed nor case count).
+fn exact() -> ExactReport {
+    let mut r = exact_closed_form(&META, Net::Fy, symbolic, Some(declared));
+    r.general = Some(Box::new(general_check(
+        &META,
+        Net::Fy,
+        general,
+        symbolic,
+        Some(general_declared),
+    )));
+    r
+}
+
+fn tolerance(case: &LoadCase) -> Tolerance {
+    load_tolerance(case)
+}
+
+fn component(_: &LoadCase, index: usize) -> String {
+    spectrum_component("F_y", index)
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<LoadCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample,
+    reference,
+    candidate,
+    declared: Some(case_declared),
+    tolerance,
+    case_budget: None,
+    exact: Some(Exact {
+        check: exact,
+        general: true,
+    }),
+    component: Some(component),
+};
 
 /// The truncation of the exact check: `I = 3N + 2`.
 pub fn truncation(n: u64) -> i64 {

@@ -17,12 +17,6 @@ use crate::system::exact::loads::{coefficients, freq, loads, psi, theta};
 use crate::system::strategy::{LoadCase, arb_load_case};
 use proptest::prelude::*;
 
-/// The claim.
-pub struct Eq06;
-
-/// The catalogue entry.
-pub static CLAIM: Eq06 = Eq06;
-
 crate::mutations! {
     /// The declared mutations.
     pub enum Mutant {
@@ -72,135 +66,141 @@ fn last_line_term(
     sign * case.loads.radius * (first * c(i as i64) + second * s(i as i64))
 }
 
-impl Check for Eq06 {
-    type Mutant = Mutant;
-    type Case = LoadCase;
+fn cases() -> BoxedStrategy<LoadCase> {
+    arb_load_case().boxed()
+}
 
-    fn meta(&self) -> &Meta {
-        &META
+/// Components: `[cyclic term i = 1..=I, free-angle term i = 1..=I,
+/// total]`.
+fn reference(case: &LoadCase) -> Result<Reference, Undecided> {
+    let l = &case.loads;
+    let n = u64::from(l.n);
+    let order = l.truncation();
+    let term = |i: usize, (ca, sa): (f64, f64)| {
+        let (_, _, s, t) = l.coefficients(i as i64);
+        -l.radius * (s * ca + t * sa)
+    };
+    let mut cyclic = vec![0.0; order];
+    let mut total = 0.0;
+    for k in 1..=l.n {
+        for (slot, i) in cyclic.iter_mut().zip(1..=order) {
+            let (cr, sr) = reduced_cos_sin((i as i128) * i128::from(k - 1), n);
+            let (st, ct) = ((i as f64) * case.theta).sin_cos();
+            *slot += term(i, (ct * cr - st * sr, st * cr + ct * sr));
+        }
+        total += -l.radius * l.load(case.theta + l.psi(k)).1;
     }
+    let mut values = cyclic;
+    values.extend((1..=order).map(|i| {
+        let (sa, ca) = ((i as f64) * (case.theta + case.psi_free)).sin_cos();
+        term(i, (ca, sa))
+    }));
+    values.push(total);
+    Ok(Reference {
+        values,
+        scale: l.radius * l.force_scale(),
+    })
+}
 
-    fn cases(&self) -> BoxedStrategy<LoadCase> {
-        arb_load_case().boxed()
-    }
+fn candidate(case: &LoadCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let l = &case.loads;
+    let n = u64::from(l.n);
+    let order = l.truncation();
+    let cyc_c = |m: i64| direct_cyclic_sums(n, m).0;
+    let cyc_s = |m: i64| direct_cyclic_sums(n, m).1;
+    let free_c = |m: i64| ((m as f64) * case.psi_free).cos();
+    let free_s = |m: i64| ((m as f64) * case.psi_free).sin();
+    let cyclic: Vec<f64> = (1..=order)
+        .map(|i| last_line_term(case, i, form, &cyc_c, &cyc_s))
+        .collect();
+    let sign = if form == Form::Mutant(Mutant::NoMinus) {
+        1.0
+    } else {
+        -1.0
+    };
+    let total = sign * f64::from(l.n) * l.radius * l.s[0] + cyclic.iter().sum::<f64>();
+    let mut values = cyclic;
+    values.extend((1..=order).map(|i| last_line_term(case, i, form, &free_c, &free_s)));
+    values.push(total);
+    Ok(Candidate::all(values, l.radius * l.force_scale()))
+}
 
-    /// Components: `[cyclic term i = 1..=I, free-angle term i = 1..=I,
-    /// total]`.
-    fn reference(&self, case: &LoadCase) -> Result<Reference, Undecided> {
-        let l = &case.loads;
-        let n = u64::from(l.n);
-        let order = l.truncation();
-        let term = |i: usize, (ca, sa): (f64, f64)| {
-            let (_, _, s, t) = l.coefficients(i as i64);
-            -l.radius * (s * ca + t * sa)
-        };
-        let mut cyclic = vec![0.0; order];
-        let mut total = 0.0;
-        for k in 1..=l.n {
-            for (slot, i) in cyclic.iter_mut().zip(1..=order) {
-                let (cr, sr) = reduced_cos_sin((i as i128) * i128::from(k - 1), n);
-                let (st, ct) = ((i as f64) * case.theta).sin_cos();
-                *slot += term(i, (ct * cr - st * sr, st * cr + ct * sr));
+/// The exact check (the framework computes it once: it depends on
+/// neither seed nor case count).
+fn exact() -> ExactReport {
+    let instances: Vec<u64> = (1..=32).collect();
+    exact::judge(
+        &META,
+        "-L R_2k of Eq. (2) expanded exactly against the last line of Eq. (6) at a free angle psi, and both summed over k by the cyclic-sum rule; N = 1..=32, I = 3N + 2",
+        &instances,
+        |n| format!("N = {n}"),
+        |&n, record| {
+            let truncation = 3 * n as i64 + 2;
+            let (_, r2) = loads(truncation);
+            let per_k = r2.scale(&Poly::sym("L")).scale(&Poly::int(-1));
+            let mut derivation = crate::algebra::derivation::Derivation::new("eq06");
+            if record {
+                derivation.certified(
+                    format!("-L R_2k, I = {truncation} ({} terms)", per_k.len()),
+                    crate::algebra::derivation::abbreviate(&per_k.latex()),
+                    vec![
+                        Certificate::Given(vec![r2.clone()]),
+                        Certificate::Products {
+                            took: vec![(r2.clone(), Trig::constant(-&Poly::sym("L")))],
+                            gave: per_k.clone(),
+                        },
+                    ],
+                );
             }
-            total += -l.radius * l.load(case.theta + l.psi(k)).1;
-        }
-        let mut values = cyclic;
-        values.extend((1..=order).map(|i| {
-            let (sa, ca) = ((i as f64) * (case.theta + case.psi_free)).sin_cos();
-            term(i, (ca, sa))
-        }));
-        values.push(total);
-        Ok(Reference {
-            values,
-            scale: l.radius * l.force_scale(),
-        })
-    }
+            let total = crate::system::exact::loads::cyclic_sum_recorded(
+                &per_k,
+                n,
+                &mut derivation,
+                record,
+            );
+            Ok(Derived {
+                parts: vec![per_k, total],
+                derivation,
+            })
+        },
+        |&n, form| {
+            let per_k = last_line_symbolic(3 * n as i64 + 2, form);
+            let (total, _) = per_k.cyclic_sum(psi(), n);
+            Ok(vec![Some(per_k), Some(total)])
+        },
+        exact::undeclared,
+    )
+}
 
-    fn candidate(&self, case: &LoadCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let l = &case.loads;
-        let n = u64::from(l.n);
-        let order = l.truncation();
-        let cyc_c = |m: i64| direct_cyclic_sums(n, m).0;
-        let cyc_s = |m: i64| direct_cyclic_sums(n, m).1;
-        let free_c = |m: i64| ((m as f64) * case.psi_free).cos();
-        let free_s = |m: i64| ((m as f64) * case.psi_free).sin();
-        let cyclic: Vec<f64> = (1..=order)
-            .map(|i| last_line_term(case, i, form, &cyc_c, &cyc_s))
-            .collect();
-        let sign = if form == Form::Mutant(Mutant::NoMinus) {
-            1.0
-        } else {
-            -1.0
-        };
-        let total = sign * f64::from(l.n) * l.radius * l.s[0] + cyclic.iter().sum::<f64>();
-        let mut values = cyclic;
-        values.extend((1..=order).map(|i| last_line_term(case, i, form, &free_c, &free_s)));
-        values.push(total);
-        Ok(Candidate::all(values, l.radius * l.force_scale()))
-    }
+fn tolerance(case: &LoadCase) -> Tolerance {
+    load_tolerance(case)
+}
 
-    fn has_exact(&self) -> bool {
-        true
-    }
-
-    fn exact(&self) -> Option<ExactReport> {
-        // computed once: it depends on neither seed nor case count
-        static CELL: std::sync::OnceLock<Option<ExactReport>> = std::sync::OnceLock::new();
-        CELL.get_or_init(|| {
-            let instances: Vec<u64> = (1..=32).collect();
-            Some(exact::judge(
-                &META,
-                "-L R_2k of Eq. (2) expanded exactly against the last line of Eq. (6) at a free angle psi, and both summed over k by the cyclic-sum rule; N = 1..=32, I = 3N + 2",
-                &instances,
-                |n| format!("N = {n}"),
-                |&n, record| {
-                    let truncation = 3 * n as i64 + 2;
-                    let (_, r2) = loads(truncation);
-                    let per_k = r2.scale(&Poly::sym("L")).scale(&Poly::int(-1));
-                    let mut derivation = crate::algebra::derivation::Derivation::new("eq06");
-                    if record {
-                        derivation.certified(
-                            format!("-L R_2k, I = {truncation} ({} terms)", per_k.len()),
-                            crate::algebra::derivation::abbreviate(&per_k.latex()),
-                            vec![
-                                Certificate::Given(vec![r2.clone()]),
-                                Certificate::Products {
-                                    took: vec![(r2.clone(), Trig::constant(-&Poly::sym("L")))],
-                                    gave: per_k.clone(),
-                                },
-                            ],
-                        );
-                    }
-                    let total = crate::system::exact::loads::cyclic_sum_recorded(&per_k, n, &mut derivation, record);
-                    Ok(Derived {
-                        parts: vec![per_k, total],
-                        derivation,
-                    })
-                },
-                |&n, form| {
-                    let per_k = last_line_symbolic(3 * n as i64 + 2, form);
-                    let (total, _) = per_k.cyclic_sum(psi(), n);
-                    Ok(vec![Some(per_k), Some(total)])
-                },
-                exact::undeclared,
-            ))
-        })
-        .clone()
-    }
-
-    fn tolerance(&self, case: &LoadCase) -> Tolerance {
-        load_tolerance(case)
-    }
-
-    fn component(&self, case: &LoadCase, index: usize) -> String {
-        let order = case.loads.truncation();
-        match index {
-            i if i < order => format!("harmonic i = {}, cyclic angles", i + 1),
-            i if i < 2 * order => format!("harmonic i = {}, free angle", i + 1 - order),
-            _ => "T in total".to_string(),
-        }
+fn component(case: &LoadCase, index: usize) -> String {
+    let order = case.loads.truncation();
+    match index {
+        i if i < order => format!("harmonic i = {}, cyclic angles", i + 1),
+        i if i < 2 * order => format!("harmonic i = {}, free angle", i + 1 - order),
+        _ => "T in total".to_string(),
     }
 }
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<LoadCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: Some(Exact {
+        check: exact,
+        general: false,
+    }),
+    component: Some(component),
+};
 
 /// The last line of Eq. (6) for one substructure at a free angle `psi`
 /// (the constant `N L S_0` as `L S_0` per substructure), in exact algebra.

@@ -17,12 +17,6 @@ use crate::system::exact::loads::{Net, coefficient, harmonic};
 use crate::system::strategy::{LoadCase, arb_load_case};
 use proptest::prelude::*;
 
-/// The claim.
-pub struct Eq07;
-
-/// The catalogue entry.
-pub static CLAIM: Eq07 = Eq07;
-
 crate::mutations! {
     /// The declared mutations.
     pub enum Mutant {
@@ -49,91 +43,88 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-impl Check for Eq07 {
-    type Mutant = Mutant;
-    type Case = LoadCase;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<LoadCase> {
-        arb_load_case().boxed()
-    }
-
-    fn reference(&self, case: &LoadCase) -> Result<Reference, Undecided> {
-        let net = net_loads(case)?;
-        Ok(Reference {
-            values: net.torque.interleaved(),
-            scale: case.loads.radius * net.force_scale,
-        })
-    }
-
-    fn candidate(&self, case: &LoadCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let l = &case.loads;
-        let max = l.truncation() + 1;
-        let nl = f64::from(l.n) * l.radius;
-        let sign = if form == Form::Mutant(Mutant::NoMinus) {
-            1.0
-        } else {
-            -1.0
-        };
-        let mut spectrum = Spectrum::zeros(max);
-        let steady = if form == Form::Mutant(Mutant::SteadyWithoutN) {
-            l.radius
-        } else {
-            nl
-        };
-        spectrum.add(0, sign * steady * l.s[0], 0.0);
-        let n = l.n as usize;
-        for order in (n * first_j(form) as usize..=max).step_by(n) {
-            let (_, _, s, t) = l.coefficients(order as i64);
-            let (a, b) = if form == Form::Mutant(Mutant::CosSinSwapped) {
-                (t, s)
-            } else {
-                (s, t)
-            };
-            spectrum.add(order, sign * nl * a, sign * nl * b);
-        }
-        Ok(Candidate::all(
-            spectrum.interleaved(),
-            l.radius * l.force_scale(),
-        ))
-    }
-
-    fn has_exact(&self) -> bool {
-        true
-    }
-
-    fn has_general(&self) -> bool {
-        true
-    }
-
-    fn exact(&self) -> Option<ExactReport> {
-        // computed once: it depends on neither seed nor case count
-        static CELL: std::sync::OnceLock<Option<ExactReport>> = std::sync::OnceLock::new();
-        CELL.get_or_init(|| {
-            let mut r = exact_closed_form(&META, Net::Torque, symbolic, None);
-            r.general = Some(Box::new(general_check(
-                &META,
-                Net::Torque,
-                general,
-                symbolic,
-                None,
-            )));
-            Some(r)
-        })
-        .clone()
-    }
-
-    fn tolerance(&self, case: &LoadCase) -> Tolerance {
-        load_tolerance(case)
-    }
-
-    fn component(&self, _: &LoadCase, index: usize) -> String {
-        spectrum_component("T", index)
-    }
+fn cases() -> BoxedStrategy<LoadCase> {
+    arb_load_case().boxed()
 }
+
+fn reference(case: &LoadCase) -> Result<Reference, Undecided> {
+    let net = net_loads(case)?;
+    Ok(Reference {
+        values: net.torque.interleaved(),
+        scale: case.loads.radius * net.force_scale,
+    })
+}
+
+fn candidate(case: &LoadCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let l = &case.loads;
+    let max = l.truncation() + 1;
+    let nl = f64::from(l.n) * l.radius;
+    let sign = if form == Form::Mutant(Mutant::NoMinus) {
+        1.0
+    } else {
+        -1.0
+    };
+    let mut spectrum = Spectrum::zeros(max);
+    let steady = if form == Form::Mutant(Mutant::SteadyWithoutN) {
+        l.radius
+    } else {
+        nl
+    };
+    spectrum.add(0, sign * steady * l.s[0], 0.0);
+    let n = l.n as usize;
+    for order in (n * first_j(form) as usize..=max).step_by(n) {
+        let (_, _, s, t) = l.coefficients(order as i64);
+        let (a, b) = if form == Form::Mutant(Mutant::CosSinSwapped) {
+            (t, s)
+        } else {
+            (s, t)
+        };
+        spectrum.add(order, sign * nl * a, sign * nl * b);
+    }
+    Ok(Candidate::all(
+        spectrum.interleaved(),
+        l.radius * l.force_scale(),
+    ))
+}
+
+/// The exact check (the framework computes it once: it depends on
+/// neither seed nor case count).
+fn exact() -> ExactReport {
+    let mut r = exact_closed_form(&META, Net::Torque, symbolic, None);
+    r.general = Some(Box::new(general_check(
+        &META,
+        Net::Torque,
+        general,
+        symbolic,
+        None,
+    )));
+    r
+}
+
+fn tolerance(case: &LoadCase) -> Tolerance {
+    load_tolerance(case)
+}
+
+fn component(_: &LoadCase, index: usize) -> String {
+    spectrum_component("T", index)
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<LoadCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: Some(Exact {
+        check: exact,
+        general: true,
+    }),
+    component: Some(component),
+};
 
 /// Eq. (7) in exact algebra, truncated at `I = 3N + 2`.
 pub fn symbolic(n: u64, form: Form<Mutant>) -> Trig {

@@ -15,20 +15,6 @@ use crate::system::strategy::{LoadCase, arb_load_case};
 use num_complex::Complex64;
 use proptest::prelude::*;
 
-/// Which orders the net force has.
-pub struct ForceOrders;
-/// The claim "F_x and F_y have equal amplitudes".
-pub struct EqualAmplitudes;
-/// The phase sentence.
-pub struct ForcePhase;
-
-/// Catalogue entry: the orders of the net force.
-pub static ORDERS: ForceOrders = ForceOrders;
-/// Catalogue entry: equal amplitudes.
-pub static EQUAL_AMPLITUDES: EqualAmplitudes = EqualAmplitudes;
-/// Catalogue entry: the phase sentence.
-pub static PHASE: ForcePhase = ForcePhase;
-
 crate::mutations! {
     /// The declared mutations.
     pub enum OrdersMutant {
@@ -127,243 +113,258 @@ fn amplitudes(net: &NetLoads) -> Vec<f64> {
         .collect()
 }
 
-impl Check for ForceOrders {
-    type Mutant = OrdersMutant;
-    type Case = LoadCase;
-
-    fn meta(&self) -> &Meta {
-        &ORDERS_META
-    }
-
-    fn cases(&self) -> BoxedStrategy<LoadCase> {
-        cases()
-    }
-
-    fn counterexample(&self) -> Option<LoadCase> {
-        Some(LoadCase::sparse(4, &[('q', 1, 2.0)]))
-    }
-
-    fn reference(&self, case: &LoadCase) -> Result<Reference, Undecided> {
-        let net = net_loads(case)?;
-        Ok(Reference {
-            values: amplitudes(&net),
-            scale: net.force_scale,
-        })
-    }
-
-    fn candidate(&self, case: &LoadCase, form: Form<OrdersMutant>) -> Result<Candidate, Undecided> {
-        let l = &case.loads;
-        let big_n = l.n as usize;
-        let values = (0..=l.truncation() + 1)
-            .flat_map(|n| {
-                let listed = match form {
-                    Form::Mutant(OrdersMutant::TorqueOrders) => n % big_n == 0,
-                    Form::Mutant(_first_harmonic_only) => {
-                        n == 1 || n + 1 == big_n || n == big_n + 1
-                    }
-                    _ => branch(n, l.n, j_min_plus(form)) != Branch::None,
-                };
-                let v = if listed { None } else { Some(0.0) };
-                [v, v]
-            })
-            .collect();
-        Ok(Candidate {
-            values,
-            scale: l.force_scale(),
-        })
-    }
-
-    fn declared(&self, case: &LoadCase) -> Result<Declared<f64>, Undecided> {
-        let l = &case.loads;
-        let mut d = vec![0.0; 2 * (l.truncation() + 2)];
-        if l.n >= 3 {
-            // the j = 0 term of the jN + 1 branch, a circular whirl
-            let (p1, q1, s1, t1) = l.coefficients(1);
-            let amplitude = f64::from(l.n) / 2.0 * (p1 + t1).hypot(q1 - s1);
-            d[2] = amplitude;
-            d[3] = amplitude;
-        }
-        Ok(Declared::Difference(d))
-    }
-
-    fn tolerance(&self, case: &LoadCase) -> Tolerance {
-        load_tolerance(case)
-    }
-
-    fn component(&self, _: &LoadCase, index: usize) -> String {
-        let axis = if index.is_multiple_of(2) {
-            "F_x"
-        } else {
-            "F_y"
-        };
-        format!("amplitude of {axis} at order {}", index / 2)
-    }
+fn force_orders_cases() -> BoxedStrategy<LoadCase> {
+    cases()
 }
 
-impl Check for EqualAmplitudes {
-    type Mutant = AmplitudesMutant;
-    type Case = LoadCase;
+fn force_orders_counterexample() -> Option<LoadCase> {
+    Some(LoadCase::sparse(4, &[('q', 1, 2.0)]))
+}
 
-    fn meta(&self) -> &Meta {
-        &AMPLITUDES_META
-    }
+fn force_orders_reference(case: &LoadCase) -> Result<Reference, Undecided> {
+    let net = net_loads(case)?;
+    Ok(Reference {
+        values: amplitudes(&net),
+        scale: net.force_scale,
+    })
+}
 
-    fn cases(&self) -> BoxedStrategy<LoadCase> {
-        cases()
-    }
-
-    fn counterexample(&self) -> Option<LoadCase> {
-        Some(LoadCase::sparse(2, &[('p', 1, 1.0)]))
-    }
-
-    fn reference(&self, case: &LoadCase) -> Result<Reference, Undecided> {
-        let net = net_loads(case)?;
-        Ok(Reference {
-            values: (1..=net.fx.max_order())
-                .map(|n| net.fx.amplitude(n))
-                .collect(),
-            scale: net.force_scale,
+fn force_orders_candidate(
+    case: &LoadCase,
+    form: Form<OrdersMutant>,
+) -> Result<Candidate, Undecided> {
+    let l = &case.loads;
+    let big_n = l.n as usize;
+    let values = (0..=l.truncation() + 1)
+        .flat_map(|n| {
+            let listed = match form {
+                Form::Mutant(OrdersMutant::TorqueOrders) => n % big_n == 0,
+                Form::Mutant(_first_harmonic_only) => n == 1 || n + 1 == big_n || n == big_n + 1,
+                _ => branch(n, l.n, j_min_plus(form)) != Branch::None,
+            };
+            let v = if listed { None } else { Some(0.0) };
+            [v, v]
         })
-    }
+        .collect();
+    Ok(Candidate {
+        values,
+        scale: l.force_scale(),
+    })
+}
 
-    fn candidate(
-        &self,
-        case: &LoadCase,
-        form: Form<AmplitudesMutant>,
-    ) -> Result<Candidate, Undecided> {
-        let net = net_loads(case)?;
-        let max = net.fy.max_order();
-        let values = (1..=max)
+fn force_orders_declared(case: &LoadCase) -> Result<Declared<f64>, Undecided> {
+    let l = &case.loads;
+    let mut d = vec![0.0; 2 * (l.truncation() + 2)];
+    if l.n >= 3 {
+        // the j = 0 term of the jN + 1 branch, a circular whirl
+        let (p1, q1, s1, t1) = l.coefficients(1);
+        let amplitude = f64::from(l.n) / 2.0 * (p1 + t1).hypot(q1 - s1);
+        d[2] = amplitude;
+        d[3] = amplitude;
+    }
+    Ok(Declared::Difference(d))
+}
+
+fn force_orders_tolerance(case: &LoadCase) -> Tolerance {
+    load_tolerance(case)
+}
+
+fn force_orders_component(_: &LoadCase, index: usize) -> String {
+    let axis = if index.is_multiple_of(2) {
+        "F_x"
+    } else {
+        "F_y"
+    };
+    format!("amplitude of {axis} at order {}", index / 2)
+}
+
+/// Catalogue entry: the orders of the net force.
+pub static ORDERS: Numeric<LoadCase, OrdersMutant> = Numeric {
+    meta: &ORDERS_META,
+    cases: force_orders_cases,
+    counterexample: force_orders_counterexample,
+    reference: force_orders_reference,
+    candidate: force_orders_candidate,
+    declared: Some(force_orders_declared),
+    tolerance: force_orders_tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(force_orders_component),
+};
+
+fn equal_amplitudes_cases() -> BoxedStrategy<LoadCase> {
+    cases()
+}
+
+fn equal_amplitudes_counterexample() -> Option<LoadCase> {
+    Some(LoadCase::sparse(2, &[('p', 1, 1.0)]))
+}
+
+fn equal_amplitudes_reference(case: &LoadCase) -> Result<Reference, Undecided> {
+    let net = net_loads(case)?;
+    Ok(Reference {
+        values: (1..=net.fx.max_order())
+            .map(|n| net.fx.amplitude(n))
+            .collect(),
+        scale: net.force_scale,
+    })
+}
+
+fn equal_amplitudes_candidate(
+    case: &LoadCase,
+    form: Form<AmplitudesMutant>,
+) -> Result<Candidate, Undecided> {
+    let net = net_loads(case)?;
+    let max = net.fy.max_order();
+    let values = (1..=max)
+        .map(|n| {
+            let b = branch(n, case.loads.n, 0);
+            match form {
+                Form::Printed => Some(net.fy.amplitude(n)),
+                _ if b == Branch::Both => None,
+                Form::Mutant(_) if b == Branch::Minus && n + 2 <= max => {
+                    Some(net.fy.amplitude(n + 2))
+                }
+                _ => Some(net.fy.amplitude(n)),
+            }
+        })
+        .collect();
+    Ok(Candidate {
+        values,
+        scale: net.force_scale,
+    })
+}
+
+fn equal_amplitudes_declared(case: &LoadCase) -> Result<Declared<f64>, Undecided> {
+    let l = &case.loads;
+    let orders = net_loads(case)?.fx.max_order();
+    let big_n = f64::from(l.n);
+    Ok(Declared::Difference(
+        (1..=orders)
             .map(|n| {
-                let b = branch(n, case.loads.n, 0);
-                match form {
-                    Form::Printed => Some(net.fy.amplitude(n)),
-                    _ if b == Branch::Both => None,
-                    Form::Mutant(_) if b == Branch::Minus && n + 2 <= max => {
-                        Some(net.fy.amplitude(n + 2))
-                    }
-                    _ => Some(net.fy.amplitude(n)),
+                if branch(n, l.n, 0) == Branch::Both {
+                    let (p, q, s, t) = l.coefficients(n as i64);
+                    big_n * (p.hypot(q) - s.hypot(t))
+                } else {
+                    0.0
                 }
             })
-            .collect();
-        Ok(Candidate {
-            values,
-            scale: net.force_scale,
-        })
-    }
-
-    fn declared(&self, case: &LoadCase) -> Result<Declared<f64>, Undecided> {
-        let l = &case.loads;
-        let orders = net_loads(case)?.fx.max_order();
-        let big_n = f64::from(l.n);
-        Ok(Declared::Difference(
-            (1..=orders)
-                .map(|n| {
-                    if branch(n, l.n, 0) == Branch::Both {
-                        let (p, q, s, t) = l.coefficients(n as i64);
-                        big_n * (p.hypot(q) - s.hypot(t))
-                    } else {
-                        0.0
-                    }
-                })
-                .collect(),
-        ))
-    }
-
-    fn tolerance(&self, case: &LoadCase) -> Tolerance {
-        load_tolerance(case)
-    }
-
-    fn component(&self, _: &LoadCase, index: usize) -> String {
-        format!("amplitude at order {}", index + 1)
-    }
+            .collect(),
+    ))
 }
 
-impl Check for ForcePhase {
-    type Mutant = PhaseMutant;
-    type Case = LoadCase;
+fn equal_amplitudes_tolerance(case: &LoadCase) -> Tolerance {
+    load_tolerance(case)
+}
 
-    fn meta(&self) -> &Meta {
-        &PHASE_META
-    }
+fn equal_amplitudes_component(_: &LoadCase, index: usize) -> String {
+    format!("amplitude at order {}", index + 1)
+}
 
-    fn cases(&self) -> BoxedStrategy<LoadCase> {
-        cases()
-    }
+/// Catalogue entry: equal amplitudes.
+pub static EQUAL_AMPLITUDES: Numeric<LoadCase, AmplitudesMutant> = Numeric {
+    meta: &AMPLITUDES_META,
+    cases: equal_amplitudes_cases,
+    counterexample: equal_amplitudes_counterexample,
+    reference: equal_amplitudes_reference,
+    candidate: equal_amplitudes_candidate,
+    declared: Some(equal_amplitudes_declared),
+    tolerance: equal_amplitudes_tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(equal_amplitudes_component),
+};
 
-    fn counterexample(&self) -> Option<LoadCase> {
-        Some(LoadCase::sparse(3, &[('p', 2, 1.0), ('s', 4, 0.5)]))
-    }
+fn force_phase_cases() -> BoxedStrategy<LoadCase> {
+    cases()
+}
 
-    fn reference(&self, case: &LoadCase) -> Result<Reference, Undecided> {
-        let net = net_loads(case)?;
-        Ok(Reference {
-            values: (1..=net.fx.max_order())
-                .flat_map(|n| {
-                    let x = net.fx.phasor(n);
-                    [x.re, x.im]
-                })
-                .collect(),
-            scale: net.force_scale,
-        })
-    }
+fn force_phase_counterexample() -> Option<LoadCase> {
+    Some(LoadCase::sparse(3, &[('p', 2, 1.0), ('s', 4, 0.5)]))
+}
 
-    fn candidate(&self, case: &LoadCase, form: Form<PhaseMutant>) -> Result<Candidate, Undecided> {
-        let net = net_loads(case)?;
-        let i = Complex64::i();
-        let values = (1..=net.fy.max_order())
+fn force_phase_reference(case: &LoadCase) -> Result<Reference, Undecided> {
+    let net = net_loads(case)?;
+    Ok(Reference {
+        values: (1..=net.fx.max_order())
             .flat_map(|n| {
-                let y = net.fy.phasor(n);
-                // e^{i phi} for phi = +-90 degrees is exactly +-i
-                let rotation = match (branch(n, case.loads.n, j_min_plus(form)), form) {
-                    (Branch::Both | Branch::None, _) => None,
-                    (_, Form::Mutant(PhaseMutant::InPhase)) => Some(Complex64::new(1.0, 0.0)),
-                    (_, Form::Mutant(_same_sign)) => Some(i),
-                    (Branch::Minus, Form::Printed) => Some(-i),
-                    (Branch::Plus, Form::Printed) => Some(i),
-                    (Branch::Minus, _) => Some(i),
-                    (Branch::Plus, _) => Some(-i),
-                };
-                let v = rotation.map(|r| r * y);
-                [v.map(|v| v.re), v.map(|v| v.im)]
+                let x = net.fx.phasor(n);
+                [x.re, x.im]
             })
-            .collect();
-        Ok(Candidate {
-            values,
-            scale: net.force_scale,
-        })
-    }
-
-    fn declared(&self, case: &LoadCase) -> Result<Declared<f64>, Undecided> {
-        // a sign convention: the truth is minus the printed value; and at
-        // the order the printed range gives to one branch where the true
-        // range reaches both (order 1 for N <= 2), both whirls are present,
-        // X_x = N (P_1 - i Q_1), where the printed sentence gives
-        // -i X_y = N (T_1 + i S_1)
-        let l = &case.loads;
-        let printed = self.candidate(case, Form::Printed)?;
-        let mut d: Vec<f64> = printed
-            .values
-            .iter()
-            .map(|v| v.map_or(0.0, |v| -2.0 * v))
-            .collect();
-        for n in 1..=d.len() / 2 {
-            if branch(n, l.n, 1) != Branch::Both && branch(n, l.n, 0) == Branch::Both {
-                let (p, q, s, t) = l.coefficients(n as i64);
-                let big_n = f64::from(l.n);
-                d[2 * (n - 1)] = big_n * (p - t);
-                d[2 * (n - 1) + 1] = -big_n * (q + s);
-            }
-        }
-        Ok(Declared::Difference(d))
-    }
-
-    fn tolerance(&self, case: &LoadCase) -> Tolerance {
-        load_tolerance(case)
-    }
-
-    fn component(&self, _: &LoadCase, index: usize) -> String {
-        let part = if index.is_multiple_of(2) { "re" } else { "im" };
-        format!("{part} X_x at order {}", index / 2 + 1)
-    }
+            .collect(),
+        scale: net.force_scale,
+    })
 }
+
+fn force_phase_candidate(case: &LoadCase, form: Form<PhaseMutant>) -> Result<Candidate, Undecided> {
+    let net = net_loads(case)?;
+    let i = Complex64::i();
+    let values = (1..=net.fy.max_order())
+        .flat_map(|n| {
+            let y = net.fy.phasor(n);
+            // e^{i phi} for phi = +-90 degrees is exactly +-i
+            let rotation = match (branch(n, case.loads.n, j_min_plus(form)), form) {
+                (Branch::Both | Branch::None, _) => None,
+                (_, Form::Mutant(PhaseMutant::InPhase)) => Some(Complex64::new(1.0, 0.0)),
+                (_, Form::Mutant(_same_sign)) => Some(i),
+                (Branch::Minus, Form::Printed) => Some(-i),
+                (Branch::Plus, Form::Printed) => Some(i),
+                (Branch::Minus, _) => Some(i),
+                (Branch::Plus, _) => Some(-i),
+            };
+            let v = rotation.map(|r| r * y);
+            [v.map(|v| v.re), v.map(|v| v.im)]
+        })
+        .collect();
+    Ok(Candidate {
+        values,
+        scale: net.force_scale,
+    })
+}
+
+fn force_phase_declared(case: &LoadCase) -> Result<Declared<f64>, Undecided> {
+    // a sign convention: the truth is minus the printed value; and at
+    // the order the printed range gives to one branch where the true
+    // range reaches both (order 1 for N <= 2), both whirls are present,
+    // X_x = N (P_1 - i Q_1), where the printed sentence gives
+    // -i X_y = N (T_1 + i S_1)
+    let l = &case.loads;
+    let printed = force_phase_candidate(case, Form::Printed)?;
+    let mut d: Vec<f64> = printed
+        .values
+        .iter()
+        .map(|v| v.map_or(0.0, |v| -2.0 * v))
+        .collect();
+    for n in 1..=d.len() / 2 {
+        if branch(n, l.n, 1) != Branch::Both && branch(n, l.n, 0) == Branch::Both {
+            let (p, q, s, t) = l.coefficients(n as i64);
+            let big_n = f64::from(l.n);
+            d[2 * (n - 1)] = big_n * (p - t);
+            d[2 * (n - 1) + 1] = -big_n * (q + s);
+        }
+    }
+    Ok(Declared::Difference(d))
+}
+
+fn force_phase_tolerance(case: &LoadCase) -> Tolerance {
+    load_tolerance(case)
+}
+
+fn force_phase_component(_: &LoadCase, index: usize) -> String {
+    let part = if index.is_multiple_of(2) { "re" } else { "im" };
+    format!("{part} X_x at order {}", index / 2 + 1)
+}
+
+/// Catalogue entry: the phase sentence.
+pub static PHASE: Numeric<LoadCase, PhaseMutant> = Numeric {
+    meta: &PHASE_META,
+    cases: force_phase_cases,
+    counterexample: force_phase_counterexample,
+    reference: force_phase_reference,
+    candidate: force_phase_candidate,
+    declared: Some(force_phase_declared),
+    tolerance: force_phase_tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(force_phase_component),
+};

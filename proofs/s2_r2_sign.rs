@@ -13,12 +13,6 @@ use crate::system::strategy::{ReactionCase, arb_reaction_case};
 use nalgebra::{Rotation2, Vector2};
 use proptest::prelude::*;
 
-/// The claim.
-pub struct R2Sign;
-
-/// The catalogue entry.
-pub static CLAIM: R2Sign = R2Sign;
-
 /// The radius used: the relation is linear in `L`.
 const L: f64 = 1.7;
 
@@ -44,46 +38,51 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-impl Check for R2Sign {
-    type Mutant = Mutant;
-    type Case = ReactionCase;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<ReactionCase> {
-        arb_reaction_case().boxed()
-    }
-
-    fn reference(&self, c: &ReactionCase) -> Result<Reference, Undecided> {
-        Ok(Reference {
-            values: vec![-L * c.r2],
-            scale: L * c.r2.abs(),
-        })
-    }
-
-    fn candidate(&self, c: &ReactionCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let (s, co) = c.psi.sin_cos();
-        let sign = if matches!(form, Form::Mutant(_)) {
-            -1.0
-        } else {
-            1.0
-        };
-        let force = Vector2::new(c.r1 * co + sign * c.r2 * s, c.r1 * s - sign * c.r2 * co);
-        let position = Rotation2::new(c.psi) * Vector2::new(L, 0.0);
-        let displacement_per_radian = Rotation2::new(std::f64::consts::FRAC_PI_2) * position;
-        Ok(Candidate::all(
-            vec![force.dot(&displacement_per_radian)],
-            L * (c.r1.abs() + c.r2.abs()),
-        ))
-    }
-
-    fn tolerance(&self, _: &ReactionCase) -> Tolerance {
-        Tolerance::roundoff(16)
-    }
-
-    fn component(&self, _: &ReactionCase, _: usize) -> String {
-        "torque of substructure k".to_string()
-    }
+fn cases() -> BoxedStrategy<ReactionCase> {
+    arb_reaction_case().boxed()
 }
+
+fn reference(c: &ReactionCase) -> Result<Reference, Undecided> {
+    Ok(Reference {
+        values: vec![-L * c.r2],
+        scale: L * c.r2.abs(),
+    })
+}
+
+fn candidate(c: &ReactionCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let (s, co) = c.psi.sin_cos();
+    let sign = if matches!(form, Form::Mutant(_)) {
+        -1.0
+    } else {
+        1.0
+    };
+    let force = Vector2::new(c.r1 * co + sign * c.r2 * s, c.r1 * s - sign * c.r2 * co);
+    let position = Rotation2::new(c.psi) * Vector2::new(L, 0.0);
+    let displacement_per_radian = Rotation2::new(std::f64::consts::FRAC_PI_2) * position;
+    Ok(Candidate::all(
+        vec![force.dot(&displacement_per_radian)],
+        L * (c.r1.abs() + c.r2.abs()),
+    ))
+}
+
+fn tolerance(_: &ReactionCase) -> Tolerance {
+    Tolerance::roundoff(16)
+}
+
+fn component(_: &ReactionCase, _: usize) -> String {
+    "torque of substructure k".to_string()
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<ReactionCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

@@ -27,12 +27,6 @@ pub struct SpacingCase {
     pub k: u32,
 }
 
-/// The claim.
-pub struct SpacingSentence;
-
-/// The catalogue entry.
-pub static CLAIM: SpacingSentence = SpacingSentence;
-
 crate::mutations! {
     /// The declared mutations.
     pub enum Mutant {
@@ -71,64 +65,69 @@ fn reached(case: &SpacingCase, turn: f64) -> f64 {
         .map_or(f64::NAN, f64::from)
 }
 
-impl Check for SpacingSentence {
-    type Mutant = Mutant;
-    type Case = SpacingCase;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<SpacingCase> {
-        arb_n_blades()
-            .prop_flat_map(|n| (Just(n), 1..=n))
-            .prop_map(|(n, k)| SpacingCase { n, k })
-            .boxed()
-    }
-
-    fn counterexample(&self) -> Option<SpacingCase> {
-        Some(SpacingCase { n: 4, k: 3 })
-    }
-
-    fn reference(&self, case: &SpacingCase) -> Result<Reference, Undecided> {
-        let psi_k = TAU * f64::from(case.k - 1) / f64::from(case.n);
-        let spacing = TAU / f64::from(case.n);
-        Ok(Reference {
-            values: vec![reached(case, psi_k), reached(case, spacing)],
-            scale: f64::from(case.n),
-        })
-    }
-
-    fn candidate(&self, case: &SpacingCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let n = i64::from(case.n);
-        let next = |step: i64| ((i64::from(case.k) - 1 + step).rem_euclid(n) + 1) as f64;
-        let values = match form {
-            // about the turn psi_k; nothing about the spacing
-            Form::Printed => vec![Some(next(1)), None],
-            Form::Corrected => vec![None, Some(next(1))],
-            Form::Mutant(Mutant::TurnedBackwards) => vec![None, Some(next(-1))],
-            Form::Mutant(_two_places) => vec![None, Some(next(2))],
-        };
-        Ok(Candidate {
-            values,
-            scale: f64::from(case.n),
-        })
-    }
-
-    fn declared(&self, case: &SpacingCase) -> Result<Declared<f64>, Undecided> {
-        let k_is_2 = (i64::from(case.k) - 2).rem_euclid(i64::from(case.n)) == 0;
-        Ok(Declared::Fails(!k_is_2))
-    }
-
-    fn tolerance(&self, case: &SpacingCase) -> Tolerance {
-        Tolerance::roundoff(case.n as usize)
-    }
-
-    fn component(&self, case: &SpacingCase, index: usize) -> String {
-        let turn = if index == 0 { "psi_k" } else { "2 pi / N" };
-        format!(
-            "the place substructure {} of {} reaches, turned by {turn}",
-            case.k, case.n
-        )
-    }
+fn cases() -> BoxedStrategy<SpacingCase> {
+    arb_n_blades()
+        .prop_flat_map(|n| (Just(n), 1..=n))
+        .prop_map(|(n, k)| SpacingCase { n, k })
+        .boxed()
 }
+
+fn counterexample() -> Option<SpacingCase> {
+    Some(SpacingCase { n: 4, k: 3 })
+}
+
+fn reference(case: &SpacingCase) -> Result<Reference, Undecided> {
+    let psi_k = TAU * f64::from(case.k - 1) / f64::from(case.n);
+    let spacing = TAU / f64::from(case.n);
+    Ok(Reference {
+        values: vec![reached(case, psi_k), reached(case, spacing)],
+        scale: f64::from(case.n),
+    })
+}
+
+fn candidate(case: &SpacingCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let n = i64::from(case.n);
+    let next = |step: i64| ((i64::from(case.k) - 1 + step).rem_euclid(n) + 1) as f64;
+    let values = match form {
+        // about the turn psi_k; nothing about the spacing
+        Form::Printed => vec![Some(next(1)), None],
+        Form::Corrected => vec![None, Some(next(1))],
+        Form::Mutant(Mutant::TurnedBackwards) => vec![None, Some(next(-1))],
+        Form::Mutant(_two_places) => vec![None, Some(next(2))],
+    };
+    Ok(Candidate {
+        values,
+        scale: f64::from(case.n),
+    })
+}
+
+fn declared(case: &SpacingCase) -> Result<Declared<f64>, Undecided> {
+    let k_is_2 = (i64::from(case.k) - 2).rem_euclid(i64::from(case.n)) == 0;
+    Ok(Declared::Fails(!k_is_2))
+}
+
+fn tolerance(case: &SpacingCase) -> Tolerance {
+    Tolerance::roundoff(case.n as usize)
+}
+
+fn component(case: &SpacingCase, index: usize) -> String {
+    let turn = if index == 0 { "psi_k" } else { "2 pi / N" };
+    format!(
+        "the place substructure {} of {} reaches, turned by {turn}",
+        case.k, case.n
+    )
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<SpacingCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample,
+    reference,
+    candidate,
+    declared: Some(declared),
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

@@ -10,12 +10,6 @@ use crate::claim::*;
 use crate::system::strategy::{LoadCase, arb_load_case};
 use proptest::prelude::*;
 
-/// The claim.
-pub struct TorqueOrders;
-
-/// The catalogue entry.
-pub static CLAIM: TorqueOrders = TorqueOrders;
-
 crate::mutations! {
     /// The declared mutations.
     pub enum Mutant {
@@ -38,52 +32,57 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-impl Check for TorqueOrders {
-    type Mutant = Mutant;
-    type Case = LoadCase;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<LoadCase> {
-        arb_load_case().boxed()
-    }
-
-    fn reference(&self, case: &LoadCase) -> Result<Reference, Undecided> {
-        let net = net_loads(case)?;
-        let max = net.torque.max_order();
-        Ok(Reference {
-            values: (0..=max).map(|n| net.torque.amplitude(n)).collect(),
-            scale: case.loads.radius * net.force_scale,
-        })
-    }
-
-    fn candidate(&self, case: &LoadCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let l = &case.loads;
-        let big_n = l.n as usize;
-        let values = (0..=l.truncation() + 1)
-            .map(|n| {
-                let allowed = match form {
-                    Form::Mutant(_) => {
-                        n == 0 || (n + 1) % big_n == 0 || (n >= 1 && (n - 1) % big_n == 0)
-                    }
-                    _ => n % big_n == 0,
-                };
-                if allowed { None } else { Some(0.0) }
-            })
-            .collect();
-        Ok(Candidate {
-            values,
-            scale: l.radius * l.force_scale(),
-        })
-    }
-
-    fn tolerance(&self, case: &LoadCase) -> Tolerance {
-        load_tolerance(case)
-    }
-
-    fn component(&self, _: &LoadCase, index: usize) -> String {
-        format!("amplitude of T at order {index}")
-    }
+fn cases() -> BoxedStrategy<LoadCase> {
+    arb_load_case().boxed()
 }
+
+fn reference(case: &LoadCase) -> Result<Reference, Undecided> {
+    let net = net_loads(case)?;
+    let max = net.torque.max_order();
+    Ok(Reference {
+        values: (0..=max).map(|n| net.torque.amplitude(n)).collect(),
+        scale: case.loads.radius * net.force_scale,
+    })
+}
+
+fn candidate(case: &LoadCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let l = &case.loads;
+    let big_n = l.n as usize;
+    let values = (0..=l.truncation() + 1)
+        .map(|n| {
+            let allowed = match form {
+                Form::Mutant(_) => {
+                    n == 0 || (n + 1) % big_n == 0 || (n >= 1 && (n - 1) % big_n == 0)
+                }
+                _ => n % big_n == 0,
+            };
+            if allowed { None } else { Some(0.0) }
+        })
+        .collect();
+    Ok(Candidate {
+        values,
+        scale: l.radius * l.force_scale(),
+    })
+}
+
+fn tolerance(case: &LoadCase) -> Tolerance {
+    load_tolerance(case)
+}
+
+fn component(_: &LoadCase, index: usize) -> String {
+    format!("amplitude of T at order {index}")
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<LoadCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

@@ -80,12 +80,6 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct AbsorberPhase;
-
-/// The catalogue entry.
-pub static CLAIM: AbsorberPhase = AbsorberPhase;
-
 /// Unit shapes with their whirl `sigma` and frequency `omega`, and the
 /// largest separation.
 type Chosen = (Vec<(nalgebra::DVector<C64>, f64, f64)>, f64);
@@ -93,7 +87,7 @@ type Chosen = (Vec<(nalgebra::DVector<C64>, f64, f64)>, f64);
 /// The translational modes that stand apart with `Im lambda > 0`: unit
 /// shapes, their whirl `sigma`, and the largest separation among them.
 fn chosen(system: &System) -> Result<Chosen, Undecided> {
-    let modes = modal::of(system).map_err(|e| Undecided(e.to_string()))?;
+    let modes = modal::of(system)?;
     let kinds = modes.kinds(system);
     let largest = modes
         .modes
@@ -128,139 +122,144 @@ fn chosen(system: &System) -> Result<Chosen, Undecided> {
     Ok((out, separation))
 }
 
-impl Check for AbsorberPhase {
-    type Mutant = Mutant;
-    type Case = System;
+fn cases() -> BoxedStrategy<System> {
+    arb_resolved_system()
+        .prop_filter("a pair, or no translational mode that stands apart", |s| {
+            !has_pair(s) && chosen(s).is_ok_and(|(c, _)| !c.is_empty())
+        })
+        .boxed()
+}
 
-    fn meta(&self) -> &Meta {
-        &META
-    }
+fn counterexample() -> Option<System> {
+    // a group of four below the bearing critical speed (about 14 rad/s
+    // here): its translational modes stand apart, and the printed
+    // labels give each absorber after the first the opposite phase
+    crate::system::SystemBuilder::new(2.0, 0.5, 400.0, 3.0)
+        .group(4, 0.05, 0.3, 4.0, 10.0)
+        .build()
+        .ok()
+}
 
-    fn cases(&self) -> BoxedStrategy<System> {
-        arb_resolved_system()
-            .prop_filter("a pair, or no translational mode that stands apart", |s| {
-                !has_pair(s) && chosen(s).is_ok_and(|(c, _)| !c.is_empty())
-            })
-            .boxed()
-    }
-
-    fn counterexample(&self) -> Option<System> {
-        // a group of four below the bearing critical speed (about 14 rad/s
-        // here): its translational modes stand apart, and the printed
-        // labels give each absorber after the first the opposite phase
-        crate::system::SystemBuilder::new(2.0, 0.5, 400.0, 3.0)
-            .group(4, 0.05, 0.3, 4.0, 10.0)
-            .build()
-            .ok()
-    }
-
-    fn reference(&self, system: &System) -> Result<Reference, Undecided> {
-        let (modes, _) = chosen(system)?;
-        let mut values = Vec::new();
-        for (phi, _, _) in &modes {
-            for k in 0..system.absorbers.len() {
-                let s = phi[S1 + k];
-                values.extend([s.re, s.im]);
-            }
+fn reference(system: &System) -> Result<Reference, Undecided> {
+    let (modes, _) = chosen(system)?;
+    let mut values = Vec::new();
+    for (phi, _, _) in &modes {
+        for k in 0..system.absorbers.len() {
+            let s = phi[S1 + k];
+            values.extend([s.re, s.im]);
         }
-        Ok(Reference { values, scale: 1.0 })
     }
+    Ok(Reference { values, scale: 1.0 })
+}
 
-    fn candidate(&self, system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let (modes, _) = chosen(system)?;
-        let omega_r = system.rotor.speed;
-        let mut values = vec![None; 2 * modes.len() * system.absorbers.len()];
-        let i = C64::i();
-        for (m, (phi, sigma, w)) in modes.iter().enumerate() {
-            let slot = |k: usize| 2 * (m * system.absorbers.len() + k);
-            if form == Form::Printed {
-                // within each group the phases as the sentence labels them
-                for group in system.groups() {
-                    let first = group[0];
-                    let s1 = phi[S1 + first];
-                    for &k in &group[1..] {
-                        let turn = system.absorbers[k].angle - system.absorbers[first].angle;
-                        let s = s1 * C64::from_polar(1.0, sigma * turn);
-                        values[slot(k)] = Some(s.re);
-                        values[slot(k) + 1] = Some(s.im);
-                    }
-                }
-                continue;
-            }
-            let x = phi[0];
-            let phase_sigma = if form == Form::Mutant(Mutant::SameSign) {
-                1.0
-            } else {
-                *sigma
-            };
-            let coriolis = if form == Form::Mutant(Mutant::CoriolisSign) {
-                -sigma
-            } else {
-                *sigma
-            };
-            for (k, a) in system.absorbers.iter().enumerate() {
-                let n = a.order();
-                let phase = if form == Form::Mutant(Mutant::InPhase) {
-                    C64::new(1.0, 0.0)
-                } else {
-                    C64::from_polar(1.0, -phase_sigma * a.angle)
-                };
-                let s = -i * sigma * x * (w + coriolis * omega_r).powi(2) * phase
-                    / (n * n * omega_r * omega_r - w * w);
-                values[slot(k)] = Some(s.re);
-                values[slot(k) + 1] = Some(s.im);
-            }
-        }
-        Ok(Candidate { values, scale: 1.0 })
-    }
-
-    fn declared(&self, system: &System) -> Result<Declared<f64>, Undecided> {
-        let (modes, _) = chosen(system)?;
-        let mut values = vec![0.0; 2 * modes.len() * system.absorbers.len()];
-        for (m, (phi, sigma, _)) in modes.iter().enumerate() {
+fn candidate(system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let (modes, _) = chosen(system)?;
+    let omega_r = system.rotor.speed;
+    let mut values = vec![None; 2 * modes.len() * system.absorbers.len()];
+    let i = C64::i();
+    for (m, (phi, sigma, w)) in modes.iter().enumerate() {
+        let slot = |k: usize| 2 * (m * system.absorbers.len() + k);
+        if form == Form::Printed {
+            // within each group the phases as the sentence labels them
             for group in system.groups() {
                 let first = group[0];
                 let s1 = phi[S1 + first];
                 for &k in &group[1..] {
                     let turn = system.absorbers[k].angle - system.absorbers[first].angle;
-                    let d = s1 * C64::new(0.0, -2.0 * (sigma * turn).sin());
-                    let slot = 2 * (m * system.absorbers.len() + k);
-                    values[slot] = d.re;
-                    values[slot + 1] = d.im;
+                    let s = s1 * C64::from_polar(1.0, sigma * turn);
+                    values[slot(k)] = Some(s.re);
+                    values[slot(k) + 1] = Some(s.im);
                 }
             }
+            continue;
         }
-        Ok(Declared::Difference(values))
-    }
-
-    fn tolerance(&self, system: &System) -> Tolerance {
-        // the round-off of unit eigenvectors, amplified by the modes'
-        // separation (as the census's absent parts), and carried from the
-        // rotor's X into each absorber by the corrected form's factor
-        // |(omega + sigma Omega)^2 / (n^2 Omega^2 - omega^2)|
-        let Ok((modes, separation)) = chosen(system) else {
-            return Tolerance::exact();
+        let x = phi[0];
+        let phase_sigma = if form == Form::Mutant(Mutant::SameSign) {
+            1.0
+        } else {
+            *sigma
         };
-        let o = system.rotor.speed;
-        let gain = modes
-            .iter()
-            .flat_map(|(_, sigma, w)| {
-                system.absorbers.iter().map(move |a| {
-                    let n = a.order();
-                    ((w + sigma * o).powi(2) / (n * n * o * o - w * w)).abs()
-                })
-            })
-            .fold(0.0, f64::max);
-        Tolerance::absolute(absent_amplitude(system.dof(), separation) * (1.0 + gain))
+        let coriolis = if form == Form::Mutant(Mutant::CoriolisSign) {
+            -sigma
+        } else {
+            *sigma
+        };
+        for (k, a) in system.absorbers.iter().enumerate() {
+            let n = a.order();
+            let phase = if form == Form::Mutant(Mutant::InPhase) {
+                C64::new(1.0, 0.0)
+            } else {
+                C64::from_polar(1.0, -phase_sigma * a.angle)
+            };
+            let s = -i * sigma * x * (w + coriolis * omega_r).powi(2) * phase
+                / (n * n * omega_r * omega_r - w * w);
+            values[slot(k)] = Some(s.re);
+            values[slot(k) + 1] = Some(s.im);
+        }
     }
-
-    fn component(&self, system: &System, index: usize) -> String {
-        let per_mode = 2 * system.absorbers.len().max(1);
-        let (mode, k) = (index / per_mode, index % per_mode);
-        format!(
-            "{} of absorber {} in translational mode {mode} (standing apart, Im lambda > 0)",
-            ["Re", "Im"][k % 2],
-            k / 2 + 1
-        )
-    }
+    Ok(Candidate { values, scale: 1.0 })
 }
+
+fn declared(system: &System) -> Result<Declared<f64>, Undecided> {
+    let (modes, _) = chosen(system)?;
+    let mut values = vec![0.0; 2 * modes.len() * system.absorbers.len()];
+    for (m, (phi, sigma, _)) in modes.iter().enumerate() {
+        for group in system.groups() {
+            let first = group[0];
+            let s1 = phi[S1 + first];
+            for &k in &group[1..] {
+                let turn = system.absorbers[k].angle - system.absorbers[first].angle;
+                let d = s1 * C64::new(0.0, -2.0 * (sigma * turn).sin());
+                let slot = 2 * (m * system.absorbers.len() + k);
+                values[slot] = d.re;
+                values[slot + 1] = d.im;
+            }
+        }
+    }
+    Ok(Declared::Difference(values))
+}
+
+fn tolerance(system: &System) -> Tolerance {
+    // the round-off of unit eigenvectors, amplified by the modes'
+    // separation (as the census's absent parts), and carried from the
+    // rotor's X into each absorber by the corrected form's factor
+    // |(omega + sigma Omega)^2 / (n^2 Omega^2 - omega^2)|
+    let Ok((modes, separation)) = chosen(system) else {
+        return Tolerance::exact();
+    };
+    let o = system.rotor.speed;
+    let gain = modes
+        .iter()
+        .flat_map(|(_, sigma, w)| {
+            system.absorbers.iter().map(move |a| {
+                let n = a.order();
+                ((w + sigma * o).powi(2) / (n * n * o * o - w * w)).abs()
+            })
+        })
+        .fold(0.0, f64::max);
+    Tolerance::absolute(absent_amplitude(system.dof(), separation) * (1.0 + gain))
+}
+
+fn component(system: &System, index: usize) -> String {
+    let per_mode = 2 * system.absorbers.len().max(1);
+    let (mode, k) = (index / per_mode, index % per_mode);
+    format!(
+        "{} of absorber {} in translational mode {mode} (standing apart, Im lambda > 0)",
+        ["Re", "Im"][k % 2],
+        k / 2 + 1
+    )
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<System, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample,
+    reference,
+    candidate,
+    declared: Some(declared),
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

@@ -66,12 +66,6 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct AmplitudesOnModel;
-
-/// The catalogue entry.
-pub static CLAIM: AmplitudesOnModel = AmplitudesOnModel;
-
 /// The amplitudes of one case, relative to the locked rotor at each order.
 struct Read {
     /// `A_j`, `B_j`, `E_j`.
@@ -86,13 +80,11 @@ struct Read {
 }
 
 fn read(case: &TuningCase) -> Result<Read, Undecided> {
-    let loads = case.loads().map_err(Undecided)?;
+    let loads = case.loads()?;
     let jn = case.j * case.n();
     let mut at = Vec::new();
     for order in [jn - 1, jn + 1, jn] {
-        let a = case
-            .at(&loads, order as usize)
-            .map_err(|e| Undecided(e.to_string()))?;
+        let a = case.at(&loads, order as usize)?;
         let locked = a.locked;
         let size = if order == jn {
             locked[2].norm()
@@ -177,124 +169,129 @@ fn failing(case: &TuningCase) -> [bool; 5] {
     ]
 }
 
-impl Check for AmplitudesOnModel {
-    type Mutant = Mutant;
-    type Case = TuningCase;
+fn cases() -> BoxedStrategy<TuningCase> {
+    arb_tuning_case().boxed()
+}
 
-    fn meta(&self) -> &Meta {
-        &META
+fn counterexample() -> Option<TuningCase> {
+    // a pair beside a group of four, neither tuned to harmonic 1
+    TuningCase::example(4, 1, &[(Role::Other, 4), (Role::Unity, 2)])
+}
+
+fn reference(case: &TuningCase) -> Result<Reference, Undecided> {
+    let r = read(case)?;
+    let mut values = Vec::new();
+    for _ in &r.absorbers {
+        values.extend(parts(&r.left));
     }
+    values.extend(parts(&r.absent));
+    let scale = 1.0 + r.left.iter().map(|v| v.norm()).sum::<f64>();
+    Ok(Reference { values, scale })
+}
 
-    fn cases(&self) -> BoxedStrategy<TuningCase> {
-        arb_tuning_case().boxed()
-    }
-
-    fn counterexample(&self) -> Option<TuningCase> {
-        // a pair beside a group of four, neither tuned to harmonic 1
-        TuningCase::example(4, 1, &[(Role::Other, 4), (Role::Unity, 2)])
-    }
-
-    fn reference(&self, case: &TuningCase) -> Result<Reference, Undecided> {
-        let r = read(case)?;
-        let mut values = Vec::new();
-        for _ in &r.absorbers {
-            values.extend(parts(&r.left));
-        }
-        values.extend(parts(&r.absent));
-        let scale = 1.0 + r.left.iter().map(|v| v.norm()).sum::<f64>();
-        Ok(Reference { values, scale })
-    }
-
-    fn candidate(&self, case: &TuningCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let r = read(case)?;
-        // the corrected form says nothing where the printed one is out of
-        // its reach
-        let [
-            silent_minus,
-            silent_plus,
-            silent_rot,
-            silent_mu_minus,
-            silent_mu_plus,
-        ] = if form == Form::Corrected {
-            failing(case)
+fn candidate(case: &TuningCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let r = read(case)?;
+    // the corrected form says nothing where the printed one is out of
+    // its reach
+    let [
+        silent_minus,
+        silent_plus,
+        silent_rot,
+        silent_mu_minus,
+        silent_mu_plus,
+    ] = if form == Form::Corrected {
+        failing(case)
+    } else {
+        [false; 5]
+    };
+    let jn = r.jn;
+    let i = C64::i();
+    let mut values = Vec::new();
+    let mut scale = 1.0;
+    for &(n2, arm, beta, [s_minus, s_plus, s_rot]) in &r.absorbers {
+        let turned = form == Form::Mutant(Mutant::PhaseTurned);
+        let e = C64::from_polar(1.0, if turned { -beta } else { beta });
+        let c = i * s_minus * e;
+        let d = i * s_plus * e.conj();
+        let h = i * s_rot;
+        let sign_a = if form == Form::Mutant(Mutant::Sign18a) {
+            -1.0
         } else {
-            [false; 5]
+            1.0
         };
-        let jn = r.jn;
-        let i = C64::i();
-        let mut values = Vec::new();
-        let mut scale = 1.0;
-        for &(n2, arm, beta, [s_minus, s_plus, s_rot]) in &r.absorbers {
-            let turned = form == Form::Mutant(Mutant::PhaseTurned);
-            let e = C64::from_polar(1.0, if turned { -beta } else { beta });
-            let c = i * s_minus * e;
-            let d = i * s_plus * e.conj();
-            let h = i * s_rot;
-            let sign_a = if form == Form::Mutant(Mutant::Sign18a) {
-                -1.0
-            } else {
-                1.0
-            };
-            let a = c * (sign_a * (n2 - (jn - 1.0).powi(2)) / (jn * jn));
-            let sign_b = if form == Form::Mutant(Mutant::Sign18b) {
-                1.0
-            } else {
-                -1.0
-            };
-            let b = d * (sign_b * (n2 - (jn + 1.0).powi(2)) / (jn * jn));
-            let arm = if form == Form::Mutant(Mutant::PlainDenominator) {
-                1.0
-            } else {
-                arm
-            };
-            let e_j = h * ((n2 - jn * jn) / (arm * jn * jn));
-            // the terms' magnitudes: the factors n_g^2 - n^2 cancel at and
-            // near tuning, where the absorber amplitudes can be large
-            let jn2 = jn * jn;
-            scale += c.norm() * (n2 + (jn - 1.0).powi(2)) / jn2
-                + d.norm() * (n2 + (jn + 1.0).powi(2)) / jn2
-                + h.norm() * (n2 + jn2) / (arm * jn2);
-            let [a, b, e_j] = [(a, silent_minus), (b, silent_plus), (e_j, silent_rot)]
-                .map(|(v, silent)| (!silent).then_some(v));
-            for v in [a, b, e_j] {
-                values.extend([v.map(|v| v.re), v.map(|v| v.im)]);
-            }
-        }
-        for silent in [silent_minus, silent_plus, silent_mu_minus, silent_mu_plus] {
-            values.extend([(!silent).then_some(0.0); 2]);
-        }
-        Ok(Candidate { values, scale })
-    }
-
-    fn declared(&self, case: &TuningCase) -> Result<Declared<f64>, Undecided> {
-        Ok(Declared::Fails(failing(case).iter().any(|&f| f)))
-    }
-
-    fn tolerance(&self, case: &TuningCase) -> Tolerance {
-        Tolerance::roundoff(64 * case.system.dof())
-    }
-
-    fn component(&self, case: &TuningCase, index: usize) -> String {
-        let na = case.system.absorbers.len();
-        let part = ["Re", "Im"][index % 2];
-        if index < 6 * na {
-            let (absorber, which) = (index / 6, (index % 6) / 2);
-            format!(
-                "{part} {} from absorber s{} (relative to the locked rotor)",
-                ["A_j (18a)", "B_j (18b)", "E_j (23)"][which],
-                absorber + 1
-            )
+        let a = c * (sign_a * (n2 - (jn - 1.0).powi(2)) / (jn * jn));
+        let sign_b = if form == Form::Mutant(Mutant::Sign18b) {
+            1.0
         } else {
-            let k = (index - 6 * na) / 2;
-            format!(
-                "{part} {} (zero by Eq. (14))",
-                [
-                    "backward whirl at jN - 1",
-                    "forward whirl at jN + 1",
-                    "mu at jN - 1",
-                    "mu at jN + 1"
-                ][k]
-            )
+            -1.0
+        };
+        let b = d * (sign_b * (n2 - (jn + 1.0).powi(2)) / (jn * jn));
+        let arm = if form == Form::Mutant(Mutant::PlainDenominator) {
+            1.0
+        } else {
+            arm
+        };
+        let e_j = h * ((n2 - jn * jn) / (arm * jn * jn));
+        // the terms' magnitudes: the factors n_g^2 - n^2 cancel at and
+        // near tuning, where the absorber amplitudes can be large
+        let jn2 = jn * jn;
+        scale += c.norm() * (n2 + (jn - 1.0).powi(2)) / jn2
+            + d.norm() * (n2 + (jn + 1.0).powi(2)) / jn2
+            + h.norm() * (n2 + jn2) / (arm * jn2);
+        let [a, b, e_j] = [(a, silent_minus), (b, silent_plus), (e_j, silent_rot)]
+            .map(|(v, silent)| (!silent).then_some(v));
+        for v in [a, b, e_j] {
+            values.extend([v.map(|v| v.re), v.map(|v| v.im)]);
         }
+    }
+    for silent in [silent_minus, silent_plus, silent_mu_minus, silent_mu_plus] {
+        values.extend([(!silent).then_some(0.0); 2]);
+    }
+    Ok(Candidate { values, scale })
+}
+
+fn declared(case: &TuningCase) -> Result<Declared<f64>, Undecided> {
+    Ok(Declared::Fails(failing(case).iter().any(|&f| f)))
+}
+
+fn tolerance(case: &TuningCase) -> Tolerance {
+    Tolerance::roundoff(64 * case.system.dof())
+}
+
+fn component(case: &TuningCase, index: usize) -> String {
+    let na = case.system.absorbers.len();
+    let part = ["Re", "Im"][index % 2];
+    if index < 6 * na {
+        let (absorber, which) = (index / 6, (index % 6) / 2);
+        format!(
+            "{part} {} from absorber s{} (relative to the locked rotor)",
+            ["A_j (18a)", "B_j (18b)", "E_j (23)"][which],
+            absorber + 1
+        )
+    } else {
+        let k = (index - 6 * na) / 2;
+        format!(
+            "{part} {} (zero by Eq. (14))",
+            [
+                "backward whirl at jN - 1",
+                "forward whirl at jN + 1",
+                "mu at jN - 1",
+                "mu at jN + 1"
+            ][k]
+        )
     }
 }
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<TuningCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample,
+    reference,
+    candidate,
+    declared: Some(declared),
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

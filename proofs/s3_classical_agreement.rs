@@ -86,18 +86,6 @@ static MODES_META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct ClassicalAgreement;
-
-/// The catalogue entry.
-pub static CLAIM: ClassicalAgreement = ClassicalAgreement;
-
-/// The claim on the modes.
-pub struct ClassicalModes;
-
-/// The catalogue entry on the modes.
-pub static MODES: ClassicalModes = ClassicalModes;
-
 /// A layout forced at one order.
 #[derive(Clone, Debug, Serialize)]
 pub struct ForcedLayout {
@@ -196,7 +184,7 @@ fn classical_orders(system: &System, form: Form<Mutant>) -> Vec<f64> {
 /// the largest separation among their clusters, or `None` when one shares
 /// a cluster with another mode (its order is then not its own).
 fn model_orders(system: &System) -> Result<Option<(Vec<f64>, f64)>, Undecided> {
-    let modes = modal::of(system).map_err(|e| Undecided(e.to_string()))?;
+    let modes = modal::of(system)?;
     let kinds = modes.kinds(system);
     let mut out: Vec<f64> = Vec::new();
     let mut separation: f64 = 1.0;
@@ -247,7 +235,7 @@ fn arb_case() -> impl Strategy<Value = ForcedLayout> {
 /// rotation's share, on the same scale, of the translation's terms in the
 /// mu row, which cancel over each group only to round-off.
 fn forced(case: &ForcedLayout) -> Result<(C64, f64), Undecided> {
-    let plant = Plant::of(&case.system).map_err(|e| Undecided(e.to_string()))?;
+    let plant = Plant::of(&case.system)?;
     let c = |(re, im): (f64, f64)| C64::new(re, im);
     let h = Harmonic {
         order: case.order,
@@ -255,7 +243,7 @@ fn forced(case: &ForcedLayout) -> Result<(C64, f64), Undecided> {
         fy: c(case.forces[1]),
         torque: c(case.forces[2]),
     };
-    let steady = plant.steady(&h).map_err(|e| Undecided(e.to_string()))?;
+    let steady = plant.steady(&h)?;
     let s = &case.system;
     let w2 = (case.order * s.rotor.speed).powi(2);
     let mu = steady.rotor[2] * (-w2 * s.total_inertia()) / h.torque;
@@ -264,109 +252,120 @@ fn forced(case: &ForcedLayout) -> Result<(C64, f64), Undecided> {
     Ok((mu, leak))
 }
 
-impl Check for ClassicalAgreement {
-    type Mutant = Mutant;
-    type Case = ForcedLayout;
+fn classical_agreement_cases() -> BoxedStrategy<ForcedLayout> {
+    arb_case().boxed()
+}
 
-    fn meta(&self) -> &Meta {
-        &META
-    }
+fn classical_agreement_reference(case: &ForcedLayout) -> Result<Reference, Undecided> {
+    let (mu, _) = forced(case)?;
+    Ok(Reference {
+        values: vec![mu.re, mu.im],
+        scale: 1.0f64.max(mu.norm()),
+    })
+}
 
-    fn cases(&self) -> BoxedStrategy<ForcedLayout> {
-        arb_case().boxed()
-    }
+fn classical_agreement_candidate(
+    case: &ForcedLayout,
+    form: Form<Mutant>,
+) -> Result<Candidate, Undecided> {
+    let ratio = inertia(&case.system, case.order, form)
+        .map_or(0.0, |(sum, _)| case.system.total_inertia() / sum);
+    Ok(Candidate::all(vec![ratio, 0.0], 1.0f64.max(ratio.abs())))
+}
 
-    fn reference(&self, case: &ForcedLayout) -> Result<Reference, Undecided> {
-        let (mu, _) = forced(case)?;
-        Ok(Reference {
-            values: vec![mu.re, mu.im],
-            scale: 1.0f64.max(mu.norm()),
-        })
-    }
+fn classical_agreement_tolerance(case: &ForcedLayout) -> Tolerance {
+    // round-off of the solve, amplified by the cancellations of the
+    // classical inertia (its terms over its value) and of each group's
+    // n_g^2 - k^2, and by the translation: the mu row's coupling to x
+    // and y cancels over each group only to round-off, which leaks
+    // sum_i m_i rho_i |x, y| k^2 Omega^2 / |T| (on the values' scale)
+    let k = case.order;
+    let inertia =
+        inertia(&case.system, k, Form::Printed).map_or(1.0, |(sum, size)| size / sum.abs());
+    let gaps = groups(&case.system, Form::Printed)
+        .iter()
+        .filter(|g| g.3 != k)
+        .map(|g| (g.3 * g.3 + k * k) / (g.3 * g.3 - k * k).abs())
+        .fold(1.0f64, f64::max);
+    let leak = forced(case).map_or(1.0, |(_, leak)| 1.0 + leak);
+    Tolerance::roundoff(16 * case.system.dof()).scaled(inertia * gaps * leak)
+}
 
-    fn candidate(&self, case: &ForcedLayout, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let ratio = inertia(&case.system, case.order, form)
-            .map_or(0.0, |(sum, _)| case.system.total_inertia() / sum);
-        Ok(Candidate::all(vec![ratio, 0.0], 1.0f64.max(ratio.abs())))
-    }
-
-    fn tolerance(&self, case: &ForcedLayout) -> Tolerance {
-        // round-off of the solve, amplified by the cancellations of the
-        // classical inertia (its terms over its value) and of each group's
-        // n_g^2 - k^2, and by the translation: the mu row's coupling to x
-        // and y cancels over each group only to round-off, which leaks
-        // sum_i m_i rho_i |x, y| k^2 Omega^2 / |T| (on the values' scale)
-        let k = case.order;
-        let inertia =
-            inertia(&case.system, k, Form::Printed).map_or(1.0, |(sum, size)| size / sum.abs());
-        let gaps = groups(&case.system, Form::Printed)
-            .iter()
-            .filter(|g| g.3 != k)
-            .map(|g| (g.3 * g.3 + k * k) / (g.3 * g.3 - k * k).abs())
-            .fold(1.0f64, f64::max);
-        let leak = forced(case).map_or(1.0, |(_, leak)| 1.0 + leak);
-        Tolerance::roundoff(16 * case.system.dof()).scaled(inertia * gaps * leak)
-    }
-
-    fn component(&self, _case: &ForcedLayout, index: usize) -> String {
-        match index {
-            0 => "Re of mu (-k^2 Omega^2 J_tot) / T, the rotation over the locked rotor's".into(),
-            _ => "Im of mu (-k^2 Omega^2 J_tot) / T".into(),
-        }
+fn classical_agreement_component(_case: &ForcedLayout, index: usize) -> String {
+    match index {
+        0 => "Re of mu (-k^2 Omega^2 J_tot) / T, the rotation over the locked rotor's".into(),
+        _ => "Im of mu (-k^2 Omega^2 J_tot) / T".into(),
     }
 }
 
-impl Check for ClassicalModes {
-    type Mutant = Mutant;
-    type Case = System;
+/// The catalogue entry.
+pub static CLAIM: Numeric<ForcedLayout, Mutant> = Numeric {
+    meta: &META,
+    cases: classical_agreement_cases,
+    counterexample: || None,
+    reference: classical_agreement_reference,
+    candidate: classical_agreement_candidate,
+    declared: None,
+    tolerance: classical_agreement_tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(classical_agreement_component),
+};
 
-    fn meta(&self) -> &Meta {
-        &MODES_META
-    }
-
-    fn cases(&self) -> BoxedStrategy<System> {
-        arb_resolved_system()
-            .prop_filter("a rotational mode shares a cluster", |s| {
-                model_orders(s).is_ok_and(|o| o.is_some())
-            })
-            .boxed()
-    }
-
-    fn reference(&self, system: &System) -> Result<Reference, Undecided> {
-        let (orders, separation) = model_orders(system)?.ok_or_else(|| {
-            Undecided("a rotational mode shares a cluster with another mode".into())
-        })?;
-        let largest = orders.iter().copied().fold(1.0, f64::max);
-        let mut values = vec![orders.len() as f64];
-        values.extend(orders);
-        Ok(Reference {
-            values,
-            scale: separation * largest,
+fn classical_modes_cases() -> BoxedStrategy<System> {
+    arb_resolved_system()
+        .prop_filter("a rotational mode shares a cluster", |s| {
+            model_orders(s).is_ok_and(|o| o.is_some())
         })
-    }
+        .boxed()
+}
 
-    fn candidate(&self, system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let (orders, _) = model_orders(system)?.ok_or_else(|| {
-            Undecided("a rotational mode shares a cluster with another mode".into())
-        })?;
-        let roots = classical_orders(system, form);
-        let mut values = vec![Some(roots.len() as f64)];
-        // one value per measured mode: a missing or extra mode fails the
-        // count above
-        values.extend((0..orders.len()).map(|i| roots.get(i).copied()));
-        Ok(Candidate { values, scale: 1.0 })
-    }
+fn classical_modes_reference(system: &System) -> Result<Reference, Undecided> {
+    let (orders, separation) = model_orders(system)?
+        .ok_or_else(|| Undecided("a rotational mode shares a cluster with another mode".into()))?;
+    let largest = orders.iter().copied().fold(1.0, f64::max);
+    let mut values = vec![orders.len() as f64];
+    values.extend(orders);
+    Ok(Reference {
+        values,
+        scale: separation * largest,
+    })
+}
 
-    fn tolerance(&self, system: &System) -> Tolerance {
-        // an eigenvalue's round-off relative to the largest, amplified by
-        // the rotational clusters' separation (in the reference's scale)
-        Tolerance::roundoff(16 * system.dof() * system.dof())
-    }
+fn classical_modes_candidate(system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let (orders, _) = model_orders(system)?
+        .ok_or_else(|| Undecided("a rotational mode shares a cluster with another mode".into()))?;
+    let roots = classical_orders(system, form);
+    let mut values = vec![Some(roots.len() as f64)];
+    // one value per measured mode: a missing or extra mode fails the
+    // count above
+    values.extend((0..orders.len()).map(|i| roots.get(i).copied()));
+    Ok(Candidate { values, scale: 1.0 })
+}
 
-    fn component(&self, _system: &System, index: usize) -> String {
-        match index {
-            0 => "number of rotational modes (Im lambda > 0)".into(),
-            i => format!("rotational mode {i}: order |lambda| / Omega"),
-        }
+fn classical_modes_tolerance(system: &System) -> Tolerance {
+    // an eigenvalue's round-off relative to the largest, amplified by
+    // the rotational clusters' separation (in the reference's scale)
+    Tolerance::roundoff(16 * system.dof() * system.dof())
+}
+
+fn classical_modes_component(_system: &System, index: usize) -> String {
+    match index {
+        0 => "number of rotational modes (Im lambda > 0)".into(),
+        i => format!("rotational mode {i}: order |lambda| / Omega"),
     }
 }
+
+/// The catalogue entry on the modes.
+pub static MODES: Numeric<System, Mutant> = Numeric {
+    meta: &MODES_META,
+    cases: classical_modes_cases,
+    counterexample: || None,
+    reference: classical_modes_reference,
+    candidate: classical_modes_candidate,
+    declared: None,
+    tolerance: classical_modes_tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(classical_modes_component),
+};

@@ -19,9 +19,6 @@ use crate::system::linear::{Linear, MU, S1, X, Y};
 use crate::system::strategy::arb_system;
 use proptest::prelude::*;
 
-/// The claim.
-pub struct Eq08;
-
 /// The closed form of Eq. (8), or one of the negative controls' slips
 /// planted in it: the Coriolis coupling of `x` and `y` with its sign turned,
 /// `M[mu, s_i]` with the pivot distance `l_i` in place of the arm
@@ -51,9 +48,6 @@ fn mutated(system: &System, form: Form<Mutant>) -> Linear {
     }
     lin
 }
-
-/// The catalogue entry.
-pub static CLAIM: Eq08 = Eq08;
 
 crate::mutations! {
     /// The declared mutations.
@@ -87,44 +81,49 @@ fn flatten(
     m.iter().chain(g.iter()).chain(k.iter()).copied().collect()
 }
 
-impl Check for Eq08 {
-    type Mutant = Mutant;
-    type Case = System;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<System> {
-        arb_system().boxed()
-    }
-
-    fn reference(&self, system: &System) -> Result<Reference, Undecided> {
-        let (m, g, k) = linearize(system);
-        let values = flatten(&m, &g, &k);
-        let scale = values.iter().map(|v| v.abs()).sum();
-        Ok(Reference { values, scale })
-    }
-
-    fn candidate(&self, system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let lin = mutated(system, form);
-        let omega = system.rotor.speed;
-        let values = flatten(&lin.M, &(&lin.G * omega), &lin.stiffness(omega));
-        let scale = values.iter().map(|v| v.abs()).sum();
-        Ok(Candidate::all(values, scale))
-    }
-
-    fn tolerance(&self, system: &System) -> Tolerance {
-        Tolerance::roundoff(64 * system.dof())
-    }
-
-    fn component(&self, system: &System, index: usize) -> String {
-        let n = system.dof();
-        let names = system.coordinates();
-        let (which, rest) = (index / (n * n), index % (n * n));
-        // nalgebra iterates column by column
-        let (row, col) = (rest % n, rest / n);
-        let matrix = ["M", "Omega G", "K_b - Omega^2 K_Omega"][which];
-        format!("{matrix}[{}, {}]", names[row], names[col])
-    }
+fn cases() -> BoxedStrategy<System> {
+    arb_system().boxed()
 }
+
+fn reference(system: &System) -> Result<Reference, Undecided> {
+    let (m, g, k) = linearize(system);
+    let values = flatten(&m, &g, &k);
+    let scale = values.iter().map(|v| v.abs()).sum();
+    Ok(Reference { values, scale })
+}
+
+fn candidate(system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let lin = mutated(system, form);
+    let omega = system.rotor.speed;
+    let values = flatten(&lin.M, &(&lin.G * omega), &lin.stiffness(omega));
+    let scale = values.iter().map(|v| v.abs()).sum();
+    Ok(Candidate::all(values, scale))
+}
+
+fn tolerance(system: &System) -> Tolerance {
+    Tolerance::roundoff(64 * system.dof())
+}
+
+fn component(system: &System, index: usize) -> String {
+    let n = system.dof();
+    let names = system.coordinates();
+    let (which, rest) = (index / (n * n), index % (n * n));
+    // nalgebra iterates column by column
+    let (row, col) = (rest % n, rest / n);
+    let matrix = ["M", "Omega G", "K_b - Omega^2 K_Omega"][which];
+    format!("{matrix}[{}, {}]", names[row], names[col])
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<System, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

@@ -28,12 +28,6 @@ pub struct ForcingCase {
     pub reactions: Vec<(f64, f64)>,
 }
 
-/// The claim.
-pub struct Eq10;
-
-/// The catalogue entry.
-pub static CLAIM: Eq10 = Eq10;
-
 crate::mutations! {
     /// The declared mutations.
     pub enum Mutant {
@@ -83,74 +77,79 @@ fn psi(n: u32, k: usize) -> f64 {
     std::f64::consts::TAU * k as f64 / f64::from(n)
 }
 
-impl Check for Eq10 {
-    type Mutant = Mutant;
-    type Case = ForcingCase;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<ForcingCase> {
-        arb_forcing().boxed()
-    }
-
-    fn reference(&self, c: &ForcingCase) -> Result<Reference, Undecided> {
-        let dof = c.system.dof();
-        let mut q = vec![0.0; dof];
-        let mut scale = 0.0;
-        for (k, &(r1, r2)) in c.reactions.iter().enumerate() {
-            let f = Substructures::reaction_vector(r1, r2, psi(c.n, k));
-            scale += (r1.abs() + r2.abs()) * (1.0 + c.radius);
-            let (sp, cp) = psi(c.n, k).sin_cos();
-            for (a, slot) in q.iter_mut().enumerate() {
-                // p = (x, y) + Rot(mu) L e(psi), differentiated along q_a
-                let seed = |i: usize| HyperDual {
-                    a: 0.0,
-                    b: if i == a { 1.0 } else { 0.0 },
-                    c: 0.0,
-                    d: 0.0,
-                };
-                let (x, y, mu) = (seed(0), seed(1), seed(2));
-                let (cm, sm) = (mu.cos(), mu.sin());
-                let px = x + (cm * cp - sm * sp) * c.radius;
-                let py = y + (sm * cp + cm * sp) * c.radius;
-                *slot += f.x * px.b + f.y * py.b;
-            }
-        }
-        Ok(Reference { values: q, scale })
-    }
-
-    fn candidate(&self, c: &ForcingCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let (mut fx, mut fy, mut t) = (0.0, 0.0, 0.0);
-        let mut scale = 0.0;
-        for (k, &(r1, r2)) in c.reactions.iter().enumerate() {
-            let (s, co) = psi(c.n, k).sin_cos();
-            fx += r1 * co + r2 * s;
-            fy += r1 * s - r2 * co;
-            t += -c.radius * r2;
-            scale += (r1.abs() + r2.abs()) * (1.0 + c.radius);
-        }
-        if form == Form::Mutant(Mutant::TorqueSign) {
-            t = -t;
-        }
-        let mut values = vec![fx, fy, t];
-        for a in &c.system.absorbers {
-            let (s, co) = a.angle.sin_cos();
-            values.push(if form == Form::Mutant(Mutant::LoadsOnAbsorbers) {
-                -fx * s + fy * co
-            } else {
-                0.0
-            });
-        }
-        Ok(Candidate::all(values, scale))
-    }
-
-    fn tolerance(&self, c: &ForcingCase) -> Tolerance {
-        Tolerance::roundoff(16 * c.reactions.len())
-    }
-
-    fn component(&self, c: &ForcingCase, index: usize) -> String {
-        format!("generalized force on {}", c.system.coordinates()[index])
-    }
+fn cases() -> BoxedStrategy<ForcingCase> {
+    arb_forcing().boxed()
 }
+
+fn reference(c: &ForcingCase) -> Result<Reference, Undecided> {
+    let dof = c.system.dof();
+    let mut q = vec![0.0; dof];
+    let mut scale = 0.0;
+    for (k, &(r1, r2)) in c.reactions.iter().enumerate() {
+        let f = Substructures::reaction_vector(r1, r2, psi(c.n, k));
+        scale += (r1.abs() + r2.abs()) * (1.0 + c.radius);
+        let (sp, cp) = psi(c.n, k).sin_cos();
+        for (a, slot) in q.iter_mut().enumerate() {
+            // p = (x, y) + Rot(mu) L e(psi), differentiated along q_a
+            let seed = |i: usize| HyperDual {
+                a: 0.0,
+                b: if i == a { 1.0 } else { 0.0 },
+                c: 0.0,
+                d: 0.0,
+            };
+            let (x, y, mu) = (seed(0), seed(1), seed(2));
+            let (cm, sm) = (mu.cos(), mu.sin());
+            let px = x + (cm * cp - sm * sp) * c.radius;
+            let py = y + (sm * cp + cm * sp) * c.radius;
+            *slot += f.x * px.b + f.y * py.b;
+        }
+    }
+    Ok(Reference { values: q, scale })
+}
+
+fn candidate(c: &ForcingCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let (mut fx, mut fy, mut t) = (0.0, 0.0, 0.0);
+    let mut scale = 0.0;
+    for (k, &(r1, r2)) in c.reactions.iter().enumerate() {
+        let (s, co) = psi(c.n, k).sin_cos();
+        fx += r1 * co + r2 * s;
+        fy += r1 * s - r2 * co;
+        t += -c.radius * r2;
+        scale += (r1.abs() + r2.abs()) * (1.0 + c.radius);
+    }
+    if form == Form::Mutant(Mutant::TorqueSign) {
+        t = -t;
+    }
+    let mut values = vec![fx, fy, t];
+    for a in &c.system.absorbers {
+        let (s, co) = a.angle.sin_cos();
+        values.push(if form == Form::Mutant(Mutant::LoadsOnAbsorbers) {
+            -fx * s + fy * co
+        } else {
+            0.0
+        });
+    }
+    Ok(Candidate::all(values, scale))
+}
+
+fn tolerance(c: &ForcingCase) -> Tolerance {
+    Tolerance::roundoff(16 * c.reactions.len())
+}
+
+fn component(c: &ForcingCase, index: usize) -> String {
+    format!("generalized force on {}", c.system.coordinates()[index])
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<ForcingCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

@@ -91,12 +91,6 @@ fn undecided(e: modal::ModalError) -> Undecided {
     Undecided(e.to_string())
 }
 
-/// The claim.
-pub struct Eq11;
-
-/// The catalogue entry.
-pub static CLAIM: Eq11 = Eq11;
-
 fn count(system: &System) -> usize {
     let n = system.dof();
     // per mode: n complex entries (re, im) and the conjugate distance;
@@ -104,104 +98,108 @@ fn count(system: &System) -> usize {
     (2 * n - 2) * (2 * n + 1) + 2 * n
 }
 
-impl Check for Eq11 {
-    type Mutant = Mutant;
-    type Case = System;
+fn cases() -> BoxedStrategy<System> {
+    arb_balanced_system().boxed()
+}
 
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<System> {
-        arb_balanced_system().boxed()
-    }
-
-    fn reference(&self, system: &System) -> Result<Reference, Undecided> {
-        let modes = modal::of(system).map_err(undecided)?;
-        let lin = Linear::of(system);
-        let omega = system.rotor.speed;
-        let scale = modes
-            .modes
-            .iter()
-            .map(|m| {
-                left_side(&lin, omega, Form::Printed, m.lambda, m.shape.as_slice()).1
-                    + m.lambda.norm()
-            })
-            .sum::<f64>();
-        Ok(Reference {
-            values: vec![0.0; count(system)],
-            scale,
+fn reference(system: &System) -> Result<Reference, Undecided> {
+    let modes = modal::of(system).map_err(undecided)?;
+    let lin = Linear::of(system);
+    let omega = system.rotor.speed;
+    let scale = modes
+        .modes
+        .iter()
+        .map(|m| {
+            left_side(&lin, omega, Form::Printed, m.lambda, m.shape.as_slice()).1 + m.lambda.norm()
         })
-    }
+        .sum::<f64>();
+    Ok(Reference {
+        values: vec![0.0; count(system)],
+        scale,
+    })
+}
 
-    fn candidate(&self, system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let modes = modal::of(system).map_err(undecided)?;
-        let lin = Linear::of(system);
-        let omega = system.rotor.speed;
-        let mut values = Vec::with_capacity(count(system));
-        let mut scale = 0.0;
-        for m in &modes.modes {
-            let (rows, s) = left_side(&lin, omega, form, m.lambda, m.shape.as_slice());
-            scale += s + m.lambda.norm();
-            for r in rows {
-                values.push(r.re);
-                values.push(r.im);
-            }
-            let conj = m.lambda.conj();
-            values.push(
-                modes
-                    .modes
-                    .iter()
-                    .map(|o| (o.lambda - conj).norm())
-                    .fold(f64::INFINITY, f64::min),
-            );
+fn candidate(system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let modes = modal::of(system).map_err(undecided)?;
+    let lin = Linear::of(system);
+    let omega = system.rotor.speed;
+    let mut values = Vec::with_capacity(count(system));
+    let mut scale = 0.0;
+    for m in &modes.modes {
+        let (rows, s) = left_side(&lin, omega, form, m.lambda, m.shape.as_slice());
+        scale += s + m.lambda.norm();
+        for r in rows {
+            values.push(r.re);
+            values.push(r.im);
         }
-        // the rigid-body pair: phi = e_mu at lambda = 0 solves Eq. (11)
-        // (K e_mu = 0), and the root is double (Omega G e_mu = 0)
-        let e_mu: Vec<C64> = (0..system.dof())
-            .map(|i| C64::new(if i == MU { 1.0 } else { 0.0 }, 0.0))
-            .collect();
-        let (k_e, _) = left_side(&lin, omega, form, C64::new(0.0, 0.0), &e_mu);
-        values.extend(k_e.iter().map(|v| v.re));
-        values.extend((&lin.G * omega).column(MU).iter().copied());
-        Ok(Candidate::all(values, scale))
+        let conj = m.lambda.conj();
+        values.push(
+            modes
+                .modes
+                .iter()
+                .map(|o| (o.lambda - conj).norm())
+                .fold(f64::INFINITY, f64::min),
+        );
     }
+    // the rigid-body pair: phi = e_mu at lambda = 0 solves Eq. (11)
+    // (K e_mu = 0), and the root is double (Omega G e_mu = 0)
+    let e_mu: Vec<C64> = (0..system.dof())
+        .map(|i| C64::new(if i == MU { 1.0 } else { 0.0 }, 0.0))
+        .collect();
+    let (k_e, _) = left_side(&lin, omega, form, C64::new(0.0, 0.0), &e_mu);
+    values.extend(k_e.iter().map(|v| v.re));
+    values.extend((&lin.G * omega).column(MU).iter().copied());
+    Ok(Candidate::all(values, scale))
+}
 
-    fn tolerance(&self, system: &System) -> Tolerance {
-        Tolerance::roundoff(64 * system.dof())
-    }
+fn tolerance(system: &System) -> Tolerance {
+    Tolerance::roundoff(64 * system.dof())
+}
 
-    fn component(&self, system: &System, index: usize) -> String {
-        let n = system.dof();
-        let names = system.coordinates();
-        let per_mode = 2 * n + 1;
-        let modes = 2 * n - 2;
-        if index < modes * per_mode {
-            let (mode, k) = (index / per_mode, index % per_mode);
-            if k == 2 * n {
-                format!(
-                    "mode {}: conjugate of lambda to the nearest eigenvalue",
-                    mode + 1
-                )
-            } else {
-                format!(
-                    "mode {}: Eq. (11) row {}, {}",
-                    mode + 1,
-                    names[k / 2],
-                    if k % 2 == 0 {
-                        "real part"
-                    } else {
-                        "imaginary part"
-                    }
-                )
-            }
+fn component(system: &System, index: usize) -> String {
+    let n = system.dof();
+    let names = system.coordinates();
+    let per_mode = 2 * n + 1;
+    let modes = 2 * n - 2;
+    if index < modes * per_mode {
+        let (mode, k) = (index / per_mode, index % per_mode);
+        if k == 2 * n {
+            format!(
+                "mode {}: conjugate of lambda to the nearest eigenvalue",
+                mode + 1
+            )
         } else {
-            let k = index - modes * per_mode;
-            if k < n {
-                format!("rigid-body rotation: (K e_mu)[{}]", names[k])
-            } else {
-                format!("rigid-body rotation: (Omega G e_mu)[{}]", names[k - n])
-            }
+            format!(
+                "mode {}: Eq. (11) row {}, {}",
+                mode + 1,
+                names[k / 2],
+                if k % 2 == 0 {
+                    "real part"
+                } else {
+                    "imaginary part"
+                }
+            )
+        }
+    } else {
+        let k = index - modes * per_mode;
+        if k < n {
+            format!("rigid-body rotation: (K e_mu)[{}]", names[k])
+        } else {
+            format!("rigid-body rotation: (Omega G e_mu)[{}]", names[k - n])
         }
     }
 }
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<System, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

@@ -51,96 +51,95 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct Eq12Eigenproblem;
-
-/// The catalogue entry.
-pub static CLAIM: Eq12Eigenproblem = Eq12Eigenproblem;
-
 fn sum_abs(m: &DMatrix<f64>) -> f64 {
     m.iter().map(|x| x.abs()).sum()
 }
 
-impl Check for Eq12Eigenproblem {
-    type Mutant = Mutant;
-    type Case = System;
+fn cases() -> BoxedStrategy<System> {
+    arb_balanced_system()
+        .prop_filter("the modal solve gives the modes", |s| modal::of(s).is_ok())
+        .boxed()
+}
 
-    fn meta(&self) -> &Meta {
-        &META
-    }
+fn reference(system: &System) -> Result<Reference, Undecided> {
+    let modes = modal::of(system)?;
+    let n = system.dof();
+    let (a, b) = matrices(system, None);
+    let (sa, sb) = (sum_abs(&a), sum_abs(&b));
+    let scale = modes
+        .modes
+        .iter()
+        .map(|m| (m.lambda.norm() * sa + sb) * (1.0 + m.lambda.norm()))
+        .sum::<f64>();
+    let count = modes.modes.len() * 4 * n + 2 * (2 * n) * (2 * n);
+    Ok(Reference {
+        values: vec![0.0; count],
+        scale,
+    })
+}
 
-    fn cases(&self) -> BoxedStrategy<System> {
-        arb_balanced_system()
-            .prop_filter("the modal solve gives the modes", |s| modal::of(s).is_ok())
-            .boxed()
-    }
-
-    fn reference(&self, system: &System) -> Result<Reference, Undecided> {
-        let modes = modal::of(system).map_err(|e| Undecided(e.to_string()))?;
-        let n = system.dof();
-        let (a, b) = matrices(system, None);
-        let (sa, sb) = (sum_abs(&a), sum_abs(&b));
-        let scale = modes
-            .modes
-            .iter()
-            .map(|m| (m.lambda.norm() * sa + sb) * (1.0 + m.lambda.norm()))
-            .sum::<f64>();
-        let count = modes.modes.len() * 4 * n + 2 * (2 * n) * (2 * n);
-        Ok(Reference {
-            values: vec![0.0; count],
-            scale,
-        })
-    }
-
-    fn candidate(&self, system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let modes = modal::of(system).map_err(|e| Undecided(e.to_string()))?;
-        let n = system.dof();
-        let slip = match form {
-            Form::Mutant(Mutant::BSymmetric) => Some(MatrixSlip::BSymmetric),
-            Form::Mutant(Mutant::AIdentity) => Some(MatrixSlip::AIdentity),
-            Form::Mutant(Mutant::UOrder) | Form::Printed | Form::Corrected => None,
+fn candidate(system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let modes = modal::of(system)?;
+    let n = system.dof();
+    let slip = match form {
+        Form::Mutant(Mutant::BSymmetric) => Some(MatrixSlip::BSymmetric),
+        Form::Mutant(Mutant::AIdentity) => Some(MatrixSlip::AIdentity),
+        Form::Mutant(Mutant::UOrder) | Form::Printed | Form::Corrected => None,
+    };
+    let (a, b) = matrices(system, slip);
+    let c = |m: &DMatrix<f64>| m.map(|v| C64::new(v, 0.0));
+    let (ac, bc) = (c(&a), c(&b));
+    let mut values = Vec::new();
+    let mut scale = 0.0;
+    for m in &modes.modes {
+        // unit shapes, so that every mode weighs alike
+        let phi = &m.shape / C64::new(m.shape.norm(), 0.0);
+        let (top, bottom) = if form == Form::Mutant(Mutant::UOrder) {
+            (phi.clone(), &phi * m.lambda)
+        } else {
+            (&phi * m.lambda, phi.clone())
         };
-        let (a, b) = matrices(system, slip);
-        let c = |m: &DMatrix<f64>| m.map(|v| C64::new(v, 0.0));
-        let (ac, bc) = (c(&a), c(&b));
-        let mut values = Vec::new();
-        let mut scale = 0.0;
-        for m in &modes.modes {
-            // unit shapes, so that every mode weighs alike
-            let phi = &m.shape / C64::new(m.shape.norm(), 0.0);
-            let (top, bottom) = if form == Form::Mutant(Mutant::UOrder) {
-                (phi.clone(), &phi * m.lambda)
-            } else {
-                (&phi * m.lambda, phi.clone())
-            };
-            let u = DVector::from_iterator(2 * n, top.iter().chain(bottom.iter()).copied());
-            let left = &ac * &u * m.lambda + &bc * &u;
-            scale += (m.lambda.norm() * sum_abs(&a) + sum_abs(&b)) * (1.0 + m.lambda.norm());
-            values.extend(left.iter().flat_map(|v| [Some(v.re), Some(v.im)]));
-        }
-        values.extend((&a - a.transpose()).iter().map(|v| Some(*v)));
-        values.extend((&b + b.transpose()).iter().map(|v| Some(*v)));
-        Ok(Candidate { values, scale })
+        let u = DVector::from_iterator(2 * n, top.iter().chain(bottom.iter()).copied());
+        let left = &ac * &u * m.lambda + &bc * &u;
+        scale += (m.lambda.norm() * sum_abs(&a) + sum_abs(&b)) * (1.0 + m.lambda.norm());
+        values.extend(left.iter().flat_map(|v| [Some(v.re), Some(v.im)]));
     }
+    values.extend((&a - a.transpose()).iter().map(|v| Some(*v)));
+    values.extend((&b + b.transpose()).iter().map(|v| Some(*v)));
+    Ok(Candidate { values, scale })
+}
 
-    fn tolerance(&self, system: &System) -> Tolerance {
-        // as eq11: the modes solve Eq. (11) to the round-off of the solve
-        Tolerance::roundoff(64 * system.dof())
-    }
+fn tolerance(system: &System) -> Tolerance {
+    // as eq11: the modes solve Eq. (11) to the round-off of the solve
+    Tolerance::roundoff(64 * system.dof())
+}
 
-    fn component(&self, system: &System, index: usize) -> String {
-        let n = system.dof();
-        let per_mode = 4 * n;
-        match modal::of(system) {
-            Ok(modes) if index < modes.modes.len() * per_mode => {
-                let (mode, k) = (index / per_mode, index % per_mode);
-                format!(
-                    "{} of row {} of (lambda A + B) u for mode {mode}",
-                    ["Re", "Im"][k % 2],
-                    k / 2
-                )
-            }
-            _ => "an entry of A - A^T or B + B^T".into(),
+fn component(system: &System, index: usize) -> String {
+    let n = system.dof();
+    let per_mode = 4 * n;
+    match modal::of(system) {
+        Ok(modes) if index < modes.modes.len() * per_mode => {
+            let (mode, k) = (index / per_mode, index % per_mode);
+            format!(
+                "{} of row {} of (lambda A + B) u for mode {mode}",
+                ["Re", "Im"][k % 2],
+                k / 2
+            )
         }
+        _ => "an entry of A - A^T or B + B^T".into(),
     }
 }
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<System, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

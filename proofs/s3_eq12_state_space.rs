@@ -123,117 +123,116 @@ fn sum_abs(m: &DMatrix<f64>, v: &DVector<f64>) -> f64 {
     m.iter().map(|x| x.abs()).sum::<f64>() * v.iter().map(|x| x.abs()).fold(0.0, f64::max)
 }
 
-/// The claim.
-pub struct Eq12;
+fn cases() -> BoxedStrategy<StateCase> {
+    arb_state_case().boxed()
+}
 
-/// The catalogue entry.
-pub static CLAIM: Eq12 = Eq12;
+fn counterexample() -> Option<StateCase> {
+    // one group of three at twice the bearing critical speed, unit
+    // rates: any layout with M != K shows the swap
+    let system = crate::system::SystemBuilder::new(2.0, 0.5, 400.0, 28.0)
+        .group(3, 0.05, 0.3, 2.0, 0.0)
+        .build()
+        .ok()?;
+    let n = system.dof();
+    Some(StateCase {
+        system,
+        q: vec![1.0; n],
+        qd: vec![0.5; n],
+        qdd: vec![-2.0; n],
+    })
+}
 
-impl Check for Eq12 {
-    type Mutant = Mutant;
-    type Case = StateCase;
+fn reference(c: &StateCase) -> Result<Reference, Undecided> {
+    let lin = Linear::of(&c.system);
+    let omega = c.system.rotor.speed;
+    let n = c.system.dof();
+    let (q, qd, qdd) = (
+        DVector::from_column_slice(&c.q),
+        DVector::from_column_slice(&c.qd),
+        DVector::from_column_slice(&c.qdd),
+    );
+    let k = lin.stiffness(omega);
+    let g = &lin.G * omega;
+    let row = &lin.M * &qdd + &g * &qd + &k * &q;
+    let mut values: Vec<f64> = row.iter().copied().collect();
+    values.extend(std::iter::repeat_n(0.0, n));
+    // A - A^T and B + B^T vanish
+    values.extend(std::iter::repeat_n(0.0, 2 * (2 * n) * (2 * n)));
+    let scale = sum_abs(&lin.M, &qdd) + sum_abs(&g, &qd) + sum_abs(&k, &q);
+    Ok(Reference { values, scale })
+}
 
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<StateCase> {
-        arb_state_case().boxed()
-    }
-
-    fn counterexample(&self) -> Option<StateCase> {
-        // one group of three at twice the bearing critical speed, unit
-        // rates: any layout with M != K shows the swap
-        let system = crate::system::SystemBuilder::new(2.0, 0.5, 400.0, 28.0)
-            .group(3, 0.05, 0.3, 2.0, 0.0)
-            .build()
-            .ok()?;
-        let n = system.dof();
-        Some(StateCase {
-            system,
-            q: vec![1.0; n],
-            qd: vec![0.5; n],
-            qdd: vec![-2.0; n],
-        })
-    }
-
-    fn reference(&self, c: &StateCase) -> Result<Reference, Undecided> {
-        let lin = Linear::of(&c.system);
-        let omega = c.system.rotor.speed;
-        let n = c.system.dof();
-        let (q, qd, qdd) = (
-            DVector::from_column_slice(&c.q),
-            DVector::from_column_slice(&c.qd),
-            DVector::from_column_slice(&c.qdd),
-        );
-        let k = lin.stiffness(omega);
-        let g = &lin.G * omega;
-        let row = &lin.M * &qdd + &g * &qd + &k * &q;
-        let mut values: Vec<f64> = row.iter().copied().collect();
-        values.extend(std::iter::repeat_n(0.0, n));
-        // A - A^T and B + B^T vanish
-        values.extend(std::iter::repeat_n(0.0, 2 * (2 * n) * (2 * n)));
-        let scale = sum_abs(&lin.M, &qdd) + sum_abs(&g, &qd) + sum_abs(&k, &q);
-        Ok(Reference { values, scale })
-    }
-
-    fn candidate(&self, c: &StateCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let slip = match form {
-            Form::Mutant(Mutant::BSymmetric) => Some(MatrixSlip::BSymmetric),
-            Form::Mutant(Mutant::AIdentity) => Some(MatrixSlip::AIdentity),
-            Form::Mutant(Mutant::StateOrder) | Form::Printed | Form::Corrected => None,
-        };
-        let (a, b) = matrices(&c.system, slip);
-        // the state and its rate, as each form reads them
-        let (z, zd) = match form {
-            Form::Printed | Form::Mutant(Mutant::StateOrder) => {
-                (stacked(&c.q, &c.qd), stacked(&c.qd, &c.qdd))
-            }
-            _ => (stacked(&c.qd, &c.q), stacked(&c.qdd, &c.qd)),
-        };
-        let product = match form {
-            Form::Printed => &a * &z + &b * &zd,
-            _ => &a * &zd + &b * &z,
-        };
-        let mut values: Vec<f64> = product.iter().copied().collect();
-        values.extend((&a - a.transpose()).iter().copied());
-        values.extend((&b + b.transpose()).iter().copied());
-        let scale = sum_abs(&a, &zd.abs().sup(&z.abs())) + sum_abs(&b, &zd.abs().sup(&z.abs()));
-        Ok(Candidate::all(values, scale))
-    }
-
-    fn declared(&self, c: &StateCase) -> Result<Declared<f64>, Undecided> {
-        let lin = Linear::of(&c.system);
-        let k = lin.stiffness(c.system.rotor.speed);
-        let n = c.system.dof();
-        let diff = DVector::from_iterator(n, c.qdd.iter().zip(&c.q).map(|(a, b)| a - b));
-        let first = (&lin.M - &k) * diff;
-        let mut values: Vec<f64> = first.iter().copied().collect();
-        values.extend(std::iter::repeat_n(0.0, n + 2 * (2 * n) * (2 * n)));
-        Ok(Declared::Difference(values))
-    }
-
-    fn tolerance(&self, c: &StateCase) -> Tolerance {
-        Tolerance::roundoff(16 * c.system.dof())
-    }
-
-    fn component(&self, c: &StateCase, index: usize) -> String {
-        let n = c.system.dof();
-        let names = c.system.coordinates();
-        let m = 2 * n;
-        if index < n {
-            format!("first block row, {}", names[index])
-        } else if index < 2 * n {
-            format!("second block row, {}", names[index - n])
-        } else {
-            let k = index - 2 * n;
-            let (which, rest) = (k / (m * m), k % (m * m));
-            format!(
-                "{}[{}, {}]",
-                ["A - A^T", "B + B^T"][which],
-                rest % m,
-                rest / m
-            )
+fn candidate(c: &StateCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let slip = match form {
+        Form::Mutant(Mutant::BSymmetric) => Some(MatrixSlip::BSymmetric),
+        Form::Mutant(Mutant::AIdentity) => Some(MatrixSlip::AIdentity),
+        Form::Mutant(Mutant::StateOrder) | Form::Printed | Form::Corrected => None,
+    };
+    let (a, b) = matrices(&c.system, slip);
+    // the state and its rate, as each form reads them
+    let (z, zd) = match form {
+        Form::Printed | Form::Mutant(Mutant::StateOrder) => {
+            (stacked(&c.q, &c.qd), stacked(&c.qd, &c.qdd))
         }
+        _ => (stacked(&c.qd, &c.q), stacked(&c.qdd, &c.qd)),
+    };
+    let product = match form {
+        Form::Printed => &a * &z + &b * &zd,
+        _ => &a * &zd + &b * &z,
+    };
+    let mut values: Vec<f64> = product.iter().copied().collect();
+    values.extend((&a - a.transpose()).iter().copied());
+    values.extend((&b + b.transpose()).iter().copied());
+    let scale = sum_abs(&a, &zd.abs().sup(&z.abs())) + sum_abs(&b, &zd.abs().sup(&z.abs()));
+    Ok(Candidate::all(values, scale))
+}
+
+fn declared(c: &StateCase) -> Result<Declared<f64>, Undecided> {
+    let lin = Linear::of(&c.system);
+    let k = lin.stiffness(c.system.rotor.speed);
+    let n = c.system.dof();
+    let diff = DVector::from_iterator(n, c.qdd.iter().zip(&c.q).map(|(a, b)| a - b));
+    let first = (&lin.M - &k) * diff;
+    let mut values: Vec<f64> = first.iter().copied().collect();
+    values.extend(std::iter::repeat_n(0.0, n + 2 * (2 * n) * (2 * n)));
+    Ok(Declared::Difference(values))
+}
+
+fn tolerance(c: &StateCase) -> Tolerance {
+    Tolerance::roundoff(16 * c.system.dof())
+}
+
+fn component(c: &StateCase, index: usize) -> String {
+    let n = c.system.dof();
+    let names = c.system.coordinates();
+    let m = 2 * n;
+    if index < n {
+        format!("first block row, {}", names[index])
+    } else if index < 2 * n {
+        format!("second block row, {}", names[index - n])
+    } else {
+        let k = index - 2 * n;
+        let (which, rest) = (k / (m * m), k % (m * m));
+        format!(
+            "{}[{}, {}]",
+            ["A - A^T", "B + B^T"][which],
+            rest % m,
+            rest / m
+        )
     }
 }
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<StateCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample,
+    reference,
+    candidate,
+    declared: Some(declared),
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

@@ -62,12 +62,6 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct ModalEquations;
-
-/// The catalogue entry.
-pub static CLAIM: ModalEquations = ModalEquations;
-
 /// A layout, a forcing order and the in-plane force.
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct ForcedCase {
@@ -131,7 +125,7 @@ fn solve(case: &ForcedCase) -> Result<Solved, Undecided> {
 /// force (Eq. (13)'s projection then has the term `conj(mu_i) T`).
 pub fn solve_with_torque(case: &ForcedCase, torque: C64) -> Result<Solved, Undecided> {
     let system = &case.system;
-    let modes = modal::of(system).map_err(|e| Undecided(e.to_string()))?;
+    let modes = modal::of(system)?;
     let omega = system.rotor.speed;
     // the positive frequencies, as orders, and a forcing order between two
     let mut orders: Vec<f64> = modes
@@ -159,8 +153,8 @@ pub fn solve_with_torque(case: &ForcedCase, torque: C64) -> Result<Solved, Undec
         fy: f[1],
         torque,
     };
-    let plant = Plant::of(system).map_err(|e| Undecided(e.to_string()))?;
-    let steady = plant.steady(&h).map_err(|e| Undecided(e.to_string()))?;
+    let plant = Plant::of(system)?;
+    let steady = plant.steady(&h)?;
     let mut reference: Vec<C64> = steady.rotor.to_vec();
     reference.extend(&steady.absorbers);
     let lin = Linear::of(system);
@@ -192,119 +186,124 @@ fn parts(v: &DVector<C64>) -> Vec<f64> {
     v.iter().flat_map(|c| [c.re, c.im]).collect()
 }
 
-impl Check for ModalEquations {
-    type Mutant = Mutant;
-    type Case = ForcedCase;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<ForcedCase> {
-        (
-            arb_resolved_system().prop_filter(
-                "no mode of zero energy form (the undamped layout does not flutter)",
-                |system| !flutters(system),
-            ),
-            0.2f64..0.8,
-            0usize..64,
-            prop::array::uniform2(prop::array::uniform2(-1.0f64..1.0)),
-        )
-            .prop_map(|(system, between, gap, force)| ForcedCase {
-                system,
-                between,
-                gap,
-                force,
-            })
-            .boxed()
-    }
-
-    fn counterexample(&self) -> Option<ForcedCase> {
-        // above the bearing critical speed (about 14 rad/s here): the
-        // backward translational modes carry negative energy
-        let system = crate::system::SystemBuilder::new(2.0, 0.5, 400.0, 30.0)
-            .group(3, 0.05, 0.3, 2.5, 0.0)
-            .build()
-            .ok()?;
-        Some(ForcedCase {
+fn cases() -> BoxedStrategy<ForcedCase> {
+    (
+        arb_resolved_system().prop_filter(
+            "no mode of zero energy form (the undamped layout does not flutter)",
+            |system| !flutters(system),
+        ),
+        0.2f64..0.8,
+        0usize..64,
+        prop::array::uniform2(prop::array::uniform2(-1.0f64..1.0)),
+    )
+        .prop_map(|(system, between, gap, force)| ForcedCase {
             system,
-            between: 0.5,
-            gap: 0,
-            force: [[1.0, 0.2], [-0.3, 0.7]],
+            between,
+            gap,
+            force,
         })
-    }
-
-    fn reference(&self, case: &ForcedCase) -> Result<Reference, Undecided> {
-        let s = solve(case)?;
-        let scale = s.reference.norm();
-        Ok(Reference {
-            values: parts(&s.reference),
-            scale,
-        })
-    }
-
-    fn candidate(&self, case: &ForcedCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let s = solve(case)?;
-        let w = C64::new(0.0, s.order * case.system.rotor.speed);
-        let mut q = DVector::from_element(s.reference.len(), C64::new(0.0, 0.0));
-        let mut scale = 0.0;
-        for (lambda, projection, plain, sign, phi) in &s.terms {
-            // the mutants vary the corrected equation
-            let e = match form {
-                Form::Printed => 1.0,
-                _ => f64::from(*sign),
-            };
-            let l = if form == Form::Mutant(Mutant::LambdaUnconjugated) {
-                *lambda
-            } else {
-                lambda.conj()
-            };
-            let p = if form == Form::Mutant(Mutant::PhiUnconjugated) {
-                *plain
-            } else {
-                *projection
-            };
-            let half = if form == Form::Mutant(Mutant::Half) {
-                0.5
-            } else {
-                1.0
-            };
-            let coefficient = l * p * e * half / (w - lambda);
-            scale += coefficient.norm() * phi.norm();
-            q += phi * coefficient;
-        }
-        Ok(Candidate {
-            values: parts(&q).into_iter().map(Some).collect(),
-            scale,
-        })
-    }
-
-    fn declared(&self, case: &ForcedCase) -> Result<Declared<f64>, Undecided> {
-        let s = solve(case)?;
-        // truth - printed = sum (e_i - 1) term_i: the negative-energy
-        // modes' terms, twice, with the sign turned
-        let w = C64::new(0.0, s.order * case.system.rotor.speed);
-        let mut missing = DVector::from_element(s.reference.len(), C64::new(0.0, 0.0));
-        for (lambda, projection, _, sign, phi) in &s.terms {
-            if *sign < 0 {
-                missing -= phi * (lambda.conj() * projection * 2.0 / (w - lambda));
-            }
-        }
-        Ok(Declared::Difference(parts(&missing)))
-    }
-
-    fn tolerance(&self, case: &ForcedCase) -> Tolerance {
-        // eigenvectors resolved to the cluster tolerance of the modal solve
-        let _ = case;
-        modal::CLUSTER
-    }
-
-    fn component(&self, case: &ForcedCase, index: usize) -> String {
-        let names = case.system.coordinates();
-        format!(
-            "{} of {}",
-            ["Re", "Im"][index % 2],
-            names.get(index / 2).map_or("?", String::as_str)
-        )
-    }
+        .boxed()
 }
+
+fn counterexample() -> Option<ForcedCase> {
+    // above the bearing critical speed (about 14 rad/s here): the
+    // backward translational modes carry negative energy
+    let system = crate::system::SystemBuilder::new(2.0, 0.5, 400.0, 30.0)
+        .group(3, 0.05, 0.3, 2.5, 0.0)
+        .build()
+        .ok()?;
+    Some(ForcedCase {
+        system,
+        between: 0.5,
+        gap: 0,
+        force: [[1.0, 0.2], [-0.3, 0.7]],
+    })
+}
+
+fn reference(case: &ForcedCase) -> Result<Reference, Undecided> {
+    let s = solve(case)?;
+    let scale = s.reference.norm();
+    Ok(Reference {
+        values: parts(&s.reference),
+        scale,
+    })
+}
+
+fn candidate(case: &ForcedCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let s = solve(case)?;
+    let w = C64::new(0.0, s.order * case.system.rotor.speed);
+    let mut q = DVector::from_element(s.reference.len(), C64::new(0.0, 0.0));
+    let mut scale = 0.0;
+    for (lambda, projection, plain, sign, phi) in &s.terms {
+        // the mutants vary the corrected equation
+        let e = match form {
+            Form::Printed => 1.0,
+            _ => f64::from(*sign),
+        };
+        let l = if form == Form::Mutant(Mutant::LambdaUnconjugated) {
+            *lambda
+        } else {
+            lambda.conj()
+        };
+        let p = if form == Form::Mutant(Mutant::PhiUnconjugated) {
+            *plain
+        } else {
+            *projection
+        };
+        let half = if form == Form::Mutant(Mutant::Half) {
+            0.5
+        } else {
+            1.0
+        };
+        let coefficient = l * p * e * half / (w - lambda);
+        scale += coefficient.norm() * phi.norm();
+        q += phi * coefficient;
+    }
+    Ok(Candidate {
+        values: parts(&q).into_iter().map(Some).collect(),
+        scale,
+    })
+}
+
+fn declared(case: &ForcedCase) -> Result<Declared<f64>, Undecided> {
+    let s = solve(case)?;
+    // truth - printed = sum (e_i - 1) term_i: the negative-energy
+    // modes' terms, twice, with the sign turned
+    let w = C64::new(0.0, s.order * case.system.rotor.speed);
+    let mut missing = DVector::from_element(s.reference.len(), C64::new(0.0, 0.0));
+    for (lambda, projection, _, sign, phi) in &s.terms {
+        if *sign < 0 {
+            missing -= phi * (lambda.conj() * projection * 2.0 / (w - lambda));
+        }
+    }
+    Ok(Declared::Difference(parts(&missing)))
+}
+
+fn tolerance(case: &ForcedCase) -> Tolerance {
+    // eigenvectors resolved to the cluster tolerance of the modal solve
+    let _ = case;
+    modal::CLUSTER
+}
+
+fn component(case: &ForcedCase, index: usize) -> String {
+    let names = case.system.coordinates();
+    format!(
+        "{} of {}",
+        ["Re", "Im"][index % 2],
+        names.get(index / 2).map_or("?", String::as_str)
+    )
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<ForcedCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample,
+    reference,
+    candidate,
+    declared: Some(declared),
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

@@ -76,145 +76,140 @@ pub struct AbsorberCase {
     pub absorber: usize,
 }
 
-/// The claim.
-pub struct Eq16Claim;
-
-/// The catalogue entry.
-pub static CLAIM: Eq16Claim = Eq16Claim;
-
-impl Check for Eq16Claim {
-    type Mutant = Mutant;
-    type Case = AbsorberCase;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<AbsorberCase> {
-        (arb_system(), any::<prop::sample::Index>())
-            .prop_filter_map("needs an absorber", |(system, i)| {
-                (!system.absorbers.is_empty()).then(|| AbsorberCase {
-                    absorber: i.index(system.absorbers.len()),
-                    system,
-                })
+fn cases() -> BoxedStrategy<AbsorberCase> {
+    (arb_system(), any::<prop::sample::Index>())
+        .prop_filter_map("needs an absorber", |(system, i)| {
+            (!system.absorbers.is_empty()).then(|| AbsorberCase {
+                absorber: i.index(system.absorbers.len()),
+                system,
             })
-            .boxed()
-    }
-
-    fn counterexample(&self) -> Option<AbsorberCase> {
-        let system = crate::system::SystemBuilder::new(50.0, 2.0, 1.0e6, 30.0)
-            .group(4, 0.5, 0.3, 3.0, 0.0)
-            .build()
-            .ok()?;
-        Some(AbsorberCase {
-            system,
-            absorber: 1,
         })
-    }
+        .boxed()
+}
 
-    /// Coefficients of `x'', y'', mu'', s_i''`, then of `x', y', mu', s_i'`,
-    /// then of `x, y, mu, s_i`, then the row's entries on other absorbers.
-    fn reference(&self, c: &AbsorberCase) -> Result<Reference, Undecided> {
-        let (m, g, k) = linearize(&c.system);
-        let row = 3 + c.absorber;
-        let mass = c.system.absorbers[c.absorber].mass;
-        let cols = [0, 1, 2, row];
-        let mut values = Vec::new();
-        for matrix in [&m, &g, &k] {
-            values.extend(cols.iter().map(|&j| matrix[(row, j)] / mass));
-        }
-        for matrix in [&m, &g, &k] {
-            for j in 3..c.system.dof() {
-                if j != row {
-                    values.push(matrix[(row, j)] / mass);
-                }
+fn counterexample() -> Option<AbsorberCase> {
+    let system = crate::system::SystemBuilder::new(50.0, 2.0, 1.0e6, 30.0)
+        .group(4, 0.5, 0.3, 3.0, 0.0)
+        .build()
+        .ok()?;
+    Some(AbsorberCase {
+        system,
+        absorber: 1,
+    })
+}
+
+/// Coefficients of `x'', y'', mu'', s_i''`, then of `x', y', mu', s_i'`,
+/// then of `x, y, mu, s_i`, then the row's entries on other absorbers.
+fn reference(c: &AbsorberCase) -> Result<Reference, Undecided> {
+    let (m, g, k) = linearize(&c.system);
+    let row = 3 + c.absorber;
+    let mass = c.system.absorbers[c.absorber].mass;
+    let cols = [0, 1, 2, row];
+    let mut values = Vec::new();
+    for matrix in [&m, &g, &k] {
+        values.extend(cols.iter().map(|&j| matrix[(row, j)] / mass));
+    }
+    for matrix in [&m, &g, &k] {
+        for j in 3..c.system.dof() {
+            if j != row {
+                values.push(matrix[(row, j)] / mass);
             }
         }
-        let scale = values.iter().map(|v| v.abs()).sum::<f64>();
-        Ok(Reference { values, scale })
     }
+    let scale = values.iter().map(|v| v.abs()).sum::<f64>();
+    Ok(Reference { values, scale })
+}
 
-    fn candidate(&self, c: &AbsorberCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let a = &c.system.absorbers[c.absorber];
-        let omega = c.system.rotor.speed;
-        let (sb, cb) = a.angle.sin_cos();
-        let o2 = omega * omega;
-        let printed = form == Form::Printed;
-        let coriolis = if form == Form::Mutant(Mutant::CoriolisOnce) {
-            1.0
-        } else {
-            2.0
-        };
-        let x_stiffness = if form == Form::Mutant(Mutant::StiffnessWithoutOmega) {
-            sb
-        } else {
-            o2 * sb
-        };
-        // printed: (l + r) multiplies u'' (not mu''), and s carries one dot
-        let (mu_dd, s_dd, s_d) = if printed {
-            (0.0, 0.0, 1.0)
-        } else {
-            (a.arm(), 1.0, 0.0)
-        };
-        let mut values = vec![
-            -sb,
-            cb,
-            mu_dd,
-            s_dd,
-            coriolis * omega * cb,
-            coriolis * omega * sb,
-            0.0,
-            s_d,
-            x_stiffness,
-            -o2 * cb,
-            0.0,
-            o2 * a.pivot_radius / a.path_radius,
-        ];
-        values.extend(std::iter::repeat_n(0.0, 3 * (c.system.absorbers.len() - 1)));
-        let scale = values.iter().map(|v| v.abs()).sum::<f64>();
-        Ok(Candidate::all(values, scale))
-    }
+fn candidate(c: &AbsorberCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let a = &c.system.absorbers[c.absorber];
+    let omega = c.system.rotor.speed;
+    let (sb, cb) = a.angle.sin_cos();
+    let o2 = omega * omega;
+    let printed = form == Form::Printed;
+    let coriolis = if form == Form::Mutant(Mutant::CoriolisOnce) {
+        1.0
+    } else {
+        2.0
+    };
+    let x_stiffness = if form == Form::Mutant(Mutant::StiffnessWithoutOmega) {
+        sb
+    } else {
+        o2 * sb
+    };
+    // printed: (l + r) multiplies u'' (not mu''), and s carries one dot
+    let (mu_dd, s_dd, s_d) = if printed {
+        (0.0, 0.0, 1.0)
+    } else {
+        (a.arm(), 1.0, 0.0)
+    };
+    let mut values = vec![
+        -sb,
+        cb,
+        mu_dd,
+        s_dd,
+        coriolis * omega * cb,
+        coriolis * omega * sb,
+        0.0,
+        s_d,
+        x_stiffness,
+        -o2 * cb,
+        0.0,
+        o2 * a.pivot_radius / a.path_radius,
+    ];
+    values.extend(std::iter::repeat_n(0.0, 3 * (c.system.absorbers.len() - 1)));
+    let scale = values.iter().map(|v| v.abs()).sum::<f64>();
+    Ok(Candidate::all(values, scale))
+}
 
-    fn declared(&self, c: &AbsorberCase) -> Result<Declared<f64>, Undecided> {
-        let mut d = vec![0.0; 12 + 3 * (c.system.absorbers.len() - 1)];
-        d[2] = c.system.absorbers[c.absorber].arm(); // mu''
-        d[3] = 1.0; // s''
-        d[7] = -1.0; // s'
-        Ok(Declared::Difference(d))
-    }
+fn declared(c: &AbsorberCase) -> Result<Declared<f64>, Undecided> {
+    let mut d = vec![0.0; 12 + 3 * (c.system.absorbers.len() - 1)];
+    d[2] = c.system.absorbers[c.absorber].arm(); // mu''
+    d[3] = 1.0; // s''
+    d[7] = -1.0; // s'
+    Ok(Declared::Difference(d))
+}
 
-    fn tolerance(&self, c: &AbsorberCase) -> Tolerance {
-        Tolerance::roundoff(64 * c.system.dof())
-    }
+fn tolerance(c: &AbsorberCase) -> Tolerance {
+    Tolerance::roundoff(64 * c.system.dof())
+}
 
-    fn component(&self, c: &AbsorberCase, index: usize) -> String {
-        const NAMES: [&str; 12] = [
-            "x''", "y''", "mu''", "s''", "x'", "y'", "mu'", "s'", "x", "y", "mu", "s",
-        ];
-        match NAMES.get(index) {
-            Some(n) => format!(
-                "coefficient of {n} in the equation of {}",
-                c.system.absorbers[c.absorber].origin
-            ),
-            None => "coupling to another absorber".to_string(),
-        }
-    }
-
-    fn has_exact(&self) -> bool {
-        true
-    }
-
-    fn exact(&self) -> Option<ExactReport> {
-        // computed once: it depends on neither seed nor case count
-        static CELL: std::sync::OnceLock<Option<ExactReport>> = std::sync::OnceLock::new();
-        CELL.get_or_init(|| {
-            Some(exact::judge_dimensions(
-                &META,
-                "dimensions of the terms of Eq. (16)",
-                equations,
-                &["Eq. (16)"],
-            ))
-        })
-        .clone()
+fn component(c: &AbsorberCase, index: usize) -> String {
+    const NAMES: [&str; 12] = [
+        "x''", "y''", "mu''", "s''", "x'", "y'", "mu'", "s'", "x", "y", "mu", "s",
+    ];
+    match NAMES.get(index) {
+        Some(n) => format!(
+            "coefficient of {n} in the equation of {}",
+            c.system.absorbers[c.absorber].origin
+        ),
+        None => "coupling to another absorber".to_string(),
     }
 }
+
+/// The exact check (the framework computes it once: it depends on
+/// neither seed nor case count).
+fn exact() -> ExactReport {
+    exact::judge_dimensions(
+        &META,
+        "dimensions of the terms of Eq. (16)",
+        equations,
+        &["Eq. (16)"],
+    )
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<AbsorberCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample,
+    reference,
+    candidate,
+    declared: Some(declared),
+    tolerance,
+    case_budget: None,
+    exact: Some(Exact {
+        check: exact,
+        general: false,
+    }),
+    component: Some(component),
+};

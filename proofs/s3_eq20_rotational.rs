@@ -34,12 +34,6 @@ use crate::system::{Linear, System};
 use nalgebra::DMatrix;
 use proptest::prelude::*;
 
-/// The claim.
-pub struct RotationalEquations;
-
-/// The catalogue entry.
-pub static CLAIM: RotationalEquations = RotationalEquations;
-
 crate::mutations! {
     /// The declared mutations.
     pub enum Mutant {
@@ -93,9 +87,8 @@ fn reduced(matrix: &DMatrix<f64>, p: &DMatrix<f64>) -> Vec<f64> {
 /// coefficients of `M` and of `K`, and `Omega` times `M`'s for the
 /// gyroscopic block (whose printed coefficients are zero).
 fn normalizers(system: &System) -> [f64; 3] {
-    let printed = CLAIM
-        .candidate_blocks(system, Form::Printed)
-        .map(|b| b.iter().map(|v| v.abs()).sum::<f64>());
+    let printed =
+        candidate_blocks(system, Form::Printed).map(|b| b.iter().map(|v| v.abs()).sum::<f64>());
     [printed[0], printed[0] * system.rotor.speed, printed[2]]
 }
 
@@ -107,111 +100,114 @@ fn normalized(blocks: [Vec<f64>; 3], by: [f64; 3]) -> Vec<f64> {
         .collect()
 }
 
-impl RotationalEquations {
-    /// The printed coefficients, block by block (`M`, `Omega G`, `K`), rows
-    /// `x`, `y`, `mu` (Eq. (20a)) and each absorber's (Eq. (20b) over
-    /// `N_g`), columns `mu, s_1, ..., s_p`.
-    fn candidate_blocks(&self, system: &System, form: Form<Mutant>) -> [Vec<f64>; 3] {
-        let groups = system.groups();
-        let p = groups.len();
-        let cols = 1 + p;
-        let rows = 3 + system.absorbers.len();
-        let mut m = vec![0.0; rows * cols];
-        let g_part = vec![0.0; rows * cols];
-        let mut k = vec![0.0; rows * cols];
-        let omega = system.rotor.speed;
-        let mut inertia = system.rotor.inertia;
-        for (g, members) in groups.iter().enumerate() {
-            let a = &system.absorbers[members[0]];
-            let n_g = members.len() as f64;
-            let (mass, l, r) = (a.mass, a.pivot_radius, a.path_radius);
-            let arm = match form {
-                Form::Mutant(Mutant::PivotCoupling) => l,
-                _ => l + r,
+/// The printed coefficients, block by block (`M`, `Omega G`, `K`), rows
+/// `x`, `y`, `mu` (Eq. (20a)) and each absorber's (Eq. (20b) over
+/// `N_g`), columns `mu, s_1, ..., s_p`.
+fn candidate_blocks(system: &System, form: Form<Mutant>) -> [Vec<f64>; 3] {
+    let groups = system.groups();
+    let p = groups.len();
+    let cols = 1 + p;
+    let rows = 3 + system.absorbers.len();
+    let mut m = vec![0.0; rows * cols];
+    let g_part = vec![0.0; rows * cols];
+    let mut k = vec![0.0; rows * cols];
+    let omega = system.rotor.speed;
+    let mut inertia = system.rotor.inertia;
+    for (g, members) in groups.iter().enumerate() {
+        let a = &system.absorbers[members[0]];
+        let n_g = members.len() as f64;
+        let (mass, l, r) = (a.mass, a.pivot_radius, a.path_radius);
+        let arm = match form {
+            Form::Mutant(Mutant::PivotCoupling) => l,
+            _ => l + r,
+        };
+        inertia += n_g
+            * mass
+            * match form {
+                Form::Mutant(Mutant::PivotInertia) => l * l,
+                _ => (l + r) * (l + r),
             };
-            inertia += n_g
-                * mass
-                * match form {
-                    Form::Mutant(Mutant::PivotInertia) => l * l,
-                    _ => (l + r) * (l + r),
-                };
-            // (20a): the coupling to the group's s''
-            m[2 * cols + 1 + g] = n_g * mass * arm;
-            // (20b) over N_g, for each absorber of the group
-            let restoring = omega
-                * omega
-                * match form {
-                    Form::Mutant(Mutant::InvertedOrder) => n_g * mass * r / l,
-                    Form::Mutant(Mutant::OneAbsorber) => mass * l / r,
-                    _ => n_g * mass * l / r,
-                };
-            for &member in members {
-                let row = (3 + member) * cols;
-                m[row] = n_g * mass * arm / n_g;
-                m[row + 1 + g] = n_g * mass / n_g;
-                k[row + 1 + g] = restoring / n_g;
-            }
+        // (20a): the coupling to the group's s''
+        m[2 * cols + 1 + g] = n_g * mass * arm;
+        // (20b) over N_g, for each absorber of the group
+        let restoring = omega
+            * omega
+            * match form {
+                Form::Mutant(Mutant::InvertedOrder) => n_g * mass * r / l,
+                Form::Mutant(Mutant::OneAbsorber) => mass * l / r,
+                _ => n_g * mass * l / r,
+            };
+        for &member in members {
+            let row = (3 + member) * cols;
+            m[row] = n_g * mass * arm / n_g;
+            m[row + 1 + g] = n_g * mass / n_g;
+            k[row + 1 + g] = restoring / n_g;
         }
-        m[2 * cols] = inertia;
-        [m, g_part, k]
     }
+    m[2 * cols] = inertia;
+    [m, g_part, k]
 }
 
-impl Check for RotationalEquations {
-    type Mutant = Mutant;
-    type Case = System;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<System> {
-        arb_balanced_system().boxed()
-    }
-
-    fn reference(&self, system: &System) -> Result<Reference, Undecided> {
-        let groups = system.groups();
-        if groups.iter().any(Vec::is_empty) || groups.is_empty() {
-            return Err(Undecided("the layout is not made of groups".into()));
-        }
-        let lin = Linear::of(system);
-        let omega = system.rotor.speed;
-        let p = projection(system, &groups);
-        let blocks = [
-            reduced(&lin.M, &p),
-            reduced(&(&lin.G * omega), &p),
-            reduced(&lin.stiffness(omega), &p),
-        ];
-        let values = normalized(blocks, normalizers(system));
-        Ok(Reference { values, scale: 3.0 })
-    }
-
-    fn candidate(&self, system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let values = normalized(self.candidate_blocks(system, form), normalizers(system));
-        Ok(Candidate::all(values, 3.0))
-    }
-
-    fn tolerance(&self, system: &System) -> Tolerance {
-        // each reduced entry sums a group's terms of a row; each block is
-        // measured against its own size (scale 3: one per block)
-        Tolerance::roundoff(16 * system.dof())
-    }
-
-    fn component(&self, system: &System, index: usize) -> String {
-        let p = system.groups().len();
-        let (cols, rows) = (1 + p, 3 + system.absorbers.len());
-        let matrix = ["M", "Omega G", "K_b - Omega^2 K_Omega"][index / (rows * cols)];
-        let within = index % (rows * cols);
-        let row = match within / cols {
-            0 => "x row".to_string(),
-            1 => "y row".to_string(),
-            2 => "mu row (20a)".to_string(),
-            r => format!("row of {} ((20b) over N_g)", system.absorbers[r - 3].origin),
-        };
-        let col = match within % cols {
-            0 => "mu".to_string(),
-            c => format!("s_{c}"),
-        };
-        format!("{matrix}: {row}, column {col}")
-    }
+fn cases() -> BoxedStrategy<System> {
+    arb_balanced_system().boxed()
 }
+
+fn reference(system: &System) -> Result<Reference, Undecided> {
+    let groups = system.groups();
+    if groups.iter().any(Vec::is_empty) || groups.is_empty() {
+        return Err(Undecided("the layout is not made of groups".into()));
+    }
+    let lin = Linear::of(system);
+    let omega = system.rotor.speed;
+    let p = projection(system, &groups);
+    let blocks = [
+        reduced(&lin.M, &p),
+        reduced(&(&lin.G * omega), &p),
+        reduced(&lin.stiffness(omega), &p),
+    ];
+    let values = normalized(blocks, normalizers(system));
+    Ok(Reference { values, scale: 3.0 })
+}
+
+fn candidate(system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let values = normalized(candidate_blocks(system, form), normalizers(system));
+    Ok(Candidate::all(values, 3.0))
+}
+
+fn tolerance(system: &System) -> Tolerance {
+    // each reduced entry sums a group's terms of a row; each block is
+    // measured against its own size (scale 3: one per block)
+    Tolerance::roundoff(16 * system.dof())
+}
+
+fn component(system: &System, index: usize) -> String {
+    let p = system.groups().len();
+    let (cols, rows) = (1 + p, 3 + system.absorbers.len());
+    let matrix = ["M", "Omega G", "K_b - Omega^2 K_Omega"][index / (rows * cols)];
+    let within = index % (rows * cols);
+    let row = match within / cols {
+        0 => "x row".to_string(),
+        1 => "y row".to_string(),
+        2 => "mu row (20a)".to_string(),
+        r => format!("row of {} ((20b) over N_g)", system.absorbers[r - 3].origin),
+    };
+    let col = match within % cols {
+        0 => "mu".to_string(),
+        c => format!("s_{c}"),
+    };
+    format!("{matrix}: {row}, column {col}")
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<System, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

@@ -285,101 +285,94 @@ impl DriftCase {
     }
 }
 
-/// The claim.
-pub struct Eq21;
+fn cases() -> BoxedStrategy<DriftCase> {
+    arb_drift_case().boxed()
+}
+
+fn counterexample() -> Option<DriftCase> {
+    // four absorbers tuned to order 4 on a rotor at 100 rad/s, 1 N m
+    let system = SystemBuilder::new(10.0, 1.0, 1.0e5, 100.0)
+        .group(4, 0.1, 0.2, 4.0, 0.0)
+        .build()
+        .ok()?;
+    Some(DriftCase {
+        system,
+        torque: -1.0,
+        g2: 0.0,
+        g3: 0.0,
+        times: [0.0, std::f64::consts::TAU / 100.0],
+    })
+}
+
+fn reference(case: &DriftCase) -> Result<Reference, Undecided> {
+    let n = case.system.dof();
+    let mut values = vec![0.0; 2 * n];
+    values[2] = case.torque;
+    values[n + 2] = case.torque;
+    Ok(Reference {
+        values,
+        scale: 2.0 * case.torque.abs(),
+    })
+}
+
+fn candidate(case: &DriftCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let (_, l, r, g1) = case.constants();
+    let o2 = case.system.rotor.speed * case.system.rotor.speed;
+    // the t^2 coefficient and the offset of each form
+    let (c, offset) = match form {
+        // (21a)-(21b) as printed: (l/r)(l + r) G_1 t^2, offset -G_1
+        Form::Printed => (l / r * (l + r) * g1, -g1),
+        // corrected: -(l Omega^2 / (2 r (l + r))) G_1 t^2, offset +G_1
+        Form::Corrected => (-l * o2 / (2.0 * r * (l + r)) * g1, g1),
+        Form::Mutant(Mutant::WithoutHalf) => (-l * o2 / (r * (l + r)) * g1, g1),
+        Form::Mutant(_printed_offset_sign) => (-l * o2 / (2.0 * r * (l + r)) * g1, -g1),
+    };
+    let (values, scale) = case.rows(c, offset);
+    Ok(Candidate::all(values, scale))
+}
+
+fn case_declared(case: &DriftCase) -> Result<Declared<f64>, Undecided> {
+    // printed minus corrected, in closed form: the t^2 coefficient
+    // [(l/r)(l + r) + l Omega^2 / (2 r (l + r))] G_1 and the offset
+    // -2 G_1; through the model's rows (linear), with the sign turned
+    let (_, l, r, g1) = case.constants();
+    let o2 = case.system.rotor.speed * case.system.rotor.speed;
+    let dc = (l / r * (l + r) + l * o2 / (2.0 * r * (l + r))) * g1;
+    let mut shifted = case.clone();
+    shifted.g2 = 0.0;
+    shifted.g3 = 0.0;
+    let (rows, _) = shifted.rows(dc, -2.0 * g1);
+    Ok(Declared::Difference(rows.into_iter().map(|v| -v).collect()))
+}
+
+fn tolerance(case: &DriftCase) -> Tolerance {
+    Tolerance::roundoff(16 * case.system.dof())
+}
+
+fn component(case: &DriftCase, index: usize) -> String {
+    let n = case.system.dof();
+    let row = match index % n {
+        0 => "x".to_string(),
+        1 => "y".to_string(),
+        2 => "mu".to_string(),
+        k => format!("s of {}", case.system.absorbers[k - 3].origin),
+    };
+    format!("row {row} at t = {:.3e}", case.times[index / n])
+}
 
 /// The catalogue entry.
-pub static CLAIM: Eq21 = Eq21;
-
-impl Check for Eq21 {
-    type Mutant = Mutant;
-    type Case = DriftCase;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<DriftCase> {
-        arb_drift_case().boxed()
-    }
-
-    fn counterexample(&self) -> Option<DriftCase> {
-        // four absorbers tuned to order 4 on a rotor at 100 rad/s, 1 N m
-        let system = SystemBuilder::new(10.0, 1.0, 1.0e5, 100.0)
-            .group(4, 0.1, 0.2, 4.0, 0.0)
-            .build()
-            .ok()?;
-        Some(DriftCase {
-            system,
-            torque: -1.0,
-            g2: 0.0,
-            g3: 0.0,
-            times: [0.0, std::f64::consts::TAU / 100.0],
-        })
-    }
-
-    fn reference(&self, case: &DriftCase) -> Result<Reference, Undecided> {
-        let n = case.system.dof();
-        let mut values = vec![0.0; 2 * n];
-        values[2] = case.torque;
-        values[n + 2] = case.torque;
-        Ok(Reference {
-            values,
-            scale: 2.0 * case.torque.abs(),
-        })
-    }
-
-    fn candidate(&self, case: &DriftCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let (_, l, r, g1) = case.constants();
-        let o2 = case.system.rotor.speed * case.system.rotor.speed;
-        // the t^2 coefficient and the offset of each form
-        let (c, offset) = match form {
-            // (21a)-(21b) as printed: (l/r)(l + r) G_1 t^2, offset -G_1
-            Form::Printed => (l / r * (l + r) * g1, -g1),
-            // corrected: -(l Omega^2 / (2 r (l + r))) G_1 t^2, offset +G_1
-            Form::Corrected => (-l * o2 / (2.0 * r * (l + r)) * g1, g1),
-            Form::Mutant(Mutant::WithoutHalf) => (-l * o2 / (r * (l + r)) * g1, g1),
-            Form::Mutant(_printed_offset_sign) => (-l * o2 / (2.0 * r * (l + r)) * g1, -g1),
-        };
-        let (values, scale) = case.rows(c, offset);
-        Ok(Candidate::all(values, scale))
-    }
-
-    fn declared(&self, case: &DriftCase) -> Result<Declared<f64>, Undecided> {
-        // printed minus corrected, in closed form: the t^2 coefficient
-        // [(l/r)(l + r) + l Omega^2 / (2 r (l + r))] G_1 and the offset
-        // -2 G_1; through the model's rows (linear), with the sign turned
-        let (_, l, r, g1) = case.constants();
-        let o2 = case.system.rotor.speed * case.system.rotor.speed;
-        let dc = (l / r * (l + r) + l * o2 / (2.0 * r * (l + r))) * g1;
-        let mut shifted = case.clone();
-        shifted.g2 = 0.0;
-        shifted.g3 = 0.0;
-        let (rows, _) = shifted.rows(dc, -2.0 * g1);
-        Ok(Declared::Difference(rows.into_iter().map(|v| -v).collect()))
-    }
-
-    fn tolerance(&self, case: &DriftCase) -> Tolerance {
-        Tolerance::roundoff(16 * case.system.dof())
-    }
-
-    fn component(&self, case: &DriftCase, index: usize) -> String {
-        let n = case.system.dof();
-        let row = match index % n {
-            0 => "x".to_string(),
-            1 => "y".to_string(),
-            2 => "mu".to_string(),
-            k => format!("s of {}", case.system.absorbers[k - 3].origin),
-        };
-        format!("row {row} at t = {:.3e}", case.times[index / n])
-    }
-
-    fn has_exact(&self) -> bool {
-        true
-    }
-
-    fn exact(&self) -> Option<ExactReport> {
-        static CELL: std::sync::OnceLock<ExactReport> = std::sync::OnceLock::new();
-        Some(exact::once(&CELL, exact_check))
-    }
-}
+pub static CLAIM: Numeric<DriftCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample,
+    reference,
+    candidate,
+    declared: Some(case_declared),
+    tolerance,
+    case_budget: None,
+    exact: Some(Exact {
+        check: exact_check,
+        general: false,
+    }),
+    component: Some(component),
+};

@@ -53,12 +53,6 @@ static META: Meta = Meta {
 /// The printed sentences (§3.1, after the UH-60 paragraph).
 const PRINTED: &str = r"\text{In systems whose dominant vibration excitation order is for } j \neq 1\text{, absorbers tuned to the orders } N \pm 1 \text{ are ineffective because } A_j \text{ and } B_j \text{ in Eqs. (18a), (18b) and (18c) do not vanish. Instead the tuning would be to orders } jN \pm 1\text{. The dominant excitation order of vibration in the system should be known to optimally choose the tuning orders.}";
 
-/// The claim.
-pub struct HigherHarmonic;
-
-/// The catalogue entry.
-pub static CLAIM: HigherHarmonic = HigherHarmonic;
-
 /// Groups at `N -+ 1` forced at `jN -+ 1`.
 #[derive(Clone, Debug, Serialize)]
 pub struct HigherCase {
@@ -129,82 +123,87 @@ fn arb_case() -> impl Strategy<Value = HigherCase> {
         )
 }
 
-impl Check for HigherHarmonic {
-    type Mutant = Mutant;
-    type Case = HigherCase;
+fn cases() -> BoxedStrategy<HigherCase> {
+    arb_case().boxed()
+}
 
-    fn meta(&self) -> &Meta {
-        &META
+fn reference(case: &HigherCase) -> Result<Reference, Undecided> {
+    let plant = Plant::of(&case.system)?;
+    let i = C64::i();
+    let jn = f64::from(case.jn);
+    let mut values = Vec::new();
+    for (slot, (order, sigma)) in [(jn - 1.0, 1.0), (jn + 1.0, -1.0)].into_iter().enumerate() {
+        let (re, im) = case.forces[slot];
+        let f = C64::new(re, im);
+        // a forward force has F_x = i F_y, a backward one F_x = -i F_y
+        let h = Harmonic {
+            order,
+            fx: f,
+            fy: -sigma * i * f,
+            torque: C64::new(0.0, 0.0),
+        };
+        let free = plant.steady(&h)?;
+        let locked = plant.locked(&h)?;
+        let whirl = |q: &[C64; 3]| q[0] + sigma * i * q[1];
+        values.push((whirl(&free.rotor) / whirl(&locked)).norm());
     }
+    let scale = values.iter().fold(1.0f64, |a, v| a.max(*v));
+    Ok(Reference { values, scale })
+}
 
-    fn cases(&self) -> BoxedStrategy<HigherCase> {
-        arb_case().boxed()
+fn candidate(case: &HigherCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let values: Vec<f64> = case
+        .coupling()
+        .iter()
+        .map(|&t| match form {
+            Form::Mutant(Mutant::Removed) => 0.0,
+            Form::Mutant(Mutant::Untouched) => 1.0,
+            _ => law(&[t]).abs(),
+        })
+        .collect();
+    let scale = values.iter().fold(1.0f64, |a, v| a.max(*v));
+    Ok(Candidate::all(values, scale))
+}
+
+fn tolerance(case: &HigherCase) -> Tolerance {
+    // round-off of the solves and the law, amplified by the law's
+    // denominator (terms over value), the locked whirl row at jN Omega
+    // and the gaps n_g^2 - k^2
+    let jn = f64::from(case.jn);
+    let (mut laws, mut gaps): (f64, f64) = (1.0, 1.0);
+    for (slot, k) in [(0usize, jn - 1.0), (1, jn + 1.0)] {
+        laws = laws.max(law_conditioning(&terms(&case.system, k)[slot]));
+        gaps = gaps.max(gap_conditioning(&case.system, k));
     }
+    let factor = laws * gaps;
+    let row = whirl_row(&case.system, jn);
+    Tolerance::roundoff(64 * case.system.dof()).scaled(factor * row)
+}
 
-    fn reference(&self, case: &HigherCase) -> Result<Reference, Undecided> {
-        let plant = Plant::of(&case.system).map_err(|e| Undecided(e.to_string()))?;
-        let i = C64::i();
-        let jn = f64::from(case.jn);
-        let mut values = Vec::new();
-        for (slot, (order, sigma)) in [(jn - 1.0, 1.0), (jn + 1.0, -1.0)].into_iter().enumerate() {
-            let (re, im) = case.forces[slot];
-            let f = C64::new(re, im);
-            // a forward force has F_x = i F_y, a backward one F_x = -i F_y
-            let h = Harmonic {
-                order,
-                fx: f,
-                fy: -sigma * i * f,
-                torque: C64::new(0.0, 0.0),
-            };
-            let free = plant.steady(&h).map_err(|e| Undecided(e.to_string()))?;
-            let locked = plant.locked(&h).map_err(|e| Undecided(e.to_string()))?;
-            let whirl = |q: &[C64; 3]| q[0] + sigma * i * q[1];
-            values.push((whirl(&free.rotor) / whirl(&locked)).norm());
-        }
-        let scale = values.iter().fold(1.0f64, |a, v| a.max(*v));
-        Ok(Reference { values, scale })
-    }
-
-    fn candidate(&self, case: &HigherCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let values: Vec<f64> = case
-            .coupling()
-            .iter()
-            .map(|&t| match form {
-                Form::Mutant(Mutant::Removed) => 0.0,
-                Form::Mutant(Mutant::Untouched) => 1.0,
-                _ => law(&[t]).abs(),
-            })
-            .collect();
-        let scale = values.iter().fold(1.0f64, |a, v| a.max(*v));
-        Ok(Candidate::all(values, scale))
-    }
-
-    fn tolerance(&self, case: &HigherCase) -> Tolerance {
-        // round-off of the solves and the law, amplified by the law's
-        // denominator (terms over value), the locked whirl row at jN Omega
-        // and the gaps n_g^2 - k^2
-        let jn = f64::from(case.jn);
-        let (mut laws, mut gaps): (f64, f64) = (1.0, 1.0);
-        for (slot, k) in [(0usize, jn - 1.0), (1, jn + 1.0)] {
-            laws = laws.max(law_conditioning(&terms(&case.system, k)[slot]));
-            gaps = gaps.max(gap_conditioning(&case.system, k));
-        }
-        let factor = laws * gaps;
-        let row = whirl_row(&case.system, jn);
-        Tolerance::roundoff(64 * case.system.dof()).scaled(factor * row)
-    }
-
-    fn component(&self, case: &HigherCase, index: usize) -> String {
-        let jn = case.jn;
-        match index {
-            0 => format!(
-                "|A_j|: forward whirl at jN - 1 = {} over the locked rotor's",
-                jn - 1
-            ),
-            _ => format!(
-                "|B_j|: backward whirl at jN + 1 = {} over the locked rotor's",
-                jn + 1
-            ),
-        }
+fn component(case: &HigherCase, index: usize) -> String {
+    let jn = case.jn;
+    match index {
+        0 => format!(
+            "|A_j|: forward whirl at jN - 1 = {} over the locked rotor's",
+            jn - 1
+        ),
+        _ => format!(
+            "|B_j|: backward whirl at jN + 1 = {} over the locked rotor's",
+            jn + 1
+        ),
     }
 }
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<HigherCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

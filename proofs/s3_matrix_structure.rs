@@ -11,12 +11,6 @@ use crate::system::strategy::arb_system;
 use crate::system::{Linear, System};
 use proptest::prelude::*;
 
-/// The claim.
-pub struct MatrixStructure;
-
-/// The catalogue entry.
-pub static CLAIM: MatrixStructure = MatrixStructure;
-
 crate::mutations! {
     /// The declared mutations.
     pub enum Mutant {
@@ -39,62 +33,67 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-impl Check for MatrixStructure {
-    type Mutant = Mutant;
-    type Case = System;
+fn cases() -> BoxedStrategy<System> {
+    arb_system().boxed()
+}
 
-    fn meta(&self) -> &Meta {
-        &META
-    }
+fn reference(system: &System) -> Result<Reference, Undecided> {
+    let l = Linear::of(system);
+    let mut values: Vec<f64> = l.M.transpose().iter().copied().collect();
+    values.extend((-l.G.transpose()).iter());
+    values.extend(l.K_b.transpose().iter());
+    values.extend(l.K_Omega.transpose().iter());
+    values.push(if l.M.clone().cholesky().is_some() {
+        1.0
+    } else {
+        0.0
+    });
+    let scale = values.iter().map(|v| v.abs()).sum();
+    Ok(Reference { values, scale })
+}
 
-    fn cases(&self) -> BoxedStrategy<System> {
-        arb_system().boxed()
-    }
+fn candidate(system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let l = Linear::of(system);
+    let mut values: Vec<f64> = l.M.iter().copied().collect();
+    // claimed value of -G^T entry by entry: G itself if skew, -G if symmetric
+    let g = if matches!(form, Form::Mutant(_)) {
+        -&l.G
+    } else {
+        l.G.clone()
+    };
+    values.extend(g.iter());
+    values.extend(l.K_b.iter());
+    values.extend(l.K_Omega.iter());
+    values.push(1.0);
+    let scale = values.iter().map(|v| v.abs()).sum();
+    Ok(Candidate::all(values, scale))
+}
 
-    fn reference(&self, system: &System) -> Result<Reference, Undecided> {
-        let l = Linear::of(system);
-        let mut values: Vec<f64> = l.M.transpose().iter().copied().collect();
-        values.extend((-l.G.transpose()).iter());
-        values.extend(l.K_b.transpose().iter());
-        values.extend(l.K_Omega.transpose().iter());
-        values.push(if l.M.clone().cholesky().is_some() {
-            1.0
-        } else {
-            0.0
-        });
-        let scale = values.iter().map(|v| v.abs()).sum();
-        Ok(Reference { values, scale })
-    }
+fn tolerance(system: &System) -> Tolerance {
+    Tolerance::roundoff(16 * system.dof())
+}
 
-    fn candidate(&self, system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let l = Linear::of(system);
-        let mut values: Vec<f64> = l.M.iter().copied().collect();
-        // claimed value of -G^T entry by entry: G itself if skew, -G if symmetric
-        let g = if matches!(form, Form::Mutant(_)) {
-            -&l.G
-        } else {
-            l.G.clone()
-        };
-        values.extend(g.iter());
-        values.extend(l.K_b.iter());
-        values.extend(l.K_Omega.iter());
-        values.push(1.0);
-        let scale = values.iter().map(|v| v.abs()).sum();
-        Ok(Candidate::all(values, scale))
-    }
-
-    fn tolerance(&self, system: &System) -> Tolerance {
-        Tolerance::roundoff(16 * system.dof())
-    }
-
-    fn component(&self, system: &System, index: usize) -> String {
-        let n = system.dof();
-        match index / (n * n) {
-            0 => "M".to_string(),
-            1 => "G".to_string(),
-            2 => "K_b".to_string(),
-            3 => "K_Omega".to_string(),
-            _ => "M positive definite".to_string(),
-        }
+fn component(system: &System, index: usize) -> String {
+    let n = system.dof();
+    match index / (n * n) {
+        0 => "M".to_string(),
+        1 => "G".to_string(),
+        2 => "K_b".to_string(),
+        3 => "K_Omega".to_string(),
+        _ => "M positive definite".to_string(),
     }
 }
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<System, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

@@ -80,21 +80,15 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct ModeExcitation;
-
-/// The catalogue entry.
-pub static CLAIM: ModeExcitation = ModeExcitation;
-
 /// The measured modes (isolated ones, and those of clusters of absorber
 /// modes only), and the largest separation of the layout's clusters.
 fn measure(system: &System) -> Result<(Vec<Surveyed>, Probe, f64), Undecided> {
-    let modes = modal::of(system).map_err(|e| Undecided(e.to_string()))?;
+    let modes = modal::of(system)?;
     let separation = (0..modes.clusters.len())
         .map(|c| modes.separation(c))
         .fold(1.0, f64::max);
     let all = survey(system, &modes);
-    let probe = probe(system, &modes).map_err(Undecided)?;
+    let probe = probe(system, &modes)?;
     let only_absorber = |cluster: usize| {
         all.iter()
             .filter(|m| m.cluster == cluster)
@@ -133,82 +127,87 @@ fn values(m: &Surveyed) -> [f64; 6] {
     ]
 }
 
-impl Check for ModeExcitation {
-    type Mutant = Mutant;
-    type Case = System;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<System> {
-        arb_resolved_system().boxed()
-    }
-
-    fn reference(&self, system: &System) -> Result<Reference, Undecided> {
-        let (modes, probe, separation) = measure(system)?;
-        let mut values: Vec<f64> = modes.iter().flat_map(values).collect();
-        values.extend([probe.in_plane_rotation, probe.torque_translation]);
-        Ok(Reference {
-            values,
-            scale: separation,
-        })
-    }
-
-    fn candidate(&self, system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let (modes, _, _) = measure(system)?;
-        let (zero, one) = (Some(0.0), Some(1.0));
-        let mut values: Vec<Option<f64>> = modes
-            .iter()
-            .flat_map(|m| match (m.kind, form) {
-                (Kind::Translational, Form::Mutant(Mutant::SwappedReactions)) => {
-                    [None, None, zero, zero, None, None]
-                }
-                (Kind::Translational, _) => [None, None, zero, None, zero, one],
-                (Kind::Rotational, Form::Mutant(Mutant::SwappedReactions)) => {
-                    [zero, zero, None, None, zero, None]
-                }
-                (Kind::Rotational, Form::Mutant(Mutant::RigidOnly)) => {
-                    [zero, zero, zero, zero, None, None]
-                }
-                (Kind::Rotational, _) => [zero, zero, None, zero, None, one],
-                (Kind::Absorber, _) => [zero, zero, zero, zero, zero, None],
-                // no mixed mode occurs (claim s3-mode-types); the
-                // sentences say nothing of one
-                (Kind::Mixed, _) => [None; 6],
-            })
-            .collect();
-        // the forced response: no rotation from the in-plane force, no
-        // translation from the torque
-        values.extend([zero, zero]);
-        Ok(Candidate { values, scale: 1.0 })
-    }
-
-    fn tolerance(&self, system: &System) -> Tolerance {
-        // the round-off of a shape's absent parts (as claim s3-mode-shapes)
-        Tolerance::roundoff(16 * system.dof() * system.dof())
-    }
-
-    fn component(&self, system: &System, index: usize) -> String {
-        let measured = measure(system).map_or(0, |m| m.0.len());
-        if index >= 6 * measured {
-            return [
-                "forced response: rotation's share under a unit F_x or F_y",
-                "forced response: translation's share under a unit torque",
-            ][(index - 6 * measured).min(1)]
-            .into();
-        }
-        format!(
-            "mode {}: {}",
-            index / 6 + 1,
-            [
-                "forcing by F_x = i F_y",
-                "forcing by F_x = -i F_y",
-                "forcing by the torque",
-                "net absorber force on the rotor",
-                "net absorber torque on the rotor",
-                "forcing by the load of its kind over the square root of its share (1: it is excited)"
-            ][index % 6]
-        )
-    }
+fn cases() -> BoxedStrategy<System> {
+    arb_resolved_system().boxed()
 }
+
+fn reference(system: &System) -> Result<Reference, Undecided> {
+    let (modes, probe, separation) = measure(system)?;
+    let mut values: Vec<f64> = modes.iter().flat_map(values).collect();
+    values.extend([probe.in_plane_rotation, probe.torque_translation]);
+    Ok(Reference {
+        values,
+        scale: separation,
+    })
+}
+
+fn candidate(system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let (modes, _, _) = measure(system)?;
+    let (zero, one) = (Some(0.0), Some(1.0));
+    let mut values: Vec<Option<f64>> = modes
+        .iter()
+        .flat_map(|m| match (m.kind, form) {
+            (Kind::Translational, Form::Mutant(Mutant::SwappedReactions)) => {
+                [None, None, zero, zero, None, None]
+            }
+            (Kind::Translational, _) => [None, None, zero, None, zero, one],
+            (Kind::Rotational, Form::Mutant(Mutant::SwappedReactions)) => {
+                [zero, zero, None, None, zero, None]
+            }
+            (Kind::Rotational, Form::Mutant(Mutant::RigidOnly)) => {
+                [zero, zero, zero, zero, None, None]
+            }
+            (Kind::Rotational, _) => [zero, zero, None, zero, None, one],
+            (Kind::Absorber, _) => [zero, zero, zero, zero, zero, None],
+            // no mixed mode occurs (claim s3-mode-types); the
+            // sentences say nothing of one
+            (Kind::Mixed, _) => [None; 6],
+        })
+        .collect();
+    // the forced response: no rotation from the in-plane force, no
+    // translation from the torque
+    values.extend([zero, zero]);
+    Ok(Candidate { values, scale: 1.0 })
+}
+
+fn tolerance(system: &System) -> Tolerance {
+    // the round-off of a shape's absent parts (as claim s3-mode-shapes)
+    Tolerance::roundoff(16 * system.dof() * system.dof())
+}
+
+fn component(system: &System, index: usize) -> String {
+    let measured = measure(system).map_or(0, |m| m.0.len());
+    if index >= 6 * measured {
+        return [
+            "forced response: rotation's share under a unit F_x or F_y",
+            "forced response: translation's share under a unit torque",
+        ][(index - 6 * measured).min(1)]
+        .into();
+    }
+    format!(
+        "mode {}: {}",
+        index / 6 + 1,
+        [
+            "forcing by F_x = i F_y",
+            "forcing by F_x = -i F_y",
+            "forcing by the torque",
+            "net absorber force on the rotor",
+            "net absorber torque on the rotor",
+            "forcing by the load of its kind over the square root of its share (1: it is excited)"
+        ][index % 6]
+    )
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<System, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

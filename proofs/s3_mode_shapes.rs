@@ -88,7 +88,7 @@ fn spread(v: &[C64]) -> f64 {
 }
 
 fn measure(system: &System) -> Result<Measured, Undecided> {
-    let modes = modal::of(system).map_err(|e| Undecided(e.to_string()))?;
+    let modes = modal::of(system)?;
     let kinds = modes.kinds(system);
     let groups = system.groups();
     let omega = system.rotor.speed;
@@ -186,108 +186,107 @@ fn measure(system: &System) -> Result<Measured, Undecided> {
     })
 }
 
-/// The claim.
-pub struct ModeShapes;
+fn cases() -> BoxedStrategy<System> {
+    arb_resolved_system().boxed()
+}
+
+fn counterexample() -> Option<System> {
+    elliptical_layout()
+}
+
+fn reference(system: &System) -> Result<Reference, Undecided> {
+    let m = measure(system)?;
+    Ok(Reference {
+        values: m.values,
+        scale: m.separation,
+    })
+}
+
+fn candidate(system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let m = measure(system)?;
+    let silent = form == Form::Corrected && has_pair(system);
+    let mut values = Vec::new();
+    for (k, (kind, sigma)) in m.kinds.iter().zip(&m.sigmas).enumerate() {
+        match kind {
+            // a mode of a cluster of close eigenvalues is one vector of
+            // a subspace (s3-mode-types counts those): not measured alone
+            _ if !m.isolated[k] => values.extend([None, None, None]),
+            Kind::Translational if silent => values.extend([None, None, None]),
+            Kind::Translational => {
+                // in phase, x = y: the defect is y (1 - sigma i)
+                let (re, im) = if form == Form::Mutant(Mutant::InPhase) {
+                    let d = m.y[k] * C64::new(1.0, -sigma);
+                    (d.re, d.im)
+                } else {
+                    (0.0, 0.0)
+                };
+                // with s_i = c e^{+sigma i beta_i} (the mutant) the
+                // measured s_i e^{sigma i beta_i} = c e^{2 sigma i beta_i}
+                // spreads by |c| times the spread of e^{2 sigma i beta_i}
+                let spread_predicted = if form == Form::Mutant(Mutant::PhaseSign) {
+                    m.angles
+                        .iter()
+                        .zip(&m.magnitudes[k])
+                        .map(|(betas, c)| {
+                            let turned: Vec<C64> = betas
+                                .iter()
+                                .map(|b| C64::from_polar(*c, 2.0 * sigma * b))
+                                .collect();
+                            spread(&turned)
+                        })
+                        .fold(0.0, f64::max)
+                } else {
+                    0.0
+                };
+                values.extend([Some(re), Some(im), Some(spread_predicted)]);
+            }
+            Kind::Absorber if form == Form::Mutant(Mutant::FixedFrameOrder) => {
+                // at (n + 1) Omega for its own group's order n
+                let w = m.orders[m.own[k]] + 1.0;
+                let distance = m
+                    .orders
+                    .iter()
+                    .map(|n| (w - n).abs() / n)
+                    .fold(f64::INFINITY, f64::min);
+                values.extend([Some(0.0), Some(0.0), Some(distance)]);
+            }
+            _ => values.extend([Some(0.0), Some(0.0), Some(0.0)]),
+        }
+    }
+    Ok(Candidate { values, scale: 1.0 })
+}
+
+fn declared(system: &System) -> Result<Declared<f64>, Undecided> {
+    Ok(Declared::Fails(has_pair(system)))
+}
+
+fn tolerance(system: &System) -> Tolerance {
+    Tolerance::roundoff(16 * system.dof() * system.dof())
+}
+
+fn component(_system: &System, index: usize) -> String {
+    let (mode, part) = (index / 3, index % 3);
+    format!(
+        "mode {}: {}",
+        mode + 1,
+        [
+            "Re(x - sigma i y) (translational)",
+            "Im(x - sigma i y) (translational)",
+            "spread within a group (absorber phase, or equal motion, or distance to the order)"
+        ][part]
+    )
+}
 
 /// The catalogue entry.
-pub static CLAIM: ModeShapes = ModeShapes;
-
-impl Check for ModeShapes {
-    type Mutant = Mutant;
-    type Case = System;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<System> {
-        arb_resolved_system().boxed()
-    }
-
-    fn counterexample(&self) -> Option<System> {
-        elliptical_layout()
-    }
-
-    fn reference(&self, system: &System) -> Result<Reference, Undecided> {
-        let m = measure(system)?;
-        Ok(Reference {
-            values: m.values,
-            scale: m.separation,
-        })
-    }
-
-    fn candidate(&self, system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let m = measure(system)?;
-        let silent = form == Form::Corrected && has_pair(system);
-        let mut values = Vec::new();
-        for (k, (kind, sigma)) in m.kinds.iter().zip(&m.sigmas).enumerate() {
-            match kind {
-                // a mode of a cluster of close eigenvalues is one vector of
-                // a subspace (s3-mode-types counts those): not measured alone
-                _ if !m.isolated[k] => values.extend([None, None, None]),
-                Kind::Translational if silent => values.extend([None, None, None]),
-                Kind::Translational => {
-                    // in phase, x = y: the defect is y (1 - sigma i)
-                    let (re, im) = if form == Form::Mutant(Mutant::InPhase) {
-                        let d = m.y[k] * C64::new(1.0, -sigma);
-                        (d.re, d.im)
-                    } else {
-                        (0.0, 0.0)
-                    };
-                    // with s_i = c e^{+sigma i beta_i} (the mutant) the
-                    // measured s_i e^{sigma i beta_i} = c e^{2 sigma i beta_i}
-                    // spreads by |c| times the spread of e^{2 sigma i beta_i}
-                    let spread_predicted = if form == Form::Mutant(Mutant::PhaseSign) {
-                        m.angles
-                            .iter()
-                            .zip(&m.magnitudes[k])
-                            .map(|(betas, c)| {
-                                let turned: Vec<C64> = betas
-                                    .iter()
-                                    .map(|b| C64::from_polar(*c, 2.0 * sigma * b))
-                                    .collect();
-                                spread(&turned)
-                            })
-                            .fold(0.0, f64::max)
-                    } else {
-                        0.0
-                    };
-                    values.extend([Some(re), Some(im), Some(spread_predicted)]);
-                }
-                Kind::Absorber if form == Form::Mutant(Mutant::FixedFrameOrder) => {
-                    // at (n + 1) Omega for its own group's order n
-                    let w = m.orders[m.own[k]] + 1.0;
-                    let distance = m
-                        .orders
-                        .iter()
-                        .map(|n| (w - n).abs() / n)
-                        .fold(f64::INFINITY, f64::min);
-                    values.extend([Some(0.0), Some(0.0), Some(distance)]);
-                }
-                _ => values.extend([Some(0.0), Some(0.0), Some(0.0)]),
-            }
-        }
-        Ok(Candidate { values, scale: 1.0 })
-    }
-
-    fn declared(&self, system: &System) -> Result<Declared<f64>, Undecided> {
-        Ok(Declared::Fails(has_pair(system)))
-    }
-
-    fn tolerance(&self, system: &System) -> Tolerance {
-        Tolerance::roundoff(16 * system.dof() * system.dof())
-    }
-
-    fn component(&self, _system: &System, index: usize) -> String {
-        let (mode, part) = (index / 3, index % 3);
-        format!(
-            "mode {}: {}",
-            mode + 1,
-            [
-                "Re(x - sigma i y) (translational)",
-                "Im(x - sigma i y) (translational)",
-                "spread within a group (absorber phase, or equal motion, or distance to the order)"
-            ][part]
-        )
-    }
-}
+pub static CLAIM: Numeric<System, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample,
+    reference,
+    candidate,
+    declared: Some(declared),
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

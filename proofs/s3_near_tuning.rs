@@ -59,12 +59,6 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct NearTuning;
-
-/// The catalogue entry.
-pub static CLAIM: NearTuning = NearTuning;
-
 /// A rotor with one group, and where to retune it.
 #[derive(Clone, Debug, Serialize)]
 pub struct NearCase {
@@ -132,7 +126,7 @@ impl NearCase {
         for a in &mut s.absorbers {
             a.retune_keeping_arm(n);
         }
-        let plant = Plant::of(&s).map_err(|e| Undecided(e.to_string()))?;
+        let plant = Plant::of(&s)?;
         let zero = C64::new(0.0, 0.0);
         let h = Harmonic {
             order: f64::from(self.jn),
@@ -140,8 +134,8 @@ impl NearCase {
             fy: zero,
             torque: C64::new(1.0, 0.3),
         };
-        let free = plant.steady(&h).map_err(|e| Undecided(e.to_string()))?;
-        let locked = plant.locked(&h).map_err(|e| Undecided(e.to_string()))?;
+        let free = plant.steady(&h)?;
+        let locked = plant.locked(&h)?;
         Ok((free.rotor[2] / locked[2]).norm())
     }
 }
@@ -164,68 +158,73 @@ fn arb_case() -> impl Strategy<Value = NearCase> {
         })
 }
 
-impl Check for NearTuning {
-    type Mutant = Mutant;
-    type Case = NearCase;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<NearCase> {
-        arb_case().boxed()
-    }
-
-    fn reference(&self, case: &NearCase) -> Result<Reference, Undecided> {
-        let orders = case
-            .orders()
-            .ok_or_else(|| Undecided("no twin below jN".into()))?;
-        let mut flags = [0usize; 5];
-        for (flag, n) in flags.iter_mut().zip(orders) {
-            *flag = usize::from(case.ratio(n)? < 1.0);
-        }
-        Ok(Reference::counts(&flags))
-    }
-
-    fn candidate(&self, case: &NearCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let orders = case
-            .orders()
-            .ok_or_else(|| Undecided("no twin below jN".into()))?;
-        let reduced = |t: f64| match form {
-            // the sentence: reduced close to jN; the twins, past the edge,
-            // are the category that must come out the other way
-            Form::Printed => None,
-            Form::Mutant(Mutant::AnyDetuning) => Some(true),
-            Form::Mutant(Mutant::FirstOrderEdge) => Some(!(0.0..=1.0).contains(&t)),
-            _ => Some(!(0.0..=2.0).contains(&t)),
-        };
-        let mut flags: Vec<Option<usize>> = orders
-            .iter()
-            .map(|&n| reduced(case.t(n, form)).map(usize::from))
-            .collect();
-        if form == Form::Printed {
-            flags = vec![Some(1), Some(1), Some(0), Some(0), Some(0)];
-        }
-        Ok(Candidate::counts(&flags))
-    }
-
-    fn tolerance(&self, _case: &NearCase) -> Tolerance {
-        Tolerance::exact()
-    }
-
-    fn component(&self, case: &NearCase, index: usize) -> String {
-        let orders = case.orders().unwrap_or([f64::NAN; 5]);
-        let what = [
-            "the near order",
-            "just inside the edge, t = 2.1,",
-            "just outside the edge, t = 1.9,",
-            "the twin at t = 3/2",
-            "the twin at t = 1/2",
-        ];
-        format!(
-            "rotation at jN reduced (1) or not (0), the group at {} {:.6}",
-            what.get(index).copied().unwrap_or("?"),
-            orders.get(index).copied().unwrap_or(f64::NAN)
-        )
-    }
+fn cases() -> BoxedStrategy<NearCase> {
+    arb_case().boxed()
 }
+
+fn reference(case: &NearCase) -> Result<Reference, Undecided> {
+    let orders = case
+        .orders()
+        .ok_or_else(|| Undecided("no twin below jN".into()))?;
+    let mut flags = [0usize; 5];
+    for (flag, n) in flags.iter_mut().zip(orders) {
+        *flag = usize::from(case.ratio(n)? < 1.0);
+    }
+    Ok(Reference::counts(&flags))
+}
+
+fn candidate(case: &NearCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let orders = case
+        .orders()
+        .ok_or_else(|| Undecided("no twin below jN".into()))?;
+    let reduced = |t: f64| match form {
+        // the sentence: reduced close to jN; the twins, past the edge,
+        // are the category that must come out the other way
+        Form::Printed => None,
+        Form::Mutant(Mutant::AnyDetuning) => Some(true),
+        Form::Mutant(Mutant::FirstOrderEdge) => Some(!(0.0..=1.0).contains(&t)),
+        _ => Some(!(0.0..=2.0).contains(&t)),
+    };
+    let mut flags: Vec<Option<usize>> = orders
+        .iter()
+        .map(|&n| reduced(case.t(n, form)).map(usize::from))
+        .collect();
+    if form == Form::Printed {
+        flags = vec![Some(1), Some(1), Some(0), Some(0), Some(0)];
+    }
+    Ok(Candidate::counts(&flags))
+}
+
+fn tolerance(_case: &NearCase) -> Tolerance {
+    Tolerance::exact()
+}
+
+fn component(case: &NearCase, index: usize) -> String {
+    let orders = case.orders().unwrap_or([f64::NAN; 5]);
+    let what = [
+        "the near order",
+        "just inside the edge, t = 2.1,",
+        "just outside the edge, t = 1.9,",
+        "the twin at t = 3/2",
+        "the twin at t = 1/2",
+    ];
+    format!(
+        "rotation at jN reduced (1) or not (0), the group at {} {:.6}",
+        what.get(index).copied().unwrap_or("?"),
+        orders.get(index).copied().unwrap_or(f64::NAN)
+    )
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<NearCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

@@ -74,7 +74,7 @@ struct Products {
 }
 
 fn products(system: &System) -> Result<Products, Undecided> {
-    let modes = modal::of(system).map_err(|e| Undecided(e.to_string()))?;
+    let modes = modal::of(system)?;
     let lin = Linear::of(system);
     let omega = system.rotor.speed;
     let (a, b) = state_space(&lin, omega);
@@ -136,165 +136,164 @@ fn negative_stiffness(system: &System) -> usize {
         .count()
 }
 
-/// The claim.
-pub struct Orthogonality;
+fn cases() -> BoxedStrategy<System> {
+    arb_balanced_system().boxed()
+}
 
-/// The catalogue entry.
-pub static CLAIM: Orthogonality = Orthogonality;
+fn counterexample() -> Option<System> {
+    // above the speed where K stops being positive semi-definite
+    crate::system::SystemBuilder::new(2.0, 0.5, 400.0, 30.0)
+        .group(4, 0.05, 0.3, 4.0, 10.0)
+        .group(3, 0.02, 0.2, 2.0, 33.0)
+        .build()
+        .ok()
+}
 
-impl Check for Orthogonality {
-    type Mutant = Mutant;
-    type Case = System;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<System> {
-        arb_balanced_system().boxed()
-    }
-
-    fn counterexample(&self) -> Option<System> {
-        // above the speed where K stops being positive semi-definite
-        crate::system::SystemBuilder::new(2.0, 0.5, 400.0, 30.0)
-            .group(4, 0.05, 0.3, 4.0, 10.0)
-            .group(3, 0.02, 0.2, 2.0, 33.0)
-            .build()
-            .ok()
-    }
-
-    fn reference(&self, system: &System) -> Result<Reference, Undecided> {
-        let p = products(system)?;
-        let size = p.lambdas.len();
-        // every entry of order one: B's divided by the largest |lambda|
-        let unit = largest(&p.lambdas);
-        let mut values = Vec::new();
-        for (m, factor) in [(&p.a, 1.0), (&p.b, unit)] {
-            for j in 0..size {
-                for i in 0..size {
-                    values.push(m[(i, j)].re / factor);
-                    values.push(m[(i, j)].im / factor);
-                }
+fn reference(system: &System) -> Result<Reference, Undecided> {
+    let p = products(system)?;
+    let size = p.lambdas.len();
+    // every entry of order one: B's divided by the largest |lambda|
+    let unit = largest(&p.lambdas);
+    let mut values = Vec::new();
+    for (m, factor) in [(&p.a, 1.0), (&p.b, unit)] {
+        for j in 0..size {
+            for i in 0..size {
+                values.push(m[(i, j)].re / factor);
+                values.push(m[(i, j)].im / factor);
             }
         }
-        let (mut negative, mut zero) = (0, 0);
-        for k in 0..size {
-            let r = (p.b[(k, k)] + p.lambdas[k] * p.a[(k, k)]) / unit;
-            values.push(r.re);
-            values.push(r.im);
-            let d = p.a[(k, k)].re;
-            if d.abs() <= 0.5 {
-                zero += 1;
-            } else if d < 0.0 {
-                negative += 1;
-            }
-        }
-        values.push(negative as f64);
-        values.push(zero as f64);
-        // entries of order one, each the sum of about 4 n^2 products;
-        // between two clusters the round-off of the eigenvectors grows as
-        // the inverse of their relative distance
-        Ok(Reference {
-            values,
-            scale: separation(&p.lambdas[2..]),
-        })
     }
+    let (mut negative, mut zero) = (0, 0);
+    for k in 0..size {
+        let r = (p.b[(k, k)] + p.lambdas[k] * p.a[(k, k)]) / unit;
+        values.push(r.re);
+        values.push(r.im);
+        let d = p.a[(k, k)].re;
+        if d.abs() <= 0.5 {
+            zero += 1;
+        } else if d < 0.0 {
+            negative += 1;
+        }
+    }
+    values.push(negative as f64);
+    values.push(zero as f64);
+    // entries of order one, each the sum of about 4 n^2 products;
+    // between two clusters the round-off of the eigenvectors grows as
+    // the inverse of their relative distance
+    Ok(Reference {
+        values,
+        scale: separation(&p.lambdas[2..]),
+    })
+}
 
-    fn candidate(&self, system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        // the eigenvalues, in the reference's column order
-        let p = products(system)?;
-        let size = p.lambdas.len();
-        // the mutants of the count keep the rest of the correction
-        let corrected = matches!(form, Form::Corrected | Form::Mutant(Mutant::TwiceNegative));
-        // unstable modes (real part): their energy form vanishes, and each
-        // pairs with the mode at -conj(lambda) instead of with itself
-        let largest = p.lambdas.iter().map(|l| l.norm()).fold(0.0, f64::max);
-        let unstable = |l: C64| l.re.abs() > modal::CLUSTER.bound(largest);
-        let partners = |i: usize, j: usize| {
-            unstable(p.lambdas[i])
-                && (p.lambdas[i] + p.lambdas[j].conj()).norm() <= modal::CLUSTER.bound(largest)
-        };
-        let mut values = Vec::new();
-        for which in 0..2 {
-            for j in 0..size {
-                for i in 0..size {
-                    let v = if i != j {
-                        if corrected && partners(i, j) {
-                            None
-                        } else {
-                            Some(C64::new(0.0, 0.0))
-                        }
-                    } else if corrected {
+fn candidate(system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    // the eigenvalues, in the reference's column order
+    let p = products(system)?;
+    let size = p.lambdas.len();
+    // the mutants of the count keep the rest of the correction
+    let corrected = matches!(form, Form::Corrected | Form::Mutant(Mutant::TwiceNegative));
+    // unstable modes (real part): their energy form vanishes, and each
+    // pairs with the mode at -conj(lambda) instead of with itself
+    let largest = p.lambdas.iter().map(|l| l.norm()).fold(0.0, f64::max);
+    let unstable = |l: C64| l.re.abs() > modal::CLUSTER.bound(largest);
+    let partners = |i: usize, j: usize| {
+        unstable(p.lambdas[i])
+            && (p.lambdas[i] + p.lambdas[j].conj()).norm() <= modal::CLUSTER.bound(largest)
+    };
+    let mut values = Vec::new();
+    for which in 0..2 {
+        for j in 0..size {
+            for i in 0..size {
+                let v = if i != j {
+                    if corrected && partners(i, j) {
                         None
-                    } else if which == 0 {
-                        let zeros = if form == Form::Mutant(Mutant::OneZero) {
-                            1
-                        } else {
-                            2
-                        };
-                        Some(C64::new(if i < zeros { 0.0 } else { 1.0 }, 0.0))
                     } else {
-                        let sign = if form == Form::Mutant(Mutant::BSign) {
-                            1.0
-                        } else {
-                            -1.0
-                        };
-                        Some(p.lambdas[i] * sign / largest)
+                        Some(C64::new(0.0, 0.0))
+                    }
+                } else if corrected {
+                    None
+                } else if which == 0 {
+                    let zeros = if form == Form::Mutant(Mutant::OneZero) {
+                        1
+                    } else {
+                        2
                     };
-                    values.push(v.map(|c| c.re));
-                    values.push(v.map(|c| c.im));
-                }
+                    Some(C64::new(if i < zeros { 0.0 } else { 1.0 }, 0.0))
+                } else {
+                    let sign = if form == Form::Mutant(Mutant::BSign) {
+                        1.0
+                    } else {
+                        -1.0
+                    };
+                    Some(p.lambdas[i] * sign / largest)
+                };
+                values.push(v.map(|c| c.re));
+                values.push(v.map(|c| c.im));
             }
         }
-        values.extend(std::iter::repeat_n(Some(0.0), 2 * size));
-        let unstable_count = p.lambdas.iter().filter(|&&l| unstable(l)).count();
-        let negative = match form {
-            Form::Printed | Form::Mutant(Mutant::BSign) | Form::Mutant(Mutant::OneZero) => 0,
-            Form::Mutant(Mutant::TwiceNegative) => {
-                (2 * negative_stiffness(system)).saturating_sub(unstable_count)
-            }
-            // the negative directions of K, less the half of each unstable
-            // quartet's four that it holds
-            _ => negative_stiffness(system).saturating_sub(unstable_count / 2),
-        };
-        let zeros = match form {
-            Form::Mutant(Mutant::OneZero) => 1,
-            _ if corrected => 2 + unstable_count,
-            _ => 2,
-        };
-        values.push(Some(negative as f64));
-        values.push(Some(zeros as f64));
-        Ok(Candidate { values, scale: 1.0 })
     }
-
-    fn declared(&self, system: &System) -> Result<Declared<f64>, Undecided> {
-        Ok(Declared::Fails(negative_stiffness(system) > 0))
-    }
-
-    fn tolerance(&self, system: &System) -> Tolerance {
-        Tolerance::roundoff(16 * system.dof() * system.dof())
-    }
-
-    fn component(&self, system: &System, index: usize) -> String {
-        let size = 2 * system.dof();
-        let block = 2 * size * size;
-        if index < 2 * block {
-            let (which, rest) = (index / block, index % block);
-            let (entry, part) = (rest / 2, rest % 2);
-            format!(
-                "{}[{}, {}] {}",
-                ["conj(U)^T A U", "conj(U)^T B U"][which],
-                entry % size + 1,
-                entry / size + 1,
-                ["real part", "imaginary part"][part]
-            )
-        } else if index < 2 * block + 2 * size {
-            let k = (index - 2 * block) / 2;
-            format!("B_kk + lambda_k A_kk at k = {}", k + 1)
-        } else if index == 2 * block + 2 * size {
-            "number of -1 on the diagonal of conj(U)^T A U".to_string()
-        } else {
-            "number of 0 on the diagonal of conj(U)^T A U".to_string()
+    values.extend(std::iter::repeat_n(Some(0.0), 2 * size));
+    let unstable_count = p.lambdas.iter().filter(|&&l| unstable(l)).count();
+    let negative = match form {
+        Form::Printed | Form::Mutant(Mutant::BSign) | Form::Mutant(Mutant::OneZero) => 0,
+        Form::Mutant(Mutant::TwiceNegative) => {
+            (2 * negative_stiffness(system)).saturating_sub(unstable_count)
         }
+        // the negative directions of K, less the half of each unstable
+        // quartet's four that it holds
+        _ => negative_stiffness(system).saturating_sub(unstable_count / 2),
+    };
+    let zeros = match form {
+        Form::Mutant(Mutant::OneZero) => 1,
+        _ if corrected => 2 + unstable_count,
+        _ => 2,
+    };
+    values.push(Some(negative as f64));
+    values.push(Some(zeros as f64));
+    Ok(Candidate { values, scale: 1.0 })
+}
+
+fn declared(system: &System) -> Result<Declared<f64>, Undecided> {
+    Ok(Declared::Fails(negative_stiffness(system) > 0))
+}
+
+fn tolerance(system: &System) -> Tolerance {
+    Tolerance::roundoff(16 * system.dof() * system.dof())
+}
+
+fn component(system: &System, index: usize) -> String {
+    let size = 2 * system.dof();
+    let block = 2 * size * size;
+    if index < 2 * block {
+        let (which, rest) = (index / block, index % block);
+        let (entry, part) = (rest / 2, rest % 2);
+        format!(
+            "{}[{}, {}] {}",
+            ["conj(U)^T A U", "conj(U)^T B U"][which],
+            entry % size + 1,
+            entry / size + 1,
+            ["real part", "imaginary part"][part]
+        )
+    } else if index < 2 * block + 2 * size {
+        let k = (index - 2 * block) / 2;
+        format!("B_kk + lambda_k A_kk at k = {}", k + 1)
+    } else if index == 2 * block + 2 * size {
+        "number of -1 on the diagonal of conj(U)^T A U".to_string()
+    } else {
+        "number of 0 on the diagonal of conj(U)^T A U".to_string()
     }
 }
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<System, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample,
+    reference,
+    candidate,
+    declared: Some(declared),
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

@@ -71,85 +71,84 @@ pub struct TorqueCase {
     pub torque: [f64; 2],
 }
 
-/// The claim.
-pub struct RigidBodyMode;
+fn cases() -> BoxedStrategy<TorqueCase> {
+    (
+        eq13::CLAIM.cases(),
+        (0.1f64..1.0, 0.0f64..std::f64::consts::TAU),
+    )
+        .prop_map(|(forced, (size, phase))| TorqueCase {
+            forced,
+            torque: [size * phase.cos(), size * phase.sin()],
+        })
+        .boxed()
+}
+
+fn reference(case: &TorqueCase) -> Result<Reference, Undecided> {
+    let system = &case.forced.system;
+    let omega = system.rotor.speed;
+    let modes = modal::of(system)?;
+    let lin = Linear::of(system);
+    let k = lin.stiffness(omega);
+    let phi = &modes.rigid;
+    // conj(u_1)^T A u_1 = phi_1^T K phi_1 (the top block lambda_1 phi_1
+    // is zero), and B u_1 = (K phi_1, 0): both rest on K phi_1
+    // relative to the stiffness's size (its entries cancel along
+    // e_mu only to the round-off of their terms)
+    let size = k.norm() * phi.norm() * phi.norm();
+    let form = (phi.transpose() * &k * phi)[(0, 0)].abs();
+    let b_u = (&k * phi).norm() * phi.norm();
+    let b_size = size;
+    let torque = C64::new(case.torque[0], case.torque[1]);
+    let solved = solve_with_torque(&case.forced, torque)?;
+    let rotation = solved.reference[2];
+    let modal = solved.superposition(omega)[2];
+    let missed = (rotation - modal).norm() > MISSED * rotation.norm();
+    Ok(Reference {
+        values: vec![
+            form / size.max(f64::MIN_POSITIVE),
+            b_u / b_size.max(f64::MIN_POSITIVE),
+            f64::from(u8::from(missed)),
+        ],
+        scale: 1.0,
+    })
+}
+
+fn candidate(_case: &TorqueCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let values = match form {
+        Form::Mutant(Mutant::Normalizable) => vec![1.0, 0.0, 1.0],
+        Form::Mutant(Mutant::OthersSuffice) => vec![0.0, 0.0, 0.0],
+        _ => vec![0.0, 0.0, 1.0],
+    };
+    Ok(Candidate::all(values, 1.0))
+}
+
+fn tolerance(case: &TorqueCase) -> Tolerance {
+    // the forms are sums of 2n products each, relative to their terms
+    Tolerance::roundoff(4 * case.forced.system.dof())
+}
+
+fn component(_case: &TorqueCase, index: usize) -> String {
+    [
+        "|conj(u_1)^T A u_1| = |phi_1^T K phi_1| over its terms",
+        "|B u_1| = |K phi_1| over its terms",
+        "Eq. (13) over the other modes misses the rotation under a torque (1) or not (0)",
+    ]
+    .get(index)
+    .copied()
+    .unwrap_or("?")
+    .to_string()
+}
 
 /// The catalogue entry.
-pub static CLAIM: RigidBodyMode = RigidBodyMode;
-
-impl Check for RigidBodyMode {
-    type Mutant = Mutant;
-    type Case = TorqueCase;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<TorqueCase> {
-        (
-            eq13::CLAIM.cases(),
-            (0.1f64..1.0, 0.0f64..std::f64::consts::TAU),
-        )
-            .prop_map(|(forced, (size, phase))| TorqueCase {
-                forced,
-                torque: [size * phase.cos(), size * phase.sin()],
-            })
-            .boxed()
-    }
-
-    fn reference(&self, case: &TorqueCase) -> Result<Reference, Undecided> {
-        let system = &case.forced.system;
-        let omega = system.rotor.speed;
-        let modes = modal::of(system).map_err(|e| Undecided(e.to_string()))?;
-        let lin = Linear::of(system);
-        let k = lin.stiffness(omega);
-        let phi = &modes.rigid;
-        // conj(u_1)^T A u_1 = phi_1^T K phi_1 (the top block lambda_1 phi_1
-        // is zero), and B u_1 = (K phi_1, 0): both rest on K phi_1
-        // relative to the stiffness's size (its entries cancel along
-        // e_mu only to the round-off of their terms)
-        let size = k.norm() * phi.norm() * phi.norm();
-        let form = (phi.transpose() * &k * phi)[(0, 0)].abs();
-        let b_u = (&k * phi).norm() * phi.norm();
-        let b_size = size;
-        let torque = C64::new(case.torque[0], case.torque[1]);
-        let solved = solve_with_torque(&case.forced, torque)?;
-        let rotation = solved.reference[2];
-        let modal = solved.superposition(omega)[2];
-        let missed = (rotation - modal).norm() > MISSED * rotation.norm();
-        Ok(Reference {
-            values: vec![
-                form / size.max(f64::MIN_POSITIVE),
-                b_u / b_size.max(f64::MIN_POSITIVE),
-                f64::from(u8::from(missed)),
-            ],
-            scale: 1.0,
-        })
-    }
-
-    fn candidate(&self, _case: &TorqueCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let values = match form {
-            Form::Mutant(Mutant::Normalizable) => vec![1.0, 0.0, 1.0],
-            Form::Mutant(Mutant::OthersSuffice) => vec![0.0, 0.0, 0.0],
-            _ => vec![0.0, 0.0, 1.0],
-        };
-        Ok(Candidate::all(values, 1.0))
-    }
-
-    fn tolerance(&self, case: &TorqueCase) -> Tolerance {
-        // the forms are sums of 2n products each, relative to their terms
-        Tolerance::roundoff(4 * case.forced.system.dof())
-    }
-
-    fn component(&self, _case: &TorqueCase, index: usize) -> String {
-        [
-            "|conj(u_1)^T A u_1| = |phi_1^T K phi_1| over its terms",
-            "|B u_1| = |K phi_1| over its terms",
-            "Eq. (13) over the other modes misses the rotation under a torque (1) or not (0)",
-        ]
-        .get(index)
-        .copied()
-        .unwrap_or("?")
-        .to_string()
-    }
-}
+pub static CLAIM: Numeric<TorqueCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

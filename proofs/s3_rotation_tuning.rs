@@ -40,73 +40,69 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct RotationTuning;
-
-/// The catalogue entry.
-pub static CLAIM: RotationTuning = RotationTuning;
-
 fn orders(case: &TuningCase) -> [f64; 2] {
     let n = f64::from(case.n());
     let j = f64::from(case.j);
     [j * n, (j + 1.0) * n]
 }
 
-impl Check for RotationTuning {
-    type Mutant = Mutant;
-    type Case = TuningCase;
+fn cases() -> BoxedStrategy<TuningCase> {
+    arb_tuning_case().boxed()
+}
 
-    fn meta(&self) -> &Meta {
-        &META
-    }
+fn reference(case: &TuningCase) -> Result<Reference, Undecided> {
+    // the round-off of the rotation is relative to the rotor's whole
+    // response at the order (at N = 1 the order is a translation order
+    // too)
+    let arm = case.longest_arm();
+    let values = case.measure(&orders(case), |a| a.rotation())?;
+    let scale = case
+        .measure(&orders(case), |a| a.size_over(Amplitude::E, arm))?
+        .into_iter()
+        .fold(1.0f64, f64::max);
+    Ok(Reference { values, scale })
+}
 
-    fn cases(&self) -> BoxedStrategy<TuningCase> {
-        arb_tuning_case().boxed()
-    }
-
-    fn reference(&self, case: &TuningCase) -> Result<Reference, Undecided> {
-        // the round-off of the rotation is relative to the rotor's whole
-        // response at the order (at N = 1 the order is a translation order
-        // too)
-        let arm = case.longest_arm();
-        let values = case
-            .measure(&orders(case), |a| a.rotation())
-            .map_err(Undecided)?;
-        let scale = case
-            .measure(&orders(case), |a| a.size_over(Amplitude::E, arm))
-            .map_err(Undecided)?
-            .into_iter()
-            .fold(1.0f64, f64::max);
-        Ok(Reference { values, scale })
-    }
-
-    fn candidate(&self, case: &TuningCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let [jn, next] = orders(case);
-        let tuned = |o: f64| match form {
-            Form::Mutant(Mutant::TranslationOrders) if o == jn => {
-                case.tuned_to(o) || case.tuned_to(o - 1.0) || case.tuned_to(o + 1.0)
-            }
-            Form::Mutant(Mutant::EveryHarmonic) => case.tuned_to(o) || case.tuned_to(jn),
-            _ => case.tuned_to(o),
-        };
-        Ok(Candidate {
-            values: [jn, next]
-                .iter()
-                .map(|&o| tuned(o).then_some(0.0))
-                .collect(),
-            scale: 1.0,
-        })
-    }
-
-    fn tolerance(&self, case: &TuningCase) -> Tolerance {
-        Tolerance::roundoff(16 * case.system.dof())
-    }
-
-    fn component(&self, case: &TuningCase, index: usize) -> String {
-        let [jn, next] = orders(case);
-        match index {
-            0 => format!("rotation at order jN = {jn} (E_j), relative to locked absorbers"),
-            _ => format!("rotation at order (j + 1) N = {next}, relative to locked absorbers"),
+fn candidate(case: &TuningCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let [jn, next] = orders(case);
+    let tuned = |o: f64| match form {
+        Form::Mutant(Mutant::TranslationOrders) if o == jn => {
+            case.tuned_to(o) || case.tuned_to(o - 1.0) || case.tuned_to(o + 1.0)
         }
+        Form::Mutant(Mutant::EveryHarmonic) => case.tuned_to(o) || case.tuned_to(jn),
+        _ => case.tuned_to(o),
+    };
+    Ok(Candidate {
+        values: [jn, next]
+            .iter()
+            .map(|&o| tuned(o).then_some(0.0))
+            .collect(),
+        scale: 1.0,
+    })
+}
+
+fn tolerance(case: &TuningCase) -> Tolerance {
+    Tolerance::roundoff(16 * case.system.dof())
+}
+
+fn component(case: &TuningCase, index: usize) -> String {
+    let [jn, next] = orders(case);
+    match index {
+        0 => format!("rotation at order jN = {jn} (E_j), relative to locked absorbers"),
+        _ => format!("rotation at order (j + 1) N = {next}, relative to locked absorbers"),
     }
 }
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<TuningCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

@@ -80,12 +80,6 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct SecularInTime;
-
-/// The catalogue entry.
-pub static CLAIM: SecularInTime = SecularInTime;
-
 /// The largest rise of the speed over the run, as a share of the speed.
 pub const RISE: f64 = 1e-3;
 
@@ -193,111 +187,110 @@ fn arb_case() -> impl Strategy<Value = SecularCase> {
         )
 }
 
-impl Check for SecularInTime {
-    type Mutant = Mutant;
-    type Case = SecularCase;
+fn cases() -> BoxedStrategy<SecularCase> {
+    arb_case().boxed()
+}
 
-    fn meta(&self) -> &Meta {
-        &META
-    }
+fn counterexample() -> Option<SecularCase> {
+    // a 10 kg rotor at 30 rad/s, half its bearing critical speed, four
+    // absorbers of 50 g tuned to order 4, four blades at 0.5 m
+    secular_case(
+        (10.0, 1.0, 30.0, 0.5),
+        (4, 0.005, 0.2, 4.0, 0.0),
+        (0.05, 0.05),
+        (4, 0.5, true),
+    )
+}
 
-    fn cases(&self) -> BoxedStrategy<SecularCase> {
-        arb_case().boxed()
-    }
+fn reference(case: &SecularCase) -> Result<Reference, Undecided> {
+    let s = &case.system;
+    let (settings, _, _) = settling_settings(s, FIT_REVOLUTIONS)?;
+    let n = s.dof();
+    let start = Start {
+        q: vec![0.0; n],
+        qd: vec![0.0; n],
+        loads: s.substructures.as_ref(),
+        drive: 0.0,
+        governor: None,
+    };
+    let history = simulate_from(s, &start, &settings, &mut |_| {})?;
+    let fitted = fit(&history, FIT_REVOLUTIONS, 2)?;
+    let (nls0, j, _, _, g1) = case.constants();
+    let mut values = vec![fitted.curvature[MU] / (nls0 / (2.0 * j)).abs()];
+    values.extend((0..s.absorbers.len()).map(|k| fitted.mean[S1 + k] / g1.abs()));
+    Ok(Reference { values, scale: 1.0 })
+}
 
-    fn counterexample(&self) -> Option<SecularCase> {
-        // a 10 kg rotor at 30 rad/s, half its bearing critical speed, four
-        // absorbers of 50 g tuned to order 4, four blades at 0.5 m
-        secular_case(
-            (10.0, 1.0, 30.0, 0.5),
-            (4, 0.005, 0.2, 4.0, 0.0),
-            (0.05, 0.05),
-            (4, 0.5, true),
-        )
-    }
+fn candidate(case: &SecularCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let (nls0, j, l, r, g1) = case.constants();
+    let o2 = case.system.rotor.speed * case.system.rotor.speed;
+    let j_r = case.system.rotor.inertia;
+    let (curvature, offset) = match form {
+        // (21a)-(21b) as printed
+        Form::Printed => (l / r * (l + r) * g1, -g1),
+        Form::Mutant(Mutant::WithoutHalf) => (-nls0 / j, g1),
+        Form::Mutant(Mutant::PrintedOffsetSign) => (-nls0 / (2.0 * j), -g1),
+        Form::Mutant(Mutant::RotorInertia) => (-nls0 / (2.0 * j_r), g1),
+        // corrected: -(l Omega^2 / (2 r (l + r))) G_1 = -N L S_0 / (2 J)
+        _ => (-l * o2 / (2.0 * r * (l + r)) * g1, g1),
+    };
+    let mut values = vec![curvature / (nls0 / (2.0 * j)).abs()];
+    values.extend(case.system.absorbers.iter().map(|_| offset / g1.abs()));
+    Ok(Candidate::all(values, 1.0))
+}
 
-    fn case_budget(&self) -> Option<u32> {
-        Some(4)
-    }
+fn declared(case: &SecularCase) -> Result<Declared<f64>, Undecided> {
+    // corrected minus printed, in closed form: the t^2 coefficient
+    // -[(l/r)(l + r) + l Omega^2 / (2 r (l + r))] G_1, the offset +2 G_1
+    let (nls0, j, l, r, g1) = case.constants();
+    let o2 = case.system.rotor.speed * case.system.rotor.speed;
+    let dc = -(l / r * (l + r) + l * o2 / (2.0 * r * (l + r))) * g1;
+    let mut values = vec![dc / (nls0 / (2.0 * j)).abs()];
+    values.extend(case.system.absorbers.iter().map(|_| 2.0 * g1 / g1.abs()));
+    Ok(Declared::Difference(values))
+}
 
-    fn reference(&self, case: &SecularCase) -> Result<Reference, Undecided> {
-        let s = &case.system;
-        let (settings, _, _) =
-            settling_settings(s, FIT_REVOLUTIONS).map_err(|e| Undecided(e.to_string()))?;
-        let n = s.dof();
-        let start = Start {
-            q: vec![0.0; n],
-            qd: vec![0.0; n],
-            loads: s.substructures.as_ref(),
-            drive: 0.0,
-            governor: None,
-        };
-        let history = simulate_from(s, &start, &settings, &mut |_| {})
-            .map_err(|e| Undecided(e.to_string()))?;
-        let fitted = fit(&history, FIT_REVOLUTIONS, 2).map_err(|e| Undecided(e.to_string()))?;
-        let (nls0, j, _, _, g1) = case.constants();
-        let mut values = vec![fitted.curvature[MU] / (nls0 / (2.0 * j)).abs()];
-        values.extend((0..s.absorbers.len()).map(|k| fitted.mean[S1 + k] / g1.abs()));
-        Ok(Reference { values, scale: 1.0 })
-    }
+fn tolerance(case: &SecularCase) -> Tolerance {
+    // the speed's rise, the integration (relative and absolute), the
+    // transient's remnant (see the module documentation)
+    let s = &case.system;
+    let start = Start {
+        q: vec![0.0; s.dof()],
+        qd: vec![0.0; s.dof()],
+        loads: s.substructures.as_ref(),
+        drive: 0.0,
+        governor: None,
+    };
+    let (_, _, _, _, g1) = case.constants();
+    let absolute = Tolerance::integration(absolute_tolerance(s, &start, RTOL)).rel / g1.abs();
+    Tolerance::truncation(
+        4.0 * RISE
+            + Tolerance::integration(RTOL).rel
+            + absolute
+            + (-SETTLE).exp() / (2.0 * case.zeta),
+    )
+}
 
-    fn candidate(&self, case: &SecularCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let (nls0, j, l, r, g1) = case.constants();
-        let o2 = case.system.rotor.speed * case.system.rotor.speed;
-        let j_r = case.system.rotor.inertia;
-        let (curvature, offset) = match form {
-            // (21a)-(21b) as printed
-            Form::Printed => (l / r * (l + r) * g1, -g1),
-            Form::Mutant(Mutant::WithoutHalf) => (-nls0 / j, g1),
-            Form::Mutant(Mutant::PrintedOffsetSign) => (-nls0 / (2.0 * j), -g1),
-            Form::Mutant(Mutant::RotorInertia) => (-nls0 / (2.0 * j_r), g1),
-            // corrected: -(l Omega^2 / (2 r (l + r))) G_1 = -N L S_0 / (2 J)
-            _ => (-l * o2 / (2.0 * r * (l + r)) * g1, g1),
-        };
-        let mut values = vec![curvature / (nls0 / (2.0 * j)).abs()];
-        values.extend(case.system.absorbers.iter().map(|_| offset / g1.abs()));
-        Ok(Candidate::all(values, 1.0))
-    }
-
-    fn declared(&self, case: &SecularCase) -> Result<Declared<f64>, Undecided> {
-        // corrected minus printed, in closed form: the t^2 coefficient
-        // -[(l/r)(l + r) + l Omega^2 / (2 r (l + r))] G_1, the offset +2 G_1
-        let (nls0, j, l, r, g1) = case.constants();
-        let o2 = case.system.rotor.speed * case.system.rotor.speed;
-        let dc = -(l / r * (l + r) + l * o2 / (2.0 * r * (l + r))) * g1;
-        let mut values = vec![dc / (nls0 / (2.0 * j)).abs()];
-        values.extend(case.system.absorbers.iter().map(|_| 2.0 * g1 / g1.abs()));
-        Ok(Declared::Difference(values))
-    }
-
-    fn tolerance(&self, case: &SecularCase) -> Tolerance {
-        // the speed's rise, the integration (relative and absolute), the
-        // transient's remnant (see the module documentation)
-        let s = &case.system;
-        let start = Start {
-            q: vec![0.0; s.dof()],
-            qd: vec![0.0; s.dof()],
-            loads: s.substructures.as_ref(),
-            drive: 0.0,
-            governor: None,
-        };
-        let (_, _, _, _, g1) = case.constants();
-        let absolute = Tolerance::integration(absolute_tolerance(s, &start, RTOL)).rel / g1.abs();
-        Tolerance::truncation(
-            4.0 * RISE
-                + Tolerance::integration(RTOL).rel
-                + absolute
-                + (-SETTLE).exp() / (2.0 * case.zeta),
-        )
-    }
-
-    fn component(&self, case: &SecularCase, index: usize) -> String {
-        match index {
-            0 => "t^2 coefficient of mu, over |N L S_0 / (2 J_tot)|".to_string(),
-            k => format!(
-                "offset of {}, over |G_1|",
-                case.system.absorbers[k - 1].origin
-            ),
-        }
+fn component(case: &SecularCase, index: usize) -> String {
+    match index {
+        0 => "t^2 coefficient of mu, over |N L S_0 / (2 J_tot)|".to_string(),
+        k => format!(
+            "offset of {}, over |G_1|",
+            case.system.absorbers[k - 1].origin
+        ),
     }
 }
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<SecularCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample,
+    reference,
+    candidate,
+    declared: Some(declared),
+    tolerance,
+    case_budget: Some(4),
+    exact: None,
+    component: Some(component),
+};

@@ -74,12 +74,6 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct SingleGroup;
-
-/// The catalogue entry.
-pub static CLAIM: SingleGroup = SingleGroup;
-
 /// One group at `N - 1` or `N + 1`, and the same layout with a second
 /// group at the other order.
 #[derive(Clone, Debug, Serialize)]
@@ -233,63 +227,64 @@ fn arb_case() -> impl Strategy<Value = SingleGroupCase> {
         )
 }
 
-impl Check for SingleGroup {
-    type Mutant = Mutant;
-    type Case = SingleGroupCase;
+fn cases() -> BoxedStrategy<SingleGroupCase> {
+    arb_case().boxed()
+}
 
-    fn meta(&self) -> &Meta {
-        &META
+fn reference(case: &SingleGroupCase) -> Result<Reference, Undecided> {
+    let one = measured(&case.single)?;
+    let two = measured(&case.both)?;
+    if !(one.is_finite() && two.is_finite()) {
+        return Err(Undecided(
+            "the locked rotor does not translate at harmonic 1".into(),
+        ));
     }
+    Ok(Reference {
+        values: vec![one, two],
+        scale: 1.0f64.max(one),
+    })
+}
 
-    fn cases(&self) -> BoxedStrategy<SingleGroupCase> {
-        arb_case().boxed()
-    }
+fn candidate(case: &SingleGroupCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let [a, b] = case.locked()?;
+    let other = if case.at_minus { b } else { a };
+    let one = match form {
+        Form::Mutant(Mutant::BothRemoved) => Some(0.0),
+        _ => Some(other.norm() / (1.0 - case.coupling(form)).abs() / a.norm().hypot(b.norm())),
+    };
+    let scale = 1.0f64.max(one.unwrap_or(0.0));
+    Ok(Candidate {
+        values: vec![one, Some(0.0)],
+        scale,
+    })
+}
 
-    fn reference(&self, case: &SingleGroupCase) -> Result<Reference, Undecided> {
-        let one = measured(&case.single).map_err(Undecided)?;
-        let two = measured(&case.both).map_err(Undecided)?;
-        if !(one.is_finite() && two.is_finite()) {
-            return Err(Undecided(
-                "the locked rotor does not translate at harmonic 1".into(),
-            ));
-        }
-        Ok(Reference {
-            values: vec![one, two],
-            scale: 1.0f64.max(one),
-        })
-    }
+fn tolerance(case: &SingleGroupCase) -> Tolerance {
+    // round-off of the solves and the loads' sums, amplified by the
+    // law's denominator 1 - t and by the locked whirl's Z_N (terms over
+    // value)
+    let row = whirl_row(&case.single.system, case.n());
+    let law = law_conditioning(&[case.coupling(Form::Printed)]);
+    Tolerance::roundoff(64 * case.both.system.dof()).scaled(row * law)
+}
 
-    fn candidate(
-        &self,
-        case: &SingleGroupCase,
-        form: Form<Mutant>,
-    ) -> Result<Candidate, Undecided> {
-        let [a, b] = case.locked().map_err(Undecided)?;
-        let other = if case.at_minus { b } else { a };
-        let one = match form {
-            Form::Mutant(Mutant::BothRemoved) => Some(0.0),
-            _ => Some(other.norm() / (1.0 - case.coupling(form)).abs() / a.norm().hypot(b.norm())),
-        };
-        let scale = 1.0f64.max(one.unwrap_or(0.0));
-        Ok(Candidate {
-            values: vec![one, Some(0.0)],
-            scale,
-        })
-    }
-
-    fn tolerance(&self, case: &SingleGroupCase) -> Tolerance {
-        // round-off of the solves and the loads' sums, amplified by the
-        // law's denominator 1 - t and by the locked whirl's Z_N (terms over
-        // value)
-        let row = whirl_row(&case.single.system, case.n());
-        let law = law_conditioning(&[case.coupling(Form::Printed)]);
-        Tolerance::roundoff(64 * case.both.system.dof()).scaled(row * law)
-    }
-
-    fn component(&self, _case: &SingleGroupCase, index: usize) -> String {
-        match index {
-            0 => "translation at harmonic 1 with one group, over the locked rotor's (R_1)".into(),
-            _ => "translation at harmonic 1 with both groups, over the locked rotor's".into(),
-        }
+fn component(_case: &SingleGroupCase, index: usize) -> String {
+    match index {
+        0 => "translation at harmonic 1 with one group, over the locked rotor's (R_1)".into(),
+        _ => "translation at harmonic 1 with both groups, over the locked rotor's".into(),
     }
 }
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<SingleGroupCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

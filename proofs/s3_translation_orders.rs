@@ -68,12 +68,6 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct TranslationOrders;
-
-/// The catalogue entry.
-pub static CLAIM: TranslationOrders = TranslationOrders;
-
 /// The orders compared: 1 to `(j + 1) N + 1`.
 fn orders(case: &TuningCase) -> Vec<usize> {
     (1..=((case.j + 1) * case.n() + 1) as usize).collect()
@@ -92,85 +86,88 @@ fn in_family(order: usize, n: usize, form: Form<Mutant>) -> bool {
     }
 }
 
-impl Check for TranslationOrders {
-    type Mutant = Mutant;
-    type Case = TuningCase;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<TuningCase> {
-        arb_tuning_case().boxed()
-    }
-
-    fn counterexample(&self) -> Option<TuningCase> {
-        // every coefficient nonzero: the loads whirl backward at order 1
-        TuningCase::example(4, 1, &[(Role::Minus, 4), (Role::Plus, 4)])
-    }
-
-    fn reference(&self, case: &TuningCase) -> Result<Reference, Undecided> {
-        let loads = case.loads().map_err(Undecided)?;
-        let plant = Plant::of(&case.system).map_err(|e| Undecided(e.to_string()))?;
-        // each order's translation over that order's response size, in
-        // lengths: the translation, the rotation times the longest arm and
-        // the largest absorber arc (the solve's round-off at an order is
-        // relative to it: a torque order's rotation leaks its round-off
-        // into the translation)
-        let arm = case.longest_arm();
-        let mut values = Vec::new();
-        for order in orders(case) {
-            let s = plant
-                .steady(&case.harmonic(&loads, order))
-                .map_err(|e| Undecided(e.to_string()))?;
-            let arcs = s.absorbers.iter().map(|z| z.norm()).fold(0.0f64, f64::max);
-            let size = s.translation() + arm * s.rotation() + arcs;
-            values.push(if size > 0.0 {
-                s.translation() / size
-            } else {
-                0.0
-            });
-        }
-        Ok(Reference { values, scale: 1.0 })
-    }
-
-    fn candidate(&self, case: &TuningCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let n = case.n() as usize;
-        Ok(Candidate {
-            values: orders(case)
-                .into_iter()
-                .map(|o| (!in_family(o, n, form)).then_some(0.0))
-                .collect(),
-            scale: 1.0,
-        })
-    }
-
-    fn declared(&self, case: &TuningCase) -> Result<Declared<f64>, Undecided> {
-        let loads = case.loads().map_err(Undecided)?;
-        let (_, backward) = case.harmonic(&loads, 1).whirls();
-        // at N <= 2 order 1 is in the printed family (jN - 1 at N = 2, j =
-        // 1; every order at N = 1)
-        Ok(Declared::Fails(case.n() >= 3 && backward.norm() > 0.0))
-    }
-
-    fn tolerance(&self, case: &TuningCase) -> Tolerance {
-        // round-off relative to each order's response, amplified by the
-        // translational rows' conditioning at the whirls (o -+ 1) Omega of
-        // the orders compared (terms over value of k_r - m_tot w^2 Omega^2)
-        let n = case.n() as usize;
-        let rows = orders(case)
-            .into_iter()
-            .filter(|&o| !in_family(o, n, Form::Corrected))
-            .flat_map(|o| [o as f64 - 1.0, o as f64 + 1.0])
-            .map(|w| whirl_row(&case.system, w))
-            .fold(1.0f64, f64::max);
-        Tolerance::roundoff(16 * case.system.dof()).scaled(rows)
-    }
-
-    fn component(&self, _case: &TuningCase, index: usize) -> String {
-        format!(
-            "translation at order {} over the response's size there",
-            index + 1
-        )
-    }
+fn cases() -> BoxedStrategy<TuningCase> {
+    arb_tuning_case().boxed()
 }
+
+fn counterexample() -> Option<TuningCase> {
+    // every coefficient nonzero: the loads whirl backward at order 1
+    TuningCase::example(4, 1, &[(Role::Minus, 4), (Role::Plus, 4)])
+}
+
+fn reference(case: &TuningCase) -> Result<Reference, Undecided> {
+    let loads = case.loads()?;
+    let plant = Plant::of(&case.system)?;
+    // each order's translation over that order's response size, in
+    // lengths: the translation, the rotation times the longest arm and
+    // the largest absorber arc (the solve's round-off at an order is
+    // relative to it: a torque order's rotation leaks its round-off
+    // into the translation)
+    let arm = case.longest_arm();
+    let mut values = Vec::new();
+    for order in orders(case) {
+        let s = plant.steady(&case.harmonic(&loads, order))?;
+        let arcs = s.absorbers.iter().map(|z| z.norm()).fold(0.0f64, f64::max);
+        let size = s.translation() + arm * s.rotation() + arcs;
+        values.push(if size > 0.0 {
+            s.translation() / size
+        } else {
+            0.0
+        });
+    }
+    Ok(Reference { values, scale: 1.0 })
+}
+
+fn candidate(case: &TuningCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let n = case.n() as usize;
+    Ok(Candidate {
+        values: orders(case)
+            .into_iter()
+            .map(|o| (!in_family(o, n, form)).then_some(0.0))
+            .collect(),
+        scale: 1.0,
+    })
+}
+
+fn declared(case: &TuningCase) -> Result<Declared<f64>, Undecided> {
+    let loads = case.loads()?;
+    let (_, backward) = case.harmonic(&loads, 1).whirls();
+    // at N <= 2 order 1 is in the printed family (jN - 1 at N = 2, j =
+    // 1; every order at N = 1)
+    Ok(Declared::Fails(case.n() >= 3 && backward.norm() > 0.0))
+}
+
+fn tolerance(case: &TuningCase) -> Tolerance {
+    // round-off relative to each order's response, amplified by the
+    // translational rows' conditioning at the whirls (o -+ 1) Omega of
+    // the orders compared (terms over value of k_r - m_tot w^2 Omega^2)
+    let n = case.n() as usize;
+    let rows = orders(case)
+        .into_iter()
+        .filter(|&o| !in_family(o, n, Form::Corrected))
+        .flat_map(|o| [o as f64 - 1.0, o as f64 + 1.0])
+        .map(|w| whirl_row(&case.system, w))
+        .fold(1.0f64, f64::max);
+    Tolerance::roundoff(16 * case.system.dof()).scaled(rows)
+}
+
+fn component(_case: &TuningCase, index: usize) -> String {
+    format!(
+        "translation at order {} over the response's size there",
+        index + 1
+    )
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<TuningCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample,
+    reference,
+    candidate,
+    declared: Some(declared),
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

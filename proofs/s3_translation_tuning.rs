@@ -66,93 +66,86 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct TranslationTuning;
-
-/// The catalogue entry.
-pub static CLAIM: TranslationTuning = TranslationTuning;
-
 /// The two orders of harmonic `j`.
 fn orders(case: &TuningCase) -> [f64; 2] {
     let jn = f64::from(case.j * case.n());
     [jn - 1.0, jn + 1.0]
 }
 
-impl Check for TranslationTuning {
-    type Mutant = Mutant;
-    type Case = TuningCase;
+fn cases() -> BoxedStrategy<TuningCase> {
+    arb_tuning_case().boxed()
+}
 
-    fn meta(&self) -> &Meta {
-        &META
+fn counterexample() -> Option<TuningCase> {
+    // a pair at jN - 1, a group of four at jN + 1
+    TuningCase::example(4, 1, &[(Role::Minus, 2), (Role::Plus, 4)])
+}
+
+fn reference(case: &TuningCase) -> Result<Reference, Undecided> {
+    let loads = case.loads()?;
+    let mut values = Vec::new();
+    for which in [Amplitude::A, Amplitude::B] {
+        let order = which.order(case.n(), case.j);
+        let at = case.at(&loads, order as usize)?;
+        values.push(at.amplitude(which));
     }
+    Ok(Reference { values, scale: 1.0 })
+}
 
-    fn cases(&self) -> BoxedStrategy<TuningCase> {
-        arb_tuning_case().boxed()
-    }
-
-    fn counterexample(&self) -> Option<TuningCase> {
-        // a pair at jN - 1, a group of four at jN + 1
-        TuningCase::example(4, 1, &[(Role::Minus, 2), (Role::Plus, 4)])
-    }
-
-    fn reference(&self, case: &TuningCase) -> Result<Reference, Undecided> {
-        let loads = case.loads().map_err(Undecided)?;
-        let mut values = Vec::new();
-        for which in [Amplitude::A, Amplitude::B] {
-            let order = which.order(case.n(), case.j);
-            let at = case
-                .at(&loads, order as usize)
-                .map_err(|e| Undecided(e.to_string()))?;
-            values.push(at.amplitude(which));
+fn candidate(case: &TuningCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let [minus, plus] = orders(case);
+    let jn = f64::from(case.j * case.n());
+    let n = f64::from(case.n());
+    let tuned = |which: Amplitude, o: f64| match form {
+        Form::Corrected => case.removes(which),
+        Form::Mutant(Mutant::FirstHarmonic) => {
+            case.tuned_to(o) || case.tuned_to(if o < jn { n - 1.0 } else { n + 1.0 })
         }
-        Ok(Reference { values, scale: 1.0 })
-    }
+        Form::Mutant(Mutant::RotationGroup) => case.tuned_to(o) || case.tuned_to(jn),
+        Form::Mutant(Mutant::OneGroupBoth) => case.tuned_to(o) || case.tuned_to(minus),
+        _ => case.tuned_to(o),
+    };
+    Ok(Candidate {
+        values: [(Amplitude::A, minus), (Amplitude::B, plus)]
+            .iter()
+            .map(|&(which, o)| tuned(which, o).then_some(0.0))
+            .collect(),
+        scale: 1.0,
+    })
+}
 
-    fn candidate(&self, case: &TuningCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let [minus, plus] = orders(case);
-        let jn = f64::from(case.j * case.n());
-        let n = f64::from(case.n());
-        let tuned = |which: Amplitude, o: f64| match form {
-            Form::Corrected => case.removes(which),
-            Form::Mutant(Mutant::FirstHarmonic) => {
-                case.tuned_to(o) || case.tuned_to(if o < jn { n - 1.0 } else { n + 1.0 })
-            }
-            Form::Mutant(Mutant::RotationGroup) => case.tuned_to(o) || case.tuned_to(jn),
-            Form::Mutant(Mutant::OneGroupBoth) => case.tuned_to(o) || case.tuned_to(minus),
-            _ => case.tuned_to(o),
-        };
-        Ok(Candidate {
-            values: [(Amplitude::A, minus), (Amplitude::B, plus)]
-                .iter()
-                .map(|&(which, o)| tuned(which, o).then_some(0.0))
-                .collect(),
-            scale: 1.0,
-        })
-    }
+fn declared(case: &TuningCase) -> Result<Declared<f64>, Undecided> {
+    Ok(Declared::Fails([Amplitude::A, Amplitude::B].iter().any(
+        |&which| case.tuned_to(which.order(case.n(), case.j)) && !case.removes(which),
+    )))
+}
 
-    fn declared(&self, case: &TuningCase) -> Result<Declared<f64>, Undecided> {
-        Ok(Declared::Fails([Amplitude::A, Amplitude::B].iter().any(
-            |&which| case.tuned_to(which.order(case.n(), case.j)) && !case.removes(which),
-        )))
-    }
+fn tolerance(case: &TuningCase) -> Tolerance {
+    Tolerance::roundoff(16 * case.system.dof())
+}
 
-    fn tolerance(&self, case: &TuningCase) -> Tolerance {
-        Tolerance::roundoff(16 * case.system.dof())
-    }
-
-    fn component(&self, case: &TuningCase, index: usize) -> String {
-        let [minus, plus] = orders(case);
-        match index {
-            0 => {
-                format!(
-                    "forward whirl at order jN - 1 = {minus} (A_j), relative to locked absorbers"
-                )
-            }
-            _ => {
-                format!(
-                    "backward whirl at order jN + 1 = {plus} (B_j), relative to locked absorbers"
-                )
-            }
+fn component(case: &TuningCase, index: usize) -> String {
+    let [minus, plus] = orders(case);
+    match index {
+        0 => {
+            format!("forward whirl at order jN - 1 = {minus} (A_j), relative to locked absorbers")
+        }
+        _ => {
+            format!("backward whirl at order jN + 1 = {plus} (B_j), relative to locked absorbers")
         }
     }
 }
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<TuningCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample,
+    reference,
+    candidate,
+    declared: Some(declared),
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

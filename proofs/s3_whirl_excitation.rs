@@ -86,12 +86,6 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct WhirlExcitation;
-
-/// The catalogue entry.
-pub static CLAIM: WhirlExcitation = WhirlExcitation;
-
 /// One measured mode: whether it is translational, its three forcings, and
 /// (a translational mode's) the own whirl's forcing over the line's.
 type Row = (bool, [f64; 4]);
@@ -109,11 +103,11 @@ const OWN_OVER_LINE: f64 = std::f64::consts::SQRT_2;
 /// others, not compared); and the largest separation of the layout's
 /// clusters.
 fn measure(system: &System) -> Result<(Vec<Row>, [f64; 2], f64), Undecided> {
-    let modes = modal::of(system).map_err(|e| Undecided(e.to_string()))?;
+    let modes = modal::of(system)?;
     let separation = (0..modes.clusters.len())
         .map(|c| modes.separation(c))
         .fold(1.0, f64::max);
-    let defect = probe(system, &modes).map_err(Undecided)?.whirl_defect;
+    let defect = probe(system, &modes)?.whirl_defect;
     let rows = survey(system, &modes)
         .into_iter()
         .filter(|m| m.isolated && m.kind != Kind::Mixed)
@@ -131,101 +125,106 @@ fn measure(system: &System) -> Result<(Vec<Row>, [f64; 2], f64), Undecided> {
     Ok((rows, defect, separation))
 }
 
-impl Check for WhirlExcitation {
-    type Mutant = Mutant;
-    type Case = System;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<System> {
-        arb_resolved_system().boxed()
-    }
-
-    fn counterexample(&self) -> Option<System> {
-        elliptical_layout()
-    }
-
-    fn reference(&self, system: &System) -> Result<Reference, Undecided> {
-        let (rows, defect, separation) = measure(system)?;
-        let mut values: Vec<f64> = rows.into_iter().flat_map(|(_, v)| v).collect();
-        values.extend(defect);
-        Ok(Reference {
-            values,
-            scale: separation,
-        })
-    }
-
-    fn candidate(&self, system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let (rows, _, _) = measure(system)?;
-        let silent = form == Form::Corrected && has_pair(system);
-        let mut values: Vec<Option<f64>> = rows
-            .iter()
-            .flat_map(|(translational, _)| match form {
-                // a circular force reaches no rotational or absorber mode;
-                // the force along a line is claim s3-mode-excitation's
-                _ if !translational => [Some(0.0), Some(0.0), None, None],
-                _ if silent => [None, None, None, None],
-                Form::Mutant(Mutant::OppositeWhirl) => [None, Some(0.0), None, Some(0.0)],
-                Form::Mutant(Mutant::LineForceSilent) => {
-                    [Some(0.0), None, Some(0.0), Some(OWN_OVER_LINE)]
-                }
-                _ => [Some(0.0), None, None, Some(OWN_OVER_LINE)],
-            })
-            .collect();
-        // the forced response to a circular force whirls the force's way
-        // (the opposite-whirl control says the other way: nothing stated)
-        values.extend(match form {
-            _ if silent => [None, None],
-            Form::Mutant(Mutant::OppositeWhirl) => [None, None],
-            _ => [Some(0.0), Some(0.0)],
-        });
-        Ok(Candidate { values, scale: 1.0 })
-    }
-
-    fn declared(&self, system: &System) -> Result<Declared<f64>, Undecided> {
-        Ok(Declared::Fails(has_pair(system)))
-    }
-
-    fn tolerance(&self, system: &System) -> Tolerance {
-        // the round-off of a shape's absent parts (as claim s3-mode-shapes)
-        Tolerance::roundoff(16 * system.dof() * system.dof())
-    }
-
-    fn component(&self, system: &System, index: usize) -> String {
-        let rows = measure(system).map_or(Vec::new(), |m| m.0);
-        if index >= 4 * rows.len() {
-            let tau = ["+1", "-1"][(index - 4 * rows.len()).min(1)];
-            return format!(
-                "forced response to F_x = tau i F_y, tau = {tau}: whirl defect |x - tau i y| / (|x| + |y|)"
-            );
-        }
-        let translational = rows.get(index / 4).is_none_or(|r| r.0);
-        if index % 4 == 3 {
-            return format!(
-                "mode {} (translational): forcing by F_x = sigma i F_y over forcing by F_x = F_y (sqrt 2 for a circular whirl)",
-                index / 4 + 1
-            );
-        }
-        let loads = if translational {
-            [
-                "F_x = -sigma i F_y (opposite whirl)",
-                "F_x = sigma i F_y (own whirl)",
-                "F_x = F_y (along a line)",
-            ]
-        } else {
-            ["F_x = i F_y", "F_x = -i F_y", "F_x = F_y (along a line)"]
-        };
-        let kind = if translational {
-            "translational"
-        } else {
-            "rotational or absorber"
-        };
-        format!(
-            "mode {} ({kind}): forcing by {}",
-            index / 4 + 1,
-            loads[index % 4]
-        )
-    }
+fn cases() -> BoxedStrategy<System> {
+    arb_resolved_system().boxed()
 }
+
+fn counterexample() -> Option<System> {
+    elliptical_layout()
+}
+
+fn reference(system: &System) -> Result<Reference, Undecided> {
+    let (rows, defect, separation) = measure(system)?;
+    let mut values: Vec<f64> = rows.into_iter().flat_map(|(_, v)| v).collect();
+    values.extend(defect);
+    Ok(Reference {
+        values,
+        scale: separation,
+    })
+}
+
+fn candidate(system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let (rows, _, _) = measure(system)?;
+    let silent = form == Form::Corrected && has_pair(system);
+    let mut values: Vec<Option<f64>> = rows
+        .iter()
+        .flat_map(|(translational, _)| match form {
+            // a circular force reaches no rotational or absorber mode;
+            // the force along a line is claim s3-mode-excitation's
+            _ if !translational => [Some(0.0), Some(0.0), None, None],
+            _ if silent => [None, None, None, None],
+            Form::Mutant(Mutant::OppositeWhirl) => [None, Some(0.0), None, Some(0.0)],
+            Form::Mutant(Mutant::LineForceSilent) => {
+                [Some(0.0), None, Some(0.0), Some(OWN_OVER_LINE)]
+            }
+            _ => [Some(0.0), None, None, Some(OWN_OVER_LINE)],
+        })
+        .collect();
+    // the forced response to a circular force whirls the force's way
+    // (the opposite-whirl control says the other way: nothing stated)
+    values.extend(match form {
+        _ if silent => [None, None],
+        Form::Mutant(Mutant::OppositeWhirl) => [None, None],
+        _ => [Some(0.0), Some(0.0)],
+    });
+    Ok(Candidate { values, scale: 1.0 })
+}
+
+fn declared(system: &System) -> Result<Declared<f64>, Undecided> {
+    Ok(Declared::Fails(has_pair(system)))
+}
+
+fn tolerance(system: &System) -> Tolerance {
+    // the round-off of a shape's absent parts (as claim s3-mode-shapes)
+    Tolerance::roundoff(16 * system.dof() * system.dof())
+}
+
+fn component(system: &System, index: usize) -> String {
+    let rows = measure(system).map_or(Vec::new(), |m| m.0);
+    if index >= 4 * rows.len() {
+        let tau = ["+1", "-1"][(index - 4 * rows.len()).min(1)];
+        return format!(
+            "forced response to F_x = tau i F_y, tau = {tau}: whirl defect |x - tau i y| / (|x| + |y|)"
+        );
+    }
+    let translational = rows.get(index / 4).is_none_or(|r| r.0);
+    if index % 4 == 3 {
+        return format!(
+            "mode {} (translational): forcing by F_x = sigma i F_y over forcing by F_x = F_y (sqrt 2 for a circular whirl)",
+            index / 4 + 1
+        );
+    }
+    let loads = if translational {
+        [
+            "F_x = -sigma i F_y (opposite whirl)",
+            "F_x = sigma i F_y (own whirl)",
+            "F_x = F_y (along a line)",
+        ]
+    } else {
+        ["F_x = i F_y", "F_x = -i F_y", "F_x = F_y (along a line)"]
+    };
+    let kind = if translational {
+        "translational"
+    } else {
+        "rotational or absorber"
+    };
+    format!(
+        "mode {} ({kind}): forcing by {}",
+        index / 4 + 1,
+        loads[index % 4]
+    )
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<System, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample,
+    reference,
+    candidate,
+    declared: Some(declared),
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

@@ -94,12 +94,6 @@ static META: Meta = Meta {
 /// The largest relative tolerance the values are compared with.
 const MAX_REL: f64 = 1e-3;
 
-/// The claim.
-pub struct CompromiseTuning;
-
-/// The catalogue entry.
-pub static CLAIM: CompromiseTuning = CompromiseTuning;
-
 /// One group tuned between `jN - 1` and `jN + 1`.
 #[derive(Clone, Debug, Serialize)]
 pub struct CompromiseCase {
@@ -273,76 +267,81 @@ fn arb_case() -> impl Strategy<Value = CompromiseCase> {
         )
 }
 
-impl Check for CompromiseTuning {
-    type Mutant = Mutant;
-    type Case = CompromiseCase;
+fn cases() -> BoxedStrategy<CompromiseCase> {
+    arb_case().boxed()
+}
 
-    fn meta(&self) -> &Meta {
-        &META
-    }
+fn counterexample() -> Option<CompromiseCase> {
+    // N = 12, j = 2: four absorbers of 1 % of the rotor's mass each,
+    // eps jN about 0.04 x 24, far below 8 (1 - delta): B_j is raised
+    CompromiseCase::example(12, 2, 0.3, 0.01)
+}
 
-    fn cases(&self) -> BoxedStrategy<CompromiseCase> {
-        arb_case().boxed()
-    }
+fn reference(case: &CompromiseCase) -> Result<Reference, Undecided> {
+    let ratios = case.ratios()?;
+    let mut values: Vec<f64> = ratios
+        .iter()
+        .map(|&r| f64::from(u8::from(r < 1.0)))
+        .collect();
+    values.extend(ratios);
+    let scale = ratios.iter().fold(1.0f64, |m, r| m.max(*r));
+    Ok(Reference { values, scale })
+}
 
-    fn counterexample(&self) -> Option<CompromiseCase> {
-        // N = 12, j = 2: four absorbers of 1 % of the rotor's mass each,
-        // eps jN about 0.04 x 24, far below 8 (1 - delta): B_j is raised
-        CompromiseCase::example(12, 2, 0.3, 0.01)
-    }
+fn candidate(case: &CompromiseCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    Ok(law_candidate(case.coupling(form), form))
+}
 
-    fn reference(&self, case: &CompromiseCase) -> Result<Reference, Undecided> {
-        let ratios = case.ratios().map_err(Undecided)?;
-        let mut values: Vec<f64> = ratios
+fn declared(case: &CompromiseCase) -> Result<Declared<f64>, Undecided> {
+    Ok(Declared::Fails(
+        case.coupling(Form::Printed)
             .iter()
-            .map(|&r| f64::from(u8::from(r < 1.0)))
-            .collect();
-        values.extend(ratios);
-        let scale = ratios.iter().fold(1.0f64, |m, r| m.max(*r));
-        Ok(Reference { values, scale })
-    }
+            .any(|t| (0.0..=2.0).contains(t)),
+    ))
+}
 
-    fn candidate(&self, case: &CompromiseCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        Ok(law_candidate(case.coupling(form), form))
-    }
+fn tolerance(case: &CompromiseCase) -> Tolerance {
+    // the values: round-off of the solves and of the law, amplified by
+    // the cancellations they carry at each of the three orders (as in
+    // s4-detuning-amplitude); the categories differ by 1, far above it
+    let factor = case
+        .orders()
+        .iter()
+        .map(|&k| law_check_conditioning(&case.system, k))
+        .fold(1.0f64, f64::max);
+    // at most MAX_REL of the values' scale, so that the categories
+    // (which differ by 1) are never admitted by the conditioning: a
+    // case past it fails visibly rather than passing anything
+    let t = Tolerance::roundoff(64 * case.system.dof()).scaled(factor);
+    Tolerance::truncation(t.rel.min(MAX_REL))
+}
 
-    fn declared(&self, case: &CompromiseCase) -> Result<Declared<f64>, Undecided> {
-        Ok(Declared::Fails(
-            case.coupling(Form::Printed)
-                .iter()
-                .any(|t| (0.0..=2.0).contains(t)),
-        ))
-    }
-
-    fn tolerance(&self, case: &CompromiseCase) -> Tolerance {
-        // the values: round-off of the solves and of the law, amplified by
-        // the cancellations they carry at each of the three orders (as in
-        // s4-detuning-amplitude); the categories differ by 1, far above it
-        let factor = case
-            .orders()
-            .iter()
-            .map(|&k| law_check_conditioning(&case.system, k))
-            .fold(1.0f64, f64::max);
-        // at most MAX_REL of the values' scale, so that the categories
-        // (which differ by 1) are never admitted by the conditioning: a
-        // case past it fails visibly rather than passing anything
-        let t = Tolerance::roundoff(64 * case.system.dof()).scaled(factor);
-        Tolerance::truncation(t.rel.min(MAX_REL))
-    }
-
-    fn component(&self, case: &CompromiseCase, index: usize) -> String {
-        let [minus, jn, plus] = case.orders();
-        match index {
-            0 => format!(
-                "forward whirl at jN - 1 = {minus} (A_j) below the locked rotor's (1) or not (0)"
-            ),
-            1 => format!("rotation at jN = {jn} (E_j) below the locked rotor's (1) or not (0)"),
-            2 => format!(
-                "backward whirl at jN + 1 = {plus} (B_j) below the locked rotor's (1) or not (0)"
-            ),
-            3 => format!("|A_j| over the locked rotor's at jN - 1 = {minus}"),
-            4 => format!("|E_j| over the locked rotor's at jN = {jn}"),
-            _ => format!("|B_j| over the locked rotor's at jN + 1 = {plus}"),
-        }
+fn component(case: &CompromiseCase, index: usize) -> String {
+    let [minus, jn, plus] = case.orders();
+    match index {
+        0 => format!(
+            "forward whirl at jN - 1 = {minus} (A_j) below the locked rotor's (1) or not (0)"
+        ),
+        1 => format!("rotation at jN = {jn} (E_j) below the locked rotor's (1) or not (0)"),
+        2 => format!(
+            "backward whirl at jN + 1 = {plus} (B_j) below the locked rotor's (1) or not (0)"
+        ),
+        3 => format!("|A_j| over the locked rotor's at jN - 1 = {minus}"),
+        4 => format!("|E_j| over the locked rotor's at jN = {jn}"),
+        _ => format!("|B_j| over the locked rotor's at jN + 1 = {plus}"),
     }
 }
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<CompromiseCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample,
+    reference,
+    candidate,
+    declared: Some(declared),
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

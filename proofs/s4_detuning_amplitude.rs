@@ -72,12 +72,6 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct DetuningAmplitude;
-
-/// The catalogue entry.
-pub static CLAIM: DetuningAmplitude = DetuningAmplitude;
-
 /// A layout of groups forced at one integer order.
 #[derive(Clone, Debug, Serialize)]
 pub struct DetunedCase {
@@ -141,61 +135,66 @@ fn flatten(ratios: &[C64; 3]) -> Vec<f64> {
     ratios.iter().flat_map(|r| [r.re, r.im]).collect()
 }
 
-impl Check for DetuningAmplitude {
-    type Mutant = Mutant;
-    type Case = DetunedCase;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<DetunedCase> {
-        arb_case().boxed()
-    }
-
-    fn reference(&self, case: &DetunedCase) -> Result<Reference, Undecided> {
-        let plant = Plant::of(&case.system).map_err(|e| Undecided(e.to_string()))?;
-        let h = case.harmonic();
-        let free = plant.steady(&h).map_err(|e| Undecided(e.to_string()))?;
-        let locked = plant.locked(&h).map_err(|e| Undecided(e.to_string()))?;
-        let (f, l) = (whirls(&free.rotor), whirls(&locked));
-        let ratios = [f[0] / l[0], f[1] / l[1], f[2] / l[2]];
-        let values = flatten(&ratios);
-        let scale = values.iter().fold(1.0f64, |a, v| a.max(v.abs()));
-        Ok(Reference { values, scale })
-    }
-
-    fn candidate(&self, case: &DetunedCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let slip = match form {
-            Form::Mutant(m) => Some(match m {
-                Mutant::OrdersNotSquares => TermSlip::OrdersNotSquares,
-                Mutant::SameWhirlFactor => TermSlip::SameWhirlFactor,
-                Mutant::WithoutHalf => TermSlip::WithoutHalf,
-                Mutant::RotorInertia => TermSlip::RotorInertia,
-            }),
-            _ => None,
-        };
-        let t = slipped_terms(&case.system, case.order, slip);
-        let law = |g: &Vec<f64>| C64::new(1.0 / (1.0 - g.iter().sum::<f64>()), 0.0);
-        let values = flatten(&[law(&t[0]), law(&t[1]), law(&t[2])]);
-        let scale = values.iter().fold(1.0f64, |a, v| a.max(v.abs()));
-        Ok(Candidate::all(values, scale))
-    }
-
-    fn tolerance(&self, case: &DetunedCase) -> Tolerance {
-        // round-off of the solves and of the law, amplified by the
-        // cancellations they carry: each law's denominator (its terms over
-        // its value), the locked whirl's row k_r - m_tot (k +- 1)^2 Omega^2
-        // (its terms over its value), and each group's n_g^2 - k^2
-        let factor = law_check_conditioning(&case.system, case.order);
-        Tolerance::roundoff(64 * case.system.dof()).scaled(factor)
-    }
-
-    fn component(&self, _case: &DetunedCase, index: usize) -> String {
-        let what = ["forward whirl x + iy", "backward whirl x - iy", "rotation"][index / 2];
-        format!(
-            "{} of the {what} over the locked rotor's",
-            ["Re", "Im"][index % 2]
-        )
-    }
+fn cases() -> BoxedStrategy<DetunedCase> {
+    arb_case().boxed()
 }
+
+fn reference(case: &DetunedCase) -> Result<Reference, Undecided> {
+    let plant = Plant::of(&case.system)?;
+    let h = case.harmonic();
+    let free = plant.steady(&h)?;
+    let locked = plant.locked(&h)?;
+    let (f, l) = (whirls(&free.rotor), whirls(&locked));
+    let ratios = [f[0] / l[0], f[1] / l[1], f[2] / l[2]];
+    let values = flatten(&ratios);
+    let scale = values.iter().fold(1.0f64, |a, v| a.max(v.abs()));
+    Ok(Reference { values, scale })
+}
+
+fn candidate(case: &DetunedCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let slip = match form {
+        Form::Mutant(m) => Some(match m {
+            Mutant::OrdersNotSquares => TermSlip::OrdersNotSquares,
+            Mutant::SameWhirlFactor => TermSlip::SameWhirlFactor,
+            Mutant::WithoutHalf => TermSlip::WithoutHalf,
+            Mutant::RotorInertia => TermSlip::RotorInertia,
+        }),
+        _ => None,
+    };
+    let t = slipped_terms(&case.system, case.order, slip);
+    let law = |g: &Vec<f64>| C64::new(1.0 / (1.0 - g.iter().sum::<f64>()), 0.0);
+    let values = flatten(&[law(&t[0]), law(&t[1]), law(&t[2])]);
+    let scale = values.iter().fold(1.0f64, |a, v| a.max(v.abs()));
+    Ok(Candidate::all(values, scale))
+}
+
+fn tolerance(case: &DetunedCase) -> Tolerance {
+    // round-off of the solves and of the law, amplified by the
+    // cancellations they carry: each law's denominator (its terms over
+    // its value), the locked whirl's row k_r - m_tot (k +- 1)^2 Omega^2
+    // (its terms over its value), and each group's n_g^2 - k^2
+    let factor = law_check_conditioning(&case.system, case.order);
+    Tolerance::roundoff(64 * case.system.dof()).scaled(factor)
+}
+
+fn component(_case: &DetunedCase, index: usize) -> String {
+    let what = ["forward whirl x + iy", "backward whirl x - iy", "rotation"][index / 2];
+    format!(
+        "{} of the {what} over the locked rotor's",
+        ["Re", "Im"][index % 2]
+    )
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<DetunedCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

@@ -52,12 +52,6 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct GeneralForces;
-
-/// The catalogue entry.
-pub static CLAIM: GeneralForces = GeneralForces;
-
 /// A layout with its first group tuned to `order`, and the forcing.
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct ForcedOrder {
@@ -84,9 +78,9 @@ impl ForcedOrder {
 /// The whirls and rotation of a rotor response, relative to the locked
 /// rotor's translation (whirls) and rotation.
 fn measured(case: &ForcedOrder, form: Option<Form<Mutant>>) -> Result<Vec<f64>, Undecided> {
-    let plant = Plant::of(&case.system).map_err(|e| Undecided(e.to_string()))?;
+    let plant = Plant::of(&case.system)?;
     let h = case.harmonic();
-    let locked = plant.locked(&h).map_err(|e| Undecided(e.to_string()))?;
+    let locked = plant.locked(&h)?;
     let i = C64::i();
     let translation = crate::response::translation(&locked);
     let rotation = locked[2].norm();
@@ -100,7 +94,7 @@ fn measured(case: &ForcedOrder, form: Option<Form<Mutant>>) -> Result<Vec<f64>, 
     ];
     Ok(match form {
         None => {
-            let s = plant.steady(&h).map_err(|e| Undecided(e.to_string()))?;
+            let s = plant.steady(&h)?;
             vec![
                 s.forward().norm() / translation,
                 s.backward().norm() / translation,
@@ -113,76 +107,80 @@ fn measured(case: &ForcedOrder, form: Option<Form<Mutant>>) -> Result<Vec<f64>, 
     })
 }
 
-impl Check for GeneralForces {
-    type Mutant = Mutant;
-    type Case = ForcedOrder;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<ForcedOrder> {
-        let group = (
-            2u32..=6,
+fn cases() -> BoxedStrategy<ForcedOrder> {
+    let group = (
+        2u32..=6,
+        arb_magnitude(-3.0, -1.0),
+        0.1f64..1.0,
+        0.5f64..14.0,
+        0.0f64..360.0,
+    );
+    (
+        2u32..=12,
+        3u32..=6,
+        prop::collection::vec(group, 0..=2),
+        (
+            arb_magnitude(0.0, 3.0),
+            arb_magnitude(-1.0, 2.0),
+            arb_magnitude(3.0, 7.0),
+            arb_magnitude(-1.0, 0.7),
             arb_magnitude(-3.0, -1.0),
             0.1f64..1.0,
-            0.5f64..14.0,
-            0.0f64..360.0,
-        );
-        (
-            2u32..=12,
-            3u32..=6,
-            prop::collection::vec(group, 0..=2),
-            (
-                arb_magnitude(0.0, 3.0),
-                arb_magnitude(-1.0, 2.0),
-                arb_magnitude(3.0, 7.0),
-                arb_magnitude(-1.0, 0.7),
-                arb_magnitude(-3.0, -1.0),
-                0.1f64..1.0,
-            ),
-            prop::array::uniform3(prop::array::uniform2(-1.0f64..1.0)),
+        ),
+        prop::array::uniform3(prop::array::uniform2(-1.0f64..1.0)),
+    )
+        .prop_filter_map(
+            "pivots must not coincide",
+            |(order, count, others, (mass, inertia, k, ratio, m_g, l_g), force)| {
+                let mut groups = vec![Group::tuned(count, m_g * mass, l_g, f64::from(order), 0.0)];
+                for (c, m, l, n, offset) in others {
+                    groups.push(Group::tuned(c, m * mass, l, n, offset));
+                }
+                let system = rotor_at_ratio(mass, inertia, k, ratio, groups, None)?;
+                Some(ForcedOrder {
+                    system,
+                    order,
+                    force,
+                })
+            },
         )
-            .prop_filter_map(
-                "pivots must not coincide",
-                |(order, count, others, (mass, inertia, k, ratio, m_g, l_g), force)| {
-                    let mut groups =
-                        vec![Group::tuned(count, m_g * mass, l_g, f64::from(order), 0.0)];
-                    for (c, m, l, n, offset) in others {
-                        groups.push(Group::tuned(c, m * mass, l, n, offset));
-                    }
-                    let system = rotor_at_ratio(mass, inertia, k, ratio, groups, None)?;
-                    Some(ForcedOrder {
-                        system,
-                        order,
-                        force,
-                    })
-                },
-            )
-            .boxed()
-    }
-
-    fn reference(&self, case: &ForcedOrder) -> Result<Reference, Undecided> {
-        Ok(Reference {
-            values: measured(case, None)?,
-            scale: 1.0,
-        })
-    }
-
-    fn candidate(&self, case: &ForcedOrder, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        Ok(Candidate::all(measured(case, Some(form))?, 1.0))
-    }
-
-    fn tolerance(&self, case: &ForcedOrder) -> Tolerance {
-        Tolerance::roundoff(16 * case.system.dof())
-    }
-
-    fn component(&self, _case: &ForcedOrder, index: usize) -> String {
-        [
-            "forward whirl at the tuned order, relative to the locked rotor's translation",
-            "backward whirl at the tuned order, relative to the locked rotor's translation",
-            "rotation at the tuned order, relative to the locked rotor's",
-        ][index.min(2)]
-        .to_string()
-    }
+        .boxed()
 }
+
+fn reference(case: &ForcedOrder) -> Result<Reference, Undecided> {
+    Ok(Reference {
+        values: measured(case, None)?,
+        scale: 1.0,
+    })
+}
+
+fn candidate(case: &ForcedOrder, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    Ok(Candidate::all(measured(case, Some(form))?, 1.0))
+}
+
+fn tolerance(case: &ForcedOrder) -> Tolerance {
+    Tolerance::roundoff(16 * case.system.dof())
+}
+
+fn component(_case: &ForcedOrder, index: usize) -> String {
+    [
+        "forward whirl at the tuned order, relative to the locked rotor's translation",
+        "backward whirl at the tuned order, relative to the locked rotor's translation",
+        "rotation at the tuned order, relative to the locked rotor's",
+    ][index.min(2)]
+    .to_string()
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<ForcedOrder, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

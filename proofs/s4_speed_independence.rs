@@ -46,12 +46,6 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct SpeedIndependence;
-
-/// The catalogue entry.
-pub static CLAIM: SpeedIndependence = SpeedIndependence;
-
 /// The speeds, as multiples of the case's.
 const FACTORS: [f64; 5] = [0.05, 0.3, 1.0, 3.0, 20.0];
 
@@ -72,88 +66,91 @@ fn at_speed(case: &TuningCase, factor: f64) -> TuningCase {
     c
 }
 
-impl Check for SpeedIndependence {
-    type Mutant = Mutant;
-    type Case = TuningCase;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<TuningCase> {
-        arb_tuning_case()
-            .prop_filter("a tuned group at an order of harmonic j", |c| {
-                !tuned(c).is_empty()
-            })
-            .boxed()
-    }
-
-    fn reference(&self, case: &TuningCase) -> Result<Reference, Undecided> {
-        let mut values = Vec::new();
-        // the round-off of each amplitude is relative to the whole
-        // response at its order (at N = 1 the rotation's order carries the
-        // translation too)
-        let arm = case.longest_arm();
-        let mut scale = 1.0f64;
-        for f in FACTORS {
-            let c = at_speed(case, f);
-            let loads = c.loads().map_err(Undecided)?;
-            for which in tuned(case) {
-                let order = which.order(case.n(), case.j);
-                let a = c
-                    .at(&loads, order as usize)
-                    .map_err(|e| Undecided(e.to_string()))?;
-                let r = a.amplitude(which);
-                if !r.is_finite() {
-                    return Err(Undecided(format!("no locked amplitude at order {order}")));
-                }
-                values.push(r);
-                scale = scale.max(a.size_over(which, arm));
-            }
-        }
-        Ok(Reference { values, scale })
-    }
-
-    fn candidate(&self, case: &TuningCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let mut values = Vec::new();
-        for f in FACTORS {
-            for which in tuned(case) {
-                let order = which.order(case.n(), case.j);
-                values.push(Some(match form {
-                    Form::Mutant(Mutant::FixedFrequency) if f != 1.0 => {
-                        // every absorber's frequency fixed in rad/s: order n / f
-                        let mut c = at_speed(case, f);
-                        for a in &mut c.system.absorbers {
-                            let n = a.order();
-                            a.retune_keeping_arm(n / f);
-                        }
-                        let t = terms(&c.system, order);
-                        let slot = match which {
-                            Amplitude::A => 0,
-                            Amplitude::B => 1,
-                            Amplitude::E => 2,
-                        };
-                        law(&t[slot]).abs()
-                    }
-                    _ => 0.0,
-                }));
-            }
-        }
-        Ok(Candidate { values, scale: 1.0 })
-    }
-
-    fn tolerance(&self, case: &TuningCase) -> Tolerance {
-        Tolerance::roundoff(16 * case.system.dof())
-    }
-
-    fn component(&self, case: &TuningCase, index: usize) -> String {
-        let t = tuned(case);
-        let which = t[index % t.len()];
-        format!(
-            "{} at the tuned order {}, at {} times the speed, over the locked rotor's",
-            which.name(),
-            which.order(case.n(), case.j),
-            FACTORS[index / t.len()]
-        )
-    }
+fn cases() -> BoxedStrategy<TuningCase> {
+    arb_tuning_case()
+        .prop_filter("a tuned group at an order of harmonic j", |c| {
+            !tuned(c).is_empty()
+        })
+        .boxed()
 }
+
+fn reference(case: &TuningCase) -> Result<Reference, Undecided> {
+    let mut values = Vec::new();
+    // the round-off of each amplitude is relative to the whole
+    // response at its order (at N = 1 the rotation's order carries the
+    // translation too)
+    let arm = case.longest_arm();
+    let mut scale = 1.0f64;
+    for f in FACTORS {
+        let c = at_speed(case, f);
+        let loads = c.loads()?;
+        for which in tuned(case) {
+            let order = which.order(case.n(), case.j);
+            let a = c.at(&loads, order as usize)?;
+            let r = a.amplitude(which);
+            if !r.is_finite() {
+                return Err(Undecided(format!("no locked amplitude at order {order}")));
+            }
+            values.push(r);
+            scale = scale.max(a.size_over(which, arm));
+        }
+    }
+    Ok(Reference { values, scale })
+}
+
+fn candidate(case: &TuningCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let mut values = Vec::new();
+    for f in FACTORS {
+        for which in tuned(case) {
+            let order = which.order(case.n(), case.j);
+            values.push(Some(match form {
+                Form::Mutant(Mutant::FixedFrequency) if f != 1.0 => {
+                    // every absorber's frequency fixed in rad/s: order n / f
+                    let mut c = at_speed(case, f);
+                    for a in &mut c.system.absorbers {
+                        let n = a.order();
+                        a.retune_keeping_arm(n / f);
+                    }
+                    let t = terms(&c.system, order);
+                    let slot = match which {
+                        Amplitude::A => 0,
+                        Amplitude::B => 1,
+                        Amplitude::E => 2,
+                    };
+                    law(&t[slot]).abs()
+                }
+                _ => 0.0,
+            }));
+        }
+    }
+    Ok(Candidate { values, scale: 1.0 })
+}
+
+fn tolerance(case: &TuningCase) -> Tolerance {
+    Tolerance::roundoff(16 * case.system.dof())
+}
+
+fn component(case: &TuningCase, index: usize) -> String {
+    let t = tuned(case);
+    let which = t[index % t.len()];
+    format!(
+        "{} at the tuned order {}, at {} times the speed, over the locked rotor's",
+        which.name(),
+        which.order(case.n(), case.j),
+        FACTORS[index / t.len()]
+    )
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<TuningCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

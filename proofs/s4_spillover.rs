@@ -88,12 +88,6 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct Spillover;
-
-/// The catalogue entry.
-pub static CLAIM: Spillover = Spillover;
-
 /// A group at `k_1`, other groups, and the same with a group at `k_2`.
 #[derive(Clone, Debug, Serialize)]
 pub struct SpilloverCase {
@@ -238,86 +232,91 @@ fn arb_case() -> impl Strategy<Value = SpilloverCase> {
 
 /// The rotor's three components over the locked rotor's at one forcing.
 pub fn ratios(system: &System, h: &Harmonic) -> Result<[C64; 3], Undecided> {
-    let plant = Plant::of(system).map_err(|e| Undecided(e.to_string()))?;
-    let free = plant.steady(h).map_err(|e| Undecided(e.to_string()))?;
-    let locked = plant.locked(h).map_err(|e| Undecided(e.to_string()))?;
+    let plant = Plant::of(system)?;
+    let free = plant.steady(h)?;
+    let locked = plant.locked(h)?;
     let (f, l) = (whirls(&free.rotor), whirls(&locked));
     Ok([f[0] / l[0], f[1] / l[1], f[2] / l[2]])
 }
 
-impl Check for Spillover {
-    type Mutant = Mutant;
-    type Case = SpilloverCase;
+fn spillover_cases() -> BoxedStrategy<SpilloverCase> {
+    arb_case().boxed()
+}
 
-    fn meta(&self) -> &Meta {
-        &META
-    }
+fn spillover_counterexample() -> Option<SpilloverCase> {
+    SpilloverCase::example()
+}
 
-    fn cases(&self) -> BoxedStrategy<SpilloverCase> {
-        arb_case().boxed()
-    }
+fn spillover_reference(case: &SpilloverCase) -> Result<Reference, Undecided> {
+    let at_k2 = ratios(&case.first, &case.harmonic(1))?;
+    let mut values: Vec<f64> = at_k2.iter().flat_map(|r| [r.re, r.im]).collect();
+    values.extend(at_k2.iter().map(|r| f64::from(u8::from(r.norm() > 1.0))));
+    let scale = values.iter().fold(1.0f64, |a, v| a.max(v.abs()));
+    Ok(Reference { values, scale })
+}
 
-    fn counterexample(&self) -> Option<SpilloverCase> {
-        SpilloverCase::example()
-    }
+fn spillover_candidate(case: &SpilloverCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let t = case.coupling();
+    let value = |t: f64| match form {
+        Form::Mutant(Mutant::GrowsWithDifference) => -1.0 / t,
+        _ => law(&[t]),
+    };
+    let raised = |t: f64| match form {
+        Form::Printed => true,
+        Form::Mutant(Mutant::NeverRaised) => false,
+        Form::Mutant(Mutant::GrowsWithDifference) => (1.0 / t).abs() > 1.0,
+        _ => t > 0.0 && t < 2.0,
+    };
+    let mut values: Vec<Option<f64>> = if form == Form::Printed {
+        vec![None; 6]
+    } else {
+        t.iter()
+            .flat_map(|&t| [Some(value(t)), Some(0.0)])
+            .collect()
+    };
+    values.extend(t.iter().map(|&t| Some(f64::from(u8::from(raised(t))))));
+    let scale = values.iter().flatten().fold(1.0f64, |a, v| a.max(v.abs()));
+    Ok(Candidate { values, scale })
+}
 
-    fn reference(&self, case: &SpilloverCase) -> Result<Reference, Undecided> {
-        let at_k2 = ratios(&case.first, &case.harmonic(1))?;
-        let mut values: Vec<f64> = at_k2.iter().flat_map(|r| [r.re, r.im]).collect();
-        values.extend(at_k2.iter().map(|r| f64::from(u8::from(r.norm() > 1.0))));
-        let scale = values.iter().fold(1.0f64, |a, v| a.max(v.abs()));
-        Ok(Reference { values, scale })
-    }
+fn spillover_declared(case: &SpilloverCase) -> Result<Declared<f64>, Undecided> {
+    Ok(Declared::Fails(
+        case.coupling().iter().any(|&t| !(t > 0.0 && t < 2.0)),
+    ))
+}
 
-    fn candidate(&self, case: &SpilloverCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let t = case.coupling();
-        let value = |t: f64| match form {
-            Form::Mutant(Mutant::GrowsWithDifference) => -1.0 / t,
-            _ => law(&[t]),
-        };
-        let raised = |t: f64| match form {
-            Form::Printed => true,
-            Form::Mutant(Mutant::NeverRaised) => false,
-            Form::Mutant(Mutant::GrowsWithDifference) => (1.0 / t).abs() > 1.0,
-            _ => t > 0.0 && t < 2.0,
-        };
-        let mut values: Vec<Option<f64>> = if form == Form::Printed {
-            vec![None; 6]
-        } else {
-            t.iter()
-                .flat_map(|&t| [Some(value(t)), Some(0.0)])
-                .collect()
-        };
-        values.extend(t.iter().map(|&t| Some(f64::from(u8::from(raised(t))))));
-        let scale = values.iter().flatten().fold(1.0f64, |a, v| a.max(v.abs()));
-        Ok(Candidate { values, scale })
-    }
+fn spillover_tolerance(case: &SpilloverCase) -> Tolerance {
+    law_tolerance(case)
+}
 
-    fn declared(&self, case: &SpilloverCase) -> Result<Declared<f64>, Undecided> {
-        Ok(Declared::Fails(
-            case.coupling().iter().any(|&t| !(t > 0.0 && t < 2.0)),
-        ))
-    }
-
-    fn tolerance(&self, case: &SpilloverCase) -> Tolerance {
-        law_tolerance(case)
-    }
-
-    fn component(&self, case: &SpilloverCase, index: usize) -> String {
-        let [k1, k2] = case.orders;
-        match index {
-            0..=5 => format!(
-                "{} of the {} at k_2 = {k2} over the locked rotor's (group at k_1 = {k1})",
-                ["Re", "Im"][index % 2],
-                WHAT[index / 2]
-            ),
-            _ => format!(
-                "{} at k_2 = {k2} above the locked rotor's (1) or not (0)",
-                WHAT[index - 6]
-            ),
-        }
+fn spillover_component(case: &SpilloverCase, index: usize) -> String {
+    let [k1, k2] = case.orders;
+    match index {
+        0..=5 => format!(
+            "{} of the {} at k_2 = {k2} over the locked rotor's (group at k_1 = {k1})",
+            ["Re", "Im"][index % 2],
+            WHAT[index / 2]
+        ),
+        _ => format!(
+            "{} at k_2 = {k2} above the locked rotor's (1) or not (0)",
+            WHAT[index - 6]
+        ),
     }
 }
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<SpilloverCase, Mutant> = Numeric {
+    meta: &META,
+    cases: spillover_cases,
+    counterexample: spillover_counterexample,
+    reference: spillover_reference,
+    candidate: spillover_candidate,
+    declared: Some(spillover_declared),
+    tolerance: spillover_tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(spillover_component),
+};
 
 /// The three rotor components, in the order compared.
 const WHAT: [&str; 3] = ["forward whirl x + iy", "backward whirl x - iy", "rotation"];
@@ -353,84 +352,82 @@ static NO_INTERFERENCE_META: Meta = Meta {
     mutations: NoInterferenceMutant::LIST,
 };
 
-/// The claim on other groups.
-pub struct NoInterference;
+fn no_interference_cases() -> BoxedStrategy<SpilloverCase> {
+    arb_case().boxed()
+}
 
-/// The catalogue entry on other groups.
-pub static NO_INTERFERENCE: NoInterference = NoInterference;
+fn no_interference_reference(case: &SpilloverCase) -> Result<Reference, Undecided> {
+    let first_k2 = ratios(&case.first, &case.harmonic(1))?;
+    let both_k1 = ratios(&case.both, &case.harmonic(0))?;
+    let both_k2 = ratios(&case.both, &case.harmonic(1))?;
+    let values: Vec<f64> = first_k2
+        .iter()
+        .chain(&both_k1)
+        .chain(&both_k2)
+        .map(|r| r.norm())
+        .collect();
+    let scale = values.iter().fold(1.0f64, |a, v| a.max(v.abs()));
+    Ok(Reference { values, scale })
+}
 
-impl Check for NoInterference {
-    type Mutant = NoInterferenceMutant;
-    type Case = SpilloverCase;
-
-    fn meta(&self) -> &Meta {
-        &NO_INTERFERENCE_META
-    }
-
-    fn cases(&self) -> BoxedStrategy<SpilloverCase> {
-        arb_case().boxed()
-    }
-
-    fn reference(&self, case: &SpilloverCase) -> Result<Reference, Undecided> {
-        let first_k2 = ratios(&case.first, &case.harmonic(1))?;
-        let both_k1 = ratios(&case.both, &case.harmonic(0))?;
-        let both_k2 = ratios(&case.both, &case.harmonic(1))?;
-        let values: Vec<f64> = first_k2
+fn no_interference_candidate(
+    case: &SpilloverCase,
+    form: Form<NoInterferenceMutant>,
+) -> Result<Candidate, Undecided> {
+    let mut values: Vec<Option<f64>> = match form {
+        Form::Mutant(NoInterferenceMutant::OneGroupServesBoth) => vec![Some(0.0); 3],
+        _ => case
+            .coupling()
             .iter()
-            .chain(&both_k1)
-            .chain(&both_k2)
-            .map(|r| r.norm())
-            .collect();
-        let scale = values.iter().fold(1.0f64, |a, v| a.max(v.abs()));
-        Ok(Reference { values, scale })
-    }
+            .map(|&t| Some(law(&[t]).abs()))
+            .collect(),
+    };
+    let at_k1: Vec<Option<f64>> = match form {
+        Form::Mutant(NoInterferenceMutant::SecondGroupSpoils) => {
+            // the second group's own law at k_1, as if it acted there
+            let g = terms(&case.both, case.orders[0]);
+            g.iter()
+                .map(|v| Some(law(&[*v.last().unwrap_or(&0.0)]).abs()))
+                .collect()
+        }
+        _ => vec![Some(0.0); 3],
+    };
+    values.extend(at_k1);
+    values.extend([Some(0.0); 3]);
+    let scale = values.iter().flatten().fold(1.0f64, |a, v| a.max(v.abs()));
+    Ok(Candidate { values, scale })
+}
 
-    fn candidate(
-        &self,
-        case: &SpilloverCase,
-        form: Form<NoInterferenceMutant>,
-    ) -> Result<Candidate, Undecided> {
-        let mut values: Vec<Option<f64>> = match form {
-            Form::Mutant(NoInterferenceMutant::OneGroupServesBoth) => vec![Some(0.0); 3],
-            _ => case
-                .coupling()
-                .iter()
-                .map(|&t| Some(law(&[t]).abs()))
-                .collect(),
-        };
-        let at_k1: Vec<Option<f64>> = match form {
-            Form::Mutant(NoInterferenceMutant::SecondGroupSpoils) => {
-                // the second group's own law at k_1, as if it acted there
-                let g = terms(&case.both, case.orders[0]);
-                g.iter()
-                    .map(|v| Some(law(&[*v.last().unwrap_or(&0.0)]).abs()))
-                    .collect()
-            }
-            _ => vec![Some(0.0); 3],
-        };
-        values.extend(at_k1);
-        values.extend([Some(0.0); 3]);
-        let scale = values.iter().flatten().fold(1.0f64, |a, v| a.max(v.abs()));
-        Ok(Candidate { values, scale })
-    }
+fn no_interference_tolerance(case: &SpilloverCase) -> Tolerance {
+    law_tolerance(case)
+}
 
-    fn tolerance(&self, case: &SpilloverCase) -> Tolerance {
-        law_tolerance(case)
-    }
-
-    fn component(&self, case: &SpilloverCase, index: usize) -> String {
-        let [k1, k2] = case.orders;
-        let what = WHAT[index % 3];
-        match index / 3 {
-            0 => format!(
-                "|{what}| at k_2 = {k2} with the group at k_1 = {k1} alone, over the locked rotor's"
-            ),
-            1 => {
-                format!("|{what}| at k_1 = {k1} with a group at k_2 added, over the locked rotor's")
-            }
-            _ => {
-                format!("|{what}| at k_2 = {k2} with a group at k_2 added, over the locked rotor's")
-            }
+fn no_interference_component(case: &SpilloverCase, index: usize) -> String {
+    let [k1, k2] = case.orders;
+    let what = WHAT[index % 3];
+    match index / 3 {
+        0 => format!(
+            "|{what}| at k_2 = {k2} with the group at k_1 = {k1} alone, over the locked rotor's"
+        ),
+        1 => {
+            format!("|{what}| at k_1 = {k1} with a group at k_2 added, over the locked rotor's")
+        }
+        _ => {
+            format!("|{what}| at k_2 = {k2} with a group at k_2 added, over the locked rotor's")
         }
     }
 }
+
+/// The catalogue entry on other groups.
+pub static NO_INTERFERENCE: Numeric<SpilloverCase, NoInterferenceMutant> = Numeric {
+    meta: &NO_INTERFERENCE_META,
+    cases: no_interference_cases,
+    counterexample: || None,
+    reference: no_interference_reference,
+    candidate: no_interference_candidate,
+    declared: None,
+    tolerance: no_interference_tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(no_interference_component),
+};

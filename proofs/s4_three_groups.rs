@@ -64,12 +64,6 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct ThreeGroups;
-
-/// The catalogue entry.
-pub static CLAIM: ThreeGroups = ThreeGroups;
-
 /// The three orders of harmonic `j`: `jN - 1`, `jN`, `jN + 1`.
 fn orders(case: &TuningCase) -> [f64; 3] {
     let jn = f64::from(case.j * case.n());
@@ -82,98 +76,101 @@ fn removed(case: &TuningCase) -> f64 {
     Tolerance::roundoff(16 * case.system.dof()).bound(1.0)
 }
 
-impl Check for ThreeGroups {
-    type Mutant = Mutant;
-    type Case = TuningCase;
+fn cases() -> BoxedStrategy<TuningCase> {
+    arb_tuning_case().boxed()
+}
 
-    fn meta(&self) -> &Meta {
-        &META
-    }
+fn counterexample() -> Option<TuningCase> {
+    // the three groups, the one at jN - 1 a pair
+    TuningCase::example(
+        4,
+        1,
+        &[(Role::Minus, 2), (Role::Rotation, 3), (Role::Plus, 4)],
+    )
+}
 
-    fn cases(&self) -> BoxedStrategy<TuningCase> {
-        arb_tuning_case().boxed()
-    }
-
-    fn counterexample(&self) -> Option<TuningCase> {
-        // the three groups, the one at jN - 1 a pair
-        TuningCase::example(
-            4,
-            1,
-            &[(Role::Minus, 2), (Role::Rotation, 3), (Role::Plus, 4)],
-        )
-    }
-
-    fn reference(&self, case: &TuningCase) -> Result<Reference, Undecided> {
-        let loads = case.loads().map_err(Undecided)?;
-        let floor = removed(case);
-        let mut flags = Vec::new();
-        for which in Amplitude::ALL {
-            let order = which.order(case.n(), case.j);
-            let against = case
-                .at(&loads, order as usize)
-                .map_err(|e| Undecided(e.to_string()))?;
-            let ratio = against.amplitude(which);
-            if !ratio.is_finite() {
-                return Err(Undecided(format!(
-                    "no locked-rotor amplitude at order {order} to compare with"
-                )));
-            }
-            flags.push(usize::from(ratio <= floor));
+fn reference(case: &TuningCase) -> Result<Reference, Undecided> {
+    let loads = case.loads()?;
+    let floor = removed(case);
+    let mut flags = Vec::new();
+    for which in Amplitude::ALL {
+        let order = which.order(case.n(), case.j);
+        let against = case.at(&loads, order as usize)?;
+        let ratio = against.amplitude(which);
+        if !ratio.is_finite() {
+            return Err(Undecided(format!(
+                "no locked-rotor amplitude at order {order} to compare with"
+            )));
         }
-        Ok(Reference::counts(&flags))
+        flags.push(usize::from(ratio <= floor));
     }
+    Ok(Reference::counts(&flags))
+}
 
-    fn candidate(&self, case: &TuningCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let [minus, jn, plus] = orders(case);
-        // the controls vary the corrected statement, so that a case with a
-        // pair does not reject them for the erratum's sake
-        let removed = |which: Amplitude| {
-            if form == Form::Printed {
-                case.tuned_to(which.order(case.n(), case.j))
-            } else {
-                case.removes(which)
-            }
-        };
-        let (t_minus, t_plus) = match form {
-            Form::Mutant(Mutant::OneGroupBoth) => {
-                let either = removed(Amplitude::A) || removed(Amplitude::B);
-                (either, either)
-            }
-            Form::Mutant(Mutant::RotationRemovesTranslation) => (
-                removed(Amplitude::A) || case.tuned_to(jn),
-                removed(Amplitude::B) || case.tuned_to(jn),
-            ),
-            _ => (removed(Amplitude::A), removed(Amplitude::B)),
-        };
-        let rotation = match form {
-            Form::Mutant(Mutant::TranslationRemovesRotation) => {
-                removed(Amplitude::E) || case.tuned_to(minus) || case.tuned_to(plus)
-            }
-            _ => removed(Amplitude::E),
-        };
-        Ok(Candidate::counts(&[
-            Some(usize::from(t_minus)),
-            Some(usize::from(rotation)),
-            Some(usize::from(t_plus)),
-        ]))
-    }
-
-    fn declared(&self, case: &TuningCase) -> Result<Declared<f64>, Undecided> {
-        Ok(Declared::Fails(Amplitude::ALL.iter().any(|&which| {
-            case.tuned_to(which.order(case.n(), case.j)) && !case.removes(which)
-        })))
-    }
-
-    fn tolerance(&self, _case: &TuningCase) -> Tolerance {
-        Tolerance::exact()
-    }
-
-    fn component(&self, case: &TuningCase, index: usize) -> String {
-        let [minus, jn, plus] = orders(case);
-        match index {
-            0 => format!("A_j (forward whirl) at order jN - 1 = {minus} removed (1) or not (0)"),
-            1 => format!("E_j (rotation) at order jN = {jn} removed (1) or not (0)"),
-            _ => format!("B_j (backward whirl) at order jN + 1 = {plus} removed (1) or not (0)"),
+fn candidate(case: &TuningCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let [minus, jn, plus] = orders(case);
+    // the controls vary the corrected statement, so that a case with a
+    // pair does not reject them for the erratum's sake
+    let removed = |which: Amplitude| {
+        if form == Form::Printed {
+            case.tuned_to(which.order(case.n(), case.j))
+        } else {
+            case.removes(which)
         }
+    };
+    let (t_minus, t_plus) = match form {
+        Form::Mutant(Mutant::OneGroupBoth) => {
+            let either = removed(Amplitude::A) || removed(Amplitude::B);
+            (either, either)
+        }
+        Form::Mutant(Mutant::RotationRemovesTranslation) => (
+            removed(Amplitude::A) || case.tuned_to(jn),
+            removed(Amplitude::B) || case.tuned_to(jn),
+        ),
+        _ => (removed(Amplitude::A), removed(Amplitude::B)),
+    };
+    let rotation = match form {
+        Form::Mutant(Mutant::TranslationRemovesRotation) => {
+            removed(Amplitude::E) || case.tuned_to(minus) || case.tuned_to(plus)
+        }
+        _ => removed(Amplitude::E),
+    };
+    Ok(Candidate::counts(&[
+        Some(usize::from(t_minus)),
+        Some(usize::from(rotation)),
+        Some(usize::from(t_plus)),
+    ]))
+}
+
+fn declared(case: &TuningCase) -> Result<Declared<f64>, Undecided> {
+    Ok(Declared::Fails(Amplitude::ALL.iter().any(|&which| {
+        case.tuned_to(which.order(case.n(), case.j)) && !case.removes(which)
+    })))
+}
+
+fn tolerance(_case: &TuningCase) -> Tolerance {
+    Tolerance::exact()
+}
+
+fn component(case: &TuningCase, index: usize) -> String {
+    let [minus, jn, plus] = orders(case);
+    match index {
+        0 => format!("A_j (forward whirl) at order jN - 1 = {minus} removed (1) or not (0)"),
+        1 => format!("E_j (rotation) at order jN = {jn} removed (1) or not (0)"),
+        _ => format!("B_j (backward whirl) at order jN + 1 = {plus} removed (1) or not (0)"),
     }
 }
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<TuningCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample,
+    reference,
+    candidate,
+    declared: Some(declared),
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

@@ -56,15 +56,9 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct UnityTuning;
-
-/// The catalogue entry.
-pub static CLAIM: UnityTuning = UnityTuning;
-
 /// The order-1 forcing of a case, cleaned of round-off.
 fn order_one(case: &TuningCase) -> Result<Harmonic, Undecided> {
-    let loads = case.loads().map_err(Undecided)?;
+    let loads = case.loads()?;
     Ok(case.harmonic(&loads, 1))
 }
 
@@ -90,83 +84,86 @@ fn closed(case: &TuningCase, h: &Harmonic, bearing: f64) -> Closed {
     }
 }
 
-impl Check for UnityTuning {
-    type Mutant = Mutant;
-    type Case = TuningCase;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<TuningCase> {
-        arb_unity_case().boxed()
-    }
-
-    fn counterexample(&self) -> Option<TuningCase> {
-        TuningCase::example(2, 1, &[(Role::Unity, 4), (Role::Plus, 3)])
-    }
-
-    fn reference(&self, case: &TuningCase) -> Result<Reference, Undecided> {
-        let loads = case.loads().map_err(Undecided)?;
-        let a = case.at(&loads, 1).map_err(|e| Undecided(e.to_string()))?;
-        let (steady, base) = (a.steady, translation(&a.locked));
-        if base == 0.0 {
-            return Err(Undecided("no order-1 forcing".into()));
-        }
-        Ok(Reference {
-            values: vec![steady.forward().norm() / base, steady.translation() / base],
-            scale: 1.0,
-        })
-    }
-
-    fn candidate(&self, case: &TuningCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let h = order_one(case)?;
-        let c = closed(case, &h, case.system.rotor.bearing_stiffness);
-        let values = match form {
-            Form::Corrected => vec![0.0, c.remainder / c.locked_translation],
-            Form::Mutant(Mutant::ForwardLeft) => {
-                let t =
-                    (c.remainder * c.remainder + 2.0 * c.locked_forward * c.locked_forward).sqrt();
-                vec![
-                    c.locked_forward / c.locked_translation,
-                    t / c.locked_translation,
-                ]
-            }
-            Form::Mutant(Mutant::RotatingStatic) => {
-                let s = &case.system;
-                let soft =
-                    s.rotor.bearing_stiffness - s.total_mass() * s.rotor.speed * s.rotor.speed;
-                let r = closed(case, &h, soft.abs());
-                vec![0.0, r.remainder / c.locked_translation]
-            }
-            _ => vec![0.0, 0.0],
-        };
-        Ok(Candidate::all(values, 1.0))
-    }
-
-    fn declared(&self, case: &TuningCase) -> Result<Declared<f64>, Undecided> {
-        let h = order_one(case)?;
-        let c = closed(case, &h, case.system.rotor.bearing_stiffness);
-        Ok(Declared::Difference(vec![
-            0.0,
-            c.remainder / c.locked_translation,
-        ]))
-    }
-
-    fn tolerance(&self, case: &TuningCase) -> Tolerance {
-        let s = &case.system;
-        // the locked rotor's forward whirl meets k_r - 4 m_tot Omega^2,
-        // which cancels near the forward critical speed
-        let k = s.rotor.bearing_stiffness;
-        let soft = (k - 4.0 * s.total_mass() * s.rotor.speed * s.rotor.speed).abs();
-        Tolerance::roundoff(16 * s.dof()).scaled(1.0 + k / soft)
-    }
-
-    fn component(&self, _case: &TuningCase, index: usize) -> String {
-        [
-            "forward whirl at order 1 (A_1), relative to the locked rotor's translation",
-            "translation at order 1, relative to the locked rotor's",
-        ][index.min(1)]
-        .to_string()
-    }
+fn cases() -> BoxedStrategy<TuningCase> {
+    arb_unity_case().boxed()
 }
+
+fn counterexample() -> Option<TuningCase> {
+    TuningCase::example(2, 1, &[(Role::Unity, 4), (Role::Plus, 3)])
+}
+
+fn reference(case: &TuningCase) -> Result<Reference, Undecided> {
+    let loads = case.loads()?;
+    let a = case.at(&loads, 1)?;
+    let (steady, base) = (a.steady, translation(&a.locked));
+    if base == 0.0 {
+        return Err(Undecided("no order-1 forcing".into()));
+    }
+    Ok(Reference {
+        values: vec![steady.forward().norm() / base, steady.translation() / base],
+        scale: 1.0,
+    })
+}
+
+fn candidate(case: &TuningCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let h = order_one(case)?;
+    let c = closed(case, &h, case.system.rotor.bearing_stiffness);
+    let values = match form {
+        Form::Corrected => vec![0.0, c.remainder / c.locked_translation],
+        Form::Mutant(Mutant::ForwardLeft) => {
+            let t = (c.remainder * c.remainder + 2.0 * c.locked_forward * c.locked_forward).sqrt();
+            vec![
+                c.locked_forward / c.locked_translation,
+                t / c.locked_translation,
+            ]
+        }
+        Form::Mutant(Mutant::RotatingStatic) => {
+            let s = &case.system;
+            let soft = s.rotor.bearing_stiffness - s.total_mass() * s.rotor.speed * s.rotor.speed;
+            let r = closed(case, &h, soft.abs());
+            vec![0.0, r.remainder / c.locked_translation]
+        }
+        _ => vec![0.0, 0.0],
+    };
+    Ok(Candidate::all(values, 1.0))
+}
+
+fn declared(case: &TuningCase) -> Result<Declared<f64>, Undecided> {
+    let h = order_one(case)?;
+    let c = closed(case, &h, case.system.rotor.bearing_stiffness);
+    Ok(Declared::Difference(vec![
+        0.0,
+        c.remainder / c.locked_translation,
+    ]))
+}
+
+fn tolerance(case: &TuningCase) -> Tolerance {
+    let s = &case.system;
+    // the locked rotor's forward whirl meets k_r - 4 m_tot Omega^2,
+    // which cancels near the forward critical speed
+    let k = s.rotor.bearing_stiffness;
+    let soft = (k - 4.0 * s.total_mass() * s.rotor.speed * s.rotor.speed).abs();
+    Tolerance::roundoff(16 * s.dof()).scaled(1.0 + k / soft)
+}
+
+fn component(_case: &TuningCase, index: usize) -> String {
+    [
+        "forward whirl at order 1 (A_1), relative to the locked rotor's translation",
+        "translation at order 1, relative to the locked rotor's",
+    ][index.min(1)]
+    .to_string()
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<TuningCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample,
+    reference,
+    candidate,
+    declared: Some(declared),
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

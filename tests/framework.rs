@@ -885,7 +885,7 @@ fn square_exact() -> exact::ExactReport {
 static SQUARE: Numeric<u32, Square> = Numeric {
     meta: &SQUARE_META,
     cases: || (1u32..1000).boxed(),
-    counterexample: None,
+    counterexample: || None,
     reference: square_reference,
     candidate: square_candidate,
     declared: None,

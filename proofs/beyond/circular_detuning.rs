@@ -63,12 +63,6 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct CircularDetuning;
-
-/// The catalogue entry.
-pub static CLAIM: CircularDetuning = CircularDetuning;
-
 /// A group released at an angle on a rotor that stays still.
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct ReleasedGroup {
@@ -166,49 +160,50 @@ pub fn measured_ratio(case: &ReleasedGroup) -> Result<f64, String> {
     Ok(TAU / period / (n * omega))
 }
 
-impl Check for CircularDetuning {
-    type Mutant = Mutant;
-    type Case = ReleasedGroup;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<ReleasedGroup> {
-        arb_released_group().boxed()
-    }
-
-    fn case_budget(&self) -> Option<u32> {
-        Some(8)
-    }
-
-    fn reference(&self, case: &ReleasedGroup) -> Result<Reference, Undecided> {
-        Ok(Reference {
-            values: vec![measured_ratio(case).map_err(Undecided)?],
-            scale: 1.0,
-        })
-    }
-
-    fn candidate(&self, case: &ReleasedGroup, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let t2 = case.angle * case.angle;
-        let value = match form {
-            Form::Mutant(Mutant::Hardening) => 1.0 + t2 / 16.0,
-            Form::Mutant(Mutant::Linear) => 1.0,
-            Form::Mutant(Mutant::Eighth) => 1.0 - t2 / 8.0,
-            Form::Mutant(Mutant::PeriodSeries) => 1.0 - t2 / 16.0 - 11.0 * t2 * t2 / 3072.0,
-            _ => 1.0 - t2 / 16.0,
-        };
-        Ok(Candidate::all(vec![value], 1.0))
-    }
-
-    fn tolerance(&self, case: &ReleasedGroup) -> Tolerance {
-        // the next term four times over, the rotor's motion, the crossings'
-        // interpolation, the integration (see the module documentation)
-        let next = case.angle.powi(4) / 768.0;
-        Tolerance::truncation(next + 1.0 / HEAVY + INTERPOLATION + Tolerance::integration(RTOL).rel)
-    }
-
-    fn component(&self, _case: &ReleasedGroup, _index: usize) -> String {
-        "the swing's frequency over n Omega".to_string()
-    }
+fn cases() -> BoxedStrategy<ReleasedGroup> {
+    arb_released_group().boxed()
 }
+
+fn reference(case: &ReleasedGroup) -> Result<Reference, Undecided> {
+    Ok(Reference {
+        values: vec![measured_ratio(case)?],
+        scale: 1.0,
+    })
+}
+
+fn candidate(case: &ReleasedGroup, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let t2 = case.angle * case.angle;
+    let value = match form {
+        Form::Mutant(Mutant::Hardening) => 1.0 + t2 / 16.0,
+        Form::Mutant(Mutant::Linear) => 1.0,
+        Form::Mutant(Mutant::Eighth) => 1.0 - t2 / 8.0,
+        Form::Mutant(Mutant::PeriodSeries) => 1.0 - t2 / 16.0 - 11.0 * t2 * t2 / 3072.0,
+        _ => 1.0 - t2 / 16.0,
+    };
+    Ok(Candidate::all(vec![value], 1.0))
+}
+
+fn tolerance(case: &ReleasedGroup) -> Tolerance {
+    // the next term four times over, the rotor's motion, the crossings'
+    // interpolation, the integration (see the module documentation)
+    let next = case.angle.powi(4) / 768.0;
+    Tolerance::truncation(next + 1.0 / HEAVY + INTERPOLATION + Tolerance::integration(RTOL).rel)
+}
+
+fn component(_case: &ReleasedGroup, _index: usize) -> String {
+    "the swing's frequency over n Omega".to_string()
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<ReleasedGroup, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: Some(8),
+    exact: None,
+    component: Some(component),
+};

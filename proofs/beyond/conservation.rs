@@ -40,12 +40,6 @@ pub struct MotionCase {
 /// The local tolerance of the integration.
 pub const RTOL: f64 = 1e-10;
 
-/// The claim.
-pub struct Conservation;
-
-/// The catalogue entry.
-pub static CLAIM: Conservation = Conservation;
-
 crate::mutations! {
     /// The declared mutations.
     pub enum Mutant {
@@ -153,60 +147,60 @@ pub fn vibration_energy(system: &System, q: &[f64], qd: &[f64]) -> f64 {
     e
 }
 
-impl Check for Conservation {
-    type Mutant = Mutant;
-    type Case = MotionCase;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<MotionCase> {
-        arb_motion().boxed()
-    }
-
-    fn case_budget(&self) -> Option<u32> {
-        Some(12)
-    }
-
-    fn reference(&self, c: &MotionCase) -> Result<Reference, Undecided> {
-        let (e, h) = invariants(&c.system, &c.q0, &c.qd0);
-        Ok(Reference {
-            values: vec![e, h],
-            scale: e.abs().max(h.abs() * c.system.rotor.speed),
-        })
-    }
-
-    fn candidate(&self, c: &MotionCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let system = &c.system;
-        let lagrange = |q: &[f64], qd: &[f64]| accelerations(system, q, qd);
-        // the mutant forgets the velocity term L_{q'q} q' of d/dt L_{q'}
-        let without_velocity_terms = |q: &[f64], qd: &[f64]| {
-            let parts = lagrange_parts(system, q, qd);
-            parts.solve(&parts.forces)
-        };
-        let law: Law<'_> = match form {
-            Form::Mutant(_) => &without_velocity_terms,
-            _ => &lagrange,
-        };
-        let (q, qd, _) =
-            integrate_law(law, &c.q0, &c.qd0, duration(system), RTOL, STEPS).map_err(Undecided)?;
-        let (e, h) = invariants(&c.system, &q, &qd);
-        Ok(Candidate::all(
-            vec![e, h],
-            e.abs().max(h.abs() * c.system.rotor.speed),
-        ))
-    }
-
-    fn tolerance(&self, _: &MotionCase) -> Tolerance {
-        Tolerance::integration(RTOL)
-    }
-
-    fn component(&self, _: &MotionCase, index: usize) -> String {
-        [
-            "inertial energy",
-            "angular momentum about the bearing centre",
-        ][index]
-            .to_string()
-    }
+fn cases() -> BoxedStrategy<MotionCase> {
+    arb_motion().boxed()
 }
+
+fn reference(c: &MotionCase) -> Result<Reference, Undecided> {
+    let (e, h) = invariants(&c.system, &c.q0, &c.qd0);
+    Ok(Reference {
+        values: vec![e, h],
+        scale: e.abs().max(h.abs() * c.system.rotor.speed),
+    })
+}
+
+fn candidate(c: &MotionCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let system = &c.system;
+    let lagrange = |q: &[f64], qd: &[f64]| accelerations(system, q, qd);
+    // the mutant forgets the velocity term L_{q'q} q' of d/dt L_{q'}
+    let without_velocity_terms = |q: &[f64], qd: &[f64]| {
+        let parts = lagrange_parts(system, q, qd);
+        parts.solve(&parts.forces)
+    };
+    let law: Law<'_> = match form {
+        Form::Mutant(_) => &without_velocity_terms,
+        _ => &lagrange,
+    };
+    let (q, qd, _) = integrate_law(law, &c.q0, &c.qd0, duration(system), RTOL, STEPS)?;
+    let (e, h) = invariants(&c.system, &q, &qd);
+    Ok(Candidate::all(
+        vec![e, h],
+        e.abs().max(h.abs() * c.system.rotor.speed),
+    ))
+}
+
+fn tolerance(_: &MotionCase) -> Tolerance {
+    Tolerance::integration(RTOL)
+}
+
+fn component(_: &MotionCase, index: usize) -> String {
+    [
+        "inertial energy",
+        "angular momentum about the bearing centre",
+    ][index]
+        .to_string()
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<MotionCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: Some(12),
+    exact: None,
+    component: Some(component),
+};

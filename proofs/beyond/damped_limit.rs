@@ -75,12 +75,6 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct DampedLimit;
-
-/// The catalogue entry.
-pub static CLAIM: DampedLimit = DampedLimit;
-
 /// A rotor with one damped group tuned to the forcing order.
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct DampedCase {
@@ -201,88 +195,91 @@ fn arb_damped_case() -> impl Strategy<Value = DampedCase> {
         )
 }
 
-impl Check for DampedLimit {
-    type Mutant = Mutant;
-    type Case = DampedCase;
+fn cases() -> BoxedStrategy<DampedCase> {
+    arb_damped_case().boxed()
+}
 
-    fn meta(&self) -> &Meta {
-        &META
+fn reference(case: &DampedCase) -> Result<Reference, Undecided> {
+    let plant = Plant::of(&case.system)?;
+    let c = |k: usize| C64::new(case.force[k][0], case.force[k][1]);
+    let h = Harmonic {
+        order: case.order,
+        fx: c(0),
+        fy: c(1),
+        torque: c(2),
+    };
+    let locked = plant.locked(&h)?;
+    let s = plant.steady(&h)?;
+    let i = C64::i();
+    let whirls = |r: &[C64; 3]| {
+        (
+            ((r[0] + i * r[1]) / 2.0).norm(),
+            ((r[0] - i * r[1]) / 2.0).norm(),
+        )
+    };
+    let (f_lock, b_lock) = whirls(&locked);
+    let (f, b) = whirls(&s.rotor);
+    if f_lock == 0.0 || b_lock == 0.0 || locked[2].norm() == 0.0 {
+        return Err(Undecided("the locked rotor does not move".into()));
     }
+    let values = vec![
+        (f / f_lock / case.zeta).log10(),
+        (b / b_lock / case.zeta).log10(),
+        (s.rotor[2].norm() / locked[2].norm() / case.zeta).log10(),
+    ];
+    Ok(Reference { values, scale: 1.0 })
+}
 
-    fn cases(&self) -> BoxedStrategy<DampedCase> {
-        arb_damped_case().boxed()
+fn candidate(case: &DampedCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let mut v = slopes(case, form).to_vec();
+    match form {
+        Form::Mutant(Mutant::SecondOrder) => v.iter_mut().for_each(|x| *x = *x * *x * case.zeta),
+        Form::Mutant(Mutant::BareDampingRatio) => v = vec![2.0; 3],
+        _ => {}
     }
+    Ok(Candidate::all(v.iter().map(|x| x.log10()).collect(), 1.0))
+}
 
-    fn reference(&self, case: &DampedCase) -> Result<Reference, Undecided> {
-        let plant = Plant::of(&case.system).map_err(|e| Undecided(e.to_string()))?;
-        let c = |k: usize| C64::new(case.force[k][0], case.force[k][1]);
-        let h = Harmonic {
-            order: case.order,
-            fx: c(0),
-            fy: c(1),
-            torque: c(2),
-        };
-        let locked = plant.locked(&h).map_err(|e| Undecided(e.to_string()))?;
-        let s = plant.steady(&h).map_err(|e| Undecided(e.to_string()))?;
-        let i = C64::i();
-        let whirls = |r: &[C64; 3]| {
-            (
-                ((r[0] + i * r[1]) / 2.0).norm(),
-                ((r[0] - i * r[1]) / 2.0).norm(),
-            )
-        };
-        let (f_lock, b_lock) = whirls(&locked);
-        let (f, b) = whirls(&s.rotor);
-        if f_lock == 0.0 || b_lock == 0.0 || locked[2].norm() == 0.0 {
-            return Err(Undecided("the locked rotor does not move".into()));
-        }
-        let values = vec![
-            (f / f_lock / case.zeta).log10(),
-            (b / b_lock / case.zeta).log10(),
-            (s.rotor[2].norm() / locked[2].norm() / case.zeta).log10(),
-        ];
-        Ok(Reference { values, scale: 1.0 })
-    }
-
-    fn candidate(&self, case: &DampedCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let mut v = slopes(case, form).to_vec();
-        match form {
-            Form::Mutant(Mutant::SecondOrder) => {
-                v.iter_mut().for_each(|x| *x = *x * *x * case.zeta)
-            }
-            Form::Mutant(Mutant::BareDampingRatio) => v = vec![2.0; 3],
-            _ => {}
-        }
-        Ok(Candidate::all(v.iter().map(|x| x.log10()).collect(), 1.0))
-    }
-
-    fn tolerance(&self, case: &DampedCase) -> Tolerance {
-        // each row is W / W_lock = -(d Z / T) / (1 - d Z / T) with d Z / T
-        // imaginary (d = i n Omega c, the undamped rotor's row Z and the
-        // coupling T real): the modulus departs from the first order by the
-        // factor 1 / sqrt(1 + r^2), r the residual ratio, so by r^2 / 2
-        // (bounded here by r^2). The round-off of the group's undamped
-        // stiffness m Omega^2 (l / r - n^2) is real, orthogonal to the
-        // damping 2 i zeta m n^2 Omega^2: it moves the modulus by r eps /
-        // zeta, the slope times eps. A relative error delta is at most
-        // delta in log10 (log10(1 + delta) < delta)
-        let slope = slopes(case, Form::Printed)
-            .iter()
-            .fold(0.0f64, |a, &b| a.max(b));
-        let r = slope * case.zeta;
-        let roundoff = Tolerance::roundoff(16 * case.system.dof()).rel;
-        Tolerance {
-            abs: r * r + roundoff * (1.0 + slope),
-            rel: 0.0,
-        }
-    }
-
-    fn component(&self, _case: &DampedCase, index: usize) -> String {
-        [
-            "log10 of the forward whirl at the tuned order over the locked rotor's, per unit damping ratio",
-            "log10 of the backward whirl at the tuned order over the locked rotor's, per unit damping ratio",
-            "log10 of the rotation at the tuned order over the locked rotor's, per unit damping ratio",
-        ][index.min(2)]
-        .to_string()
+fn tolerance(case: &DampedCase) -> Tolerance {
+    // each row is W / W_lock = -(d Z / T) / (1 - d Z / T) with d Z / T
+    // imaginary (d = i n Omega c, the undamped rotor's row Z and the
+    // coupling T real): the modulus departs from the first order by the
+    // factor 1 / sqrt(1 + r^2), r the residual ratio, so by r^2 / 2
+    // (bounded here by r^2). The round-off of the group's undamped
+    // stiffness m Omega^2 (l / r - n^2) is real, orthogonal to the
+    // damping 2 i zeta m n^2 Omega^2: it moves the modulus by r eps /
+    // zeta, the slope times eps. A relative error delta is at most
+    // delta in log10 (log10(1 + delta) < delta)
+    let slope = slopes(case, Form::Printed)
+        .iter()
+        .fold(0.0f64, |a, &b| a.max(b));
+    let r = slope * case.zeta;
+    let roundoff = Tolerance::roundoff(16 * case.system.dof()).rel;
+    Tolerance {
+        abs: r * r + roundoff * (1.0 + slope),
+        rel: 0.0,
     }
 }
+
+fn component(_case: &DampedCase, index: usize) -> String {
+    [
+        "log10 of the forward whirl at the tuned order over the locked rotor's, per unit damping ratio",
+        "log10 of the backward whirl at the tuned order over the locked rotor's, per unit damping ratio",
+        "log10 of the rotation at the tuned order over the locked rotor's, per unit damping ratio",
+    ][index.min(2)]
+    .to_string()
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<DampedCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

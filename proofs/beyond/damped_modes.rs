@@ -73,12 +73,6 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct DampedModes;
-
-/// The catalogue entry.
-pub static CLAIM: DampedModes = DampedModes;
-
 /// A balanced, undamped layout and the weights of its dampers.
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct DampedCase {
@@ -119,7 +113,7 @@ type Separated = (Vec<(C64, DVector<C64>, f64)>, f64);
 /// The well-separated undamped modes `(lambda_0, phi, separation)` of a
 /// layout with `Im lambda_0 > 0`, and the largest frequency.
 fn separated(system: &System) -> Result<Separated, Undecided> {
-    let modes = modal::of(system).map_err(|e| Undecided(e.to_string()))?;
+    let modes = modal::of(system)?;
     let largest = modes
         .modes
         .iter()
@@ -191,83 +185,88 @@ pub fn arb_damped_case() -> impl Strategy<Value = DampedCase> {
         )
 }
 
-impl Check for DampedModes {
-    type Mutant = Mutant;
-    type Case = DampedCase;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<DampedCase> {
-        arb_damped_case().boxed()
-    }
-
-    fn reference(&self, case: &DampedCase) -> Result<Reference, Undecided> {
-        let (chosen, largest) = separated(&case.system)?;
-        if chosen.is_empty() {
-            return Err(Undecided("no well-separated mode".into()));
-        }
-        let damped = case.damped(largest);
-        let modes = modal::damped(&damped).map_err(|e| Undecided(e.to_string()))?;
-        let mut values = Vec::with_capacity(chosen.len());
-        for (lambda, _, _) in &chosen {
-            let nearest = modes
-                .modes
-                .iter()
-                .map(|m| m.lambda)
-                .min_by(|a, b| (a - lambda).norm().total_cmp(&(b - lambda).norm()))
-                .ok_or(Undecided("no damped mode".into()))?;
-            values.push(nearest.re);
-        }
-        // the size of the computed decay rates
-        let scale = values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        Ok(Reference { values, scale })
-    }
-
-    fn candidate(&self, case: &DampedCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let (chosen, largest) = separated(&case.system)?;
-        let damped = case.damped(largest);
-        let shifts: Vec<C64> = chosen
-            .iter()
-            .map(|(lambda, phi, _)| shift(&damped, *lambda, phi, form))
-            .collect();
-        let values = chosen
-            .iter()
-            .zip(&shifts)
-            .map(|((lambda, _, _), d)| (lambda + d).re)
-            .collect();
-        // the size of the shifts (not of lambda_0's round-off real part)
-        let scale = shifts.iter().fold(0.0f64, |m, d| m.max(d.norm()));
-        Ok(Candidate::all(values, scale))
-    }
-
-    fn tolerance(&self, case: &DampedCase) -> Tolerance {
-        // the error terms, per mode: the second order, the square of the
-        // largest first-order shift over the gap to the nearest other
-        // eigenvalue (largest / separation), times SECOND_ORDER; and the
-        // round-off of the damped solve's eigenvalue, that of the largest
-        // eigenvalue amplified by the mode's separation
-        let Ok((chosen, largest)) = separated(&case.system) else {
-            return Tolerance::exact();
-        };
-        let damped = case.damped(largest);
-        let shift_max = chosen
-            .iter()
-            .map(|(lambda, phi, _)| shift(&damped, *lambda, phi, Form::Printed).norm())
-            .fold(0.0, f64::max);
-        let n = case.system.dof();
-        let bound = chosen
-            .iter()
-            .map(|&(_, _, separation)| {
-                SECOND_ORDER * shift_max * shift_max * separation / largest
-                    + Tolerance::roundoff(n).bound(largest * separation)
-            })
-            .fold(0.0, f64::max);
-        Tolerance::absolute(bound)
-    }
-
-    fn component(&self, _case: &DampedCase, index: usize) -> String {
-        format!("Re lambda of well-separated mode {index} (Im > 0, by frequency)")
-    }
+fn cases() -> BoxedStrategy<DampedCase> {
+    arb_damped_case().boxed()
 }
+
+fn reference(case: &DampedCase) -> Result<Reference, Undecided> {
+    let (chosen, largest) = separated(&case.system)?;
+    if chosen.is_empty() {
+        return Err(Undecided("no well-separated mode".into()));
+    }
+    let damped = case.damped(largest);
+    let modes = modal::damped(&damped)?;
+    let mut values = Vec::with_capacity(chosen.len());
+    for (lambda, _, _) in &chosen {
+        let nearest = modes
+            .modes
+            .iter()
+            .map(|m| m.lambda)
+            .min_by(|a, b| (a - lambda).norm().total_cmp(&(b - lambda).norm()))
+            .ok_or(Undecided("no damped mode".into()))?;
+        values.push(nearest.re);
+    }
+    // the size of the computed decay rates
+    let scale = values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    Ok(Reference { values, scale })
+}
+
+fn candidate(case: &DampedCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let (chosen, largest) = separated(&case.system)?;
+    let damped = case.damped(largest);
+    let shifts: Vec<C64> = chosen
+        .iter()
+        .map(|(lambda, phi, _)| shift(&damped, *lambda, phi, form))
+        .collect();
+    let values = chosen
+        .iter()
+        .zip(&shifts)
+        .map(|((lambda, _, _), d)| (lambda + d).re)
+        .collect();
+    // the size of the shifts (not of lambda_0's round-off real part)
+    let scale = shifts.iter().fold(0.0f64, |m, d| m.max(d.norm()));
+    Ok(Candidate::all(values, scale))
+}
+
+fn tolerance(case: &DampedCase) -> Tolerance {
+    // the error terms, per mode: the second order, the square of the
+    // largest first-order shift over the gap to the nearest other
+    // eigenvalue (largest / separation), times SECOND_ORDER; and the
+    // round-off of the damped solve's eigenvalue, that of the largest
+    // eigenvalue amplified by the mode's separation
+    let Ok((chosen, largest)) = separated(&case.system) else {
+        return Tolerance::exact();
+    };
+    let damped = case.damped(largest);
+    let shift_max = chosen
+        .iter()
+        .map(|(lambda, phi, _)| shift(&damped, *lambda, phi, Form::Printed).norm())
+        .fold(0.0, f64::max);
+    let n = case.system.dof();
+    let bound = chosen
+        .iter()
+        .map(|&(_, _, separation)| {
+            SECOND_ORDER * shift_max * shift_max * separation / largest
+                + Tolerance::roundoff(n).bound(largest * separation)
+        })
+        .fold(0.0, f64::max);
+    Tolerance::absolute(bound)
+}
+
+fn component(_case: &DampedCase, index: usize) -> String {
+    format!("Re lambda of well-separated mode {index} (Im > 0, by frequency)")
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<DampedCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

@@ -15,12 +15,6 @@ use crate::system::linear::Linear;
 use crate::system::strategy::arb_damped_system;
 use proptest::prelude::*;
 
-/// The claim.
-pub struct Damping;
-
-/// The catalogue entry.
-pub static CLAIM: Damping = Damping;
-
 crate::mutations! {
     /// The declared mutations.
     pub enum Mutant {
@@ -48,53 +42,58 @@ fn flatten(a: &nalgebra::DMatrix<f64>, b: &nalgebra::DMatrix<f64>) -> Vec<f64> {
     a.iter().chain(b.iter()).copied().collect()
 }
 
-impl Check for Damping {
-    type Mutant = Mutant;
-    type Case = System;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<System> {
-        arb_damped_system().boxed()
-    }
-
-    fn reference(&self, system: &System) -> Result<Reference, Undecided> {
-        let (d, h) = damping_matrices(system);
-        let values = flatten(&d, &h);
-        let scale = values.iter().map(|v| v.abs()).sum();
-        Ok(Reference { values, scale })
-    }
-
-    fn candidate(&self, system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let mut lin = Linear::of(system);
-        match form {
-            // the bearing damper taken to act in the rotating frame
-            Form::Mutant(Mutant::RotatingDamper) => lin.H.fill(0.0),
-            // the circulatory terms with their sign turned
-            Form::Mutant(Mutant::CirculatorySign) => lin.H = -lin.H,
-            _ => {}
-        }
-        let values = flatten(&lin.D, &(&lin.H * system.rotor.speed));
-        let scale = values.iter().map(|v| v.abs()).sum();
-        Ok(Candidate::all(values, scale))
-    }
-
-    fn tolerance(&self, system: &System) -> Tolerance {
-        Tolerance::roundoff(8 * system.dof())
-    }
-
-    fn component(&self, system: &System, index: usize) -> String {
-        let n = system.dof();
-        let names = system.coordinates();
-        let (which, rest) = (index / (n * n), index % (n * n));
-        let (row, col) = (rest % n, rest / n);
-        format!(
-            "{}[{}, {}]",
-            ["D", "Omega H"][which],
-            names[row],
-            names[col]
-        )
-    }
+fn cases() -> BoxedStrategy<System> {
+    arb_damped_system().boxed()
 }
+
+fn reference(system: &System) -> Result<Reference, Undecided> {
+    let (d, h) = damping_matrices(system);
+    let values = flatten(&d, &h);
+    let scale = values.iter().map(|v| v.abs()).sum();
+    Ok(Reference { values, scale })
+}
+
+fn candidate(system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let mut lin = Linear::of(system);
+    match form {
+        // the bearing damper taken to act in the rotating frame
+        Form::Mutant(Mutant::RotatingDamper) => lin.H.fill(0.0),
+        // the circulatory terms with their sign turned
+        Form::Mutant(Mutant::CirculatorySign) => lin.H = -lin.H,
+        _ => {}
+    }
+    let values = flatten(&lin.D, &(&lin.H * system.rotor.speed));
+    let scale = values.iter().map(|v| v.abs()).sum();
+    Ok(Candidate::all(values, scale))
+}
+
+fn tolerance(system: &System) -> Tolerance {
+    Tolerance::roundoff(8 * system.dof())
+}
+
+fn component(system: &System, index: usize) -> String {
+    let n = system.dof();
+    let names = system.coordinates();
+    let (which, rest) = (index / (n * n), index % (n * n));
+    let (row, col) = (rest % n, rest / n);
+    format!(
+        "{}[{}, {}]",
+        ["D", "Omega H"][which],
+        names[row],
+        names[col]
+    )
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<System, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

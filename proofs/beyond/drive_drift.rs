@@ -79,12 +79,6 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct DriveDrift;
-
-/// The catalogue entry.
-pub static CLAIM: DriveDrift = DriveDrift;
-
 /// The amplitudes drawn (those of x-time-domain).
 pub const AMPLITUDES: std::ops::Range<f64> = super::time_domain::AMPLITUDES;
 
@@ -126,61 +120,62 @@ fn torques(
 /// The size the tolerance is taken against: the two terms' sizes over
 /// `J_tot`, rad/s^2.
 fn scale(case: &ForcedCase) -> Result<f64, Undecided> {
-    let (load, damper) = mean_torques(&case.system, true).map_err(Undecided)?;
+    let (load, damper) = mean_torques(&case.system, true)?;
     Ok((load.abs() + damper.abs()) / case.system.total_inertia())
 }
 
-impl Check for DriveDrift {
-    type Mutant = Mutant;
-    type Case = ForcedCase;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<ForcedCase> {
-        arb_forced_case(AMPLITUDES).boxed()
-    }
-
-    fn case_budget(&self) -> Option<u32> {
-        Some(4)
-    }
-
-    fn reference(&self, case: &ForcedCase) -> Result<Reference, Undecided> {
-        let run = steady_run(&case.system, &mut |_| {}).map_err(|e| Undecided(e.to_string()))?;
-        Ok(Reference {
-            values: vec![2.0 * run.fitted.curvature[2]],
-            scale: scale(case)?,
-        })
-    }
-
-    fn candidate(&self, case: &ForcedCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let s = &case.system;
-        let fixed = form != Form::Mutant(Mutant::DamperInTurningFrame);
-        let rate = if form == Form::Mutant(Mutant::HalfRateTerm) {
-            0.5
-        } else {
-            1.0
-        };
-        let (load, damper) = torques(s, fixed, rate).map_err(Undecided)?;
-        let t2 = match form {
-            Form::Mutant(Mutant::WithoutDamper) => load,
-            Form::Mutant(Mutant::WithoutLoadMoment) => damper,
-            _ => load + damper,
-        };
-        let inertia = if form == Form::Mutant(Mutant::RotorInertia) {
-            s.rotor.inertia
-        } else {
-            s.total_inertia()
-        };
-        Ok(Candidate::all(vec![t2 / inertia], scale(case)?))
-    }
-
-    fn tolerance(&self, case: &ForcedCase) -> Tolerance {
-        super::time_domain::settled_tolerance(case)
-    }
-
-    fn component(&self, _case: &ForcedCase, _index: usize) -> String {
-        "mu'' = T_2 / J_tot (rad/s^2)".into()
-    }
+fn cases() -> BoxedStrategy<ForcedCase> {
+    arb_forced_case(AMPLITUDES).boxed()
 }
+
+fn reference(case: &ForcedCase) -> Result<Reference, Undecided> {
+    let run = steady_run(&case.system, &mut |_| {})?;
+    Ok(Reference {
+        values: vec![2.0 * run.fitted.curvature[2]],
+        scale: scale(case)?,
+    })
+}
+
+fn candidate(case: &ForcedCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let s = &case.system;
+    let fixed = form != Form::Mutant(Mutant::DamperInTurningFrame);
+    let rate = if form == Form::Mutant(Mutant::HalfRateTerm) {
+        0.5
+    } else {
+        1.0
+    };
+    let (load, damper) = torques(s, fixed, rate)?;
+    let t2 = match form {
+        Form::Mutant(Mutant::WithoutDamper) => load,
+        Form::Mutant(Mutant::WithoutLoadMoment) => damper,
+        _ => load + damper,
+    };
+    let inertia = if form == Form::Mutant(Mutant::RotorInertia) {
+        s.rotor.inertia
+    } else {
+        s.total_inertia()
+    };
+    Ok(Candidate::all(vec![t2 / inertia], scale(case)?))
+}
+
+fn tolerance(case: &ForcedCase) -> Tolerance {
+    super::time_domain::settled_tolerance(case)
+}
+
+fn component(_case: &ForcedCase, _index: usize) -> String {
+    "mu'' = T_2 / J_tot (rad/s^2)".into()
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<ForcedCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: Some(4),
+    exact: None,
+    component: Some(component),
+};

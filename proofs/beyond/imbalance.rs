@@ -82,12 +82,6 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct Imbalance;
-
-/// The catalogue entry.
-pub static CLAIM: Imbalance = Imbalance;
-
 /// Which property of one absorber is off.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 pub enum Error {
@@ -185,10 +179,8 @@ pub fn residual_with_error(m: &ImbalanceCase, eps: f64) -> Result<f64, Undecided
 /// case's relative equilibrium.
 pub fn residual_at_order(c: &TuningCase, group: usize) -> Result<f64, Undecided> {
     let order = role_order(c.roles[group], c.n(), c.j).ok_or(Undecided("no order".into()))?;
-    let loads = c.loads().map_err(Undecided)?;
-    let at = c
-        .at(&loads, order as usize)
-        .map_err(|e| Undecided(e.to_string()))?;
+    let loads = c.loads()?;
+    let at = c.at(&loads, order as usize)?;
     let value = if c.roles[group] == Role::Rotation {
         at.rotation()
     } else {
@@ -242,70 +234,75 @@ pub fn arb_imbalance_case() -> impl Strategy<Value = ImbalanceCase> {
         )
 }
 
-impl Check for Imbalance {
-    type Mutant = Mutant;
-    type Case = ImbalanceCase;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<ImbalanceCase> {
-        arb_imbalance_case().boxed()
-    }
-
-    fn reference(&self, m: &ImbalanceCase) -> Result<Reference, Undecided> {
-        let small = residual_with_error(m, m.eps)?;
-        let large = residual_with_error(m, 2.0 * m.eps)?;
-        if small == 0.0 {
-            return Err(Undecided("no residual at the smaller error".into()));
-        }
-        Ok(Reference {
-            values: vec![large / small],
-            scale: large / small,
-        })
-    }
-
-    fn candidate(&self, m: &ImbalanceCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let rotation = m.case.roles[m.group] == Role::Rotation;
-        let odd = m.case.system.groups()[m.group].len() % 2 == 1;
-        let value = match (form, rotation) {
-            (Form::Mutant(Mutant::FirstOrder), _) => 2.0,
-            (Form::Mutant(Mutant::RotationFirstOrder), true) => 2.0,
-            // at N = 1 the order jN is a translation order too: the
-            // group's motion has the first-harmonic patterns of the
-            // translation's forcing, and the detuning's pattern times
-            // them reaches the rotation at first order
-            (_, true) if m.case.n() == 1 => 2.0,
-            (_, true) => 4.0,
-            (Form::Mutant(Mutant::ParityReversed), false) => {
-                if odd {
-                    1.0
-                } else {
-                    2.0
-                }
-            }
-            (_, false) => {
-                if odd {
-                    2.0
-                } else {
-                    1.0
-                }
-            }
-        };
-        Ok(Candidate::all(vec![value], value))
-    }
-
-    fn tolerance(&self, _m: &ImbalanceCase) -> Tolerance {
-        // the neglected orders are of the error (at most 3e-3) times the
-        // case's own constants (an even group approaches its limit as 1 + a
-        // eps / L) and of the detuning over the first-order scale (1e-3);
-        // seeds 1-20 at 128 cases: within 3.1e-2 of the larger ratio. The
-        // three candidates are a factor 2 apart
-        Tolerance::truncation(5e-2)
-    }
-
-    fn component(&self, _m: &ImbalanceCase, _index: usize) -> String {
-        "residual at error 2 eps over residual at eps".into()
-    }
+fn cases() -> BoxedStrategy<ImbalanceCase> {
+    arb_imbalance_case().boxed()
 }
+
+fn reference(m: &ImbalanceCase) -> Result<Reference, Undecided> {
+    let small = residual_with_error(m, m.eps)?;
+    let large = residual_with_error(m, 2.0 * m.eps)?;
+    if small == 0.0 {
+        return Err(Undecided("no residual at the smaller error".into()));
+    }
+    Ok(Reference {
+        values: vec![large / small],
+        scale: large / small,
+    })
+}
+
+fn candidate(m: &ImbalanceCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let rotation = m.case.roles[m.group] == Role::Rotation;
+    let odd = m.case.system.groups()[m.group].len() % 2 == 1;
+    let value = match (form, rotation) {
+        (Form::Mutant(Mutant::FirstOrder), _) => 2.0,
+        (Form::Mutant(Mutant::RotationFirstOrder), true) => 2.0,
+        // at N = 1 the order jN is a translation order too: the
+        // group's motion has the first-harmonic patterns of the
+        // translation's forcing, and the detuning's pattern times
+        // them reaches the rotation at first order
+        (_, true) if m.case.n() == 1 => 2.0,
+        (_, true) => 4.0,
+        (Form::Mutant(Mutant::ParityReversed), false) => {
+            if odd {
+                1.0
+            } else {
+                2.0
+            }
+        }
+        (_, false) => {
+            if odd {
+                2.0
+            } else {
+                1.0
+            }
+        }
+    };
+    Ok(Candidate::all(vec![value], value))
+}
+
+fn tolerance(_m: &ImbalanceCase) -> Tolerance {
+    // the neglected orders are of the error (at most 3e-3) times the
+    // case's own constants (an even group approaches its limit as 1 + a
+    // eps / L) and of the detuning over the first-order scale (1e-3);
+    // seeds 1-20 at 128 cases: within 3.1e-2 of the larger ratio. The
+    // three candidates are a factor 2 apart
+    Tolerance::truncation(5e-2)
+}
+
+fn component(_m: &ImbalanceCase, _index: usize) -> String {
+    "residual at error 2 eps over residual at eps".into()
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<ImbalanceCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

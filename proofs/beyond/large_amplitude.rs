@@ -107,12 +107,6 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct LargeAmplitude;
-
-/// The catalogue entry.
-pub static CLAIM: LargeAmplitude = LargeAmplitude;
-
 /// The linear swings drawn (radians on the path).
 pub const SWINGS: std::ops::Range<f64> = 0.05..0.2;
 
@@ -191,88 +185,89 @@ fn pair(v: C64, scale: f64) -> Vec<f64> {
     vec![v.re / scale, v.im / scale]
 }
 
-impl Check for LargeAmplitude {
-    type Mutant = Mutant;
-    type Case = SwingCase;
+fn cases() -> BoxedStrategy<SwingCase> {
+    arb_case().boxed()
+}
 
-    fn meta(&self) -> &Meta {
-        &META
+fn reference(case: &SwingCase) -> Result<Reference, Undecided> {
+    let lin = linear(case)?;
+    let run = steady_run(&case.system, &mut |_| {})?;
+    let at = |c: usize| run.fitted.amplitudes[c][SWING_ORDER - 1];
+    let s = &case.system;
+    let first = at(S1);
+    let spread = (1..s.absorbers.len())
+        .map(|k| (at(S1 + k) - first).norm())
+        .fold(0.0f64, f64::max);
+    let arm = s.absorbers[0].arm();
+    let r = s.absorbers[0].path_radius;
+    let translation = at(0).norm().max(at(1).norm()) / arm;
+    if spread > UNISON * first.norm() || translation > UNISON * first.norm() / r {
+        return Err(Undecided(format!(
+            "the group does not swing in unison at the order (spread {:.1e} of its swing, translation {:.1e} of the arm): outside the claim",
+            spread / first.norm(),
+            translation
+        )));
     }
+    let simulated = at(MU);
+    // the tolerance is absolute (see the module documentation)
+    Ok(Reference {
+        values: pair(simulated, lin.locked.norm()),
+        scale: 0.0,
+    })
+}
 
-    fn cases(&self) -> BoxedStrategy<SwingCase> {
-        arb_case().boxed()
-    }
+fn candidate(case: &SwingCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let lin = linear(case)?;
+    let d = detuned(case, form)?;
+    let e = d.q[MU];
+    let departure = (e - lin.free).norm() / lin.locked.norm();
+    Ok(Candidate::all(pair(e, lin.locked.norm()), departure))
+}
 
-    fn case_budget(&self) -> Option<u32> {
-        Some(4)
-    }
-
-    fn reference(&self, case: &SwingCase) -> Result<Reference, Undecided> {
-        let lin = linear(case).map_err(Undecided)?;
-        let run = steady_run(&case.system, &mut |_| {}).map_err(|e| Undecided(e.to_string()))?;
-        let at = |c: usize| run.fitted.amplitudes[c][SWING_ORDER - 1];
-        let s = &case.system;
-        let first = at(S1);
-        let spread = (1..s.absorbers.len())
-            .map(|k| (at(S1 + k) - first).norm())
-            .fold(0.0f64, f64::max);
-        let arm = s.absorbers[0].arm();
-        let r = s.absorbers[0].path_radius;
-        let translation = at(0).norm().max(at(1).norm()) / arm;
-        if spread > UNISON * first.norm() || translation > UNISON * first.norm() / r {
-            return Err(Undecided(format!(
-                "the group does not swing in unison at the order (spread {:.1e} of its swing, translation {:.1e} of the arm): outside the claim",
-                spread / first.norm(),
-                translation
-            )));
-        }
-        let simulated = at(MU);
-        // the tolerance is absolute (see the module documentation)
-        Ok(Reference {
-            values: pair(simulated, lin.locked.norm()),
-            scale: 0.0,
-        })
-    }
-
-    fn candidate(&self, case: &SwingCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let lin = linear(case).map_err(Undecided)?;
-        let d = detuned(case, form).map_err(Undecided)?;
-        let e = d.q[MU];
-        let departure = (e - lin.free).norm() / lin.locked.norm();
-        Ok(Candidate::all(pair(e, lin.locked.norm()), departure))
-    }
-
-    fn tolerance(&self, case: &SwingCase) -> Tolerance {
-        // see the module documentation; a case whose linear solve fails
-        // is undecided in the reference, so the value here is not used
-        let (Ok(lin), Ok(d), Ok(amplified)) = (
-            linear(case),
-            detuned(case, Form::Printed),
-            amplification(case),
-        ) else {
-            return Tolerance::truncation(0.0);
-        };
-        let a = &case.system.absorbers[0];
-        let (l, r, rho) = (a.pivot_radius, a.path_radius, a.arm());
-        let p2 = d.swings[0].powi(2);
-        let e = d.q[MU].norm().max(lin.free.norm());
-        let departure = (d.q[MU] - lin.free).norm();
-        let coupling = 3.0 / 8.0 * (l / rho) * p2 * e;
-        let torque = (l / rho) * p2 * (lin.free.norm() / 8.0 + 3.0 / 8.0 * departure);
-        let rotor_row = 3.0 * case.zeta * (r / rho) * (l / rho) * p2 * e;
-        let next = p2 / 16.0 * departure;
-        let bound = amplified.max(1.0) * (coupling + torque + rotor_row + next);
-        let floor = Tolerance::integration(RTOL).rel + (-SETTLE).exp() / (2.0 * case.zeta);
-        Tolerance {
-            abs: bound / lin.locked.norm() + floor,
-            rel: 0.0,
-        }
-    }
-
-    fn component(&self, _case: &SwingCase, index: usize) -> String {
-        format!(
-            "{} of mu at order {SWING_ORDER}, over the locked rotor's",
-            ["Re", "Im"][index]
-        )
+fn tolerance(case: &SwingCase) -> Tolerance {
+    // see the module documentation; a case whose linear solve fails
+    // is undecided in the reference, so the value here is not used
+    let (Ok(lin), Ok(d), Ok(amplified)) = (
+        linear(case),
+        detuned(case, Form::Printed),
+        amplification(case),
+    ) else {
+        return Tolerance::truncation(0.0);
+    };
+    let a = &case.system.absorbers[0];
+    let (l, r, rho) = (a.pivot_radius, a.path_radius, a.arm());
+    let p2 = d.swings[0].powi(2);
+    let e = d.q[MU].norm().max(lin.free.norm());
+    let departure = (d.q[MU] - lin.free).norm();
+    let coupling = 3.0 / 8.0 * (l / rho) * p2 * e;
+    let torque = (l / rho) * p2 * (lin.free.norm() / 8.0 + 3.0 / 8.0 * departure);
+    let rotor_row = 3.0 * case.zeta * (r / rho) * (l / rho) * p2 * e;
+    let next = p2 / 16.0 * departure;
+    let bound = amplified.max(1.0) * (coupling + torque + rotor_row + next);
+    let floor = Tolerance::integration(RTOL).rel + (-SETTLE).exp() / (2.0 * case.zeta);
+    Tolerance {
+        abs: bound / lin.locked.norm() + floor,
+        rel: 0.0,
     }
 }
+
+fn component(_case: &SwingCase, index: usize) -> String {
+    format!(
+        "{} of mu at order {SWING_ORDER}, over the locked rotor's",
+        ["Re", "Im"][index]
+    )
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<SwingCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: Some(4),
+    exact: None,
+    component: Some(component),
+};

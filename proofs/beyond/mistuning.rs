@@ -56,12 +56,6 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct Mistuning;
-
-/// The catalogue entry.
-pub static CLAIM: Mistuning = Mistuning;
-
 /// A tuning case, the group to spread, and the pattern.
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct MistuningCase {
@@ -132,10 +126,8 @@ pub fn residual_at_spread(m: &MistuningCase, spread_by: f64) -> Result<f64, Unde
         let a = &mut spread.system.absorbers[i];
         a.retune_keeping_arm(order * (1.0 + spread_by * m.pattern[k]));
     }
-    let loads = spread.loads().map_err(Undecided)?;
-    let at = spread
-        .at(&loads, order as usize)
-        .map_err(|e| Undecided(e.to_string()))?;
+    let loads = spread.loads()?;
+    let at = spread.at(&loads, order as usize)?;
     if !at.steady.tuned.is_empty() {
         return Err(Undecided(
             "the spread absorbers count as exactly tuned".into(),
@@ -187,48 +179,53 @@ pub fn arb_mistuning_case() -> impl Strategy<Value = MistuningCase> {
         )
 }
 
-impl Check for Mistuning {
-    type Mutant = Mutant;
-    type Case = MistuningCase;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<MistuningCase> {
-        arb_mistuning_case().boxed()
-    }
-
-    fn reference(&self, m: &MistuningCase) -> Result<Reference, Undecided> {
-        let [small, large] = SPREADS.map(|eps| residual(m, eps));
-        let (small, large) = (small?, large?);
-        if small == 0.0 {
-            return Err(Undecided("no residual at the smaller spread".into()));
-        }
-        Ok(Reference {
-            values: vec![large / small],
-            scale: 2.0,
-        })
-    }
-
-    fn candidate(&self, _m: &MistuningCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let ratio = SPREADS[1] / SPREADS[0];
-        let value = match form {
-            Form::Mutant(Mutant::Quadratic) => ratio * ratio,
-            Form::Mutant(Mutant::Robust) => 1.0,
-            _ => ratio,
-        };
-        Ok(Candidate::all(vec![value], value))
-    }
-
-    fn tolerance(&self, _m: &MistuningCase) -> Tolerance {
-        // the second order is 1e-5 of the first at the spreads drawn, times
-        // the case's own constants (seeds 1-12 at 256 cases: within 5e-4 of
-        // 2): a hundredth leaves a margin for those
-        Tolerance::truncation(1e-2)
-    }
-
-    fn component(&self, _m: &MistuningCase, _index: usize) -> String {
-        "residual at spread 2 eps over residual at eps".into()
-    }
+fn cases() -> BoxedStrategy<MistuningCase> {
+    arb_mistuning_case().boxed()
 }
+
+fn reference(m: &MistuningCase) -> Result<Reference, Undecided> {
+    let [small, large] = SPREADS.map(|eps| residual(m, eps));
+    let (small, large) = (small?, large?);
+    if small == 0.0 {
+        return Err(Undecided("no residual at the smaller spread".into()));
+    }
+    Ok(Reference {
+        values: vec![large / small],
+        scale: 2.0,
+    })
+}
+
+fn candidate(_m: &MistuningCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let ratio = SPREADS[1] / SPREADS[0];
+    let value = match form {
+        Form::Mutant(Mutant::Quadratic) => ratio * ratio,
+        Form::Mutant(Mutant::Robust) => 1.0,
+        _ => ratio,
+    };
+    Ok(Candidate::all(vec![value], value))
+}
+
+fn tolerance(_m: &MistuningCase) -> Tolerance {
+    // the second order is 1e-5 of the first at the spreads drawn, times
+    // the case's own constants (seeds 1-12 at 256 cases: within 5e-4 of
+    // 2): a hundredth leaves a margin for those
+    Tolerance::truncation(1e-2)
+}
+
+fn component(_m: &MistuningCase, _index: usize) -> String {
+    "residual at spread 2 eps over residual at eps".into()
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<MistuningCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

@@ -135,41 +135,40 @@ pub fn counted(system: &System, form: Form<Mutant>) -> [usize; 4] {
     [rotational, translational, absorber, 0]
 }
 
-/// The claim.
-pub struct ModeCounts;
+fn cases() -> BoxedStrategy<System> {
+    arb_resolved_system().boxed()
+}
+
+fn reference(system: &System) -> Result<Reference, Undecided> {
+    let modes = modal::of(system)?;
+    Ok(Reference::counts(&census(system, &modes)))
+}
+
+fn candidate(system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    Ok(Candidate::counts(&counted(system, form).map(Some)))
+}
+
+fn tolerance(_system: &System) -> Tolerance {
+    Tolerance::exact()
+}
+
+fn component(_system: &System, index: usize) -> String {
+    format!("number of {} modes", Kind::ALL[index].name())
+}
 
 /// The catalogue entry.
-pub static CLAIM: ModeCounts = ModeCounts;
-
-impl Check for ModeCounts {
-    type Mutant = Mutant;
-    type Case = System;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<System> {
-        arb_resolved_system().boxed()
-    }
-
-    fn reference(&self, system: &System) -> Result<Reference, Undecided> {
-        let modes = modal::of(system).map_err(|e| Undecided(e.to_string()))?;
-        Ok(Reference::counts(&census(system, &modes)))
-    }
-
-    fn candidate(&self, system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        Ok(Candidate::counts(&counted(system, form).map(Some)))
-    }
-
-    fn tolerance(&self, _system: &System) -> Tolerance {
-        Tolerance::exact()
-    }
-
-    fn component(&self, _system: &System, index: usize) -> String {
-        format!("number of {} modes", Kind::ALL[index].name())
-    }
-}
+pub static CLAIM: Numeric<System, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};
 
 #[cfg(test)]
 mod tests {

@@ -70,12 +70,6 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct ModePurity;
-
-/// The catalogue entry.
-pub static CLAIM: ModePurity = ModePurity;
-
 /// A layout, the group whose orders spread, and the pattern `delta`.
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct PurityCase {
@@ -110,7 +104,7 @@ pub fn impurity_at(case: &PurityCase, eps: f64) -> Result<(f64, usize, f64), Und
         let n = a.order();
         a.retune_keeping_arm(n * (1.0 + eps * case.pattern[k]));
     }
-    let modes = modal::of(&system).map_err(|e| Undecided(e.to_string()))?;
+    let modes = modal::of(&system)?;
     Ok(largest_impurity(&system, &modes))
 }
 
@@ -236,37 +230,42 @@ fn ratio(case: &PurityCase) -> Result<f64, Undecided> {
     )
 }
 
-impl Check for ModePurity {
-    type Mutant = Mutant;
-    type Case = PurityCase;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<PurityCase> {
-        arb_purity_case().boxed()
-    }
-
-    fn reference(&self, case: &PurityCase) -> Result<Reference, Undecided> {
-        Ok(Reference {
-            values: vec![ratio(case)?],
-            scale: 2.0,
-        })
-    }
-
-    fn candidate(&self, _case: &PurityCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        Ok(doubling_candidate(form))
-    }
-
-    fn tolerance(&self, _case: &PurityCase) -> Tolerance {
-        // the second order is the mistuning over the gaps between modes:
-        // within 6e-3 of 2 for seeds 1-6 at 300 cases each (eps = 1e-6,
-        // gaps of a thousandth); a hundredth leaves a margin
-        Tolerance::truncation(1e-2)
-    }
-
-    fn component(&self, _case: &PurityCase, _index: usize) -> String {
-        "largest impurity at spread 2 eps over that at eps".into()
-    }
+fn cases() -> BoxedStrategy<PurityCase> {
+    arb_purity_case().boxed()
 }
+
+fn reference(case: &PurityCase) -> Result<Reference, Undecided> {
+    Ok(Reference {
+        values: vec![ratio(case)?],
+        scale: 2.0,
+    })
+}
+
+fn candidate(_case: &PurityCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    Ok(doubling_candidate(form))
+}
+
+fn tolerance(_case: &PurityCase) -> Tolerance {
+    // the second order is the mistuning over the gaps between modes:
+    // within 6e-3 of 2 for seeds 1-6 at 300 cases each (eps = 1e-6,
+    // gaps of a thousandth); a hundredth leaves a margin
+    Tolerance::truncation(1e-2)
+}
+
+fn component(_case: &PurityCase, _index: usize) -> String {
+    "largest impurity at spread 2 eps over that at eps".into()
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<PurityCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

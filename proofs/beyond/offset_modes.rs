@@ -57,12 +57,6 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct OffsetModes;
-
-/// The catalogue entry.
-pub static CLAIM: OffsetModes = OffsetModes;
-
 /// A balanced layout and the absorber that is moved.
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct OffsetCase {
@@ -100,7 +94,7 @@ pub fn displacement(case: &OffsetCase) -> Result<f64, Undecided> {
 pub fn impurity_at(case: &OffsetCase, eps: f64) -> Result<(f64, usize, f64), Undecided> {
     let mut system = case.system.clone();
     system.absorbers[case.absorber].angle += eps;
-    let modes = modal::about_equilibrium(&system, false).map_err(|e| Undecided(e.to_string()))?;
+    let modes = modal::about_equilibrium(&system, false)?;
     Ok(largest_impurity(&system, &modes))
 }
 
@@ -139,41 +133,46 @@ pub fn arb_offset_case() -> impl Strategy<Value = OffsetCase> {
         })
 }
 
-impl Check for OffsetModes {
-    type Mutant = Mutant;
-    type Case = OffsetCase;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<OffsetCase> {
-        arb_offset_case().boxed()
-    }
-
-    fn reference(&self, case: &OffsetCase) -> Result<Reference, Undecided> {
-        Ok(Reference {
-            values: vec![ratio(case)?],
-            scale: 2.0,
-        })
-    }
-
-    fn candidate(&self, _case: &OffsetCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        // the same two slips as x-mode-purity's, by name
-        Ok(doubling_candidate(form.map(|m| match m {
-            Mutant::ShareLinear => super::mode_purity::Mutant::ShareLinear,
-            Mutant::SecondOrder => super::mode_purity::Mutant::SecondOrder,
-        })))
-    }
-
-    fn tolerance(&self, _case: &OffsetCase) -> Tolerance {
-        // the second order is the impurity (at most 1e-4) over the gaps:
-        // within 1.2e-3 of 2 for seeds 1-20 at 128 cases each; a hundredth
-        // of the value leaves a margin
-        Tolerance::truncation(1e-2)
-    }
-
-    fn component(&self, _case: &OffsetCase, _index: usize) -> String {
-        "largest impurity at displacement 2 eps over that at eps".into()
-    }
+fn cases() -> BoxedStrategy<OffsetCase> {
+    arb_offset_case().boxed()
 }
+
+fn reference(case: &OffsetCase) -> Result<Reference, Undecided> {
+    Ok(Reference {
+        values: vec![ratio(case)?],
+        scale: 2.0,
+    })
+}
+
+fn candidate(_case: &OffsetCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    // the same two slips as x-mode-purity's, by name
+    Ok(doubling_candidate(form.map(|m| match m {
+        Mutant::ShareLinear => super::mode_purity::Mutant::ShareLinear,
+        Mutant::SecondOrder => super::mode_purity::Mutant::SecondOrder,
+    })))
+}
+
+fn tolerance(_case: &OffsetCase) -> Tolerance {
+    // the second order is the impurity (at most 1e-4) over the gaps:
+    // within 1.2e-3 of 2 for seeds 1-20 at 128 cases each; a hundredth
+    // of the value leaves a margin
+    Tolerance::truncation(1e-2)
+}
+
+fn component(_case: &OffsetCase, _index: usize) -> String {
+    "largest impurity at displacement 2 eps over that at eps".into()
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<OffsetCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

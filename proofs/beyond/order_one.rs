@@ -47,66 +47,63 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct OrderOne;
-
-/// The catalogue entry.
-pub static CLAIM: OrderOne = OrderOne;
-
-impl Check for OrderOne {
-    type Mutant = Mutant;
-    type Case = TuningCase;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<TuningCase> {
-        arb_tuning_case().boxed()
-    }
-
-    fn reference(&self, case: &TuningCase) -> Result<Reference, Undecided> {
-        let loads = case.loads().map_err(Undecided)?;
-        let h = case.harmonic(&loads, 1);
-        let plant = Plant::of(&case.system).map_err(|e| Undecided(e.to_string()))?;
-        let steady = plant.steady(&h).map_err(|e| Undecided(e.to_string()))?;
-        let phi_b = h.whirls().1;
-        if phi_b.norm() == 0.0 {
-            return Err(Undecided("no order-1 force".into()));
-        }
-        let k = case.system.rotor.bearing_stiffness;
-        let ratio = steady.backward() * k / phi_b;
-        // the solve's round-off is relative to the whole response at the
-        // order: at N <= 2 the forward whirl A_1 shares it, and may be far
-        // larger than the static deflection
-        Ok(Reference {
-            values: vec![ratio.re, ratio.im],
-            scale: 1.0 + self.speed_ratio(case) + steady.translation() * k / phi_b.norm(),
-        })
-    }
-
-    fn candidate(&self, case: &TuningCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let value = match form {
-            Form::Mutant(Mutant::UnityTuning) if case.tuned_to(1.0) => 0.0,
-            Form::Mutant(Mutant::RotatingStatic) => 1.0 / (1.0 - self.speed_ratio(case)),
-            _ => 1.0,
-        };
-        Ok(Candidate::all(vec![value, 0.0], 1.0))
-    }
-
-    fn tolerance(&self, case: &TuningCase) -> Tolerance {
-        Tolerance::roundoff(16 * case.system.dof())
-    }
-
-    fn component(&self, _case: &TuningCase, index: usize) -> String {
-        ["Re", "Im"][index.min(1)].to_string() + " of W_b k_r / Phi_b at order 1"
-    }
+fn cases() -> BoxedStrategy<TuningCase> {
+    arb_tuning_case().boxed()
 }
 
-impl OrderOne {
-    /// `m_tot Omega^2 / k_r`.
-    fn speed_ratio(&self, case: &TuningCase) -> f64 {
-        let s = &case.system;
-        s.total_mass() * s.rotor.speed * s.rotor.speed / s.rotor.bearing_stiffness
+fn reference(case: &TuningCase) -> Result<Reference, Undecided> {
+    let loads = case.loads()?;
+    let h = case.harmonic(&loads, 1);
+    let plant = Plant::of(&case.system)?;
+    let steady = plant.steady(&h)?;
+    let phi_b = h.whirls().1;
+    if phi_b.norm() == 0.0 {
+        return Err(Undecided("no order-1 force".into()));
     }
+    let k = case.system.rotor.bearing_stiffness;
+    let ratio = steady.backward() * k / phi_b;
+    // the solve's round-off is relative to the whole response at the
+    // order: at N <= 2 the forward whirl A_1 shares it, and may be far
+    // larger than the static deflection
+    Ok(Reference {
+        values: vec![ratio.re, ratio.im],
+        scale: 1.0 + speed_ratio(case) + steady.translation() * k / phi_b.norm(),
+    })
+}
+
+fn candidate(case: &TuningCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let value = match form {
+        Form::Mutant(Mutant::UnityTuning) if case.tuned_to(1.0) => 0.0,
+        Form::Mutant(Mutant::RotatingStatic) => 1.0 / (1.0 - speed_ratio(case)),
+        _ => 1.0,
+    };
+    Ok(Candidate::all(vec![value, 0.0], 1.0))
+}
+
+fn tolerance(case: &TuningCase) -> Tolerance {
+    Tolerance::roundoff(16 * case.system.dof())
+}
+
+fn component(_case: &TuningCase, index: usize) -> String {
+    ["Re", "Im"][index.min(1)].to_string() + " of W_b k_r / Phi_b at order 1"
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<TuningCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};
+
+/// `m_tot Omega^2 / k_r`.
+fn speed_ratio(case: &TuningCase) -> f64 {
+    let s = &case.system;
+    s.total_mass() * s.rotor.speed * s.rotor.speed / s.rotor.bearing_stiffness
 }

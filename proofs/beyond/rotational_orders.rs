@@ -49,19 +49,13 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct RotationalOrders;
-
-/// The catalogue entry.
-pub static CLAIM: RotationalOrders = RotationalOrders;
-
 /// The second speed, as a multiple of the layout's.
 const FACTOR: f64 = 2.5;
 
 /// The sorted orders of the isolated modes of a kind, with `Im lambda >
 /// 0`, and the largest separation.
 fn orders(system: &System, kind: Kind) -> Result<(Vec<f64>, f64), Undecided> {
-    let modes = modal::of(system).map_err(|e| Undecided(e.to_string()))?;
+    let modes = modal::of(system)?;
     let kinds = modes.kinds(system);
     let mut out: Vec<f64> = modes
         .modes
@@ -100,69 +94,74 @@ fn measure(system: &System) -> Result<(Measured, f64), Undecided> {
     Ok(([rot, trans], separation))
 }
 
-impl Check for RotationalOrders {
-    type Mutant = Mutant;
-    type Case = System;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<System> {
-        arb_resolved_system()
-            .prop_filter("modes at 2.5 times the speed", |s| {
-                modal::of(&faster(s)).is_ok()
-            })
-            .boxed()
-    }
-
-    fn reference(&self, system: &System) -> Result<Reference, Undecided> {
-        let (measured, separation) = measure(system)?;
-        let values: Vec<f64> = measured.iter().flat_map(|(_, fast)| fast.clone()).collect();
-        let largest = values.iter().copied().fold(1.0, f64::max);
-        Ok(Reference {
-            values,
-            scale: separation * largest,
+fn cases() -> BoxedStrategy<System> {
+    arb_resolved_system()
+        .prop_filter("modes at 2.5 times the speed", |s| {
+            modal::of(&faster(s)).is_ok()
         })
-    }
+        .boxed()
+}
 
-    fn candidate(&self, system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let ([rot, trans], _) = measure(system)?;
-        let mut values: Vec<Option<f64>> = Vec::new();
-        let same = rot.0.len() == rot.1.len();
-        for k in 0..rot.1.len() {
-            values.push(match form {
-                _ if !same => None,
-                Form::Mutant(Mutant::FixedFrequency) => Some(rot.0[k] / FACTOR),
-                _ => Some(rot.0[k]),
-            });
-        }
-        let same = trans.0.len() == trans.1.len();
-        for k in 0..trans.1.len() {
-            values.push(match form {
-                Form::Mutant(Mutant::TranslationalToo) if same => Some(trans.0[k]),
-                _ => None,
-            });
-        }
-        Ok(Candidate { values, scale: 1.0 })
-    }
+fn reference(system: &System) -> Result<Reference, Undecided> {
+    let (measured, separation) = measure(system)?;
+    let values: Vec<f64> = measured.iter().flat_map(|(_, fast)| fast.clone()).collect();
+    let largest = values.iter().copied().fold(1.0, f64::max);
+    Ok(Reference {
+        values,
+        scale: separation * largest,
+    })
+}
 
-    fn tolerance(&self, system: &System) -> Tolerance {
-        // an eigenvalue's round-off relative to the largest, amplified by
-        // the separation (the reference's scale: separation times the
-        // largest order compared)
-        Tolerance::roundoff(16 * system.dof() * system.dof())
+fn candidate(system: &System, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let ([rot, trans], _) = measure(system)?;
+    let mut values: Vec<Option<f64>> = Vec::new();
+    let same = rot.0.len() == rot.1.len();
+    for k in 0..rot.1.len() {
+        values.push(match form {
+            _ if !same => None,
+            Form::Mutant(Mutant::FixedFrequency) => Some(rot.0[k] / FACTOR),
+            _ => Some(rot.0[k]),
+        });
     }
+    let same = trans.0.len() == trans.1.len();
+    for k in 0..trans.1.len() {
+        values.push(match form {
+            Form::Mutant(Mutant::TranslationalToo) if same => Some(trans.0[k]),
+            _ => None,
+        });
+    }
+    Ok(Candidate { values, scale: 1.0 })
+}
 
-    fn component(&self, system: &System, index: usize) -> String {
-        let rotational = measure(system).map_or(0, |m| m.0[0].1.len());
-        if index < rotational {
-            format!("rotational mode {}: order at 2.5 Omega", index + 1)
-        } else {
-            format!(
-                "translational mode {}: order at 2.5 Omega",
-                index - rotational + 1
-            )
-        }
+fn tolerance(system: &System) -> Tolerance {
+    // an eigenvalue's round-off relative to the largest, amplified by
+    // the separation (the reference's scale: separation times the
+    // largest order compared)
+    Tolerance::roundoff(16 * system.dof() * system.dof())
+}
+
+fn component(system: &System, index: usize) -> String {
+    let rotational = measure(system).map_or(0, |m| m.0[0].1.len());
+    if index < rotational {
+        format!("rotational mode {}: order at 2.5 Omega", index + 1)
+    } else {
+        format!(
+            "translational mode {}: order at 2.5 Omega",
+            index - rotational + 1
+        )
     }
 }
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<System, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};

@@ -81,12 +81,6 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct TimeDomain;
-
-/// The catalogue entry.
-pub static CLAIM: TimeDomain = TimeDomain;
-
 /// The amplitudes drawn.
 pub const AMPLITUDES: std::ops::Range<f64> = 1e-5..1e-4;
 
@@ -111,78 +105,79 @@ fn largest(values: &[f64]) -> f64 {
     values.iter().fold(0.0f64, |a, v| a.max(v.abs()))
 }
 
-impl Check for TimeDomain {
-    type Mutant = Mutant;
-    type Case = ForcedCase;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<ForcedCase> {
-        arb_forced_case(AMPLITUDES).boxed()
-    }
-
-    fn case_budget(&self) -> Option<u32> {
-        Some(4)
-    }
-
-    fn reference(&self, case: &ForcedCase) -> Result<Reference, Undecided> {
-        let run = steady_run(&case.system, &mut |_| {}).map_err(|e| Undecided(e.to_string()))?;
-        let per_order: Vec<Vec<C64>> = (0..orders(case))
-            .map(|k| run.fitted.amplitudes.iter().map(|a| a[k]).collect())
-            .collect();
-        let values = flatten(&per_order, &weights(&case.system));
-        let scale = largest(&values);
-        Ok(Reference { values, scale })
-    }
-
-    fn candidate(&self, case: &ForcedCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let system = &case.system;
-        let plant = Plant::of(system).map_err(|e| Undecided(e.to_string()))?;
-        let mut per_order = Vec::new();
-        for mut h in harmonics(system).map_err(Undecided)? {
-            if form == Form::Mutant(Mutant::TorqueNegated) {
-                h.torque = -h.torque;
-            }
-            let variant = match form {
-                Form::Mutant(Mutant::WithoutCoriolis) => Some((0.0, 1.0)),
-                Form::Mutant(Mutant::GyroscopicSign) => Some((-1.0, 1.0)),
-                Form::Mutant(Mutant::BearingDamperRotating) => Some((1.0, 0.0)),
-                _ => None,
-            };
-            let q: Vec<C64> = if let Some((g, h_factor)) = variant {
-                dense_variant(system, &h, g, h_factor)?
-            } else {
-                let s = plant.steady(&h).map_err(|e| Undecided(e.to_string()))?;
-                s.rotor.iter().chain(&s.absorbers).copied().collect()
-            };
-            per_order.push(if form == Form::Mutant(Mutant::ConjugatePhase) {
-                q.iter().map(|v| v.conj()).collect()
-            } else {
-                q
-            });
-        }
-        let values = flatten(&per_order, &weights(system));
-        let scale = largest(&values);
-        Ok(Candidate::all(values, scale))
-    }
-
-    fn tolerance(&self, case: &ForcedCase) -> Tolerance {
-        settled_tolerance(case)
-    }
-
-    fn component(&self, case: &ForcedCase, index: usize) -> String {
-        let names = case.system.coordinates();
-        let per = 2 * names.len();
-        format!(
-            "{} of {} at order {}",
-            ["Re", "Im"][index % 2],
-            names[(index % per) / 2],
-            index / per + 1
-        )
-    }
+fn cases() -> BoxedStrategy<ForcedCase> {
+    arb_forced_case(AMPLITUDES).boxed()
 }
+
+fn reference(case: &ForcedCase) -> Result<Reference, Undecided> {
+    let run = steady_run(&case.system, &mut |_| {})?;
+    let per_order: Vec<Vec<C64>> = (0..orders(case))
+        .map(|k| run.fitted.amplitudes.iter().map(|a| a[k]).collect())
+        .collect();
+    let values = flatten(&per_order, &weights(&case.system));
+    let scale = largest(&values);
+    Ok(Reference { values, scale })
+}
+
+fn candidate(case: &ForcedCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let system = &case.system;
+    let plant = Plant::of(system)?;
+    let mut per_order = Vec::new();
+    for mut h in harmonics(system)? {
+        if form == Form::Mutant(Mutant::TorqueNegated) {
+            h.torque = -h.torque;
+        }
+        let variant = match form {
+            Form::Mutant(Mutant::WithoutCoriolis) => Some((0.0, 1.0)),
+            Form::Mutant(Mutant::GyroscopicSign) => Some((-1.0, 1.0)),
+            Form::Mutant(Mutant::BearingDamperRotating) => Some((1.0, 0.0)),
+            _ => None,
+        };
+        let q: Vec<C64> = if let Some((g, h_factor)) = variant {
+            dense_variant(system, &h, g, h_factor)?
+        } else {
+            let s = plant.steady(&h)?;
+            s.rotor.iter().chain(&s.absorbers).copied().collect()
+        };
+        per_order.push(if form == Form::Mutant(Mutant::ConjugatePhase) {
+            q.iter().map(|v| v.conj()).collect()
+        } else {
+            q
+        });
+    }
+    let values = flatten(&per_order, &weights(system));
+    let scale = largest(&values);
+    Ok(Candidate::all(values, scale))
+}
+
+fn tolerance(case: &ForcedCase) -> Tolerance {
+    settled_tolerance(case)
+}
+
+fn component(case: &ForcedCase, index: usize) -> String {
+    let names = case.system.coordinates();
+    let per = 2 * names.len();
+    format!(
+        "{} of {} at order {}",
+        ["Re", "Im"][index % 2],
+        names[(index % per) / 2],
+        index / per + 1
+    )
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<ForcedCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: Some(4),
+    exact: None,
+    component: Some(component),
+};
 
 /// The tolerance of a settled simulation against the linear model, fixed
 /// in advance (the module's documentation): the terms the linear model

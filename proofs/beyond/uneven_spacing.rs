@@ -68,12 +68,6 @@ static META: Meta = Meta {
     mutations: Mutant::LIST,
 };
 
-/// The claim.
-pub struct UnevenTypes;
-
-/// The catalogue entry.
-pub static CLAIM: UnevenTypes = UnevenTypes;
-
 /// A layout with one group unevenly spaced.
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct UnevenCase {
@@ -180,46 +174,51 @@ pub fn arb_uneven_case() -> impl Strategy<Value = UnevenCase> {
         )
 }
 
-impl Check for UnevenTypes {
-    type Mutant = Mutant;
-    type Case = UnevenCase;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<UnevenCase> {
-        arb_uneven_case().boxed()
-    }
-
-    fn reference(&self, case: &UnevenCase) -> Result<Reference, Undecided> {
-        let modes = modal::of(&case.system).map_err(|e| Undecided(e.to_string()))?;
-        Ok(Reference::counts(&census(&case.system, &modes)))
-    }
-
-    fn candidate(&self, case: &UnevenCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
-        let [rotational, translational, absorber, mixed] = counted(&case.system, Form::Printed);
-        let counts = match form {
-            Form::Mutant(Mutant::MixedLikeMistuning) => {
-                [0, 0, absorber, mixed + rotational + translational]
-            }
-            Form::Mutant(Mutant::AbsorberModesNeedEvenSpacing) => {
-                let own = 2 * case.system.groups()[case.group].len().saturating_sub(3);
-                [rotational, translational, absorber - own, mixed + own]
-            }
-            _ => [rotational, translational, absorber, mixed],
-        };
-        Ok(Candidate::counts(&counts.map(Some)))
-    }
-
-    fn tolerance(&self, _case: &UnevenCase) -> Tolerance {
-        Tolerance::exact()
-    }
-
-    fn component(&self, _case: &UnevenCase, index: usize) -> String {
-        format!("number of {} modes", Kind::ALL[index].name())
-    }
+fn cases() -> BoxedStrategy<UnevenCase> {
+    arb_uneven_case().boxed()
 }
+
+fn reference(case: &UnevenCase) -> Result<Reference, Undecided> {
+    let modes = modal::of(&case.system)?;
+    Ok(Reference::counts(&census(&case.system, &modes)))
+}
+
+fn candidate(case: &UnevenCase, form: Form<Mutant>) -> Result<Candidate, Undecided> {
+    let [rotational, translational, absorber, mixed] = counted(&case.system, Form::Printed);
+    let counts = match form {
+        Form::Mutant(Mutant::MixedLikeMistuning) => {
+            [0, 0, absorber, mixed + rotational + translational]
+        }
+        Form::Mutant(Mutant::AbsorberModesNeedEvenSpacing) => {
+            let own = 2 * case.system.groups()[case.group].len().saturating_sub(3);
+            [rotational, translational, absorber - own, mixed + own]
+        }
+        _ => [rotational, translational, absorber, mixed],
+    };
+    Ok(Candidate::counts(&counts.map(Some)))
+}
+
+fn tolerance(_case: &UnevenCase) -> Tolerance {
+    Tolerance::exact()
+}
+
+fn component(_case: &UnevenCase, index: usize) -> String {
+    format!("number of {} modes", Kind::ALL[index].name())
+}
+
+/// The catalogue entry.
+pub static CLAIM: Numeric<UnevenCase, Mutant> = Numeric {
+    meta: &META,
+    cases,
+    counterexample: || None,
+    reference,
+    candidate,
+    declared: None,
+    tolerance,
+    case_budget: None,
+    exact: None,
+    component: Some(component),
+};
 
 #[cfg(test)]
 mod tests {

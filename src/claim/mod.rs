@@ -7,6 +7,14 @@
 //! [`Mutation`]). The signature keeps them apart: the reference never sees
 //! the form, so it cannot share the formula under test.
 //!
+//! A numerical claim is a value, [`Numeric`]: its metadata and the
+//! functions of its check as fields, its declared mutations an enum written
+//! with [`mutations!`](crate::mutations) (so that its candidate names each
+//! by variant); a claim checked only exactly is an [`exact::ExactOnly`].
+//! The [`Check`] trait behind both is there for a claim that carries a
+//! parameter (s3-mode-types' detector, which the planted-slip tests vary)
+//! and for the framework's own tests.
+//!
 //! The [`runner::run`] function draws cases from the claim's proptest strategy with
 //! a seeded runner, appends the claim's stored counterexample, and turns the
 //! comparisons into a [`ClaimReport`] with a [`Verdict`] and the outcome of
@@ -398,8 +406,9 @@ pub trait Check: Sync {
     }
 
     /// The exact (symbolic) check, if the claim has one. It depends on
-    /// neither seed nor case count, so implementations compute it once
-    /// (see [`exact::once`]).
+    /// neither seed nor case count, so it is computed once ([`Numeric`]
+    /// keeps it through [`Exact::report`]; a hand-written implementation
+    /// through [`exact::once`]).
     fn exact(&self) -> Option<exact::ExactReport> {
         None
     }
@@ -439,8 +448,8 @@ pub struct Numeric<C: 'static, M: 'static> {
     /// Where cases come from (a named `arb_*` strategy).
     pub cases: fn() -> proptest::strategy::BoxedStrategy<C>,
     /// A stored case on which the printed form fails (see
-    /// [`Check::counterexample`]).
-    pub counterexample: Option<fn() -> C>,
+    /// [`Check::counterexample`]); `|| None` for none.
+    pub counterexample: fn() -> Option<C>,
     /// The independent computation.
     pub reference: fn(&C) -> Result<Reference, Undecided>,
     /// The formula under test in the given form.
@@ -506,7 +515,7 @@ where
         (self.cases)()
     }
     fn counterexample(&self) -> Option<C> {
-        self.counterexample.map(|f| f())
+        (self.counterexample)()
     }
     fn reference(&self, case: &C) -> Result<Reference, Undecided> {
         (self.reference)(case)
