@@ -894,3 +894,46 @@ fn the_relative_equilibrium_costs_linear_time_per_step() {
     let forces = cpva::system::linear::rest_forces(&system, &q0);
     assert!(forces.iter().all(|f| f.abs() <= 1e-6), "{residual:e}");
 }
+
+#[test]
+fn weighted_net_loads_sum_each_substructure_by_its_weight_and_refuse_bad_weights() {
+    use cpva::system::Substructures;
+    let loads = Substructures {
+        n: 3,
+        radius: 0.5,
+        p: vec![0.4, 1.0, -0.3],
+        q: vec![0.0, 0.2, 0.5],
+        s: vec![0.1, -0.6, 0.2],
+        t: vec![0.0, 0.3, -0.1],
+    };
+    // all ones: the identical rotor, bit for bit
+    let ones = loads.net_loads_weighted(0.3, &[1.0; 3]).unwrap();
+    let plain = loads.net_loads(0.3).unwrap();
+    assert_eq!(ones.fx.interleaved(), plain.fx.interleaved());
+    // one substructure alone (the others weighted 0) against the rotor with
+    // all three: the three single sums add up to the whole
+    let single = |k: usize| {
+        let mut w = [0.0; 3];
+        w[k] = 1.0;
+        loads.net_loads_weighted(0.3, &w).unwrap().fy.interleaved()
+    };
+    let total = plain.fy.interleaved();
+    for (i, t) in total.iter().enumerate() {
+        let sum = single(0)[i] + single(1)[i] + single(2)[i];
+        assert!((sum - t).abs() < 1e-12, "component {i}: {sum} vs {t}");
+    }
+    // substructure 1 doubled is the identical rotor plus substructure 1
+    let doubled = loads.net_loads_weighted(0.3, &[2.0, 1.0, 1.0]).unwrap();
+    for (i, d) in doubled.fy.interleaved().iter().enumerate() {
+        assert!((d - total[i] - single(0)[i]).abs() < 1e-12);
+    }
+    let e = loads.net_loads_weighted(0.3, &[1.0; 2]).unwrap_err();
+    assert!(
+        e.contains("weights") && e.contains("one per substructure"),
+        "{e}"
+    );
+    let e = loads
+        .net_loads_weighted(0.3, &[1.0, f64::NAN, 1.0])
+        .unwrap_err();
+    assert!(e.contains("weights[1]") && e.contains("finite"), "{e}");
+}

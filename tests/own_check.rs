@@ -1,127 +1,74 @@
-//! A worked example of a claim of one's own: a rotor whose substructures
-//! are *not* quite identical. Substructure 1 carries `1 + delta` times the
-//! common load. The tuned rotor has no net force outside the orders
-//! `jN +- 1` (j >= 0), so there the mistuned rotor feels only the excess of
-//! substructure 1, which sits at psi_1 = 0: `delta R_1(t)` along e1, of
-//! amplitude `|delta| sqrt(P_n^2 + Q_n^2)` at order n.
+//! A claim of one's own, as the book's "Checking your own rotor" writes it:
+//! substructure 1 carries `1 + delta` times the common load. Outside the
+//! orders `jN +- 1` the identical substructures' forces cancel, so there the
+//! rotor feels only substructure 1's excess: `|delta| sqrt(P_n^2 + Q_n^2)`.
 
 use cpva::claim::*;
-use cpva::numeric::{AngleTable, Spectrum};
-use cpva::system::Substructures;
 use cpva::system::strategy::{LoadCase, arb_load_case};
 use proptest::prelude::*;
-use serde::Serialize;
-use std::f64::consts::TAU;
 
-/// Loads, and how far substructure 1 is off.
-#[derive(Clone, Debug, Serialize)]
-pub struct MistunedCase {
-    base: LoadCase,
-    delta: f64,
+// ANCHOR: claim
+cpva::mutations! { enum Slip { Ignored = "ignored": "the identical rotor's: no force off jN +- 1" } }
+
+static META: Meta = Meta::beyond(
+    "x-one-heavy-substructure",
+    "one heavier substructure leaks every order",
+    "extends Eq. (4)",
+    r"|F_{x,n}| = |\delta| \sqrt{P_n^2 + Q_n^2},\ n \ne jN \pm 1",
+    "Eq. (1) summed directly, substructure 1's loads times 1 + delta",
+    "|delta| times the amplitude of substructure 1's radial load",
+    Slip::LIST,
+);
+
+type Case = (LoadCase, f64);
+
+fn reference((c, delta): &Case) -> Result<Reference, Undecided> {
+    let mut weights = vec![1.0; c.loads.n as usize];
+    weights[0] += delta;
+    let fx = c.loads.net_loads_weighted(c.theta, &weights)?.fx;
+    let values = (0..=fx.max_order()).map(|n| fx.amplitude(n)).collect();
+    let scale = c.loads.force_scale() * (1.0 + delta.abs());
+    Ok(Reference { values, scale })
 }
 
-/// The claim.
-pub struct OneMistunedSubstructure;
-
-static META: Meta = Meta {
-    id: "x-one-mistuned-substructure",
-    title: "one mistuned substructure leaks every order",
-    source: Source {
-        equation: "Eq. (4)",
-        section: "beyond §2",
-    },
-    statement: r"|F_{x,n}| = |\delta|\sqrt{P_n^2 + Q_n^2} \text{ for } n \ne jN \pm 1",
-    printed: r"\text{(not in the paper)}",
-    correction: None,
-    reference: "direct sum over the substructures, substructure 1 scaled by 1 + delta",
-    candidate: "|delta| times the amplitude of substructure 1's radial load",
-    mutations: &[Mutation {
-        id: "mistuning-ignored",
-        description: "the tuned result: no force outside jN +- 1",
-    }],
-};
-
-impl Check for OneMistunedSubstructure {
-    type Case = MistunedCase;
-    type Mutant = &'static str;
-
-    fn meta(&self) -> &Meta {
-        &META
-    }
-
-    fn cases(&self) -> BoxedStrategy<MistunedCase> {
-        (arb_load_case(), -0.2f64..0.2)
-            .prop_map(|(base, delta)| MistunedCase { base, delta })
-            .boxed()
-    }
-
-    fn reference(&self, c: &MistunedCase) -> Result<Reference, Undecided> {
-        let l = &c.base.loads;
-        let m = l.samples_needed();
-        let mut fx = vec![0.0; m];
-        for (s, f) in fx.iter_mut().enumerate() {
-            let theta = c.base.theta + TAU * s as f64 / m as f64;
-            for k in 1..=l.n {
-                let (r1, r2) = l.load(theta + l.psi(k));
-                let weight = if k == 1 { 1.0 + c.delta } else { 1.0 };
-                *f += weight * Substructures::reaction_vector(r1, r2, l.psi(k)).x;
-            }
-        }
-        let table = AngleTable::new(m as u64);
-        let spectrum =
-            Spectrum::project(&fx, c.base.theta, l.truncation() + 1, &table).map_err(Undecided)?;
-        Ok(Reference {
-            values: (0..=spectrum.max_order())
-                .map(|n| spectrum.amplitude(n))
-                .collect(),
-            scale: l.force_scale() * (1.0 + c.delta.abs()),
-        })
-    }
-
-    fn candidate(
-        &self,
-        c: &MistunedCase,
-        form: Form<&'static str>,
-    ) -> Result<Candidate, Undecided> {
-        let l = &c.base.loads;
-        let big_n = l.n as usize;
-        let values = (0..=l.truncation() + 1)
-            .map(|n| {
-                let tuned_order = (n + 1) % big_n == 0 || (n >= 1 && (n - 1) % big_n == 0);
-                if tuned_order {
-                    return None; // the claim says nothing there
-                }
-                let (p, q, _, _) = l.coefficients(n as i64);
-                Some(match form {
-                    Form::Mutant(_) => 0.0,
-                    _ => c.delta.abs() * p.hypot(q),
-                })
-            })
-            .collect();
-        Ok(Candidate {
-            values,
-            scale: l.force_scale(),
-        })
-    }
-
-    fn tolerance(&self, c: &MistunedCase) -> Tolerance {
-        let l = &c.base.loads;
-        Tolerance::roundoff(8 * (l.truncation() + 1) + 2 * l.samples_needed() + l.n as usize)
-    }
+fn candidate((c, delta): &Case, form: Form<Slip>) -> Result<Candidate, Undecided> {
+    let (n, scale) = (c.loads.n as usize, c.loads.force_scale());
+    let d = delta.abs() * f64::from(form != Form::Mutant(Slip::Ignored));
+    let off = |i: usize| !(i + 1).is_multiple_of(n) && (i == 0 || !(i - 1).is_multiple_of(n));
+    let pq = |i: usize| c.loads.coefficients(i as i64);
+    let orders = 0..=c.loads.truncation() + 1;
+    let values = Vec::from_iter(orders.map(|i| off(i).then(|| d * pq(i).0.hypot(pq(i).1))));
+    Ok(Candidate { values, scale })
 }
 
+static CLAIM: Numeric<Case, Slip> = Numeric::new(
+    &META,
+    || (arb_load_case(), -0.2..0.2).boxed(),
+    reference,
+    candidate,
+    |(c, _)| Tolerance::roundoff(8 * c.loads.truncation() + 2 * c.loads.samples_needed() + 16),
+);
+// ANCHOR_END: claim
+
+// ANCHOR: test
 #[test]
-fn one_mistuned_substructure_leaks_every_order() {
-    let report = Claim::run(&OneMistunedSubstructure, &RunConfig::new(1, 32));
-    assert_eq!(
-        report.verdict,
-        Verdict::HoldsNumerically,
-        "{:?}",
-        report.counterexample
-    );
+fn one_heavy_substructure_leaks_every_order() {
+    let report = CLAIM.run(&RunConfig::new(1, 32));
+    assert_eq!(report.verdict, Verdict::HoldsNumerically, "{report:?}");
     assert!(
         report.ok(),
-        "the negative control must be rejected: {:?}",
+        "the slip must be rejected: {:?}",
         report.controls
     );
+}
+// ANCHOR_END: test
+
+#[test]
+fn the_worked_example_is_at_most_forty_lines() {
+    let text = include_str!("own_check.rs");
+    // the claim between its anchors (the book shows that part)
+    let start = text.find("// ANCHOR: claim").expect("start anchor");
+    let end = text.find("// ANCHOR_END: claim").expect("end anchor");
+    let lines = text[start..end].lines().count() - 1;
+    assert!(lines <= 40, "the worked example is {lines} lines");
 }

@@ -287,6 +287,36 @@ pub struct Meta {
     pub mutations: &'static [Mutation],
 }
 
+impl Meta {
+    /// The metadata of a claim beyond the paper (a user's own rotor): no
+    /// printed form, no correction; `extends` names the equation it builds
+    /// on, `Eq. (4)`.
+    pub const fn beyond(
+        id: &'static str,
+        title: &'static str,
+        extends: &'static str,
+        statement: &'static str,
+        reference: &'static str,
+        candidate: &'static str,
+        mutations: &'static [Mutation],
+    ) -> Meta {
+        Meta {
+            id,
+            title,
+            source: Source {
+                equation: extends,
+                section: "beyond the paper",
+            },
+            statement,
+            printed: r"\text{(not in the paper)}",
+            correction: None,
+            reference,
+            candidate,
+            mutations,
+        }
+    }
+}
+
 /// Why a case could not be decided.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Undecided(pub String);
@@ -465,6 +495,37 @@ pub struct Numeric<C: 'static, M: 'static> {
     pub exact: Option<Exact>,
     /// A name for a component of a case's quantities, for reports.
     pub component: Option<fn(&C, usize) -> String>,
+}
+
+impl<C, M> Numeric<C, M> {
+    /// A claim with no stored counterexample, no correction's declaration,
+    /// no case budget, no exact check and components named by index: the
+    /// rest by struct update, `Numeric { case_budget: Some(4), ..Numeric::new(...) }`.
+    pub const fn new(
+        meta: &'static Meta,
+        cases: fn() -> proptest::strategy::BoxedStrategy<C>,
+        reference: fn(&C) -> Result<Reference, Undecided>,
+        candidate: fn(&C, Form<M>) -> Result<Candidate, Undecided>,
+        tolerance: fn(&C) -> Tolerance,
+    ) -> Self {
+        Numeric {
+            meta,
+            cases,
+            counterexample: none::<C>,
+            reference,
+            candidate,
+            declared: None,
+            tolerance,
+            case_budget: None,
+            exact: None,
+            component: None,
+        }
+    }
+}
+
+/// No stored counterexample.
+fn none<C>() -> Option<C> {
+    None
 }
 
 /// What a correction declares on a case ([`Numeric::declared`]).

@@ -213,7 +213,30 @@ impl Substructures {
     /// orders `0..=I+1`. Every angle `i (theta_m + psi_k)` is reduced in
     /// integers on the grid of `M N` points.
     pub fn net_loads(&self, theta0: f64) -> Result<NetLoads, String> {
+        self.net_loads_weighted(theta0, &vec![1.0; self.n as usize])
+    }
+
+    /// [`Substructures::net_loads`] of a rotor whose substructures are not
+    /// all alike in amplitude: substructure `k` carries `weights[k - 1]`
+    /// times the common loads of Eq. (2) (one blade more heavily loaded
+    /// than the others, `1 + delta`). The direct sum of Eq. (1), weighted;
+    /// every weight finite, one per substructure.
+    pub fn net_loads_weighted(&self, theta0: f64, weights: &[f64]) -> Result<NetLoads, String> {
         self.validate().map_err(|e| e.to_string())?;
+        if weights.len() != self.n as usize {
+            return Err(format!(
+                "weights: {} given for N = {} substructures (one per substructure)",
+                weights.len(),
+                self.n
+            ));
+        }
+        if let Some(k) = weights.iter().position(|w| !w.is_finite()) {
+            return Err(format!(
+                "weights[{k}] (substructure {}): must be a finite number, got {}",
+                k + 1,
+                weights[k]
+            ));
+        }
         let n = u64::from(self.n);
         let m = self.samples_needed() as u64;
         let table = AngleTable::new(m * n);
@@ -241,7 +264,8 @@ impl Substructures {
                 }
                 let (cp, sp) = table.cos_sin(i128::from(u64::from(k - 1) * m));
                 let psi = sp.atan2(cp);
-                let force = Self::reaction_vector(r1, r2, psi);
+                let w = weights[(k - 1) as usize];
+                let force = Self::reaction_vector(w * r1, w * r2, psi);
                 let arm = Vector2::new(cp, sp) * self.radius;
                 let s = sample as usize;
                 fx[s] += force.x;
