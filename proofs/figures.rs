@@ -110,7 +110,7 @@ fn net(l: &Substructures) -> Result<NetLoads, String> {
 fn force_spectrum() -> Result<Figure, String> {
     let loads = four_bladed();
     let direct = net(&loads)?;
-    let printed = super::s2_eq04_net_force_x::spectrum(&loads, Form::Printed);
+    let printed = super::s2::eq04::spectrum(&loads, Form::Printed);
     let max = direct.fx.max_order();
     Ok(Figure {
         name: "force-spectrum",
@@ -285,7 +285,7 @@ fn single_group() -> Result<Figure, String> {
                 roles: vec![role],
             };
             // a coupled resonance of the other whirl has no steady state
-            if let Ok(share) = crate::proofs::s3_single_group::measured(&case)
+            if let Ok(share) = crate::proofs::s3::single_group::measured(&case)
                 && share > 0.0
             {
                 points.push((ratio.log10(), share.log10()));
@@ -318,7 +318,7 @@ fn single_group() -> Result<Figure, String> {
 /// threshold `eps jN = 8 (1 - delta)` past which `B_j` falls below the
 /// locked level (s4-compromise-tuning).
 fn compromise() -> Result<Figure, String> {
-    use crate::proofs::s4_compromise_tuning::CompromiseCase;
+    use crate::proofs::s4::compromise_tuning::CompromiseCase;
     let delta = 0.3;
     let mut curves: [Vec<(f64, f64)>; 3] = Default::default();
     let mut asymptote = Vec::new();

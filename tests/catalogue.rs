@@ -223,7 +223,7 @@ fn the_same_seed_gives_the_same_report() {
 #[test]
 fn the_cyclic_sum_erratum_fails_exactly_at_n_1_i_1() {
     use cpva::claim::{Check, Form, compare};
-    use cpva::proofs::s2_cyclic_sums::{CLAIM, CyclicCase};
+    use cpva::proofs::s2::cyclic_sums::{CLAIM, CyclicCase};
     let fails = |c: &CyclicCase| {
         let reference = CLAIM.reference(c).unwrap();
         let printed = CLAIM.candidate(c, Form::Printed).unwrap();
@@ -248,7 +248,7 @@ fn eq18_at_a_shared_order_holds_exactly_where_sin_2_beta_is_not_zero() {
     use std::collections::HashMap;
     use std::f64::consts::PI;
     for n in [1, 2] {
-        let dets = proofs::s3_eq18_shared_orders::determinants(n);
+        let dets = proofs::s3::eq18_shared_orders::determinants(n);
         assert!(!dets.is_empty(), "N = {n} has shared orders");
         for d in &dets {
             let at = |beta: f64| {

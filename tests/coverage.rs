@@ -173,13 +173,17 @@ fn the_readme_counts_what_the_map_says() {
 }
 
 /// The catalogue's module headers list what their folders hold: every
-/// file under `proofs/` is named in `proofs/mod.rs`'s contents, every file
-/// under `proofs/beyond/` in `proofs/beyond/mod.rs`'s (as a link), and
-/// nothing is named there that is not a file.
+/// file and section folder under `proofs/` is named in `proofs/mod.rs`'s
+/// contents, every file of a section's folder (`s2/`, `s3/`, `s4/`,
+/// `beyond/`) in its `mod.rs` (as a link), and nothing is named there that
+/// is not a file.
 #[test]
 fn the_catalogue_headers_list_their_files() {
     for (folder, header, link) in [
         ("proofs", include_str!("../proofs/mod.rs"), false),
+        ("proofs/s2", include_str!("../proofs/s2/mod.rs"), true),
+        ("proofs/s3", include_str!("../proofs/s3/mod.rs"), true),
+        ("proofs/s4", include_str!("../proofs/s4/mod.rs"), true),
         (
             "proofs/beyond",
             include_str!("../proofs/beyond/mod.rs"),
@@ -194,7 +198,12 @@ fn the_catalogue_headers_list_their_files() {
         let mut files: Vec<String> = std::fs::read_dir(folder)
             .unwrap()
             .filter_map(|e| {
-                let name = e.unwrap().file_name().into_string().unwrap();
+                let e = e.unwrap();
+                let name = e.file_name().into_string().unwrap();
+                // a section's folder counts as one of its parent's modules
+                if e.file_type().unwrap().is_dir() {
+                    return Some(name);
+                }
                 name.strip_suffix(".rs")
                     .filter(|m| *m != "mod")
                     .map(str::to_string)

@@ -5,9 +5,7 @@
 use cpva::algebra::series::Regime;
 use cpva::claim::exact::ExactReport;
 use cpva::claim::{Check, ControlVerdict, Form, Verdict, exact_verdict};
-use cpva::proofs::{
-    s2_eq04_net_force_x as eq04, s2_eq05_net_force_y as eq05, s2_eq07_net_torque as eq07,
-};
+use cpva::proofs::{s2::eq04, s2::eq05, s2::eq07};
 use cpva::system::exact::general::{General, RangeRule, cross_check};
 use cpva::system::exact::loads::Net;
 
@@ -100,7 +98,7 @@ fn a_declared_difference_that_leaves_out_the_steady_half_at_n_1_fails_the_claim(
         Ok(d)
     }
     let meta = Check::meta(&eq04::CLAIM);
-    let g = cpva::proofs::s2_common::general_check(
+    let g = cpva::proofs::s2::common::general_check(
         meta,
         Net::Fx,
         eq04::general,
@@ -187,10 +185,7 @@ fn a_regime_too_wide_to_decide_is_an_error_not_a_verdict() {
 
 use cpva::algebra::balance::Balance;
 use cpva::claim::Claim;
-use cpva::proofs::{
-    s3_eq17_harmonic_substitution as eq17, s3_eq18_translation_amplitudes as eq18,
-    s3_eq22_23_rotation as eq22_23,
-};
+use cpva::proofs::{s3::eq17, s3::eq18, s3::eq22_23_rotation as eq22_23};
 use cpva::system::exact::general::absorber_substituted;
 
 fn general_of(claim: &dyn Claim) -> ExactReport {
@@ -282,7 +277,7 @@ fn the_section_3_cross_check_rejects_a_form_that_differs_from_its_concrete_twin(
     use cpva::algebra::Poly;
     use cpva::algebra::balance::{Wave, j_symbol};
     use cpva::algebra::series::big_n;
-    use cpva::proofs::s3_general::{BalanceCheck, Part, general_balance_check};
+    use cpva::proofs::s3::general::{BalanceCheck, Part, general_balance_check};
     use cpva::system::exact::absorber::{amp, int, l_plus_r, n2, omega2, sin_tb};
     // Eq. (23) cross-multiplied, with its order off by one in the general
     // form only (jN + 1 in place of jN)

@@ -746,11 +746,11 @@ fn the_modal_claims_default_cases_reach_the_special_values() {
         ),
         (
             "s3-mode-types",
-            draw_cases(&proofs::s3_mode_types::CLAIM, &config),
+            draw_cases(&proofs::s3::mode_types::CLAIM, &config),
         ),
         (
             "s3-classical-modes",
-            draw_cases(&proofs::s3_classical_agreement::MODES, &config),
+            draw_cases(&proofs::s3::classical_agreement::MODES, &config),
         ),
     ];
     for (id, cases) in &claims {

@@ -90,13 +90,13 @@ fn assert_fails<C: Check + 'static>(planted: &Planted<C>, what: &str) {
 fn the_wrapper_alone_leaves_every_erratum_an_erratum() {
     let cfg = config();
     for r in [
-        Claim::run(&unplanted(&proofs::s2_eq04_net_force_x::CLAIM), &cfg),
-        Claim::run(&unplanted(&proofs::s2_cyclic_sums::CLAIM), &cfg),
-        Claim::run(&unplanted(&proofs::s3_eq16_absorber_equation::CLAIM), &cfg),
-        Claim::run(&unplanted(&proofs::s2_force_sentences::PHASE), &cfg),
-        Claim::run(&unplanted(&proofs::s2_eq03_expansion::CLAIM), &cfg),
+        Claim::run(&unplanted(&proofs::s2::eq04::CLAIM), &cfg),
+        Claim::run(&unplanted(&proofs::s2::cyclic_sums::CLAIM), &cfg),
+        Claim::run(&unplanted(&proofs::s3::eq16::CLAIM), &cfg),
+        Claim::run(&unplanted(&proofs::s2::force_sentences::PHASE), &cfg),
+        Claim::run(&unplanted(&proofs::s2::eq03::CLAIM), &cfg),
         Claim::run(
-            &unplanted(&proofs::s2_force_sentences::EQUAL_AMPLITUDES),
+            &unplanted(&proofs::s2::force_sentences::EQUAL_AMPLITUDES),
             &cfg,
         ),
     ] {
@@ -108,7 +108,7 @@ fn the_wrapper_alone_leaves_every_erratum_an_erratum() {
 /// Eq. (4) with its `jN - 1` terms placed at order `jN` in the printed
 /// branch only: the slip of the issue that found the gap.
 fn eq04_printed_at_order_jn(case: &cpva::system::strategy::LoadCase, _: Candidate) -> Candidate {
-    use proofs::s2_common::{ForceForm, closed_form_spectrum};
+    use proofs::s2::common::{ForceForm, closed_form_spectrum};
     let l = &case.loads;
     let settings = ForceForm {
         minus_shift: 0,
@@ -124,9 +124,9 @@ fn eq04_printed_at_order_jn(case: &cpva::system::strategy::LoadCase, _: Candidat
 }
 
 fn eq04_exact_at_order_jn() -> ExactReport {
-    use proofs::s2_eq04_net_force_x as eq04;
+    use proofs::s2::eq04;
     fn planted(n: u64, form: Form<eq04::Mutant>) -> Trig {
-        use proofs::s2_common::ForceForm;
+        use proofs::s2::common::ForceForm;
         if form != Form::Printed {
             return eq04::symbolic(n, form);
         }
@@ -134,7 +134,7 @@ fn eq04_exact_at_order_jn() -> ExactReport {
             minus_shift: 0,
             ..ForceForm::printed(n as u32)
         };
-        proofs::s2_common::closed_form(
+        proofs::s2::common::closed_form(
             n,
             eq04::truncation(n),
             settings,
@@ -142,7 +142,7 @@ fn eq04_exact_at_order_jn() -> ExactReport {
             |(p, q, s, t)| (&p + &t, &q - &s),
         )
     }
-    proofs::s2_common::exact_closed_form(
+    proofs::s2::common::exact_closed_form(
         Check::meta(&eq04::CLAIM),
         cpva::system::exact::loads::Net::Fx,
         planted,
@@ -154,7 +154,7 @@ fn eq04_exact_at_order_jn() -> ExactReport {
 fn eq04_with_the_printed_minus_branch_at_order_jn_fails_numerically_and_exactly() {
     assert_fails(
         &Planted {
-            inner: &proofs::s2_eq04_net_force_x::CLAIM,
+            inner: &proofs::s2::eq04::CLAIM,
             slip: eq04_printed_at_order_jn,
             exact: None,
         },
@@ -165,7 +165,7 @@ fn eq04_with_the_printed_minus_branch_at_order_jn_fails_numerically_and_exactly(
     assert_eq!(exact_verdict(&exact, true), Verdict::Fails);
     assert_fails(
         &Planted {
-            inner: &proofs::s2_eq04_net_force_x::CLAIM,
+            inner: &proofs::s2::eq04::CLAIM,
             slip: |_, c| c,
             exact: Some(eq04_exact_at_order_jn),
         },
@@ -178,7 +178,7 @@ fn the_cyclic_sum_sentence_with_a_sine_sum_of_n_fails() {
     // the third sentence read as giving N for both sums at i = jN
     assert_fails(
         &Planted {
-            inner: &proofs::s2_cyclic_sums::CLAIM,
+            inner: &proofs::s2::cyclic_sums::CLAIM,
             slip: |case, mut c| {
                 if case.i != 1 && case.i.rem_euclid(case.n as i64) == 0 {
                     c.values[1] = Some(case.n as f64);
@@ -195,7 +195,7 @@ fn the_cyclic_sum_sentence_with_a_sine_sum_of_n_fails() {
 fn eq16_with_the_printed_coriolis_terms_halved_fails() {
     assert_fails(
         &Planted {
-            inner: &proofs::s3_eq16_absorber_equation::CLAIM,
+            inner: &proofs::s3::eq16::CLAIM,
             slip: |_, mut c| {
                 for k in [4, 5] {
                     c.values[k] = c.values[k].map(|v| v / 2.0);
@@ -214,7 +214,7 @@ fn a_printed_form_repaired_in_place_fails() {
     // form then agrees with the truth, which is not what the paper prints
     assert_fails(
         &Planted {
-            inner: &proofs::s2_force_sentences::PHASE,
+            inner: &proofs::s2::force_sentences::PHASE,
             slip: |_, mut c| {
                 for v in c.values.iter_mut().flatten() {
                     *v = -*v;
@@ -228,7 +228,7 @@ fn a_printed_form_repaired_in_place_fails() {
     // Eq. (3) with the steady P_0 of N = 1 put back into the printed line
     assert_fails(
         &Planted {
-            inner: &proofs::s2_eq03_expansion::CLAIM,
+            inner: &proofs::s2::eq03::CLAIM,
             slip: |case, mut c| {
                 if case.loads.n == 1 {
                     let last = c.values.len() - 1;
@@ -245,9 +245,9 @@ fn a_printed_form_repaired_in_place_fails() {
     // equal amplitudes with the shared orders left out of the printed form
     assert_fails(
         &Planted {
-            inner: &proofs::s2_force_sentences::EQUAL_AMPLITUDES,
+            inner: &proofs::s2::force_sentences::EQUAL_AMPLITUDES,
             slip: |case, mut c| {
-                use proofs::s2_common::{Branch, branch};
+                use proofs::s2::common::{Branch, branch};
                 for (k, v) in c.values.iter_mut().enumerate() {
                     if branch(k + 1, case.loads.n, 0) == Branch::Both {
                         *v = None;
@@ -280,7 +280,7 @@ fn assert_detector_slip_fails(claim: &dyn Claim, what: &str) {
 #[test]
 fn the_standard_detector_leaves_the_mode_types_holding() {
     use cpva::modal::classify::Detector;
-    use proofs::s3_mode_types::ModeTypes;
+    use proofs::s3::mode_types::ModeTypes;
     static STANDARD: ModeTypes = ModeTypes::with_detector(Detector::STANDARD);
     let r = STANDARD.run(&config());
     assert_eq!(r.verdict, Verdict::HoldsNumerically, "{:?}", r.undecided);
@@ -292,7 +292,7 @@ fn the_standard_detector_leaves_the_mode_types_holding() {
 #[test]
 fn mode_types_with_the_joint_rank_replaced_by_the_sum_fail() {
     use cpva::modal::classify::Detector;
-    use proofs::s3_mode_types::ModeTypes;
+    use proofs::s3::mode_types::ModeTypes;
     static SLIPPED: ModeTypes = ModeTypes::with_detector(Detector {
         joint_rank: false,
         ..Detector::STANDARD
@@ -305,7 +305,7 @@ fn mode_types_with_the_joint_rank_replaced_by_the_sum_fail() {
 #[test]
 fn mode_types_with_the_absent_threshold_raised_a_millionfold_fail() {
     use cpva::modal::classify::Detector;
-    use proofs::s3_mode_types::ModeTypes;
+    use proofs::s3::mode_types::ModeTypes;
     static SLIPPED: ModeTypes = ModeTypes::with_detector(Detector {
         absent_factor: 1e6,
         ..Detector::STANDARD
@@ -318,19 +318,19 @@ fn mode_types_with_the_absent_threshold_raised_a_millionfold_fail() {
 struct ScaledCoupling(f64);
 
 impl Check for ScaledCoupling {
-    type Case = proofs::s4_compromise_tuning::CompromiseCase;
-    type Mutant = proofs::s4_compromise_tuning::Mutant;
+    type Case = proofs::s4::compromise_tuning::CompromiseCase;
+    type Mutant = proofs::s4::compromise_tuning::Mutant;
     fn meta(&self) -> &Meta {
-        Check::meta(&proofs::s4_compromise_tuning::CLAIM)
+        Check::meta(&proofs::s4::compromise_tuning::CLAIM)
     }
     fn cases(&self) -> BoxedStrategy<Self::Case> {
-        proofs::s4_compromise_tuning::CLAIM.cases()
+        proofs::s4::compromise_tuning::CLAIM.cases()
     }
     fn counterexample(&self) -> Option<Self::Case> {
-        proofs::s4_compromise_tuning::CLAIM.counterexample()
+        proofs::s4::compromise_tuning::CLAIM.counterexample()
     }
     fn reference(&self, case: &Self::Case) -> Result<Reference, Undecided> {
-        proofs::s4_compromise_tuning::CLAIM.reference(case)
+        proofs::s4::compromise_tuning::CLAIM.reference(case)
     }
     fn candidate(
         &self,
@@ -338,16 +338,16 @@ impl Check for ScaledCoupling {
         form: Form<Self::Mutant>,
     ) -> Result<Candidate, Undecided> {
         if form == Form::Printed {
-            return proofs::s4_compromise_tuning::CLAIM.candidate(case, form);
+            return proofs::s4::compromise_tuning::CLAIM.candidate(case, form);
         }
         let t = case.coupling(form).map(|t| self.0 * t);
-        Ok(proofs::s4_compromise_tuning::law_candidate(t, form))
+        Ok(proofs::s4::compromise_tuning::law_candidate(t, form))
     }
     fn declared(&self, case: &Self::Case) -> Result<Declared<f64>, Undecided> {
-        proofs::s4_compromise_tuning::CLAIM.declared(case)
+        proofs::s4::compromise_tuning::CLAIM.declared(case)
     }
     fn tolerance(&self, case: &Self::Case) -> Tolerance {
-        proofs::s4_compromise_tuning::CLAIM.tolerance(case)
+        proofs::s4::compromise_tuning::CLAIM.tolerance(case)
     }
 }
 
@@ -412,8 +412,8 @@ impl<C: Check + 'static> Check for ReachesNothing<C> {
 #[test]
 fn the_excitation_claims_fail_on_a_forcing_that_reaches_nothing() {
     let claims: [Box<dyn Claim>; 2] = [
-        Box::new(ReachesNothing(&proofs::s3_mode_excitation::CLAIM)),
-        Box::new(ReachesNothing(&proofs::s3_whirl_excitation::CLAIM)),
+        Box::new(ReachesNothing(&proofs::s3::mode_excitation::CLAIM)),
+        Box::new(ReachesNothing(&proofs::s3::whirl_excitation::CLAIM)),
     ];
     for claim in &claims {
         assert_detector_slip_fails(claim.as_ref(), "a reference of zeros");

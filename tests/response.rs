@@ -488,7 +488,7 @@ fn the_classical_modes_claim_decides_every_layout_it_draws() {
     // drawn one is decided, with as many rotational modes as distinct
     // group orders (groups at one order share one: x-mode-counts)
     use cpva::claim::Check;
-    use cpva::proofs::s3_classical_agreement::MODES;
+    use cpva::proofs::s3::classical_agreement::MODES;
     use proptest::strategy::ValueTree;
     let mut runner = proptest::test_runner::TestRunner::deterministic();
     let mut decided = 0;
@@ -517,7 +517,7 @@ fn the_compromise_coupling_terms_follow_their_large_order_law() {
 
 fn compromise_at(delta: f64) {
     use cpva::claim::Form;
-    use cpva::proofs::s4_compromise_tuning::CompromiseCase;
+    use cpva::proofs::s4::compromise_tuning::CompromiseCase;
     let gap = |jn: u32| {
         let case = CompromiseCase::example(jn, 1, delta, 0.02).unwrap();
         let eps = case.mass_fraction() * f64::from(jn);
@@ -600,7 +600,7 @@ fn a_single_group_sometimes_leaves_more_than_the_locked_rotor() {
     // s3-single-group's prose: where the loads drive mostly the other whirl
     // and the group raises it, R_1 > 1; such cases are among those drawn
     use cpva::claim::Check;
-    use cpva::proofs::s3_single_group::CLAIM;
+    use cpva::proofs::s3::single_group::CLAIM;
     use proptest::strategy::ValueTree;
     let mut runner = proptest::test_runner::TestRunner::deterministic();
     let mut above = 0;
@@ -619,7 +619,7 @@ fn without_an_order_one_load_the_printed_translation_orders_hold() {
     // order-1 coefficients leave the rotor still at order 1, and the
     // printed family (j >= 1) then holds and is declared to
     use cpva::claim::{Check, Declared, Form};
-    use cpva::proofs::s3_translation_orders::CLAIM;
+    use cpva::proofs::s3::translation_orders::CLAIM;
     use cpva::response::strategy::{Role, TuningCase};
     let mut case = TuningCase::example(4, 1, &[(Role::Minus, 4), (Role::Plus, 4)]).unwrap();
     let subs = case.system.substructures.as_mut().unwrap();
@@ -917,15 +917,15 @@ fn the_tuning_claims_default_cases_reach_the_special_values() {
     let claims = [
         (
             "s3-translation-tuning",
-            draw_cases(&proofs::s3_translation_tuning::CLAIM, &config),
+            draw_cases(&proofs::s3::translation_tuning::CLAIM, &config),
         ),
         (
             "s3-rotation-tuning",
-            draw_cases(&proofs::s3_rotation_tuning::CLAIM, &config),
+            draw_cases(&proofs::s3::rotation_tuning::CLAIM, &config),
         ),
         (
             "s4-three-groups",
-            draw_cases(&proofs::s4_three_groups::CLAIM, &config),
+            draw_cases(&proofs::s4::three_groups::CLAIM, &config),
         ),
     ];
     for (id, cases) in &claims {

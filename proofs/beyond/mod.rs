@@ -10,7 +10,7 @@
 //!   a layout of balanced groups has (claim x-mode-counts).
 //! - [`mode_purity`]: the modes of a layout with one group mistuned depart
 //!   from the three types linearly in the mistuning (claim x-mode-purity).
-//! - [`uneven_spacing`]: a balanced group spaced unevenly keeps the three
+//! - [`uneven_types`]: a balanced group spaced unevenly keeps the three
 //!   types and their counts exactly, at any spacing error (claim
 //!   x-uneven-types).
 //! - [`offset_modes`]: one absorber off its place unbalances the layout;
@@ -59,4 +59,4 @@ pub mod offset_modes;
 pub mod order_one;
 pub mod rotational_orders;
 pub mod time_domain;
-pub mod uneven_spacing;
+pub mod uneven_types;

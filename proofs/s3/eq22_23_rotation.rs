@@ -5,7 +5,7 @@
 //! (the oscillating parts of Eqs. (21a)-(21b), `j = 1, 2`), `x = y = 0`,
 //! substituted into Eq. (16) (corrected), for `N = 1..=6`.
 
-use super::s3_general::{BalanceCheck, Part, general_balance_check};
+use super::general::{BalanceCheck, Part, general_balance_check};
 use crate::algebra::Poly;
 use crate::algebra::Trig;
 use crate::algebra::balance::{Balance, Wave, j_symbol};

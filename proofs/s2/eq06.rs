@@ -7,7 +7,7 @@
 //! `-L sum_k R_2k`. The sign of the first line is checked against Eq. (1)
 //! by virtual work in `s2-r2-sign`.
 
-use super::s2_common::load_tolerance;
+use super::common::load_tolerance;
 use crate::algebra::derivation::Certificate;
 use crate::algebra::{Freq, Poly, Trig};
 use crate::claim::exact::{self, Derived, ExactReport};

@@ -4,8 +4,8 @@
 //! I = 11; the dimensions do not depend on N) and every term's dimension is
 //! computed from the symbols' definitions.
 
-use super::s2_common::ForceForm;
-use super::s2_common::closed_form;
+use super::common::ForceForm;
+use super::common::closed_form;
 use crate::algebra::{Freq, Poly, Trig};
 use crate::claim::exact::{self, EncodedEquation, ExactOnly, ExactReport};
 use crate::claim::*;

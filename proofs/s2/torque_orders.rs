@@ -5,7 +5,7 @@
 //! Candidate: zero at every order that is not a multiple of `N`; the
 //! statement says nothing about the multiples.
 
-use super::s2_common::{load_tolerance, net_loads};
+use super::common::{load_tolerance, net_loads};
 use crate::claim::*;
 use crate::system::strategy::{LoadCase, arb_load_case};
 use proptest::prelude::*;

@@ -42,11 +42,11 @@
 //! `|(omega + sigma Omega)^2 / (n^2 Omega^2 - omega^2)|`. What it does not check: modes inside a
 //! cluster of close eigenvalues.
 
-use super::beyond::mode_purity::standing_apart;
 use crate::claim::*;
 use crate::modal::classify::{Kind, absent_amplitude};
 use crate::modal::strategy::{arb_resolved_system, has_pair};
 use crate::modal::{self, C64};
+use crate::proofs::beyond::mode_purity::standing_apart;
 use crate::system::System;
 use crate::system::linear::S1;
 use proptest::prelude::*;

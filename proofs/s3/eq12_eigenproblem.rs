@@ -19,7 +19,7 @@
 //! assembly), and the entries of `A - A^T` and `B + B^T`. Cases: balanced
 //! layouts of the modal claims whose modes the solve gives.
 
-use super::s3_eq12_state_space::{MatrixSlip, matrices};
+use super::eq12::{MatrixSlip, matrices};
 use crate::claim::*;
 use crate::modal::{self, C64};
 use crate::system::System;

@@ -6,8 +6,8 @@
 //! onto each order. Candidate: the printed closed form: a constant
 //! `-N L S_0` and the orders `jN` only.
 
-use super::s2_common::{exact_closed_form, general_check, real_families, steady_family};
-use super::s2_common::{load_tolerance, net_loads, spectrum_component};
+use super::common::{exact_closed_form, general_check, real_families, steady_family};
+use super::common::{load_tolerance, net_loads, spectrum_component};
 use crate::algebra::series::{Regime, Series, big_n};
 use crate::algebra::{Poly, Trig};
 use crate::claim::exact::ExactReport;

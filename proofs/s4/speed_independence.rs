@@ -19,7 +19,7 @@
 //! span a tenth to five times the bearing critical speed, so the five
 //! speeds reach from 0.005 to 100 times it.
 
-use super::s4_common::{law, terms};
+use super::common::{law, terms};
 use crate::claim::*;
 use crate::response::strategy::{Amplitude, TuningCase, arb_tuning_case};
 use proptest::prelude::*;

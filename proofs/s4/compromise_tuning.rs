@@ -53,7 +53,7 @@
 //! held by a test (`tests/response.rs`), not by the claim, whose candidate
 //! is the exact law.
 
-use super::s4_common::{arb_one_group_rotor, law_check_conditioning, terms};
+use super::common::{arb_one_group_rotor, law_check_conditioning, terms};
 use crate::claim::*;
 use crate::response::{Harmonic, Plant};
 use crate::system::strategy::rotor_at_ratio;

@@ -18,8 +18,8 @@
 //! tenth to five times the bearing critical speed; cases within `1e-3` of
 //! a coupled resonance left out.
 
-use super::s4_common::{gap_conditioning, law, law_conditioning, terms, whirl_row};
 use crate::claim::*;
+use crate::proofs::s4::common::{gap_conditioning, law, law_conditioning, terms, whirl_row};
 use crate::response::{Harmonic, Plant};
 use crate::system::strategy::{arb_magnitude, rotor_at_ratio};
 use crate::system::{Group, System};

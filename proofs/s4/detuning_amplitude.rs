@@ -38,7 +38,7 @@
 //! within a thousandth of a coupled resonance left out (the ratio's
 //! conditioning).
 
-use super::s4_common::{TermSlip, groups, law_check_conditioning, slipped_terms, terms};
+use super::common::{TermSlip, groups, law_check_conditioning, slipped_terms, terms};
 use crate::claim::*;
 use crate::response::{Harmonic, Plant};
 use crate::system::System;

@@ -34,8 +34,8 @@
 //! floor), the torque's reaching the translation at `jN`, and the
 //! translation at order 1.
 
-use super::s4_common::whirl_row;
 use crate::claim::*;
+use crate::proofs::s4::common::whirl_row;
 use crate::response::Plant;
 use crate::response::strategy::{Role, TuningCase, arb_tuning_case};
 use proptest::prelude::*;

@@ -40,8 +40,8 @@
 //! critical speed, substructure coefficients over six decades; cases
 //! within `1e-3` of a coupled resonance left out.
 
-use super::s4_common::{law_conditioning, terms, whirl_row};
 use crate::claim::*;
+use crate::proofs::s4::common::{law_conditioning, terms, whirl_row};
 use crate::response::ResponseError;
 use crate::response::strategy::{Role, TuningCase};
 use crate::system::strategy::{arb_coefficient, arb_magnitude, rotor_at_ratio};

@@ -27,8 +27,8 @@
 //! the outer twin would lie below order 0.5 are not drawn. (The law's
 //! values are s4-detuning-amplitude's claim.)
 
-use super::s4_common::{arb_one_group_rotor, terms};
 use crate::claim::*;
+use crate::proofs::s4::common::{arb_one_group_rotor, terms};
 use crate::response::{Harmonic, Plant};
 use crate::system::System;
 use num_complex::Complex64 as C64;

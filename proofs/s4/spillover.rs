@@ -51,7 +51,7 @@
 //! cases within `1e-3` of a coupled resonance or `1e-6` of the locked
 //! level left out.
 
-use super::s4_common::{law, law_check_conditioning, terms};
+use super::common::{law, law_check_conditioning, terms};
 use crate::claim::*;
 use crate::response::{Harmonic, Plant};
 use crate::system::strategy::{arb_magnitude, rotor_at_ratio};

@@ -12,10 +12,10 @@
 //! steady `-S_0` survives too (the `jN - 1 = 0` term of the printed form
 //! gives only half of it).
 
-use super::s2_common::{
+use super::common::{
     ForceSlip, closed_form, closed_form_spectrum, exact_closed_form, force_settings,
 };
-use super::s2_common::{
+use super::common::{
     general_check, general_closed_form, load_tolerance, net_loads, real_families,
     spectrum_component, steady_family,
 };
@@ -224,7 +224,7 @@ pub fn general_declared(regime: Regime) -> Result<Series, String> {
 
 /// The assembly of a form (see [`force_settings`]): each of this claim's
 /// mutations is one of the shared slips.
-fn settings(n: u32, form: Form<Mutant>) -> (super::s2_common::ForceForm, f64, f64) {
+fn settings(n: u32, form: Form<Mutant>) -> (super::common::ForceForm, f64, f64) {
     let slip = match form {
         Form::Mutant(m) => Some(match m {
             Mutant::MinusBranchCosSign => ForceSlip::MinusSign,

@@ -10,7 +10,7 @@
 //! `N = 1` every order from 2 up is shared. Where Eq. (18) still follows at
 //! a shared order (for `sin 2 beta != 0`) is claim eq18-shared-orders.
 
-use super::s3_general::{BalanceCheck, Part, general_balance_check};
+use super::general::{BalanceCheck, Part, general_balance_check};
 use crate::algebra::Poly;
 use crate::algebra::Trig;
 use crate::algebra::balance::{Balance, Wave, j_symbol};

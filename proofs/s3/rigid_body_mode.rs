@@ -28,7 +28,7 @@
 //! not check: how the rigid-body response is then found (claims eq20,
 //! eq21 and s3-secular-in-time).
 
-use super::s3_eq13_modal_equations::{self as eq13, ForcedCase, solve_with_torque};
+use super::eq13::{self as eq13, ForcedCase, solve_with_torque};
 use crate::claim::*;
 use crate::modal::{self, C64};
 use crate::system::Linear;

@@ -9,7 +9,7 @@
 //! `P_0`, `S_0` terms are dropped in the last line "because the sums of
 //! `cos psi_k` and `sin psi_k` vanish": true for `N >= 2`, not for `N = 1`.
 
-use super::s2_common::load_tolerance;
+use super::common::load_tolerance;
 use crate::algebra::derivation::Certificate;
 use crate::algebra::{Freq, Poly, Trig, q};
 use crate::claim::exact::{self, Derived, ExactReport};

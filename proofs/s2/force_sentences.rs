@@ -8,7 +8,7 @@
 //! `Re(X e^{i n Omega t})`, "`F_x` is `phi` relative to `F_y`" means
 //! `X_x = e^{i phi} X_y`.
 
-use super::s2_common::{Branch, branch, load_tolerance, net_loads};
+use super::common::{Branch, branch, load_tolerance, net_loads};
 use crate::claim::*;
 use crate::system::NetLoads;
 use crate::system::strategy::{LoadCase, arb_load_case};

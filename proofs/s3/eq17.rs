@@ -15,7 +15,7 @@
 //! another equation. The corrected form, the identity with both factors,
 //! is checked in full.
 
-use super::s3_general::{BalanceCheck, Part, general_balance_check};
+use super::general::{BalanceCheck, Part, general_balance_check};
 use crate::algebra::Poly;
 use crate::algebra::Trig;
 use crate::algebra::balance::{Balance, Wave, j_symbol};
