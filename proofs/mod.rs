@@ -29,10 +29,9 @@
 //! - `coverage`: the coverage map of the whole paper (data in
 //!   `coverage.toml`), and `figures`, the book's figures.
 //!
-//! Four files still hold more than one claim where the claims share a
-//! sentence or an equation pair: `s2/force_sentences.rs` (three),
-//! `s3/eq22_23_rotation.rs`, `s3/classical_agreement.rs` and
-//! `s4/spillover.rs` (two each).
+//! A file holds one claim; what claims of a section share lives in a
+//! module of its own beside them (`common`, `general`, `classical`,
+//! `two_orders`), never in one of the claims.
 
 use crate::claim::Claim;
 
@@ -54,9 +53,9 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s2::eq03::CLAIM,
         &s2::eq04::CLAIM,
         &s2::eq05::CLAIM,
-        &s2::force_sentences::ORDERS,
-        &s2::force_sentences::EQUAL_AMPLITUDES,
-        &s2::force_sentences::PHASE,
+        &s2::force_orders::CLAIM,
+        &s2::equal_amplitudes::CLAIM,
+        &s2::force_phase::CLAIM,
         &s2::eq06::CLAIM,
         &s2::eq07::CLAIM,
         &s2::torque_orders::CLAIM,
@@ -88,12 +87,12 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s3::eq20::CLAIM,
         &s3::eq21::CLAIM,
         &s3::secular_in_time::CLAIM,
-        &s3::eq22_23_rotation::CLAIM_22,
-        &s3::eq22_23_rotation::CLAIM_23,
+        &s3::eq22::CLAIM,
+        &s3::eq23::CLAIM,
         &s3::rotation_tuning::CLAIM,
         &s3::near_tuning::CLAIM,
         &s3::classical_agreement::CLAIM,
-        &s3::classical_agreement::MODES,
+        &s3::classical_modes::CLAIM,
         &s3::dimensions::CLAIM,
         &s4::torque_coefficients::CLAIM,
         &s4::unity_tuning::CLAIM,
@@ -102,7 +101,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &s4::three_groups::CLAIM,
         &s4::compromise_tuning::CLAIM,
         &s4::spillover::CLAIM,
-        &s4::spillover::NO_INTERFERENCE,
+        &s4::no_interference::CLAIM,
         &s4::speed_independence::CLAIM,
         &beyond::conservation::CLAIM,
         &beyond::damping::CLAIM,

@@ -185,7 +185,7 @@ fn a_regime_too_wide_to_decide_is_an_error_not_a_verdict() {
 
 use cpva::algebra::balance::Balance;
 use cpva::claim::Claim;
-use cpva::proofs::{s3::eq17, s3::eq18, s3::eq22_23_rotation as eq22_23};
+use cpva::proofs::{s3::eq17, s3::eq18, s3::eq22, s3::eq23};
 use cpva::system::exact::general::absorber_substituted;
 
 fn general_of(claim: &dyn Claim) -> ExactReport {
@@ -209,7 +209,7 @@ fn eq18_holds_for_every_n_from_3_and_fails_at_1_and_2_as_declared() {
 
 #[test]
 fn eq22_and_eq23_hold_for_every_n_and_j() {
-    for claim in [&eq22_23::CLAIM_22 as &dyn Claim, &eq22_23::CLAIM_23] {
+    for claim in [&eq22::CLAIM as &dyn Claim, &eq23::CLAIM] {
         let g = general_of(claim);
         assert_eq!(g.error, None);
         assert_eq!(regimes(&g), ["N >= 1"]);
@@ -281,7 +281,7 @@ fn the_section_3_cross_check_rejects_a_form_that_differs_from_its_concrete_twin(
     use cpva::system::exact::absorber::{amp, int, l_plus_r, n2, omega2, sin_tb};
     // Eq. (23) cross-multiplied, with its order off by one in the general
     // form only (jN + 1 in place of jN)
-    fn shifted(r: Regime, _: Form<eq22_23::Mutant23>) -> Result<Vec<Option<Part>>, String> {
+    fn shifted(r: Regime, _: Form<eq23::Mutant>) -> Result<Vec<Option<Part>>, String> {
         let jn = &Poly::var(j_symbol()) * &Poly::var(big_n());
         let w2 = -&omega2();
         let waves = [
@@ -291,7 +291,7 @@ fn the_section_3_cross_check_rejects_a_form_that_differs_from_its_concrete_twin(
         .concat();
         Ok(vec![Some(Part::Identity(Balance::new(r, waves)))])
     }
-    fn concrete(n: i64, _: Form<eq22_23::Mutant23>) -> Vec<Option<cpva::algebra::Trig>> {
+    fn concrete(n: i64, _: Form<eq23::Mutant>) -> Vec<Option<cpva::algebra::Trig>> {
         let mut out = cpva::algebra::Trig::zero();
         for j in 1..=2 {
             let jn = j * n;
@@ -301,7 +301,7 @@ fn the_section_3_cross_check_rejects_a_form_that_differs_from_its_concrete_twin(
         }
         vec![Some(out)]
     }
-    let meta = eq22_23::CLAIM_23.meta;
+    let meta = eq23::CLAIM.meta;
     let g = general_balance_check(
         meta,
         "planted",

@@ -750,7 +750,7 @@ fn the_modal_claims_default_cases_reach_the_special_values() {
         ),
         (
             "s3-classical-modes",
-            draw_cases(&proofs::s3::classical_agreement::MODES, &config),
+            draw_cases(&proofs::s3::classical_modes::CLAIM, &config),
         ),
     ];
     for (id, cases) in &claims {

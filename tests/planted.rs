@@ -93,12 +93,9 @@ fn the_wrapper_alone_leaves_every_erratum_an_erratum() {
         Claim::run(&unplanted(&proofs::s2::eq04::CLAIM), &cfg),
         Claim::run(&unplanted(&proofs::s2::cyclic_sums::CLAIM), &cfg),
         Claim::run(&unplanted(&proofs::s3::eq16::CLAIM), &cfg),
-        Claim::run(&unplanted(&proofs::s2::force_sentences::PHASE), &cfg),
+        Claim::run(&unplanted(&proofs::s2::force_phase::CLAIM), &cfg),
         Claim::run(&unplanted(&proofs::s2::eq03::CLAIM), &cfg),
-        Claim::run(
-            &unplanted(&proofs::s2::force_sentences::EQUAL_AMPLITUDES),
-            &cfg,
-        ),
+        Claim::run(&unplanted(&proofs::s2::equal_amplitudes::CLAIM), &cfg),
     ] {
         assert_eq!(r.verdict, Verdict::Erratum, "{}", r.id);
         assert!(r.erratum.expect("erratum").difference_cases > 0);
@@ -214,7 +211,7 @@ fn a_printed_form_repaired_in_place_fails() {
     // form then agrees with the truth, which is not what the paper prints
     assert_fails(
         &Planted {
-            inner: &proofs::s2::force_sentences::PHASE,
+            inner: &proofs::s2::force_phase::CLAIM,
             slip: |_, mut c| {
                 for v in c.values.iter_mut().flatten() {
                     *v = -*v;
@@ -245,7 +242,7 @@ fn a_printed_form_repaired_in_place_fails() {
     // equal amplitudes with the shared orders left out of the printed form
     assert_fails(
         &Planted {
-            inner: &proofs::s2::force_sentences::EQUAL_AMPLITUDES,
+            inner: &proofs::s2::equal_amplitudes::CLAIM,
             slip: |case, mut c| {
                 use proofs::s2::common::{Branch, branch};
                 for (k, v) in c.values.iter_mut().enumerate() {

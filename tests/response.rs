@@ -488,7 +488,7 @@ fn the_classical_modes_claim_decides_every_layout_it_draws() {
     // drawn one is decided, with as many rotational modes as distinct
     // group orders (groups at one order share one: x-mode-counts)
     use cpva::claim::Check;
-    use cpva::proofs::s3::classical_agreement::MODES;
+    use cpva::proofs::s3::classical_modes::CLAIM as MODES;
     use proptest::strategy::ValueTree;
     let mut runner = proptest::test_runner::TestRunner::deterministic();
     let mut decided = 0;

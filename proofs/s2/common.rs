@@ -6,10 +6,11 @@
 //! exact check that Eqs. (4), (5) and (7) share (`exact_closed_form`).
 
 use crate::algebra::{Poly, Trig};
-use crate::claim::{Tolerance, Undecided};
+use crate::claim::{Form, Tolerance, Undecided};
 use crate::system::NetLoads;
 use crate::system::exact::loads::{Net, SymbolicCoefficients, coefficients, harmonic, net};
-use crate::system::strategy::LoadCase;
+use crate::system::strategy::{LoadCase, arb_load_case};
+use proptest::prelude::*;
 
 /// Round-off of a §2 load computation: a sum over `N` substructures of `I`
 /// harmonics whose arguments `i theta` reach `2 pi I`, then a projection
@@ -516,4 +517,22 @@ pub fn general_check<M: crate::claim::Mutations>(
     );
     report.close_general(crossed, UP_TO);
     report
+}
+
+/// The cases of the sentences after Eqs. (4)-(5): drawn loads.
+pub fn sentence_cases() -> BoxedStrategy<LoadCase> {
+    arb_load_case().boxed()
+}
+
+/// The range of the `+` branch of Eqs. (4)-(5) a form states: from `j = 1`
+/// as printed, from `j = 0` corrected (the sentences' correction).
+pub fn j_min_plus<M: PartialEq>(form: Form<M>) -> u64 {
+    if form == Form::Printed { 1 } else { 0 }
+}
+
+/// The amplitudes of `F_x` and `F_y` at each order, interleaved.
+pub fn amplitudes(net: &NetLoads) -> Vec<f64> {
+    (0..=net.fx.max_order())
+        .flat_map(|n| [net.fx.amplitude(n), net.fy.amplitude(n)])
+        .collect()
 }

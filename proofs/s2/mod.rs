@@ -30,7 +30,7 @@
 //! - [`eq03`]: Eq. (3), the product-to-sum expansion
 //! - [`eq04`]: Eq. (4), `F_x`
 //! - [`eq05`]: Eq. (5), `F_y`
-//! - [`force_sentences`]: the sentences after Eq. (5): the orders, equal amplitudes, the phase (three claims)
+//! - [`force_orders`], [`equal_amplitudes`], [`force_phase`]: the sentences after Eq. (5): the orders, equal amplitudes, the phase
 //! - [`eq06`]: Eq. (6), the torque expansion
 //! - [`eq07`]: Eq. (7), the net torque
 //! - [`torque_orders`]: the torque's orders
@@ -47,7 +47,9 @@ pub mod eq04;
 pub mod eq05;
 pub mod eq06;
 pub mod eq07;
-pub mod force_sentences;
+pub mod equal_amplitudes;
+pub mod force_orders;
+pub mod force_phase;
 pub mod r2_sign;
 pub mod spacing_sentence;
 pub mod torque_orders;

@@ -387,3 +387,28 @@ fn record_steps<M>(d: &mut Derivation, check: &BalanceCheck<M>, regimes: &[Regim
         }
     }
 }
+
+/// The harmonics of the rotational response the exact checks of Eqs.
+/// (22)-(23) substitute (`j = 1, 2`).
+pub const ROTATIONAL_HARMONICS: i64 = 2;
+
+/// The oscillating parts of Eqs. (21a)-(21b), `mu = sum_j E_j sin(jN Omega
+/// t)`, `s = sum_j H_j sin(jN Omega t)`, `x = y = 0`, substituted into Eq.
+/// (16) (corrected), at `N = n`: what eq22 and eq23 derive.
+pub fn rotational_substituted(n: i64) -> crate::algebra::Trig {
+    use crate::system::exact::absorber::{absorber_equation, rotational_response, substitute};
+    let (mu, s) = rotational_response(n, ROTATIONAL_HARMONICS);
+    substitute(&absorber_equation(), &[(r"\mu", mu), ("s", s)])
+}
+
+/// The arm `l_g + r_g` (or 1, the slip `no-arm` of eq22 and eq23) and
+/// `(jN)^2` for every `N`.
+pub fn arm_and_square(no_arm: bool) -> (crate::algebra::Poly, crate::algebra::Poly) {
+    use crate::algebra::Poly;
+    use crate::algebra::balance::j_symbol;
+    use crate::algebra::series::big_n;
+    use crate::system::exact::absorber::{int, l_plus_r};
+    let jn = &Poly::var(j_symbol()) * &Poly::var(big_n());
+    let arm = if no_arm { int(1) } else { l_plus_r() };
+    (arm, &jn * &jn)
+}

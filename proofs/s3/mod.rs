@@ -50,16 +50,19 @@
 //! - [`eq20`]: Eqs. (19)-(20), the rotational equations
 //! - [`eq21`]: Eq. (21), the steady drift
 //! - [`secular_in_time`]: Eq. (21) in time on the nonlinear model
-//! - [`eq22_23_rotation`]: Eqs. (22)-(23), the rotational responses substituted (two claims)
+//! - [`eq22`]: Eq. (22), the rotational responses substituted
+//! - [`eq23`]: Eq. (23), rotation against absorber amplitude
 //! - [`rotation_tuning`]: one group at `jN` removes the rotation
 //! - [`near_tuning`]: tuning close to `jN`
-//! - [`classical_agreement`]: the rotation against the purely rotational model (two claims)
+//! - [`classical_agreement`], [`classical_modes`]: the rotation and the rotational modes against the purely rotational model ([`classical`])
 //! - [`dimensions`]: dimensions of Eqs. (14)-(23)
 //! - [`general`]: what the checks for every `N` and `j` share
 
 pub mod absorber_phase;
 pub mod amplitudes_on_model;
+pub mod classical;
 pub mod classical_agreement;
+pub mod classical_modes;
 pub mod dimensions;
 pub mod eq08;
 pub mod eq10;
@@ -73,7 +76,8 @@ pub mod eq18;
 pub mod eq18_shared_orders;
 pub mod eq20;
 pub mod eq21;
-pub mod eq22_23_rotation;
+pub mod eq22;
+pub mod eq23;
 pub mod general;
 pub mod higher_harmonic;
 pub mod matrix_structure;

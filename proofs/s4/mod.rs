@@ -24,7 +24,9 @@
 //! - [`detuning_amplitude`]: the amplitudes off tuning
 //! - [`three_groups`]: three groups per harmonic
 //! - [`compromise_tuning`]: one group between `jN -+ 1`
-//! - [`spillover`]: spillover, and other groups (two claims)
+//! - [`spillover`]: spillover at another order
+//! - [`no_interference`]: a second group at the other order, and other groups beside
+//! - [`two_orders`]: the layouts both share
 //! - [`speed_independence`]: the speed
 //! - [`common`]: what the §4 claims share: the law's terms and their conditioning
 
@@ -32,8 +34,10 @@ pub mod common;
 pub mod compromise_tuning;
 pub mod detuning_amplitude;
 pub mod general_forces;
+pub mod no_interference;
 pub mod speed_independence;
 pub mod spillover;
 pub mod three_groups;
 pub mod torque_coefficients;
+pub mod two_orders;
 pub mod unity_tuning;
