@@ -230,3 +230,27 @@ fn the_catalogue_headers_list_their_files() {
         }
     }
 }
+
+/// The claim framework's files import one way: the evidence a run produces
+/// (`evidence.rs`, the exact report among it) imports none of the files that
+/// produce or judge it, the verdict logic only the evidence, and the runner
+/// not the exact checks, so that no import circle runs through them.
+#[test]
+fn the_claim_framework_imports_one_way() {
+    let file = |name: &str| std::fs::read_to_string(format!("src/claim/{name}.rs")).unwrap();
+    let imports = |text: &str, module: &str| {
+        text.contains(&format!("super::{module}::")) || text.contains(&format!("claim::{module}::"))
+    };
+    let evidence = file("evidence");
+    for module in ["exact", "runner", "verdict"] {
+        assert!(!imports(&evidence, module), "evidence.rs imports {module}");
+    }
+    let verdict = file("verdict");
+    for module in ["exact", "runner"] {
+        assert!(!imports(&verdict, module), "verdict.rs imports {module}");
+    }
+    assert!(
+        !imports(&file("runner"), "exact"),
+        "runner.rs imports exact"
+    );
+}

@@ -4,105 +4,10 @@
 //! passes on an instance when the difference is exactly zero; there is no
 //! tolerance.
 
+pub use super::evidence::{ExactReport, distinct_pairs};
 use super::{ControlReport, Form, Meta, Mutations};
 use crate::algebra::Trig;
 use crate::algebra::derivation::Derivation;
-use serde::Serialize;
-
-/// The evidence of an exact check.
-#[derive(Clone, Debug, Serialize)]
-pub struct ExactReport {
-    /// What was derived and compared.
-    pub description: String,
-    /// Instances judged.
-    pub instances: usize,
-    /// Instances on which the printed form differs from the derivation.
-    pub printed_failures: usize,
-    /// The first such instance, and the difference (LaTeX).
-    pub printed_counterexample: Option<String>,
-    /// Every instance on which the printed form differs, with the
-    /// difference (LaTeX), in order.
-    #[serde(skip)]
-    pub printed_differences: Vec<(String, String)>,
-    /// Instances on which the corrected form differs (zero when it holds).
-    pub corrected_failures: usize,
-    /// The first such instance.
-    pub corrected_counterexample: Option<String>,
-    /// Instances on which the printed form differs from the derivation
-    /// otherwise than the correction declares (zero when the declaration is
-    /// exact).
-    pub declared_failures: usize,
-    /// The first such instance, with what is left over.
-    pub declared_counterexample: Option<String>,
-    /// Mutations of the formula, each run on every instance.
-    pub controls: Vec<ControlReport>,
-    /// A sample derivation, step by step: of the instance `N = 4` where
-    /// there is one (small instances such as `N = 1` are degenerate), else
-    /// of the first.
-    pub derivation: Option<Derivation>,
-    /// The instance the derivation is of.
-    #[serde(skip)]
-    pub derivation_instance: Option<String>,
-    /// Every instance judged, with whether the printed form is identical
-    /// to the derivation there.
-    #[serde(skip)]
-    pub outcomes: Vec<(String, bool)>,
-    /// Why an instance could not be derived.
-    pub error: Option<String>,
-    /// The same check for every `N` (and every `j`): its instances are the
-    /// regimes of `N` (`N = 1`, ..., `N >= t`), its parts series with
-    /// symbolic indices, nothing truncated. Where present the claim's exact
-    /// verdict needs both to agree.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub general: Option<Box<ExactReport>>,
-    /// The pairs of declared mutations that differ on some instance (a
-    /// mutation that no check tells from another is no control of its own;
-    /// see [`crate::claim::ClaimReport::indistinct_controls`]).
-    #[serde(skip)]
-    pub distinct: Vec<(&'static str, &'static str)>,
-}
-
-/// The pairs `(i, j)`, `i < j`, of a claim's mutations for which `differs`
-/// holds, by id.
-pub fn distinct_pairs(
-    meta: &Meta,
-    differs: impl Fn(usize, usize) -> bool,
-) -> Vec<(&'static str, &'static str)> {
-    let m = meta.mutations;
-    let mut out = Vec::new();
-    for i in 0..m.len() {
-        for j in i + 1..m.len() {
-            if differs(i, j) {
-                out.push((m[i].id, m[j].id));
-            }
-        }
-    }
-    out
-}
-
-impl ExactReport {
-    /// A report with nothing judged yet.
-    pub fn empty(description: &str) -> Self {
-        ExactReport {
-            description: description.to_string(),
-            instances: 0,
-            printed_failures: 0,
-            printed_counterexample: None,
-            printed_differences: Vec::new(),
-            corrected_failures: 0,
-            corrected_counterexample: None,
-            declared_failures: 0,
-            declared_counterexample: None,
-            controls: Vec::new(),
-            derivation: None,
-            derivation_instance: None,
-            outcomes: Vec::new(),
-            error: None,
-            general: None,
-            distinct: Vec::new(),
-        }
-    }
-}
 
 /// What an exact check compares: a canonical expression (a trigonometric
 /// polynomial, or a series with symbolic indices whose comparison may be

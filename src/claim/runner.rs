@@ -260,7 +260,7 @@ pub fn run<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> ClaimReport {
 }
 
 /// The report of a claim checked only exactly.
-pub fn run_exact(meta: &Meta, exact: super::exact::ExactReport) -> ClaimReport {
+pub fn run_exact(meta: &Meta, exact: super::evidence::ExactReport) -> ClaimReport {
     finish(meta, None, Some(exact))
 }
 
@@ -384,13 +384,15 @@ fn numeric<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> NumericOutcome {
             }
         }
         let Some(base) = base_candidate else { continue };
-        for (i, j) in super::exact::distinct_pairs(meta, |i, j| match (&mutants[i], &mutants[j]) {
-            (Some((a, _)), Some((b, _))) => {
-                let bound = tolerance.bound(reference.scale.max(a.scale).max(b.scale));
-                changes_value(&reference, a, b, bound) || changes_value(&reference, b, a, bound)
-            }
-            _ => false,
-        }) {
+        for (i, j) in
+            super::evidence::distinct_pairs(meta, |i, j| match (&mutants[i], &mutants[j]) {
+                (Some((a, _)), Some((b, _))) => {
+                    let bound = tolerance.bound(reference.scale.max(a.scale).max(b.scale));
+                    changes_value(&reference, a, b, bound) || changes_value(&reference, b, a, bound)
+                }
+                _ => false,
+            })
+        {
             if !distinct.contains(&(i, j)) {
                 distinct.push((i, j));
             }
@@ -462,7 +464,7 @@ fn numeric<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> NumericOutcome {
 fn finish(
     meta: &Meta,
     numeric: Option<NumericOutcome>,
-    exact: Option<super::exact::ExactReport>,
+    exact: Option<super::evidence::ExactReport>,
 ) -> ClaimReport {
     let has_correction = meta.correction.is_some();
     let mut undecided = numeric.as_ref().and_then(|n| n.undecided.clone());
@@ -504,7 +506,7 @@ fn finish(
         }
     }
     let indistinct_controls: Vec<(&'static str, &'static str)> =
-        super::exact::distinct_pairs(meta, |_, _| true)
+        super::evidence::distinct_pairs(meta, |_, _| true)
             .into_iter()
             .filter(|pair| !distinct.contains(pair))
             .collect();

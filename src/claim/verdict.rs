@@ -3,7 +3,7 @@
 //! derive` both use it; `tests/framework.rs` holds it case by case.
 
 use super::Verdict;
-use super::exact::ExactReport;
+use super::evidence::ExactReport;
 
 /// The verdict of a numeric check from its tallies: undecided when some
 /// case could not be decided or none was judged; `fails` when the form the
