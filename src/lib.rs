@@ -7,10 +7,11 @@
 //! translation at harmonic `j`, and order `jN` cancels its rotation.
 //!
 //! The imports run one way (a module uses only those to its left):
-//! [`algebra`], [`numeric`] <- [`system`] <- [`response`] <- [`modal`],
-//! [`simulate`] <- [`proofs`]; [`algebra`], [`numeric`] <- [`claim`] <-
-//! [`proofs`]; [`report`] renders what all of these produce, and [`cli`]
-//! drives them.
+//! [`algebra`], [`numeric`] <- [`system`] <- [`modal`] and [`response`]
+//! side by side (the forcing they share, [`system::forcing`], below both)
+//! <- [`simulate`] (on the response) <- [`proofs`]; [`algebra`],
+//! [`numeric`] <- [`claim`] <- [`proofs`]; [`report`] renders what all of
+//! these produce, and [`cli`] drives them.
 //!
 //! - [`algebra`]: the exact algebra (rationals, polynomials, trigonometric
 //!   polynomials, dimensions, derivations, and Fourier series and harmonic

@@ -254,3 +254,26 @@ fn the_claim_framework_imports_one_way() {
         "runner.rs imports exact"
     );
 }
+
+/// The modes and the steady response stand side by side: no file of
+/// `src/modal` imports `crate::response` (the probe of the forced response
+/// lives in `response::probe`; the forcing they share in
+/// `system::forcing`), and `src/response` imports nothing of the modes.
+#[test]
+fn modal_and_response_import_neither_the_other() {
+    for (folder, other) in [
+        ("src/modal", "crate::response"),
+        ("src/response", "crate::modal"),
+    ] {
+        for entry in std::fs::read_dir(folder).unwrap() {
+            let path = entry.unwrap().path();
+            let text = std::fs::read_to_string(&path).unwrap();
+            let code: String = text
+                .lines()
+                .filter(|l| !l.trim_start().starts_with("//"))
+                .collect::<Vec<_>>()
+                .join("\n");
+            assert!(!code.contains(other), "{} uses {other}", path.display());
+        }
+    }
+}

@@ -51,9 +51,10 @@
 
 use crate::claim::*;
 use crate::modal::classify::Kind;
-use crate::modal::excite::{Probe, Surveyed, probe, survey};
+use crate::modal::excite::{Surveyed, order_between_modes, survey};
 use crate::modal::strategy::arb_resolved_system;
 use crate::modal::{self};
+use crate::response::probe::{Probe, probe};
 use crate::system::System;
 use proptest::prelude::*;
 
@@ -88,7 +89,7 @@ fn measure(system: &System) -> Result<(Vec<Surveyed>, Probe, f64), Undecided> {
         .map(|c| modes.separation(c))
         .fold(1.0, f64::max);
     let all = survey(system, &modes);
-    let probe = probe(system, &modes)?;
+    let probe = probe(system, order_between_modes(&modes))?;
     let only_absorber = |cluster: usize| {
         all.iter()
             .filter(|m| m.cluster == cluster)

@@ -52,9 +52,10 @@
 
 use crate::claim::*;
 use crate::modal::classify::Kind;
-use crate::modal::excite::{probe, survey};
+use crate::modal::excite::{order_between_modes, survey};
 use crate::modal::strategy::{arb_resolved_system, elliptical_layout, has_pair};
 use crate::modal::{self};
+use crate::response::probe::probe;
 use crate::system::System;
 use proptest::prelude::*;
 
@@ -107,7 +108,7 @@ fn measure(system: &System) -> Result<(Vec<Row>, [f64; 2], f64), Undecided> {
     let separation = (0..modes.clusters.len())
         .map(|c| modes.separation(c))
         .fold(1.0, f64::max);
-    let defect = probe(system, &modes)?.whirl_defect;
+    let defect = probe(system, order_between_modes(&modes))?.whirl_defect;
     let rows = survey(system, &modes)
         .into_iter()
         .filter(|m| m.isolated && m.kind != Kind::Mixed)

@@ -212,27 +212,7 @@ pub fn survey(system: &System, modes: &super::Modes) -> Vec<Surveyed> {
         .collect()
 }
 
-/// The steady response of the forced model (the direct solve of Eq. (8),
-/// [`crate::response::Plant`], which knows nothing of the modes) to unit
-/// loads at one order between the modes: what the modal sentences imply
-/// for the response, measured without the modes.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
-pub struct Probe {
-    /// The order: the midpoint of the widest gap between consecutive mode
-    /// frequencies `|Im lambda| / Omega` (well conditioned there).
-    pub order: f64,
-    /// The rotation's share of the rotor response to a unit `F_x`, and to a
-    /// unit `F_y` (the larger): `sqrt(J) |mu| / (sqrt(m_tot) |x, y| +
-    /// sqrt(J) |mu|)`.
-    pub in_plane_rotation: f64,
-    /// The translation's share of the rotor response to a unit torque.
-    pub torque_translation: f64,
-    /// The whirl defect `|x - tau i y| / (|x| + |y|)` of the response to the
-    /// circular force `F_x = tau i F_y`, for `tau = +1` and `tau = -1`.
-    pub whirl_defect: [f64; 2],
-}
-
-/// The order of [`Probe`]: the midpoint of the widest gap between
+/// The order of [`crate::response::probe::Probe`]: the midpoint of the widest gap between
 /// consecutive mode frequencies, in orders of `Omega`.
 pub fn order_between_modes(modes: &super::Modes) -> f64 {
     let mut w: Vec<f64> = modes
@@ -250,49 +230,6 @@ pub fn order_between_modes(modes: &super::Modes) -> f64 {
         }
     }
     best.1
-}
-
-/// The [`Probe`] of a layout at the order [`order_between_modes`].
-pub fn probe(system: &System, modes: &super::Modes) -> Result<Probe, String> {
-    use crate::response::{Harmonic, Plant};
-    let plant = Plant::of(system).map_err(|e| e.to_string())?;
-    let order = order_between_modes(modes);
-    let (m, j) = (system.total_mass().sqrt(), system.total_inertia().sqrt());
-    let solve = |fx: C64, fy: C64, torque: C64| {
-        plant
-            .steady(&Harmonic {
-                order,
-                fx,
-                fy,
-                torque,
-            })
-            .map(|s| s.rotor)
-            .map_err(|e| e.to_string())
-    };
-    let parts = |r: &[C64; 3]| {
-        let t = m * (r[0].norm_sqr() + r[1].norm_sqr()).sqrt();
-        let u = j * r[2].norm();
-        (t, u, (t + u).max(f64::MIN_POSITIVE))
-    };
-    let (one, zero, i) = (C64::new(1.0, 0.0), C64::new(0.0, 0.0), C64::new(0.0, 1.0));
-    let mut in_plane_rotation: f64 = 0.0;
-    for (fx, fy) in [(one, zero), (zero, one)] {
-        let (_, u, total) = parts(&solve(fx, fy, zero)?);
-        in_plane_rotation = in_plane_rotation.max(u / total);
-    }
-    let (t, _, total) = parts(&solve(zero, zero, one)?);
-    let mut whirl_defect = [0.0; 2];
-    for (k, tau) in [1.0, -1.0].into_iter().enumerate() {
-        let r = solve(i * tau, one, zero)?;
-        whirl_defect[k] =
-            (r[0] - i * tau * r[1]).norm() / (r[0].norm() + r[1].norm()).max(f64::MIN_POSITIVE);
-    }
-    Ok(Probe {
-        order,
-        in_plane_rotation,
-        torque_translation: t / total,
-        whirl_defect,
-    })
 }
 
 #[cfg(test)]

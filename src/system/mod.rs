@@ -20,6 +20,7 @@
 
 pub mod dynamics;
 pub mod exact;
+pub mod forcing;
 pub mod lagrangian;
 pub mod layout;
 pub mod linear;
