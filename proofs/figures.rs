@@ -20,34 +20,9 @@ pub fn all() -> Result<Vec<Figure>, String> {
 }
 
 fn compute_all() -> Result<Vec<Figure>, String> {
-    let workers = std::thread::available_parallelism()
-        .map_or(1, std::num::NonZeroUsize::get)
-        .min(FIGURES.len());
-    let next = std::sync::atomic::AtomicUsize::new(0);
-    let slots: Vec<std::sync::Mutex<Option<Result<Figure, String>>>> = FIGURES
-        .iter()
-        .map(|_| std::sync::Mutex::new(None))
-        .collect();
-    std::thread::scope(|scope| {
-        for _ in 0..workers {
-            scope.spawn(|| {
-                loop {
-                    let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                    let Some((_, figure)) = FIGURES.get(i) else {
-                        break;
-                    };
-                    *slots[i].lock().expect("figure slot") = Some(figure());
-                }
-            });
-        }
-    });
-    slots
+    let order: Vec<usize> = (0..FIGURES.len()).collect();
+    crate::claim::runner::parallel_map(FIGURES, &order, |(_, figure)| figure())
         .into_iter()
-        .map(|s| {
-            s.into_inner()
-                .expect("figure slot")
-                .expect("every figure was computed")
-        })
         .collect()
 }
 

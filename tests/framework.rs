@@ -932,3 +932,13 @@ fn a_declared_mutation_outside_the_claims_type_leaves_it_undecided() {
     let why = report.undecided.clone().unwrap_or_default();
     assert!(why.contains("tripled"), "{why}");
 }
+
+#[test]
+fn the_parallel_map_returns_every_result_in_the_items_order_whatever_the_order_run() {
+    let items: Vec<u64> = (0..37).collect();
+    let backwards: Vec<usize> = (0..items.len()).rev().collect();
+    let squares = cpva::claim::runner::parallel_map(&items, &backwards, |x| x * x);
+    assert_eq!(squares, items.iter().map(|x| x * x).collect::<Vec<_>>());
+    let none: Vec<u64> = cpva::claim::runner::parallel_map(&[] as &[u64], &[], |x| *x);
+    assert!(none.is_empty());
+}

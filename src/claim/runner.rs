@@ -611,25 +611,40 @@ pub fn run_all(
     config: &RunConfig,
     done: &(dyn Fn(&str) + Sync),
 ) -> Vec<ClaimReport> {
-    let workers = std::thread::available_parallelism()
-        .map_or(1, std::num::NonZeroUsize::get)
-        .min(claims.len())
-        .max(1);
     let mut order: Vec<usize> = (0..claims.len()).collect();
     order.sort_by_key(|&i| !claims[i].expensive());
+    parallel_map(claims, &order, |claim| {
+        let report = claim.run(config);
+        done(claim.meta().id);
+        report
+    })
+}
+
+/// `f` of every item, computed in parallel (one worker per core, each
+/// taking the next item in `order`, so that items put first start first)
+/// and returned in the items' own order; `order` is a permutation of the
+/// items' indices. The claims of `cpva verify` run through it, and the
+/// book's figures.
+pub fn parallel_map<T: Sync, R: Send>(
+    items: &[T],
+    order: &[usize],
+    f: impl Fn(&T) -> R + Sync,
+) -> Vec<R> {
+    let workers = std::thread::available_parallelism()
+        .map_or(1, std::num::NonZeroUsize::get)
+        .min(items.len())
+        .max(1);
     let next = std::sync::atomic::AtomicUsize::new(0);
-    let slots: Vec<std::sync::Mutex<Option<ClaimReport>>> =
-        claims.iter().map(|_| std::sync::Mutex::new(None)).collect();
+    let slots: Vec<std::sync::Mutex<Option<R>>> =
+        items.iter().map(|_| std::sync::Mutex::new(None)).collect();
     std::thread::scope(|scope| {
         for _ in 0..workers {
             scope.spawn(|| {
                 loop {
                     let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
                     let Some(&i) = order.get(k) else { break };
-                    let claim = claims[i];
-                    let report = claim.run(config);
-                    done(claim.meta().id);
-                    *slots[i].lock().expect("report slot") = Some(report);
+                    let out = f(&items[i]);
+                    *slots[i].lock().expect("result slot") = Some(out);
                 }
             });
         }
@@ -638,8 +653,8 @@ pub fn run_all(
         .into_iter()
         .map(|s| {
             s.into_inner()
-                .expect("report slot")
-                .expect("every claim was run")
+                .expect("result slot")
+                .expect("every item in the order was computed")
         })
         .collect()
 }
