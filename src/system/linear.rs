@@ -357,14 +357,21 @@ impl Linear {
         if !(smallest(lo) < 0.0 && smallest(hi) > 0.0) {
             return None;
         }
-        // a relative 1e-12 in the speed is 2e-12 in log s
-        while hi - lo > 2e-12 {
+        // a relative 1e-12 in the speed is 2e-12 in log s: 44 halvings of
+        // the bracket; a bracket that does not shrink is a slip, not a wait
+        for _ in 0..64 {
+            if hi - lo <= 2e-12 {
+                break;
+            }
             let mid = 0.5 * (lo + hi);
             if smallest(mid) > 0.0 {
                 hi = mid;
             } else {
                 lo = mid;
             }
+        }
+        if hi - lo > 2e-12 {
+            return None;
         }
         Some((-0.5 * hi).exp())
     }
