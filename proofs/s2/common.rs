@@ -402,25 +402,18 @@ pub fn general_check<M: crate::claim::Mutations>(
     declared: Option<GeneralDeclared>,
 ) -> crate::claim::exact::ExactReport {
     use crate::algebra::series::Regime;
-    use crate::claim::Form;
     use crate::system::exact::general::{General, RangeRule, theta};
     use crate::system::exact::loads::{coefficient, net};
     let general = General::new(which);
-    let mut forms = vec![Form::Printed];
-    if meta.correction.is_some() {
-        forms.push(Form::Corrected);
-    }
-    for m in 0..meta.mutations.len() {
-        match crate::claim::mutant::<M>(meta, m) {
-            Ok(m) => forms.push(Form::Mutant(m)),
-            Err(e) => {
-                return crate::claim::exact::ExactReport {
-                    error: Some(e),
-                    ..crate::claim::exact::ExactReport::empty(meta.id)
-                };
-            }
+    let forms = match crate::claim::forms::<M>(meta) {
+        Ok(forms) => forms,
+        Err(e) => {
+            return crate::claim::exact::ExactReport {
+                error: Some(e),
+                ..crate::claim::exact::ExactReport::empty(meta.id)
+            };
         }
-    }
+    };
     // the bound from which the rewrite and every comparison are decided:
     // the threshold of all the series compared, taken together
     let mut t = general.threshold;

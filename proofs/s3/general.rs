@@ -140,21 +140,15 @@ pub fn general_balance_check<M: Mutations>(
     what: &str,
     check: &BalanceCheck<M>,
 ) -> ExactReport {
-    let mut forms = vec![Form::Printed];
-    if meta.correction.is_some() {
-        forms.push(Form::Corrected);
-    }
-    for m in 0..meta.mutations.len() {
-        match crate::claim::mutant::<M>(meta, m) {
-            Ok(m) => forms.push(Form::Mutant(m)),
-            Err(e) => {
-                return ExactReport {
-                    error: Some(e),
-                    ..ExactReport::empty(what)
-                };
-            }
+    let forms = match crate::claim::forms::<M>(meta) {
+        Ok(forms) => forms,
+        Err(e) => {
+            return ExactReport {
+                error: Some(e),
+                ..ExactReport::empty(what)
+            };
         }
-    }
+    };
     // the bound from which every comparison is decided: the threshold of
     // everything compared, taken together
     let probe = Regime::AtLeast(1);

@@ -175,6 +175,7 @@ pub fn judge<I, E: Expression, M: Mutations>(
     };
     let mut report = ExactReport::empty(description);
     let mut seen_distinct: Vec<(&'static str, &'static str)> = Vec::new();
+    let kinds = super::mutants::<M>(meta);
     let mut affected = vec![0usize; meta.mutations.len()];
     let mut rejected = vec![0usize; meta.mutations.len()];
     let differs = |derived: &Derived<E>, cand: &[Option<E>]| -> Result<Option<String>, String> {
@@ -265,8 +266,8 @@ pub fn judge<I, E: Expression, M: Mutations>(
             let base = corrected.clone().unwrap_or(printed.clone());
             let mut mutants = Vec::new();
             let mut candidates = Vec::new();
-            for m in 0..meta.mutations.len() {
-                let cand = candidate(inst, Form::Mutant(super::mutant::<M>(meta, m)?))?;
+            for &kind in kinds.as_ref().map_err(Clone::clone)? {
+                let cand = candidate(inst, Form::Mutant(kind))?;
                 let changed = changes_where_stated(&cand, &base)?;
                 let fails = differs(&derived, &cand)?.is_some();
                 mutants.push((changed, fails));
@@ -505,10 +506,7 @@ pub fn judge_dimensions<M: Mutations>(
             }
         }
     }
-    let kinds: Result<Vec<M>, String> = (0..meta.mutations.len())
-        .map(|m| super::mutant(meta, m))
-        .collect();
-    let kinds = match kinds {
+    let kinds = match super::mutants::<M>(meta) {
         Ok(kinds) => kinds,
         Err(e) => {
             report.error = Some(e);

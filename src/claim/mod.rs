@@ -92,16 +92,33 @@ impl Mutations for &'static str {
     }
 }
 
-/// The mutation at `index` of the claim's list as the claim's own type,
-/// or why it is none of the type's.
-pub fn mutant<M: Mutations>(meta: &Meta, index: usize) -> Result<M, String> {
-    let id = meta.mutations[index].id;
-    M::from_id(id).ok_or_else(|| {
-        format!(
-            "the declared mutation `{id}` is none of the claim's mutation type {}",
-            std::any::type_name::<M>()
-        )
-    })
+/// Every declared mutation of the claim's list ([`Meta::mutations`]) as
+/// the claim's own type, in order, or why one is none of the type's (the
+/// macro that writes both makes them agree; a hand-written list may not).
+pub fn mutants<M: Mutations>(meta: &Meta) -> Result<Vec<M>, String> {
+    meta.mutations
+        .iter()
+        .map(|m| {
+            M::from_id(m.id).ok_or_else(|| {
+                format!(
+                    "the declared mutation `{}` is none of the claim's mutation type {}",
+                    m.id,
+                    std::any::type_name::<M>()
+                )
+            })
+        })
+        .collect()
+}
+
+/// The forms a check judges: printed, corrected where the claim has a
+/// correction, then each declared mutation ([`mutants`]).
+pub fn forms<M: Mutations>(meta: &Meta) -> Result<Vec<Form<M>>, String> {
+    let mut forms = vec![Form::Printed];
+    if meta.correction.is_some() {
+        forms.push(Form::Corrected);
+    }
+    forms.extend(mutants::<M>(meta)?.into_iter().map(Form::Mutant));
+    Ok(forms)
 }
 
 /// A claim's declared mutations: an enum with one variant per mutation,

@@ -274,11 +274,7 @@ fn numeric<C: Check + ?Sized>(claim: &C, config: &RunConfig) -> NumericOutcome {
         Form::Printed
     };
     let cases: Vec<(usize, C::Case)> = indexed_cases(claim, config);
-    // every declared mutation as the claim's own type (the macro that
-    // writes both makes them agree; a hand-written list may not)
-    let kinds: Result<Vec<C::Mutant>, String> = (0..meta.mutations.len())
-        .map(|m| super::mutant(meta, m))
-        .collect();
+    let kinds = super::mutants::<C::Mutant>(meta);
 
     let mut printed = FormTally::new();
     let mut corrected = FormTally::new();
