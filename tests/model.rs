@@ -726,6 +726,60 @@ fn dampers_take_energy_out() {
 }
 
 #[test]
+fn lagranges_equations_body_by_body_equal_the_whole_lagrangians_derivatives() {
+    use cpva::system::dynamics::{damping_forces, lagrange_parts};
+    use cpva::system::lagrangian::{HyperDual, hessian, lagrangian};
+    // an uneven layout with dampers, at a state where every coordinate and
+    // rate is non-zero
+    let text = UNEVEN.replace("[rotor]", "[rotor]\nbearing_damping = 150.0");
+    let system = System::from_toml(&text).unwrap();
+    let n = system.dof();
+    let q: Vec<f64> = (0..n)
+        .map(|k| 1e-3 * (1.0 + k as f64) * (-1f64).powi(k as i32))
+        .collect();
+    let qd: Vec<f64> = (0..n).map(|k| 0.3 - 0.07 * k as f64).collect();
+    let parts = lagrange_parts(&system, &q, &qd);
+    // the reference: the whole Lagrangian, entry by entry
+    let h = hessian(&system, &q, &qd);
+    let constant = |v: &[f64]| {
+        v.iter()
+            .map(|&x| HyperDual::constant(x))
+            .collect::<Vec<_>>()
+    };
+    let damping = damping_forces(&system, &constant(&q), &constant(&qd));
+    let close = |a: f64, b: f64, what: &str| {
+        let scale = a.abs().max(b.abs()).max(1.0);
+        assert!((a - b).abs() <= 1e-13 * scale, "{what}: {a} vs {b}");
+    };
+    for a in 0..n {
+        let seeded: Vec<HyperDual> = (0..n)
+            .map(|k| HyperDual {
+                b: if k == a { 1.0 } else { 0.0 },
+                ..HyperDual::constant(q[k])
+            })
+            .collect();
+        let l_q = lagrangian(&system, &seeded, &constant(&qd)).b;
+        close(parts.forces[a], l_q + damping[a].a, &format!("forces[{a}]"));
+        let velocity: f64 = (0..n).map(|b| h[(n + a, b)] * qd[b]).sum();
+        close(
+            parts.velocity_terms[a],
+            velocity,
+            &format!("velocity_terms[{a}]"),
+        );
+        for b in 0..n {
+            close(
+                parts.mass[(a, b)],
+                h[(n + a, n + b)],
+                &format!("mass[({a}, {b})]"),
+            );
+        }
+    }
+    // the absorbers meet through the rotor only: the mass matrix is an arrow
+    assert_eq!(parts.mass[(3, 4)], 0.0);
+    assert!(parts.mass[(0, 3)].abs() > 0.0 && parts.mass[(2, 4)].abs() > 0.0);
+}
+
+#[test]
 fn the_rest_hessian_is_the_q_block_of_the_full_hessian() {
     use cpva::system::lagrangian::{hessian, relative_equilibrium, rest_hessian};
     let system = System::from_toml(UNEVEN).unwrap();

@@ -8,22 +8,10 @@
 //! inertial energy and the angular momentum about the bearing centre;
 //! [`invariants`] computes both from positions and velocities directly.
 
-use super::lagrangian::{HyperDual, lagrangian};
+use super::lagrangian::HyperDual;
 use super::layout::System;
 use nalgebra::{DMatrix, DVector};
 use ode_solvers::dop853::Dop853;
-
-fn seeded(v: &[f64], i: Option<usize>, j: Option<usize>, offset: usize) -> Vec<HyperDual> {
-    v.iter()
-        .enumerate()
-        .map(|(k, &a)| HyperDual {
-            a,
-            b: if Some(offset + k) == i { 1.0 } else { 0.0 },
-            c: if Some(offset + k) == j { 1.0 } else { 0.0 },
-            d: 0.0,
-        })
-        .collect()
-}
 
 /// The generalized forces of the viscous dampers at `(q, q')`, from their
 /// physical definition: the bearing damper pushes against the rotor
@@ -73,49 +61,95 @@ impl LagrangeParts {
 }
 
 /// The parts of Lagrange's equations at `(q, q')`, by automatic
-/// differentiation of the Lagrangian.
+/// differentiation of the Lagrangian, body by body: the Lagrangian is the
+/// rotor's term, one term per absorber in `(x, y, mu, s_k)` and the
+/// bearing's, so each derivative is the sum of the terms' derivatives over
+/// the coordinates each term reads (the rotor's three, an absorber's four,
+/// the bearing's two). That takes a fixed number of evaluations of each
+/// term, a cost linear in the number of absorbers, where differentiating
+/// the whole Lagrangian entry by entry is cubic; the sums are taken in the
+/// order the whole Lagrangian adds its terms, so that both give the same
+/// numbers (a test in `tests/model.rs` holds them equal).
 pub fn lagrange_parts(system: &System, q: &[f64], qd: &[f64]) -> LagrangeParts {
+    use super::lagrangian::{Angles, absorber_kinetic_at, bearing_potential, rotor_kinetic};
     let n = system.dof();
-    let eval = |i: Option<usize>, j: Option<usize>| {
-        lagrangian(system, &seeded(q, i, j, 0), &seeded(qd, i, j, n))
+    let mut parts = LagrangeParts {
+        mass: DMatrix::zeros(n, n),
+        forces: DVector::zeros(n),
+        velocity_terms: DVector::zeros(n),
     };
-    let mut mass = DMatrix::zeros(n, n);
-    let mut forces = DVector::zeros(n);
-    let mut velocity_terms = DVector::zeros(n);
+    let (q3, qd3) = ([q[0], q[1], q[2]], [qd[0], qd[1], qd[2]]);
+    add_term(&mut parts, [0, 1, 2], q3, qd3, &|q, qd| {
+        rotor_kinetic(system, q, qd)
+    });
+    for k in 0..system.absorbers.len() {
+        let s = 3 + k;
+        let angles = Angles::at(system, k, q[2], q[s]);
+        add_term(
+            &mut parts,
+            [0, 1, 2, s],
+            [q[0], q[1], q[2], q[s]],
+            [qd[0], qd[1], qd[2], qd[s]],
+            &|q, qd| absorber_kinetic_at(system, k, &angles, *q, *qd),
+        );
+    }
+    add_term(&mut parts, [0, 1], [q[0], q[1]], [qd[0], qd[1]], &|q, _| {
+        -bearing_potential(system, q[0], q[1])
+    });
     let constant = |v: &[f64]| {
         v.iter()
             .map(|&x| HyperDual::constant(x))
             .collect::<Vec<_>>()
     };
     let damping = damping_forces(system, &constant(q), &constant(qd));
+    for (f, d) in parts.forces.iter_mut().zip(&damping) {
+        *f += d.a;
+    }
+    parts
+}
+
+/// One term of the Lagrangian, `term(q, q')` over the `M` coordinates
+/// `own` of the model (`q` and `qd` are its values there), added into the
+/// parts: `L_q`, `L_{q'q'}` and `L_{q'q} q'` over those coordinates.
+fn add_term<const M: usize>(
+    parts: &mut LagrangeParts,
+    own: [usize; M],
+    q: [f64; M],
+    qd: [f64; M],
+    term: &dyn Fn(&[HyperDual; M], &[HyperDual; M]) -> HyperDual,
+) {
+    // the values with infinitesimals e1 on coordinate `i` and e2 on `j`
+    // (`M + k` is the rate of coordinate `k`)
+    let seeded = |v: &[f64; M], i: Option<usize>, j: Option<usize>, offset: usize| {
+        std::array::from_fn::<HyperDual, M, _>(|k| HyperDual {
+            a: v[k],
+            b: if Some(offset + k) == i { 1.0 } else { 0.0 },
+            c: if Some(offset + k) == j { 1.0 } else { 0.0 },
+            d: 0.0,
+        })
+    };
+    let eval =
+        |i: Option<usize>, j: Option<usize>| term(&seeded(&q, i, j, 0), &seeded(&qd, i, j, M));
     // q with its second infinitesimal along q' itself: a derivative along
     // q'_a of it is the directional one, sum_b L_{q'_a q_b} q'_b, in one
     // evaluation instead of one per b
-    let along: Vec<HyperDual> = q
-        .iter()
-        .zip(qd)
-        .map(|(&a, &d)| HyperDual {
-            a,
-            b: 0.0,
-            c: d,
-            d: 0.0,
-        })
-        .collect();
-    for a in 0..n {
-        // L_q (first derivative along e1), and the dampers' forces
-        forces[a] = eval(Some(a), None).b + damping[a].a;
-        for b in a..n {
-            let v = eval(Some(n + a), Some(n + b)).d;
-            mass[(a, b)] = v;
-            mass[(b, a)] = v;
+    let along: [HyperDual; M] = std::array::from_fn(|k| HyperDual {
+        a: q[k],
+        b: 0.0,
+        c: qd[k],
+        d: 0.0,
+    });
+    for a in 0..M {
+        parts.forces[own[a]] += eval(Some(a), None).b;
+        for b in a..M {
+            let v = eval(Some(M + a), Some(M + b)).d;
+            parts.mass[(own[a], own[b])] += v;
+            if a != b {
+                parts.mass[(own[b], own[a])] += v;
+            }
         }
         // d/dt (L_q'_a) contains L_{q'_a q_b} q'_b
-        velocity_terms[a] = lagrangian(system, &along, &seeded(qd, Some(a), None, 0)).d;
-    }
-    LagrangeParts {
-        mass,
-        forces,
-        velocity_terms,
+        parts.velocity_terms[own[a]] += term(&along, &seeded(&qd, Some(a), None, 0)).d;
     }
 }
 

@@ -62,6 +62,13 @@ impl HyperDual {
         (self.chain(s, c, -s), self.chain(c, -s, -c))
     }
 
+    /// `(sin, cos)` from the sine and cosine of the value, computed
+    /// beforehand: `sin_cos_from(x.a.sin_cos())` is `sin_cos()`, for a
+    /// caller that takes several derivatives at one value.
+    pub fn sin_cos_from(self, (s, c): (f64, f64)) -> (Self, Self) {
+        (self.chain(s, c, -s), self.chain(c, -s, -c))
+    }
+
     /// `cos`.
     pub fn cos(self) -> Self {
         let (s, c) = self.a.sin_cos();
@@ -143,39 +150,117 @@ fn norm2(p: V2) -> HyperDual {
     p.0 * p.0 + p.1 * p.1
 }
 
-/// The Lagrangian `T - V` at coordinates `q` and velocities `qd`.
-pub fn lagrangian(system: &System, q: &[HyperDual], qd: &[HyperDual]) -> HyperDual {
+/// The rotor's kinetic energy: its centre's translation and its spin, from
+/// `q = (x, y, mu)` and `qd = (x', y', mu')` (further entries unread).
+pub fn rotor_kinetic(system: &System, q: &[HyperDual], qd: &[HyperDual]) -> HyperDual {
     let omega = HyperDual::constant(system.rotor.speed);
-    let (x, y, mu) = (q[0], q[1], q[2]);
+    let (x, y) = (q[0], q[1]);
     let (xd, yd, mud) = (qd[0], qd[1], qd[2]);
-    let centre = (x, y);
-    let centre_rate = (xd, yd);
-    // inertial velocity, written in the turning frame: w' + Omega z x w
-    let velocity = |w: V2, wd: V2| v_add(wd, v_scale(perp(w), omega));
     let r = &system.rotor;
-    let mut t = norm2(velocity(centre, centre_rate)) * (0.5 * r.mass)
-        + (omega + mud) * (omega + mud) * (0.5 * r.inertia);
-    let (sm, cm) = mu.sin_cos();
-    let turn = |p: V2| (cm * p.0 - sm * p.1, sm * p.0 + cm * p.1);
-    for (k, a) in system.absorbers.iter().enumerate() {
-        let (s, sd) = (q[3 + k], qd[3 + k]);
-        let beta = HyperDual::constant(a.angle);
-        let around = beta + s * (1.0 / a.path_radius);
-        let (sb, cb) = beta.sin_cos();
-        let (sa, ca) = around.sin_cos();
-        let pivot = (cb * a.pivot_radius, sb * a.pivot_radius);
-        let on_path = (ca * a.path_radius, sa * a.path_radius);
-        let u = v_add(pivot, on_path);
-        let along = (-sa, ca);
-        let w = v_add(centre, turn(u));
-        let wd = v_add(
-            v_add(centre_rate, v_scale(perp(turn(u)), mud)),
-            v_scale(turn(along), sd),
-        );
-        t = t + norm2(velocity(w, wd)) * (0.5 * a.mass);
+    norm2(inertial((x, y), (xd, yd), omega)) * (0.5 * r.mass)
+        + (omega + mud) * (omega + mud) * (0.5 * r.inertia)
+}
+
+/// The sines and cosines absorber `k`'s term takes at a configuration:
+/// of its place `beta` on the rotor, of the angle `beta + s / r` around
+/// its path's centre and of the rotor angle `mu`. Computed once for every
+/// derivative taken there ([`super::dynamics::lagrange_parts`] takes
+/// eighteen), they are most of the term's cost.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Angles {
+    beta: (f64, f64),
+    around: (f64, f64),
+    mu: (f64, f64),
+}
+
+impl Angles {
+    /// The angles of absorber `k` at rotor angle `mu` and arc `s`.
+    pub fn at(system: &System, k: usize, mu: f64, s: f64) -> Self {
+        let a = &system.absorbers[k];
+        Angles {
+            beta: a.angle.sin_cos(),
+            around: (a.angle + s * (1.0 / a.path_radius)).sin_cos(),
+            mu: mu.sin_cos(),
+        }
     }
-    let v = (x * x + y * y) * (0.5 * r.bearing_stiffness);
-    t - v
+}
+
+/// Absorber `k`'s kinetic energy, from the rotor's coordinates and its own
+/// arc: `q = (x, y, mu, s_k)`, `qd = (x', y', mu', s_k')`. An absorber's
+/// energy depends on no other absorber's coordinates: the Lagrangian is a
+/// sum of one such term per absorber, which
+/// [`super::dynamics::lagrange_parts`] differentiates body by body.
+pub fn absorber_kinetic(
+    system: &System,
+    k: usize,
+    q: [HyperDual; 4],
+    qd: [HyperDual; 4],
+) -> HyperDual {
+    let angles = Angles::at(system, k, q[2].a, q[3].a);
+    absorber_kinetic_at(system, k, &angles, q, qd)
+}
+
+/// [`absorber_kinetic`] with the sines and cosines of the configuration
+/// given (`angles` must be those of `q`'s values).
+pub fn absorber_kinetic_at(
+    system: &System,
+    k: usize,
+    angles: &Angles,
+    q: [HyperDual; 4],
+    qd: [HyperDual; 4],
+) -> HyperDual {
+    let omega = HyperDual::constant(system.rotor.speed);
+    let a = &system.absorbers[k];
+    let (x, y, mu, s) = (q[0], q[1], q[2], q[3]);
+    let (xd, yd, mud, sd) = (qd[0], qd[1], qd[2], qd[3]);
+    let (sm, cm) = mu.sin_cos_from(angles.mu);
+    let turn = |p: V2| (cm * p.0 - sm * p.1, sm * p.0 + cm * p.1);
+    let beta = HyperDual::constant(a.angle);
+    let around = beta + s * (1.0 / a.path_radius);
+    let (sb, cb) = beta.sin_cos_from(angles.beta);
+    let (sa, ca) = around.sin_cos_from(angles.around);
+    let pivot = (cb * a.pivot_radius, sb * a.pivot_radius);
+    let on_path = (ca * a.path_radius, sa * a.path_radius);
+    let u = v_add(pivot, on_path);
+    let along = (-sa, ca);
+    let w = v_add((x, y), turn(u));
+    let wd = v_add(
+        v_add((xd, yd), v_scale(perp(turn(u)), mud)),
+        v_scale(turn(along), sd),
+    );
+    norm2(inertial(w, wd, omega)) * (0.5 * a.mass)
+}
+
+/// The bearing's potential energy at the centre `(x, y)`.
+pub fn bearing_potential(system: &System, x: HyperDual, y: HyperDual) -> HyperDual {
+    (x * x + y * y) * (0.5 * system.rotor.bearing_stiffness)
+}
+
+/// Inertial velocity of a point `w` moving at `wd` in the turning frame,
+/// written in that frame: `w' + Omega z x w`.
+fn inertial(w: V2, wd: V2, omega: HyperDual) -> V2 {
+    v_add(wd, v_scale(perp(w), omega))
+}
+
+/// The coordinates absorber `k`'s term reads, `(x, y, mu, s_k)`, out of the
+/// model's `q`.
+pub fn absorber_coordinates<T: Copy>(v: &[T], k: usize) -> [T; 4] {
+    [v[0], v[1], v[2], v[3 + k]]
+}
+
+/// The Lagrangian `T - V` at coordinates `q` and velocities `qd`: the
+/// rotor's kinetic energy, each absorber's, less the bearing's potential.
+pub fn lagrangian(system: &System, q: &[HyperDual], qd: &[HyperDual]) -> HyperDual {
+    let mut t = rotor_kinetic(system, q, qd);
+    for k in 0..system.absorbers.len() {
+        t = t + absorber_kinetic(
+            system,
+            k,
+            absorber_coordinates(q, k),
+            absorber_coordinates(qd, k),
+        );
+    }
+    t - bearing_potential(system, q[0], q[1])
 }
 
 /// The Hessian of the Lagrangian in `z = (q, qd)` at `(q0, qd0)`.
