@@ -208,3 +208,70 @@ fn division_refuses_what_is_no_single_term_or_no_polynomial() {
     // division by zero
     assert_eq!(Trig::constant(a).divide_by_term(&Trig::zero()), None);
 }
+
+/// An integer of the sizes the exact rationals must handle: small, near the
+/// 64-bit edge (where the machine form overflows into the big one), and far
+/// past it.
+fn arb_integer() -> impl Strategy<Value = num_bigint::BigInt> {
+    use num_bigint::BigInt;
+    prop_oneof![
+        (-50i64..=50).prop_map(BigInt::from),
+        (-3i64..=3, 0u32..=2)
+            .prop_map(|(k, s)| BigInt::from(i64::MAX - 3 + k) * (1 - 2 * i64::from(s % 2))),
+        any::<i64>().prop_map(BigInt::from),
+        (any::<i64>(), any::<i64>()).prop_map(|(a, b)| BigInt::from(a) * BigInt::from(b) + 7),
+        Just(BigInt::from(i64::MIN)),
+    ]
+}
+
+fn arb_rational() -> impl Strategy<Value = num_rational::BigRational> {
+    use num_traits::Zero;
+    (arb_integer(), arb_integer())
+        .prop_filter("a denominator", |(_, d)| !d.is_zero())
+        .prop_map(|(n, d)| num_rational::BigRational::new(n, d))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2000))]
+
+    /// The rationals of the algebra (machine integers while they fit, big
+    /// ones beyond) give what arbitrary-precision rationals give, through
+    /// the 64-bit edge both ways, with one representation per number (so
+    /// that equal numbers are equal and hash alike) and the numeric order.
+    #[test]
+    fn exact_rationals_agree_with_arbitrary_precision(a in arb_rational(), b in arb_rational()) {
+        use cpva::algebra::Q;
+        use num_traits::{ToPrimitive, Zero};
+        use std::hash::{BuildHasher, BuildHasherDefault, DefaultHasher};
+        let (x, y) = (Q::from_big(a.clone()), Q::from_big(b.clone()));
+        let same = |q: &Q, r: &num_rational::BigRational| {
+            q.numer() == *r.numer() && q.denom() == *r.denom() && *q == Q::from_big(r.clone())
+        };
+        prop_assert!(same(&x, &a));
+        prop_assert!(same(&(&x + &y), &(&a + &b)));
+        prop_assert!(same(&(&x - &y), &(&a - &b)));
+        prop_assert!(same(&(&x * &y), &(&a * &b)));
+        prop_assert!(same(&-&x, &-&a));
+        if !b.is_zero() {
+            prop_assert!(same(&(&x / &y), &(&a / &b)));
+        }
+        prop_assert_eq!(x.cmp(&y), a.cmp(&b));
+        prop_assert_eq!(x.is_negative(), a < num_rational::BigRational::zero());
+        prop_assert_eq!(x.to_f64(), a.to_f64());
+        // the same number reached two ways is one value, with one hash
+        let back = &(&x + &y) - &y;
+        let hash = BuildHasherDefault::<DefaultHasher>::default();
+        prop_assert!(back == x && hash.hash_one(&back) == hash.hash_one(&x));
+    }
+}
+
+#[test]
+fn exact_rationals_print_in_lowest_terms() {
+    use cpva::algebra::{Cq, q};
+    assert_eq!(Cq::real(q(6, -4)).to_string(), "-3/2");
+    assert_eq!(
+        Cq::new(q(i64::MAX, 1) + q(1, 1), q(-2, 4)).to_string(),
+        "(9223372036854775808 - 1/2i)"
+    );
+    assert!((q(i64::MAX, 1) + q(1, 1) - q(1, 1)) == q(i64::MAX, 1));
+}

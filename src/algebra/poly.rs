@@ -4,7 +4,7 @@
 use super::number::Q;
 use super::number::{Cq, latex_q};
 use super::symbol::Sym;
-use num_traits::{One, Signed, Zero};
+use num_traits::{One, Zero};
 use std::collections::{BTreeMap, HashMap};
 use std::ops::{Add, Mul, Neg, Sub};
 
