@@ -1,373 +1,17 @@
-//! The figures of the book, computed from the same code the claims check:
-//! the directly summed loads of `cpva::system` against the printed closed
-//! forms. The report draws them (`cpva::report::plots`).
+//! The figures of the chapter beyond the paper: mode purity under spread
+//! orders, time histories on the nonlinear model, the damped limit, large
+//! swings, mistuning, imbalance and sampled imperfections.
 
-use crate::claim::Form;
+use super::four_bladed_3_5;
 use crate::claim::figure::{Figure, Frame, Layer, Mark, Scale};
-use crate::system::strategy::LoadCase;
-use crate::system::{NetLoads, Substructures};
 use std::f64::consts::TAU;
-
-/// Every figure, by name.
-///
-/// The figures are computed once per process, in parallel (one worker per
-/// core: three of them integrate the nonlinear model in time), and kept:
-/// they depend on nothing but the code, so a second call (a second book
-/// build in the same process) returns the same figures at once.
-pub fn all() -> Result<Vec<Figure>, String> {
-    static ONCE: std::sync::OnceLock<Result<Vec<Figure>, String>> = std::sync::OnceLock::new();
-    ONCE.get_or_init(compute_all).clone()
-}
-
-fn compute_all() -> Result<Vec<Figure>, String> {
-    let order: Vec<usize> = (0..FIGURES.len()).collect();
-    crate::claim::runner::parallel_map(FIGURES, &order, |(_, figure)| figure())
-        .into_iter()
-        .collect()
-}
-
-/// The figure a chapter names, computed alone (`None` for a name no
-/// figure has).
-pub fn named(name: &str) -> Option<Result<Figure, String>> {
-    FIGURES
-        .iter()
-        .find(|(n, _)| *n == name)
-        .map(|(_, figure)| figure())
-}
-
-/// The names of the figures, in the order [`all`] gives them.
-pub fn names() -> Vec<&'static str> {
-    FIGURES.iter().map(|(n, _)| *n).collect()
-}
-
-type Compute = fn() -> Result<Figure, String>;
-
-/// Every figure by the name a chapter asks for (`{{#plot NAME}}`), in the
-/// order of the chapters.
-const FIGURES: &[(&str, Compute)] = &[
-    ("force-spectrum", force_spectrum),
-    ("force-orbits", force_orbits),
-    ("tuning-sweep", tuning_sweep),
-    ("compromise", compromise),
-    ("single-group", single_group),
-    ("campbell", campbell),
-    ("mode-purity", mode_purity),
-    ("mode-phases", mode_phases),
-    ("time-history", time_history),
-    ("damped-limit", damped_limit),
-    ("large-amplitude", large_amplitude),
-    ("mistuning", mistuning),
-    ("imbalance", imbalance),
-    ("imperfections", imperfections),
-];
-
-/// Loads of a four-bladed rotor with every harmonic up to 14 present:
-/// `P_i = 1/i`, `T_i = 1/(2i)`, `Q_i = S_i = 0`.
-fn four_bladed() -> Substructures {
-    let len = 15;
-    let mut l = LoadCase::sparse(4, &[]).loads;
-    l.p = (0..len)
-        .map(|i| if i == 0 { 0.0 } else { 1.0 / i as f64 })
-        .collect();
-    l.q = vec![0.0; len];
-    l.s = vec![0.0; len];
-    l.t = (0..len)
-        .map(|i| if i == 0 { 0.0 } else { 0.5 / i as f64 })
-        .collect();
-    l
-}
-
-fn net(l: &Substructures) -> Result<NetLoads, String> {
-    l.net_loads(0.0)
-}
-
-/// |F_x| per order for N = 4: the direct sum against Eq. (4) as printed.
-fn force_spectrum() -> Result<Figure, String> {
-    let loads = four_bladed();
-    let direct = net(&loads)?;
-    let printed = super::s2::eq04::spectrum(&loads, Form::Printed);
-    let max = direct.fx.max_order();
-    Ok(Figure {
-        name: "force-spectrum",
-        caption: "N = 4: harmonic content of F_x".into(),
-        x_desc: "order n (multiples of the rotor speed)".into(),
-        y_desc: "amplitude".into(),
-        size: (640, 320),
-        frame: Frame::Spectrum,
-        layers: vec![
-            Layer {
-                label: "direct sum over the substructures".into(),
-                mark: Mark::Bars,
-                points: (0..=max)
-                    .map(|n| (n as f64, direct.fx.amplitude(n)))
-                    .collect(),
-            },
-            Layer {
-                label: "Eq. (4) as printed".into(),
-                mark: Mark::Markers,
-                points: (0..=max)
-                    .filter(|&n| printed.amplitude(n) > 0.0)
-                    .map(|n| (n as f64, printed.amplitude(n)))
-                    .collect(),
-            },
-        ],
-        ..Figure::default()
-    })
-}
-
-/// The tip of the force vector over one revolution for single orders: a
-/// forward circle (N = 4, order 3), a backward circle (N = 4, order 5), and
-/// an ellipse where both whirls share the order (N = 2, order 3).
-fn force_orbits() -> Result<Figure, String> {
-    let four = net(&four_bladed())?;
-    let mut two = four_bladed();
-    two.n = 2;
-    let two = net(&two)?;
-    let orbit = |n: &NetLoads, order: usize| -> Vec<(f64, f64)> {
-        (0..=120)
-            .map(|k| {
-                let theta = TAU * k as f64 / 120.0 / order as f64;
-                let at = |s: &crate::numeric::Spectrum| {
-                    let (sn, cs) = (order as f64 * theta).sin_cos();
-                    s.cos[order] * cs + s.sin[order] * sn
-                };
-                (at(&n.fx), at(&n.fy))
-            })
-            .collect()
-    };
-    let path = |points, label: &str| Layer {
-        label: label.into(),
-        mark: Mark::Path,
-        points,
-    };
-    Ok(Figure {
-        name: "force-orbits",
-        caption: "force orbits in the rotor frame (one period)".into(),
-        x_desc: "F_x".into(),
-        y_desc: "F_y".into(),
-        size: (520, 460),
-        frame: Frame::Square,
-        layers: vec![
-            path(orbit(&four, 3), "N = 4, order 3 = N - 1: forward whirl"),
-            path(orbit(&four, 5), "N = 4, order 5 = N + 1: backward whirl"),
-            path(orbit(&two, 3), "N = 2, order 3 = 2N - 1 = N + 1: both"),
-        ],
-        ..Figure::default()
-    })
-}
-
-/// One group of four absorbers on the four-bladed rotor of
-/// `examples/four-bladed-3-5.toml` (its first group alone), swept from
-/// order 2 to 6: the rotor's `|A_1|` (translation at order 3), `|B_1|`
-/// (at 5) and `|E_1|` (rotation at 4), each relative to the same rotor with
-/// the absorbers locked, from the steady solver the tuning claims use.
-fn tuning_sweep() -> Result<Figure, String> {
-    let mut loads = four_bladed();
-    loads.radius = 1.2;
-    let system = crate::system::SystemBuilder::new(50.0, 2.0, 1.0e6, 30.0)
-        .group(4, 0.5, 0.3, 3.0, 0.0)
-        .substructures(loads)
-        .build()
-        .map_err(|e| e.to_string())?;
-    let sweep = crate::response::table::sweep(&system, 0, (2.0, 6.0), 801, &mut |_| {})?;
-    let index = |order: f64| {
-        sweep
-            .orders
-            .iter()
-            .position(|&o| o == order)
-            .ok_or(format!("order {order} is not forced"))
-    };
-    let mut layers = Vec::new();
-    for (label, order, rotation) in [
-        ("|A_1|: translation at order 3 (jN - 1)", 3.0, false),
-        ("|E_1|: rotation at order 4 (jN)", 4.0, true),
-        ("|B_1|: translation at order 5 (jN + 1)", 5.0, false),
-    ] {
-        let k = index(order)?;
-        let base = if rotation {
-            sweep.locked[k].1
-        } else {
-            sweep.locked[k].0
-        }
-        .filter(|b| *b > 0.0)
-        .ok_or(format!("no locked response at order {order}"))?;
-        let points = sweep
-            .points
-            .iter()
-            .filter_map(|p| {
-                let v = if rotation {
-                    p.rotation[k]
-                } else {
-                    p.translation[k]
-                }?;
-                // an exact zero stays (minus infinity: drawn on the floor)
-                Some((p.tuning, (v / base).log10()))
-            })
-            .collect();
-        layers.push(Layer {
-            label: label.into(),
-            mark: Mark::Line,
-            points,
-        });
-    }
-    Ok(Figure {
-        name: "tuning-sweep",
-        caption: "N = 4, one group of four absorbers: the rotor against its tuning order".into(),
-        x_desc: "tuning order n_g of the group".into(),
-        y_desc: "amplitude / absorbers locked".into(),
-        size: (720, 400),
-        frame: Frame::Lines,
-        layers,
-        y_scale: Scale::Log10,
-        ..Figure::default()
-    })
-}
-
-/// The four-bladed loads on a rotor of mass 50 with one group of four
-/// absorbers of mass 0.5 at `N - 1 = 3` (then at `N + 1 = 5`), against the
-/// speed over the bearing critical speed: the translation left at
-/// harmonic 1 over the locked rotor's (s3-single-group), from the model;
-/// two groups leave none (off the logarithmic scale).
-fn single_group() -> Result<Figure, String> {
-    use crate::response::strategy::{Role, TuningCase};
-    use crate::system::Group;
-    use crate::system::strategy::rotor_at_ratio;
-    let mut layers = Vec::new();
-    for (label, order, role) in [
-        (
-            "one group at N - 1 = 3: share of the translation left",
-            3.0,
-            Role::Minus,
-        ),
-        (
-            "one group at N + 1 = 5: share of the translation left",
-            5.0,
-            Role::Plus,
-        ),
-    ] {
-        let mut points = Vec::new();
-        for i in 0..=240 {
-            let ratio = 10f64.powf(-1.0 + 1.5 * f64::from(i) / 240.0);
-            let group = Group::tuned(4, 0.5, 0.3, order, 0.0);
-            let Some(system) =
-                rotor_at_ratio(50.0, 2.0, 1.0e6, ratio, vec![group], Some(four_bladed()))
-            else {
-                return Err(format!("no layout at speed ratio {ratio}"));
-            };
-            let case = TuningCase {
-                system,
-                j: 1,
-                roles: vec![role],
-            };
-            // a coupled resonance of the other whirl has no steady state
-            if let Ok(share) = crate::proofs::s3::single_group::measured(&case)
-                && share > 0.0
-            {
-                points.push((ratio.log10(), share.log10()));
-            }
-        }
-        layers.push(Layer {
-            label: label.into(),
-            mark: Mark::Line,
-            points,
-        });
-    }
-    Ok(Figure {
-        name: "single-group",
-        caption: "N = 4, one group of four at N - 1 or N + 1: the translation left at harmonic 1 against the speed".into(),
-        x_desc: "speed / bearing critical speed".into(),
-        y_desc: "translation at harmonic 1 / absorbers locked".into(),
-        size: (720, 400),
-        frame: Frame::Lines,
-        layers,
-            x_scale: Scale::Log10,
-        y_scale: Scale::Log10,
-        ..Figure::default()
-    })
-}
-
-/// One group of four tuned to `jN + 0.3` on a rotor at twice its bearing
-/// critical speed, absorbers of 2 % of the rotor's mass each: `|A_j|`,
-/// `|E_j|`, `|B_j|` over the locked rotor's against `jN` (`j = 1`), with
-/// the large-`jN` law of `B_j`, `4 (1 - delta) / (eps jN)`, and the
-/// threshold `eps jN = 8 (1 - delta)` past which `B_j` falls below the
-/// locked level (s4-compromise-tuning).
-fn compromise() -> Result<Figure, String> {
-    use crate::proofs::s4::compromise_tuning::CompromiseCase;
-    let delta = 0.3;
-    let mut curves: [Vec<(f64, f64)>; 3] = Default::default();
-    let mut asymptote = Vec::new();
-    let mut eps = 0.0;
-    let mut jn = 8u32;
-    while jn <= 500 {
-        let case =
-            CompromiseCase::example(jn, 1, delta, 0.02).ok_or(format!("no layout at jN = {jn}"))?;
-        eps = case.mass_fraction();
-        let x = f64::from(jn).log10();
-        for (curve, r) in curves.iter_mut().zip(case.ratios()?) {
-            if r > 0.0 {
-                curve.push((x, r.log10()));
-            }
-        }
-        asymptote.push((x, (4.0 * (1.0 - delta) / (eps * f64::from(jn))).log10()));
-        jn += if jn < 100 { 1 } else { 10 };
-    }
-    let threshold = (8.0 * (1.0 - delta) / eps).log10();
-    let [a, e, b] = curves;
-    let line = |label: &str, points| Layer {
-        label: label.into(),
-        mark: Mark::Line,
-        points,
-    };
-    Ok(Figure {
-        name: "compromise",
-        caption: "one group of four at jN + 0.3, absorbers of 2 % of the rotor mass each: harmonic j against jN".into(),
-        x_desc: "jN".into(),
-        y_desc: "amplitude / absorbers locked".into(),
-        size: (720, 400),
-        frame: Frame::Lines,
-        layers: vec![
-            line("|A_j|: forward whirl at jN - 1", a),
-            line("|E_j|: rotation at jN", e),
-            line("|B_j|: backward whirl at jN + 1", b),
-            line("large jN law of |B_j|: 4 (1 - delta) / (eps jN)", asymptote),
-            Layer {
-                label: "eps jN = 8 (1 - delta): |B_j| at the locked level".into(),
-                mark: Mark::Markers,
-                points: vec![(threshold, 0.0)],
-            },
-        ],
-            x_scale: Scale::Log10,
-        y_scale: Scale::Log10,
-        ..Figure::default()
-    })
-}
-
-/// The Campbell diagram of the rotor of `examples/four-bladed-3-5.toml`
-/// (two groups of four, orders 3 and 5), from a tenth to twice the bearing
-/// critical speed `sqrt(k_r / m_tot)`: every mode's frequency, by the type
-/// the modal claims check, and the groups' order lines.
-fn campbell() -> Result<Figure, String> {
-    let system = four_bladed_3_5()?;
-    let critical = (system.rotor.bearing_stiffness / system.total_mass()).sqrt();
-    let diagram =
-        crate::modal::table::campbell(&system, (0.1 * critical, 2.0 * critical), 191, &mut |_| {})?;
-    if let Some(e) = diagram.modes.iter().find_map(|m| m.as_ref().err()) {
-        return Err(format!("campbell: {e}"));
-    }
-    let mut figure = crate::report::modes::campbell_figure(&diagram, "campbell");
-    figure.caption = format!(
-        "N = 4 rotor with groups of four at orders 3 and 5: mode frequencies from 0.1 to 2 times the bearing critical speed ({critical:.0} rad/s), by type"
-    );
-    Ok(figure)
-}
 
 /// The rotor of `examples/four-bladed-3-5.toml` with its first group's
 /// orders spread by `eps` in a fixed pattern: the largest impurity of the
 /// well-separated modes (claim x-mode-purity's measure) against `eps`, on
 /// logarithmic axes, with the first-order line through the smallest
 /// spread.
-fn mode_purity() -> Result<Figure, String> {
+pub(super) fn mode_purity() -> Result<Figure, String> {
     use crate::proofs::beyond::mode_purity::{PurityCase, impurity_at};
     let system = four_bladed_3_5()?;
     let case = PurityCase {
@@ -410,80 +54,6 @@ fn mode_purity() -> Result<Figure, String> {
     })
 }
 
-/// The rotor of `examples/four-bladed-3-5.toml` at its speed: the phase of
-/// each absorber's motion against its pivot angle in three of its modes
-/// (the lowest translational mode of each whirl and the lowest rotational
-/// one), from the modal solver: Eq. (15)'s phases `-sigma beta` for the
-/// translational modes, one phase for the rotational one.
-fn mode_phases() -> Result<Figure, String> {
-    use crate::modal::classify::Kind;
-    let system = four_bladed_3_5()?;
-    let table = crate::modal::table::table(&system).map_err(|e| e.to_string())?;
-    let pick = |kind: Kind, sigma: f64| {
-        table
-            .modes
-            .iter()
-            .find(|m| m.mode.kind == kind && (kind != Kind::Translational || m.mode.sigma == sigma))
-            .ok_or(format!("no {} mode", kind.name()))
-    };
-    let mut order: Vec<usize> = (0..system.absorbers.len()).collect();
-    order.sort_by(|&a, &b| {
-        system.absorbers[a]
-            .angle
-            .total_cmp(&system.absorbers[b].angle)
-    });
-    let mut layers = Vec::new();
-    for (label, kind, sigma) in [
-        ("translational, x = +i y", Kind::Translational, 1.0),
-        ("translational, x = -i y", Kind::Translational, -1.0),
-        ("rotational", Kind::Rotational, 0.0),
-    ] {
-        let m = pick(kind, sigma)?;
-        let s = |k: usize| m.shape[crate::system::linear::S1 + k];
-        let reference = s(order[0]);
-        // the phase relative to the first absorber, unwrapped along the
-        // pivot angles
-        let mut points = Vec::new();
-        let mut last = 0.0f64;
-        for &k in &order {
-            let mut phase = (s(k) / reference).arg().to_degrees();
-            while phase - last > 180.0 {
-                phase -= 360.0;
-            }
-            while phase - last < -180.0 {
-                phase += 360.0;
-            }
-            last = phase;
-            points.push((system.absorbers[k].angle.to_degrees(), phase));
-        }
-        layers.push(Layer {
-            label: format!("{label} at order {:.3}", m.frequency() / system.rotor.speed),
-            mark: Mark::Line,
-            points,
-        });
-    }
-    Ok(Figure {
-        name: "mode-phases",
-        caption: "N = 4 rotor, groups of four at orders 3 and 5 (pivots at 0, 45, 90, ... deg): the phase of each absorber's motion in three modes against its pivot angle".into(),
-        x_desc: "pivot angle beta_i (deg)".into(),
-        y_desc: "phase of s_i relative to the first absorber (deg)".into(),
-        size: (720, 400),
-        frame: Frame::Lines,
-        layers,
-            ..Figure::default()
-    })
-}
-
-/// The layout of `examples/four-bladed-3-5.toml` without its substructures:
-/// groups of four at orders 3 and 5 (pivots at 0 and 45 degrees).
-fn four_bladed_3_5() -> Result<crate::system::System, String> {
-    crate::system::SystemBuilder::new(50.0, 2.0, 1.0e6, 30.0)
-        .group(4, 0.5, 0.3, 3.0, 0.0)
-        .group(4, 0.4, 0.25, 5.0, 45.0)
-        .build()
-        .map_err(|e| e.to_string())
-}
-
 /// The rotor's rotation in time on the four-bladed example (loads with a
 /// torque at order 4), settled, over two revolutions: its group of four
 /// tuned to the blade order with absorber damping ratio 0.01, against the
@@ -492,7 +62,7 @@ fn four_bladed_3_5() -> Result<crate::system::System, String> {
 /// state of the tuned one at every other sample. The mean and the slow
 /// drift of each simulated rotation over the window are taken off (the
 /// rotation has no stiffness: its mean is where the start left it).
-fn time_history() -> Result<Figure, String> {
+pub(super) fn time_history() -> Result<Figure, String> {
     use crate::simulate::{SAMPLES, settled};
     let tuned = crate::simulate::strategy::four_bladed_with(1e-3, 0.01, 0.03).system;
     let r = &tuned.rotor;
@@ -613,7 +183,7 @@ fn time_history() -> Result<Figure, String> {
 /// nonlinear model at four damping ratios (loads of the fourth blade
 /// harmonic only, scaled to a swing of `10^-3`, the bearing damped so that
 /// the translational modes settle: the torque does not move it).
-fn damped_limit() -> Result<Figure, String> {
+pub(super) fn damped_limit() -> Result<Figure, String> {
     let build = |zeta: f64| {
         let (m, order, speed) = (0.5, 4.0, 30.0);
         crate::system::SystemBuilder::new(50.0, 2.0, 1.0e6, speed)
@@ -701,7 +271,7 @@ fn damped_limit() -> Result<Figure, String> {
 /// swing and mean speed it gives (a fixed point) and its leading order
 /// ([`crate::simulate::detuning::leading_departure`]), with the swing at
 /// which that reaches 5 % in the caption.
-fn large_amplitude() -> Result<Figure, String> {
+pub(super) fn large_amplitude() -> Result<Figure, String> {
     use crate::simulate::detuning::{
         Drive, circular_order_ratio, detuned_steady, leading_departure,
     };
@@ -798,7 +368,7 @@ fn large_amplitude() -> Result<Figure, String> {
 /// rotor's residual at that group's order over the locked rotor's against
 /// the spread `s`: one-sided patterns for each group (first order: slope
 /// 1), and a two-sided one for the `N - 1` group.
-fn mistuning() -> Result<Figure, String> {
+pub(super) fn mistuning() -> Result<Figure, String> {
     use crate::proofs::beyond::mistuning::{MistuningCase, residual_at_spread};
     use crate::response::strategy::{Role, TuningCase};
     let case = TuningCase::example(
@@ -959,7 +529,7 @@ fn log_curve(label: &str, xs: &[f64], value: impl Fn(f64) -> Option<f64>) -> Lay
     }
 }
 
-fn imbalance() -> Result<Figure, String> {
+pub(super) fn imbalance() -> Result<Figure, String> {
     Ok(Figure {
         name: "imbalance",
         caption: "N = 4, j = 1: one absorber's mass times (1 + eps), the residual at the group's order (about the offset equilibrium) against eps, beside a spread of orders".into(),
@@ -1051,7 +621,7 @@ pub fn imperfection_medians() -> Result<Vec<Layer>, String> {
     Ok(layers)
 }
 
-fn imperfections() -> Result<Figure, String> {
+pub(super) fn imperfections() -> Result<Figure, String> {
     Ok(Figure {
         name: "imperfections",
         caption: format!(
