@@ -111,6 +111,7 @@ pub fn catalogue() -> Vec<&'static dyn Claim> {
         &beyond::mode_purity::CLAIM,
         &beyond::rotational_orders::CLAIM,
         &beyond::order_one::CLAIM,
+        &beyond::dissimilar_loads::CLAIM,
         &beyond::mistuning::CLAIM,
         &beyond::imbalance::CLAIM,
         &beyond::damped_limit::CLAIM,

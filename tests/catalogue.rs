@@ -139,6 +139,7 @@ claim_tests! {
     x_damping => "x-damping",
     x_mode_counts => "x-mode-counts",
     x_uneven_types => "x-uneven-types",
+    x_dissimilar_loads => "x-dissimilar-loads",
     x_offset_modes => "x-offset-modes",
     x_mode_purity => "x-mode-purity",
     x_rotational_orders => "x-rotational-orders",

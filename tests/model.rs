@@ -68,6 +68,7 @@ fn every_example_loads() {
         "four-bladed-uneven-balanced",
         "four-bladed-imperfect",
         "four-bladed-damped",
+        "four-bladed-dissimilar",
     ] {
         let path = format!("{}/examples/{f}.toml", env!("CARGO_MANIFEST_DIR"));
         let text = std::fs::read_to_string(&path).unwrap();
@@ -318,6 +319,93 @@ fn bad_files_get_errors_that_name_the_field_and_the_rule() {
     }
     let e = error_of(&many);
     assert!(e.starts_with("absorbers: 1001 single absorbers"), "{e}");
+}
+
+#[test]
+fn dissimilar_substructures_are_read_checked_and_summed_at_their_poses() {
+    let dissimilar = include_str!("../examples/four-bladed-dissimilar.toml");
+    let system = System::from_toml(dissimilar).unwrap();
+    let subs = system.substructures.as_ref().unwrap();
+    assert_eq!(subs.deviations.len(), 2);
+    let pose = subs.pose(3);
+    assert!((pose.place - subs.psi(3)).abs() < 1e-15 && pose.amplitude == 1.0);
+    assert!((pose.azimuth - (subs.psi(3) - 1f64.to_radians())).abs() < 1e-15);
+    // the ideal rotor keeps the force at the orders jN -+ 1 only, here the
+    // odd ones; the two blades leak the even ones, at order 4 the
+    // tangential S_4 = 2, T_4 = 1.5 of one blade times about its deviation
+    // (3 % in load, 4 x 1 deg = 0.07 rad in phase); blades 1 and 3 sit on
+    // e1, so their tangential loads push along e2
+    let ideal = ideal_subs(subs).net_loads(0.0).unwrap();
+    let real = subs.net_loads(0.0).unwrap();
+    assert!(ideal.fy.amplitude(5) > 1.0 && ideal.fy.amplitude(4) < 1e-9);
+    let leak = real.fy.amplitude(4);
+    assert!(leak > 0.01 && leak < 0.5, "order 4 leaks {leak}");
+    // with no deviation the general sum gives the ideal one
+    let mut none = subs.clone();
+    none.deviations = vec![cpva::system::Deviation {
+        k: 2,
+        amplitude: 1.0,
+        lag_deg: 0.0,
+        offset_deg: 0.0,
+    }];
+    let same = none.net_loads(0.0).unwrap();
+    for n in 0..=ideal.fx.max_order() {
+        assert!((same.fx.amplitude(n) - ideal.fx.amplitude(n)).abs() < 1e-9);
+        assert!((same.torque.amplitude(n) - ideal.torque.amplitude(n)).abs() < 1e-9);
+    }
+    // an ideal file writes no deviations
+    let json = serde_json::to_string(&ideal_subs(subs)).unwrap();
+    assert!(!json.contains("deviations"), "{json}");
+    // bad deviations: the field and the rule named
+    let cases: &[(&str, &str)] = &[
+        (
+            "k = 0",
+            "substructures.deviations[0].k: names substructure 1 to N = 4, got 0",
+        ),
+        (
+            "k = 5",
+            "substructures.deviations[0].k: names substructure 1 to N = 4, got 5",
+        ),
+        (
+            "k = 1\namplitude = -0.1",
+            "substructures.deviations[0].amplitude: the factor on the loads must be finite and not negative, got -0.1",
+        ),
+        (
+            "k = 1\nlag_deg = nan",
+            "substructures.deviations[0].lag_deg: must be finite, between -360 and 360 degrees, got NaN",
+        ),
+        (
+            "k = 1\noffset_deg = 45.0",
+            "substructures.deviations[0].offset_deg: must be less than half a spacing (180 / N = 45 degrees)",
+        ),
+        ("k = 1\nlag = 3.0", "unknown field `lag`"),
+        ("amplitude = 1.1", "missing field `k`"),
+    ];
+    let base = dissimilar.split("# how blades depart").next().unwrap();
+    for (entry, expected) in cases {
+        let text = format!("{base}[[substructures.deviations]]\n{entry}\n");
+        let e = error_of(&text);
+        assert!(
+            e.contains(expected),
+            "for {entry:?}: expected {expected:?} in\n{e}"
+        );
+    }
+    let twice = format!(
+        "{base}[[substructures.deviations]]\nk = 2\n[[substructures.deviations]]\nk = 2\nlag_deg = 1.0\n"
+    );
+    let e = error_of(&twice);
+    assert!(
+        e.contains(
+            "substructures.deviations[1].k: substructure 2 already has a deviation (entry 0)"
+        ),
+        "{e}"
+    );
+}
+
+fn ideal_subs(s: &cpva::system::Substructures) -> cpva::system::Substructures {
+    let mut s = s.clone();
+    s.deviations.clear();
+    s
 }
 
 #[test]
@@ -959,6 +1047,7 @@ fn weighted_net_loads_sum_each_substructure_by_its_weight_and_refuse_bad_weights
         q: vec![0.0, 0.2, 0.5],
         s: vec![0.1, -0.6, 0.2],
         t: vec![0.0, 0.3, -0.1],
+        deviations: Vec::new(),
     };
     // all ones: the identical rotor, bit for bit
     let ones = loads.net_loads_weighted(0.3, &[1.0; 3]).unwrap();
@@ -990,4 +1079,56 @@ fn weighted_net_loads_sum_each_substructure_by_its_weight_and_refuse_bad_weights
         .net_loads_weighted(0.3, &[1.0, f64::NAN, 1.0])
         .unwrap_err();
     assert!(e.contains("weights[1]") && e.contains("finite"), "{e}");
+}
+
+/// x-dissimilar-loads' default cases reach the patterns its rule treats
+/// apart: the ideal rotor (the rule reduces to the lemma), one heavier
+/// blade alone (a flat transform), a missing blade, a lag alone, an offset
+/// alone, and the rotors of one and two blades.
+#[test]
+fn the_dissimilar_loads_cases_reach_the_special_patterns() {
+    use cpva::claim::RunConfig;
+    use cpva::claim::runner::draw_cases;
+    let cases = draw_cases(
+        &cpva::proofs::beyond::dissimilar_loads::CLAIM,
+        &RunConfig::default(),
+    );
+    let any =
+        |f: &dyn Fn(&cpva::proofs::beyond::dissimilar_loads::Case) -> bool| cases.iter().any(f);
+    assert!(any(&|c| c.loads.deviations.is_empty()), "an ideal rotor");
+    assert!(
+        any(&|c| c.loads.deviations.len() == 1
+            && c.loads.deviations[0].amplitude > 1.0
+            && c.loads.deviations[0].lag_deg == 0.0
+            && c.loads.deviations[0].offset_deg == 0.0),
+        "one heavier blade alone"
+    );
+    assert!(
+        any(&|c| c.loads.deviations.iter().any(|d| d.amplitude == 0.0)),
+        "a missing blade"
+    );
+    assert!(
+        any(&|c| c
+            .loads
+            .deviations
+            .iter()
+            .any(|d| d.lag_deg != 0.0 && d.offset_deg == 0.0 && d.amplitude == 1.0)),
+        "a lag alone"
+    );
+    assert!(
+        any(&|c| c
+            .loads
+            .deviations
+            .iter()
+            .any(|d| d.offset_deg != 0.0 && d.lag_deg == 0.0 && d.amplitude == 1.0)),
+        "an offset alone"
+    );
+    assert!(
+        any(&|c| c.loads.n == 1 && !c.loads.deviations.is_empty()),
+        "N = 1"
+    );
+    assert!(
+        any(&|c| c.loads.n == 2 && !c.loads.deviations.is_empty()),
+        "N = 2"
+    );
 }

@@ -18,6 +18,10 @@
 //!   linearly in the displacement (claim x-offset-modes).
 //! - [`rotational_orders`]: the rotational modes sit at orders of the
 //!   speed that do not depend on it (claim x-rotational-orders).
+//! - [`dissimilar_loads`]: the net loads of substructures that are not
+//!   all alike (one heavier, lagging or off its place) are the ideal
+//!   cyclic sums plus the discrete Fourier transform of the deviations
+//!   over the substructures (claim x-dissimilar-loads).
 //! - [`mistuning`]: a tuned group whose orders spread leaves a rotor
 //!   residual linear in the spread (claim x-mistuning).
 //! - [`order_one`]: the order-1 force the printed Eqs. (4)-(5) omit is the
@@ -49,6 +53,7 @@ pub mod conservation;
 pub mod damped_limit;
 pub mod damped_modes;
 pub mod damping;
+pub mod dissimilar_loads;
 pub mod drive_drift;
 pub mod imbalance;
 pub mod large_amplitude;

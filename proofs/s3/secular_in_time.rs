@@ -143,6 +143,7 @@ fn secular_case(
                 q: vec![0.0],
                 s: vec![s0],
                 t: vec![0.0],
+                deviations: Vec::new(),
             })
             .build()
             .ok()

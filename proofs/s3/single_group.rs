@@ -187,6 +187,7 @@ fn arb_case() -> impl Strategy<Value = SingleGroupCase> {
                     q,
                     s,
                     t,
+                    deviations: Vec::new(),
                 };
                 let first = make(g1, at_minus);
                 let second = make(g2, !at_minus);

@@ -298,6 +298,7 @@ impl TuningCase {
                 q,
                 s,
                 t,
+                deviations: Vec::new(),
             }),
         };
         let system = System::from_spec(spec).ok()?;
@@ -455,6 +456,7 @@ fn arb_case(
                     q,
                     s,
                     t,
+                    deviations: Vec::new(),
                 };
                 rotor_at_ratio(mass, inertia, bearing_stiffness, ratio, groups, Some(subs))
                     .map(|system| TuningCase { system, j, roles })

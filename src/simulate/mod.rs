@@ -91,9 +91,12 @@ pub enum SimulateError {
 pub fn load_forces(subs: &Substructures, omega: f64, t: f64, mu: f64, drive: f64) -> [f64; 3] {
     let (mut fx, mut fy, mut torque) = (0.0, 0.0, drive);
     for k in 1..=subs.n {
-        let psi = subs.psi(k);
-        let (r1, r2) = subs.load(omega * t + psi);
-        let f = Substructures::reaction_vector(r1, r2, psi);
+        // where substructure k acts and what it sees (psi_k, psi_k and 1
+        // for an ideal one)
+        let pose = subs.pose(k);
+        let psi = pose.place;
+        let (r1, r2) = subs.load(omega * t + pose.azimuth);
+        let f = Substructures::reaction_vector(pose.amplitude * r1, pose.amplitude * r2, psi);
         let (c, s) = (psi.cos(), psi.sin());
         // the moment of the force at L (cos psi, sin psi) about the centre
         torque += subs.radius * (c * f.y - s * f.x);

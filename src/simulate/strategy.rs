@@ -131,6 +131,7 @@ pub fn arb_forced_case(range: std::ops::Range<f64>) -> impl Strategy<Value = For
                     q: c[k..2 * k].to_vec(),
                     s: c[2 * k..3 * k].to_vec(),
                     t: c[3 * k..].to_vec(),
+                    deviations: Vec::new(),
                 };
                 subs.q[0] = 0.0;
                 subs.t[0] = 0.0;
@@ -166,6 +167,7 @@ pub fn four_bladed_with(amplitude: f64, zeta_a: f64, zeta_b: f64) -> ForcedCase 
         q: vec![0.0, 0.4, -0.2, 0.1, 0.3, -0.1],
         s: vec![1.0, 0.3, 0.7, 0.2, 0.4, 0.2],
         t: vec![0.0, -0.5, 0.2, 0.4, -0.3, 0.1],
+        deviations: Vec::new(),
     };
     let layout = &layouts()[0];
     let unit =
@@ -220,6 +222,7 @@ pub fn swing_case(swing: f64, zeta: f64, c: [f64; 4]) -> Option<SwingCase> {
             q: vec![0.0; k + 1],
             s: vec![0.0; k + 1],
             t: vec![0.0; k + 1],
+            deviations: Vec::new(),
         };
         s.p[k] = c[0] * factor;
         s.q[k] = c[1] * factor;

@@ -29,7 +29,7 @@ pub mod substructures;
 
 pub use layout::{Absorber, Group, ModelError, Rotor, Single, System, SystemBuilder, SystemSpec};
 pub use linear::Linear;
-pub use substructures::{LoadError, NetLoads, Substructures};
+pub use substructures::{Deviation, LoadError, NetLoads, Pose, Substructures};
 
 /// What `cpva model` shows of a system: the matrices of Eq. (8), the
 /// relative equilibrium, and (with substructures) the harmonic content of

@@ -88,6 +88,7 @@ pub fn arb_substructures() -> impl Strategy<Value = Substructures> {
                     q,
                     s,
                     t,
+                    deviations: Vec::new(),
                 }
             })
     })
@@ -137,6 +138,7 @@ impl LoadCase {
             q: vec![0.0; len],
             s: vec![0.0; len],
             t: vec![0.0; len],
+            deviations: Vec::new(),
         };
         for &(list, order, value) in terms {
             let target = match list {

@@ -8,6 +8,15 @@
 //! of Eq. (6). Identical substructures carry one load history shifted by
 //! their angle: `R_k(t) = f(Omega t + psi_k)` with `f` the Fourier series of
 //! Eq. (2), whose coefficients do not depend on `k`.
+//!
+//! A real rotor's substructures are not all alike: one blade carries more
+//! load, lags its neighbours or sits a little off its place. A
+//! [`Deviation`] per substructure says how (the rest stay ideal), and every
+//! load computed here (the direct sums, the time histories the simulation
+//! drives with) honours it: substructure `k` then sits at
+//! `alpha_k = psi_k + offset_k`, sees the azimuth
+//! `Omega t + psi_k + offset_k - lag_k`, and carries `amplitude_k` times the
+//! loads of Eq. (2) ([`Substructures::pose`]).
 
 use crate::numeric::{AngleTable, Spectrum};
 use nalgebra::{Rotation2, Vector2};
@@ -31,6 +40,50 @@ pub struct Substructures {
     /// `T_0 ..= T_I` with `T_0 = 0`: sine coefficients of the tangential
     /// reaction.
     pub t: Vec<f64>,
+    /// The substructures that depart from the ideal, at most one entry per
+    /// substructure (none: all identical and evenly spaced, the paper's
+    /// rotor). In a system file, `[[substructures.deviations]]` tables.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub deviations: Vec<Deviation>,
+}
+
+/// How one substructure departs from the paper's ideal: its loads scaled,
+/// its load history delayed, or its place moved. Fields left out keep
+/// their ideal value.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Deviation {
+    /// Which substructure, `1..=N` (substructure `k` sits at `psi_k`).
+    pub k: u32,
+    /// Its loads are this many times those of Eq. (2) (1 when left out; a
+    /// blade 3 % more heavily loaded has 1.03).
+    #[serde(default = "unit")]
+    pub amplitude: f64,
+    /// Its load history lags the ideal one by this rotor angle, in degrees
+    /// (0 when left out): it sees the azimuth `Omega t + psi_k - lag`.
+    #[serde(default)]
+    pub lag_deg: f64,
+    /// It sits this far forward of its even place `psi_k`, in degrees (0
+    /// when left out), less than half a spacing `180 / N`; its loads turn
+    /// with it (it sees the azimuth `Omega t + psi_k + offset`).
+    #[serde(default)]
+    pub offset_deg: f64,
+}
+
+fn unit() -> f64 {
+    1.0
+}
+
+/// Where substructure `k` acts and what it sees ([`Substructures::pose`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pose {
+    /// Its angle from `e1`, `alpha_k = psi_k + offset_k` (rad).
+    pub place: f64,
+    /// The azimuth its load history sees at `Omega t = 0`,
+    /// `psi_k + offset_k - lag_k` (rad): it sees `Omega t + azimuth`.
+    pub azimuth: f64,
+    /// The factor on its loads.
+    pub amplitude: f64,
 }
 
 /// What is wrong with a substructure description.
@@ -74,6 +127,17 @@ pub enum LoadError {
     /// `L <= 0`.
     #[error("substructures.radius: must be positive and finite, got {0}")]
     Radius(f64),
+    /// A deviation breaks a rule (which substructure, a factor or angle out
+    /// of range, two entries for one substructure).
+    #[error("substructures.deviations[{index}].{field}: {rule}")]
+    Deviation {
+        /// Position in the list.
+        index: usize,
+        /// Which field.
+        field: &'static str,
+        /// The rule and the value.
+        rule: String,
+    },
 }
 
 /// Loads of all substructures on the rotor, sampled over one revolution and
@@ -126,7 +190,78 @@ impl Substructures {
                 });
             }
         }
+        self.validate_deviations()
+    }
+
+    fn validate_deviations(&self) -> Result<(), LoadError> {
+        let half_spacing = 180.0 / f64::from(self.n);
+        for (index, d) in self.deviations.iter().enumerate() {
+            let bad = |field, rule: String| Err(LoadError::Deviation { index, field, rule });
+            if !(1..=self.n).contains(&d.k) {
+                return bad(
+                    "k",
+                    format!("names substructure 1 to N = {}, got {}", self.n, d.k),
+                );
+            }
+            if let Some(j) = self.deviations[..index].iter().position(|e| e.k == d.k) {
+                return bad(
+                    "k",
+                    format!(
+                        "substructure {} already has a deviation (entry {j}); give one entry per substructure",
+                        d.k
+                    ),
+                );
+            }
+            if !(d.amplitude.is_finite() && d.amplitude >= 0.0) {
+                return bad(
+                    "amplitude",
+                    format!(
+                        "the factor on the loads must be finite and not negative, got {}",
+                        d.amplitude
+                    ),
+                );
+            }
+            if !(d.lag_deg.is_finite() && d.lag_deg.abs() <= 360.0) {
+                return bad(
+                    "lag_deg",
+                    format!(
+                        "must be finite, between -360 and 360 degrees, got {}",
+                        d.lag_deg
+                    ),
+                );
+            }
+            if !(d.offset_deg.is_finite() && d.offset_deg.abs() < half_spacing) {
+                return bad(
+                    "offset_deg",
+                    format!(
+                        "must be less than half a spacing (180 / N = {half_spacing} degrees) either way, so that the substructures keep their order, got {}",
+                        d.offset_deg
+                    ),
+                );
+            }
+        }
         Ok(())
+    }
+
+    /// Where substructure `k` (`1..=N`) acts, the azimuth it sees and the
+    /// factor on its loads: `(psi_k, psi_k, 1)` for an ideal one.
+    pub fn pose(&self, k: u32) -> Pose {
+        let psi = self.psi(k);
+        match self.deviations.iter().find(|d| d.k == k) {
+            None => Pose {
+                place: psi,
+                azimuth: psi,
+                amplitude: 1.0,
+            },
+            Some(d) => {
+                let place = psi + d.offset_deg.to_radians();
+                Pose {
+                    place,
+                    azimuth: place - d.lag_deg.to_radians(),
+                    amplitude: d.amplitude,
+                }
+            }
+        }
     }
 
     fn lists(&self) -> [(&'static str, &Vec<f64>); 4] {
@@ -212,8 +347,41 @@ impl Substructures {
     /// `k` at `M` rotor angles `theta_0 + 2 pi m / M` and projected onto
     /// orders `0..=I+1`. Every angle `i (theta_m + psi_k)` is reduced in
     /// integers on the grid of `M N` points.
+    ///
+    /// Substructures with deviations are summed at their poses (the angles
+    /// then off the grid, with floating-point sines and cosines).
     pub fn net_loads(&self, theta0: f64) -> Result<NetLoads, String> {
-        self.net_loads_weighted(theta0, &vec![1.0; self.n as usize])
+        if self.deviations.is_empty() {
+            return self.net_loads_weighted(theta0, &vec![1.0; self.n as usize]);
+        }
+        self.validate().map_err(|e| e.to_string())?;
+        let n = u64::from(self.n);
+        let m = self.samples_needed();
+        let table = AngleTable::new(m as u64 * n);
+        let order = self.truncation();
+        let poses: Vec<Pose> = (1..=self.n).map(|k| self.pose(k)).collect();
+        let (mut fx, mut fy, mut tq) = (vec![0.0; m], vec![0.0; m], vec![0.0; m]);
+        for sample in 0..m {
+            let theta = theta0 + TAU * sample as f64 / m as f64;
+            for pose in &poses {
+                let (r1, r2) = self.load(theta + pose.azimuth);
+                let force =
+                    Self::reaction_vector(pose.amplitude * r1, pose.amplitude * r2, pose.place);
+                let arm = Vector2::new(pose.place.cos(), pose.place.sin()) * self.radius;
+                fx[sample] += force.x;
+                fy[sample] += force.y;
+                tq[sample] += arm.perp(&force);
+            }
+        }
+        let force_scale =
+            self.force_scale() * poses.iter().map(|p| p.amplitude).fold(1.0, f64::max);
+        Ok(NetLoads {
+            fx: Spectrum::project(&fx, theta0, order + 1, &table)?,
+            fy: Spectrum::project(&fy, theta0, order + 1, &table)?,
+            torque: Spectrum::project(&tq, theta0, order + 1, &table)?,
+            force_scale,
+            samples: m,
+        })
     }
 
     /// [`Substructures::net_loads`] of a rotor whose substructures are not
