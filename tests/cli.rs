@@ -1582,7 +1582,7 @@ fn tolerance_ranks_the_imperfections_of_a_users_file() {
 }
 
 /// A fuzz over the accepted extremes of a system file: each field of
-/// `examples/four-bladed-3-5.toml` at each end of what the file check
+/// `examples/four-bladed-dissimilar.toml` at each end of what the file check
 /// accepts (masses, inertia, stiffness and lengths 1e-12 and 1e12 SI, an
 /// order 1e-2 and 1e3, angles of a million degrees, one absorber in a
 /// group), one at a time and in seeded combinations. `model`, `modes` and
@@ -1592,9 +1592,11 @@ fn tolerance_ranks_the_imperfections_of_a_users_file() {
 #[test]
 fn every_accepted_extreme_is_served_or_refused_in_the_files_terms() {
     let dir = scratch("extremes");
-    let base = std::fs::read_to_string("examples/four-bladed-3-5.toml").unwrap();
+    // the four-bladed example with two dissimilar blades (its deviations'
+    // fields at their ends too)
+    let base = std::fs::read_to_string("examples/four-bladed-dissimilar.toml").unwrap();
     // (the line's start, its occurrence, the two ends)
-    let fields: [(&str, usize, [&str; 2]); 11] = [
+    let fields: [(&str, usize, [&str; 2]); 13] = [
         ("mass =", 0, ["1e-12", "1e12"]),
         ("inertia =", 0, ["1e-12", "1e12"]),
         ("bearing_stiffness =", 0, ["1e-12", "1e12"]),
@@ -1606,6 +1608,8 @@ fn every_accepted_extreme_is_served_or_refused_in_the_files_terms() {
         ("radius =", 0, ["1e-12", "1e12"]),
         ("n =", 0, ["1", "1000"]),
         ("speed =", 0, ["1e-12", "1e12"]),
+        ("amplitude =", 0, ["0.0", "1000.0"]),
+        ("lag_deg =", 0, ["-360.0", "360.0"]),
     ];
     let with = |choice: &[Option<usize>]| -> String {
         let mut seen = vec![0usize; fields.len()];

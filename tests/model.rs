@@ -334,7 +334,7 @@ fn dissimilar_substructures_are_read_checked_and_summed_at_their_poses() {
     // odd ones; the two blades leak the even ones, at order 4 the
     // tangential S_4 = 2, T_4 = 1.5 of one blade times about its deviation
     // (3 % in load, 4 x 1 deg = 0.07 rad in phase); blades 1 and 3 sit on
-    // e1, so their tangential loads push along e2
+    // the e1 axis, so their tangential loads push along e2
     let ideal = ideal_subs(subs).net_loads(0.0).unwrap();
     let real = subs.net_loads(0.0).unwrap();
     assert!(ideal.fy.amplitude(5) > 1.0 && ideal.fy.amplitude(4) < 1e-9);
@@ -368,7 +368,11 @@ fn dissimilar_substructures_are_read_checked_and_summed_at_their_poses() {
         ),
         (
             "k = 1\namplitude = -0.1",
-            "substructures.deviations[0].amplitude: the factor on the loads must be finite and not negative, got -0.1",
+            "substructures.deviations[0].amplitude: the factor on the loads must lie between 0 and 1000, got -0.1",
+        ),
+        (
+            "k = 1\namplitude = 1e300",
+            "substructures.deviations[0].amplitude: the factor on the loads must lie between 0 and 1000, got 1e300",
         ),
         (
             "k = 1\nlag_deg = nan",

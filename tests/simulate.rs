@@ -28,29 +28,58 @@ fn loads() -> Substructures {
 /// routes to one force, one through Fourier coefficients, one not.
 #[test]
 fn blade_by_blade_loads_match_the_net_spectra() {
-    let subs = loads();
-    let omega = 7.0;
-    let net = subs.net_loads(0.0).expect("valid loads");
-    for k in 0..13 {
-        let t = 0.037 * k as f64;
-        let direct = load_forces(&subs, omega, t, 0.0, 0.0);
-        let series = |s: &cpva::numeric::Spectrum| {
-            (0..=s.max_order())
-                .map(|n| {
-                    let a = n as f64 * omega * t;
-                    s.cos[n] * a.cos() + s.sin[n] * a.sin()
-                })
-                .sum::<f64>()
-        };
-        let expected = [series(&net.fx), series(&net.fy), series(&net.torque)];
-        for (d, e) in direct.iter().zip(expected) {
-            assert!(
-                (d - e).abs() <= 1e-12 * net.force_scale,
-                "{d} vs {e} at t = {t}"
-            );
+    // the ideal blades, and blades that are not all alike (one heavier,
+    // one lagging, one off its place: the loads the simulation drives with
+    // place each blade where the net loads do, which x-dissimilar-loads
+    // holds against the closed form)
+    let dissimilar = Substructures {
+        deviations: vec![
+            cpva::system::Deviation {
+                k: 1,
+                amplitude: 1.2,
+                lag_deg: 0.0,
+                offset_deg: 0.0,
+            },
+            cpva::system::Deviation {
+                k: 3,
+                amplitude: 1.0,
+                lag_deg: 7.0,
+                offset_deg: 0.0,
+            },
+            cpva::system::Deviation {
+                k: 4,
+                amplitude: 0.9,
+                lag_deg: -3.0,
+                offset_deg: 11.0,
+            },
+        ],
+        ..loads()
+    };
+    for subs in [loads(), dissimilar] {
+        let omega = 7.0;
+        let net = subs.net_loads(0.0).expect("valid loads");
+        for k in 0..13 {
+            let t = 0.037 * k as f64;
+            let direct = load_forces(&subs, omega, t, 0.0, 0.0);
+            let series = |s: &cpva::numeric::Spectrum| {
+                (0..=s.max_order())
+                    .map(|n| {
+                        let a = n as f64 * omega * t;
+                        s.cos[n] * a.cos() + s.sin[n] * a.sin()
+                    })
+                    .sum::<f64>()
+            };
+            let expected = [series(&net.fx), series(&net.fy), series(&net.torque)];
+            for (d, e) in direct.iter().zip(expected) {
+                assert!(
+                    (d - e).abs() <= 1e-12 * net.force_scale,
+                    "{d} vs {e} at t = {t}"
+                );
+            }
         }
     }
     // turned by mu, the force turns with the body; the torque does not
+    let (subs, omega) = (loads(), 7.0);
     let mu = 0.3;
     let [fx, fy, tq] = load_forces(&subs, omega, 0.11, 0.0, 0.0);
     let [gx, gy, gq] = load_forces(&subs, omega, 0.11, mu, 0.0);

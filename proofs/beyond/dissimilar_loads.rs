@@ -23,8 +23,9 @@
 //! `V_i = N [N | i] + sum_k (a_k e^{i i (delta_k - phi_k)} - 1) e^{i i psi_k}`
 //! (and `-L S_0 sum_k a_k` at order 0). So a deviation pattern lets through
 //! every order its transform does not cancel: one heavier blade (a flat
-//! transform) leaks every harmonic of the loads, a pattern repeating with
-//! period `N / 2` only the orders of an `N / 2`-bladed rotor.
+//! transform) leaks every harmonic of the loads; departures that repeat
+//! every `p` blades leak only the orders of an `N / p`-bladed rotor
+//! (alternating blades: those of an `N / 2`-bladed rotor).
 //!
 //! Checked against Eq. (1) summed directly over the substructures at their
 //! poses (the time histories the simulation drives with), sampled over a
@@ -231,6 +232,11 @@ fn candidate(case: &Case, form: Form<Mutant>) -> Result<Candidate, Undecided> {
     Ok(Candidate::all(values, scale(l)))
 }
 
+/// Round-off of both sides, in units of the scale: the direct sum adds
+/// `N` blades of `I + 1` harmonics at each of `M` samples and the
+/// projection sums the samples, with sines and cosines of arguments up to
+/// about `20 I` rad off the grid; the candidate adds `N` departures per
+/// order.
 fn tolerance(case: &Case) -> Tolerance {
     let l = &case.loads;
     Tolerance::roundoff(8 * (l.truncation() + 1) + 2 * l.samples_needed() + 4 * l.n as usize + 16)

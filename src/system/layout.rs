@@ -236,7 +236,7 @@ pub const MAX_HARMONIC: usize = 200;
 const SAME_PLACE: f64 = 1e-9;
 
 /// A value as a reader would write it: `1e-200`, not two hundred zeros.
-fn shown(v: f64) -> String {
+pub(crate) fn shown(v: f64) -> String {
     if v != 0.0 && v.is_finite() && (v.abs() < 1e-4 || v.abs() >= 1e16) {
         format!("{v:e}")
     } else {

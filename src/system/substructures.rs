@@ -74,6 +74,11 @@ fn unit() -> f64 {
     1.0
 }
 
+/// The largest factor a deviation may put on a blade's loads: past it the
+/// blade is no longer one of the rotor's, and the loads leave the range in
+/// which the file check keeps every answer finite.
+pub const MAX_AMPLITUDE: f64 = 1e3;
+
 /// Where substructure `k` acts and what it sees ([`Substructures::pose`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Pose {
@@ -150,7 +155,8 @@ pub struct NetLoads {
     pub fy: Spectrum,
     /// Net torque about the rotor centre, counter-clockwise positive.
     pub torque: Spectrum,
-    /// Magnitude of the force computation: `N sum_i (|P_i|+|Q_i|+|S_i|+|T_i|)`.
+    /// Magnitude of the force computation: `N sum_i (|P_i|+|Q_i|+|S_i|+|T_i|)`,
+    /// times the largest amplitude factor of a deviation where it exceeds 1.
     pub force_scale: f64,
     /// Number of samples per revolution used.
     pub samples: usize,
@@ -212,12 +218,12 @@ impl Substructures {
                     ),
                 );
             }
-            if !(d.amplitude.is_finite() && d.amplitude >= 0.0) {
+            if !(d.amplitude.is_finite() && (0.0..=MAX_AMPLITUDE).contains(&d.amplitude)) {
                 return bad(
                     "amplitude",
                     format!(
-                        "the factor on the loads must be finite and not negative, got {}",
-                        d.amplitude
+                        "the factor on the loads must lie between 0 and {MAX_AMPLITUDE}, got {}",
+                        super::layout::shown(d.amplitude)
                     ),
                 );
             }
@@ -226,7 +232,7 @@ impl Substructures {
                     "lag_deg",
                     format!(
                         "must be finite, between -360 and 360 degrees, got {}",
-                        d.lag_deg
+                        super::layout::shown(d.lag_deg)
                     ),
                 );
             }
@@ -235,7 +241,7 @@ impl Substructures {
                     "offset_deg",
                     format!(
                         "must be less than half a spacing (180 / N = {half_spacing} degrees) either way, so that the substructures keep their order, got {}",
-                        d.offset_deg
+                        super::layout::shown(d.offset_deg)
                     ),
                 );
             }
