@@ -11,7 +11,7 @@
 //!   `large-amplitude`, `mistuning`, `imbalance`, `imperfections`.
 //!
 //! A chapter embeds a figure with `{{#plot NAME}}`; a figure is added to a
-//! chapter's file and named in [`FIGURES`].
+//! chapter's file and named in `FIGURES`.
 
 use crate::claim::figure::Figure;
 use crate::system::Substructures;
